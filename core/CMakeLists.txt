@@ -1,1 +1,22 @@
-# core
+# ug::core — the project document and everything that is not a widget. QtCore/QtGui only.
+add_library(ugCore STATIC
+    Document.h
+    Project.h Project.cpp
+    ProjectStore.h ProjectStore.cpp
+    Palette.h Palette.cpp
+    ProjectFill.h ProjectFill.cpp
+    commands/CommandIds.h
+    commands/StructureCommands.h commands/StructureCommands.cpp
+    commands/FrameCommands.h commands/FrameCommands.cpp
+    commands/LayerCommands.h commands/LayerCommands.cpp
+)
+add_library(ug::core ALIAS ugCore)
+set_target_properties(ugCore PROPERTIES AUTOMOC ON)
+ug_expose_headers(ugCore core)
+target_link_libraries(ugCore
+    PUBLIC ug::sim Qt6::Core Qt6::Gui
+    PRIVATE Qt6::Concurrent PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::OCIO PkgConfig::OIIO)
+ug_compile_options(ugCore)
+ug_strict_qt(ugCore)
+qt_add_resources(ugCore ugcore_pigments PREFIX /underglass BASE ${CMAKE_SOURCE_DIR}/resources
+    FILES ${CMAKE_SOURCE_DIR}/resources/pigments/curtis.json)

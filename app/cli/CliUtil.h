@@ -1,0 +1,45 @@
+#pragma once
+// Argument parsing and progress output shared by the CLI commands.
+#include <core/ProjectStore.h>
+
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+namespace ug::core {
+class Project;
+}
+namespace ug::sim {
+struct Pigment;
+}
+
+namespace ug::cli {
+
+bool parseSize(const QString& text, int& w, int& h, QString& error);
+bool parseSizeMm(const QString& text, double& w, double& h, QString& error);
+bool parseInt(const QString& option, const QString& text, int lo, int hi, int& out, QString& error);
+bool parseInt64(const QString& option, const QString& text, qint64 lo, qint64 hi, qint64& out, QString& error);
+bool parseDouble(const QString& option, const QString& text, double lo, double hi, double& out, QString& error);
+
+std::vector<sim::Pigment> defaultPalette();
+void fillProject(core::Project& project, std::uint32_t seed);
+
+// Progress on stderr: a bar on a terminal, a line per 10% otherwise. Stops the work
+// (callback returns false) once SIGINT or SIGTERM arrived.
+class ProgressPrinter
+{
+public:
+    explicit ProgressPrinter(const QString& what);
+    core::ProjectStore::Progress callback();
+    void finish();
+    static bool interrupted();
+    static void installSignalHandlers();
+
+private:
+    QString m_what;
+    int m_lastShown = -1;
+    bool m_tty;
+};
+
+} // namespace ug::cli

@@ -1,0 +1,79 @@
+// underglass-cli: batch front end. Thin: every command calls into ug::core / ug::input.
+#include "CliCommand.h"
+
+#include <QCoreApplication>
+#include <QTextStream>
+
+#include <array>
+#include <cstdio>
+
+namespace ug::cli {
+
+namespace {
+const std::array kCommands = {
+    CliCommand{"new", QT_TRANSLATE_NOOP("cli", "Create a project file"), &runNew},
+    CliCommand{"info", QT_TRANSLATE_NOOP("cli", "Describe a project file (--json for programs)"), &runInfo},
+    CliCommand{"validate", QT_TRANSLATE_NOOP("cli", "Check a project file; exit 1 naming the problem"), &runValidate},
+};
+
+void printUsage(FILE* to)
+{
+    QTextStream out(to);
+    out << QCoreApplication::translate("cli", "Usage: underglass-cli COMMAND [options]") << "\n\n"
+        << QCoreApplication::translate("cli", "Commands:") << "\n";
+    for (const auto& c : kCommands)
+        out << "  " << QString::fromLatin1(c.name).leftJustified(10) << QCoreApplication::translate("cli", c.summary)
+            << "\n";
+    out << "\n" << QCoreApplication::translate("cli", "Run 'underglass-cli COMMAND --help' for a command's options.")
+        << "\n";
+}
+} // namespace
+
+int fail(const QString& message)
+{
+    QTextStream(stderr) << "underglass-cli: " << message << "\n";
+    return ExitFailed;
+}
+
+int usageError(const QString& command, const QString& message)
+{
+    QTextStream(stderr) << "underglass-cli " << command << ": " << message << "\n"
+                        << QCoreApplication::translate("cli", "Try 'underglass-cli %1 --help'.").arg(command) << "\n";
+    return ExitUsage;
+}
+
+} // namespace ug::cli
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("underglass-cli"));
+    QCoreApplication::setOrganizationName(QStringLiteral("Underglass"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(UG_VERSION));
+
+    QStringList args = QCoreApplication::arguments();
+    if (args.size() < 2) {
+        ug::cli::printUsage(stderr);
+        return ug::cli::ExitUsage;
+    }
+    const QString first = args.at(1);
+    if (first == QLatin1String("--version") || first == QLatin1String("-v")) {
+        QTextStream(stdout) << "underglass-cli " << QCoreApplication::applicationVersion() << "\n";
+        return ug::cli::ExitOk;
+    }
+    if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("help")) {
+        ug::cli::printUsage(stdout);
+        return ug::cli::ExitOk;
+    }
+    for (const auto& c : ug::cli::kCommands) {
+        if (first == QLatin1String(c.name)) {
+            args.removeAt(1);
+            args[0] = QStringLiteral("underglass-cli ") + first;
+            return c.run(args);
+        }
+    }
+    QTextStream(stderr) << "underglass-cli: " << QCoreApplication::translate("cli", "unknown command '%1'").arg(first)
+                        << "\n";
+    ug::cli::printUsage(stderr);
+    return ug::cli::ExitUsage;
+}

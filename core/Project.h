@@ -1,0 +1,109 @@
+#pragma once
+// The project document: settings, palette, scenes/shots/frames/layers, and its undo stack.
+//
+// Read access is free; mutation functions exist for the undo commands in core/commands
+// (views and tools push commands, they never call these directly). Each mutation emits
+// the signal that tells views what changed.
+#include "Document.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+class QUndoStack;
+
+namespace ug::core {
+
+struct ShotRef
+{
+    int scene = -1;
+    int shot = -1;
+    bool isValid() const { return scene >= 0 && shot >= 0; }
+};
+
+class Project : public QObject
+{
+    Q_OBJECT
+public:
+    explicit Project(QObject* parent = nullptr);
+    ~Project() override;
+
+    // A new project with the given structure. Layers start empty (no paint).
+    // Throws std::invalid_argument naming a bad value.
+    static std::unique_ptr<Project> create(const ProjectSettings& settings, int scenes, int shotsPerScene,
+                                           int framesPerShot, int layersPerShot);
+
+    const ProjectSettings& settings() const { return m_settings; }
+    QUndoStack* undoStack() const { return m_undo; }
+
+    const std::vector<Scene>& scenes() const { return m_scenes; }
+    int sceneCount() const { return int(m_scenes.size()); }
+    int shotCount() const;
+    int frameCount() const;
+
+    // Lookups by id; nullptr / invalid when there is none.
+    const Scene* scene(Id id) const;
+    const Shot* shot(Id id) const;
+    ShotRef shotRef(Id shotId) const;
+    const Layer* layer(Id shotId, Id layerId) const;
+    int layerIndex(Id shotId, Id layerId) const;
+    int frameIndex(Id shotId, Id frameId) const;
+    const Frame* frame(Id shotId, Id frameId) const;
+    const sim::CanvasState* canvas(Id shotId, Id frameId, Id layerId) const;
+
+    // A fresh empty canvas for a new layer of this project.
+    sim::CanvasState emptyCanvas() const;
+    Id allocateId() { return m_nextId++; }
+    Id nextId() const { return m_nextId; }
+
+    // Where the project lives on disk (empty until first saved or when opened from memory).
+    QString filePath() const { return m_filePath; }
+    void setFilePath(const QString& path);
+    bool isModified() const;
+
+    // --- mutation, for undo commands and loading only ----------------------------------
+    void setSettings(const ProjectSettings& settings);
+    void insertScene(int index, Scene scene);
+    Scene takeScene(int index);
+    void setSceneName(Id sceneId, const QString& name);
+    void insertShot(Id sceneId, int index, Shot shot);
+    Shot takeShot(Id shotId);
+    void setShotName(Id shotId, const QString& name);
+    void setReference(Id shotId, const ReferenceImage& reference);
+    void insertFrame(Id shotId, int index, Frame frame);
+    Frame takeFrame(Id shotId, int index);
+    void moveFrame(Id shotId, int from, int to);
+    void setFrameMeta(Id shotId, Id frameId, int hold, bool isKey, const QString& keyLabel);
+    void setRecordedInput(Id shotId, Id frameId, const QByteArray& input);
+    // Inserts a layer and its canvas in every frame (canvases.size() == frames).
+    void insertLayer(Id shotId, int index, Layer layer, std::vector<sim::CanvasState> canvases);
+    std::pair<Layer, std::vector<sim::CanvasState>> takeLayer(Id shotId, int index);
+    void moveLayer(Id shotId, int from, int to);
+    void setLayer(Id shotId, const Layer& layer); // properties and mask, by layer.id
+    void setCanvas(Id shotId, Id frameId, Id layerId, sim::CanvasState canvas);
+    // Replaces the whole document (loading).
+    void resetDocument(ProjectSettings settings, std::vector<Scene> scenes, Id nextId);
+
+Q_SIGNALS:
+    void settingsChanged();
+    void structureChanged();                         // scenes or shots added/removed/renamed
+    void framesChanged(ug::core::Id shotId);         // frames added/removed/moved/meta
+    void layersChanged(ug::core::Id shotId);         // layers added/removed/moved/properties
+    void canvasChanged(ug::core::Id shotId, ug::core::Id frameId, ug::core::Id layerId);
+    void referenceChanged(ug::core::Id shotId);
+    void filePathChanged(const QString& path);
+
+private:
+    Scene* sceneMut(Id id);
+    Shot* shotMut(Id id);
+
+    ProjectSettings m_settings;
+    std::vector<Scene> m_scenes;
+    Id m_nextId = 1;
+    QUndoStack* m_undo;
+    QString m_filePath;
+};
+
+} // namespace ug::core

@@ -1,0 +1,1130 @@
+#include "ProjectStore.h"
+
+#include "Project.h"
+
+#include <QCoreApplication>
+#include <QCryptographicHash>
+#include <QFile>
+#include <QFileInfo>
+#include <QUndoStack>
+#include <QtConcurrent/QtConcurrentMap>
+
+#include <sqlite3.h>
+#include <zstd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace ug::core {
+
+namespace {
+
+QString tr(const char* s)
+{
+    return QCoreApplication::translate("ug::core::ProjectStore", s);
+}
+
+// Thrown inside this file only; turned into Result.error at the API boundary.
+struct StoreError
+{
+    QString message;
+};
+struct Cancelled
+{
+};
+
+[[noreturn]] void fail(const QString& message)
+{
+    throw StoreError{message};
+}
+
+constexpr int kKeyBytes = 16;
+using Key = std::array<std::uint8_t, kKeyBytes>;
+struct KeyHash
+{
+    std::size_t operator()(const Key& k) const
+    {
+        std::size_t h;
+        std::memcpy(&h, k.data(), sizeof h);
+        return h;
+    }
+};
+using KeySet = std::unordered_set<Key, KeyHash>;
+const Key kEmptyKey{};
+
+QString hex(const Key& k)
+{
+    return QString::fromLatin1(QByteArray(reinterpret_cast<const char*>(k.data()), kKeyBytes).toHex().left(12));
+}
+
+Key keyOf(const sim::Plane& plane)
+{
+    sim::Plane::Key full;
+    if (!plane.cachedKey(full)) {
+        QCryptographicHash h(QCryptographicHash::Blake2b_256);
+        h.addData(QByteArrayView(reinterpret_cast<const char*>(plane.data()), sim::kPlaneBytes));
+        const QByteArray r = h.result();
+        std::memcpy(full.data(), r.constData(), full.size());
+        plane.setCachedKey(full);
+    }
+    Key k;
+    std::memcpy(k.data(), full.data(), kKeyBytes);
+    if (k == kEmptyKey)
+        k[0] = 1; // the all-zero key means "empty plane" in grid lists
+    return k;
+}
+
+// Codec 1: the four bytes of each float32 (little endian) split into four streams, then
+// zstd. Floats of smooth paint share exponent bytes, which compress far better apart.
+constexpr int kCodecShuffledZstd = 1;
+constexpr std::size_t kMaxStoredPlane = ZSTD_COMPRESSBOUND(sim::kPlaneBytes);
+
+QByteArray compressPlane(const sim::Plane& plane)
+{
+    std::array<std::uint8_t, sim::kPlaneBytes> shuffled;
+    const auto* src = reinterpret_cast<const std::uint8_t*>(plane.data());
+    for (int i = 0; i < sim::kTileCells; ++i)
+        for (int b = 0; b < 4; ++b)
+            shuffled[std::size_t(b * sim::kTileCells + i)] = src[i * 4 + b];
+    QByteArray out(int(kMaxStoredPlane), Qt::Uninitialized);
+    const std::size_t n = ZSTD_compress(out.data(), kMaxStoredPlane, shuffled.data(), shuffled.size(), 1);
+    if (ZSTD_isError(n))
+        fail(tr("cannot compress canvas data: %1").arg(QString::fromUtf8(ZSTD_getErrorName(n))));
+    out.truncate(int(n));
+    return out;
+}
+
+// --- SQLite wrappers -------------------------------------------------------------------
+
+class Db
+{
+public:
+    Db(const QString& path, int flags) : m_path(path)
+    {
+        const int rc = sqlite3_open_v2(QFile::encodeName(path).constData(), &m_db, flags, nullptr);
+        if (rc != SQLITE_OK) {
+            const QString why = m_db ? QString::fromUtf8(sqlite3_errmsg(m_db)) : QString::fromUtf8(sqlite3_errstr(rc));
+            sqlite3_close(m_db);
+            m_db = nullptr;
+            fail(tr("%1: cannot open: %2").arg(path, why));
+        }
+        sqlite3_extended_result_codes(m_db, 1);
+        sqlite3_busy_timeout(m_db, 5000);
+    }
+    explicit Db(sqlite3* db, const QString& path) : m_db(db), m_path(path) {}
+    ~Db() { sqlite3_close(m_db); }
+    Db(const Db&) = delete;
+    Db& operator=(const Db&) = delete;
+    sqlite3* handle() const { return m_db; }
+    const QString& path() const { return m_path; }
+
+    void exec(const char* sql)
+    {
+        char* err = nullptr;
+        if (sqlite3_exec(m_db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+            const QString why = QString::fromUtf8(err ? err : sqlite3_errmsg(m_db));
+            sqlite3_free(err);
+            fail(tr("%1: %2").arg(m_path, why));
+        }
+    }
+    [[noreturn]] void raise() const { fail(tr("%1: %2").arg(m_path, QString::fromUtf8(sqlite3_errmsg(m_db)))); }
+    std::int64_t pragmaInt(const char* sql);
+
+private:
+    sqlite3* m_db = nullptr;
+    QString m_path;
+};
+
+class Stmt
+{
+public:
+    Stmt(Db& db, const char* sql) : m_db(db)
+    {
+        if (sqlite3_prepare_v2(db.handle(), sql, -1, &m_stmt, nullptr) != SQLITE_OK)
+            db.raise();
+    }
+    ~Stmt() { sqlite3_finalize(m_stmt); }
+    Stmt(const Stmt&) = delete;
+    Stmt& operator=(const Stmt&) = delete;
+
+    Stmt& bind(int i, std::int64_t v) { return check(sqlite3_bind_int64(m_stmt, i, v)); }
+    Stmt& bind(int i, double v) { return check(sqlite3_bind_double(m_stmt, i, v)); }
+    Stmt& bind(int i, const QString& v)
+    {
+        const QByteArray u = v.toUtf8();
+        return check(sqlite3_bind_text(m_stmt, i, u.constData(), int(u.size()), SQLITE_TRANSIENT));
+    }
+    Stmt& bind(int i, const QByteArray& v)
+    {
+        return check(sqlite3_bind_blob(m_stmt, i, v.constData(), int(v.size()), SQLITE_TRANSIENT));
+    }
+    Stmt& bindStatic(int i, const void* data, int size)
+    {
+        return check(sqlite3_bind_blob(m_stmt, i, data, size, SQLITE_STATIC));
+    }
+    // true while there is a row
+    bool step()
+    {
+        const int rc = sqlite3_step(m_stmt);
+        if (rc == SQLITE_ROW)
+            return true;
+        if (rc == SQLITE_DONE)
+            return false;
+        m_db.raise();
+    }
+    void run()
+    {
+        while (step()) {
+        }
+        sqlite3_reset(m_stmt);
+        sqlite3_clear_bindings(m_stmt);
+    }
+    int type(int c) const { return sqlite3_column_type(m_stmt, c); }
+    std::int64_t integer(int c) const { return sqlite3_column_int64(m_stmt, c); }
+    double real(int c) const { return sqlite3_column_double(m_stmt, c); }
+    QString text(int c) const
+    {
+        const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(m_stmt, c));
+        return QString::fromUtf8(p, sqlite3_column_bytes(m_stmt, c));
+    }
+    QByteArray blob(int c) const
+    {
+        const auto* p = static_cast<const char*>(sqlite3_column_blob(m_stmt, c));
+        return QByteArray(p, sqlite3_column_bytes(m_stmt, c));
+    }
+    const void* blobData(int c) const { return sqlite3_column_blob(m_stmt, c); }
+    int bytes(int c) const { return sqlite3_column_bytes(m_stmt, c); }
+
+private:
+    Stmt& check(int rc)
+    {
+        if (rc != SQLITE_OK)
+            m_db.raise();
+        return *this;
+    }
+    Db& m_db;
+    sqlite3_stmt* m_stmt = nullptr;
+};
+
+std::int64_t Db::pragmaInt(const char* sql)
+{
+    Stmt s(*this, sql);
+    return s.step() ? s.integer(0) : 0;
+}
+
+// --- schema ----------------------------------------------------------------------------
+
+const char* const kSchemaV2 = R"sql(
+CREATE TABLE meta(key TEXT PRIMARY KEY, value) WITHOUT ROWID;
+CREATE TABLE palette(idx INTEGER PRIMARY KEY, name TEXT NOT NULL, k_r REAL, k_g REAL, k_b REAL,
+    s_r REAL, s_g REAL, s_b REAL, density REAL, staining REAL, granulation REAL);
+CREATE TABLE scenes(id INTEGER PRIMARY KEY, ord INTEGER NOT NULL, name TEXT NOT NULL);
+CREATE TABLE shots(id INTEGER PRIMARY KEY, scene_id INTEGER NOT NULL, ord INTEGER NOT NULL, name TEXT NOT NULL,
+    ref_data BLOB, ref_name TEXT, ref_opacity REAL, ref_above INTEGER);
+CREATE TABLE layers(id INTEGER PRIMARY KEY, shot_id INTEGER NOT NULL, ord INTEGER NOT NULL, name TEXT NOT NULL,
+    medium TEXT NOT NULL, visible INTEGER, locked INTEGER, opacity REAL, drying_speed REAL,
+    permanently_wet INTEGER, slots TEXT, mask_grid INTEGER, mask_enabled INTEGER, mask_inverted INTEGER);
+CREATE TABLE frames(id INTEGER PRIMARY KEY, shot_id INTEGER NOT NULL, ord INTEGER NOT NULL, hold INTEGER,
+    is_key INTEGER, key_label TEXT, input BLOB);
+CREATE TABLE canvases(frame_id INTEGER NOT NULL, layer_id INTEGER NOT NULL, grid_id INTEGER NOT NULL,
+    PRIMARY KEY(frame_id, layer_id)) WITHOUT ROWID;
+CREATE TABLE grids(id INTEGER PRIMARY KEY, width INTEGER NOT NULL, height INTEGER NOT NULL,
+    channels TEXT NOT NULL, planes BLOB NOT NULL);
+CREATE TABLE planes(hash BLOB PRIMARY KEY, codec INTEGER NOT NULL, data BLOB NOT NULL) WITHOUT ROWID;
+)sql";
+
+// Schema 1 (Underglass 0.0.x) had no recorded input per frame and no reference image.
+void migrateFrom1(Db& db)
+{
+    db.exec("ALTER TABLE frames ADD COLUMN input BLOB;"
+            "ALTER TABLE shots ADD COLUMN ref_data BLOB;"
+            "ALTER TABLE shots ADD COLUMN ref_name TEXT;"
+            "ALTER TABLE shots ADD COLUMN ref_opacity REAL;"
+            "ALTER TABLE shots ADD COLUMN ref_above INTEGER;"
+            "PRAGMA user_version = 2;");
+}
+
+// --- preflight -------------------------------------------------------------------------
+
+void preflight(const QString& path)
+{
+    QFileInfo info(path);
+    if (!info.exists())
+        fail(tr("%1: no such file").arg(path));
+    if (!info.isFile())
+        fail(tr("%1: not a file").arg(path));
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        fail(tr("%1: cannot read: %2").arg(path, f.errorString()));
+    const QByteArray header = f.read(100);
+    static const QByteArray magic("SQLite format 3\0", 16);
+    if (header.size() < 16 || !header.startsWith(magic))
+        fail(tr("%1: not an Underglass project (not an SQLite database)").arg(path));
+    if (header.size() < 100)
+        fail(tr("%1: the file is truncated (%2 bytes)").arg(path).arg(info.size()));
+    auto be32 = [&](int at) {
+        return (std::uint32_t(std::uint8_t(header[at])) << 24) | (std::uint32_t(std::uint8_t(header[at + 1])) << 16) |
+               (std::uint32_t(std::uint8_t(header[at + 2])) << 8) | std::uint32_t(std::uint8_t(header[at + 3]));
+    };
+    std::uint32_t pageSize = (std::uint32_t(std::uint8_t(header[16])) << 8) | std::uint8_t(header[17]);
+    if (pageSize == 1)
+        pageSize = 65536;
+    const std::uint32_t pages = be32(28);
+    // The in-header size is valid when the change counter matches "version-valid-for".
+    if (pages > 0 && be32(24) == be32(92)) {
+        const qint64 expected = qint64(pages) * pageSize;
+        if (info.size() < expected && !QFileInfo::exists(path + QStringLiteral("-journal")))
+            fail(tr("%1: the file is truncated (%2 of %3 bytes)").arg(path).arg(info.size()).arg(expected));
+    }
+    if (be32(68) != ProjectStore::kApplicationId)
+        fail(tr("%1: not an Underglass project (application id 0x%2)")
+                 .arg(path, QString::number(be32(68), 16).rightJustified(8, QLatin1Char('0'))));
+}
+
+// --- loading ---------------------------------------------------------------------------
+
+struct GridRow
+{
+    int width = 0, height = 0;
+    QStringList channels;
+    std::vector<Key> keys; // tiles * channels
+};
+
+class Loader
+{
+public:
+    Loader(Db& db, const ProjectStore::Progress& progress) : m_db(db), m_progress(progress) {}
+    DocumentSnapshot run();
+
+private:
+    [[noreturn]] void bad(const QString& what) { fail(tr("%1: %2").arg(m_db.path(), what)); }
+    void readMeta();
+    void readPalette();
+    void readGrids();
+    void readPlanes();
+    sim::TiledGrid buildGrid(std::int64_t gridId, int channelCount, bool canvas, const QString& owner);
+    QVariant metaValue(const char* key);
+    double metaReal(const char* key, double lo, double hi);
+    std::int64_t metaInt(const char* key, std::int64_t lo, std::int64_t hi);
+
+    Db& m_db;
+    const ProjectStore::Progress& m_progress;
+    DocumentSnapshot m_doc;
+    std::map<QString, QVariant> m_meta;
+    std::unordered_map<std::int64_t, GridRow> m_grids;
+    std::unordered_map<Key, sim::PlanePtr, KeyHash> m_planes;
+};
+
+QVariant Loader::metaValue(const char* key)
+{
+    auto it = m_meta.find(QString::fromLatin1(key));
+    if (it == m_meta.end())
+        bad(tr("project setting '%1' is missing").arg(QString::fromLatin1(key)));
+    return it->second;
+}
+
+double Loader::metaReal(const char* key, double lo, double hi)
+{
+    const QVariant v = metaValue(key);
+    bool ok = false;
+    const double d = v.toDouble(&ok);
+    if (!ok || !std::isfinite(d) || d < lo || d > hi)
+        bad(tr("project setting '%1' is %2, expected %3 to %4")
+                .arg(QString::fromLatin1(key), v.toString())
+                .arg(lo)
+                .arg(hi));
+    return d;
+}
+
+std::int64_t Loader::metaInt(const char* key, std::int64_t lo, std::int64_t hi)
+{
+    const QVariant v = metaValue(key);
+    bool ok = false;
+    const qlonglong i = v.toLongLong(&ok);
+    if (!ok || i < lo || i > hi)
+        bad(tr("project setting '%1' is %2, expected %3 to %4").arg(QString::fromLatin1(key), v.toString()).arg(lo).arg(hi));
+    return i;
+}
+
+void Loader::readMeta()
+{
+    Stmt s(m_db, "SELECT key, value FROM meta LIMIT 1000");
+    while (s.step()) {
+        QVariant v;
+        switch (s.type(1)) {
+        case SQLITE_INTEGER: v = QVariant(qlonglong(s.integer(1))); break;
+        case SQLITE_FLOAT: v = QVariant(s.real(1)); break;
+        default: v = QVariant(s.text(1).left(10000)); break;
+        }
+        m_meta[s.text(0)] = v;
+    }
+    ProjectSettings& st = m_doc.settings;
+    st.name = metaValue("name").toString();
+    st.fps = metaReal("fps", 1e-3, 1000.0);
+    st.geometry.width = int(metaInt("width", 1, 16384));
+    st.geometry.height = int(metaInt("height", 1, 16384));
+    st.geometry.widthMm = metaReal("width_mm", 1e-3, 1e6);
+    st.geometry.heightMm = metaReal("height_mm", 1e-3, 1e6);
+    const QString substrate = metaValue("substrate").toString();
+    const auto sub = sim::substrateFromId(substrate.toStdString());
+    if (!sub)
+        bad(tr("unknown substrate '%1'").arg(substrate));
+    st.substrate = *sub;
+    st.paperSeed = std::uint32_t(metaInt("paper_seed", 0, 0xffffffffLL));
+    st.dryingSpeed = float(metaReal("drying_speed", 0.0, 100.0));
+    st.dryingPaused = metaInt("drying_paused", 0, 1) != 0;
+    st.pigmentSlotsPerLayer = int(metaInt("pigment_slots", 0, sim::kMaxPigmentSlots));
+    m_doc.nextId = Id(metaInt("next_id", 1, std::int64_t(1) << 53));
+}
+
+void Loader::readPalette()
+{
+    Stmt s(m_db, "SELECT idx, name, k_r, k_g, k_b, s_r, s_g, s_b, density, staining, granulation FROM palette "
+                 "ORDER BY idx LIMIT 257");
+    while (s.step()) {
+        if (s.integer(0) != std::int64_t(m_doc.settings.palette.size()))
+            bad(tr("palette entry %1 is out of sequence").arg(s.integer(0)));
+        if (m_doc.settings.palette.size() >= 256)
+            bad(tr("the palette has more than 256 pigments"));
+        sim::Pigment p;
+        p.name = s.text(1).left(200).toStdString();
+        for (int c = 0; c < 3; ++c) {
+            p.K[std::size_t(c)] = float(s.real(2 + c));
+            p.S[std::size_t(c)] = float(s.real(5 + c));
+        }
+        p.density = float(s.real(8));
+        p.staining = float(s.real(9));
+        p.granulation = float(s.real(10));
+        for (float v : {p.K[0], p.K[1], p.K[2], p.S[0], p.S[1], p.S[2], p.density, p.staining, p.granulation})
+            if (!std::isfinite(v) || v < 0.0f || v > 1e6f)
+                bad(tr("pigment '%1' has an invalid value %2").arg(QString::fromStdString(p.name)).arg(v));
+        m_doc.settings.palette.push_back(std::move(p));
+    }
+}
+
+void Loader::readGrids()
+{
+    Stmt s(m_db, "SELECT id, width, height, channels, planes FROM grids");
+    std::int64_t count = 0;
+    while (s.step()) {
+        if (++count > 10'000'000)
+            bad(tr("too many canvas grids"));
+        const std::int64_t id = s.integer(0);
+        GridRow g;
+        if (s.integer(1) != m_doc.settings.geometry.width || s.integer(2) != m_doc.settings.geometry.height)
+            bad(tr("grid %1 is %2x%3 cells, the canvas is %4x%5")
+                    .arg(id)
+                    .arg(s.integer(1))
+                    .arg(s.integer(2))
+                    .arg(m_doc.settings.geometry.width)
+                    .arg(m_doc.settings.geometry.height));
+        g.width = int(s.integer(1));
+        g.height = int(s.integer(2));
+        g.channels = s.text(3).left(4096).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        if (g.channels.isEmpty() || g.channels.size() > 64)
+            bad(tr("grid %1 has %2 channels").arg(id).arg(g.channels.size()));
+        const std::size_t tiles = std::size_t((g.width + sim::kTileSize - 1) / sim::kTileSize) *
+                                  std::size_t((g.height + sim::kTileSize - 1) / sim::kTileSize);
+        const std::size_t expected = tiles * std::size_t(g.channels.size()) * kKeyBytes;
+        const int stored = s.bytes(4);
+        const unsigned long long declared = ZSTD_getFrameContentSize(s.blobData(4), std::size_t(stored));
+        if (declared != expected)
+            bad(tr("grid %1 has a damaged plane list (%2 bytes declared, %3 expected)")
+                    .arg(id)
+                    .arg(declared == ZSTD_CONTENTSIZE_ERROR || declared == ZSTD_CONTENTSIZE_UNKNOWN
+                             ? QStringLiteral("?")
+                             : QString::number(declared))
+                    .arg(expected));
+        g.keys.resize(tiles * std::size_t(g.channels.size()));
+        const std::size_t n = ZSTD_decompress(g.keys.data(), expected, s.blobData(4), std::size_t(stored));
+        if (ZSTD_isError(n) || n != expected)
+            bad(tr("grid %1 has a damaged plane list").arg(id));
+        m_grids.emplace(id, std::move(g));
+    }
+}
+
+void Loader::readPlanes()
+{
+    KeySet needed;
+    for (const auto& [id, g] : m_grids)
+        for (const Key& k : g.keys)
+            if (k != kEmptyKey)
+                needed.insert(k);
+    const std::int64_t total = std::int64_t(needed.size());
+    struct Pending
+    {
+        Key key;
+        QByteArray data;
+        sim::PlanePtr plane;
+        QString error;
+    };
+    std::vector<Pending> batch;
+    std::int64_t done = 0;
+    auto flush = [&] {
+        QtConcurrent::blockingMap(batch, [](Pending& p) {
+            if (std::size_t(p.data.size()) > kMaxStoredPlane) {
+                p.error = tr("plane %1 is %2 bytes compressed, more than the %3 allowed")
+                              .arg(hex(p.key))
+                              .arg(p.data.size())
+                              .arg(kMaxStoredPlane);
+                return;
+            }
+            const unsigned long long declared = ZSTD_getFrameContentSize(p.data.constData(), std::size_t(p.data.size()));
+            if (declared == ZSTD_CONTENTSIZE_ERROR) {
+                p.error = tr("plane %1 is not compressed data").arg(hex(p.key));
+                return;
+            }
+            if (declared != sim::kPlaneBytes) {
+                p.error = tr("plane %1 declares %2 bytes uncompressed, expected %3")
+                              .arg(hex(p.key))
+                              .arg(declared == ZSTD_CONTENTSIZE_UNKNOWN ? QStringLiteral("unknown")
+                                                                        : QString::number(declared))
+                              .arg(sim::kPlaneBytes);
+                return;
+            }
+            std::array<std::uint8_t, sim::kPlaneBytes> shuffled;
+            const std::size_t n =
+                ZSTD_decompress(shuffled.data(), shuffled.size(), p.data.constData(), std::size_t(p.data.size()));
+            if (ZSTD_isError(n) || n != sim::kPlaneBytes) {
+                p.error = tr("plane %1 cannot be decompressed: %2")
+                              .arg(hex(p.key), ZSTD_isError(n) ? QString::fromUtf8(ZSTD_getErrorName(n))
+                                                               : tr("short data"));
+                return;
+            }
+            auto plane = std::make_shared<sim::Plane>();
+            auto* dst = reinterpret_cast<std::uint8_t*>(plane->data());
+            for (int i = 0; i < sim::kTileCells; ++i)
+                for (int b = 0; b < 4; ++b)
+                    dst[i * 4 + b] = shuffled[std::size_t(b * sim::kTileCells + i)];
+            if (keyOf(*plane) != p.key) {
+                p.error = tr("plane %1 is damaged (its content does not match its hash)").arg(hex(p.key));
+                return;
+            }
+            p.plane = std::move(plane);
+        });
+        for (auto& p : batch) {
+            if (!p.error.isEmpty())
+                bad(p.error);
+            m_planes.emplace(p.key, std::move(p.plane));
+        }
+        done += std::int64_t(batch.size());
+        batch.clear();
+        if (m_progress && !m_progress(done, total))
+            throw Cancelled{};
+    };
+    Stmt s(m_db, "SELECT hash, codec, data FROM planes");
+    while (s.step()) {
+        if (s.bytes(0) != kKeyBytes)
+            bad(tr("a plane has a %1-byte key, expected %2").arg(s.bytes(0)).arg(kKeyBytes));
+        Key k;
+        std::memcpy(k.data(), s.blobData(0), kKeyBytes);
+        if (!needed.count(k))
+            continue; // unreferenced: harmless, dropped at the next save
+        if (s.integer(1) != kCodecShuffledZstd)
+            bad(tr("plane %1 uses unknown codec %2").arg(hex(k)).arg(s.integer(1)));
+        if (std::size_t(s.bytes(2)) > kMaxStoredPlane)
+            bad(tr("plane %1 is %2 bytes compressed, more than the %3 allowed").arg(hex(k)).arg(s.bytes(2)).arg(kMaxStoredPlane));
+        batch.push_back({k, s.blob(2), nullptr, {}});
+        if (batch.size() >= 512)
+            flush();
+    }
+    flush();
+}
+
+sim::TiledGrid Loader::buildGrid(std::int64_t gridId, int channelCount, bool canvas, const QString& owner)
+{
+    auto it = m_grids.find(gridId);
+    if (it == m_grids.end())
+        bad(tr("%1 refers to grid %2, which does not exist").arg(owner).arg(gridId));
+    const GridRow& g = it->second;
+    sim::TiledGrid grid(g.width, g.height, channelCount);
+    std::vector<int> map(std::size_t(g.channels.size()));
+    for (int c = 0; c < int(g.channels.size()); ++c) {
+        const QString& name = g.channels[c];
+        int ch = -1;
+        if (canvas) {
+            ch = sim::CanvasState::channelFromName(name.toStdString());
+        } else if (name == QLatin1String("mask")) {
+            ch = 0;
+        }
+        if (ch < 0 || ch >= channelCount)
+            bad(tr("grid %1 has unknown channel '%2'").arg(gridId).arg(name));
+        map[std::size_t(c)] = ch;
+    }
+    const int tiles = grid.tileCount();
+    for (int t = 0; t < tiles; ++t)
+        for (int c = 0; c < int(map.size()); ++c) {
+            const Key& k = g.keys[std::size_t(t) * map.size() + std::size_t(c)];
+            if (k == kEmptyKey)
+                continue;
+            auto p = m_planes.find(k);
+            if (p == m_planes.end())
+                bad(tr("plane %1 of %2 is missing").arg(hex(k), owner));
+            grid.setPlane(t, map[std::size_t(c)], p->second);
+        }
+    return grid;
+}
+
+DocumentSnapshot Loader::run()
+{
+    readMeta();
+    readPalette();
+    readGrids();
+
+    // Structure, checked for dangling references and duplicates on the way in.
+    std::map<std::int64_t, std::size_t> sceneIndex;
+    {
+        Stmt s(m_db, "SELECT id, name FROM scenes ORDER BY ord, id");
+        while (s.step()) {
+            if (m_doc.scenes.size() >= 10000)
+                bad(tr("more than 10000 scenes"));
+            Scene sc;
+            sc.id = Id(s.integer(0));
+            sc.name = s.text(1).left(1000);
+            sceneIndex[s.integer(0)] = m_doc.scenes.size();
+            m_doc.scenes.push_back(std::move(sc));
+        }
+    }
+    if (m_doc.scenes.empty())
+        bad(tr("the project has no scene"));
+    std::map<std::int64_t, Shot*> shots;
+    {
+        Stmt s(m_db, "SELECT id, scene_id, name, ref_data, ref_name, ref_opacity, ref_above FROM shots ORDER BY ord, id");
+        std::vector<std::pair<std::int64_t, Shot>> rows;
+        while (s.step()) {
+            if (rows.size() >= 100000)
+                bad(tr("more than 100000 shots"));
+            Shot sh;
+            sh.id = Id(s.integer(0));
+            sh.name = s.text(2).left(1000);
+            if (s.type(3) == SQLITE_BLOB) {
+                if (s.bytes(3) > 512 * 1024 * 1024)
+                    bad(tr("the reference image of shot %1 is larger than 512 MB").arg(s.integer(0)));
+                sh.reference.data = s.blob(3);
+            }
+            sh.reference.sourceName = s.text(4).left(4096);
+            sh.reference.opacity = s.type(5) == SQLITE_NULL ? 0.5f : float(s.real(5));
+            if (!(sh.reference.opacity >= 0.0f && sh.reference.opacity <= 1.0f))
+                bad(tr("shot %1 has reference opacity %2, expected 0 to 1").arg(s.integer(0)).arg(sh.reference.opacity));
+            sh.reference.above = s.integer(6) != 0;
+            if (!sceneIndex.count(s.integer(1)))
+                bad(tr("shot %1 belongs to scene %2, which does not exist").arg(s.integer(0)).arg(s.integer(1)));
+            rows.emplace_back(s.integer(1), std::move(sh));
+        }
+        for (auto& [sceneId, sh] : rows)
+            m_doc.scenes[sceneIndex[sceneId]].shots.push_back(std::move(sh));
+        for (auto& sc : m_doc.scenes) {
+            if (sc.shots.empty())
+                bad(tr("scene %1 has no shot").arg(sc.id));
+            for (auto& sh : sc.shots)
+                shots[std::int64_t(sh.id)] = &sh;
+        }
+    }
+    std::map<std::int64_t, std::pair<Shot*, std::size_t>> layers;
+    {
+        Stmt s(m_db, "SELECT id, shot_id, name, medium, visible, locked, opacity, drying_speed, permanently_wet, "
+                     "slots, mask_grid, mask_enabled, mask_inverted FROM layers ORDER BY ord, id");
+        std::int64_t count = 0;
+        while (s.step()) {
+            if (++count > 1000000)
+                bad(tr("too many layers"));
+            const std::int64_t id = s.integer(0);
+            auto sh = shots.find(s.integer(1));
+            if (sh == shots.end())
+                bad(tr("layer %1 belongs to shot %2, which does not exist").arg(id).arg(s.integer(1)));
+            if (sh->second->layers.size() >= 256)
+                bad(tr("shot %1 has more than 256 layers").arg(s.integer(1)));
+            Layer l;
+            l.id = Id(id);
+            l.name = s.text(2).left(1000);
+            const auto medium = sim::mediumFromId(s.text(3).toStdString());
+            if (!medium)
+                bad(tr("layer %1 has unknown medium '%2'").arg(id).arg(s.text(3)));
+            l.medium = *medium;
+            l.visible = s.integer(4) != 0;
+            l.locked = s.integer(5) != 0;
+            l.opacity = float(s.real(6));
+            l.dryingSpeed = float(s.real(7));
+            if (!(l.opacity >= 0.0f && l.opacity <= 1.0f))
+                bad(tr("layer %1 has opacity %2, expected 0 to 1").arg(id).arg(l.opacity));
+            if (!(l.dryingSpeed >= 0.0f && l.dryingSpeed <= 100.0f))
+                bad(tr("layer %1 has drying speed %2, expected 0 to 100").arg(id).arg(l.dryingSpeed));
+            l.permanentlyWet = s.integer(8) != 0;
+            const QStringList slots = s.text(9).left(1000).split(QLatin1Char(','), Qt::SkipEmptyParts);
+            if (slots.size() != m_doc.settings.pigmentSlotsPerLayer)
+                bad(tr("layer %1 has %2 pigment slots, the project %3").arg(id).arg(slots.size()).arg(m_doc.settings.pigmentSlotsPerLayer));
+            for (const QString& slot : slots) {
+                bool ok = false;
+                const int p = slot.toInt(&ok);
+                if (!ok || p < -1 || p >= int(m_doc.settings.palette.size()))
+                    bad(tr("layer %1 refers to pigment %2, which is not in the palette").arg(id).arg(slot));
+                l.pigmentSlots.push_back(p);
+            }
+            if (s.type(10) != SQLITE_NULL)
+                l.mask = buildGrid(s.integer(10), 1, false, tr("the mask of layer %1").arg(id));
+            l.maskEnabled = s.integer(11) != 0;
+            l.maskInverted = s.integer(12) != 0;
+            if (layers.count(id))
+                bad(tr("layer id %1 is used twice").arg(id));
+            layers[id] = {sh->second, sh->second->layers.size()};
+            sh->second->layers.push_back(std::move(l));
+        }
+    }
+    std::map<std::int64_t, std::pair<Shot*, std::size_t>> frames;
+    {
+        Stmt s(m_db, "SELECT id, shot_id, hold, is_key, key_label, input FROM frames ORDER BY ord, id");
+        std::int64_t count = 0;
+        while (s.step()) {
+            if (++count > 10000000)
+                bad(tr("too many frames"));
+            const std::int64_t id = s.integer(0);
+            auto sh = shots.find(s.integer(1));
+            if (sh == shots.end())
+                bad(tr("frame %1 belongs to shot %2, which does not exist").arg(id).arg(s.integer(1)));
+            Frame f;
+            f.id = Id(id);
+            f.hold = int(std::clamp<std::int64_t>(s.integer(2), -1, 1001));
+            if (f.hold < 1 || f.hold > 1000)
+                bad(tr("frame %1 has hold %2, expected 1 to 1000").arg(id).arg(s.integer(2)));
+            f.isKey = s.integer(3) != 0;
+            f.keyLabel = s.text(4).left(1000);
+            if (s.type(5) == SQLITE_BLOB) {
+                if (s.bytes(5) > 256 * 1024 * 1024)
+                    bad(tr("the recorded input of frame %1 is larger than 256 MB").arg(id));
+                f.recordedInput = s.blob(5);
+            }
+            if (frames.count(id))
+                bad(tr("frame id %1 is used twice").arg(id));
+            f.canvases.resize(sh->second->layers.size());
+            frames[id] = {sh->second, sh->second->frames.size()};
+            sh->second->frames.push_back(std::move(f));
+        }
+    }
+    for (const auto& [id, shot] : shots) {
+        if (shot->frames.empty())
+            bad(tr("shot %1 has no frame").arg(id));
+        if (shot->layers.empty())
+            bad(tr("shot %1 has no layer").arg(id));
+    }
+
+    readPlanes();
+
+    const int channels = sim::CanvasState::channelCountFor(m_doc.settings.pigmentSlotsPerLayer);
+    std::int64_t canvasRows = 0;
+    {
+        Stmt s(m_db, "SELECT frame_id, layer_id, grid_id FROM canvases");
+        while (s.step()) {
+            ++canvasRows;
+            auto f = frames.find(s.integer(0));
+            if (f == frames.end())
+                bad(tr("a canvas refers to frame %1, which does not exist").arg(s.integer(0)));
+            auto l = layers.find(s.integer(1));
+            if (l == layers.end())
+                bad(tr("a canvas of frame %1 refers to layer %2, which does not exist").arg(s.integer(0)).arg(s.integer(1)));
+            if (l->second.first != f->second.first)
+                bad(tr("frame %1 and layer %2 belong to different shots").arg(s.integer(0)).arg(s.integer(1)));
+            Frame& frame = f->second.first->frames[f->second.second];
+            sim::CanvasState state(m_doc.settings.geometry.width, m_doc.settings.geometry.height,
+                                   m_doc.settings.pigmentSlotsPerLayer);
+            state.grid() = buildGrid(s.integer(2), channels, true,
+                                     tr("grid %1 (frame %2, layer %3)").arg(s.integer(2)).arg(s.integer(0)).arg(s.integer(1)));
+            frame.canvases[l->second.second] = std::move(state);
+        }
+    }
+    for (const auto& [fid, loc] : frames) {
+        const Frame& frame = loc.first->frames[loc.second];
+        for (std::size_t l = 0; l < frame.canvases.size(); ++l)
+            if (frame.canvases[l].isNull())
+                bad(tr("frame %1 has no canvas for layer %2").arg(fid).arg(loc.first->layers[l].id));
+    }
+    // Ids must stay unique when the project allocates new ones.
+    Id maxId = 0;
+    for (const auto& sc : m_doc.scenes) {
+        maxId = std::max(maxId, sc.id);
+        for (const auto& sh : sc.shots) {
+            maxId = std::max(maxId, sh.id);
+            for (const auto& l : sh.layers)
+                maxId = std::max(maxId, l.id);
+            for (const auto& f : sh.frames)
+                maxId = std::max(maxId, f.id);
+        }
+    }
+    if (m_doc.nextId <= maxId)
+        bad(tr("project setting 'next_id' is %1, but id %2 is in use").arg(m_doc.nextId).arg(maxId));
+    return std::move(m_doc);
+}
+
+DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& progress)
+{
+    preflight(path);
+    const bool writable = QFileInfo(path).isWritable();
+    // Read-write when we may: SQLite rolls back an interrupted save's hot journal on open.
+    Db file(path, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY);
+    const std::int64_t appId = file.pragmaInt("PRAGMA application_id");
+    if (std::uint32_t(appId) != ProjectStore::kApplicationId)
+        fail(tr("%1: not an Underglass project (application id 0x%2)")
+                 .arg(path, QString::number(std::uint32_t(appId), 16).rightJustified(8, QLatin1Char('0'))));
+    const std::int64_t version = file.pragmaInt("PRAGMA user_version");
+    if (version > ProjectStore::kSchemaVersion)
+        fail(tr("%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4")
+                 .arg(path)
+                 .arg(version)
+                 .arg(ProjectStore::kOldestSchema)
+                 .arg(ProjectStore::kSchemaVersion));
+    if (version < ProjectStore::kOldestSchema)
+        fail(tr("%1: not an Underglass project (schema %2)").arg(path).arg(version));
+    if (version == ProjectStore::kSchemaVersion) {
+        file.exec("BEGIN");
+        Loader loader(file, progress);
+        DocumentSnapshot doc = loader.run();
+        file.exec("COMMIT");
+        return doc;
+    }
+    // An older schema: migrate a copy in memory; the file itself changes at the next save.
+    sqlite3* mem = nullptr;
+    sqlite3_open(":memory:", &mem);
+    Db copy(mem, path);
+    sqlite3_backup* b = sqlite3_backup_init(mem, "main", file.handle(), "main");
+    if (!b || sqlite3_backup_step(b, -1) != SQLITE_DONE) {
+        sqlite3_backup_finish(b);
+        copy.raise();
+    }
+    sqlite3_backup_finish(b);
+    if (version == 1)
+        migrateFrom1(copy);
+    Loader loader(copy, progress);
+    return loader.run();
+}
+
+// --- saving ----------------------------------------------------------------------------
+
+void writeMeta(Db& db, const DocumentSnapshot& doc)
+{
+    Stmt s(db, "INSERT INTO meta(key, value) VALUES(?, ?)");
+    const ProjectSettings& st = doc.settings;
+    auto put = [&](const char* key, auto value) {
+        s.bind(1, QString::fromLatin1(key)).bind(2, value);
+        s.run();
+    };
+    put("name", st.name);
+    put("fps", st.fps);
+    put("width", std::int64_t(st.geometry.width));
+    put("height", std::int64_t(st.geometry.height));
+    put("width_mm", st.geometry.widthMm);
+    put("height_mm", st.geometry.heightMm);
+    put("substrate", QString::fromLatin1(sim::substrateId(st.substrate).data()));
+    put("paper_seed", std::int64_t(st.paperSeed));
+    put("drying_speed", double(st.dryingSpeed));
+    put("drying_paused", std::int64_t(st.dryingPaused));
+    put("pigment_slots", std::int64_t(st.pigmentSlotsPerLayer));
+    put("next_id", std::int64_t(doc.nextId));
+    put("app_version", QCoreApplication::applicationVersion());
+}
+
+class Saver
+{
+public:
+    Saver(Db& db, const DocumentSnapshot& doc, const ProjectStore::Progress& progress, ProjectStore::Result& result)
+        : m_db(db), m_doc(doc), m_progress(progress), m_result(result)
+    {
+    }
+    void run();
+
+private:
+    std::int64_t addGrid(const sim::TiledGrid& grid, const QStringList& channelNames);
+    void writePlanes();
+
+    Db& m_db;
+    const DocumentSnapshot& m_doc;
+    const ProjectStore::Progress& m_progress;
+    ProjectStore::Result& m_result;
+    std::int64_t m_nextGrid = 1;
+    std::unique_ptr<Stmt> m_gridInsert;
+    KeySet m_inFile;
+    KeySet m_referenced;
+    std::vector<std::pair<Key, sim::PlanePtr>> m_new;
+};
+
+std::int64_t Saver::addGrid(const sim::TiledGrid& grid, const QStringList& channelNames)
+{
+    const int tiles = grid.tileCount();
+    const int channels = grid.channels();
+    std::vector<Key> keys(std::size_t(tiles) * std::size_t(channels), kEmptyKey);
+    for (int t = 0; t < tiles; ++t)
+        for (int c = 0; c < channels; ++c) {
+            const sim::PlanePtr& p = grid.planePtr(t, c);
+            if (!p)
+                continue;
+            const Key k = keyOf(*p);
+            keys[std::size_t(t) * std::size_t(channels) + std::size_t(c)] = k;
+            if (m_referenced.insert(k).second && !m_inFile.count(k))
+                m_new.emplace_back(k, p);
+        }
+    const std::size_t raw = keys.size() * kKeyBytes;
+    QByteArray packed(int(ZSTD_compressBound(raw)), Qt::Uninitialized);
+    const std::size_t n = ZSTD_compress(packed.data(), std::size_t(packed.size()), keys.data(), raw, 3);
+    if (ZSTD_isError(n))
+        fail(tr("cannot compress canvas data: %1").arg(QString::fromUtf8(ZSTD_getErrorName(n))));
+    packed.truncate(int(n));
+    const std::int64_t id = m_nextGrid++;
+    m_gridInsert->bind(1, id)
+        .bind(2, std::int64_t(grid.width()))
+        .bind(3, std::int64_t(grid.height()))
+        .bind(4, channelNames.join(QLatin1Char(',')))
+        .bind(5, packed);
+    m_gridInsert->run();
+    return id;
+}
+
+void Saver::writePlanes()
+{
+    Stmt ins(m_db, "INSERT INTO planes(hash, codec, data) VALUES(?, ?, ?)");
+    const std::int64_t total = std::int64_t(m_new.size());
+    std::int64_t done = 0;
+    constexpr std::size_t kBatch = 256;
+    std::vector<QByteArray> packed;
+    for (std::size_t start = 0; start < m_new.size(); start += kBatch) {
+        const std::size_t end = std::min(m_new.size(), start + kBatch);
+        packed.assign(end - start, QByteArray());
+        std::vector<std::size_t> idx(end - start);
+        std::iota(idx.begin(), idx.end(), start);
+        QtConcurrent::blockingMap(idx, [&](std::size_t i) { packed[i - start] = compressPlane(*m_new[i].second); });
+        for (std::size_t i = start; i < end; ++i) {
+            const QByteArray& data = packed[i - start];
+            ins.bindStatic(1, m_new[i].first.data(), kKeyBytes)
+                .bind(2, std::int64_t(kCodecShuffledZstd))
+                .bindStatic(3, data.constData(), int(data.size()));
+            ins.run();
+            m_result.rawBytes += std::int64_t(sim::kPlaneBytes);
+            m_result.storedBytes += data.size();
+        }
+        done = std::int64_t(end);
+        if (m_progress && !m_progress(done, total))
+            throw Cancelled{};
+    }
+    m_result.planesWritten = total;
+}
+
+void Saver::run()
+{
+    {
+        Stmt s(m_db, "SELECT hash FROM planes");
+        while (s.step())
+            if (s.bytes(0) == kKeyBytes) {
+                Key k;
+                std::memcpy(k.data(), s.blobData(0), kKeyBytes);
+                m_inFile.insert(k);
+            }
+    }
+    m_db.exec("DELETE FROM meta; DELETE FROM palette; DELETE FROM scenes; DELETE FROM shots; DELETE FROM layers;"
+              "DELETE FROM frames; DELETE FROM canvases; DELETE FROM grids;");
+    writeMeta(m_db, m_doc);
+    {
+        Stmt s(m_db, "INSERT INTO palette VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        for (std::size_t i = 0; i < m_doc.settings.palette.size(); ++i) {
+            const sim::Pigment& p = m_doc.settings.palette[i];
+            s.bind(1, std::int64_t(i)).bind(2, QString::fromStdString(p.name));
+            for (int c = 0; c < 3; ++c) {
+                s.bind(3 + c, double(p.K[std::size_t(c)]));
+                s.bind(6 + c, double(p.S[std::size_t(c)]));
+            }
+            s.bind(9, double(p.density)).bind(10, double(p.staining)).bind(11, double(p.granulation));
+            s.run();
+        }
+    }
+    m_gridInsert = std::make_unique<Stmt>(m_db, "INSERT INTO grids(id, width, height, channels, planes) VALUES(?, ?, ?, ?, ?)");
+    const int channels = sim::CanvasState::channelCountFor(m_doc.settings.pigmentSlotsPerLayer);
+    QStringList canvasChannels;
+    for (int c = 0; c < channels; ++c)
+        canvasChannels << QString::fromStdString(sim::CanvasState::channelName(c));
+    const QStringList maskChannels{QStringLiteral("mask")};
+
+    Stmt scene(m_db, "INSERT INTO scenes(id, ord, name) VALUES(?, ?, ?)");
+    Stmt shot(m_db, "INSERT INTO shots(id, scene_id, ord, name, ref_data, ref_name, ref_opacity, ref_above) "
+                    "VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
+    Stmt layer(m_db, "INSERT INTO layers(id, shot_id, ord, name, medium, visible, locked, opacity, drying_speed, "
+                     "permanently_wet, slots, mask_grid, mask_enabled, mask_inverted) "
+                     "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    Stmt frame(m_db, "INSERT INTO frames(id, shot_id, ord, hold, is_key, key_label, input) VALUES(?, ?, ?, ?, ?, ?, ?)");
+    Stmt canvas(m_db, "INSERT INTO canvases(frame_id, layer_id, grid_id) VALUES(?, ?, ?)");
+    for (std::size_t si = 0; si < m_doc.scenes.size(); ++si) {
+        const Scene& sc = m_doc.scenes[si];
+        scene.bind(1, std::int64_t(sc.id)).bind(2, std::int64_t(si)).bind(3, sc.name);
+        scene.run();
+        for (std::size_t hi = 0; hi < sc.shots.size(); ++hi) {
+            const Shot& sh = sc.shots[hi];
+            shot.bind(1, std::int64_t(sh.id)).bind(2, std::int64_t(sc.id)).bind(3, std::int64_t(hi)).bind(4, sh.name);
+            if (!sh.reference.data.isEmpty())
+                shot.bind(5, sh.reference.data);
+            shot.bind(6, sh.reference.sourceName).bind(7, double(sh.reference.opacity)).bind(8, std::int64_t(sh.reference.above));
+            shot.run();
+            for (std::size_t li = 0; li < sh.layers.size(); ++li) {
+                const Layer& l = sh.layers[li];
+                QStringList slots;
+                for (int p : l.pigmentSlots)
+                    slots << QString::number(p);
+                layer.bind(1, std::int64_t(l.id))
+                    .bind(2, std::int64_t(sh.id))
+                    .bind(3, std::int64_t(li))
+                    .bind(4, l.name)
+                    .bind(5, QString::fromLatin1(sim::mediumId(l.medium).data()))
+                    .bind(6, std::int64_t(l.visible))
+                    .bind(7, std::int64_t(l.locked))
+                    .bind(8, double(l.opacity))
+                    .bind(9, double(l.dryingSpeed))
+                    .bind(10, std::int64_t(l.permanentlyWet))
+                    .bind(11, slots.join(QLatin1Char(',')));
+                if (!l.mask.isNull())
+                    layer.bind(12, addGrid(l.mask, maskChannels));
+                layer.bind(13, std::int64_t(l.maskEnabled)).bind(14, std::int64_t(l.maskInverted));
+                layer.run();
+            }
+            for (std::size_t fi = 0; fi < sh.frames.size(); ++fi) {
+                const Frame& f = sh.frames[fi];
+                frame.bind(1, std::int64_t(f.id))
+                    .bind(2, std::int64_t(sh.id))
+                    .bind(3, std::int64_t(fi))
+                    .bind(4, std::int64_t(f.hold))
+                    .bind(5, std::int64_t(f.isKey))
+                    .bind(6, f.keyLabel);
+                if (!f.recordedInput.isEmpty())
+                    frame.bind(7, f.recordedInput);
+                frame.run();
+                for (std::size_t li = 0; li < f.canvases.size() && li < sh.layers.size(); ++li) {
+                    const std::int64_t g = addGrid(f.canvases[li].grid(), canvasChannels);
+                    canvas.bind(1, std::int64_t(f.id)).bind(2, std::int64_t(sh.layers[li].id)).bind(3, g);
+                    canvas.run();
+                }
+            }
+        }
+    }
+    m_result.planesReused = std::int64_t(m_referenced.size() - m_new.size());
+    writePlanes();
+    // Drop planes no grid refers to any more.
+    Stmt del(m_db, "DELETE FROM planes WHERE hash = ?");
+    for (const Key& k : m_inFile)
+        if (!m_referenced.count(k)) {
+            del.bindStatic(1, k.data(), kKeyBytes);
+            del.run();
+        }
+}
+
+template <typename F> ProjectStore::Result guarded(F&& body)
+{
+    ProjectStore::Result r;
+    try {
+        body(r);
+        r.ok = true;
+    } catch (const StoreError& e) {
+        r.error = e.message;
+    } catch (const Cancelled&) {
+        r.cancelled = true;
+        r.error = tr("cancelled");
+    } catch (const std::bad_alloc&) {
+        r.error = tr("out of memory");
+    } catch (const std::exception& e) {
+        r.error = QString::fromUtf8(e.what());
+    }
+    return r;
+}
+
+} // namespace
+
+DocumentSnapshot ProjectStore::snapshot(const Project& project)
+{
+    return {project.settings(), project.scenes(), project.nextId()};
+}
+
+ProjectStore::Result ProjectStore::save(const Project& project, const QString& path, const Progress& progress)
+{
+    return save(snapshot(project), path, progress);
+}
+
+ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QString& path, const Progress& progress)
+{
+    return guarded([&](Result& r) {
+        const bool existing = QFileInfo::exists(path);
+        if (existing)
+            preflight(path);
+        // A first save goes to a temporary file renamed into place once committed, so the
+        // target never exists half-written; later saves are transactions in the file.
+        const QString target = existing ? path : path + QStringLiteral(".saving");
+        if (!existing)
+            QFile::remove(target);
+        struct TempGuard
+        {
+            QString file;
+            bool keep = false;
+            ~TempGuard()
+            {
+                if (!keep && !file.isEmpty()) {
+                    QFile::remove(file);
+                    QFile::remove(file + QStringLiteral("-journal"));
+                }
+            }
+        } guard{existing ? QString() : target};
+        {
+        Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+        db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
+        if (!existing || db.pragmaInt("PRAGMA user_version") == 0) {
+            db.exec("PRAGMA page_size = 32768;");
+            db.exec("BEGIN IMMEDIATE");
+            db.exec(kSchemaV2);
+            db.exec(QStringLiteral("PRAGMA application_id = %1; PRAGMA user_version = %2;")
+                        .arg(kApplicationId)
+                        .arg(kSchemaVersion)
+                        .toUtf8()
+                        .constData());
+        } else {
+            const std::int64_t v = db.pragmaInt("PRAGMA user_version");
+            if (v > kSchemaVersion)
+                fail(tr("%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4")
+                         .arg(path)
+                         .arg(v)
+                         .arg(kOldestSchema)
+                         .arg(kSchemaVersion));
+            db.exec("BEGIN IMMEDIATE");
+            if (v == 1)
+                migrateFrom1(db);
+        }
+        try {
+            Saver saver(db, doc, progress, r);
+            saver.run();
+            db.exec("COMMIT");
+        } catch (...) {
+            sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+            throw;
+        }
+        }
+        if (!existing) {
+            if (std::rename(QFile::encodeName(target).constData(), QFile::encodeName(path).constData()) != 0)
+                fail(tr("%1: cannot create: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno))));
+            guard.keep = true;
+        }
+    });
+}
+
+ProjectStore::Result ProjectStore::load(const QString& path, std::unique_ptr<Project>& out, const Progress& progress)
+{
+    return guarded([&](Result&) {
+        DocumentSnapshot doc = openAndRead(path, progress);
+        auto project = std::make_unique<Project>();
+        project->resetDocument(std::move(doc.settings), std::move(doc.scenes), doc.nextId);
+        project->setFilePath(QFileInfo(path).absoluteFilePath());
+        out = std::move(project);
+    });
+}
+
+ProjectStore::Result ProjectStore::validate(const QString& path)
+{
+    return guarded([&](Result&) { openAndRead(path, {}); });
+}
+
+} // namespace ug::core

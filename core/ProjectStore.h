@@ -1,0 +1,64 @@
+#pragma once
+// Reads and writes `.ugproj` files: one SQLite database per project.
+//
+// The document tables are rewritten on every save; canvas planes (one channel of one
+// 64x64 tile) are zstd-compressed blobs keyed by a BLAKE2b hash of their content, so a
+// plane shared by a hundred frames is stored once and a save writes only planes the file
+// does not hold yet. A save is one transaction: a process killed at any moment leaves the
+// last committed save whole. Opening validates everything it reads (schema, ids,
+// references, sizes, hashes) and reports the first problem in one sentence naming it;
+// no value read from a file can make it allocate without bound.
+#include "Document.h"
+
+#include <QString>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+
+namespace ug::core {
+
+class Project;
+
+// Everything a save needs, copied out of a Project on its thread (cheap: canvases share
+// their planes), so the save itself may run on a worker thread.
+struct DocumentSnapshot
+{
+    ProjectSettings settings;
+    std::vector<Scene> scenes;
+    Id nextId = 1;
+};
+
+class ProjectStore
+{
+public:
+    static constexpr std::uint32_t kApplicationId = 0x55475052; // "UGPR"
+    static constexpr int kSchemaVersion = 2;
+    static constexpr int kOldestSchema = 1;
+
+    // Progress reports (done, total) in units of planes; returning false cancels.
+    using Progress = std::function<bool(std::int64_t done, std::int64_t total)>;
+
+    struct Result
+    {
+        bool ok = false;
+        bool cancelled = false;
+        QString error;                 // one sentence, names the file and the problem
+        std::int64_t planesWritten = 0; // new planes stored by a save
+        std::int64_t planesReused = 0;  // planes the file already held
+        std::int64_t rawBytes = 0;      // uncompressed bytes of the planes written
+        std::int64_t storedBytes = 0;   // compressed bytes of the planes written
+    };
+
+    static DocumentSnapshot snapshot(const Project& project);
+    static Result save(const DocumentSnapshot& doc, const QString& path, const Progress& progress = {});
+    static Result save(const Project& project, const QString& path, const Progress& progress = {});
+
+    // On success `out` holds the project (its file path set, undo stack clean).
+    static Result load(const QString& path, std::unique_ptr<Project>& out, const Progress& progress = {});
+    // Opens and checks a file as load does, without keeping it.
+    static Result validate(const QString& path);
+};
+
+} // namespace ug::core

@@ -1,0 +1,124 @@
+#include "FrameCommands.h"
+
+#include <core/Project.h>
+
+#include <QCoreApplication>
+
+#include <stdexcept>
+
+namespace ug::core {
+
+namespace {
+QString trc(const char* s)
+{
+    return QCoreApplication::translate("ug::core::Commands", s);
+}
+const Shot& requireShot(const Project* p, Id shotId)
+{
+    const Shot* s = p->shot(shotId);
+    if (!s)
+        throw std::invalid_argument("no shot with id " + std::to_string(shotId));
+    return *s;
+}
+} // namespace
+
+InsertFrameCommand::InsertFrameCommand(Project* project, Id shotId, int index, Source source, Id sourceFrameId)
+    : m_project(project), m_shotId(shotId), m_index(index)
+{
+    const Shot& shot = requireShot(project, shotId);
+    if (index < 0 || index > int(shot.frames.size()))
+        throw std::invalid_argument("frame index " + std::to_string(index) + " is outside 0.." +
+                                    std::to_string(shot.frames.size()));
+    if (source == CopyOf) {
+        const Frame* src = project->frame(shotId, sourceFrameId);
+        if (!src)
+            throw std::invalid_argument("no frame with id " + std::to_string(sourceFrameId));
+        // Copy-on-write: the canvases share every plane with the source until painted.
+        m_frame.canvases = src->canvases;
+        setText(trc("New frame"));
+    } else {
+        m_frame.canvases.assign(shot.layers.size(), project->emptyCanvas());
+        setText(trc("Insert blank frame"));
+    }
+    m_frame.id = project->allocateId();
+}
+
+void InsertFrameCommand::redo()
+{
+    m_project->insertFrame(m_shotId, m_index, m_frame);
+}
+
+void InsertFrameCommand::undo()
+{
+    m_frame = m_project->takeFrame(m_shotId, m_index);
+}
+
+RemoveFrameCommand::RemoveFrameCommand(Project* project, Id shotId, Id frameId)
+    : m_project(project), m_shotId(shotId), m_frameId(frameId)
+{
+    const Shot& shot = requireShot(project, shotId);
+    if (project->frameIndex(shotId, frameId) < 0)
+        throw std::invalid_argument("no frame with id " + std::to_string(frameId));
+    if (shot.frames.size() <= 1)
+        throw std::invalid_argument("a shot keeps at least one frame");
+    setText(trc("Delete frame"));
+}
+
+void RemoveFrameCommand::redo()
+{
+    m_index = m_project->frameIndex(m_shotId, m_frameId);
+    m_frame = m_project->takeFrame(m_shotId, m_index);
+}
+
+void RemoveFrameCommand::undo()
+{
+    m_project->insertFrame(m_shotId, m_index, std::move(m_frame));
+}
+
+MoveFrameCommand::MoveFrameCommand(Project* project, Id shotId, int from, int to)
+    : m_project(project), m_shotId(shotId), m_from(from), m_to(to)
+{
+    const int n = int(requireShot(project, shotId).frames.size());
+    if (from < 0 || from >= n || to < 0 || to >= n)
+        throw std::invalid_argument("frame move " + std::to_string(from) + " -> " + std::to_string(to) +
+                                    " is outside 0.." + std::to_string(n - 1));
+    setText(trc("Move frame"));
+}
+
+void MoveFrameCommand::redo()
+{
+    m_project->moveFrame(m_shotId, m_from, m_to);
+}
+
+void MoveFrameCommand::undo()
+{
+    m_project->moveFrame(m_shotId, m_to, m_from);
+}
+
+SetFrameMetaCommand::SetFrameMetaCommand(Project* project, Id shotId, Id frameId, int hold, bool isKey,
+                                         const QString& keyLabel)
+    : m_project(project), m_shotId(shotId), m_frameId(frameId), m_newHold(hold), m_newKey(isKey),
+      m_newLabel(keyLabel)
+{
+    const Frame* f = project->frame(shotId, frameId);
+    if (!f)
+        throw std::invalid_argument("no frame with id " + std::to_string(frameId));
+    if (hold < 1 || hold > 1000)
+        throw std::invalid_argument("hold " + std::to_string(hold) + " is outside 1..1000");
+    m_oldHold = f->hold;
+    m_oldKey = f->isKey;
+    m_oldLabel = f->keyLabel;
+    setText(isKey != m_oldKey ? (isKey ? trc("Mark key") : trc("Unmark key")) : trc("Change frame hold"));
+}
+
+void SetFrameMetaCommand::redo()
+{
+    m_project->setFrameMeta(m_shotId, m_frameId, m_newHold, m_newKey, m_newLabel);
+}
+
+void SetFrameMetaCommand::undo()
+{
+    m_project->setFrameMeta(m_shotId, m_frameId, m_oldHold, m_oldKey, m_oldLabel);
+}
+
+} // namespace ug::core
