@@ -1,0 +1,189 @@
+#include "SessionReader.h"
+
+#include "ContactJson.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonParseError>
+#include <QSet>
+
+namespace ug::input {
+
+namespace {
+constexpr qint64 kMaxLineBytes = 4 * 1024 * 1024;
+}
+
+struct SessionReader::Private
+{
+    QFile file;
+    QString name;
+    SessionHeader header;
+    int line = 0;
+    qint64 lastTimeUs = 0;
+    QSet<quint64> down;
+    QString error;
+    bool failed = false;
+};
+
+SessionReader::SessionReader()
+    : d(std::make_unique<Private>())
+{
+}
+
+SessionReader::~SessionReader() = default;
+
+bool SessionReader::fail(const QString& problem)
+{
+    d->failed = true;
+    d->error = QStringLiteral("%1:%2: %3").arg(d->name).arg(d->line).arg(problem);
+    return false;
+}
+
+bool SessionReader::open(const QString& path)
+{
+    d = std::make_unique<Private>();
+    d->name = path;
+    d->file.setFileName(path);
+    if (!d->file.open(QIODevice::ReadOnly)) {
+        d->failed = true;
+        d->error = tr("%1: cannot read: %2").arg(path, d->file.errorString());
+        return false;
+    }
+    ++d->line;
+    const QByteArray line = d->file.readLine(kMaxLineBytes);
+    if (line.isEmpty())
+        return fail(tr("empty file (no session header)"));
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(line, &error);
+    if (error.error != QJsonParseError::NoError || !doc.isObject())
+        return fail(tr("the session header is not a JSON object"));
+    QString problem;
+    if (!SessionHeader::fromJson(doc.object(), &d->header, &problem))
+        return fail(problem);
+    return true;
+}
+
+const SessionHeader& SessionReader::header() const
+{
+    return d->header;
+}
+
+bool SessionReader::next(SessionEvent* event)
+{
+    if (d->failed || !d->file.isOpen())
+        return false;
+    if (d->file.atEnd())
+        return false;
+    ++d->line;
+    const QByteArray line = d->file.readLine(kMaxLineBytes);
+    const bool endsLine = line.endsWith('\n');
+    if (!endsLine && !d->file.atEnd())
+        return fail(tr("line longer than %1 bytes").arg(kMaxLineBytes));
+    if (line.trimmed().isEmpty())
+        return fail(tr("empty line"));
+
+    QJsonParseError error;
+    const QJsonDocument doc = QJsonDocument::fromJson(line, &error);
+    if (error.error != QJsonParseError::NoError) {
+        if (!endsLine)
+            return fail(tr("truncated line (the file ends inside an event)"));
+        return fail(tr("malformed JSON at column %1: %2").arg(error.offset + 1).arg(error.errorString()));
+    }
+    if (!doc.isObject())
+        return fail(tr("an event must be a JSON object"));
+    const QJsonObject o = doc.object();
+    const QString kind = o.value(QLatin1String("event")).toString();
+
+    SessionEvent e;
+    QString problem;
+    if (kind == QLatin1String("contact")) {
+        e.kind = SessionEvent::Kind::Contact;
+        if (!ContactJson::fromJson(o, &e.contact, &problem))
+            return fail(problem);
+        const Contact& c = e.contact;
+        const double m = d->header.marginMm();
+        if (c.positionMm.x() < -m || c.positionMm.y() < -m || c.positionMm.x() > d->header.canvasWidthMm + m
+            || c.positionMm.y() > d->header.canvasHeightMm + m)
+            return fail(tr("position (%1, %2) mm is far outside the %3 x %4 mm canvas")
+                            .arg(c.positionMm.x())
+                            .arg(c.positionMm.y())
+                            .arg(d->header.canvasWidthMm)
+                            .arg(d->header.canvasHeightMm));
+        const bool isDown = d->down.contains(c.key());
+        if (c.phase == ContactPhase::Down) {
+            if (isDown)
+                return fail(tr("contact %1 goes down twice").arg(c.id));
+            d->down.insert(c.key());
+        } else if (!isDown) {
+            return fail(tr("contact %1 %2 before it went down").arg(c.id).arg(phaseName(c.phase)));
+        } else if (c.phase == ContactPhase::Up) {
+            d->down.remove(c.key());
+        }
+    } else if (kind == QLatin1String("command")) {
+        e.kind = SessionEvent::Kind::Command;
+        const QJsonValue t = o.value(QLatin1String("t"));
+        const qint64 time = t.toInteger(-1);
+        if (!t.isDouble() || time < 0 || double(time) != t.toDouble())
+            return fail(tr("command without a valid time 't'"));
+        const QJsonValue type = o.value(QLatin1String("type"));
+        if (!type.isString() || type.toString().isEmpty())
+            return fail(tr("command without a 'type'"));
+        const QJsonValue args = o.value(QLatin1String("args"));
+        if (!args.isUndefined() && !args.isObject())
+            return fail(tr("command '%1': 'args' is not an object").arg(type.toString()));
+        e.command.timeUs = time;
+        e.command.type = type.toString();
+        e.command.args = args.toObject();
+    } else if (kind.isEmpty()) {
+        return fail(tr("event without an 'event' type"));
+    } else {
+        return fail(tr("unknown event type '%1'").arg(kind));
+    }
+
+    if (e.timeUs() < d->lastTimeUs)
+        return fail(tr("timestamp %1 us is earlier than the previous event (%2 us)")
+                        .arg(e.timeUs())
+                        .arg(d->lastTimeUs));
+    d->lastTimeUs = e.timeUs();
+    *event = e;
+    return true;
+}
+
+bool SessionReader::hasError() const
+{
+    return d->failed;
+}
+
+QString SessionReader::errorString() const
+{
+    return d->error;
+}
+
+int SessionReader::lineNumber() const
+{
+    return d->line;
+}
+
+bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<SessionEvent>* events, QString* error)
+{
+    SessionReader reader;
+    if (!reader.open(path)) {
+        *error = reader.errorString();
+        return false;
+    }
+    QList<SessionEvent> all;
+    SessionEvent e;
+    while (reader.next(&e))
+        all.append(e);
+    if (reader.hasError()) {
+        *error = reader.errorString();
+        return false;
+    }
+    if (header)
+        *header = reader.header();
+    *events = std::move(all);
+    return true;
+}
+
+} // namespace ug::input

@@ -1,0 +1,26 @@
+#include "VelocityEstimator.h"
+
+namespace ug::input {
+
+void VelocityEstimator::reset(QPointF positionMm, qint64 timeUs)
+{
+    m_last = positionMm;
+    m_lastUs = timeUs;
+    m_velocity = QPointF();
+    m_hasVelocity = false;
+}
+
+QPointF VelocityEstimator::update(QPointF positionMm, qint64 timeUs)
+{
+    const qint64 dt = timeUs - m_lastUs;
+    if (dt > 0) {
+        const QPointF v = (positionMm - m_last) * (1.0e6 / double(dt));
+        m_velocity = m_hasVelocity ? m_velocity + (v - m_velocity) * m_smoothing : v;
+        m_hasVelocity = true;
+        m_last = positionMm;
+        m_lastUs = timeUs;
+    }
+    return m_velocity;
+}
+
+} // namespace ug::input

@@ -1,0 +1,148 @@
+#include "FtirSource.h"
+
+#include <input/FtirCapture.h>
+#include <input/FtirTracker.h>
+
+#include <QElapsedTimer>
+#include <QMutexLocker>
+#include <QThread>
+
+#include <opencv2/core.hpp>
+
+namespace ug::input {
+
+FtirSource::FtirSource(QObject* parent)
+    : InputSource(parent)
+{
+}
+
+FtirSource::~FtirSource()
+{
+    stop();
+}
+
+void FtirSource::setTrackerSettings(const FtirSettings& settings)
+{
+    QMutexLocker lock(&m_mutex);
+    m_settings = settings;
+    m_changed = true;
+}
+
+FtirSettings FtirSource::trackerSettings() const
+{
+    QMutexLocker lock(&m_mutex);
+    return m_settings;
+}
+
+void FtirSource::setCalibration(const FtirCalibration& calibration)
+{
+    QMutexLocker lock(&m_mutex);
+    m_calibration = calibration;
+    m_changed = true;
+}
+
+FtirCalibration FtirSource::calibration() const
+{
+    QMutexLocker lock(&m_mutex);
+    return m_calibration;
+}
+
+QVariantMap FtirSource::settings() const
+{
+    QMutexLocker lock(&m_mutex);
+    return {
+        {QStringLiteral("cameraIndex"), m_cameraIndex},
+        {QStringLiteral("videoFile"), m_videoFile},
+        {QStringLiteral("tracker"), m_settings.toVariantMap()},
+        {QStringLiteral("calibration"), m_calibration.toVariantMap()},
+    };
+}
+
+void FtirSource::setSettings(const QVariantMap& settings)
+{
+    m_cameraIndex = settings.value(QStringLiteral("cameraIndex"), m_cameraIndex).toInt();
+    m_videoFile = settings.value(QStringLiteral("videoFile"), m_videoFile).toString();
+    setTrackerSettings(FtirSettings::fromVariantMap(settings.value(QStringLiteral("tracker")).toMap()));
+    FtirCalibration calibration;
+    QString error;
+    if (settings.contains(QStringLiteral("calibration"))) {
+        if (FtirCalibration::fromVariantMap(settings.value(QStringLiteral("calibration")).toMap(), &calibration, &error))
+            setCalibration(calibration);
+        else
+            setErrorString(error);
+    }
+}
+
+bool FtirSource::start()
+{
+    if (m_thread)
+        return true;
+    m_stop = false;
+    m_thread = QThread::create([this] { run(); });
+    connect(m_thread, &QThread::finished, this, [this] {
+        setRunning(false);
+        Q_EMIT finished();
+    });
+    setRunning(true);
+    m_thread->start();
+    return true;
+}
+
+void FtirSource::stop()
+{
+    if (!m_thread)
+        return;
+    m_stop = true;
+    m_thread->wait();
+    delete m_thread;
+    m_thread = nullptr;
+    setRunning(false);
+}
+
+void FtirSource::run()
+{
+    FtirCapture capture;
+    const bool opened = m_videoFile.isEmpty() ? capture.openCamera(m_cameraIndex) : capture.openFile(m_videoFile);
+    if (!opened) {
+        const QString message = capture.errorString();
+        QMetaObject::invokeMethod(this, [this, message] { setErrorString(message); }, Qt::QueuedConnection);
+        return;
+    }
+    FtirTracker tracker;
+    cv::Mat frame;
+    qint64 t = 0;
+    QElapsedTimer wall;
+    wall.start();
+    while (!m_stop && capture.read(&frame, &t)) {
+        {
+            QMutexLocker lock(&m_mutex);
+            if (m_changed) {
+                tracker.setSettings(m_settings);
+                tracker.setCalibration(m_calibration);
+                m_changed = false;
+            }
+        }
+        if (capture.isFile() && m_realTime) {
+            const qint64 ahead = t / 1000 - wall.elapsed();
+            if (ahead > 0)
+                QThread::msleep(ulong(ahead));
+        }
+        const QList<Contact> contacts = tracker.process(frame, t);
+        QList<QPointF> points;
+        for (const FtirTracker::Track& track : tracker.tracks())
+            if (track.missingFrames == 0)
+                points.append(track.cameraPx);
+        QMetaObject::invokeMethod(this, [this, contacts, points] {
+            for (const Contact& c : contacts)
+                Q_EMIT contactReady(c);
+            Q_EMIT cameraPointsReady(points);
+        }, Qt::QueuedConnection);
+    }
+    const QList<Contact> ends = tracker.finish(t);
+    QMetaObject::invokeMethod(this, [this, ends] {
+        for (const Contact& c : ends)
+            Q_EMIT contactReady(c);
+    }, Qt::QueuedConnection);
+}
+
+} // namespace ug::input

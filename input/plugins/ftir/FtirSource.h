@@ -1,0 +1,63 @@
+#pragma once
+// The FTIR camera table as an input source: captures on its own thread (a V4L2 camera or a
+// video file), runs FtirTracker there and delivers contacts on the thread that owns the
+// source, so the GUI never waits on a frame.
+#include <input/FtirCalibration.h>
+#include <input/FtirSettings.h>
+#include <input/InputSource.h>
+
+#include <QMutex>
+#include <atomic>
+
+class QThread;
+
+namespace ug::input {
+
+class FtirSource : public InputSource
+{
+    Q_OBJECT
+
+public:
+    explicit FtirSource(QObject* parent = nullptr);
+    ~FtirSource() override;
+    QString id() const override { return QStringLiteral("ftir"); }
+
+    // A camera index (/dev/videoN) or, when a file is set, a video file instead.
+    void setCameraIndex(int index) { m_cameraIndex = index; }
+    int cameraIndex() const { return m_cameraIndex; }
+    void setVideoFile(const QString& path) { m_videoFile = path; }
+    QString videoFile() const { return m_videoFile; }
+    // Files play at their frame rate when true, as fast as possible when false.
+    void setRealTime(bool realTime) { m_realTime = realTime; }
+
+    void setTrackerSettings(const FtirSettings& settings);
+    FtirSettings trackerSettings() const;
+    void setCalibration(const FtirCalibration& calibration);
+    FtirCalibration calibration() const;
+
+    QVariantMap settings() const override;
+    void setSettings(const QVariantMap& settings) override;
+
+    bool start() override;
+    void stop() override;
+
+Q_SIGNALS:
+    // Camera positions of the blobs in each frame, for FtirCornerCalibrator.
+    void cameraPointsReady(const QList<QPointF>& cameraPoints);
+    void finished();
+
+private:
+    void run();
+
+    int m_cameraIndex = 0;
+    QString m_videoFile;
+    bool m_realTime = true;
+    mutable QMutex m_mutex;
+    FtirSettings m_settings;
+    FtirCalibration m_calibration;
+    bool m_changed = true;
+    QThread* m_thread = nullptr;
+    std::atomic<bool> m_stop{false};
+};
+
+} // namespace ug::input
