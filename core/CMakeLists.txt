@@ -5,6 +5,9 @@ add_library(ugCore STATIC
     ProjectStore.h ProjectStore.cpp
     Palette.h Palette.cpp
     ProjectFill.h ProjectFill.cpp
+    LayerModel.h LayerModel.cpp
+    TimelineModel.h TimelineModel.cpp
+    Autosaver.h Autosaver.cpp
     commands/CommandIds.h
     commands/StructureCommands.h commands/StructureCommands.cpp
     commands/FrameCommands.h commands/FrameCommands.cpp

@@ -628,6 +628,14 @@ DocumentSnapshot Loader::run()
         }
     }
     std::map<std::int64_t, std::pair<Shot*, std::size_t>> layers;
+    struct PendingMask
+    {
+        Shot* shot;
+        std::size_t layer;
+        std::int64_t grid;
+        std::int64_t layerId;
+    };
+    std::vector<PendingMask> masks;
     {
         Stmt s(m_db, "SELECT id, shot_id, name, medium, visible, locked, opacity, drying_speed, permanently_wet, "
                      "slots, mask_grid, mask_enabled, mask_inverted FROM layers ORDER BY ord, id");
@@ -668,7 +676,7 @@ DocumentSnapshot Loader::run()
                 l.pigmentSlots.push_back(p);
             }
             if (s.type(10) != SQLITE_NULL)
-                l.mask = buildGrid(s.integer(10), 1, false, tr("the mask of layer %1").arg(id));
+                masks.push_back({sh->second, sh->second->layers.size(), s.integer(10), id});
             l.maskEnabled = s.integer(11) != 0;
             l.maskInverted = s.integer(12) != 0;
             if (layers.count(id))
@@ -715,6 +723,8 @@ DocumentSnapshot Loader::run()
     }
 
     readPlanes();
+    for (const PendingMask& m : masks)
+        m.shot->layers[m.layer].mask = buildGrid(m.grid, 1, false, tr("the mask of layer %1").arg(m.layerId));
 
     const int channels = sim::CanvasState::channelCountFor(m_doc.settings.pigmentSlotsPerLayer);
     std::int64_t canvasRows = 0;

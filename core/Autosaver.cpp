@@ -1,0 +1,124 @@
+#include "Autosaver.h"
+
+#include "Project.h"
+
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QStandardPaths>
+#include <QUndoStack>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace ug::core {
+
+Autosaver::Autosaver(QObject* parent) : QObject(parent)
+{
+    m_timer.setSingleShot(false);
+    connect(&m_timer, &QTimer::timeout, this, &Autosaver::saveNow);
+    connect(&m_watcher, &QFutureWatcher<ProjectStore::Result>::finished, this, &Autosaver::onFinished);
+    setIntervalSeconds(m_intervalSeconds);
+}
+
+Autosaver::~Autosaver()
+{
+    waitForFinished();
+}
+
+void Autosaver::setProject(Project* project)
+{
+    waitForFinished();
+    discardRecovery();
+    m_project = project;
+    m_savedIndex = project ? project->undoStack()->index() : -1;
+}
+
+void Autosaver::setIntervalSeconds(int seconds)
+{
+    m_intervalSeconds = std::max(0, seconds);
+    if (m_intervalSeconds == 0)
+        m_timer.stop();
+    else
+        m_timer.start(m_intervalSeconds * 1000);
+}
+
+QString Autosaver::recoveryDirectory()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery");
+}
+
+QStringList Autosaver::recoverableFiles()
+{
+    QDir dir(recoveryDirectory());
+    QStringList out;
+    for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.ugproj")}, QDir::Files, QDir::Time)) {
+        // A live session holds the lock of its copy; a copy without a live lock is orphaned.
+        QLockFile lock(fi.absoluteFilePath() + QStringLiteral(".lock"));
+        lock.setStaleLockTime(0);
+        if (lock.tryLock(0)) {
+            lock.unlock();
+            out << fi.absoluteFilePath();
+        }
+    }
+    return out;
+}
+
+void Autosaver::saveNow()
+{
+    if (!m_project || m_watcher.isRunning())
+        return;
+    const int index = m_project->undoStack()->index();
+    if (index == m_savedIndex && !m_project->filePath().isEmpty())
+        return;
+    if (index == m_savedIndex && m_project->undoStack()->isClean())
+        return;
+    QString path = m_project->filePath();
+    if (path.isEmpty()) {
+        if (m_recoveryPath.isEmpty()) {
+            QDir().mkpath(recoveryDirectory());
+            m_recoveryPath = recoveryDirectory() + QStringLiteral("/untitled-%1-%2.ugproj")
+                                                       .arg(QCoreApplication::applicationPid())
+                                                       .arg(QDateTime::currentMSecsSinceEpoch());
+            m_lock = std::make_unique<QLockFile>(m_recoveryPath + QStringLiteral(".lock"));
+            m_lock->tryLock(0);
+        }
+        path = m_recoveryPath;
+    }
+    m_pendingIndex = index;
+    m_pendingPath = path;
+    DocumentSnapshot snap = ProjectStore::snapshot(*m_project);
+    m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path] { return ProjectStore::save(snap, path); }));
+}
+
+void Autosaver::onFinished()
+{
+    const ProjectStore::Result r = m_watcher.result();
+    if (!r.ok) {
+        Q_EMIT failed(r.error);
+        return;
+    }
+    m_savedIndex = m_pendingIndex;
+    // Committed to the project's own file: the document on disk now equals this state.
+    if (m_project && m_pendingPath == m_project->filePath() && m_project->undoStack()->index() == m_pendingIndex)
+        m_project->undoStack()->setClean();
+    Q_EMIT saved(m_pendingPath);
+}
+
+void Autosaver::waitForFinished()
+{
+    if (m_watcher.isRunning())
+        m_watcher.waitForFinished();
+}
+
+void Autosaver::discardRecovery()
+{
+    waitForFinished();
+    if (m_recoveryPath.isEmpty())
+        return;
+    QFile::remove(m_recoveryPath);
+    m_lock.reset();
+    QFile::remove(m_recoveryPath + QStringLiteral(".lock"));
+    m_recoveryPath.clear();
+}
+
+} // namespace ug::core

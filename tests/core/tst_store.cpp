@@ -1,0 +1,291 @@
+// Project files: bit-identical round trips, incremental saves, storage cost, migrations,
+// cancellation, autosave/recovery, and every broken file of tests/data/bad/.
+#include "TestUtil.h"
+
+#include <core/Autosaver.h>
+#include <core/ProjectStore.h>
+#include <core/commands/FrameCommands.h>
+#include <core/commands/LayerCommands.h>
+#include <core/commands/StructureCommands.h>
+
+#include <QtTest>
+
+#include <sqlite3.h>
+
+using namespace ug;
+using namespace ug::core;
+
+namespace {
+const Shot& firstShot(const Project& p)
+{
+    return p.scenes().front().shots.front();
+}
+void execSql(const QString& path, const char* sql)
+{
+    sqlite3* db = nullptr;
+    QCOMPARE(sqlite3_open(QFile::encodeName(path).constData(), &db), SQLITE_OK);
+    char* err = nullptr;
+    const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &err);
+    if (rc != SQLITE_OK)
+        qWarning("%s", err);
+    sqlite3_free(err);
+    sqlite3_close(db);
+    QCOMPARE(rc, SQLITE_OK);
+}
+} // namespace
+
+class TestStore : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QString path(const char* name) const { return m_dir.filePath(QString::fromLatin1(name)); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        QStandardPaths::setTestModeEnabled(true);
+    }
+
+    void roundTripIsBitIdentical()
+    {
+        auto p = test::makeProject(150, 90, 4, 3, true, 2, 2);
+        const Shot& s = firstShot(*p);
+        // Every kind of data the document holds.
+        Layer l = s.layers[1];
+        l.mask = sim::TiledGrid(150, 90, 1);
+        l.mask.set(0, 149, 89, 1.0f);
+        l.maskEnabled = true;
+        l.medium = sim::Medium::Pastel;
+        l.opacity = 0.3f;
+        p->undoStack()->push(new SetLayerCommand(p.get(), s.id, l, QStringLiteral("mask")));
+        ReferenceImage r;
+        r.data = QByteArray(1000, 'x');
+        r.sourceName = QStringLiteral("bird.png");
+        r.above = true;
+        p->undoStack()->push(new SetReferenceCommand(p.get(), s.id, r));
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[2].id, 2, true, QStringLiteral("key é")));
+        p->setRecordedInput(s.id, s.frames[1].id, QByteArray("{\"t\":1}\n"));
+        sim::CanvasState c = s.frames[0].canvases[0];
+        c.set(sim::Channel::Pressure, 1, 1, -0.0f);
+        c.set(sim::Channel::Capillary, 2, 2, 1e-38f);
+        c.set(sim::Channel::VelocityU, 3, 3, -123.456f);
+        p->setCanvas(s.id, s.frames[0].id, s.layers[0].id, c);
+
+        const QString file = path("roundtrip.ugproj");
+        const auto w = ProjectStore::save(*p, file);
+        QVERIFY2(w.ok, qPrintable(w.error));
+        std::unique_ptr<Project> q;
+        const auto r2 = ProjectStore::load(file, q);
+        QVERIFY2(r2.ok, qPrintable(r2.error));
+        QVERIFY(test::sameDocument(*p, *q));
+        QCOMPARE(q->filePath(), QFileInfo(file).absoluteFilePath());
+        QVERIFY(!q->isModified());
+        // Loading keeps sharing: frames made from frames share planes after a load too.
+        const Shot& qs = firstShot(*q);
+        QVERIFY(qs.frames[2].canvases[1].grid().uniqueBytes(&qs.frames[1].canvases[1].grid()) <
+                qs.frames[2].canvases[1].grid().uniqueBytes());
+        QVERIFY(ProjectStore::validate(file).ok);
+    }
+
+    void secondSaveWritesOnlyChangedPlanes()
+    {
+        auto p = test::makeProject(256, 256, 5, 2);
+        const QString file = path("incremental.ugproj");
+        const auto first = ProjectStore::save(*p, file);
+        QVERIFY(first.ok);
+        QVERIFY(first.planesWritten > 20);
+        const auto same = ProjectStore::save(*p, file);
+        QVERIFY(same.ok);
+        QCOMPARE(same.planesWritten, std::int64_t(0));
+        QCOMPARE(same.planesReused, first.planesWritten);
+        const Shot& s = firstShot(*p);
+        sim::CanvasState c = s.frames[3].canvases[1];
+        c.set(sim::Channel::Water, 200, 200, 9.0f);
+        p->setCanvas(s.id, s.frames[3].id, s.layers[1].id, c);
+        const auto third = ProjectStore::save(*p, file);
+        QVERIFY(third.ok);
+        QCOMPARE(third.planesWritten, std::int64_t(1));
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(test::sameDocument(*p, *q));
+        // Removing frames drops their planes from the file at the next save.
+        p->undoStack()->push(new RemoveFrameCommand(p.get(), s.id, s.frames[4].id));
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(test::sameDocument(*p, *q));
+    }
+
+    void hundredFramesCostLessThanTenOnDisk()
+    {
+        ProjectSettings s;
+        s.geometry = {1024, 1024, 200.0, 200.0};
+        s.palette = Palette::defaultPalette();
+        auto one = Project::create(s, 1, 1, 1, 1);
+        fillProject(*one, 5, 0.05);
+        auto hundred = Project::create(s, 1, 1, 100, 1);
+        fillProject(*hundred, 5, 0.05);
+        QVERIFY(ProjectStore::save(*one, path("one.ugproj")).ok);
+        QVERIFY(ProjectStore::save(*hundred, path("hundred.ugproj")).ok);
+        const qint64 a = QFileInfo(path("one.ugproj")).size();
+        const qint64 b = QFileInfo(path("hundred.ugproj")).size();
+        qInfo("1 frame: %lld bytes; 100 frames changing 5%% each: %lld bytes", a, b);
+        QVERIFY(b < 10 * a);
+    }
+
+    void migratesSchemaOne()
+    {
+        auto p = test::makeProject(64, 64, 2, 1);
+        const QString file = path("v1.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        // Make it a schema-1 file: no recorded input, no reference image columns.
+        execSql(file, "ALTER TABLE frames DROP COLUMN input; ALTER TABLE shots DROP COLUMN ref_data;"
+                      "ALTER TABLE shots DROP COLUMN ref_name; ALTER TABLE shots DROP COLUMN ref_opacity;"
+                      "ALTER TABLE shots DROP COLUMN ref_above; PRAGMA user_version = 1;");
+        std::unique_ptr<Project> q;
+        const auto r = ProjectStore::load(file, q);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QVERIFY(test::sameDocument(*p, *q));
+        // Loading did not touch the file; saving upgrades it.
+        sqlite3* db = nullptr;
+        sqlite3_open(QFile::encodeName(file).constData(), &db);
+        sqlite3_stmt* st = nullptr;
+        sqlite3_prepare_v2(db, "PRAGMA user_version", -1, &st, nullptr);
+        sqlite3_step(st);
+        QCOMPARE(sqlite3_column_int(st, 0), 1);
+        sqlite3_finalize(st);
+        sqlite3_close(db);
+        QVERIFY(ProjectStore::save(*q, file).ok);
+        std::unique_ptr<Project> z;
+        QVERIFY(ProjectStore::load(file, z).ok);
+        QVERIFY(test::sameDocument(*p, *z));
+    }
+
+    void cancelledSaveKeepsThePreviousOne()
+    {
+        auto p = test::makeProject(512, 512, 3, 2);
+        const QString file = path("cancel.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        auto before = std::make_unique<Project>();
+        before->resetDocument(p->settings(), p->scenes(), p->nextId());
+        fillProject(*p, 99, 0.5);
+        int calls = 0;
+        const auto r = ProjectStore::save(*p, file, [&](std::int64_t, std::int64_t) { return ++calls < 2; });
+        QVERIFY(r.cancelled);
+        QVERIFY(!r.ok);
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(test::sameDocument(*before, *q));
+        // A cancelled first save leaves no file at all.
+        const QString fresh = path("fresh.ugproj");
+        QVERIFY(ProjectStore::save(*p, fresh, [](std::int64_t, std::int64_t) { return false; }).cancelled);
+        QVERIFY(!QFileInfo::exists(fresh));
+        QVERIFY(!QFileInfo::exists(fresh + QStringLiteral(".saving")));
+    }
+
+    void loadCanBeCancelled()
+    {
+        auto p = test::makeProject(512, 512, 2, 2);
+        const QString file = path("cancel-load.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        std::unique_ptr<Project> q;
+        const auto r = ProjectStore::load(file, q, [](std::int64_t, std::int64_t) { return false; });
+        QVERIFY(r.cancelled);
+        QVERIFY(!q);
+    }
+
+    void unwritableFolderIsAClearError()
+    {
+        auto p = test::makeProject(64, 64, 1, 1);
+        const auto r = ProjectStore::save(*p, QStringLiteral("/nonexistent-dir/x.ugproj"));
+        QVERIFY(!r.ok);
+        QVERIFY2(r.error.startsWith(QStringLiteral("/nonexistent-dir/x.ugproj.saving: cannot open")), qPrintable(r.error));
+    }
+
+    void refusesToOverwriteForeignDatabase()
+    {
+        const QString file = path("foreign.sqlite");
+        execSql(file, "CREATE TABLE t(x); INSERT INTO t VALUES(1);");
+        auto p = test::makeProject(64, 64, 1, 1);
+        const auto r = ProjectStore::save(*p, file);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error, file + QStringLiteral(": not an Underglass project (application id 0x00000000)"));
+    }
+
+    void badFiles_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        QDir dir(QStringLiteral(UG_TEST_DATA "/bad"));
+        const auto files = dir.entryList({QStringLiteral("*.ugproj")}, QDir::Files, QDir::Name);
+        QVERIFY(files.size() >= 12);
+        for (const QString& f : files) {
+            QFile e(dir.filePath(QFileInfo(f).completeBaseName() + QStringLiteral(".expected")));
+            QVERIFY2(e.open(QIODevice::ReadOnly), qPrintable(f));
+            QTest::newRow(qPrintable(f)) << dir.filePath(f) << QString::fromUtf8(e.readAll()).trimmed();
+        }
+    }
+    void badFiles()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        // Work on a copy: opening may roll back journals, and the originals are read-only in CI.
+        const QString copy = path("bad-copy.ugproj");
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(file, copy));
+        QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+        const auto v = ProjectStore::validate(copy);
+        QVERIFY(!v.ok);
+        QCOMPARE(v.error, QString(expected).replace(QStringLiteral("FILE"), copy));
+        std::unique_ptr<Project> q;
+        const auto l = ProjectStore::load(copy, q);
+        QCOMPARE(l.error, v.error);
+        QVERIFY(!q);
+    }
+
+    void autosaveWritesRecoveryForUntitled()
+    {
+        auto p = test::makeProject(64, 64, 2, 1, false);
+        Autosaver saver;
+        saver.setIntervalSeconds(0);
+        saver.setProject(p.get());
+        const Shot& s = firstShot(*p);
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[0].id, 2, true, {}));
+        QSignalSpy saved(&saver, &Autosaver::saved);
+        saver.saveNow();
+        QVERIFY(saved.wait(10000));
+        const QString rec = saver.recoveryPath();
+        QVERIFY(rec.startsWith(Autosaver::recoveryDirectory()));
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(rec, q).ok);
+        QVERIFY(test::sameDocument(*p, *q));
+        // Held by this live session: not offered for recovery.
+        QVERIFY(!Autosaver::recoverableFiles().contains(rec));
+        saver.discardRecovery();
+        QVERIFY(!QFileInfo::exists(rec));
+    }
+
+    void autosaveCommitsToTheProjectFile()
+    {
+        auto p = test::makeProject(64, 64, 2, 1, false);
+        const QString file = path("autosave.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        p->setFilePath(file);
+        p->undoStack()->setClean();
+        Autosaver saver;
+        saver.setIntervalSeconds(1);
+        saver.setProject(p.get());
+        const Shot& s = firstShot(*p);
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 4, false, {}));
+        QVERIFY(p->isModified());
+        QSignalSpy saved(&saver, &Autosaver::saved);
+        QVERIFY(saved.wait(10000));
+        QVERIFY(!p->isModified());
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QCOMPARE(firstShot(*q).frames[1].hold, 4);
+    }
+};
+
+QTEST_MAIN(TestStore)
+#include "tst_store.moc"
