@@ -13,7 +13,7 @@ struct FootprintThresholds
 {
     double fingerMaxAreaMm2 = 450.0;  // about a 24 mm disc
     double fingerMinRoundness = 0.55; // below: a brush stroke's long mark
-    double tissueMinSoftness = 0.45;  // large and at least this soft: tissue
+    double tissueMinSoftness = 0.35;  // large and at least this soft: tissue (a pressed palm is ~0.2)
     double palmMinRoundness = 0.5;    // large, firm but ragged: still tissue
     double minAreaMm2 = 2.0;          // below: a speck, Unknown
 

@@ -75,9 +75,7 @@ bool FtirCalibration::fitFourCorners(const std::array<QPointF, 4>& c)
         dst.emplace_back(float(canvas[i].x()), float(canvas[i].y()));
     }
     // Orientation check: the four corners must form a convex quadrilateral in this order.
-    std::vector<cv::Point2f> hull;
-    cv::convexHull(src, hull);
-    if (hull.size() != 4 || std::abs(cv::contourArea(src)) < 1.0) {
+    if (!cv::isContourConvex(src) || std::abs(cv::contourArea(src)) < 1.0) {
         m_error = tr("the four corners do not form a quadrilateral (touch them in order: top-left, "
                      "top-right, bottom-right, bottom-left)");
         return false;

@@ -236,15 +236,24 @@ void FtirTracker::Private::computeFlow(const QList<Blob>& blobs)
         roi.y -= (64 - roi.height) / 2;
         roi.height = 64;
     }
-    roi &= cv::Rect(0, 0, diff.cols, diff.rows);
-    if (roi.width < 16 || roi.height < 16)
+    // Whole multiples of 16 (DIS's patch grid), kept inside the frame.
+    roi.width = std::min(diff.cols, (roi.width + 15) / 16 * 16);
+    roi.height = std::min(diff.rows, (roi.height + 15) / 16 * 16);
+    roi.x = std::clamp(roi.x, 0, diff.cols - roi.width);
+    roi.y = std::clamp(roi.y, 0, diff.rows - roi.height);
+    if (roi.width < 32 || roi.height < 32)
         return;
     if (!flow) {
         flow = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_FAST);
         flow->setUseSpatialPropagation(true);
+        flow->setFinestScale(0); // full resolution: fingers are only ~15 px across
     }
     flowRoi = roi;
-    flow->calc(prevDiff(roi), diff(roi), flowField);
+    // DIS wants continuous images: copy the region out.
+    // A fresh output: DIS would take an output of the same size as an initial guess.
+    cv::Mat field;
+    flow->calc(prevDiff(roi).clone(), diff(roi).clone(), field);
+    flowField = field;
     flowValid = true;
 }
 
@@ -275,6 +284,30 @@ bool FtirTracker::Private::flowMotion(const Blob& b, double dtS, QPointF* velMm,
     }
     if (from.size() < 4)
         return false;
+    // Drop vectors far from the median motion (occlusion edges, a neighbour's flow).
+    std::vector<double> fx, fy;
+    for (size_t i = 0; i < from.size(); ++i) {
+        fx.push_back(to[i].x - from[i].x);
+        fy.push_back(to[i].y - from[i].y);
+    }
+    std::nth_element(fx.begin(), fx.begin() + fx.size() / 2, fx.end());
+    std::nth_element(fy.begin(), fy.begin() + fy.size() / 2, fy.end());
+    const cv::Point2d median(fx[fx.size() / 2], fy[fy.size() / 2]);
+    const double reach = 2.0 + std::sqrt(b.areaPx / std::numbers::pi) * 0.25; // rotation spreads the vectors
+    size_t kept = 0;
+    for (size_t i = 0; i < from.size(); ++i) {
+        if (cv::norm((to[i] - from[i]) - median) > reach)
+            continue;
+        from[kept] = from[i];
+        to[kept] = to[i];
+        weight[kept] = weight[i];
+        ++kept;
+    }
+    if (kept < 4)
+        return false;
+    from.resize(kept);
+    to.resize(kept);
+    weight.resize(kept);
     const auto& h = calibration.homography();
     const auto map = [&h](const cv::Point2d& p) {
         const double w = h[6] * p.x + h[7] * p.y + h[8];
@@ -497,7 +530,7 @@ QList<Contact> FtirTracker::process(const cv::Mat& frame, qint64 timeUs)
     d->background.convertTo(bg8, CV_8U);
     cv::subtract(d->filtered, bg8, d->diff);
     cv::threshold(d->diff, d->fg, s.threshold, 255, cv::THRESH_BINARY);
-    cv::morphologyEx(d->fg, d->fg, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2, 2)));
+    cv::morphologyEx(d->fg, d->fg, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_CROSS, cv::Size(3, 3)));
     timings.preprocessMs = msSince(stage);
 
     stage.restart();
@@ -526,7 +559,9 @@ QList<Contact> FtirTracker::process(const cv::Mat& frame, qint64 timeUs)
     std::vector<Pair> pairs;
     for (int ti = 0; ti < int(tracks.size()); ++ti) {
         const TrackState& t = tracks[ti];
-        const double gate = s.gatePx * (1 + t.missing);
+        // A blob that reappears after a dropout lands near where its track was heading; a
+        // wide gate there would hand a lifted finger's id to some other new touch.
+        const double gate = t.missing == 0 ? s.gatePx : 0.5 * s.gatePx;
         for (int ci = 0; ci < int(comps.size()); ++ci) {
             const Blob& b = comps[ci];
             const double radius = std::sqrt(b.areaPx / std::numbers::pi);
@@ -612,6 +647,8 @@ QList<Contact> FtirTracker::process(const cv::Mat& frame, qint64 timeUs)
         }
         const Blob& b = trackBlob[size_t(ti)];
         const double since = double(timeUs - t.lastUs) / 1.0e6;
+        // Flow only means something when the blob was there in the previous frame too.
+        const bool seenLastFrame = t.missing == 0;
         const QPointF mm = d->calibration.toCanvas(QPointF(b.centroid.x, b.centroid.y));
         if (since > 0.0) {
             const cv::Point2d vPx = (b.centroid - t.pos) / since;
@@ -630,7 +667,7 @@ QList<Contact> FtirTracker::process(const cv::Mat& frame, qint64 timeUs)
         Contact c = d->contactOf(t, ContactPhase::Move, timeUs);
         QPointF flowVel;
         double omega = 0.0;
-        if (d->flowMotion(b, dtS, &flowVel, &omega)) {
+        if (seenLastFrame && d->flowMotion(b, dtS, &flowVel, &omega)) {
             c.velocityMmPerS = t.age <= 1 ? flowVel : flowVel * s.flowWeight + t.velMm * (1.0 - s.flowWeight);
             c.angularVelocity = omega;
             c.capabilities |= Contact::HasAngularVelocity;
@@ -658,15 +695,6 @@ QList<Contact> FtirTracker::process(const cv::Mat& frame, qint64 timeUs)
         t.areaPx = b.areaPx;
         t.age = 1;
         t.lastUs = timeUs;
-        QPointF flowVel;
-        double omega = 0.0;
-        if (d->flowMotion(b, dtS, &flowVel, &omega)) {
-            // Seed the tracked velocity from the flow: a blob may land already moving.
-            t.velMm = flowVel;
-            const QPointF c0 = d->calibration.toCamera(t.posMm);
-            const QPointF c1 = d->calibration.toCamera(t.posMm + flowVel * 0.01);
-            t.velPx = cv::Point2d((c1.x() - c0.x()) / 0.01, (c1.y() - c0.y()) / 0.01);
-        }
         if (s.confirmFrames <= 1) {
             t.confirmed = true;
             Contact c = d->contactOf(t, ContactPhase::Down, timeUs);

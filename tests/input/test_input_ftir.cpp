@@ -1,0 +1,442 @@
+// The FTIR pipeline against synthetic infrared videos with exact ground truth: ids that stay
+// stable through merges, splits and short dropouts; position and velocity within stated
+// bounds; rotation of a turning tissue from dense optical flow; footprints; tool hints from
+// shape; calibration fit and persistence; and a clear refusal of an unreadable video.
+#include "SyntheticFtirScene.h"
+
+#include <input/FootprintClassifier.h>
+#include <input/FootprintFeatures.h>
+#include <input/FtirCalibration.h>
+#include <input/FtirCapture.h>
+#include <input/FtirCornerCalibrator.h>
+#include <input/FtirTracker.h>
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QMap>
+#include <QProcess>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <opencv2/core.hpp>
+
+#include <cmath>
+
+using namespace ug::input;
+using ug::input::test::SyntheticFtirScene;
+
+namespace {
+// Stated bounds (canvas 400 x 300 mm seen by a 320 x 240 camera: about 1.25 mm per pixel).
+constexpr double kMaxPositionErrorMm = 1.5;       // a separate blob
+constexpr double kMaxMergedPositionErrorMm = 6.0; // while two contacts share one blob, or one splits off
+constexpr double kVelocityRelError = 0.2;         // |v - v_true| <= 20 % of |v_true| + 10 mm/s
+constexpr double kVelocityAbsErrorMmPerS = 10.0;
+
+QPointF mapVelocity(const FtirCalibration& cal, QPointF p, QPointF vPx)
+{
+    const double h = 1e-3;
+    return (cal.toCanvas(p + vPx * h) - cal.toCanvas(p)) / h;
+}
+
+double len(QPointF p)
+{
+    return std::hypot(p.x(), p.y());
+}
+} // namespace
+
+class TestInputFtir : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+    QString m_video;
+    QJsonObject m_truth;
+    FtirCalibration m_calibration;
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_video = m_dir.filePath(QStringLiteral("scene.mkv"));
+        const QString truth = m_dir.filePath(QStringLiteral("scene.json"));
+        QProcess synth;
+        synth.start(QStringLiteral(UG_FTIR_SYNTH), {m_video, truth});
+        QVERIFY(synth.waitForFinished(60000));
+        QCOMPARE(synth.exitCode(), 0);
+        QFile f(truth);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        m_truth = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(m_truth.value(QStringLiteral("frames")).toArray().size(), 75);
+
+        // A camera that sees the canvas a little skewed: the four corners as it would be calibrated.
+        m_calibration = FtirCalibration(QSizeF(320, 240), QSizeF(400, 300));
+        QVERIFY(m_calibration.fitFourCorners({QPointF(4, 3), QPointF(316, 6), QPointF(312, 237), QPointF(7, 233)}));
+    }
+
+    void videoIsLossless()
+    {
+        const SyntheticFtirScene scene;
+        FtirCapture capture;
+        QVERIFY2(capture.openFile(m_video), qPrintable(capture.errorString()));
+        QCOMPARE(capture.frameSize(), QSize(320, 240));
+        cv::Mat frame, gray;
+        qint64 t = 0;
+        for (int i = 0; i <= 20; ++i)
+            QVERIFY(capture.read(&frame, &t));
+        QCOMPARE(t, qint64(std::llround(20 * 1e6 / 30.0)));
+        cv::extractChannel(frame, gray, 0);
+        QCOMPARE(cv::norm(gray, scene.render(20), cv::NORM_INF), 0.0);
+    }
+
+    void trackSyntheticScene()
+    {
+        FtirCapture capture;
+        QVERIFY(capture.openFile(m_video));
+        FtirTracker tracker;
+        tracker.setCalibration(m_calibration);
+        const FtirSettings settings;
+        tracker.setSettings(settings);
+
+        const QJsonArray frames = m_truth.value(QStringLiteral("frames")).toArray();
+        QMap<QString, quint32> idOf;   // truth key (name#segment) -> contact id
+        QMap<quint32, int> upFrame;    // contact id -> frame of its Up
+        QMap<quint32, QString> toolVotes;
+        double maxPos = 0, maxMergedPos = 0, maxVelExcess = -1e9, sumVelErr = 0;
+        int velSamples = 0, posSamples = 0;
+        double tissueOmega = 0, fingerOmega = 0;
+        int tissueSamples = 0, fingerSamples = 0;
+        QMap<QString, QMap<QString, int>> tools;
+        double footprintOffset = 0;
+
+        cv::Mat frame;
+        qint64 t = 0;
+        int f = 0;
+        for (; capture.read(&frame, &t); ++f) {
+            const QList<Contact> contacts = tracker.process(frame, t);
+            QHash<quint32, Contact> live;
+            for (const Contact& c : contacts) {
+                QVERIFY(c.timeUs == t);
+                if (c.phase == ContactPhase::Up) {
+                    QVERIFY2(!upFrame.contains(c.id), "an id went up twice");
+                    upFrame.insert(c.id, f);
+                } else {
+                    QVERIFY2(!upFrame.contains(c.id), "an id came back after its Up");
+                    live.insert(c.id, c);
+                }
+            }
+            if (qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
+                for (const Contact& c : std::as_const(live))
+                    if (!idOf.values().contains(c.id))
+                        qInfo("f %d unadopted id %u at %.1f %.1f", f, c.id, c.positionMm.x(), c.positionMm.y());
+            for (const QJsonValue& v : frames.at(f).toObject().value(QStringLiteral("objects")).toArray()) {
+                const QJsonObject o = v.toObject();
+                if (!o.value(QStringLiteral("visible")).toBool())
+                    continue;
+                const QString name = o.value(QStringLiteral("name")).toString();
+                const QString key = name + QLatin1Char('#') + QString::number(o.value(QStringLiteral("segment")).toInt());
+                const QPointF px(o.value(QStringLiteral("x")).toDouble(), o.value(QStringLiteral("y")).toDouble());
+                const QPointF mm = m_calibration.toCanvas(px);
+                const QPointF vMm = mapVelocity(m_calibration, px,
+                    QPointF(o.value(QStringLiteral("vx")).toDouble(), o.value(QStringLiteral("vy")).toDouble()));
+                const bool merged = o.value(QStringLiteral("merged")).toBool();
+                if (!idOf.contains(key)) {
+                    // The first frame it is reported: adopt the nearest new contact.
+                    double best = 1e9;
+                    quint32 bestId = 0;
+                    for (const Contact& c : std::as_const(live)) {
+                        const double dist = len(c.positionMm - mm);
+                        if (dist < best && !idOf.values().contains(c.id)) {
+                            best = dist;
+                            bestId = c.id;
+                        }
+                    }
+                    if (bestId != 0 && best < 6.0)
+                        idOf.insert(key, bestId);
+                    continue;
+                }
+                const quint32 id = idOf.value(key);
+                QVERIFY2(live.contains(id),
+                         qPrintable(QStringLiteral("frame %1: %2 (id %3) not reported").arg(f).arg(key).arg(id)));
+                const Contact& c = live.value(id);
+                const double err = len(c.positionMm - mm);
+                if (qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
+                    qInfo("f %d %s err %.2f pos %.2f %.2f truth %.2f %.2f v %.1f %.1f vt %.1f %.1f w %.2f", f,
+                          qPrintable(key), err, c.positionMm.x(), c.positionMm.y(), mm.x(), mm.y(),
+                          c.velocityMmPerS.x(), c.velocityMmPerS.y(), vMm.x(), vMm.y(), c.angularVelocity);
+                if (merged) {
+                    maxMergedPos = std::max(maxMergedPos, err);
+                } else {
+                    maxPos = std::max(maxPos, err);
+                    ++posSamples;
+                }
+                if (!qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
+                QVERIFY2(err <= (merged ? kMaxMergedPositionErrorMm : kMaxPositionErrorMm),
+                         qPrintable(QStringLiteral("frame %1: %2 is %3 mm off").arg(f).arg(key).arg(err)));
+                if (!merged && o.value(QStringLiteral("steadyFrames")).toInt() >= 4) {
+                    const double verr = len(c.velocityMmPerS - vMm);
+                    const double allowed = kVelocityRelError * len(vMm) + kVelocityAbsErrorMmPerS;
+                    maxVelExcess = std::max(maxVelExcess, verr - allowed);
+                    sumVelErr += verr;
+                    ++velSamples;
+                    if (!qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
+                    QVERIFY2(verr <= allowed, qPrintable(QStringLiteral("frame %1: %2 velocity (%3, %4) vs (%5, %6)")
+                                                             .arg(f).arg(key).arg(c.velocityMmPerS.x())
+                                                             .arg(c.velocityMmPerS.y()).arg(vMm.x()).arg(vMm.y())));
+                }
+                if (name == QLatin1String("T") && o.value(QStringLiteral("steadyFrames")).toInt() >= 2) {
+                    QVERIFY(c.has(Contact::HasAngularVelocity));
+                    tissueOmega += c.angularVelocity;
+                    ++tissueSamples;
+                } else if ((name == QLatin1String("A") || name == QLatin1String("C")) && !merged) {
+                    fingerOmega += std::abs(c.angularVelocity);
+                    ++fingerSamples;
+                }
+                tools[name][toolHintName(c.tool)] += 1;
+                // The footprint lies around the contact, on the canvas grid.
+                QVERIFY(c.has(Contact::HasFootprint));
+                QCOMPARE(c.footprint.cellMm(), settings.footprintCellMm);
+                double sw = 0, sx = 0, sy = 0;
+                for (int y = 0; y < c.footprint.height(); ++y)
+                    for (int x = 0; x < c.footprint.width(); ++x) {
+                        const double w = c.footprint.weight(x, y);
+                        sw += w;
+                        sx += w * (c.footprint.originMm().x() + (x + 0.5) * c.footprint.cellMm());
+                        sy += w * (c.footprint.originMm().y() + (y + 0.5) * c.footprint.cellMm());
+                    }
+                QVERIFY(sw > 0);
+                if (!merged)
+                    footprintOffset = std::max(footprintOffset, len(QPointF(sx / sw, sy / sw) - c.positionMm));
+            }
+        }
+        QCOMPARE(f, 75);
+
+        // Every truth object got its own id.
+        const QStringList keys = {QStringLiteral("A#0"), QStringLiteral("B#0"), QStringLiteral("C#0"),
+                                  QStringLiteral("C#1"), QStringLiteral("D1#0"), QStringLiteral("D2#0"),
+                                  QStringLiteral("T#0")};
+        QSet<quint32> ids;
+        for (const QString& k : keys) {
+            QVERIFY2(idOf.contains(k), qPrintable(k + QStringLiteral(" never tracked")));
+            ids.insert(idOf.value(k));
+        }
+        QCOMPARE(ids.size(), keys.size());
+        // C's two-frame dropout (frames 30, 31) kept its id; its long lift ended it within
+        // maxMissingFrames + 1 of the lift (frame 45), before it landed again (frame 61).
+        QVERIFY(upFrame.contains(idOf.value(QStringLiteral("C#0"))));
+        const int cUp = upFrame.value(idOf.value(QStringLiteral("C#0")));
+        QVERIFY2(cUp >= 45 && cUp <= 45 + settings.maxMissingFrames + 1, qPrintable(QString::number(cUp)));
+        QVERIFY(!upFrame.contains(idOf.value(QStringLiteral("A#0"))));
+
+        // The tissue turns at 1.8 rad/s (+x toward +y); the flow must see it, fingers must not spin.
+        const double omega = tissueOmega / tissueSamples;
+        const double fingerSpin = fingerOmega / fingerSamples;
+        qInfo("FTIR: max position error %.3f mm (%d samples), while merged %.3f mm; mean velocity error %.2f mm/s "
+              "(%d samples); tissue omega %.3f rad/s (truth 1.8); finger |omega| %.3f rad/s; footprint offset %.2f mm",
+              maxPos, posSamples, maxMergedPos, sumVelErr / velSamples, velSamples, omega, fingerSpin,
+              footprintOffset);
+        QVERIFY2(omega > 1.8 * 0.7 && omega < 1.8 * 1.3, qPrintable(QString::number(omega)));
+        QVERIFY2(fingerSpin < 0.3, qPrintable(QString::number(fingerSpin)));
+        QVERIFY(footprintOffset < 1.5);
+
+        // Tool hints from shape: most frames right.
+        const auto majority = [&tools](const QString& name) {
+            QString best;
+            int n = -1;
+            for (auto it = tools[name].cbegin(); it != tools[name].cend(); ++it)
+                if (it.value() > n) {
+                    n = it.value();
+                    best = it.key();
+                }
+            return best;
+        };
+        QCOMPARE(majority(QStringLiteral("A")), QStringLiteral("finger"));
+        QCOMPARE(majority(QStringLiteral("C")), QStringLiteral("finger"));
+        QCOMPARE(majority(QStringLiteral("T")), QStringLiteral("tissue"));
+        QVERIFY(tracker.lastTimings().totalMs > 0.0);
+    }
+
+    void finishEndsAllTracks()
+    {
+        const SyntheticFtirScene scene;
+        FtirTracker tracker;
+        tracker.setCalibration(m_calibration);
+        for (int f = 0; f < 30; ++f)
+            tracker.process(scene.render(f), qint64(f) * 33333);
+        const QList<FtirTracker::Track> tracks = tracker.tracks();
+        const qsizetype live = std::count_if(tracks.cbegin(), tracks.cend(),
+                                             [](const FtirTracker::Track& t) { return t.confirmed; });
+        QVERIFY(live >= 4);
+        const QList<Contact> ends = tracker.finish(30 * 33333);
+        QCOMPARE(ends.size(), live);
+        for (const Contact& c : ends)
+            QCOMPARE(c.phase, ContactPhase::Up);
+        QVERIFY(tracker.tracks().isEmpty());
+    }
+
+    void unreadableVideoIsRefused()
+    {
+        FtirCapture capture;
+        const QString missing = m_dir.filePath(QStringLiteral("missing.mkv"));
+        QVERIFY(!capture.openFile(missing));
+        QCOMPARE(capture.errorString(), missing + QStringLiteral(": no such file"));
+        const QString junk = m_dir.filePath(QStringLiteral("junk.mkv"));
+        QFile f(junk);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("this is not a video\n");
+        f.close();
+        QVERIFY(!capture.openFile(junk));
+        QCOMPARE(capture.errorString(), junk + QStringLiteral(": not a video OpenCV can read"));
+    }
+
+    void calibrationFitsHomography()
+    {
+        // A known perspective mapping; its four canvas corners seen in the camera.
+        const cv::Matx33d truth(1.3, 0.05, -6.0, -0.03, 1.25, -4.0, 0.0002, -0.0001, 1.0);
+        const auto apply = [&truth](QPointF p) {
+            const cv::Vec3d v = truth * cv::Vec3d(p.x(), p.y(), 1.0);
+            return QPointF(v[0] / v[2], v[1] / v[2]);
+        };
+        const cv::Matx33d inv = truth.inv();
+        const auto applyInv = [&inv](QPointF p) {
+            const cv::Vec3d v = inv * cv::Vec3d(p.x(), p.y(), 1.0);
+            return QPointF(v[0] / v[2], v[1] / v[2]);
+        };
+        FtirCalibration cal(QSizeF(320, 240), QSizeF(400, 300));
+        QVERIFY(!cal.isFitted());
+        QCOMPARE(cal.toCanvas(QPointF(160, 120)), QPointF(200, 150)); // uncalibrated: frame onto canvas
+        const std::array<QPointF, 4> corners = {applyInv(QPointF(0, 0)), applyInv(QPointF(400, 0)),
+                                                applyInv(QPointF(400, 300)), applyInv(QPointF(0, 300))};
+        QVERIFY(cal.fitFourCorners(corners));
+        QVERIFY(cal.isFitted());
+        for (const QPointF& p : {QPointF(10, 20), QPointF(300, 200), QPointF(160, 120)}) {
+            // getPerspectiveTransform takes float corners: about 1e-4 mm.
+            QVERIFY(len(cal.toCanvas(p) - apply(p)) < 1e-3);
+            QVERIFY(len(cal.toCamera(cal.toCanvas(p)) - p) < 1e-9);
+        }
+        // Corners in the wrong order (a bow tie) are refused with a reason.
+        FtirCalibration bad(QSizeF(320, 240), QSizeF(400, 300));
+        QVERIFY(!bad.fitFourCorners({corners[0], corners[2], corners[1], corners[3]}));
+        QVERIFY(!bad.errorString().isEmpty());
+
+        // Many noisy pairs plus an outlier: RANSAC least squares.
+        QList<QPointF> cam, canvas;
+        cv::RNG rng(3);
+        for (int i = 0; i < 12; ++i) {
+            const QPointF p(rng.uniform(0.0, 320.0), rng.uniform(0.0, 240.0));
+            cam << p;
+            canvas << apply(p) + QPointF(rng.gaussian(0.2), rng.gaussian(0.2));
+        }
+        cam << QPointF(100, 100);
+        canvas << QPointF(10, 280);
+        FtirCalibration ls(QSizeF(320, 240), QSizeF(400, 300));
+        QVERIFY(ls.fit(cam, canvas));
+        QVERIFY2(len(ls.toCanvas(QPointF(200, 50)) - apply(QPointF(200, 50))) < 1.0,
+                 qPrintable(QString::number(len(ls.toCanvas(QPointF(200, 50)) - apply(QPointF(200, 50))))));
+
+        // Persistence: QVariantMap through QSettings (INI) and JSON give the very same mapping.
+        const QString ini = m_dir.filePath(QStringLiteral("cal.ini"));
+        {
+            QSettings s(ini, QSettings::IniFormat);
+            s.setValue(QStringLiteral("ftir/calibration"), cal.toVariantMap());
+        }
+        QSettings s(ini, QSettings::IniFormat);
+        FtirCalibration back;
+        QString error;
+        QVERIFY2(FtirCalibration::fromVariantMap(s.value(QStringLiteral("ftir/calibration")).toMap(), &back, &error),
+                 qPrintable(error));
+        QCOMPARE(back.homography(), cal.homography());
+        QVERIFY(back.isFitted());
+        FtirCalibration fromJson;
+        QVERIFY(FtirCalibration::fromJson(
+            QJsonDocument::fromJson(QJsonDocument(cal.toJson()).toJson()).object(), &fromJson, &error));
+        QCOMPARE(fromJson.homography(), cal.homography());
+        const QString file = m_dir.filePath(QStringLiteral("cal.json"));
+        QVERIFY(cal.saveFile(file));
+        FtirCalibration loaded;
+        QVERIFY(loaded.loadFile(file));
+        QCOMPARE(loaded.homography(), cal.homography());
+        // A damaged calibration is refused, not half applied.
+        QVariantMap broken = cal.toVariantMap();
+        broken.insert(QStringLiteral("homography"), QVariantList{1, 2, 3});
+        QVERIFY(!FtirCalibration::fromVariantMap(broken, &back, &error));
+        QCOMPARE(error, QStringLiteral("the calibration homography must have 9 numbers, not 3"));
+    }
+
+    void cornerCalibratorFromHeldTouches()
+    {
+        FtirCornerCalibrator calibrator(QSizeF(320, 240), QSizeF(400, 300));
+        calibrator.setHoldFrames(10);
+        const QList<QPointF> corners = {QPointF(12, 9), QPointF(305, 14), QPointF(300, 230), QPointF(15, 226)};
+        int captured = 0;
+        for (const QPointF& c : corners) {
+            // A touch that wanders is not taken; one held still is, once.
+            for (int i = 0; i < 6; ++i)
+                QVERIFY(!calibrator.feed({c + QPointF(i * 5.0, 0)}));
+            for (int i = 0; i < 30; ++i)
+                captured += calibrator.feed({c + QPointF((i % 2) * 0.5, 0)});
+            QVERIFY(!calibrator.feed({}));
+        }
+        QCOMPARE(captured, 4);
+        QVERIFY(calibrator.isComplete());
+        QVERIFY(calibrator.calibration().isFitted());
+        QVERIFY(len(calibrator.calibration().toCanvas(QPointF(12.25, 9)) - QPointF(0, 0)) < 0.5);
+        QVERIFY(len(calibrator.calibration().toCanvas(QPointF(300.25, 230)) - QPointF(400, 300)) < 0.5);
+    }
+
+    void classifierThresholds_data()
+    {
+        QTest::addColumn<double>("area");
+        QTest::addColumn<double>("roundness");
+        QTest::addColumn<double>("softness");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("speck") << 1.0 << 1.0 << 0.0 << QStringLiteral("unknown");
+        QTest::newRow("finger") << 150.0 << 0.9 << 0.2 << QStringLiteral("finger");
+        QTest::newRow("brush streak") << 80.0 << 0.3 << 0.3 << QStringLiteral("brush");
+        QTest::newRow("soft tissue") << 1500.0 << 0.7 << 0.5 << QStringLiteral("tissue");
+        QTest::newRow("ragged tissue") << 1500.0 << 0.3 << 0.2 << QStringLiteral("tissue");
+        QTest::newRow("palm") << 2500.0 << 0.8 << 0.2 << QStringLiteral("palm");
+    }
+
+    void classifierThresholds()
+    {
+        QFETCH(double, area);
+        QFETCH(double, roundness);
+        QFETCH(double, softness);
+        QFETCH(QString, expected);
+        const FootprintClassifier classifier;
+        QCOMPARE(toolHintName(classifier.classify({area, roundness, softness})), expected);
+    }
+
+    void classifierIsConfigurable()
+    {
+        FootprintThresholds t;
+        t.fingerMaxAreaMm2 = 2000.0;
+        const FootprintThresholds back = FootprintThresholds::fromVariantMap(t.toVariantMap());
+        QCOMPARE(back.fingerMaxAreaMm2, 2000.0);
+        QCOMPARE(FootprintClassifier(back).classify({1500.0, 0.9, 0.6}), ToolHint::Finger);
+        QCOMPARE(FootprintClassifier().classify({1500.0, 0.9, 0.6}), ToolHint::Tissue);
+        FtirSettings s;
+        s.threshold = 44;
+        s.tools = t;
+        const FtirSettings sb = FtirSettings::fromVariantMap(s.toVariantMap());
+        QCOMPARE(sb.threshold, 44);
+        QCOMPARE(sb.tools.fingerMaxAreaMm2, 2000.0);
+    }
+
+    void featuresOfFootprints()
+    {
+        const Footprint disc = Footprint::ellipse(QPointF(50, 50), 12.0, 12.0, 0.0, 0.5);
+        const FootprintFeatures f = FootprintFeatures::fromFootprint(disc);
+        QVERIFY2(std::abs(f.areaMm2 - std::numbers::pi * 36.0) < 8.0, qPrintable(QString::number(f.areaMm2)));
+        QVERIFY2(f.roundness > 0.85, qPrintable(QString::number(f.roundness)));
+        const Footprint streak = Footprint::ellipse(QPointF(50, 50), 30.0, 3.0, 30.0, 0.5);
+        QVERIFY(FootprintFeatures::fromFootprint(streak).roundness < 0.5);
+        QCOMPARE(FootprintClassifier().classify(FootprintFeatures::fromFootprint(disc)), ToolHint::Finger);
+        QCOMPARE(FootprintClassifier().classify(FootprintFeatures::fromFootprint(streak)), ToolHint::Brush);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestInputFtir)
+#include "test_input_ftir.moc"
