@@ -3,9 +3,32 @@ add_library(ugSim STATIC
     TiledGrid.h TiledGrid.cpp
     CanvasState.h CanvasState.cpp
     Pigment.h Medium.h
+    CurtisPalette.h CurtisPalette.cpp
+    KubelkaMunk.h KubelkaMunk.cpp
+    SimParams.h SimParams.cpp
+    DryingSettings.h DryingSettings.cpp
+    ToolOp.h ToolOp.cpp
+    Paper.h Paper.cpp
+    LayerSetup.h LayerSetup.cpp
+    ThreadPool.h ThreadPool.cpp
+    Stepper.h
+    CpuStepper.h CpuStepper.cpp
+    Compositor.h Compositor.cpp
+    Fill.h Fill.cpp
+    ops/Window.h ops/Window.cpp
+    ops/FootprintSampler.h ops/FootprintSampler.cpp
+    ops/WaterVelocity.h ops/WaterVelocity.cpp
+    ops/RelaxDivergence.h ops/RelaxDivergence.cpp
+    ops/FluxTransport.h ops/FluxTransport.cpp
+    ops/PaperTransfer.h ops/PaperTransfer.cpp
+    ops/PushTransport.h ops/PushTransport.cpp
+    ops/ToolKernels.h ops/ToolKernels.cpp
+    ops/PaintDrying.h ops/PaintDrying.cpp
 )
 add_library(ug::sim ALIAS ugSim)
 ug_expose_headers(ugSim sim)
+# Stage kernels include their siblings as "TiledGrid.h" etc.
+target_include_directories(ugSim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ugSim PUBLIC Threads::Threads)
 set_target_properties(ugSim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ug_compile_options(ugSim)

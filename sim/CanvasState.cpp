@@ -8,7 +8,8 @@ namespace ug::sim {
 
 namespace {
 constexpr const char* kFixedNames[kFixedChannels] = {"water",    "velocity.u",   "velocity.v", "pressure",
-                                                     "capillary", "paint.volume", "wetness",    "wet.mask"};
+                                                     "capillary", "paint.volume", "wetness",    "wet.mask",
+                                                     "paint.volume.dry"};
 }
 
 bool CanvasGeometry::isValid() const

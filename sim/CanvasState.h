@@ -14,14 +14,15 @@
 namespace ug::sim {
 
 enum class Channel : int {
-    Water = 0,    // height of the shallow water layer
-    VelocityU,    // x velocity on the left face, cells/s
-    VelocityV,    // y velocity on the top face, cells/s
-    Pressure,     // shallow-water pressure
-    Capillary,    // water held in the paper
-    PaintVolume,  // impasto paint height
+    Water = 0,    // depth of the shallow water layer, mm
+    VelocityU,    // x velocity on the left face, mm/s
+    VelocityV,    // y velocity on the top face, mm/s
+    Pressure,     // shallow-water potential (hydrostatic + edge term), mm^2/s^2
+    Capillary,    // water held in the paper, mm
+    PaintVolume,  // wet impasto paint height, mm
     Wetness,      // drying clock: 1 wet, 0 dry
     WetMask,      // 1 where the shallow water layer exists (M in Curtis)
+    DryVolume,    // dried impasto paint height, mm (no longer pushable)
     Count
 };
 inline constexpr int kFixedChannels = int(Channel::Count);

@@ -1,0 +1,76 @@
+#pragma once
+// Turns a stack of layers into a scene-linear RGB(A) float image with Kubelka-Munk.
+//
+// Per cell and layer: pigment thickness x_k = suspended + deposited of slot k, K and S
+// mixed by thickness share (plus the medium's white filler, which gives gouache its body),
+// R and T of the layer, glazed bottom-up over the substrate. Paper: reflectance of the
+// stack over textured paper white under front light. Glass: a light table below transmits
+// through the stack (backlight * T) plus the room light it reflects (front * R). Impasto
+// layers add lighting from their paint height (Lambert + Blinn-Phong, wet paint glossier).
+#include "CanvasState.h"
+#include "KubelkaMunk.h"
+#include "Medium.h"
+#include "Paper.h"
+#include "Pigment.h"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace ug::sim {
+
+class ThreadPool;
+
+struct CompositeLayer
+{
+    const CanvasState* state = nullptr;
+    std::vector<Pigment> pigments; // slot k -> pigment
+    Medium medium = Medium::Watercolour;
+    float opacity = 1.0f;
+    bool visible = true;
+};
+
+struct CompositeSettings
+{
+    bool withAlpha = false;     // RGBA; alpha = coverage, colour = stack reflectance (no substrate)
+    double backlight = 1.0;     // light table under glass
+    double frontLight = 0.15;   // room light reflected by paint on glass
+    std::array<double, 3> lightDir{-0.45, -0.55, 0.70}; // towards the light, for impasto
+    double ambient = 0.35;
+    double specular = 0.3;
+    double shininess = 40.0;
+    double bump = 1.0;          // scales paint height gradients
+    bool impastoLighting = true;
+};
+
+struct Image
+{
+    int width = 0;
+    int height = 0;
+    int channels = 3;
+    std::vector<float> pixels; // row-major, interleaved
+    float at(int x, int y, int c) const
+    {
+        return pixels[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * std::size_t(channels) + std::size_t(c)];
+    }
+};
+
+class Compositor
+{
+public:
+    explicit Compositor(int threads = 0);
+    ~Compositor();
+
+    // Throws std::invalid_argument when a layer's state does not match the paper's size or
+    // names more slots than pigments.
+    Image composite(const std::vector<CompositeLayer>& layers, const Paper& paper,
+                    const CompositeSettings& settings = {}) const;
+
+    // The reference (double) KM layer of one cell of a layer, before opacity.
+    static KmLayer cellLayer(const CompositeLayer& layer, int x, int y);
+
+private:
+    std::unique_ptr<ThreadPool> m_pool;
+};
+
+} // namespace ug::sim

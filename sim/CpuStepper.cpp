@@ -1,0 +1,782 @@
+#include "CpuStepper.h"
+
+#include "ops/FluxTransport.h"
+#include "ops/FootprintSampler.h"
+#include "ops/PaintDrying.h"
+#include "ops/PaperTransfer.h"
+#include "ops/PushTransport.h"
+#include "ops/RelaxDivergence.h"
+#include "ops/ToolKernels.h"
+#include "ops/WaterVelocity.h"
+#include "ops/Window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace ug::sim {
+
+using namespace ops;
+
+namespace {
+
+constexpr int chW = int(Channel::Water);
+constexpr int chU = int(Channel::VelocityU);
+constexpr int chV = int(Channel::VelocityV);
+constexpr int chP = int(Channel::Pressure);
+constexpr int chS = int(Channel::Capillary);
+constexpr int chPV = int(Channel::PaintVolume);
+constexpr int chWet = int(Channel::Wetness);
+constexpr int chM = int(Channel::WetMask);
+constexpr int chDV = int(Channel::DryVolume);
+
+bool allZero(const float* p)
+{
+    for (int i = 0; i < kTileCells; ++i)
+        if (p[i] != 0.0f)
+            return false;
+    return true;
+}
+
+bool isImpasto(const SimParams& p) { return !p.fluid && !p.dryMedium; }
+
+} // namespace
+
+StepStats& StepStats::operator+=(const StepStats& o)
+{
+    steppedTiles += o.steppedTiles;
+    substeps += o.substeps;
+    evaporated += o.evaporated;
+    capillaryEvaporated += o.capillaryEvaporated;
+    absorbed += o.absorbed;
+    bytesMoved += o.bytesMoved;
+    return *this;
+}
+
+Stepper::~Stepper() = default;
+
+std::unique_ptr<Stepper> createStepper(Backend backend, const LayerSetup& setup, int threads)
+{
+    switch (backend) {
+    case Backend::Cpu: return std::make_unique<CpuStepper>(setup, threads);
+    }
+    throw std::invalid_argument("unknown simulation backend " + std::to_string(int(backend)));
+}
+
+CpuStepper::CpuStepper(const LayerSetup& setup, int threads) : m_pool(std::make_unique<ThreadPool>(threads))
+{
+    setSetup(setup);
+}
+
+CpuStepper::~CpuStepper() = default;
+
+void CpuStepper::setSetup(const LayerSetup& setup)
+{
+    if (const std::string e = setup.validate(); !e.empty())
+        throw std::invalid_argument(e);
+    const bool keep = !m_state.isNull() && m_state.width() == setup.geometry.width &&
+                      m_state.height() == setup.geometry.height &&
+                      m_state.pigmentSlots() <= int(setup.pigments.size());
+    m_setup = setup;
+    if (!keep)
+        setState(CanvasState(setup.geometry.width, setup.geometry.height, int(setup.pigments.size())));
+}
+
+void CpuStepper::setDrying(const DryingSettings& drying)
+{
+    if (const std::string e = drying.validate(); !e.empty())
+        throw std::invalid_argument(e);
+    m_setup.drying = drying;
+}
+
+void CpuStepper::setMask(std::shared_ptr<const TiledGrid> mask)
+{
+    LayerSetup s = m_setup;
+    s.mask = std::move(mask);
+    if (const std::string e = s.validate(); !e.empty())
+        throw std::invalid_argument(e);
+    m_setup = std::move(s);
+}
+
+void CpuStepper::setParams(const SimParams& params)
+{
+    params.validateOrThrow();
+    m_setup.params = params;
+}
+
+void CpuStepper::setState(const CanvasState& state)
+{
+    if (state.isNull() || state.width() != m_setup.geometry.width || state.height() != m_setup.geometry.height)
+        throw std::invalid_argument("canvas state size " + std::to_string(state.width()) + "x" +
+                                    std::to_string(state.height()) + " differs from the layer's " +
+                                    std::to_string(m_setup.geometry.width) + "x" +
+                                    std::to_string(m_setup.geometry.height));
+    if (state.pigmentSlots() > int(m_setup.pigments.size()))
+        throw std::invalid_argument("canvas state has " + std::to_string(state.pigmentSlots()) +
+                                    " pigment slots but the layer names " + std::to_string(m_setup.pigments.size()) +
+                                    " pigments");
+    m_state = state;
+    const int tiles = m_state.grid().tileCount();
+    m_touched.assign(std::size_t(tiles), 0);
+    m_stepped.assign(std::size_t(tiles), 0);
+    m_spare.assign(std::size_t(tiles) * std::size_t(m_state.channelCount()), nullptr);
+}
+
+void CpuStepper::setThreadCount(int threads)
+{
+    m_pool = std::make_unique<ThreadPool>(threads);
+}
+
+void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& outs, int inputPlanes,
+                         const TileKernel& kernel)
+{
+    const std::size_t C = std::size_t(m_state.channelCount());
+    const std::size_t n = outs.size();
+    std::vector<std::uint8_t> zero(tiles.size() * n, 0);
+    m_pool->parallelFor(int(tiles.size()), [&](int i) {
+        const int tile = tiles[std::size_t(i)];
+        float* ptrs[2 * kMaxPigmentSlots + kFixedChannels];
+        for (std::size_t j = 0; j < n; ++j) {
+            auto& sp = m_spare[std::size_t(tile) * C + std::size_t(outs[j])];
+            if (!sp)
+                sp = std::make_shared<Plane>();
+            ptrs[j] = sp->data();
+        }
+        kernel(tile, ptrs);
+        for (std::size_t j = 0; j < n; ++j)
+            zero[std::size_t(i) * n + j] = allZero(ptrs[j]) ? 1 : 0;
+    });
+    TiledGrid& g = m_state.grid();
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+            const int tile = tiles[i], ch = outs[j];
+            auto& sp = m_spare[std::size_t(tile) * C + std::size_t(ch)];
+            PlanePtr old = g.planePtr(tile, ch);
+            if (zero[i * n + j]) {
+                g.clearPlane(tile, ch);
+            } else {
+                sp->invalidateKey();
+                g.setPlane(tile, ch, sp);
+                sp.reset();
+            }
+            if (!sp && old && old.use_count() == 1)
+                sp = std::const_pointer_cast<Plane>(old);
+        }
+    m_last.bytesMoved += double(tiles.size()) * double(inputPlanes + int(n)) * double(kPlaneBytes);
+}
+
+bool CpuStepper::isActive(int tile) const
+{
+    const TiledGrid& g = m_state.grid();
+    if (m_touched[std::size_t(tile)])
+        return true;
+    const SimParams& p = m_setup.params;
+    if (p.fluid) {
+        for (int ch : {chW, chS, chU, chV, chM})
+            if (!g.isEmpty(tile, ch))
+                return true;
+        for (int k = 0; k < m_state.pigmentSlots(); ++k)
+            if (!g.isEmpty(tile, CanvasState::suspendedChannel(k)))
+                return true;
+        return false;
+    }
+    if (isImpasto(p))
+        return p.paintDryTime > 0.0 && !g.isEmpty(tile, chWet);
+    return false;
+}
+
+std::vector<int> CpuStepper::activeTiles() const
+{
+    std::vector<int> a;
+    for (int t = 0; t < m_state.grid().tileCount(); ++t)
+        if (isActive(t))
+            a.push_back(t);
+    return m_setup.params.fluid ? dilate(a) : a;
+}
+
+std::vector<int> CpuStepper::dilate(const std::vector<int>& tiles) const
+{
+    const TiledGrid& g = m_state.grid();
+    std::vector<std::uint8_t> mark(std::size_t(g.tileCount()), 0);
+    for (int t : tiles) {
+        const int tx = t % g.tilesX(), ty = t / g.tilesX();
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int x = tx + dx, y = ty + dy;
+                if (x >= 0 && y >= 0 && x < g.tilesX() && y < g.tilesY())
+                    mark[std::size_t(g.tileIndex(x, y))] = 1;
+            }
+    }
+    std::vector<int> out;
+    for (int t = 0; t < g.tileCount(); ++t)
+        if (mark[std::size_t(t)])
+            out.push_back(t);
+    return out;
+}
+
+void CpuStepper::setStepped(const std::vector<int>& tiles)
+{
+    std::fill(m_stepped.begin(), m_stepped.end(), 0);
+    for (int t : tiles)
+        m_stepped[std::size_t(t)] = 1;
+}
+
+std::vector<int> CpuStepper::tilesInRect(double x0, double y0, double x1, double y1) const
+{
+    const TiledGrid& g = m_state.grid();
+    const double d = cellMm();
+    auto tileOf = [&](double mm, int tiles) {
+        return std::clamp(int(std::floor(mm / d / kTileSize)), 0, tiles - 1);
+    };
+    std::vector<int> out;
+    if (x1 < 0.0 || y1 < 0.0 || x0 > m_setup.geometry.widthMm || y0 > m_setup.geometry.heightMm)
+        return out;
+    const int tx0 = tileOf(x0, g.tilesX()), tx1 = tileOf(x1, g.tilesX());
+    const int ty0 = tileOf(y0, g.tilesY()), ty1 = tileOf(y1, g.tilesY());
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx)
+            out.push_back(g.tileIndex(tx, ty));
+    return out;
+}
+
+void CpuStepper::compactTiles(const std::vector<int>& tiles)
+{
+    TiledGrid& g = m_state.grid();
+    for (int t : tiles)
+        for (int c = 0; c < g.channels(); ++c)
+            if (!g.isEmpty(t, c) && g.planePtr(t, c)->isZero())
+                g.clearPlane(t, c);
+}
+
+void CpuStepper::step(double dt)
+{
+    if (!std::isfinite(dt) || dt < 0.0 || dt > 1e4)
+        throw std::invalid_argument("step dt must be in [0, 10000] s, got " + std::to_string(dt));
+    m_last = StepStats();
+    std::vector<int> active;
+    for (int t = 0; t < m_state.grid().tileCount(); ++t)
+        if (isActive(t))
+            active.push_back(t);
+    std::fill(m_touched.begin(), m_touched.end(), 0);
+    if (dt > 0.0 && !active.empty()) {
+        const SimParams& p = m_setup.params;
+        if (p.fluid)
+            stepFluid(dt, dilate(active));
+        else if (isImpasto(p))
+            stepPaintClock(dt, active);
+    }
+    m_totals += m_last;
+}
+
+void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
+{
+    const SimParams& sp = m_setup.params;
+    const Paper& paper = *m_setup.paper;
+    const TiledGrid* mask = m_setup.mask.get();
+    const int slots = m_state.pigmentSlots();
+    const double dx = cellMm();
+    const double speed = m_setup.drying.effectiveSpeed();
+    setStepped(tiles);
+    m_last.steppedTiles = int(tiles.size());
+
+    // Substeps from the state at the start of the step (no hidden history): the fastest
+    // face, the gravity wave speed and the film's diffusion number over the stepped tiles.
+    std::vector<float> maxW(tiles.size(), 0.0f), maxUV(tiles.size(), 0.0f);
+    m_pool->parallelFor(int(tiles.size()), [&](int i) {
+        const TiledGrid& g = m_state.grid();
+        const int t = tiles[std::size_t(i)];
+        const float* w = g.plane(t, chW);
+        const float* u = g.plane(t, chU);
+        const float* v = g.plane(t, chV);
+        float mw = 0.0f, muv = 0.0f;
+        for (int c = 0; c < kTileCells; ++c) {
+            mw = std::max(mw, w[c]);
+            muv = std::max(muv, std::abs(u[c]) + std::abs(v[c]));
+        }
+        maxW[std::size_t(i)] = mw;
+        maxUV[std::size_t(i)] = muv;
+    });
+    const double wMax = tiles.empty() ? 0.0 : *std::max_element(maxW.begin(), maxW.end());
+    const double uvMax = tiles.empty() ? 0.0 : *std::max_element(maxUV.begin(), maxUV.end());
+    m_last.bytesMoved += double(tiles.size()) * 3.0 * double(kPlaneBytes);
+    // Symplectic Euler of the damped film is stable for 8 c^2 h^2 / dx^2 <= 4 + 2 drag h
+    // (c^2 = G w): solve for the largest h, keep 70% of it.
+    const double c2 = sp.gravity * wMax;
+    double hStable = dt;
+    if (c2 > 0.0) {
+        const double a = 8.0 * c2 / (dx * dx), b = 2.0 * sp.drag;
+        hStable = 0.7 * (b + std::sqrt(b * b + 16.0 * a)) / (2.0 * a);
+    }
+    const double need = std::max({2.0 * uvMax * dt / dx / sp.courant, dt / hStable, 1.0});
+    const int substeps = int(std::min<double>(sp.maxSubsteps, std::ceil(need)));
+    const double h = dt / substeps;
+    m_last.substeps = substeps;
+
+    WaterVelocityParams vp;
+    vp.dt = float(h);
+    vp.dx = float(dx);
+    vp.gravity = float(sp.gravity);
+    vp.slope = float(sp.slopeFactor * paper.reliefMm());
+    vp.tiltX = float(sp.boardTiltX);
+    vp.tiltY = float(sp.boardTiltY);
+    vp.drag = float(sp.drag);
+    vp.viscA = float(sp.viscosity * h / (dx * dx));
+    vp.maxSpeed = float(sp.maxSpeed);
+    vp.edge = float(sp.edgeDarkening);
+    vp.blurRadius = std::clamp(int(std::lround(sp.edgeBlurMm / dx)), 0, kMaxHalo - 3);
+    {
+        const double sigma = std::max(0.5, vp.blurRadius / 2.0);
+        double sum = 0.0;
+        for (int k = 0; k <= vp.blurRadius; ++k) {
+            const double w = std::exp(-0.5 * k * k / (sigma * sigma));
+            vp.blurWeights[k] = float(w);
+            sum += k == 0 ? w : 2.0 * w;
+        }
+        for (int k = 0; k <= vp.blurRadius; ++k)
+            vp.blurWeights[k] = float(vp.blurWeights[k] / sum);
+    }
+    vp.wetThreshold = float(sp.wetThreshold);
+    vp.join = float(sp.capillaryJoin);
+    vp.capMin = float(sp.capacityMin);
+    vp.capMax = float(sp.capacityMax);
+    vp.capScale = paper.capacityScale();
+
+    RelaxParams rp;
+    rp.xi = float(sp.relaxXi);
+    rp.maxSpeed = float(sp.maxSpeed);
+
+    const TiledGrid& pg = paper.grid();
+    std::vector<int> transportOuts = {chW};
+    for (int k = 0; k < slots; ++k)
+        transportOuts.push_back(CanvasState::suspendedChannel(k));
+
+    for (int s = 0; s < substeps; ++s) {
+        runPass(tiles, {chU, chV, chP, chM}, 6, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            WindowArena& A = WindowArena::local();
+            const int hs = vp.haloScalar();
+            Window w = A.alloc(hs), sw = A.alloc(hs), hw = A.alloc(hs), ow = A.alloc(hs);
+            Window uw = A.alloc(1), vw = A.alloc(1);
+            gather(w, g, chW, tile);
+            gather(sw, g, chS, tile);
+            gather(hw, pg, Paper::Height, tile);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            gather(uw, g, chU, tile);
+            gather(vw, g, chV, tile);
+            waterVelocityTile(vp, {&w, &sw, &hw, &ow, &uw, &vw}, {o[0], o[1], o[2], o[3]});
+        });
+        for (int it = 0; it < sp.relaxIterations; ++it)
+            runPass(tiles, {chU, chV}, 3, [&](int tile, float* const* o) {
+                const TiledGrid& g = m_state.grid();
+                WindowArena& A = WindowArena::local();
+                Window uw = A.alloc(2), vw = A.alloc(2), mw = A.alloc(2);
+                gather(uw, g, chU, tile);
+                gather(vw, g, chV, tile);
+                gather(mw, g, chM, tile);
+                relaxDivergenceTile(rp, {&uw, &vw, &mw}, o[0], o[1]);
+            });
+        runPass(tiles, transportOuts, 3 + slots, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            WindowArena& A = WindowArena::local();
+            Window uw = A.alloc(2), vw = A.alloc(2), ow = A.alloc(2), qw = A.alloc(1);
+            gather(uw, g, chU, tile);
+            gather(vw, g, chV, tile);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            thread_local FaceFractions f;
+            faceFractionsFromVelocity(uw, vw, ow, float(h / dx), f);
+            for (std::size_t j = 0; j < transportOuts.size(); ++j) {
+                gather(qw, g, transportOuts[j], tile);
+                transportByFractions(f, qw, nullptr, o[j]);
+            }
+        });
+    }
+
+    // Transfer, capillary flow, evaporation: once per step.
+    PaperTransferParams tp;
+    tp.dt = float(dt);
+    tp.speed = float(speed);
+    tp.absorption = float(sp.absorption);
+    tp.evaporation = float(sp.evaporation);
+    tp.edgeEvaporation = float(sp.edgeEvaporation);
+    tp.capEvaporation = float(sp.capillaryEvaporation);
+    tp.capRate = float(std::min(1.0, sp.capillaryDiffusion * dt / (dx * dx)));
+    tp.capSource = float(sp.capillarySource);
+    tp.capMin = vp.capMin;
+    tp.capMax = vp.capMax;
+    tp.capScale = vp.capScale;
+    tp.wetThreshold = vp.wetThreshold;
+    tp.fullWater = float(sp.fullWater);
+    tp.depositRate = float(sp.depositRate);
+    tp.liftRate = float(sp.liftRate);
+    tp.pigmentDiffusion = float(std::min(0.125, sp.pigmentDiffusion * dt / (dx * dx)));
+    tp.granulationDrift = float(sp.granulationDrift * dt / (dx * dx));
+    tp.settleWhenDry = !m_setup.drying.permanentlyWet;
+    tp.slots = slots;
+    for (int k = 0; k < slots; ++k) {
+        const Pigment& pig = m_setup.pigments[std::size_t(k)];
+        tp.density[std::size_t(k)] = pig.density;
+        tp.staining[std::size_t(k)] = pig.staining;
+        tp.granulation[std::size_t(k)] = pig.granulation;
+    }
+    std::vector<int> outs = {chW, chS, chWet};
+    for (int k = 0; k < slots; ++k)
+        outs.push_back(CanvasState::suspendedChannel(k));
+    for (int k = 0; k < slots; ++k)
+        outs.push_back(CanvasState::depositedChannel(k));
+    std::vector<PaperTransferSums> sums(tiles.size());
+    std::vector<int> index(std::size_t(m_state.grid().tileCount()), -1);
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+        index[std::size_t(tiles[i])] = int(i);
+    runPass(tiles, outs, 6 + 2 * slots, [&](int tile, float* const* o) {
+        const TiledGrid& g = m_state.grid();
+        WindowArena& A = WindowArena::local();
+        Window w = A.alloc(0), sw = A.alloc(1), hw = A.alloc(1), aw = A.alloc(0), mw = A.alloc(1), ow = A.alloc(1);
+        Window gw[kMaxPigmentSlots];
+        gather(w, g, chW, tile);
+        gather(sw, g, chS, tile);
+        gather(hw, pg, Paper::Height, tile);
+        gather(aw, pg, Paper::Absorbency, tile);
+        gather(mw, g, chM, tile);
+        gatherOpen(ow, g, tile, m_stepped.data(), mask);
+        PaperTransferIn in{&w, &sw, &hw, &aw, &mw, &ow, {}, {}};
+        PaperTransferOut out{o[0], o[1], o[2], {}, {}};
+        for (int k = 0; k < slots; ++k) {
+            gw[k] = A.alloc(1);
+            gather(gw[k], g, CanvasState::suspendedChannel(k), tile);
+            in.suspended[k] = &gw[k];
+            in.deposited[k] = g.plane(tile, CanvasState::depositedChannel(k));
+            out.suspended[k] = o[3 + k];
+            out.deposited[k] = o[3 + slots + k];
+        }
+        sums[std::size_t(index[std::size_t(tile)])] = paperTransferTile(tp, in, out);
+    });
+    for (const PaperTransferSums& s : sums) {
+        m_last.evaporated += s.evaporated;
+        m_last.capillaryEvaporated += s.capillaryEvaporated;
+        m_last.absorbed += s.absorbed;
+    }
+}
+
+void CpuStepper::stepPaintClock(double dt, const std::vector<int>& tiles)
+{
+    const SimParams& sp = m_setup.params;
+    const double speed = m_setup.drying.effectiveSpeed();
+    m_last.steppedTiles = int(tiles.size());
+    if (speed <= 0.0 || sp.paintDryTime <= 0.0)
+        return;
+    PaintDryingParams pp;
+    pp.decrement = float(speed * dt / sp.paintDryTime);
+    pp.slots = m_state.pigmentSlots();
+    TiledGrid& g = m_state.grid();
+    // Make every plane writable first (serially: detaching touches shared state).
+    for (int t : tiles) {
+        g.mutablePlane(t, chWet);
+        g.mutablePlane(t, chPV);
+        g.mutablePlane(t, chDV);
+        for (int k = 0; k < pp.slots; ++k) {
+            g.mutablePlane(t, CanvasState::suspendedChannel(k));
+            g.mutablePlane(t, CanvasState::depositedChannel(k));
+        }
+    }
+    m_pool->parallelFor(int(tiles.size()), [&](int i) {
+        const int t = tiles[std::size_t(i)];
+        PaintDryingTile pt{};
+        pt.wetness = g.mutablePlane(t, chWet);
+        pt.volume = g.mutablePlane(t, chPV);
+        pt.dryVolume = g.mutablePlane(t, chDV);
+        for (int k = 0; k < pp.slots; ++k) {
+            pt.suspended[k] = g.mutablePlane(t, CanvasState::suspendedChannel(k));
+            pt.deposited[k] = g.mutablePlane(t, CanvasState::depositedChannel(k));
+        }
+        paintDryingTile(pp, pt);
+    });
+    m_last.bytesMoved += double(tiles.size()) * 2.0 * (3.0 + 2.0 * pp.slots) * double(kPlaneBytes);
+    compactTiles(tiles);
+}
+
+ToolResult CpuStepper::apply(const ToolOp& opIn)
+{
+    opIn.validate(m_state.pigmentSlots());
+    ToolOp op = opIn;
+    if (m_setup.params.dryMedium && op.kind == ToolKind::Deposit)
+        op.kind = ToolKind::DryDeposit;
+    if (op.kind == ToolKind::Push || op.kind == ToolKind::Spatula)
+        return push(op);
+    return pointwise(op);
+}
+
+ToolResult CpuStepper::pointwise(const ToolOp& op)
+{
+    const double cx = op.x + 0.5 * op.vx * op.dt, cy = op.y + 0.5 * op.vy * op.dt;
+    const FootprintSampler fp(op, cx, cy);
+    const double e = fp.extentMm();
+    const std::vector<int> tiles = tilesInRect(cx - e, cy - e, cx + e, cy + e);
+    if (tiles.empty())
+        return {};
+    const SimParams& sp = m_setup.params;
+    const int slots = m_state.pigmentSlots();
+    const bool impasto = isImpasto(sp);
+    TiledGrid& g = m_state.grid();
+    const TiledGrid& pg = m_setup.paper->grid();
+    const TiledGrid* mask = m_setup.mask.get();
+    std::vector<int> chans;
+    if (sp.fluid)
+        chans.insert(chans.end(), {chW, chS, chWet});
+    if (impasto)
+        chans.insert(chans.end(), {chPV, chWet, chDV});
+    for (int k = 0; k < slots; ++k) {
+        chans.push_back(CanvasState::suspendedChannel(k));
+        chans.push_back(CanvasState::depositedChannel(k));
+    }
+    for (int t : tiles)
+        for (int c : chans)
+            g.mutablePlane(t, c);
+    std::vector<ToolResult> results(tiles.size());
+    const double dx = cellMm();
+    m_pool->parallelFor(int(tiles.size()), [&](int i) {
+        const int t = tiles[std::size_t(i)];
+        const TileInfo ti = tileInfo(g, t);
+        ToolTile tt;
+        auto mp = [&](int c) { return g.mutablePlane(t, c); };
+        if (sp.fluid) {
+            tt.water = mp(chW);
+            tt.paperWater = mp(chS);
+            tt.wetness = mp(chWet);
+        }
+        if (impasto) {
+            tt.volume = mp(chPV);
+            tt.wetness = mp(chWet);
+            tt.dryVolume = mp(chDV);
+        }
+        for (int k = 0; k < slots; ++k) {
+            tt.suspended[k] = mp(CanvasState::suspendedChannel(k));
+            tt.deposited[k] = mp(CanvasState::depositedChannel(k));
+        }
+        tt.height = pg.plane(t, Paper::Height);
+        tt.mask = (mask && !mask->isEmpty(t, 0)) ? mask->plane(t, 0) : nullptr;
+        tt.slots = slots;
+        tt.w = ti.w;
+        tt.h = ti.h;
+        tt.x0Mm = (ti.x0 + 0.5) * dx;
+        tt.y0Mm = (ti.y0 + 0.5) * dx;
+        tt.dx = dx;
+        applyToolTile(op, sp, fp, tt, results[std::size_t(i)]);
+    });
+    ToolResult r;
+    for (const ToolResult& p : results) {
+        for (int k = 0; k < kMaxPigmentSlots; ++k) {
+            r.pigmentTaken[std::size_t(k)] += p.pigmentTaken[std::size_t(k)];
+            r.pigmentGiven[std::size_t(k)] += p.pigmentGiven[std::size_t(k)];
+        }
+        r.waterTaken += p.waterTaken;
+        r.waterGiven += p.waterGiven;
+        r.volumeTaken += p.volumeTaken;
+        r.volumeGiven += p.volumeGiven;
+        r.cellsTouched += p.cellsTouched;
+    }
+    compactTiles(tiles);
+    for (int t : tiles)
+        m_touched[std::size_t(t)] = 1;
+    return r;
+}
+
+ToolResult CpuStepper::push(const ToolOp& op)
+{
+    const SimParams& sp = m_setup.params;
+    const double dx = cellMm();
+    const int slots = m_state.pigmentSlots();
+    const bool impasto = isImpasto(sp);
+    const TiledGrid* mask = m_setup.mask.get();
+    const double travel = (std::abs(op.vx) + std::abs(op.vy)) * op.dt / dx;
+    const int n = int(std::clamp(std::ceil(travel / sp.courant), 1.0, double(sp.maxPushSubsteps)));
+    const double ex = ops::FootprintSampler(op, op.x, op.y).extentMm();
+    const double xEnd = op.x + op.vx * op.dt, yEnd = op.y + op.vy * op.dt;
+    const std::vector<int> touched = tilesInRect(std::min(op.x, xEnd) - ex, std::min(op.y, yEnd) - ex,
+                                                 std::max(op.x, xEnd) + ex, std::max(op.y, yEnd) + ex);
+    ToolResult result;
+    if (touched.empty())
+        return result;
+    const std::vector<int> tiles = dilate(touched);
+    setStepped(tiles);
+
+    // What moves, and with which per-donor mobility (0: none, 1: deposits, 2: paint volume).
+    struct Moved
+    {
+        int channel;
+        int mobility;
+    };
+    std::vector<Moved> moved;
+    if (sp.fluid)
+        moved.push_back({chW, 0});
+    if (impasto)
+        moved.push_back({chPV, 2});
+    for (int k = 0; k < slots; ++k) {
+        moved.push_back({CanvasState::suspendedChannel(k), impasto ? 2 : 0});
+        if (sp.depositMobility > 0.0)
+            moved.push_back({CanvasState::depositedChannel(k), 1});
+    }
+    std::vector<int> outs;
+    for (const Moved& m : moved)
+        outs.push_back(m.channel);
+    const float depMob = float(sp.depositMobility);
+    const float volMob = float(sp.volumeMobility);
+    const bool dry = sp.dryMedium;
+    auto fillMobility = [&](Window& mob, const Window& wet, int kind) {
+        for (int y = -1; y < kTileSize + 1; ++y)
+            for (int x = -1; x < kTileSize + 1; ++x) {
+                const float w = wet.at(x, y);
+                mob.row(y)[x] = kind == 1 ? depMob * (dry ? 1.0f : w) : volMob * std::clamp(2.0f * w, 0.0f, 1.0f);
+            }
+    };
+
+    const double h = op.dt / n;
+    for (int s = 0; s < n; ++s) {
+        const double cx = op.x + op.vx * h * (s + 0.5), cy = op.y + op.vy * h * (s + 0.5);
+        const FootprintSampler fp(op, cx, cy);
+        runPass(tiles, outs, int(outs.size()) + 1, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            const TileInfo ti = tileInfo(g, tile);
+            WindowArena& A = WindowArena::local();
+            Window ow = A.alloc(PushParams::kHaloOpen), uw = A.alloc(2), vw = A.alloc(2);
+            Window qw = A.alloc(1), wet = A.alloc(1), mobD = A.alloc(1), mobV = A.alloc(1);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            PushParams pp;
+            pp.dx = float(dx);
+            pp.dt = float(h);
+            pp.vx = float(op.vx);
+            pp.vy = float(op.vy);
+            pp.pressure = float(op.pressure);
+            pp.x0Mm = float((ti.x0 + 0.5) * dx);
+            pp.y0Mm = float((ti.y0 + 0.5) * dx);
+            pp.footprint = &fp;
+            pushVelocityWindows(pp, ow, uw, vw);
+            thread_local FaceFractions f;
+            faceFractionsFromVelocity(uw, vw, ow, float(h / dx), f);
+            gather(wet, g, chWet, tile);
+            fillMobility(mobD, wet, 1);
+            fillMobility(mobV, wet, 2);
+            for (std::size_t j = 0; j < moved.size(); ++j) {
+                gather(qw, g, moved[j].channel, tile);
+                const Window* mob = moved[j].mobility == 1 ? &mobD : moved[j].mobility == 2 ? &mobV : nullptr;
+                transportByFractions(f, qw, mob, o[j]);
+            }
+        });
+    }
+    // A fraction of the push's velocity stays in the water film (wet media).
+    if (sp.fluid && sp.momentumTransfer > 0.0) {
+        const double cx = xEnd, cy = yEnd;
+        const FootprintSampler fp(op, cx, cy);
+        runPass(tiles, {chU, chV}, 4, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            const TileInfo ti = tileInfo(g, tile);
+            WindowArena& A = WindowArena::local();
+            Window ow = A.alloc(PushParams::kHaloOpen), uw = A.alloc(2), vw = A.alloc(2), ww = A.alloc(1);
+            Window u0 = A.alloc(0), v0 = A.alloc(0);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            PushParams pp;
+            pp.dx = float(dx);
+            pp.vx = float(op.vx);
+            pp.vy = float(op.vy);
+            pp.pressure = float(op.pressure);
+            pp.x0Mm = float((ti.x0 + 0.5) * dx);
+            pp.y0Mm = float((ti.y0 + 0.5) * dx);
+            pp.footprint = &fp;
+            pushVelocityWindows(pp, ow, uw, vw);
+            gather(ww, g, chW, tile);
+            gather(u0, g, chU, tile);
+            gather(v0, g, chV, tile);
+            const float mt = float(sp.momentumTransfer), thr = float(sp.wetThreshold), vmax = float(sp.maxSpeed);
+            for (int y = 0; y < kTileSize; ++y)
+                for (int x = 0; x < kTileSize; ++x) {
+                    const bool wu = ww.at(x, y) > thr && ww.at(x - 1, y) > thr;
+                    const bool wv = ww.at(x, y) > thr && ww.at(x, y - 1) > thr;
+                    const float u = u0.at(x, y), v = v0.at(x, y);
+                    o[0][y * kTileSize + x] = wu ? std::clamp(u + mt * uw.at(x, y), -vmax, vmax) : u;
+                    o[1][y * kTileSize + x] = wv ? std::clamp(v + mt * vw.at(x, y), -vmax, vmax) : v;
+                }
+        });
+    }
+    if (op.kind == ToolKind::Spatula && impasto) {
+        const FootprintSampler fp(op, xEnd, yEnd);
+        std::vector<int> fouts = {chPV};
+        for (int k = 0; k < slots; ++k)
+            fouts.push_back(CanvasState::suspendedChannel(k));
+        runPass(tiles, fouts, int(fouts.size()) + 2, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            const TileInfo ti = tileInfo(g, tile);
+            WindowArena& A = WindowArena::local();
+            Window ow = A.alloc(1), vol = A.alloc(1), wet = A.alloc(1), mob = A.alloc(1);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            gather(vol, g, chPV, tile);
+            gather(wet, g, chWet, tile);
+            fillMobility(mob, wet, 2);
+            Window pw[kMaxPigmentSlots];
+            const Window* pp[kMaxPigmentSlots];
+            for (int k = 0; k < slots; ++k) {
+                pw[k] = A.alloc(1);
+                gather(pw[k], g, CanvasState::suspendedChannel(k), tile);
+                pp[k] = &pw[k];
+            }
+            FlattenParams fpar;
+            fpar.strength = float(op.strength * op.pressure);
+            fpar.dx = float(dx);
+            fpar.x0Mm = float((ti.x0 + 0.5) * dx);
+            fpar.y0Mm = float((ti.y0 + 0.5) * dx);
+            fpar.footprint = &fp;
+            flattenTile(fpar, ow, vol, mob, pp, slots, o[0], o + 1);
+        });
+    }
+    for (int t : touched)
+        m_touched[std::size_t(t)] = 1;
+    for (int t : tiles)
+        m_touched[std::size_t(t)] = 1;
+    return result;
+}
+
+void CpuStepper::dryNow()
+{
+    TiledGrid& g = m_state.grid();
+    const int slots = m_state.pigmentSlots();
+    double evaporated = 0.0, capEvaporated = 0.0;
+    for (int t = 0; t < g.tileCount(); ++t) {
+        if (g.isTileEmpty(t))
+            continue;
+        evaporated += [&] {
+            double s = 0.0;
+            const float* w = g.plane(t, chW);
+            for (int i = 0; i < kTileCells; ++i)
+                s += w[i];
+            return s;
+        }();
+        capEvaporated += [&] {
+            double s = 0.0;
+            const float* w = g.plane(t, chS);
+            for (int i = 0; i < kTileCells; ++i)
+                s += w[i];
+            return s;
+        }();
+        for (int k = 0; k < slots; ++k) {
+            const int gs = CanvasState::suspendedChannel(k), gd = CanvasState::depositedChannel(k);
+            if (g.isEmpty(t, gs))
+                continue;
+            const float* src = g.plane(t, gs);
+            float* dst = g.mutablePlane(t, gd);
+            for (int i = 0; i < kTileCells; ++i)
+                dst[i] += src[i];
+            g.clearPlane(t, gs);
+        }
+        if (!g.isEmpty(t, chPV)) {
+            const float* src = g.plane(t, chPV);
+            float* dst = g.mutablePlane(t, chDV);
+            for (int i = 0; i < kTileCells; ++i)
+                dst[i] += src[i];
+            g.clearPlane(t, chPV);
+        }
+        for (int c : {chW, chS, chU, chV, chP, chM, chWet})
+            g.clearPlane(t, c);
+    }
+    m_totals.evaporated += evaporated;
+    m_totals.capillaryEvaporated += capEvaporated;
+}
+
+} // namespace ug::sim

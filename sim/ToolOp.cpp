@@ -1,0 +1,70 @@
+#include "ToolOp.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ug::sim {
+
+namespace {
+[[noreturn]] void fail(const char* field, double value, const char* want)
+{
+    std::ostringstream s;
+    s << "tool operation " << field << " must be " << want << ", got " << value;
+    throw std::invalid_argument(s.str());
+}
+void finite(const char* f, double v)
+{
+    if (!std::isfinite(v))
+        fail(f, v, "finite");
+}
+void range(const char* f, double v, double lo, double hi, const char* want)
+{
+    if (!std::isfinite(v) || v < lo || v > hi)
+        fail(f, v, want);
+}
+} // namespace
+
+void ToolOp::validate(int pigmentSlots) const
+{
+    if (int(kind) < 0 || int(kind) >= kToolKindCount)
+        fail("kind", double(int(kind)), "a known tool kind");
+    finite("x", x);
+    finite("y", y);
+    range("vx", vx, -1e5, 1e5, "finite, |v| <= 1e5 mm/s");
+    range("vy", vy, -1e5, 1e5, "finite, |v| <= 1e5 mm/s");
+    range("radius", radius, 1e-6, 1e4, "in (0, 1e4] mm");
+    range("hardness", hardness, 0.0, 1.0, "in [0, 1]");
+    range("pressure", pressure, 0.0, 1.0, "in [0, 1]");
+    range("tiltX", tiltX, -1.5, 1.5, "in [-1.5, 1.5] rad");
+    range("tiltY", tiltY, -1.5, 1.5, "in [-1.5, 1.5] rad");
+    range("pigment.amount", pigment.amount, 0.0, 1e4, "in [0, 1e4]");
+    for (int k = 0; k < kMaxPigmentSlots; ++k) {
+        const double w = pigment.weights[std::size_t(k)];
+        if (!std::isfinite(w) || w < 0.0)
+            fail("pigment.weights", w, "finite and non-negative");
+        if (w > 0.0 && k >= pigmentSlots && pigment.amount > 0.0) {
+            std::ostringstream s;
+            s << "tool operation pigment.weights names slot " << k << " but the layer has " << pigmentSlots
+              << " slots";
+            throw std::invalid_argument(s.str());
+        }
+    }
+    range("water", water, 0.0, 1e4, "in [0, 1e4] mm");
+    range("strength", strength, 0.0, 1.0, "in [0, 1]");
+    range("dt", dt, 0.0, 1e4, "in [0, 1e4] s");
+    range("drybrush", drybrush, 0.0, 1.0, "in [0, 1]");
+    if (!footprint.isEmpty() || footprint.width != 0 || footprint.height != 0) {
+        if (footprint.width <= 0 || footprint.height <= 0 ||
+            std::size_t(footprint.width) * std::size_t(footprint.height) != footprint.values.size())
+            fail("footprint.values size", double(footprint.values.size()), "width * height");
+        range("footprint.cellMm", footprint.cellMm, 1e-6, 1e4, "in (0, 1e4] mm");
+        if (double(footprint.width) * double(footprint.height) > 4.0e6)
+            fail("footprint size", double(footprint.width) * double(footprint.height), "at most 4e6 samples");
+        for (float v : footprint.values)
+            if (!std::isfinite(v) || v < 0.0f || v > 1.0f)
+                fail("footprint value", v, "in [0, 1]");
+    }
+}
+
+} // namespace ug::sim

@@ -1,0 +1,27 @@
+#pragma once
+// Weight 0..1 of a tool contact at a point: a sampled footprint mask when the contact has
+// one, else a soft disc of the contact's radius and hardness, stretched along its tilt.
+#include "ToolOp.h"
+
+namespace ug::sim::ops {
+
+class FootprintSampler
+{
+public:
+    FootprintSampler(const ToolOp& op, double centreX, double centreY);
+    // Weight at a point in canvas mm.
+    float weight(double xMm, double yMm) const;
+    // Extent from the centre (mm) beyond which the weight is zero.
+    double extentMm() const { return m_extent; }
+
+private:
+    const ToolOp& m_op;
+    double m_cx, m_cy;
+    double m_extent;
+    double m_tiltCos = 1.0, m_tiltSin = 0.0, m_stretch = 1.0;
+};
+
+// Deterministic texture in [0, 1] for tissue, sponge and spray, a function of mm position.
+float toolTexture(std::uint32_t seed, double xMm, double yMm, double featureMm);
+
+} // namespace ug::sim::ops

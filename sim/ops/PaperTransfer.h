@@ -1,0 +1,69 @@
+#pragma once
+// The once-per-step wet stage after transport: absorption into the paper, evaporation
+// (stronger towards the edge of the wet area, by 1 - M'), capillary diffusion in the paper (Curtis's
+// rule, as conservative face fluxes), pigment deposition and lifting (Curtis
+// TransferPigment in Van Laerhoven's time-explicit form, with granulation by paper height),
+// the drift of granulating pigment down the paper relief into its valleys (fraction
+// min(1/8, k gamma dt (h_a - h_b) / dx^2) of the higher cell's suspended pigment), the
+// diffusion of suspended pigment between wet cells (what makes wet-on-wet bloom softly;
+// face flux r (g_a - g_b), r <= 1/8 so it is conservative and positive), and settling of
+// what is suspended when the water is gone.
+#include "Window.h"
+
+#include <array>
+
+namespace ug::sim::ops {
+
+struct PaperTransferParams
+{
+    float dt = 0.0f;
+    float speed = 1.0f;         // drying speed (0 paused or permanently wet)
+    float absorption = 0.0f;    // mm/s
+    float evaporation = 0.0f;   // mm/s
+    float edgeEvaporation = 0.0f;
+    float capEvaporation = 0.0f;
+    float capRate = 0.0f;       // min(1, D dt / dx^2)
+    float capSource = 0.5f;
+    float capMin = 0.0f, capMax = 0.0f, capScale = 0.0f;
+    float wetThreshold = 1e-4f;
+    float fullWater = 0.2f;
+    float depositRate = 0.0f, liftRate = 0.0f;
+    float pigmentDiffusion = 0.0f; // per-face rate, min(1/8, D dt / dx^2)
+    float granulationDrift = 0.0f; // k dt / dx^2: fraction per unit height drop, times gamma
+    bool settleWhenDry = true;  // false while permanently wet
+    int slots = 0;
+    std::array<float, 16> density{}, staining{}, granulation{};
+    static constexpr int kHalo = 1;
+};
+
+struct PaperTransferIn
+{
+    const Window* water;      // halo >= 0 (pointwise)
+    const Window* paperWater; // halo 1
+    const Window* height;     // halo 1
+    const Window* absorbency; // halo 0
+    const Window* wetMask;    // halo 1
+    const Window* open;       // halo 1
+    const Window* suspended[16]; // halo 1
+    const float* deposited[16];
+};
+
+struct PaperTransferOut
+{
+    float* water;
+    float* paperWater;
+    float* wetness;
+    float* suspended[16];
+    float* deposited[16];
+};
+
+struct PaperTransferSums
+{
+    double evaporated = 0.0;          // surface water, mm summed over cells
+    double capillaryEvaporated = 0.0; // paper water
+    double absorbed = 0.0;            // surface -> paper
+};
+
+PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out);
+
+} // namespace ug::sim::ops

@@ -1,0 +1,43 @@
+#pragma once
+// Pushing (paper section 3.3): a contact's footprint and velocity become a velocity field
+// v_cell = v * weight(cell); each face moves at the average of its two cells (Eq. 1) and
+// every mobile amount is exchanged donor-cell with the limiter of FluxTransport.
+//
+// Calibration: the paper sums four neighbour exchanges and divides by four, which moves
+// paint at a quarter of the finger's speed. Here each face carries |u| dt / dx of its donor
+// and nothing is divided, so paint under the centre of the footprint moves at the
+// contact's speed (tested). Substeps keep each face fraction at most `courant`.
+#include "FluxTransport.h"
+#include "FootprintSampler.h"
+
+namespace ug::sim::ops {
+
+struct PushParams
+{
+    float dx = 1.0f;
+    float dt = 0.0f;        // this substep
+    float vx = 0.0f, vy = 0.0f;
+    float pressure = 1.0f;
+    float x0Mm = 0.0f, y0Mm = 0.0f; // mm of cell (0, 0) centre of the tile
+    const FootprintSampler* footprint = nullptr;
+    static constexpr int kHaloOpen = 3;
+    static constexpr int kHaloVelocity = 2;
+};
+
+// Face velocity windows (halo 2) of the push field, zero on faces that touch a closed cell.
+void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Window& v);
+
+// Spatula flattening: paint volume flows from higher to lower cells under the footprint,
+// fraction strength * weight / 8 of the difference per face; suspended pigment follows the
+// volume. In: volume and pigment windows (halo 1), mobility window (halo 1).
+struct FlattenParams
+{
+    float strength = 1.0f;
+    float dx = 1.0f;
+    float x0Mm = 0.0f, y0Mm = 0.0f;
+    const FootprintSampler* footprint = nullptr;
+};
+void flattenTile(const FlattenParams& p, const Window& open, const Window& volume, const Window& mobility,
+                 const Window* const* pigments, int count, float* outVolume, float* const* outPigments);
+
+} // namespace ug::sim::ops

@@ -1,0 +1,31 @@
+#pragma once
+// Stage 2 of a wet substep (Curtis RelaxDivergence), one Jacobi iteration per call.
+//
+// delta = xi * div(u) per wet cell; each face between two wet cells moves by
+// delta(right or lower cell) - delta(left or upper cell). This is gradient descent on the
+// squared divergence: a contraction for xi < 0.25, so it can never destabilise the film.
+// It removes divergence at the scale of a few cells (checkerboards, the splash of a brush
+// or a push) and leaves the smooth spreading of a wash, whose divergence per cell is tiny,
+// nearly alone. A fixed iteration count (not a tolerance) keeps the work the same for every
+// tile and every backend.
+#include "Window.h"
+
+namespace ug::sim::ops {
+
+struct RelaxParams
+{
+    float xi = 0.1f;
+    float maxSpeed = 0.0f;
+    static constexpr int kHalo = 2;
+};
+
+struct RelaxIn
+{
+    const Window* u; // halo 2
+    const Window* v;
+    const Window* wetMask;
+};
+
+void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, float* outV);
+
+} // namespace ug::sim::ops

@@ -1,0 +1,241 @@
+#include "ToolKernels.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ug::sim::ops {
+
+namespace {
+
+float smoothstep(float a, float b, float x)
+{
+    const float t = std::clamp((x - a) / (b - a), 0.0f, 1.0f);
+    return t * t * (3.0f - 2.0f * t);
+}
+
+// Total weight of the load, to turn slot weights into fractions of the load.
+float weightSum(const PigmentLoad& load, int slots)
+{
+    float s = 0.0f;
+    for (int k = 0; k < slots; ++k)
+        s += load.weights[std::size_t(k)];
+    return s;
+}
+
+void settle(const ToolTile& t, int i)
+{
+    for (int k = 0; k < t.slots; ++k) {
+        t.deposited[k][i] += t.suspended[k][i];
+        t.suspended[k][i] = 0.0f;
+    }
+}
+
+void dryPaint(const ToolTile& t, int i)
+{
+    if (t.volume && t.dryVolume) {
+        t.dryVolume[i] += t.volume[i];
+        t.volume[i] = 0.0f;
+    }
+    settle(t, i);
+}
+
+} // namespace
+
+void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSampler& fp, const ToolTile& t,
+                   ToolResult& r)
+{
+    const float strength = float(op.strength);
+    const float wsum = weightSum(op.pigment, t.slots);
+    const bool impasto = !params.fluid && !params.dryMedium;
+    for (int y = 0; y < t.h; ++y)
+        for (int x = 0; x < t.w; ++x) {
+            const int i = y * kTileSize + x;
+            if (t.mask && t.mask[i] >= 0.5f)
+                continue;
+            const double mx = t.x0Mm + x * t.dx, my = t.y0Mm + y * t.dx;
+            const float f0 = fp.weight(mx, my);
+            if (f0 <= 0.0f)
+                continue;
+            ++r.cellsTouched;
+            const float h = t.height ? t.height[i] : 0.5f;
+            switch (op.kind) {
+            case ToolKind::Deposit: {
+                if (h < float(op.drybrush))
+                    break; // drybrush: the valleys stay out of reach
+                const float f = f0 * float(op.pressure) * strength;
+                if (impasto) {
+                    // Paint volume towards the brush's load, pigment at the load's mix.
+                    const float target = op.pigment.amount;
+                    const float pv = t.volume[i];
+                    if (target > pv) {
+                        const float add = (target - pv) * f;
+                        t.volume[i] += add;
+                        r.volumeGiven += add;
+                        for (int k = 0; k < t.slots; ++k) {
+                            const float g = wsum > 0.0f ? add * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
+                            t.suspended[k][i] += g;
+                            r.pigmentGiven[std::size_t(k)] += g;
+                        }
+                    } else if (pv > 0.0f) {
+                        // A drier or emptier brush picks wet paint back up, pigment and all.
+                        const float frac = (pv - target) / pv * f * 0.5f;
+                        r.volumeTaken += pv * frac;
+                        t.volume[i] -= pv * frac;
+                        for (int k = 0; k < t.slots; ++k) {
+                            const float g = t.suspended[k][i] * frac;
+                            t.suspended[k][i] -= g;
+                            r.pigmentTaken[std::size_t(k)] += g;
+                        }
+                    }
+                    if (t.wetness && t.volume[i] > 0.0f)
+                        t.wetness[i] = 1.0f;
+                    break;
+                }
+                // Water towards the brush's load: a wet brush gives, a thirsty one takes.
+                if (t.water) {
+                    const float ww = t.water[i];
+                    const float target = float(op.water);
+                    if (target > ww) {
+                        const float add = (target - ww) * f;
+                        t.water[i] += add;
+                        r.waterGiven += add;
+                    } else {
+                        const float take = (ww - target) * f * 0.5f;
+                        t.water[i] -= take;
+                        r.waterTaken += take;
+                    }
+                }
+                // Pigment per slot towards the brush's concentration (one way per cell).
+                for (int k = 0; k < t.slots; ++k) {
+                    const float b = wsum > 0.0f ? op.pigment.amount * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
+                    float& g = t.suspended[k][i];
+                    if (b > g) {
+                        const float add = (b - g) * f;
+                        g += add;
+                        r.pigmentGiven[std::size_t(k)] += add;
+                    } else {
+                        const float take = (g - b) * f * 0.5f;
+                        g -= take;
+                        r.pigmentTaken[std::size_t(k)] += take;
+                        // Scrubbing lifts a little settled pigment, less for staining ones.
+                        float& d = t.deposited[k][i];
+                        const float lift = d * f * 0.05f;
+                        d -= lift;
+                        r.pigmentTaken[std::size_t(k)] += lift;
+                    }
+                }
+                if (t.wetness)
+                    t.wetness[i] = std::max(t.wetness[i], std::min(1.0f, t.water ? t.water[i] / float(params.fullWater) : 0.0f));
+                break;
+            }
+            case ToolKind::DryDeposit: {
+                // Pressure decides how deep into the grain the stick reaches.
+                const float p = float(op.pressure);
+                const float soft = float(params.grainSoftness);
+                const float grain = smoothstep(1.0f - p - soft, 1.0f - p + soft, h);
+                const float f = f0 * strength * grain * float(params.dryAmount);
+                float present = 0.0f;
+                for (int k = 0; k < t.slots; ++k)
+                    present += t.deposited[k][i];
+                const float room = std::max(0.0f, float(params.toothCapacity) * (0.4f + 0.6f * h) - present);
+                float want = 0.0f;
+                for (int k = 0; k < t.slots; ++k)
+                    want += wsum > 0.0f ? f * op.pigment.amount * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
+                const float scale = want > room ? room / want : 1.0f;
+                for (int k = 0; k < t.slots; ++k) {
+                    const float add =
+                        wsum > 0.0f ? scale * f * op.pigment.amount * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
+                    t.deposited[k][i] += add;
+                    r.pigmentGiven[std::size_t(k)] += add;
+                }
+                break;
+            }
+            case ToolKind::Absorb: {
+                // Tissue and sponge: fibres make the footprint uneven.
+                const float tex = 0.4f + 0.6f * toolTexture(op.seed, mx, my, 0.3);
+                const float f = std::clamp(f0 * strength * tex, 0.0f, 1.0f);
+                if (t.water) {
+                    const float take = t.water[i] * f;
+                    t.water[i] -= take;
+                    r.waterTaken += take;
+                }
+                if (t.paperWater) {
+                    const float take = t.paperWater[i] * f * 0.5f;
+                    t.paperWater[i] -= take;
+                    r.waterTaken += take;
+                }
+                for (int k = 0; k < t.slots; ++k) {
+                    const float take = t.suspended[k][i] * f;
+                    t.suspended[k][i] -= take;
+                    r.pigmentTaken[std::size_t(k)] += take;
+                }
+                break;
+            }
+            case ToolKind::RemovePigment: {
+                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                for (int k = 0; k < t.slots; ++k) {
+                    if (wsum > 0.0f && op.pigment.weights[std::size_t(k)] <= 0.0f)
+                        continue;
+                    const float tg = t.suspended[k][i] * f, td = t.deposited[k][i] * f;
+                    t.suspended[k][i] -= tg;
+                    t.deposited[k][i] -= td;
+                    r.pigmentTaken[std::size_t(k)] += tg + td;
+                }
+                break;
+            }
+            case ToolKind::RemoveWater: {
+                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                if (t.water) {
+                    const float take = t.water[i] * f;
+                    t.water[i] -= take;
+                    r.waterTaken += take;
+                }
+                if (t.paperWater) {
+                    const float take = t.paperWater[i] * f;
+                    t.paperWater[i] -= take;
+                    r.waterTaken += take;
+                }
+                break;
+            }
+            case ToolKind::Dry: {
+                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                if (t.water) {
+                    const float take = t.water[i] * f;
+                    t.water[i] -= take;
+                    r.waterTaken += take;
+                    if (t.water[i] < float(params.wetThreshold)) {
+                        r.waterTaken += t.water[i];
+                        t.water[i] = 0.0f;
+                        settle(t, i);
+                    }
+                }
+                if (t.paperWater) {
+                    const float take = t.paperWater[i] * f;
+                    t.paperWater[i] -= take;
+                    r.waterTaken += take;
+                }
+                if (impasto && t.wetness) {
+                    t.wetness[i] = std::max(0.0f, t.wetness[i] - f);
+                    if (t.wetness[i] <= 0.0f)
+                        dryPaint(t, i);
+                }
+                break;
+            }
+            case ToolKind::Wet: {
+                // Spray: droplets about 0.2 mm across.
+                const float drop = smoothstep(0.45f, 0.65f, toolTexture(op.seed, mx, my, 0.2));
+                if (t.water) {
+                    const float add = float(op.water) * f0 * strength * drop;
+                    t.water[i] += add;
+                    r.waterGiven += add;
+                }
+                break;
+            }
+            case ToolKind::Push:
+            case ToolKind::Spatula:
+                break; // transport, not pointwise: see PushTransport
+            }
+        }
+}
+
+} // namespace ug::sim::ops

@@ -1,0 +1,52 @@
+#pragma once
+// Stage 1 of a wet substep (Curtis UpdateVelocities + FlowOutward): new face velocities of
+// the shallow water layer from its free surface, the paper slope, viscosity and drag.
+//
+// Output WetMask holds M' (> 0, at least 1e-3) on wet cells and 0 on dry ones, so later
+// stages test M > 0 for the mask and read how deep inside the wet area a cell lies.
+// Wet mask M = open and (water > threshold or paper water above the join fraction of its
+// capacity); faces are open only between two wet cells. Potential phi = G (w + slope h) -
+// eta (1 - M') M with M' the Gaussian-blurred M; u' = (visc(u) + dt (-dphi/dx + tilt)) /
+// (1 + drag dt), clamped to maxSpeed, where visc is the unconditionally stable convex
+// Jacobi blend (u + a sum(nb)) / (1 + 4a), a = nu dt / dx^2.
+#include "Window.h"
+
+namespace ug::sim::ops {
+
+struct WaterVelocityParams
+{
+    float dt = 0.0f, dx = 1.0f;
+    float gravity = 0.0f, slope = 0.0f; // slope = slopeFactor * relief mm
+    float tiltX = 0.0f, tiltY = 0.0f;
+    float drag = 0.0f, viscA = 0.0f, maxSpeed = 0.0f;
+    float edge = 0.0f;    // eta
+    int blurRadius = 0;   // cells, <= kMaxHalo - 3
+    float blurWeights[kMaxHalo] = {};
+    float wetThreshold = 1e-4f, join = 0.6f;
+    float capMin = 0.0f, capMax = 0.0f, capScale = 0.0f;
+    // Window halos this stage needs.
+    int haloScalar() const { return blurRadius + 2; }
+    static constexpr int kHaloVelocity = 1;
+};
+
+struct WaterVelocityIn
+{
+    const Window* water;  // halo >= haloScalar()
+    const Window* paperWater;
+    const Window* height;
+    const Window* open;
+    const Window* u;      // halo >= 1
+    const Window* v;
+};
+
+struct WaterVelocityOut
+{
+    float* u;
+    float* v;
+    float* pressure;
+    float* wetMask;
+};
+
+void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out);
+
+} // namespace ug::sim::ops

@@ -1,0 +1,129 @@
+#include "Window.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace ug::sim::ops {
+
+Window WindowArena::alloc(int halo)
+{
+    const int stride = kTileSize + 2 * halo;
+    const std::size_t need = std::size_t(stride) * std::size_t(stride);
+    if (m_buffer.empty())
+        m_buffer.resize(std::size_t(48) * (kTileSize + 2 * kMaxHalo) * (kTileSize + 2 * kMaxHalo));
+    float* p;
+    if (m_used + need <= m_buffer.size()) {
+        p = m_buffer.data() + m_used;
+        m_used += need;
+    } else {
+        m_overflow.emplace_back(need); // never reallocates windows already handed out
+        p = m_overflow.back().data();
+    }
+    Window w;
+    w.halo = halo;
+    w.stride = stride;
+    w.base = p + std::size_t(halo) * stride + halo;
+    return w;
+}
+
+WindowArena& WindowArena::local()
+{
+    thread_local WindowArena arena;
+    arena.reset();
+    arena.m_overflow.clear();
+    return arena;
+}
+
+TileInfo tileInfo(const TiledGrid& g, int tile)
+{
+    TileInfo t;
+    t.tile = tile;
+    t.tx = tile % g.tilesX();
+    t.ty = tile / g.tilesX();
+    t.x0 = t.tx * kTileSize;
+    t.y0 = t.ty * kTileSize;
+    t.w = g.tileWidth(tile);
+    t.h = g.tileHeight(tile);
+    return t;
+}
+
+namespace {
+// The window split into 3x3 regions, one per neighbouring tile.
+struct Span
+{
+    int lo, hi; // window coordinates [lo, hi)
+};
+Span span(int d, int halo)
+{
+    if (d < 0)
+        return {-halo, 0};
+    if (d == 0)
+        return {0, kTileSize};
+    return {kTileSize, kTileSize + halo};
+}
+} // namespace
+
+void gather(Window& win, const TiledGrid& g, int channel, int tile)
+{
+    const int H = win.halo;
+    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
+    for (int dy = -1; dy <= 1; ++dy) {
+        const Span sy = span(dy, H);
+        if (sy.lo == sy.hi)
+            continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+            const Span sx = span(dx, H);
+            if (sx.lo == sx.hi)
+                continue;
+            const int ntx = tx + dx, nty = ty + dy;
+            const std::size_t n = std::size_t(sx.hi - sx.lo) * sizeof(float);
+            if (ntx < 0 || nty < 0 || ntx >= g.tilesX() || nty >= g.tilesY() ||
+                g.isEmpty(g.tileIndex(ntx, nty), channel)) {
+                for (int y = sy.lo; y < sy.hi; ++y)
+                    std::memset(win.row(y) + sx.lo, 0, n);
+                continue;
+            }
+            const float* src = g.plane(g.tileIndex(ntx, nty), channel);
+            for (int y = sy.lo; y < sy.hi; ++y)
+                std::memcpy(win.row(y) + sx.lo, src + (y - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize), n);
+        }
+    }
+}
+
+void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask)
+{
+    const int H = win.halo;
+    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
+    for (int dy = -1; dy <= 1; ++dy) {
+        const Span sy = span(dy, H);
+        if (sy.lo == sy.hi)
+            continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+            const Span sx = span(dx, H);
+            if (sx.lo == sx.hi)
+                continue;
+            const int ntx = tx + dx, nty = ty + dy;
+            const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
+            const int nt = inside ? g.tileIndex(ntx, nty) : -1;
+            if (!inside || !stepped[nt]) {
+                for (int y = sy.lo; y < sy.hi; ++y)
+                    std::fill(win.row(y) + sx.lo, win.row(y) + sx.hi, 0.0f);
+                continue;
+            }
+            const int nw = g.tileWidth(nt), nh = g.tileHeight(nt);
+            const float* m = (mask && !mask->isEmpty(nt, 0)) ? mask->plane(nt, 0) : nullptr;
+            for (int y = sy.lo; y < sy.hi; ++y) {
+                const int ly = y - dy * kTileSize;
+                float* dst = win.row(y);
+                for (int x = sx.lo; x < sx.hi; ++x) {
+                    const int lx = x - dx * kTileSize;
+                    const bool in = lx < nw && ly < nh;
+                    const bool blocked = m && m[ly * kTileSize + lx] >= 0.5f;
+                    dst[x] = (in && !blocked) ? 1.0f : 0.0f;
+                }
+            }
+        }
+    }
+}
+
+} // namespace ug::sim::ops

@@ -1,0 +1,57 @@
+#pragma once
+// A padded copy of one channel of one tile plus a halo of its neighbours.
+//
+// Every simulation stage is a pure function from windows of the previous state to the
+// tile's new planes, the way a GL compute shader reads its work group's tile plus halo
+// into shared memory. Cells outside the grid read as zero; whether a cell takes part at
+// all is a separate "open" window (inside the grid, in a stepped tile, not masked).
+#include "TiledGrid.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace ug::sim::ops {
+
+inline constexpr int kMaxHalo = 20;
+
+struct Window
+{
+    int halo = 0;
+    int stride = 0;
+    float* base = nullptr; // cell (0, 0) of the tile; valid for -halo <= x, y < kTileSize + halo
+    const float* row(int y) const { return base + std::ptrdiff_t(y) * stride; }
+    float* row(int y) { return base + std::ptrdiff_t(y) * stride; }
+    float at(int x, int y) const { return base[std::ptrdiff_t(y) * stride + x]; }
+};
+
+// Per-thread scratch from which windows are cut; reset before each tile.
+class WindowArena
+{
+public:
+    Window alloc(int halo);
+    void reset() { m_used = 0; }
+    static WindowArena& local();
+
+private:
+    std::vector<float> m_buffer;
+    std::size_t m_used = 0;
+    std::vector<std::vector<float>> m_overflow;
+};
+
+// Tile origin and extent of tile `tile` in grid `g`.
+struct TileInfo
+{
+    int tile = 0;
+    int tx = 0, ty = 0;
+    int x0 = 0, y0 = 0; // first cell
+    int w = 0, h = 0;   // cells inside the grid
+};
+TileInfo tileInfo(const TiledGrid& g, int tile);
+
+void gather(Window& win, const TiledGrid& g, int channel, int tile);
+// 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
+// `mask`, may be null) is below 0.5; else 0.
+void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask);
+
+} // namespace ug::sim::ops

@@ -1,0 +1,207 @@
+// Watercolour effects, each measured on a small canvas (Curtis 1997 section 2 effects).
+#include "SimTestUtil.h"
+
+#include <sim/Compositor.h>
+#include <sim/CpuStepper.h>
+#include <sim/KubelkaMunk.h>
+
+#include <QtTest/QtTest>
+
+using namespace ug::sim;
+using namespace ug::sim::test;
+
+class TestSimWatercolour : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void edgeDarkening();
+    void granulation();
+    void wetOnWet();
+    void backrun();
+    void glazing();
+};
+
+// A blob dried on paper leaves more pigment at its rim than inside (flow towards the
+// faster-evaporating edge carries suspended pigment there).
+void TestSimWatercolour::edgeDarkening()
+{
+    const double mm = 32.0;
+    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::HotPress, {curtis("Quinacridone Rose")});
+    s.drying.globalSpeed = 4.0;
+    CpuStepper st(s, 2);
+    const double R = 6.0, c = mm / 2;
+    ToolOp op = deposit(c, c, R, 0.25, 0, 0.4f);
+    op.hardness = 0.95;
+    st.apply(op);
+    const int steps = stepUntilDry(st, 0.1, 3000);
+    const CanvasState out = st.state();
+    const double dx = mm / 128;
+    auto dep = [&](int x, int y) { return double(out.grid().at(CanvasState::depositedChannel(0), x, y)); };
+    // The rim: the outermost millimetre that holds pigment.
+    const auto [rimSum, rimN] = ring(out, dx, c, c, R - 1.2, R, dep);
+    const auto [inSum, inN] = ring(out, dx, c, c, 0.0, R / 2, dep);
+    const double rim = rimSum / rimN, interior = inSum / inN;
+    qInfo("edge darkening: %d steps, rim %.4f interior %.4f ratio %.2f", steps, rim, interior, rim / interior);
+    QVERIFY(out.total(Channel::Water) == 0.0);
+    QVERIFY(rim >= 1.5 * interior);
+}
+
+// A strongly granulating pigment settles into the paper's valleys: its deposit correlates
+// (negatively) with paper height, much more than a non-granulating pigment's does.
+void TestSimWatercolour::granulation()
+{
+    const double mm = 24.0;
+    auto corrFor = [&](const Pigment& p) {
+        LayerSetup s = setup(96, mm, Medium::Watercolour, Substrate::Rough, {p}, 11);
+        s.drying.globalSpeed = 4.0;
+        CpuStepper st(s, 2);
+        ToolOp op = deposit(mm / 2, mm / 2, 9.0, 0.2, 0, 0.4f);
+        op.hardness = 0.9;
+        st.apply(op);
+        stepUntilDry(st, 0.1, 3000);
+        const CanvasState out = st.state();
+        double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+        int n = 0;
+        const double dx = mm / 96;
+        for (int y = 0; y < 96; ++y)
+            for (int x = 0; x < 96; ++x) {
+                const double ddx = (x + 0.5) * dx - mm / 2, ddy = (y + 0.5) * dx - mm / 2;
+                if (std::sqrt(ddx * ddx + ddy * ddy) > 6.0)
+                    continue;
+                const double h = s.paper->height(x, y);
+                const double d = pigmentAt(out, 0, x, y);
+                sx += h;
+                sy += d;
+                sxx += h * h;
+                syy += d * d;
+                sxy += h * d;
+                ++n;
+            }
+        const double cov = sxy / n - sx / n * sy / n, varH = sxx / n - sx / n * sx / n;
+        // Correlation, and the regression slope relative to the mean deposit.
+        return std::pair<double, double>{cov / std::sqrt(varH * (syy / n - sy / n * sy / n)), cov / varH / (sy / n)};
+    };
+    const auto [highCorr, highSlope] = corrFor(curtis("French Ultramarine")); // gamma 0.91
+    const auto [lowCorr, lowSlope] = corrFor(curtis("Hansa Yellow"));         // gamma 0.08
+    qInfo("granulation: corr with height ultramarine %.3f (slope %.3f), hansa yellow %.3f (slope %.3f)", highCorr,
+          highSlope, lowCorr, lowSlope);
+    QVERIFY(highCorr < -0.5);
+    QVERIFY(std::abs(highSlope) > 2.0 * std::abs(lowSlope));
+}
+
+// A stroke into a wet area spreads further than the same stroke on dry paper.
+void TestSimWatercolour::wetOnWet()
+{
+    const double mm = 32.0, c = mm / 2;
+    auto spread = [&](bool prewet) {
+        LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::ColdPress, {curtis("Cerulean Blue")});
+        CpuStepper st(s, 2);
+        if (prewet) {
+            st.apply(deposit(c, c, 12.0, 0.15, -1, 0.0f));
+            for (int i = 0; i < 5; ++i)
+                st.step(0.1);
+        }
+        ToolOp op = deposit(c, c, 2.0, 0.3, 0, 0.5f);
+        st.apply(op);
+        for (int i = 0; i < 60; ++i)
+            st.step(0.1);
+        const CanvasState out = st.state();
+        return spreadRadius(out, mm / 128, c, c, [&](int x, int y) { return pigmentAt(out, 0, x, y); });
+    };
+    const double dry = spread(false), wet = spread(true);
+    qInfo("wet-on-wet: pigment rms radius dry %.3f mm, into wet %.3f mm", dry, wet);
+    QVERIFY(wet > 1.3 * dry);
+}
+
+// Water dropped into a half-dry wash pushes pigment outward: the drop's centre loses
+// pigment and a ring around it gains, compared with the same wash left alone.
+void TestSimWatercolour::backrun()
+{
+    const double mm = 32.0, c = mm / 2;
+    auto run = [&](bool drop) {
+        LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::ColdPress, {curtis("Cerulean Blue")});
+        s.drying.globalSpeed = 3.0;
+        CpuStepper st(s, 2);
+        ToolOp wash = deposit(c, c, 12.0, 0.2, 0, 0.3f);
+        wash.hardness = 0.9;
+        st.apply(wash);
+        // Half dry: most surface water gone, paper still damp.
+        for (int i = 0; i < 500 && st.state().total(Channel::Water) > 0.25 * 0.2 * 3.14159 * 144 / (0.25 * 0.25); ++i)
+            st.step(0.1);
+        if (drop)
+            st.apply(deposit(c, c, 2.5, 0.4, -1, 0.0f));
+        stepUntilDry(st, 0.1, 4000);
+        return st.state();
+    };
+    const CanvasState a = run(false), b = run(true);
+    const double dx = mm / 128;
+    auto pa = [&](int x, int y) { return pigmentAt(a, 0, x, y); };
+    auto pb = [&](int x, int y) { return pigmentAt(b, 0, x, y); };
+    const double centreA = ring(a, dx, c, c, 0, 1.5, pa).first, centreB = ring(b, dx, c, c, 0, 1.5, pb).first;
+    // Where the front stopped: the ring with the largest gain.
+    double bestGain = 0.0, bestR = 0.0;
+    for (double r = 1.5; r < 10.0; r += 0.5) {
+        const double ga = ring(a, dx, c, c, r, r + 0.5, pa).first, gb = ring(b, dx, c, c, r, r + 0.5, pb).first;
+        if (gb - ga > bestGain) {
+            bestGain = gb - ga;
+            bestR = r;
+        }
+    }
+    qInfo("backrun: centre pigment without drop %.3f, with drop %.3f; largest gain %.3f at r=%.1f mm", centreA,
+          centreB, bestGain, bestR);
+    QVERIFY(centreB < 0.8 * centreA);
+    QVERIFY(bestGain > 0.1 * (centreA - centreB));
+    QVERIFY(bestR > 1.5);
+}
+
+// Glazing: a dried layer under a new wash keeps its colour (its pigment stays put), and
+// the glaze reads as a Kubelka-Munk combination of both.
+void TestSimWatercolour::glazing()
+{
+    const double mm = 16.0, c = mm / 2;
+    const std::vector<Pigment> pig = {curtis("Cadmium Yellow"), curtis("Cerulean Blue")};
+    LayerSetup s = setup(64, mm, Medium::Watercolour, Substrate::HotPress, pig);
+    s.drying.globalSpeed = 4.0;
+    CpuStepper bottom(s, 2);
+    bottom.apply(deposit(c, c, 6.0, 0.2, 0, 0.5f));
+    stepUntilDry(bottom, 0.1, 3000);
+    const CanvasState dried = bottom.state();
+    CpuStepper top(s, 2);
+    top.apply(deposit(c, c, 6.0, 0.2, 1, 0.5f));
+    stepUntilDry(top, 0.1, 3000);
+    // The dry layer is untouched by the other layer's simulation, and in one layer a new
+    // wash over dried, staining pigment lifts little of it.
+    QVERIFY(bottom.state() == dried);
+    CpuStepper same(s, 2);
+    same.setState(dried);
+    const double before = dried.totalDeposited(0);
+    const ToolResult brush = same.apply(deposit(c, c, 6.0, 0.2, 1, 0.5f));
+    stepUntilDry(same, 0.1, 3000);
+    const double after = same.state().totalDeposited(0) + same.state().totalSuspended(0);
+    qInfo("glazing: yellow before %.3f, after a blue wash %.3f, picked up by the brush %.3f", before, after,
+          brush.pigmentTaken[0]);
+    // Nothing created or lost: what is missing is what the brush picked up.
+    QVERIFY(std::abs(after + brush.pigmentTaken[0] - before) < 1e-4 * before);
+    QVERIFY(brush.pigmentTaken[0] < 0.1 * before);
+    const CanvasState glazed = same.state();
+    const auto [inner, n] = ring(glazed, mm / 64, c, c, 0, 3, [&](int x, int y) {
+        return double(glazed.grid().at(CanvasState::depositedChannel(0), x, y));
+    });
+    const auto [innerBefore, n2] = ring(dried, mm / 64, c, c, 0, 3, [&](int x, int y) {
+        return double(dried.grid().at(CanvasState::depositedChannel(0), x, y));
+    });
+    Q_UNUSED(n);
+    Q_UNUSED(n2);
+    QVERIFY(inner > 0.8 * innerBefore); // the yellow stays where it was
+    const CanvasState topState = top.state();
+    Compositor comp(2);
+    const Image img = comp.composite({CompositeLayer{&dried, pig, Medium::Watercolour, 1.0f, true},
+                                      CompositeLayer{&topState, pig, Medium::Watercolour, 1.0f, true}},
+                                     *s.paper);
+    const int m = 32;
+    qInfo("glazing: glazed centre rgb %.3f %.3f %.3f", img.at(m, m, 0), img.at(m, m, 1), img.at(m, m, 2));
+    QVERIFY(img.at(m, m, 1) > img.at(m, m, 0) && img.at(m, m, 1) > img.at(m, m, 2)); // reads green
+}
+
+QTEST_GUILESS_MAIN(TestSimWatercolour)
+#include "test_sim_watercolour.moc"
