@@ -4,6 +4,10 @@ add_library(ugCore STATIC
     Project.h Project.cpp
     ProjectStore.h ProjectStore.cpp
     Palette.h Palette.cpp
+    ColorConfig.h ColorConfig.cpp
+    ToolSettings.h ToolSettings.cpp
+    ToolEngine.h ToolEngine.cpp
+    FrameSimulation.h FrameSimulation.cpp
     ProjectFill.h ProjectFill.cpp
     LayerModel.h LayerModel.cpp
     TimelineModel.h TimelineModel.cpp
@@ -17,9 +21,11 @@ add_library(ug::core ALIAS ugCore)
 set_target_properties(ugCore PROPERTIES AUTOMOC ON)
 ug_expose_headers(ugCore core)
 target_link_libraries(ugCore
-    PUBLIC ug::sim Qt6::Core Qt6::Gui
+    PUBLIC ug::sim ug::input Qt6::Core Qt6::Gui
     PRIVATE Qt6::Concurrent PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::OCIO PkgConfig::OIIO)
 ug_compile_options(ugCore)
 ug_strict_qt(ugCore)
 qt_add_resources(ugCore ugcore_pigments PREFIX /underglass BASE ${CMAKE_SOURCE_DIR}/resources
     FILES ${CMAKE_SOURCE_DIR}/resources/pigments/curtis.json)
+qt_add_resources(ugCore ugcore_ocio PREFIX /underglass BASE ${CMAKE_SOURCE_DIR}/resources
+    FILES ${CMAKE_SOURCE_DIR}/resources/ocio/config.ocio)

@@ -4,6 +4,7 @@
 #include <QUndoStack>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ug::core {
@@ -36,6 +37,13 @@ std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int sc
     check(settings.geometry.isValid(), "canvas size", settings.geometry.width);
     check(settings.geometry.width <= 16384 && settings.geometry.height <= 16384, "canvas size (cells, at most 16384)",
           std::max(settings.geometry.width, settings.geometry.height));
+    {
+        const double ax = settings.geometry.widthMm / settings.geometry.width;
+        const double ay = settings.geometry.heightMm / settings.geometry.height;
+        if (std::abs(ax - ay) > 1e-6 * std::max(ax, ay))
+            throw std::invalid_argument("canvas cells must be square: " + std::to_string(ax) + " x " +
+                                        std::to_string(ay) + " mm per cell (match the mm size to the cell size)");
+    }
     check(settings.fps > 0.0 && settings.fps <= 1000.0, "frame rate", settings.fps);
     check(scenes >= 1 && scenes <= 10000, "scene count", scenes);
     check(shotsPerScene >= 1 && shotsPerScene <= 10000, "shot count", shotsPerScene);
