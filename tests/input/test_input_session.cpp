@@ -1,1 +1,369 @@
-int main(){return 0;}
+// Sessions: what is recorded replays bit for bit through the same sink live input reached;
+// the format round-trips every double exactly; broken files in tests/data/bad/sessions are
+// refused with FILE:LINE: problem, each exactly as its .expected file says; real-time replay
+// follows an injected clock.
+#include <input/ContactJson.h>
+#include <input/InputRouter.h>
+#include <input/InputSource.h>
+#include <input/SessionClock.h>
+#include <input/SessionPlayer.h>
+#include <input/SessionReader.h>
+#include <input/SessionSink.h>
+#include <input/SessionWriter.h>
+#include <tablet/TabletSource.h>
+#include <touch/TouchSource.h>
+
+#include <QBuffer>
+#include <QDir>
+#include <QPointingDevice>
+#include <QTabletEvent>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <limits>
+
+using namespace ug::input;
+
+namespace {
+class FakeClock final : public SessionClock
+{
+public:
+    qint64 nowUs() const override { return m_now; }
+    void set(qint64 us) { m_now = us; }
+    void advance(qint64 us) { m_now += us; }
+
+private:
+    qint64 m_now = 0;
+};
+
+class RecordingSink final : public SessionSink
+{
+public:
+    void onContact(const Contact& c) override { contacts.append(c); }
+    void onCommand(const SessionCommand& c) override { commands.append(c); }
+    QList<Contact> contacts;
+    QList<SessionCommand> commands;
+};
+
+SessionHeader header()
+{
+    SessionHeader h;
+    h.canvasWidthMm = 400.0;
+    h.canvasHeightMm = 300.0;
+    h.canvasWidthCells = 800;
+    h.canvasHeightCells = 600;
+    h.application = QStringLiteral("Underglass test");
+    h.settings = QJsonObject{{QStringLiteral("tool"), QStringLiteral("finger")}};
+    return h;
+}
+
+Contact tricky(quint32 id, ContactPhase phase, qint64 t)
+{
+    Contact c;
+    c.id = id;
+    c.source = 3;
+    c.phase = phase;
+    c.timeUs = t;
+    c.positionMm = QPointF(1.0 / 3.0 + id, std::nextafter(200.0, 300.0));
+    c.velocityMmPerS = QPointF(-1e-300, 12345.678901234567);
+    c.angularVelocity = std::numbers::pi;
+    c.pressure = 0.1 + 0.2;
+    c.tiltXDeg = -89.99999999999999;
+    c.tiltYDeg = 1e-17;
+    c.rotationDeg = 359.99999999999994;
+    c.tool = ToolHint::Tissue;
+    c.capabilities = Contact::HasPressure | Contact::HasFootprint | Contact::HasAngularVelocity;
+    c.footprint = Footprint::ellipse(c.positionMm, 7.3, 3.1, 17.0, 0.37);
+    return c;
+}
+} // namespace
+
+class TestInputSession : public QObject
+{
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_dir;
+
+private Q_SLOTS:
+    void roundTripIsExact()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("trip.ugsession"));
+        SessionWriter writer;
+        QVERIFY2(writer.open(path, header()), qPrintable(writer.errorString()));
+        QList<Contact> written;
+        written << tricky(1, ContactPhase::Down, 0) << tricky(1, ContactPhase::Move, 16667)
+                << tricky(2, ContactPhase::Down, 16667) << tricky(1, ContactPhase::Up, (qint64(1) << 52) + 1)
+                << tricky(2, ContactPhase::Up, (qint64(1) << 52) + 1);
+        SessionCommand cmd;
+        cmd.timeUs = 16667;
+        cmd.type = QStringLiteral("pigment.select");
+        cmd.args = QJsonObject{{QStringLiteral("pigment"), QStringLiteral("quinacridone rose")},
+                               {QStringLiteral("load"), 0.7}};
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(writer.writeContact(written[i]));
+        QVERIFY(writer.writeCommand(cmd));
+        QVERIFY(writer.writeContact(written[3]));
+        QVERIFY(writer.writeContact(written[4]));
+        QCOMPARE(writer.eventCount(), qint64(6));
+        writer.close();
+
+        SessionHeader h;
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY2(SessionReader::readAll(path, &h, &events, &error), qPrintable(error));
+        QCOMPARE(h.canvasWidthMm, 400.0);
+        QCOMPARE(h.canvasHeightCells, 600);
+        QCOMPARE(h.settings, header().settings);
+        QCOMPARE(events.size(), 6);
+        QCOMPARE(events[3].kind, SessionEvent::Kind::Command);
+        QCOMPARE(events[3].command, cmd);
+        int k = 0;
+        for (const SessionEvent& e : events) {
+            if (e.kind != SessionEvent::Kind::Contact)
+                continue;
+            QVERIFY2(e.contact.isIdenticalTo(written[k]), qPrintable(QString::number(k)));
+            ++k;
+        }
+    }
+
+    void writerRefusesWhatReaderWould()
+    {
+        QBuffer buffer;
+        QVERIFY(buffer.open(QIODevice::WriteOnly));
+        SessionWriter writer;
+        QVERIFY(writer.open(&buffer, header()));
+        Contact c = tricky(1, ContactPhase::Down, 100);
+        c.pressure = std::numeric_limits<double>::quiet_NaN();
+        QVERIFY(!writer.writeContact(c));
+        QVERIFY(writer.errorString().contains(QStringLiteral("not finite")));
+        QVERIFY(writer.writeContact(tricky(1, ContactPhase::Down, 100)));
+        QVERIFY(!writer.writeContact(tricky(1, ContactPhase::Move, 99)));
+        QCOMPARE(writer.errorString(), QStringLiteral("timestamp 99 us is earlier than the previous event (100 us)"));
+        SessionHeader bad = header();
+        bad.canvasWidthCells = 0;
+        SessionWriter second;
+        QVERIFY(!second.open(&buffer, bad));
+    }
+
+    void malformedSessionsAreRefused_data()
+    {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("expected");
+        const QDir dir(QStringLiteral(UG_TEST_DATA "/bad/sessions"));
+        const QStringList files = dir.entryList({QStringLiteral("*.ugsession")}, QDir::Files, QDir::Name);
+        QVERIFY(files.size() >= 12);
+        for (const QString& f : files) {
+            QFile expected(dir.filePath(QFileInfo(f).completeBaseName() + QStringLiteral(".expected")));
+            QVERIFY2(expected.open(QIODevice::ReadOnly), qPrintable(f + QStringLiteral(" has no .expected")));
+            QTest::newRow(qPrintable(f)) << dir.filePath(f) << QString::fromUtf8(expected.readAll()).trimmed();
+        }
+    }
+
+    void malformedSessionsAreRefused()
+    {
+        QFETCH(QString, file);
+        QFETCH(QString, expected);
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY(!SessionReader::readAll(file, nullptr, &events, &error));
+        // Messages name the file as it was given; the table names it relative to its folder.
+        const QString prefix = QFileInfo(file).absolutePath() + QLatin1Char('/');
+        QVERIFY2(error.startsWith(prefix), qPrintable(error));
+        QCOMPARE(error.mid(prefix.size()), expected);
+    }
+
+    void streamingStopsAtTheBadLine()
+    {
+        SessionReader reader;
+        QVERIFY(reader.open(QStringLiteral(UG_TEST_DATA "/bad/sessions/negative-pressure.ugsession")));
+        SessionEvent e;
+        QVERIFY(reader.next(&e)); // line 2 is fine
+        QCOMPARE(e.contact.phase, ContactPhase::Down);
+        QVERIFY(!reader.next(&e));
+        QVERIFY(reader.hasError());
+        QCOMPARE(reader.lineNumber(), 3);
+        QVERIFY(!reader.next(&e));
+    }
+
+    void realTimeReplayFollowsTheClock()
+    {
+        QList<SessionEvent> events;
+        for (int i = 0; i < 4; ++i) {
+            SessionEvent e;
+            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, 1000000 + i * 10000);
+            events.append(e);
+        }
+        SessionEvent cmd;
+        cmd.kind = SessionEvent::Kind::Command;
+        cmd.command.timeUs = 1015000;
+        cmd.command.type = QStringLiteral("frame.new");
+        events.append(cmd); // out of order on purpose: the player sorts by time
+        FakeClock clock;
+        clock.set(500);
+        RecordingSink sink;
+        SessionPlayer player;
+        player.setAutoPoll(false);
+        player.setClock(&clock);
+        player.setSink(&sink);
+        player.setEvents(events);
+        QSignalSpy finished(&player, &SessionPlayer::finished);
+        player.start(); // the first event is due now
+        QCOMPARE(sink.contacts.size(), 1);
+        clock.advance(9999);
+        QCOMPARE(player.poll(), 0);
+        clock.advance(1);
+        QCOMPARE(player.poll(), 1);
+        clock.advance(5000);
+        QCOMPARE(player.poll(), 1);
+        QCOMPARE(sink.commands.size(), 1);
+        QCOMPARE(player.nextDueUs(), qint64(500 + 20000));
+        clock.advance(100000);
+        QCOMPARE(player.poll(), 2);
+        QVERIFY(player.atEnd());
+        QCOMPARE(finished.size(), 1);
+
+        // Twice the speed: the same events, half the clock time.
+        RecordingSink fast;
+        SessionPlayer twice;
+        twice.setAutoPoll(false);
+        twice.setClock(&clock);
+        twice.setSink(&fast);
+        twice.setSpeed(2.0);
+        twice.setEvents(events);
+        twice.start();
+        clock.advance(15000);
+        QCOMPARE(twice.poll(), 4);
+        QCOMPARE(fast.contacts.size() + fast.commands.size(), 5); // 0, 5, 7.5, 10, 15 ms at 2x
+    }
+
+    void autoPollPlaysInRealTime()
+    {
+        QList<SessionEvent> events;
+        for (int i = 0; i < 3; ++i) {
+            SessionEvent e;
+            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 20000);
+            events.append(e);
+        }
+        RecordingSink sink;
+        SessionPlayer player;
+        player.setSink(&sink);
+        player.setEvents(events);
+        QSignalSpy finished(&player, &SessionPlayer::finished);
+        QElapsedTimer t;
+        t.start();
+        player.start();
+        QVERIFY(finished.wait(2000));
+        QCOMPARE(sink.contacts.size(), 3);
+        QVERIFY(t.elapsed() >= 39);
+    }
+
+    void replayIsBitIdenticalToLive()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("live.ugsession"));
+        FakeClock clock;
+        clock.set(1000);
+        RecordingSink live;
+        SessionWriter writer;
+        QVERIFY(writer.open(path, header()));
+        InputRouter router;
+        router.setClock(&clock);
+        router.setSink(&live);
+        router.setRecorder(&writer);
+        QSignalSpy failures(&router, &InputRouter::recordingFailed);
+
+        // A rotated, scaled view makes every coordinate use its whole mantissa.
+        QTransform view;
+        view.rotate(17.0);
+        view.scale(0.2647, 0.2647);
+        TouchSource touch;
+        touch.setViewTransform(view);
+        touch.setFootprintCellMm(0.33);
+        TabletSource tablet;
+        tablet.setViewTransform(view);
+        router.addSource(&touch);
+        router.addSource(&tablet);
+
+        router.dispatchCommand(QStringLiteral("tool.select"), QJsonObject{{QStringLiteral("tool"), QStringLiteral("finger")}});
+        for (int f = 0; f < 20; ++f) {
+            clock.advance(8333);
+            for (int finger = 0; finger < 3; ++finger) {
+                TouchSource::Point p;
+                p.deviceId = 1 + finger / 2;
+                p.pointId = finger;
+                p.phase = f == 0 ? ContactPhase::Down : (f == 19 ? ContactPhase::Up : ContactPhase::Move);
+                p.position = QPointF(100.0 + 13.7 * finger + 3.1 * f, 200.0 + std::sin(f * 0.7) * 40.0);
+                p.ellipseDiameters = QSizeF(30.0 + f, 22.0);
+                p.ellipseRotationDeg = 11.0 * f;
+                touch.handlePoint(p, clock.nowUs());
+            }
+            if (f == 10)
+                router.dispatchCommand(QStringLiteral("undo"));
+        }
+        const QPointingDevice pen(QStringLiteral("pen"), 9, QInputDevice::DeviceType::Stylus,
+                                  QPointingDevice::PointerType::Pen,
+                                  QInputDevice::Capability::Position | QInputDevice::Capability::Pressure
+                                      | QInputDevice::Capability::XTilt | QInputDevice::Capability::YTilt,
+                                  1, 1);
+        for (int i = 0; i < 5; ++i) {
+            clock.advance(5000);
+            const QEvent::Type type = i == 0 ? QEvent::TabletPress : (i == 4 ? QEvent::TabletRelease : QEvent::TabletMove);
+            QTabletEvent e(type, &pen, QPointF(300 + i * 0.77, 310), QPointF(), 0.1 * i + 0.05, float(i * 3.3),
+                           -7.1f, 0.0f, 0.0, 0.0f, Qt::NoModifier, Qt::LeftButton, Qt::LeftButton);
+            e.setTimestamp(ulong(clock.nowUs() / 1000));
+            QVERIFY(tablet.handleEvent(&e));
+        }
+        // A contact with signed zeros: the router canonicalises them, live and recorded alike.
+        Contact zeros = tricky(77, ContactPhase::Down, 0);
+        zeros.velocityMmPerS = QPointF(-0.0, -0.0);
+        zeros.angularVelocity = -0.0;
+        router.dispatchContact(zeros);
+        QVERIFY(!std::signbit(live.contacts.last().velocityMmPerS.x()));
+        writer.close();
+        QCOMPARE(failures.size(), 0);
+        QCOMPARE(live.contacts.size(), 3 * 20 + 5 + 1);
+        QCOMPARE(live.commands.size(), 2);
+
+        SessionHeader h;
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY2(SessionReader::readAll(path, &h, &events, &error), qPrintable(error));
+        RecordingSink replayed;
+        SessionPlayer player;
+        player.setSink(&replayed);
+        player.setEvents(events);
+        QCOMPARE(player.playAll(), live.contacts.size() + live.commands.size());
+        QCOMPARE(replayed.contacts.size(), live.contacts.size());
+        for (qsizetype i = 0; i < live.contacts.size(); ++i)
+            QVERIFY2(replayed.contacts[i].isIdenticalTo(live.contacts[i]), qPrintable(QString::number(i)));
+        QCOMPARE(replayed.commands, live.commands);
+        // Sources are numbered; ids are per source.
+        QCOMPARE(live.contacts.first().source, quint32(1));
+        QCOMPARE(live.contacts.at(60).source, quint32(2));
+        // The same sink, a second time from the file: the same again (no hidden state).
+        RecordingSink again;
+        SessionPlayer second;
+        second.setSink(&again);
+        second.setEvents(events);
+        second.playAll();
+        for (qsizetype i = 0; i < live.contacts.size(); ++i)
+            QVERIFY(again.contacts[i].isIdenticalTo(replayed.contacts[i]));
+    }
+
+    void contactJsonIsTheCliFormat()
+    {
+        const Contact c = tricky(5, ContactPhase::Down, 42);
+        const QJsonObject o = ContactJson::toJson(c);
+        QCOMPARE(o.value(QStringLiteral("event")).toString(), QStringLiteral("contact"));
+        QCOMPARE(o.value(QStringLiteral("phase")).toString(), QStringLiteral("down"));
+        QCOMPARE(o.value(QStringLiteral("tool")).toString(), QStringLiteral("tissue"));
+        Contact back;
+        QString problem;
+        QVERIFY(ContactJson::fromJson(o, &back, &problem));
+        QVERIFY(back.isIdenticalTo(c));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestInputSession)
+#include "test_input_session.moc"
