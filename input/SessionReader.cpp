@@ -2,6 +2,7 @@
 
 #include "ContactJson.h"
 
+#include <QBuffer>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -17,6 +18,7 @@ constexpr qint64 kMaxLineBytes = 4 * 1024 * 1024;
 struct SessionReader::Private
 {
     QFile file;
+    QIODevice* dev = nullptr; // &file, or a device the caller owns
     QString name;
     SessionHeader header;
     int line = 0;
@@ -50,8 +52,27 @@ bool SessionReader::open(const QString& path)
         d->error = tr("%1: cannot read: %2").arg(path, d->file.errorString());
         return false;
     }
+    d->dev = &d->file;
+    return readHeader();
+}
+
+bool SessionReader::open(QIODevice* device, const QString& name)
+{
+    d = std::make_unique<Private>();
+    d->name = name;
+    d->dev = device;
+    if (!device->isOpen() && !device->open(QIODevice::ReadOnly)) {
+        d->failed = true;
+        d->error = tr("%1: cannot read: %2").arg(name, device->errorString());
+        return false;
+    }
+    return readHeader();
+}
+
+bool SessionReader::readHeader()
+{
     ++d->line;
-    const QByteArray line = d->file.readLine(kMaxLineBytes);
+    const QByteArray line = d->dev->readLine(kMaxLineBytes);
     if (line.isEmpty())
         return fail(tr("empty file (no session header)"));
     QJsonParseError error;
@@ -71,14 +92,14 @@ const SessionHeader& SessionReader::header() const
 
 bool SessionReader::next(SessionEvent* event)
 {
-    if (d->failed || !d->file.isOpen())
+    if (d->failed || !d->dev || !d->dev->isOpen())
         return false;
-    if (d->file.atEnd())
+    if (d->dev->atEnd())
         return false;
     ++d->line;
-    const QByteArray line = d->file.readLine(kMaxLineBytes);
+    const QByteArray line = d->dev->readLine(kMaxLineBytes);
     const bool endsLine = line.endsWith('\n');
-    if (!endsLine && !d->file.atEnd())
+    if (!endsLine && !d->dev->atEnd())
         return fail(tr("line longer than %1 bytes").arg(kMaxLineBytes));
     if (line.trimmed().isEmpty())
         return fail(tr("empty line"));
@@ -169,6 +190,31 @@ bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<Se
 {
     SessionReader reader;
     if (!reader.open(path)) {
+        *error = reader.errorString();
+        return false;
+    }
+    QList<SessionEvent> all;
+    SessionEvent e;
+    while (reader.next(&e))
+        all.append(e);
+    if (reader.hasError()) {
+        *error = reader.errorString();
+        return false;
+    }
+    if (header)
+        *header = reader.header();
+    *events = std::move(all);
+    return true;
+}
+
+bool SessionReader::readAll(const QByteArray& data, const QString& name, SessionHeader* header,
+                            QList<SessionEvent>* events, QString* error)
+{
+    QBuffer buffer;
+    buffer.setData(data);
+    buffer.open(QIODevice::ReadOnly);
+    SessionReader reader;
+    if (!reader.open(&buffer, name)) {
         *error = reader.errorString();
         return false;
     }

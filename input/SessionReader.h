@@ -9,6 +9,8 @@
 #include <QList>
 #include <memory>
 
+class QIODevice;
+
 namespace ug::input {
 
 class SessionReader
@@ -23,6 +25,9 @@ public:
 
     // Opens the file and reads the header. False with errorString() on any problem.
     bool open(const QString& path);
+    // Reads from a device the caller owns (a buffer holding a frame's recorded input);
+    // `name` stands for the file in messages.
+    bool open(QIODevice* device, const QString& name);
     const SessionHeader& header() const;
 
     // The next event; false at the end of the file (hasError() false) or on a problem.
@@ -32,9 +37,12 @@ public:
     int lineNumber() const;
 
     static bool readAll(const QString& path, SessionHeader* header, QList<SessionEvent>* events, QString* error);
+    static bool readAll(const QByteArray& data, const QString& name, SessionHeader* header, QList<SessionEvent>* events,
+                        QString* error);
 
 private:
     bool fail(const QString& problem);
+    bool readHeader();
 
     struct Private;
     std::unique_ptr<Private> d;

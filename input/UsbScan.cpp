@@ -2,6 +2,8 @@
 
 #include "UsbDeviceClassifier.h"
 
+#include <QFileInfo>
+
 #include <libusb.h>
 
 namespace ug::input {
@@ -71,6 +73,20 @@ UsbScan UsbScan::scanLibusb()
     }
     libusb_free_device_list(list, 1);
     libusb_exit(ctx);
+#ifdef Q_OS_LINUX
+    // libusb reports an empty bus when it cannot see one at all (containers, sandboxes) or may
+    // not read it: say so, rather than "nothing connected".
+    if (scan.devices.isEmpty()) {
+        const QFileInfo bus(QStringLiteral("/dev/bus/usb"));
+        if (!bus.exists()) {
+            scan.status = Status::Unavailable;
+            scan.problem = tr("there is no USB bus here: /dev/bus/usb does not exist");
+        } else if (!bus.isReadable() || !bus.isExecutable()) {
+            scan.status = Status::NoPermission;
+            scan.problem = tr("/dev/bus/usb may not be read by this user");
+        }
+    }
+#endif
     return scan;
 }
 
