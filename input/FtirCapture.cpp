@@ -2,6 +2,7 @@
 
 #include <QFileInfo>
 
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/videoio.hpp>
 
 #include <cmath>
@@ -45,7 +46,11 @@ bool FtirCapture::openFile(const QString& path)
     }
     m_capture = std::make_unique<cv::VideoCapture>();
     const std::string name = QFile::encodeName(path).toStdString();
-    if (!m_capture->open(name, cv::CAP_FFMPEG) && !m_capture->open(name, cv::CAP_ANY)) {
+    // FFmpeg only: the other backends' guesses at a non-video only add noise to the log.
+    const cv::utils::logging::LogLevel level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+    const bool opened = m_capture->open(name, cv::CAP_FFMPEG);
+    cv::utils::logging::setLogLevel(level);
+    if (!opened) {
         m_error = tr("%1: not a video OpenCV can read").arg(path);
         m_capture.reset();
         return false;

@@ -60,10 +60,14 @@ struct FtirTracker::Private
     cv::Mat background; // CV_32F
     int learned = 0;
     cv::Mat gray, filtered, diff, prevDiff, fg, labels, stats, centroids;
-    cv::Ptr<cv::DISOpticalFlow> flow;
-    cv::Mat flowField; // CV_32FC2 over flowRoi
-    cv::Rect flowRoi;
-    bool flowValid = false;
+    cv::Ptr<cv::DISOpticalFlow> flow[3]; // by finest pyramid scale
+    struct FlowPatch
+    {
+        int component = -1;
+        cv::Rect roi;
+        cv::Mat field; // CV_32FC2 over roi
+    };
+    std::vector<FlowPatch> flowPatches; // one per blob (component) of this frame
     qint64 lastUs = -1;
     qint64 prevFrameUs = -1;
 
@@ -217,52 +221,57 @@ void FtirTracker::Private::splitMerged(const Blob& whole, const QList<int>& owne
     }
 }
 
+// Dense flow (DIS) around each blob only: a few small patches cost far less than the frame.
 void FtirTracker::Private::computeFlow(const QList<Blob>& blobs)
 {
-    flowValid = false;
+    flowPatches.clear();
     if (!settings.opticalFlow || blobs.isEmpty() || prevDiff.empty() || prevDiff.size() != diff.size())
         return;
-    cv::Rect roi = blobs.first().roi;
-    for (const Blob& b : blobs)
-        roi |= b.roi;
-    const int pad = 16;
-    roi = cv::Rect(roi.x - pad, roi.y - pad, roi.width + 2 * pad, roi.height + 2 * pad);
-    // DIS needs some room for its pyramid.
-    if (roi.width < 64) {
-        roi.x -= (64 - roi.width) / 2;
-        roi.width = 64;
+    for (const Blob& b : blobs) {
+        const int pad = 12;
+        cv::Rect roi(b.roi.x - pad, b.roi.y - pad, b.roi.width + 2 * pad, b.roi.height + 2 * pad);
+        // Whole multiples of 16 (DIS's patch grid), at least 48, kept inside the frame.
+        const int w = std::min(diff.cols, std::max(48, (roi.width + 15) / 16 * 16));
+        const int h = std::min(diff.rows, std::max(48, (roi.height + 15) / 16 * 16));
+        roi.x = std::clamp(roi.x - (w - roi.width) / 2, 0, diff.cols - w);
+        roi.y = std::clamp(roi.y - (h - roi.height) / 2, 0, diff.rows - h);
+        roi.width = w;
+        roi.height = h;
+        if (roi.width < 32 || roi.height < 32)
+            continue;
+        FlowPatch patch;
+        patch.component = b.component;
+        patch.roi = roi;
+        // DIS wants continuous images, and a fresh output: it would take an output of the
+        // same size as an initial guess (and OpenCV 4.6 crashes on that path).
+        // The finest pyramid level DIS works at: full resolution for finger-sized blobs, coarser
+        // for big ones (a tissue has texture to spare; full resolution would cost frames).
+        const double diameter = 2.0 * std::sqrt(b.areaPx / std::numbers::pi);
+        const int scale = diameter < 24.0 ? 0 : (diameter < 64.0 ? 1 : 2);
+        if (!flow[scale]) {
+            flow[scale] = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_FAST);
+            flow[scale]->setUseSpatialPropagation(true);
+            flow[scale]->setFinestScale(scale);
+        }
+        flow[scale]->calc(prevDiff(roi).clone(), diff(roi).clone(), patch.field);
+        flowPatches.push_back(std::move(patch));
     }
-    if (roi.height < 64) {
-        roi.y -= (64 - roi.height) / 2;
-        roi.height = 64;
-    }
-    // Whole multiples of 16 (DIS's patch grid), kept inside the frame.
-    roi.width = std::min(diff.cols, (roi.width + 15) / 16 * 16);
-    roi.height = std::min(diff.rows, (roi.height + 15) / 16 * 16);
-    roi.x = std::clamp(roi.x, 0, diff.cols - roi.width);
-    roi.y = std::clamp(roi.y, 0, diff.rows - roi.height);
-    if (roi.width < 32 || roi.height < 32)
-        return;
-    if (!flow) {
-        flow = cv::DISOpticalFlow::create(cv::DISOpticalFlow::PRESET_FAST);
-        flow->setUseSpatialPropagation(true);
-        flow->setFinestScale(0); // full resolution: fingers are only ~15 px across
-    }
-    flowRoi = roi;
-    // DIS wants continuous images: copy the region out.
-    // A fresh output: DIS would take an output of the same size as an initial guess.
-    cv::Mat field;
-    flow->calc(prevDiff(roi).clone(), diff(roi).clone(), field);
-    flowField = field;
-    flowValid = true;
 }
 
 // The rigid motion (translation and rotation) that best explains the flow inside the blob,
 // fitted in canvas millimetres so the homography's scale and mirroring are accounted for.
 bool FtirTracker::Private::flowMotion(const Blob& b, double dtS, QPointF* velMm, double* omega) const
 {
-    if (!flowValid || !(dtS > 0.0))
+    if (!(dtS > 0.0))
         return false;
+    const FlowPatch* patch = nullptr;
+    for (const FlowPatch& p : flowPatches)
+        if (p.component == b.component)
+            patch = &p;
+    if (!patch)
+        return false;
+    const cv::Rect& flowRoi = patch->roi;
+    const cv::Mat& flowField = patch->field;
     const cv::Rect r = b.roi & flowRoi;
     if (r.empty())
         return false;

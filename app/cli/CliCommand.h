@@ -24,5 +24,6 @@ int usageError(const QString& command, const QString& message);
 int runNew(const QStringList& arguments);
 int runInfo(const QStringList& arguments);
 int runValidate(const QStringList& arguments);
+int runTrack(const QStringList& arguments);
 
 } // namespace ug::cli

@@ -1,1 +1,2 @@
 # benchmarks
+ug_add_benchmark(NAME bench_input SOURCES bench_input.cpp LIBS ug::input)
