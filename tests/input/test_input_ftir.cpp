@@ -30,8 +30,8 @@ namespace {
 // Stated bounds (canvas 400 x 300 mm seen by a 320 x 240 camera: about 1.25 mm per pixel).
 constexpr double kMaxPositionErrorMm = 1.5;       // a separate blob
 constexpr double kMaxMergedPositionErrorMm = 6.0; // while two contacts share one blob, or one splits off
-constexpr double kVelocityRelError = 0.2;         // |v - v_true| <= 20 % of |v_true| + 10 mm/s
-constexpr double kVelocityAbsErrorMmPerS = 10.0;
+constexpr double kVelocityRelError = 0.1;         // |v - v_true| <= 10 % of |v_true| + 5 mm/s
+constexpr double kVelocityAbsErrorMmPerS = 5.0;   // (fingers move at 40..80 mm/s here)
 
 QPointF mapVelocity(const FtirCalibration& cal, QPointF p, QPointF vPx)
 {
@@ -103,7 +103,7 @@ private Q_SLOTS:
         QMap<QString, quint32> idOf;   // truth key (name#segment) -> contact id
         QMap<quint32, int> upFrame;    // contact id -> frame of its Up
         QMap<quint32, QString> toolVotes;
-        double maxPos = 0, maxMergedPos = 0, maxVelExcess = -1e9, sumVelErr = 0;
+        double maxPos = 0, maxMergedPos = 0, maxVelExcess = 0, sumVelErr = 0;
         int velSamples = 0, posSamples = 0;
         double tissueOmega = 0, fingerOmega = 0;
         int tissueSamples = 0, fingerSamples = 0;
@@ -171,16 +171,14 @@ private Q_SLOTS:
                     maxPos = std::max(maxPos, err);
                     ++posSamples;
                 }
-                if (!qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
                 QVERIFY2(err <= (merged ? kMaxMergedPositionErrorMm : kMaxPositionErrorMm),
                          qPrintable(QStringLiteral("frame %1: %2 is %3 mm off").arg(f).arg(key).arg(err)));
                 if (!merged && o.value(QStringLiteral("steadyFrames")).toInt() >= 4) {
                     const double verr = len(c.velocityMmPerS - vMm);
                     const double allowed = kVelocityRelError * len(vMm) + kVelocityAbsErrorMmPerS;
-                    maxVelExcess = std::max(maxVelExcess, verr - allowed);
+                    maxVelExcess = std::max(maxVelExcess, verr);
                     sumVelErr += verr;
                     ++velSamples;
-                    if (!qEnvironmentVariableIsSet("UG_FTIR_DEBUG"))
                     QVERIFY2(verr <= allowed, qPrintable(QStringLiteral("frame %1: %2 velocity (%3, %4) vs (%5, %6)")
                                                              .arg(f).arg(key).arg(c.velocityMmPerS.x())
                                                              .arg(c.velocityMmPerS.y()).arg(vMm.x()).arg(vMm.y())));
@@ -232,9 +230,10 @@ private Q_SLOTS:
         // The tissue turns at 1.8 rad/s (+x toward +y); the flow must see it, fingers must not spin.
         const double omega = tissueOmega / tissueSamples;
         const double fingerSpin = fingerOmega / fingerSamples;
-        qInfo("FTIR: max position error %.3f mm (%d samples), while merged %.3f mm; mean velocity error %.2f mm/s "
-              "(%d samples); tissue omega %.3f rad/s (truth 1.8); finger |omega| %.3f rad/s; footprint offset %.2f mm",
-              maxPos, posSamples, maxMergedPos, sumVelErr / velSamples, velSamples, omega, fingerSpin,
+        qInfo("FTIR: max position error %.3f mm (%d samples), while merged %.3f mm; velocity error mean %.2f max %.2f "
+              "mm/s (%d samples); tissue omega %.3f rad/s (truth 1.8); finger |omega| %.3f rad/s; footprint offset "
+              "%.2f mm",
+              maxPos, posSamples, maxMergedPos, sumVelErr / velSamples, maxVelExcess, velSamples, omega, fingerSpin,
               footprintOffset);
         QVERIFY2(omega > 1.8 * 0.7 && omega < 1.8 * 1.3, qPrintable(QString::number(omega)));
         QVERIFY2(fingerSpin < 0.3, qPrintable(QString::number(fingerSpin)));
