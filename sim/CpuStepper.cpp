@@ -618,6 +618,9 @@ ToolResult CpuStepper::push(const ToolOp& op)
     std::vector<int> outs;
     for (const Moved& m : moved)
         outs.push_back(m.channel);
+    // Impasto: the drying clock travels with the paint (as wetness * volume).
+    if (impasto)
+        outs.push_back(chWet);
     const float depMob = float(sp.depositMobility);
     const float volMob = float(sp.volumeMobility);
     const bool dry = sp.dryMedium;
@@ -625,7 +628,8 @@ ToolResult CpuStepper::push(const ToolOp& op)
         for (int y = -1; y < kTileSize + 1; ++y)
             for (int x = -1; x < kTileSize + 1; ++x) {
                 const float w = wet.at(x, y);
-                mob.row(y)[x] = kind == 1 ? depMob * (dry ? 1.0f : w) : volMob * std::clamp(2.0f * w, 0.0f, 1.0f);
+                // Wet paint volume is wet by definition (dried paint lives in DryVolume).
+                mob.row(y)[x] = kind == 1 ? depMob * (dry ? 1.0f : w) : volMob;
             }
     };
 
@@ -659,6 +663,17 @@ ToolResult CpuStepper::push(const ToolOp& op)
                 gather(qw, g, moved[j].channel, tile);
                 const Window* mob = moved[j].mobility == 1 ? &mobD : moved[j].mobility == 2 ? &mobV : nullptr;
                 transportByFractions(f, qw, mob, o[j]);
+            }
+            if (impasto) {
+                // moved[0] is the volume: o[0] holds its new value.
+                gather(qw, g, chPV, tile);
+                for (int y = -1; y < kTileSize + 1; ++y)
+                    for (int x = -1; x < kTileSize + 1; ++x)
+                        qw.row(y)[x] *= wet.at(x, y);
+                float* clock = o[moved.size()];
+                transportByFractions(f, qw, &mobV, clock);
+                for (int i = 0; i < kTileCells; ++i)
+                    clock[i] = o[0][i] > 0.0f ? std::clamp(clock[i] / o[0][i], 0.0f, 1.0f) : 0.0f;
             }
         });
     }

@@ -45,7 +45,7 @@ void flattenTile(const FlattenParams& p, const Window& open, const Window& volum
         if (va <= vb)
             return 0.0f;
         const float k = std::clamp(p.strength * 0.5f * (Wt(ax, ay) + Wt(bx, by)), 0.0f, 1.0f);
-        return k * (va - vb) * mobility.at(ax, ay) * 0.125f;
+        return k * (va - vb) * mobility.at(ax, ay) * 0.2f;
     };
     for (int y = 0; y < kT; ++y)
         for (int x = 0; x < kT; ++x) {

@@ -28,7 +28,8 @@ struct PushParams
 void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Window& v);
 
 // Spatula flattening: paint volume flows from higher to lower cells under the footprint,
-// fraction strength * weight / 8 of the difference per face; suspended pigment follows the
+// fraction strength * weight / 5 of the difference per face (at most a fifth of a cell
+// leaves through each of its four faces, so it stays positive); suspended pigment follows the
 // volume. In: volume and pigment windows (halo 1), mobility window (halo 1).
 struct FlattenParams
 {

@@ -1,4 +1,250 @@
+// Kubelka-Munk optics, the Curtis palette, swatch inversion and the compositor.
+#include "SimTestUtil.h"
+
+#include <sim/Compositor.h>
+#include <sim/CurtisPalette.h>
+#include <sim/Fill.h>
+#include <sim/KubelkaMunk.h>
+#include <sim/Paper.h>
+
+#include <QtCore/QElapsedTimer>
+#include <QtCore/QFile>
+#include <QtCore/QJsonArray>
+#include <QtCore/QJsonDocument>
+#include <QtCore/QJsonObject>
 #include <QtTest/QtTest>
-class Tkubelkamunk : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(Tkubelkamunk)
+
+using namespace ug::sim;
+using namespace ug::sim::test;
+
+class TestSimKubelkaMunk : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void reflectanceTransmittance();
+    void limits();
+    void yellowOverBlueIsGreen();
+    void swatchInversion();
+    void curtisJsonMatchesCode();
+    void compositorMatchesReference();
+    void compositorGlassAndAlpha();
+};
+
+// R and T per channel computed by hand (Python, double, direct sinh/cosh form of Curtis
+// section 5) from the float K and S of the table.
+void TestSimKubelkaMunk::reflectanceTransmittance()
+{
+    struct Row
+    {
+        const char* name;
+        double x;
+        double R[3], T[3];
+    };
+    const Row rows[] = {
+        {"Quinacridone Rose", 0.5, {0.021913297756, 0.000784891587, 0.011280337552}, {0.873966006643, 0.478787081766, 0.740887130230}},
+        {"Quinacridone Rose", 2, {0.061268862818, 0.001015518884, 0.022740748471}, {0.584850550204, 0.052549747773, 0.301475031027}},
+        {"Indian Red", 0.5, {0.322715326914, 0.100898178013, 0.050378631819}, {0.476196259734, 0.490069378953, 0.426715338567}},
+        {"Indian Red", 2, {0.435379415742, 0.132879345171, 0.061567585698}, {0.076599193413, 0.059813553268, 0.033442939706}},
+        {"Cadmium Yellow", 0.5, {0.312511588435, 0.209095863214, 0.000980523052}, {0.638909178145, 0.627626845056, 0.177550984777}},
+        {"Cadmium Yellow", 2, {0.570879315957, 0.350105837289, 0.001012438586}, {0.257754704586, 0.185883969853, 0.000993787709}},
+        {"French Ultramarine", 0.5, {0.001673263638, 0.001673263638, 0.041813802062}, {0.648886398989, 0.648886398989, 0.928638281193}},
+        {"French Ultramarine", 2, {0.002799354712, 0.002799354712, 0.136453920664}, {0.177288094486, 0.177288094486, 0.750848374539}},
+    };
+    for (const Row& r : rows) {
+        const Pigment p = curtis(r.name);
+        QVERIFY(!p.name.empty());
+        Rgb K, S;
+        for (int c = 0; c < 3; ++c) {
+            K[std::size_t(c)] = p.K[std::size_t(c)];
+            S[std::size_t(c)] = p.S[std::size_t(c)];
+        }
+        const KmLayer l = KubelkaMunk::layer(K, S, r.x);
+        for (int c = 0; c < 3; ++c) {
+            QVERIFY2(std::abs(l.R[std::size_t(c)] - r.R[c]) <= 1e-6, r.name);
+            QVERIFY2(std::abs(l.T[std::size_t(c)] - r.T[c]) <= 1e-6, r.name);
+        }
+    }
+}
+
+void TestSimKubelkaMunk::limits()
+{
+    double R, T;
+    KubelkaMunk::layer(1.0, 0.0, 2.0, R, T); // pure absorber
+    QCOMPARE(R, 0.0);
+    QVERIFY(std::abs(T - std::exp(-2.0)) < 1e-12);
+    KubelkaMunk::layer(0.0, 1.0, 3.0, R, T); // pure scatterer: R + T = 1
+    QVERIFY(std::abs(R - 0.75) < 1e-12 && std::abs(R + T - 1.0) < 1e-12);
+    KubelkaMunk::layer(0.5, 0.5, 0.0, R, T); // no paint
+    QVERIFY(R == 0.0 && T == 1.0);
+    KubelkaMunk::layer(0.5, 0.7, 1e6, R, T); // infinitely thick: R = 1 / (a + b), finite
+    const double a = 1.0 + 0.5 / 0.7, b = std::sqrt(a * a - 1.0);
+    QVERIFY(std::isfinite(R) && std::abs(R - 1.0 / (a + b)) < 1e-12 && T == 0.0);
+    KubelkaMunk::layer(1e-12, 1.0, 1.0, R, T); // nearly pure scatterer: no cancellation
+    QVERIFY(std::abs(R - 0.5) < 1e-9);
+}
+
+// Hansa yellow glazed over cerulean blue on white reads green, and is not the average of
+// the two colours (which is greyish).
+void TestSimKubelkaMunk::yellowOverBlueIsGreen()
+{
+    auto rgbOf = [](const Pigment& p) {
+        Rgb K, S;
+        for (int c = 0; c < 3; ++c) {
+            K[std::size_t(c)] = p.K[std::size_t(c)];
+            S[std::size_t(c)] = p.S[std::size_t(c)];
+        }
+        return KubelkaMunk::layer(K, S, 1.0);
+    };
+    const KmLayer yellow = rgbOf(curtis("Hansa Yellow")), blue = rgbOf(curtis("Cerulean Blue"));
+    const Rgb white{1.0, 1.0, 1.0};
+    const Rgb glazed = KubelkaMunk::over(KubelkaMunk::glaze(yellow, blue), white);
+    const Rgb y = KubelkaMunk::over(yellow, white), b = KubelkaMunk::over(blue, white);
+    qInfo("yellow %.3f %.3f %.3f  blue %.3f %.3f %.3f  glazed %.3f %.3f %.3f", y[0], y[1], y[2], b[0], b[1], b[2],
+          glazed[0], glazed[1], glazed[2]);
+    QVERIFY(glazed[1] > glazed[0] && glazed[1] > glazed[2]);
+    double diff = 0.0;
+    for (int c = 0; c < 3; ++c)
+        diff += std::abs(glazed[std::size_t(c)] - 0.5 * (y[std::size_t(c)] + b[std::size_t(c)]));
+    QVERIFY(diff > 0.1);
+    // Order matters in a glaze (the bottom layer sees the light the top one lets through).
+    const Rgb reversed = KubelkaMunk::over(KubelkaMunk::glaze(blue, yellow), white);
+    QVERIFY(std::abs(reversed[0] - glazed[0]) + std::abs(reversed[2] - glazed[2]) > 1e-3);
+}
+
+void TestSimKubelkaMunk::swatchInversion()
+{
+    for (const Pigment& p : CurtisPalette::pigments()) {
+        Rgb K, S, Rw, Rb;
+        for (int c = 0; c < 3; ++c) {
+            K[std::size_t(c)] = p.K[std::size_t(c)];
+            S[std::size_t(c)] = p.S[std::size_t(c)];
+        }
+        const KmLayer l = KubelkaMunk::layer(K, S, 1.0);
+        Rb = l.R;
+        Rw = KubelkaMunk::over(l, Rgb{1.0, 1.0, 1.0});
+        Rgb K2, S2;
+        std::string err;
+        QVERIFY2(KubelkaMunk::invertSwatch(Rw, Rb, K2, S2, &err), err.c_str());
+        for (int c = 0; c < 3; ++c) {
+            QVERIFY2(std::abs(K2[std::size_t(c)] - K[std::size_t(c)]) <= 1e-6 * std::max(1.0, K[std::size_t(c)]),
+                     p.name.c_str());
+            QVERIFY2(std::abs(S2[std::size_t(c)] - S[std::size_t(c)]) <= 1e-6 * std::max(1.0, S[std::size_t(c)]),
+                     p.name.c_str());
+        }
+    }
+    // A user pigment from a swatch at thickness 2 has K, S per unit thickness.
+    const Pigment base = curtis("Indian Red");
+    Rgb K{base.K[0], base.K[1], base.K[2]}, S{base.S[0], base.S[1], base.S[2]};
+    const KmLayer l2 = KubelkaMunk::layer(K, S, 2.0);
+    const Pigment user = KubelkaMunk::pigmentFromSwatch("mine", KubelkaMunk::over(l2, {1, 1, 1}), l2.R, 2.0);
+    for (int c = 0; c < 3; ++c)
+        QVERIFY(std::abs(user.K[std::size_t(c)] - base.K[std::size_t(c)]) < 1e-5);
+    // Impossible swatches are rejected with a message.
+    Rgb K3, S3;
+    std::string err;
+    QVERIFY(!KubelkaMunk::invertSwatch({0.5, 0.5, 0.5}, {0.6, 0.1, 0.1}, K3, S3, &err));
+    QVERIFY(err.find("red") != std::string::npos);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             KubelkaMunk::pigmentFromSwatch("bad", {1.2, 0.5, 0.5}, {0.1, 0.1, 0.1}));
+}
+
+void TestSimKubelkaMunk::curtisJsonMatchesCode()
+{
+    QFile f(QStringLiteral(UG_SOURCE_DIR "/resources/pigments/curtis.json"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QJsonArray arr = QJsonDocument::fromJson(f.readAll()).array();
+    const auto& table = CurtisPalette::pigments();
+    QCOMPARE(arr.size(), qsizetype(table.size()));
+    for (int i = 0; i < arr.size(); ++i) {
+        const QJsonObject o = arr[i].toObject();
+        const Pigment& p = table[std::size_t(i)];
+        QCOMPARE(o.value(QStringLiteral("name")).toString().toStdString(), p.name);
+        for (int c = 0; c < 3; ++c) {
+            QCOMPARE(float(o.value(QStringLiteral("K")).toArray()[c].toDouble()), p.K[std::size_t(c)]);
+            QCOMPARE(float(o.value(QStringLiteral("S")).toArray()[c].toDouble()), p.S[std::size_t(c)]);
+        }
+        QCOMPARE(float(o.value(QStringLiteral("density")).toDouble()), p.density);
+        QCOMPARE(float(o.value(QStringLiteral("staining")).toDouble()), p.staining);
+        QCOMPARE(float(o.value(QStringLiteral("granulation")).toDouble()), p.granulation);
+    }
+}
+
+// The float compositor agrees with the double reference per cell; 1024^2 composites in
+// tens of milliseconds.
+void TestSimKubelkaMunk::compositorMatchesReference()
+{
+    const CanvasGeometry g{96, 80, 48.0, 40.0};
+    const Paper paper(Substrate::ColdPress, 3, g);
+    const std::vector<Pigment> pig = {curtis("Cadmium Yellow"), curtis("Phthalo Green"), curtis("Indian Red")};
+    CanvasState a(96, 80, 3), b(96, 80, 3);
+    fillDemoPaint(a, g, 1);
+    fillDemoPaint(b, g, 2);
+    const CompositeLayer la{&a, pig, Medium::Watercolour, 1.0f, true}, lb{&b, pig, Medium::Gouache, 1.0f, true};
+    CompositeSettings st;
+    st.impastoLighting = false;
+    const Image img = Compositor(2).composite({la, lb}, paper, st);
+    double worst = 0.0;
+    for (int y = 0; y < 80; y += 3)
+        for (int x = 0; x < 96; x += 3) {
+            // Bottom-up over the paper (a stack is not symmetric: each layer sees the one below).
+            const double white = paper.whiteness() * (0.9 + 0.1 * paper.height(x, y));
+            const Rgb ref = KubelkaMunk::over(Compositor::cellLayer(lb, x, y),
+                                              KubelkaMunk::over(Compositor::cellLayer(la, x, y), {white, white, white}));
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(ref[std::size_t(c)] - img.at(x, y, c)));
+            }
+        }
+    qInfo("compositor vs double reference: worst %.2e", worst);
+    QVERIFY(worst < 1e-5);
+    // Invisible layers do not count; zero opacity neither.
+    CompositeLayer hidden = lb;
+    hidden.visible = false;
+    const Image one = Compositor(2).composite({la, hidden}, paper, st);
+    const Image ref = Compositor(1).composite({la}, paper, st);
+    QVERIFY(one.pixels == ref.pixels);
+
+    const CanvasGeometry big{1024, 1024, 200.0, 200.0};
+    const Paper bigPaper(Substrate::HotPress, 1, big);
+    CanvasState s1(1024, 1024, 3), s2(1024, 1024, 3);
+    fillDemoPaint(s1, big, 5);
+    fillDemoPaint(s2, big, 6);
+    Compositor comp(2);
+    QElapsedTimer t;
+    t.start();
+    const Image bi = comp.composite({{&s1, pig, Medium::Watercolour, 1.0f, true}, {&s2, pig, Medium::Impasto, 0.8f, true}},
+                                    bigPaper);
+    const qint64 ms = t.elapsed();
+    qInfo("1024^2 two-layer composite with impasto lighting: %lld ms", ms);
+    QCOMPARE(bi.width, 1024);
+    QVERIFY(std::all_of(bi.pixels.begin(), bi.pixels.end(), [](float v) { return std::isfinite(v) && v >= 0.0f; }));
+}
+
+void TestSimKubelkaMunk::compositorGlassAndAlpha()
+{
+    const CanvasGeometry g{64, 64, 16.0, 16.0};
+    const Paper glass(Substrate::Glass, 0, g);
+    CanvasState s(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 32; x < 64; ++x)
+            s.grid().set(CanvasState::depositedChannel(0), x, y, 1.0f);
+    const std::vector<Pigment> pig = {curtis("Cerulean Blue")};
+    CompositeSettings st;
+    const Image img = Compositor(1).composite({{&s, pig, Medium::Watercolour, 1.0f, true}}, glass, st);
+    // Bare glass over the light table: the backlight plus nothing reflected.
+    QVERIFY(std::abs(img.at(4, 4, 0) - float(st.backlight)) < 1e-6);
+    // Through paint: backlight * T + front * R.
+    const KmLayer l = Compositor::cellLayer({&s, pig, Medium::Watercolour, 1.0f, true}, 40, 4);
+    for (int c = 0; c < 3; ++c)
+        QVERIFY(std::abs(img.at(40, 4, c) - float(st.backlight * l.T[std::size_t(c)] + st.frontLight * l.R[std::size_t(c)])) <
+                1e-5);
+    st.withAlpha = true;
+    const Image rgba = Compositor(1).composite({{&s, pig, Medium::Watercolour, 1.0f, true}}, glass, st);
+    QCOMPARE(rgba.channels, 4);
+    QCOMPARE(rgba.at(4, 4, 3), 0.0f);
+    QVERIFY(rgba.at(40, 4, 3) > 0.3f);
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             Compositor(1).composite({{&s, {}, Medium::Watercolour, 1.0f, true}}, glass));
+}
+
+QTEST_GUILESS_MAIN(TestSimKubelkaMunk)
 #include "test_sim_kubelkamunk.moc"

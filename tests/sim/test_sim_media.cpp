@@ -1,4 +1,425 @@
+// Impasto, dry media, drying control, tools, paper and the fill helper.
+#include "SimTestUtil.h"
+
+#include <sim/Compositor.h>
+#include <sim/CpuStepper.h>
+#include <sim/Fill.h>
+#include <sim/Paper.h>
+
+#include <QtCore/QElapsedTimer>
 #include <QtTest/QtTest>
-class Tmedia : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(Tmedia)
+
+using namespace ug::sim;
+using namespace ug::sim::test;
+
+class TestSimMedia : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void impastoRidgeMovesAndKeepsVolume();
+    void impastoStaysPutUnlessPushed();
+    void impastoLightingFollowsHeight();
+    void spatulaFlattens();
+    void pastelPrefersGrainPeaks();
+    void pastelSmearsWithoutCreatingPigment();
+    void pencilIsLighterThanPastel();
+    void pausedDryingKeepsWater();
+    void permanentlyWetNeverDries();
+    void dryingSpeedScalesDrying();
+    void toolsRemoveAndAdd();
+    void paperIsDeterministicAndResolutionIndependent();
+    void fillIsDeterministicAndFast();
+};
+
+namespace {
+double centroidX(const CanvasState& s, int ch, double dx)
+{
+    double m0 = 0.0, mx = 0.0;
+    for (int y = 0; y < s.height(); ++y)
+        for (int x = 0; x < s.width(); ++x) {
+            const double v = s.grid().at(ch, x, y);
+            m0 += v;
+            mx += v * (x + 0.5) * dx;
+        }
+    return mx / m0;
+}
+// A ridge of impasto paint along y at x = x0 mm.
+void ridge(CanvasState& s, double dx, double x0, float height)
+{
+    for (int y = 0; y < s.height(); ++y)
+        for (int x = 0; x < s.width(); ++x) {
+            const double d = std::abs((x + 0.5) * dx - x0);
+            if (d < 1.5 && y > 16 && y < s.height() - 16) {
+                const float h = height * float(1.0 - d / 1.5);
+                s.set(Channel::PaintVolume, x, y, h);
+                s.grid().set(CanvasState::suspendedChannel(0), x, y, h);
+                s.set(Channel::Wetness, x, y, 1.0f);
+            }
+        }
+}
+} // namespace
+
+void TestSimMedia::impastoRidgeMovesAndKeepsVolume()
+{
+    const double mm = 32.0, dx = mm / 128;
+    LayerSetup s = setup(128, mm, Medium::Impasto, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    CanvasState s0(128, 128, 1);
+    ridge(s0, dx, 10.0, 1.0f);
+    st.setState(s0);
+    const double v0 = s0.total(Channel::PaintVolume), x0 = centroidX(s0, int(Channel::PaintVolume), dx);
+    // A wide spatula-like finger sweeps across the ridge, 6 mm in 0.3 s.
+    for (int i = 0; i < 18; ++i) {
+        ToolOp p = pushOp(10.0 + i * 20.0 / 60, 16, 20.0, 0.0, 14.0, 1.0 / 60);
+        p.hardness = 0.8;
+        st.apply(p);
+        st.step(1.0 / 60);
+    }
+    const CanvasState out = st.state();
+    const double v1 = out.total(Channel::PaintVolume) + out.total(Channel::DryVolume);
+    const double x1 = centroidX(out, int(Channel::PaintVolume), dx);
+    qInfo("ridge: centroid %.2f -> %.2f mm, volume %.6g -> %.6g", x0, x1, v0, v1);
+    QVERIFY(x1 - x0 > 4.0);
+    QVERIFY(std::abs(v1 - v0) <= 1e-5 * v0);
+}
+
+void TestSimMedia::impastoStaysPutUnlessPushed()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Impasto, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 1);
+    CanvasState s0(64, 64, 1);
+    ridge(s0, 0.25, 8.0, 1.0f);
+    st.setState(s0);
+    for (int i = 0; i < 50; ++i)
+        st.step(0.5);
+    const CanvasState out = st.state();
+    // Only the drying clock ran: volume and pigment did not move.
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            QCOMPARE(out.at(Channel::PaintVolume, x, y), s0.at(Channel::PaintVolume, x, y));
+    QVERIFY(out.at(Channel::Wetness, 32, 32) < 1.0f && out.at(Channel::Wetness, 32, 32) > 0.99f);
+    // Slow drying: an hour at normal speed; dry it now and pushing no longer moves it.
+    st.dryNow();
+    const CanvasState dried = st.state();
+    QCOMPARE(dried.total(Channel::PaintVolume), 0.0);
+    QVERIFY(std::abs(dried.total(Channel::DryVolume) - s0.total(Channel::PaintVolume)) < 1e-6 * s0.total(Channel::PaintVolume));
+    st.apply(pushOp(8.0, 8.0, 30.0, 0.0, 6.0, 0.1));
+    QVERIFY(st.state() == dried);
+}
+
+void TestSimMedia::impastoLightingFollowsHeight()
+{
+    const CanvasGeometry g{64, 64, 16.0, 16.0};
+    const Paper paper(Substrate::HotPress, 1, g);
+    const std::vector<Pigment> pig = {curtis("Cadmium Yellow")};
+    CanvasState flat(64, 64, 1), bumpy(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            flat.set(Channel::PaintVolume, x, y, 0.5f);
+            flat.grid().set(CanvasState::suspendedChannel(0), x, y, 0.5f);
+            const float h = 0.5f + 0.3f * float(std::sin(x * 0.3));
+            bumpy.set(Channel::PaintVolume, x, y, h);
+            bumpy.grid().set(CanvasState::suspendedChannel(0), x, y, 0.5f);
+        }
+    Compositor comp(1);
+    const Image a = comp.composite({{&flat, pig, Medium::Impasto, 1.0f, true}}, paper);
+    const Image b = comp.composite({{&bumpy, pig, Medium::Impasto, 1.0f, true}}, paper);
+    CompositeSettings off;
+    off.impastoLighting = false;
+    const Image c = comp.composite({{&flat, pig, Medium::Impasto, 1.0f, true}}, paper, off);
+    // Flat paint: lighting only adds the same gloss everywhere (paper texture aside).
+    // Slopes facing the light (it comes from -x: rising towards +x) are brighter than
+    // slopes facing away.
+    double lit = 0.0, away = 0.0;
+    for (int x = 2; x < 62; ++x) {
+        const double slope = std::cos(x * 0.3); // sign of dh/dx
+        if (slope > 0.5)
+            lit += b.at(x, 32, 1) - c.at(x, 32, 1);
+        if (slope < -0.5)
+            away += b.at(x, 32, 1) - c.at(x, 32, 1);
+    }
+    qInfo("impasto lighting: flat %.4f (unlit %.4f); lit minus unlit, facing light %.3f, facing away %.3f",
+          a.at(32, 32, 1), c.at(32, 32, 1), lit, away);
+    QVERIFY(std::abs((a.at(32, 32, 1) - c.at(32, 32, 1)) - (a.at(10, 32, 1) - c.at(10, 32, 1))) < 1e-5);
+    QVERIFY(lit > away + 0.5);
+}
+
+void TestSimMedia::spatulaFlattens()
+{
+    const double mm = 32.0, dx = mm / 128;
+    LayerSetup s = setup(128, mm, Medium::Impasto, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    CanvasState s0(128, 128, 1);
+    ridge(s0, dx, 16.0, 1.0f);
+    st.setState(s0);
+    auto peak = [](const CanvasState& o) {
+        float m = 0.0f;
+        for (int x = 0; x < 128; ++x)
+            m = std::max(m, o.at(Channel::PaintVolume, x, 64));
+        return m;
+    };
+    const double v0 = s0.total(Channel::PaintVolume);
+    for (int i = 0; i < 20; ++i) {
+        ToolOp op = pushOp(16, 16, 0.0, 0.0, 8.0, 1.0 / 60);
+        op.kind = ToolKind::Spatula;
+        st.apply(op);
+    }
+    const CanvasState out = st.state();
+    qInfo("spatula: ridge peak %.3f -> %.3f", peak(s0), peak(out));
+    QVERIFY(peak(out) < 0.7f * peak(s0));
+    QVERIFY(std::abs(out.total(Channel::PaintVolume) - v0) <= 1e-5 * v0);
+}
+
+void TestSimMedia::pastelPrefersGrainPeaks()
+{
+    const int n = 96;
+    const double mm = 24.0;
+    LayerSetup s = setup(n, mm, Medium::Pastel, Substrate::ColdPress, {curtis("Cadmium Red")}, 5);
+    CpuStepper st(s, 2);
+    ToolOp op = deposit(mm / 2, mm / 2, 10.0, 0.0, 0, 0.5f);
+    op.hardness = 0.9;
+    op.pressure = 0.5; // light pressure: only the peaks
+    st.apply(op);
+    const CanvasState out = st.state();
+    QCOMPARE(out.total(Channel::Water), 0.0);
+    double peaks = 0.0, valleys = 0.0;
+    int np = 0, nv = 0;
+    for (int y = 24; y < 72; ++y)
+        for (int x = 24; x < 72; ++x) {
+            const float h = s.paper->height(x, y);
+            const double d = out.grid().at(CanvasState::depositedChannel(0), x, y);
+            if (h > 0.65f) {
+                peaks += d;
+                ++np;
+            } else if (h < 0.35f) {
+                valleys += d;
+                ++nv;
+            }
+        }
+    qInfo("pastel: mean deposit on peaks %.4f (%d cells), in valleys %.4f (%d cells)", peaks / np, np, valleys / nv, nv);
+    QVERIFY(np > 20 && nv > 20);
+    QVERIFY(peaks / np > 3.0 * (valleys / nv));
+}
+
+void TestSimMedia::pastelSmearsWithoutCreatingPigment()
+{
+    const double mm = 32.0, dx = mm / 128;
+    LayerSetup s = setup(128, mm, Medium::Pastel, Substrate::ColdPress, {curtis("Cadmium Red"), curtis("Cerulean Blue")});
+    CpuStepper st(s, 2);
+    ToolOp a = deposit(10, 16, 3.0, 0.0, 0, 0.6f);
+    a.pressure = 0.8;
+    st.apply(a);
+    ToolOp b = deposit(14, 16, 3.0, 0.0, 1, 0.6f);
+    b.pressure = 0.8;
+    st.apply(b);
+    const CanvasState s0 = st.state();
+    const double r0 = s0.totalDeposited(0), b0 = s0.totalDeposited(1);
+    const double x0 = centroidX(s0, CanvasState::depositedChannel(0), dx);
+    for (int i = 0; i < 30; ++i)
+        st.apply(pushOp(8 + i * 0.2, 16, 12.0, 0.0, 4.0, 1.0 / 60));
+    const CanvasState out = st.state();
+    const double r1 = out.totalDeposited(0), b1 = out.totalDeposited(1);
+    qInfo("pastel smear: red %.6g -> %.6g, blue %.6g -> %.6g, centroid %.2f -> %.2f", r0, r1, b0, b1, x0,
+          centroidX(out, CanvasState::depositedChannel(0), dx));
+    QVERIFY(std::abs(r1 - r0) <= 1e-5 * r0 && std::abs(b1 - b0) <= 1e-5 * b0);
+    QVERIFY(centroidX(out, CanvasState::depositedChannel(0), dx) > x0 + 1.0);
+    QCOMPARE(st.lastStats().steppedTiles, 0); // dry media never step
+}
+
+void TestSimMedia::pencilIsLighterThanPastel()
+{
+    auto laid = [](Medium m) {
+        LayerSetup s = setup(64, 16.0, m, Substrate::HotPress, {curtis("Burnt Umber")});
+        CpuStepper st(s, 1);
+        ToolOp op = deposit(8, 8, 4.0, 0.0, 0, 1.0f);
+        op.pressure = 0.7;
+        for (int i = 0; i < 10; ++i)
+            st.apply(op);
+        return st.state().totalDeposited(0);
+    };
+    const double pastel = laid(Medium::Pastel), pencil = laid(Medium::Pencil);
+    qInfo("ten passes: pastel %.3f, pencil %.3f", pastel, pencil);
+    QVERIFY(pencil > 0.0 && pencil < 0.6 * pastel);
+}
+
+void TestSimMedia::pausedDryingKeepsWater()
+{
+    LayerSetup s = setup(96, 24.0, Medium::Watercolour, Substrate::ColdPress, {curtis("Hookers Green")});
+    s.drying.paused = true;
+    CpuStepper st(s, 2);
+    st.apply(deposit(12, 12, 6.0, 0.25, 0, 0.4f));
+    const CanvasState s0 = st.state();
+    const double w0 = s0.total(Channel::Water) + s0.total(Channel::Capillary);
+    for (int i = 0; i < 200; ++i)
+        st.step(0.1);
+    const CanvasState out = st.state();
+    const double w1 = out.total(Channel::Water) + out.total(Channel::Capillary);
+    qInfo("paused: water %.9g -> %.9g, evaporated %.3g", w0, w1, st.totals().evaporated);
+    QVERIFY(std::abs(w1 - w0) <= 1e-5 * w0);
+    QCOMPARE(st.totals().evaporated + st.totals().capillaryEvaporated, 0.0);
+    // Resuming dries it.
+    DryingSettings d;
+    d.globalSpeed = 5.0;
+    st.setDrying(d);
+    stepUntilDry(st, 0.1, 3000);
+    QCOMPARE(st.state().total(Channel::Water), 0.0);
+}
+
+void TestSimMedia::permanentlyWetNeverDries()
+{
+    for (Medium m : {Medium::Watercolour, Medium::Impasto}) {
+        LayerSetup s = setup(64, 16.0, m, Substrate::Glass, {curtis("Hookers Green")});
+        s.drying.permanentlyWet = true;
+        s.drying.globalSpeed = 100.0;
+        CpuStepper st(s, 1);
+        st.apply(deposit(8, 8, 4.0, 0.2, 0, 0.5f));
+        const CanvasState s0 = st.state();
+        for (int i = 0; i < 300; ++i)
+            st.step(1.0);
+        const CanvasState out = st.state();
+        if (m == Medium::Watercolour) {
+            QVERIFY(std::abs(out.total(Channel::Water) - s0.total(Channel::Water)) <= 1e-5 * s0.total(Channel::Water));
+            QVERIFY(out.totalSuspended(0) > 0.0);
+        } else {
+            QCOMPARE(out.total(Channel::DryVolume), 0.0);
+            QCOMPARE(out.at(Channel::Wetness, 32, 32), 1.0f);
+        }
+    }
+    // Without it, impasto at speed 100 dries in 36 s.
+    LayerSetup s = setup(64, 16.0, Medium::Impasto, Substrate::Glass, {curtis("Hookers Green")});
+    s.drying.globalSpeed = 100.0;
+    CpuStepper st(s, 1);
+    st.apply(deposit(8, 8, 4.0, 0.0, 0, 0.5f));
+    for (int i = 0; i < 40; ++i)
+        st.step(1.0);
+    QCOMPARE(st.state().total(Channel::PaintVolume), 0.0);
+    QVERIFY(st.state().total(Channel::DryVolume) > 0.0);
+    QVERIFY(st.activeTiles().empty());
+}
+
+void TestSimMedia::dryingSpeedScalesDrying()
+{
+    auto stepsToDry = [](double global, double layer) {
+        LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::HotPress, {curtis("Cadmium Red")});
+        s.drying.globalSpeed = global;
+        s.drying.layerSpeed = layer;
+        CpuStepper st(s, 1);
+        st.apply(deposit(8, 8, 4.0, 0.2, 0, 0.5f));
+        return stepUntilDry(st, 0.1, 5000);
+    };
+    const int slow = stepsToDry(2.0, 1.0), fast = stepsToDry(2.0, 4.0), fast2 = stepsToDry(8.0, 1.0);
+    qInfo("steps to dry: speed 2 -> %d, 2 x 4 -> %d, 8 -> %d", slow, fast, fast2);
+    QVERIFY(fast < slow / 2);
+    QCOMPARE(fast, fast2);
+}
+
+void TestSimMedia::toolsRemoveAndAdd()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::ColdPress, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    st.apply(deposit(8, 8, 6.0, 0.3, 0, 0.6f));
+    const CanvasState s0 = st.state();
+    auto op = [](ToolKind k, double strength) {
+        ToolOp o = deposit(8, 8, 3.0, 0.0, -1, 0.0f);
+        o.kind = k;
+        o.strength = strength;
+        return o;
+    };
+    // Tissue: takes water and suspended pigment, unevenly; what it took is reported.
+    CpuStepper a(s, 2);
+    a.setState(s0);
+    const ToolResult ra = a.apply(op(ToolKind::Absorb, 0.8));
+    const CanvasState sa = a.state();
+    QVERIFY(ra.waterTaken > 0.0 && ra.pigmentTaken[0] > 0.0);
+    QVERIFY(std::abs(s0.total(Channel::Water) + s0.total(Channel::Capillary) - ra.waterTaken -
+                     sa.total(Channel::Water) - sa.total(Channel::Capillary)) < 1e-3);
+    QVERIFY(std::abs(s0.totalSuspended(0) - ra.pigmentTaken[0] - sa.totalSuspended(0)) < 1e-3);
+    QVERIFY(sa.at(Channel::Water, 32, 32) != sa.at(Channel::Water, 33, 32)); // textured
+    // Pigment eraser, water eraser, dryer, spray.
+    CpuStepper b(s, 2);
+    b.setState(s0);
+    b.apply(op(ToolKind::RemovePigment, 1.0));
+    QVERIFY(b.state().totalSuspended(0) < 0.8 * s0.totalSuspended(0));
+    QCOMPARE(b.state().grid().at(CanvasState::suspendedChannel(0), 32, 32), 0.0f);
+    b.apply(op(ToolKind::RemoveWater, 1.0));
+    QCOMPARE(b.state().at(Channel::Water, 32, 32), 0.0f);
+    CpuStepper c(s, 2);
+    c.setState(s0);
+    c.apply(op(ToolKind::Dry, 1.0));
+    QCOMPARE(c.state().at(Channel::Water, 32, 32), 0.0f);
+    QVERIFY(c.state().grid().at(CanvasState::depositedChannel(0), 32, 32) > 0.0f); // settled
+    ToolOp spray = op(ToolKind::Wet, 1.0);
+    spray.water = 0.2;
+    const ToolResult rw = c.apply(spray);
+    QVERIFY(rw.waterGiven > 0.0);
+    QVERIFY(std::abs(c.state().total(Channel::Water) - rw.waterGiven) < 1e-3 + s0.total(Channel::Water));
+    // A brush loaded with water only, dragged through the paint, picks some up
+    // (bidirectional transfer), and a loaded brush lays it down.
+    CpuStepper d(s, 2);
+    d.setState(s0);
+    ToolOp brush = deposit(8, 8, 2.0, 0.3, 0, 0.0f);
+    const ToolResult rb = d.apply(brush);
+    QVERIFY(rb.pigmentTaken[0] > 0.0 && rb.pigmentGiven[0] == 0.0);
+    ToolOp loaded = deposit(8, 8, 2.0, 0.3, 0, 3.0f);
+    const ToolResult rl = d.apply(loaded);
+    QVERIFY(rl.pigmentGiven[0] > 0.0);
+}
+
+void TestSimMedia::paperIsDeterministicAndResolutionIndependent()
+{
+    const Paper a(Substrate::ColdPress, 9, {256, 256, 32.0, 32.0});
+    const Paper b(Substrate::ColdPress, 9, {256, 256, 32.0, 32.0});
+    const Paper c(Substrate::ColdPress, 10, {256, 256, 32.0, 32.0});
+    const Paper lo(Substrate::ColdPress, 9, {128, 128, 32.0, 32.0});
+    QVERIFY(a.grid() == b.grid());
+    QVERIFY(!(a.grid() == c.grid()));
+    // The same texture sampled at a coarser resolution: cell centres of `lo` are the corner
+    // points of 2x2 blocks of `a`, so compare with the continuous function directly.
+    double err = 0.0;
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x)
+            err = std::max(err, double(std::abs(lo.height(x, y) -
+                                                 Paper::sampleHeight(Substrate::ColdPress, 9, (x + 0.5) * 0.25,
+                                                                     (y + 0.5) * 0.25))));
+    QCOMPARE(err, 0.0);
+    // Statistics: rough paper has more relief variation than hot-press; glass is flat.
+    auto spread = [](const Paper& p) {
+        double s = 0.0, s2 = 0.0;
+        const int n = p.geometry().width;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                s += p.height(x, y);
+                s2 += double(p.height(x, y)) * p.height(x, y);
+            }
+        const double m = s / (n * n);
+        return std::sqrt(s2 / (n * n) - m * m);
+    };
+    const CanvasGeometry g{128, 128, 32.0, 32.0};
+    const double hot = spread(Paper(Substrate::HotPress, 1, g)), rough = spread(Paper(Substrate::Rough, 1, g));
+    qInfo("height std: hot-press %.3f, rough %.3f", hot, rough);
+    QVERIFY(rough > 1.5 * hot && hot > 0.02);
+    QCOMPARE(spread(Paper(Substrate::Glass, 1, g)), 0.0);
+}
+
+void TestSimMedia::fillIsDeterministicAndFast()
+{
+    const CanvasGeometry g{1024, 1024, 300.0, 300.0};
+    CanvasState a(1024, 1024, 4), b(1024, 1024, 4);
+    QElapsedTimer t;
+    t.start();
+    fillDemoPaint(a, g, 3);
+    const qint64 ms = t.elapsed();
+    fillDemoPaint(b, g, 3);
+    qInfo("fillDemoPaint 1024^2, 4 slots: %lld ms", ms);
+    QVERIFY(a == b);
+    QVERIFY(ms < 200);
+    for (int k = 0; k < 4; ++k)
+        QVERIFY(a.totalSuspended(k) + a.totalDeposited(k) > 0.0);
+    QVERIFY(a.total(Channel::Water) > 0.0 && a.total(Channel::PaintVolume) > 0.0);
+    CanvasState c(1024, 1024, 4);
+    fillDemoPaint(c, g, 4);
+    QVERIFY(!(a == c));
+}
+
+QTEST_GUILESS_MAIN(TestSimMedia)
 #include "test_sim_media.moc"

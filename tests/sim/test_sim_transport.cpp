@@ -1,4 +1,395 @@
+// Transport: conservation, positivity, masks, determinism, resolution independence and the
+// calibration of pushing (paint follows the finger at the finger's speed).
+#include "SimTestUtil.h"
+
+#include <sim/CpuStepper.h>
+#include <sim/Fill.h>
+
 #include <QtTest/QtTest>
-class Ttransport : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(Ttransport)
+
+using namespace ug::sim;
+using namespace ug::sim::test;
+
+class TestSimTransport : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void pushConservesWaterAndPigment();
+    void pushConservesPaintVolume();
+    void waterBudgetCloses();
+    void evaporationAndAbsorptionFormulas();
+    void extremeInputsStayFiniteAndPositive();
+    void badInputsRejected();
+    void masksBlockTransport();
+    void deterministicAcrossThreads();
+    void resolutionIndependence();
+    void paintFollowsFinger();
+    void dryTilesCostNothing();
+};
+
+namespace {
+double pigmentTotal(const CanvasState& s, int k) { return s.totalSuspended(k) + s.totalDeposited(k); }
+
+// A finger circling over the middle of the canvas: op i of a 1000-step loop.
+ToolOp circlingFinger(int i, double c, double r, double speed, double dt)
+{
+    const double a = i * speed * dt / r;
+    ToolOp op = pushOp(c + r * std::cos(a), c + r * std::sin(a), -speed * std::sin(a), speed * std::cos(a), 3.0, dt);
+    return op;
+}
+} // namespace
+
+void TestSimTransport::pushConservesWaterAndPigment()
+{
+    const double mm = 32.0, c = mm / 2;
+    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::Glass,
+                         {curtis("Indian Red"), curtis("Phthalo Green")});
+    s.drying.paused = true; // water leaves only by evaporation, which is checked elsewhere
+    CpuStepper st(s, 2);
+    st.apply(deposit(c - 3, c, 4.0, 0.2, 0, 0.5f));
+    st.apply(deposit(c + 3, c, 4.0, 0.3, 1, 0.8f));
+    CanvasState s0 = st.state();
+    // Some pigment settled too, so pushing moves deposits as well.
+    for (int y = 40; y < 80; ++y)
+        for (int x = 40; x < 80; ++x)
+            s0.grid().set(CanvasState::depositedChannel(0), x, y, 0.2f + 0.001f * float(x));
+    st.setState(s0);
+    const double w0 = s0.total(Channel::Water), p0 = pigmentTotal(s0, 0), q0 = pigmentTotal(s0, 1);
+    for (int i = 0; i < 1000; ++i) {
+        st.apply(circlingFinger(i, c, 5.0, 40.0, 1.0 / 60));
+        st.step(1.0 / 60);
+    }
+    const CanvasState out = st.state();
+    const double w1 = out.total(Channel::Water), p1 = pigmentTotal(out, 0), q1 = pigmentTotal(out, 1);
+    qInfo("1000 pushes+steps: water %.9g -> %.9g (%.2e), red %.2e, green %.2e", w0, w1, (w1 - w0) / w0,
+          (p1 - p0) / p0, (q1 - q0) / q0);
+    QVERIFY(std::abs(w1 - w0) <= 1e-5 * w0);
+    QVERIFY(std::abs(p1 - p0) <= 1e-5 * p0);
+    QVERIFY(std::abs(q1 - q0) <= 1e-5 * q0);
+    // And the paint did move.
+    QVERIFY(!(out.grid() == s0.grid()));
+    double mn;
+    QVERIFY(allFinite(out, &mn));
+    QVERIFY(mn >= 0.0);
+}
+
+void TestSimTransport::pushConservesPaintVolume()
+{
+    const double mm = 32.0, c = mm / 2;
+    LayerSetup s = setup(128, mm, Medium::Impasto, Substrate::Glass, {curtis("Burnt Umber"), curtis("Hansa Yellow")});
+    CpuStepper st(s, 2);
+    ToolOp a = deposit(c - 2, c, 4.0, 0.0, 0, 0.8f);
+    st.apply(a);
+    ToolOp b = deposit(c + 3, c + 1, 3.0, 0.0, 1, 1.2f);
+    st.apply(b);
+    const CanvasState s0 = st.state();
+    const double v0 = s0.total(Channel::PaintVolume), p0 = pigmentTotal(s0, 0), q0 = pigmentTotal(s0, 1);
+    QVERIFY(v0 > 0.0);
+    for (int i = 0; i < 1000; ++i) {
+        ToolOp op = circlingFinger(i, c, 4.0, 25.0, 1.0 / 60);
+        op.kind = i % 5 == 0 ? ToolKind::Spatula : ToolKind::Push;
+        st.apply(op);
+        st.step(1.0 / 60);
+    }
+    const CanvasState out = st.state();
+    const double v1 = out.total(Channel::PaintVolume) + out.total(Channel::DryVolume);
+    qInfo("1000 impasto pushes: volume %.2e, umber %.2e, yellow %.2e", (v1 - v0) / v0,
+          (pigmentTotal(out, 0) - p0) / p0, (pigmentTotal(out, 1) - q0) / q0);
+    QVERIFY(std::abs(v1 - v0) <= 1e-5 * v0);
+    QVERIFY(std::abs(pigmentTotal(out, 0) - p0) <= 1e-5 * p0);
+    QVERIFY(std::abs(pigmentTotal(out, 1) - q0) <= 1e-5 * q0);
+}
+
+// On paper with drying on: surface + paper water + what evaporated stays what was laid.
+void TestSimTransport::waterBudgetCloses()
+{
+    const double mm = 32.0, c = mm / 2;
+    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::ColdPress, {curtis("Cerulean Blue")});
+    s.drying.globalSpeed = 3.0;
+    CpuStepper st(s, 2);
+    const ToolResult r = st.apply(deposit(c, c, 8.0, 0.25, 0, 0.4f));
+    const double w0 = r.waterGiven;
+    for (int i = 0; i < 400; ++i) {
+        if (i % 4 == 0)
+            st.apply(circlingFinger(i, c, 4.0, 20.0, 0.05));
+        st.step(0.05);
+    }
+    const CanvasState out = st.state();
+    const StepStats& t = st.totals();
+    const double left = out.total(Channel::Water) + out.total(Channel::Capillary);
+    const double gone = t.evaporated + t.capillaryEvaporated;
+    qInfo("water laid %.6g, left %.6g, evaporated %.6g (surface %.6g, paper %.6g), absorbed %.6g, error %.2e", w0,
+          left, gone, t.evaporated, t.capillaryEvaporated, t.absorbed, (left + gone - w0) / w0);
+    QVERIFY(gone > 0.1 * w0 && t.absorbed > 0.0);
+    QVERIFY(std::abs(left + gone - w0) <= 1e-5 * w0);
+}
+
+// A uniform sheet far from any edge loses e * speed * dt per cell and step; the paper takes
+// alpha * absorbency * speed * dt until it is full.
+void TestSimTransport::evaporationAndAbsorptionFormulas()
+{
+    const int n = 128;
+    LayerSetup s = setup(n, 32.0, Medium::Watercolour, Substrate::Glass, {curtis("Cerulean Blue")});
+    s.drying.globalSpeed = 2.0;
+    s.params.edgeEvaporation = 0.0;
+    CpuStepper st(s, 1);
+    CanvasState s0(n, n, 1);
+    s0.grid().fill(int(Channel::Water), 0.2f);
+    st.setState(s0);
+    st.step(0.1);
+    const double expect = s.params.evaporation * 2.0 * 0.1 * n * n;
+    qInfo("glass sheet evaporated %.6g, formula %.6g", st.lastStats().evaporated, expect);
+    QVERIFY(std::abs(st.lastStats().evaporated - expect) <= 1e-4 * expect);
+    QVERIFY(std::abs(st.state().total(Channel::Water) - (0.2 * n * n - expect)) <= 1e-4 * expect);
+
+    LayerSetup p = setup(n, 32.0, Medium::Watercolour, Substrate::HotPress, {curtis("Cerulean Blue")});
+    p.params.evaporation = 0.0;
+    CpuStepper sp(p, 1);
+    sp.setState(s0);
+    sp.step(0.1);
+    double expectAbs = 0.0;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            expectAbs += float(p.params.absorption * p.paper->absorbency(x, y) * 0.1);
+    qInfo("hot-press absorbed %.6g, formula %.6g", sp.lastStats().absorbed, expectAbs);
+    QVERIFY(std::abs(sp.lastStats().absorbed - expectAbs) <= 1e-4 * expectAbs);
+}
+
+void TestSimTransport::extremeInputsStayFiniteAndPositive()
+{
+    for (Medium m : {Medium::Watercolour, Medium::Gouache, Medium::Impasto, Medium::Pastel}) {
+        const double mm = 16.0, c = mm / 2;
+        LayerSetup s = setup(64, mm, m, Substrate::Rough, {curtis("Cadmium Red"), curtis("Hookers Green")});
+        CpuStepper st(s, 2);
+        ToolOp huge = deposit(c, c, 5.0, 1e4, 0, 1e4f);
+        huge.pigment.weights[1] = 1.0f;
+        st.apply(huge);
+        st.apply(deposit(c + 3, c, 2.0, 1e-7, 1, 1e-7f));
+        for (int i = 0; i < 20; ++i) {
+            st.apply(pushOp(c, c, (i % 2 ? 1 : -1) * 1e5, 3e4, 4.0, 0.1)); // far beyond any CFL
+            st.step(i % 3 == 0 ? 1e3 : 0.5);                                // huge dt
+        }
+        double mn;
+        const CanvasState out = st.state();
+        QVERIFY2(allFinite(out, &mn), mediumId(m).data());
+        QVERIFY2(mn >= 0.0, mediumId(m).data());
+    }
+}
+
+void TestSimTransport::badInputsRejected()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 1);
+    auto message = [](const auto& fn) -> std::string {
+        try {
+            fn();
+        } catch (const std::invalid_argument& e) {
+            return e.what();
+        }
+        return {};
+    };
+    ToolOp op = deposit(8, 8, -1.0, 0.1, 0, 0.1f);
+    QVERIFY(message([&] { st.apply(op); }).find("radius") != std::string::npos);
+    op = deposit(8, 8, 1.0, std::nan(""), 0, 0.1f);
+    QVERIFY(message([&] { st.apply(op); }).find("water") != std::string::npos);
+    op = deposit(8, 8, 1.0, 0.1, 0, 0.1f);
+    op.vx = std::numeric_limits<double>::infinity();
+    QVERIFY(message([&] { st.apply(op); }).find("vx") != std::string::npos);
+    op = deposit(8, 8, 1.0, 0.1, 3, 0.1f);
+    QVERIFY(message([&] { st.apply(op); }).find("slot 3") != std::string::npos);
+    op = deposit(8, 8, 1.0, 0.1, 0, 0.1f);
+    op.footprint.width = 3;
+    op.footprint.height = 3;
+    op.footprint.cellMm = 0.1;
+    op.footprint.values.assign(8, 0.5f);
+    QVERIFY(message([&] { st.apply(op); }).find("footprint") != std::string::npos);
+    QVERIFY(message([&] { st.step(-1.0); }).find("dt") != std::string::npos);
+    QVERIFY(message([&] { st.step(std::nan("")); }).find("dt") != std::string::npos);
+    SimParams p = s.params;
+    p.drag = -1.0;
+    QVERIFY(p.validate().find("drag") != std::string::npos);
+    QVERIFY(message([&] { st.setParams(p); }).find("drag") != std::string::npos);
+    p = s.params;
+    p.relaxXi = 0.3;
+    QVERIFY(p.validate().find("relaxXi") != std::string::npos);
+    p = s.params;
+    p.evaporation = std::nan("");
+    QVERIFY(p.validate().find("evaporation") != std::string::npos);
+    DryingSettings d;
+    d.layerSpeed = -2.0;
+    QVERIFY(message([&] { st.setDrying(d); }).find("layerSpeed") != std::string::npos);
+    LayerSetup bad = s;
+    bad.pigments[0].staining = 0.0f;
+    QVERIFY(message([&] { CpuStepper x(bad); }).find("staining") != std::string::npos);
+    QVERIFY(message([&] { st.setState(CanvasState(32, 32, 1)); }).find("size") != std::string::npos);
+    QVERIFY(SimParams::forMedium(Medium::Pencil).validate().empty());
+}
+
+void TestSimTransport::masksBlockTransport()
+{
+    const double mm = 32.0, c = mm / 2;
+    for (Medium m : {Medium::Watercolour, Medium::Impasto, Medium::Pastel}) {
+        LayerSetup s = setup(128, mm, m, Substrate::ColdPress, {curtis("Cadmium Red")});
+        auto mask = std::make_shared<TiledGrid>(128, 128, 1);
+        for (int y = 0; y < 128; ++y)
+            for (int x = 66; x < 128; ++x) // right half (from 16.5 mm) blocked
+                mask->set(0, x, y, 1.0f);
+        s.mask = mask;
+        CpuStepper st(s, 2);
+        // Paint right up to the mask and over it, then push it into the mask and let it flow.
+        st.apply(deposit(c - 2.0, c, 5.0, 0.3, 0, 0.6f));
+        for (int i = 0; i < 60; ++i) {
+            st.apply(pushOp(c - 4.0 + 0.1 * i, c, 30.0, 0.0, 4.0, 1.0 / 30));
+            st.step(1.0 / 30);
+        }
+        const CanvasState out = st.state();
+        double inside = 0.0;
+        for (int y = 0; y < 128; ++y)
+            for (int x = 66; x < 128; ++x)
+                for (int ch = 0; ch < out.channelCount(); ++ch)
+                    inside += std::abs(out.grid().at(ch, x, y));
+        double left = 0.0;
+        for (int y = 0; y < 128; ++y)
+            left += pigmentAt(out, 0, 65, y);
+        qInfo("%s: amount in masked cells %.3g, pigment in the column before the mask %.3g", mediumId(m).data(), inside,
+              left);
+        QCOMPARE(inside, 0.0);
+        QVERIFY(left > 0.0); // paint did reach the mask
+    }
+}
+
+void TestSimTransport::deterministicAcrossThreads()
+{
+    const double mm = 48.0;
+    auto run = [&](int threads) {
+        LayerSetup s = setup(192, mm, Medium::Watercolour, Substrate::ColdPress,
+                             {curtis("Indian Red"), curtis("French Ultramarine"), curtis("Hansa Yellow")});
+        CpuStepper st(s, threads);
+        CanvasState s0(192, 192, 3);
+        fillDemoPaint(s0, s.geometry, 42);
+        st.setState(s0);
+        for (int i = 0; i < 40; ++i) {
+            st.apply(circlingFinger(i, mm / 2, 8.0, 30.0, 1.0 / 30));
+            if (i % 7 == 0)
+                st.apply(deposit(10 + i * 0.5, 20, 3.0, 0.2, i % 3, 0.4f));
+            st.step(1.0 / 30);
+        }
+        return st.state();
+    };
+    const CanvasState a = run(1), b = run(2), c = run(4);
+    QVERIFY(a == b);
+    QVERIFY(a == c);
+    QVERIFY(a.total(Channel::Water) > 0.0);
+}
+
+// The same strokes on the same physical canvas at 512^2 and 1024^2: after averaging both
+// to 1 mm cells, pigment and water agree within 15% (relative L1; first-order upwind
+// transport diffuses in proportion to the cell size) and pigment totals
+// within 1e-4.
+void TestSimTransport::resolutionIndependence()
+{
+    const double mm = 128.0;
+    auto run = [&](int n) {
+        LayerSetup s = setup(n, mm, Medium::Watercolour, Substrate::Glass, {curtis("Cadmium Red"), curtis("Cerulean Blue")});
+        CpuStepper st(s, 2);
+        st.apply(deposit(40, 40, 6.0, 0.2, 0, 0.5f));
+        st.apply(deposit(48, 44, 4.0, 0.3, 1, 0.6f));
+        for (int i = 0; i < 30; ++i) {
+            st.apply(pushOp(36 + 0.5 * i, 40, 15.0, 5.0, 4.0, 1.0 / 30));
+            st.step(1.0 / 30);
+        }
+        return st.state();
+    };
+    const CanvasState lo = run(512), hi = run(1024);
+    auto down = [&](const CanvasState& s, int ch) {
+        const int f = s.width() / 128;
+        std::vector<double> out(128 * 128, 0.0);
+        for (int y = 0; y < s.height(); ++y)
+            for (int x = 0; x < s.width(); ++x)
+                out[std::size_t(y / f) * 128 + std::size_t(x / f)] += s.grid().at(ch, x, y) / double(f * f);
+        return out;
+    };
+    auto pigment = [&](const CanvasState& s, int k) {
+        auto a = down(s, CanvasState::suspendedChannel(k)), b = down(s, CanvasState::depositedChannel(k));
+        for (std::size_t i = 0; i < a.size(); ++i)
+            a[i] += b[i];
+        return a;
+    };
+    for (int ch : {-1, 0, 1}) {
+        // -1: water; k: pigment of slot k (suspended + deposited).
+        const auto a = ch < 0 ? down(lo, int(Channel::Water)) : pigment(lo, ch);
+        const auto b = ch < 0 ? down(hi, int(Channel::Water)) : pigment(hi, ch);
+        double diff = 0.0, sum = 0.0, ta = 0.0, tb = 0.0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            diff += std::abs(a[i] - b[i]);
+            sum += std::abs(a[i]);
+            ta += a[i];
+            tb += b[i];
+        }
+        qInfo("%s: relative L1 difference %.3f, totals %.6g vs %.6g", ch < 0 ? "water" : ch == 0 ? "red" : "blue",
+              diff / sum, ta, tb);
+        QVERIFY(diff <= 0.15 * sum);
+    }
+    const double pa = pigmentTotal(lo, 0) / (512.0 * 512.0), pb = pigmentTotal(hi, 0) / (1024.0 * 1024.0);
+    QVERIFY(std::abs(pa - pb) <= 1e-4 * pa);
+}
+
+// A finger pushing a blob: the blob's centroid travels with the finger at its speed.
+void TestSimTransport::paintFollowsFinger()
+{
+    for (Medium m : {Medium::Impasto, Medium::Watercolour, Medium::Pastel}) {
+        const double mm = 32.0;
+        LayerSetup s = setup(128, mm, m, Substrate::Glass, {curtis("Burnt Umber")});
+        s.drying.paused = true;
+        CpuStepper st(s, 2);
+        if (m == Medium::Pastel) {
+            ToolOp d = deposit(8, 16, 2.0, 0.0, 0, 0.5f);
+            st.apply(d);
+        } else {
+            st.apply(deposit(8, 16, 2.0, 0.2, 0, 0.8f));
+        }
+        auto centroid = [&](const CanvasState& o) {
+            double m0 = 0.0, mx = 0.0;
+            for (int y = 0; y < 128; ++y)
+                for (int x = 0; x < 128; ++x) {
+                    const double v = pigmentAt(o, 0, x, y);
+                    m0 += v;
+                    mx += v * (x + 0.5) * 0.25;
+                }
+            return mx / m0;
+        };
+        const double x0 = centroid(st.state());
+        const double speed = 20.0, dt = 1.0 / 60;
+        for (int i = 0; i < 30; ++i) { // 0.5 s: the finger travels 10 mm
+            ToolOp p = pushOp(8 + speed * dt * i, 16, speed, 0.0, 5.0, dt);
+            p.hardness = 0.6;
+            st.apply(p);
+        }
+        const double moved = centroid(st.state()) - x0;
+        qInfo("%s: finger moved 10 mm, paint centroid moved %.3f mm", mediumId(m).data(), moved);
+        QVERIFY(std::abs(moved - 10.0) <= 1.0);
+    }
+}
+
+void TestSimTransport::dryTilesCostNothing()
+{
+    LayerSetup s = setup(512, 128.0, Medium::Watercolour, Substrate::HotPress, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    CanvasState s0(512, 512, 1);
+    s0.grid().fill(CanvasState::depositedChannel(0), 0.3f); // dry paint everywhere
+    st.setState(s0);
+    QVERIFY(st.activeTiles().empty());
+    st.step(0.1);
+    QCOMPARE(st.lastStats().steppedTiles, 0);
+    QVERIFY(st.state() == s0);
+    st.apply(deposit(64, 64, 3.0, 0.2, 0, 0.3f));
+    st.step(0.1);
+    qInfo("one brush dab: %d of %d tiles stepped", st.lastStats().steppedTiles, s0.grid().tileCount());
+    QVERIFY(st.lastStats().steppedTiles > 0 && st.lastStats().steppedTiles <= 16);
+    // Once dry, the layer goes idle again.
+    st.dryNow();
+    QVERIFY(st.activeTiles().empty());
+}
+
+QTEST_GUILESS_MAIN(TestSimTransport)
 #include "test_sim_transport.moc"
