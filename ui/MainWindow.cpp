@@ -1,0 +1,948 @@
+#include "MainWindow.h"
+
+#include "CanvasView.h"
+#include "DryingDock.h"
+#include "LayersDock.h"
+#include "NewProjectDialog.h"
+#include "PaintLibrary.h"
+#include "PaintLibraryDock.h"
+#include "PaletteDock.h"
+#include "ProjectIo.h"
+#include "ProjectSession.h"
+#include "SimulationController.h"
+#include "ToolsDock.h"
+#include "UndoBudget.h"
+
+#include <core/Autosaver.h>
+#include <core/ColorConfig.h>
+#include <core/Palette.h>
+#include <core/Project.h>
+#include <core/commands/FrameCommands.h>
+#include <core/commands/StructureCommands.h>
+#include <input/InputRegistry.h>
+#include <input/InputRouter.h>
+#include <input/InputSource.h>
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QImageReader>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <QUndoView>
+#include <QtPlugin>
+
+// The pointer input plugins, built static; see ui/CMakeLists.txt.
+Q_IMPORT_PLUGIN(MousePlugin)
+Q_IMPORT_PLUGIN(TabletPlugin)
+Q_IMPORT_PLUGIN(TouchPlugin)
+
+namespace ug::ui {
+
+namespace {
+constexpr int kStateVersion = 1;
+constexpr int kMaxRecent = 8;
+const QString kFileFilter()
+{
+    return QCoreApplication::translate("ug::ui::MainWindow", "Underglass projects (*.ugproj)");
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_session(new ProjectSession(this)), m_library(std::make_unique<PaintLibrary>())
+{
+    setObjectName(QStringLiteral("MainWindow"));
+    setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
+    m_canvas = new CanvasView(this);
+    setCentralWidget(m_canvas);
+    m_sim = new SimulationController(m_session, this);
+    m_budget = new UndoBudget(this);
+    m_io = new ProjectIo(this, this);
+    m_autosaver = new core::Autosaver(this);
+    m_flip = new QTimer(this);
+
+    QString colorError;
+    m_color = core::ColorConfig::load(&colorError);
+    if (m_color) {
+        m_display = m_color->defaultDisplay();
+        m_view = m_color->defaultView(m_display);
+        m_sim->setColorConfig(m_color, m_display, m_view);
+    }
+
+    createDocks();
+    createActions();
+    createMenus();
+    createStatusBar();
+
+    // Input: every pointer plugin attaches to the canvas; contacts reach the simulation
+    // through the router, the same path a recorded session replays through.
+    m_registry = std::make_unique<input::InputRegistry>();
+    m_router = new input::InputRouter(this);
+    m_router->setSink(m_sim);
+    for (const QString& id : {QStringLiteral("mouse"), QStringLiteral("tablet"), QStringLiteral("touch")}) {
+        if (!m_registry->contains(id))
+            continue;
+        if (input::InputSource* s = m_registry->create(id, this)) {
+            m_canvas->addInputSource(s);
+            m_router->addSource(s);
+            m_sources.append(s);
+        }
+    }
+
+    connect(m_sim, &SimulationController::imageReady, this, [this] { m_canvas->setImage(m_sim->latestImage()); });
+    connect(m_sim, &SimulationController::rateChanged, this, &MainWindow::updateStatus);
+    connect(m_sim, &SimulationController::warning, this,
+            [this](const QString& w) { statusBar()->showMessage(w, 4000); });
+    connect(m_canvas, &CanvasView::viewChanged, this, &MainWindow::updateStatus);
+    connect(m_session, &ProjectSession::projectChanged, this, &MainWindow::connectProject);
+    connect(m_session, &ProjectSession::currentFrameChanged, this, [this] {
+        updateStatus();
+        updateReference();
+    });
+    connect(m_session, &ProjectSession::activeLayerChanged, this, &MainWindow::updateMaskOverlay);
+    connect(m_tools, &ToolsDock::activeToolChanged, this, [this](core::ToolId t) {
+        m_sim->setActiveTool(t);
+        m_canvas->setFootprint(m_tools->settings(t).sizeMm, m_tools->settings(t).hardness);
+    });
+    connect(m_tools, &ToolsDock::settingsChanged, this, [this](core::ToolId t, const core::ToolSettings& s) {
+        m_sim->setToolSettings(t, s);
+        if (t == m_tools->activeTool())
+            m_canvas->setFootprint(s.sizeMm, s.hardness);
+    });
+    connect(m_palette, &PaletteDock::pigmentSelected, m_tools, &ToolsDock::setPigment);
+    connect(m_layers, &LayersDock::maskToolRequested, this, [this](bool erase) {
+        m_tools->setActiveTool(erase ? core::ToolId::MaskEraser : core::ToolId::MaskBrush);
+        m_canvas->setMaskOverlayVisible(true);
+    });
+    connect(m_layers, &LayersDock::maskOverlayToggled, m_canvas, &CanvasView::setMaskOverlayVisible);
+    connect(m_drying, &DryingDock::dryNowRequested, m_sim, &SimulationController::dryNow);
+    connect(m_drying, &DryingDock::statusChanged, this, &MainWindow::updateStatus);
+    connect(m_io, &ProjectIo::saved, this, [this](const QString& path, const core::ProjectStore::Result& r) {
+        if (!r.ok) {
+            if (!r.cancelled) {
+                QMessageBox::warning(this, tr("Save failed"), r.error);
+                Q_EMIT ioFailed(r.error);
+            } else {
+                statusBar()->showMessage(tr("Save cancelled; the file on disk is as it was."), 5000);
+            }
+            m_closeAfterSave = false;
+            return;
+        }
+        m_recoveredUnsaved = false;
+        m_autosaver->discardRecovery();
+        addRecentFile(path);
+        updateTitle();
+        statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
+        Q_EMIT projectSaved(path);
+        if (m_closeAfterSave)
+            QTimer::singleShot(0, this, &QWidget::close);
+    });
+    connect(m_io, &ProjectIo::loaded, this,
+            [this](const QString& path, core::Project* project, const core::ProjectStore::Result& r) {
+                if (!r.ok || !project) {
+                    delete project;
+                    if (!r.cancelled) {
+                        QMessageBox::warning(this, tr("Cannot open"), r.error);
+                        Q_EMIT ioFailed(r.error);
+                    }
+                    return;
+                }
+                setProject(std::unique_ptr<core::Project>(project));
+                addRecentFile(path);
+                statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 3000);
+                Q_EMIT projectOpened(path);
+            });
+    connect(m_flip, &QTimer::timeout, this, [this] {
+        const int n = m_session->frameCount();
+        if (n > 0)
+            m_session->setFrameIndex((m_session->frameIndex() + 1) % n);
+    });
+
+    QSettings settings;
+    m_budget->setBudgetBytes(std::size_t(settings.value(QStringLiteral("undo/budgetMB"), 1024).toLongLong()) << 20);
+    m_autosaver->setIntervalSeconds(settings.value(QStringLiteral("autosave/seconds"), 120).toInt());
+    m_tools->restoreSettings();
+    m_sim->setActiveTool(m_tools->activeTool());
+    for (int t = 0; t < core::kToolCount; ++t)
+        m_sim->setToolSettings(core::ToolId(t), m_tools->settings(core::ToolId(t)));
+    m_canvas->setFootprint(m_tools->settings(m_tools->activeTool()).sizeMm,
+                           m_tools->settings(m_tools->activeTool()).hardness);
+    resize(1500, 920);
+    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
+    updateRecentMenu();
+    newDefaultProject();
+    if (!colorError.isEmpty())
+        statusBar()->showMessage(tr("Colour configuration: %1").arg(colorError), 8000);
+}
+
+MainWindow::~MainWindow()
+{
+    m_io->waitForFinished();
+    m_autosaver->waitForFinished();
+    // The worker thread goes before the project it reads from.
+    delete m_sim;
+    m_sim = nullptr;
+}
+
+QList<input::InputSource*> MainWindow::inputSources() const
+{
+    QList<input::InputSource*> out;
+    for (const auto& s : m_sources)
+        if (s)
+            out << s.data();
+    return out;
+}
+
+QAction* MainWindow::action(const QString& objectName) const
+{
+    return findChild<QAction*>(objectName);
+}
+
+bool MainWindow::isFlipping() const
+{
+    return m_flip->isActive();
+}
+
+// --- construction -------------------------------------------------------------------------
+
+QAction* MainWindow::makeAction(const QString& name, const QString& text, const QKeySequence& key)
+{
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty())
+        a->setShortcut(key);
+    a->setShortcutContext(Qt::WindowShortcut);
+    addAction(a);
+    return a;
+}
+
+void MainWindow::createDocks()
+{
+    m_tools = new ToolsDock(this);
+    m_palette = new PaletteDock(m_session, this);
+    m_layers = new LayersDock(m_session, this);
+    m_drying = new DryingDock(m_session, this);
+    m_libraryDock = new PaintLibraryDock(m_session, m_library.get(), this);
+    auto* history = new QDockWidget(tr("History"), this);
+    history->setObjectName(QStringLiteral("HistoryDock"));
+    m_history = new QUndoView(history);
+    m_history->setObjectName(QStringLiteral("historyView"));
+    m_history->setEmptyLabel(tr("<opened>"));
+    history->setWidget(m_history);
+
+    addDockWidget(Qt::LeftDockWidgetArea, m_tools);
+    addDockWidget(Qt::LeftDockWidgetArea, m_palette);
+    addDockWidget(Qt::RightDockWidgetArea, m_layers);
+    addDockWidget(Qt::RightDockWidgetArea, m_drying);
+    addDockWidget(Qt::RightDockWidgetArea, history);
+    tabifyDockWidget(history, m_libraryDock);
+    history->raise();
+    connect(m_libraryDock, &PaintLibraryDock::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 3000); });
+}
+
+void MainWindow::createActions()
+{
+    // File
+    connect(makeAction(QStringLiteral("actionNew"), tr("&New\u2026"), QKeySequence::New), &QAction::triggered, this,
+            &MainWindow::fileNew);
+    connect(makeAction(QStringLiteral("actionOpen"), tr("&Open\u2026"), QKeySequence::Open), &QAction::triggered,
+            this, &MainWindow::fileOpen);
+    connect(makeAction(QStringLiteral("actionSave"), tr("&Save"), QKeySequence::Save), &QAction::triggered, this,
+            &MainWindow::fileSave);
+    connect(makeAction(QStringLiteral("actionSaveAs"), tr("Save &As\u2026"), QKeySequence::SaveAs),
+            &QAction::triggered, this, &MainWindow::fileSaveAs);
+    connect(makeAction(QStringLiteral("actionImportReference"), tr("Import &Reference Image\u2026")),
+            &QAction::triggered, this, &MainWindow::importReference);
+    connect(makeAction(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
+            &QWidget::close);
+
+    // Edit
+    QAction* undo = makeAction(QStringLiteral("actionUndo"), tr("&Undo"), QKeySequence::Undo);
+    QAction* redo = makeAction(QStringLiteral("actionRedo"), tr("&Redo"), QKeySequence::Redo);
+    connect(undo, &QAction::triggered, this, [this] {
+        if (m_session->project())
+            m_session->project()->undoStack()->undo();
+    });
+    connect(redo, &QAction::triggered, this, [this] {
+        if (m_session->project())
+            m_session->project()->undoStack()->redo();
+    });
+    connect(makeAction(QStringLiteral("actionUndoBudget"), tr("Undo &Memory Budget\u2026")), &QAction::triggered,
+            this, &MainWindow::setUndoBudgetDialog);
+    connect(makeAction(QStringLiteral("actionAutosave"), tr("&Autosave Interval\u2026")), &QAction::triggered, this,
+            &MainWindow::setAutosaveDialog);
+
+    // View
+    connect(makeAction(QStringLiteral("actionZoomIn"), tr("Zoom &In"), QKeySequence::ZoomIn), &QAction::triggered,
+            m_canvas, &CanvasView::zoomIn);
+    connect(makeAction(QStringLiteral("actionZoomOut"), tr("Zoom &Out"), QKeySequence::ZoomOut),
+            &QAction::triggered, m_canvas, &CanvasView::zoomOut);
+    connect(makeAction(QStringLiteral("actionFit"), tr("&Fit Canvas"), QKeySequence(Qt::CTRL | Qt::Key_0)),
+            &QAction::triggered, m_canvas, &CanvasView::fitToView);
+    connect(makeAction(QStringLiteral("actionZoom100"), tr("Actual &Size"), QKeySequence(Qt::CTRL | Qt::Key_1)),
+            &QAction::triggered, this, [this] { m_canvas->setZoom(1.0); });
+    connect(makeAction(QStringLiteral("actionRotateLeft"), tr("Rotate &Left"), QKeySequence(Qt::CTRL | Qt::Key_BracketLeft)),
+            &QAction::triggered, this, [this] { m_canvas->setRotationDeg(m_canvas->rotationDeg() - 15.0); });
+    connect(makeAction(QStringLiteral("actionRotateRight"), tr("Rotate &Right"),
+                       QKeySequence(Qt::CTRL | Qt::Key_BracketRight)),
+            &QAction::triggered, this, [this] { m_canvas->setRotationDeg(m_canvas->rotationDeg() + 15.0); });
+    connect(makeAction(QStringLiteral("actionResetRotation"), tr("Reset R&otation")), &QAction::triggered, m_canvas,
+            &CanvasView::resetRotation);
+    QAction* mask = makeAction(QStringLiteral("actionShowMask"), tr("Show &Mask Overlay"));
+    mask->setCheckable(true);
+    mask->setChecked(true);
+    connect(mask, &QAction::toggled, m_canvas, &CanvasView::setMaskOverlayVisible);
+    QAction* ref = makeAction(QStringLiteral("actionShowReference"), tr("Show R&eference Image"));
+    ref->setCheckable(true);
+    ref->setChecked(true);
+    connect(ref, &QAction::toggled, m_canvas, &CanvasView::setReferenceVisible);
+    QAction* above = makeAction(QStringLiteral("actionReferenceAbove"), tr("Reference &Above Paint"));
+    above->setCheckable(true);
+    connect(above, &QAction::triggered, this, &MainWindow::toggleReferenceAbove);
+    connect(makeAction(QStringLiteral("actionReferenceOpacity"), tr("Reference O&pacity\u2026")),
+            &QAction::triggered, this, &MainWindow::setReferenceOpacity);
+    QAction* full = makeAction(QStringLiteral("actionFullScreen"), tr("F&ull Screen"), QKeySequence::FullScreen);
+    full->setCheckable(true);
+    connect(full, &QAction::toggled, this, [this](bool on) { on ? showFullScreen() : showNormal(); });
+
+    // Canvas
+    QAction* pause = makeAction(QStringLiteral("actionPauseSimulation"), tr("&Pause Simulation"),
+                                QKeySequence(Qt::Key_P));
+    pause->setCheckable(true);
+    connect(pause, &QAction::toggled, this, [this](bool on) {
+        m_sim->setRunning(!on);
+        updateStatus();
+    });
+    connect(makeAction(QStringLiteral("actionDryNow"), tr("&Dry Now"), QKeySequence(Qt::CTRL | Qt::Key_D)),
+            &QAction::triggered, m_sim, &SimulationController::dryNow);
+    QAction* pauseDrying = makeAction(QStringLiteral("actionPauseDrying"), tr("Pause Dr&ying"));
+    pauseDrying->setCheckable(true);
+    connect(pauseDrying, &QAction::triggered, m_drying, &DryingDock::setPaused);
+    connect(makeAction(QStringLiteral("actionBiggerTool"), tr("&Bigger Tool"), QKeySequence(Qt::Key_BracketRight)),
+            &QAction::triggered, this, [this] { m_tools->scaleSize(1.2); });
+    connect(makeAction(QStringLiteral("actionSmallerTool"), tr("&Smaller Tool"), QKeySequence(Qt::Key_BracketLeft)),
+            &QAction::triggered, this, [this] { m_tools->scaleSize(1.0 / 1.2); });
+
+    // Layer
+    connect(makeAction(QStringLiteral("actionAddLayer"), tr("&New Layer"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_N)),
+            &QAction::triggered, m_layers, &LayersDock::addLayer);
+    connect(makeAction(QStringLiteral("actionDuplicateLayer"), tr("&Duplicate Layer"), QKeySequence(Qt::CTRL | Qt::Key_J)),
+            &QAction::triggered, m_layers, &LayersDock::duplicateLayer);
+    connect(makeAction(QStringLiteral("actionRemoveLayer"), tr("De&lete Layer")), &QAction::triggered, m_layers,
+            &LayersDock::removeLayer);
+    connect(makeAction(QStringLiteral("actionRaiseLayer"), tr("Move Layer &Up"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_BracketRight)),
+            &QAction::triggered, this, [this] { m_layers->moveLayer(+1); });
+    connect(makeAction(QStringLiteral("actionLowerLayer"), tr("Move Layer Do&wn"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_BracketLeft)),
+            &QAction::triggered, this, [this] { m_layers->moveLayer(-1); });
+    connect(makeAction(QStringLiteral("actionLockLayer"), tr("&Lock / Unlock Layer")), &QAction::triggered, m_layers,
+            &LayersDock::toggleLock);
+    connect(makeAction(QStringLiteral("actionHideLayer"), tr("&Hide / Show Layer")), &QAction::triggered, m_layers,
+            &LayersDock::toggleVisible);
+    connect(makeAction(QStringLiteral("actionPaintMask"), tr("&Paint Mask")), &QAction::triggered, this,
+            [this] { m_tools->setActiveTool(core::ToolId::MaskBrush); });
+    connect(makeAction(QStringLiteral("actionEraseMask"), tr("&Erase Mask")), &QAction::triggered, this,
+            [this] { m_tools->setActiveTool(core::ToolId::MaskEraser); });
+    connect(makeAction(QStringLiteral("actionInvertMask"), tr("&Invert Mask")), &QAction::triggered, m_layers,
+            &LayersDock::invertMask);
+    QAction* maskOn = makeAction(QStringLiteral("actionEnableMask"), tr("E&nable Mask"));
+    connect(maskOn, &QAction::triggered, this, [this] {
+        const core::Layer* l = m_session->activeLayer();
+        m_layers->setMaskEnabled(!(l && l->maskEnabled));
+    });
+    connect(makeAction(QStringLiteral("actionClearMask"), tr("&Clear Mask")), &QAction::triggered, m_layers,
+            &LayersDock::clearMask);
+
+    // Frame
+    connect(makeAction(QStringLiteral("actionPreviousFrame"), tr("&Previous Frame"), QKeySequence(Qt::Key_Comma)),
+            &QAction::triggered, this, [this] { stepFrame(-1); });
+    connect(makeAction(QStringLiteral("actionNextFrame"), tr("&Next Frame"), QKeySequence(Qt::Key_Period)),
+            &QAction::triggered, this, [this] { stepFrame(+1); });
+    connect(makeAction(QStringLiteral("actionNewFrame"), tr("New Frame from &This One"), QKeySequence(Qt::Key_N)),
+            &QAction::triggered, this, [this] { newFrame(true); });
+    connect(makeAction(QStringLiteral("actionBlankFrame"), tr("New &Blank Frame"), QKeySequence(Qt::SHIFT | Qt::Key_N)),
+            &QAction::triggered, this, [this] { newFrame(false); });
+    connect(makeAction(QStringLiteral("actionDeleteFrame"), tr("&Delete Frame")), &QAction::triggered, this,
+            &MainWindow::deleteFrame);
+    QAction* flip = makeAction(QStringLiteral("actionFlip"), tr("&Flip"), QKeySequence(Qt::Key_Space));
+    flip->setCheckable(true);
+    flip->setToolTip(tr("Flip through the shot's frames at the project's frame rate"));
+    connect(flip, &QAction::triggered, this, &MainWindow::toggleFlip);
+
+    // Help
+    connect(makeAction(QStringLiteral("actionShortcuts"), tr("&Keyboard Shortcuts"), QKeySequence::HelpContents),
+            &QAction::triggered, this, &MainWindow::showShortcuts);
+    connect(makeAction(QStringLiteral("actionAbout"), tr("&About Underglass")), &QAction::triggered, this,
+            &MainWindow::about);
+}
+
+void MainWindow::createMenus()
+{
+    auto add = [this](QMenu* m, const char* name) { m->addAction(action(QLatin1String(name))); };
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    add(file, "actionNew");
+    add(file, "actionOpen");
+    m_recentMenu = file->addMenu(tr("Open &Recent"));
+    m_recentMenu->setObjectName(QStringLiteral("menuRecent"));
+    file->addSeparator();
+    add(file, "actionSave");
+    add(file, "actionSaveAs");
+    file->addSeparator();
+    add(file, "actionImportReference");
+    file->addSeparator();
+    add(file, "actionQuit");
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    add(edit, "actionUndo");
+    add(edit, "actionRedo");
+    edit->addSeparator();
+    add(edit, "actionUndoBudget");
+    add(edit, "actionAutosave");
+
+    m_viewMenu = menuBar()->addMenu(tr("&View"));
+    for (const char* a : {"actionZoomIn", "actionZoomOut", "actionFit", "actionZoom100"})
+        add(m_viewMenu, a);
+    m_viewMenu->addSeparator();
+    for (const char* a : {"actionRotateLeft", "actionRotateRight", "actionResetRotation"})
+        add(m_viewMenu, a);
+    m_viewMenu->addSeparator();
+    for (const char* a : {"actionShowMask", "actionShowReference", "actionReferenceAbove", "actionReferenceOpacity"})
+        add(m_viewMenu, a);
+    m_viewMenu->addSeparator();
+    m_displayMenu = m_viewMenu->addMenu(tr("&Display Transform"));
+    if (m_color) {
+        auto* group = new QActionGroup(this);
+        for (const QString& display : m_color->displays()) {
+            for (const QString& view : m_color->views(display)) {
+                QAction* a = m_displayMenu->addAction(tr("%1 \u2014 %2").arg(display, view));
+                a->setCheckable(true);
+                a->setChecked(display == m_display && view == m_view);
+                group->addAction(a);
+                connect(a, &QAction::triggered, this, [this, display, view] { setDisplayView(display, view); });
+            }
+        }
+    }
+    QMenu* docks = m_viewMenu->addMenu(tr("D&ocks"));
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        docks->addAction(d->toggleViewAction());
+    add(m_viewMenu, "actionFullScreen");
+
+    QMenu* canvas = menuBar()->addMenu(tr("&Canvas"));
+    for (const char* a : {"actionPauseSimulation", "actionDryNow", "actionPauseDrying"})
+        add(canvas, a);
+    canvas->addSeparator();
+    add(canvas, "actionBiggerTool");
+    add(canvas, "actionSmallerTool");
+
+    QMenu* layer = menuBar()->addMenu(tr("&Layer"));
+    for (const char* a : {"actionAddLayer", "actionDuplicateLayer", "actionRemoveLayer", "actionRaiseLayer",
+                          "actionLowerLayer", "actionLockLayer", "actionHideLayer"})
+        add(layer, a);
+    QMenu* mask = layer->addMenu(tr("&Mask"));
+    for (const char* a : {"actionPaintMask", "actionEraseMask", "actionInvertMask", "actionEnableMask", "actionClearMask"})
+        add(mask, a);
+
+    QMenu* frame = menuBar()->addMenu(tr("F&rame"));
+    for (const char* a : {"actionPreviousFrame", "actionNextFrame", "actionFlip"})
+        add(frame, a);
+    frame->addSeparator();
+    for (const char* a : {"actionNewFrame", "actionBlankFrame", "actionDeleteFrame"})
+        add(frame, a);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    add(help, "actionShortcuts");
+    add(help, "actionAbout");
+
+    QToolBar* bar = addToolBar(tr("Main"));
+    bar->setObjectName(QStringLiteral("MainToolBar"));
+    for (const char* a : {"actionNew", "actionOpen", "actionSave"})
+        bar->addAction(action(QLatin1String(a)));
+    bar->addSeparator();
+    bar->addAction(action(QStringLiteral("actionUndo")));
+    bar->addAction(action(QStringLiteral("actionRedo")));
+    bar->addSeparator();
+    for (const char* a : {"actionPreviousFrame", "actionFlip", "actionNextFrame", "actionNewFrame"})
+        bar->addAction(action(QLatin1String(a)));
+    bar->addSeparator();
+    for (const char* a : {"actionPauseSimulation", "actionDryNow", "actionFit"})
+        bar->addAction(action(QLatin1String(a)));
+}
+
+void MainWindow::createStatusBar()
+{
+    auto label = [this](const QString& name) {
+        auto* l = new QLabel(this);
+        l->setObjectName(name);
+        l->setContentsMargins(6, 0, 6, 0);
+        statusBar()->addPermanentWidget(l);
+        return l;
+    };
+    m_frameLabel = label(QStringLiteral("statusFrame"));
+    m_dryingLabel = label(QStringLiteral("statusDrying"));
+    m_sizeLabel = label(QStringLiteral("statusSize"));
+    m_zoomLabel = label(QStringLiteral("statusZoom"));
+    m_rateLabel = label(QStringLiteral("statusRate"));
+    m_backendLabel = label(QStringLiteral("statusBackend"));
+}
+
+// --- project --------------------------------------------------------------------------------
+
+void MainWindow::newDefaultProject()
+{
+    core::ProjectSettings s;
+    s.name = tr("Untitled");
+    s.geometry = sim::CanvasGeometry{1024, 768, 200.0, 150.0};
+    s.palette = core::Palette::defaultPalette();
+    setProject(core::Project::create(s, 1, 1, 1, 2));
+}
+
+void MainWindow::setProject(std::unique_ptr<core::Project> project)
+{
+    if (m_flip->isActive())
+        toggleFlip();
+    m_autosaver->setProject(nullptr);
+    m_budget->setStack(nullptr);
+    m_history->setStack(nullptr);
+    m_session->setProject(std::move(project));
+}
+
+void MainWindow::connectProject(core::Project* p)
+{
+    m_history->setStack(p ? p->undoStack() : nullptr);
+    m_budget->setStack(p ? p->undoStack() : nullptr);
+    m_autosaver->setProject(p);
+    QAction* undo = action(QStringLiteral("actionUndo"));
+    QAction* redo = action(QStringLiteral("actionRedo"));
+    if (p) {
+        QUndoStack* stack = p->undoStack();
+        undo->setEnabled(stack->canUndo());
+        redo->setEnabled(stack->canRedo());
+        connect(stack, &QUndoStack::canUndoChanged, undo, &QAction::setEnabled);
+        connect(stack, &QUndoStack::canRedoChanged, redo, &QAction::setEnabled);
+        connect(stack, &QUndoStack::undoTextChanged, undo,
+                [undo](const QString& t) { undo->setText(t.isEmpty() ? tr("&Undo") : tr("&Undo %1").arg(t)); });
+        connect(stack, &QUndoStack::redoTextChanged, redo,
+                [redo](const QString& t) { redo->setText(t.isEmpty() ? tr("&Redo") : tr("&Redo %1").arg(t)); });
+        connect(stack, &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+        connect(p, &core::Project::filePathChanged, this, &MainWindow::updateTitle);
+        connect(p, &core::Project::layersChanged, this, &MainWindow::updateMaskOverlay);
+        connect(p, &core::Project::framesChanged, this, &MainWindow::updateStatus);
+        connect(p, &core::Project::referenceChanged, this, &MainWindow::updateReference);
+        connect(p, &core::Project::settingsChanged, this, [this] {
+            const core::Project* q = m_session->project();
+            if (q)
+                action(QStringLiteral("actionPauseDrying"))->setChecked(q->settings().dryingPaused);
+        });
+        const auto& g = p->settings().geometry;
+        m_canvas->setCanvasSize(QSizeF(g.widthMm, g.heightMm), QSize(g.width, g.height));
+        m_canvas->setImage(nullptr);
+        action(QStringLiteral("actionPauseDrying"))->setChecked(p->settings().dryingPaused);
+    }
+    updateTitle();
+    updateStatus();
+    updateMaskOverlay();
+    updateReference();
+}
+
+void MainWindow::updateTitle()
+{
+    const core::Project* p = m_session->project();
+    if (!p) {
+        setWindowTitle(tr("Underglass"));
+        return;
+    }
+    const QString name = p->filePath().isEmpty() ? (p->settings().name.isEmpty() ? tr("Untitled") : p->settings().name)
+                                                 : QFileInfo(p->filePath()).fileName();
+    setWindowTitle(tr("%1[*] \u2014 Underglass").arg(name));
+    setWindowModified(p->isModified() || m_recoveredUnsaved);
+}
+
+void MainWindow::updateStatus()
+{
+    const core::Project* p = m_session->project();
+    if (p) {
+        const auto& g = p->settings().geometry;
+        m_sizeLabel->setText(tr("%1 \u00d7 %2 px \u00b7 %3 \u00d7 %4 mm")
+                                 .arg(g.width)
+                                 .arg(g.height)
+                                 .arg(g.widthMm, 0, 'f', 0)
+                                 .arg(g.heightMm, 0, 'f', 0));
+        m_frameLabel->setText(tr("Frame %1 / %2").arg(m_session->frameIndex() + 1).arg(m_session->frameCount()));
+    }
+    m_zoomLabel->setText(tr("Zoom %1%").arg(qRound(m_canvas->zoom() * 100.0)));
+    if (m_canvas->rotationDeg() != 0.0)
+        m_zoomLabel->setText(m_zoomLabel->text() + tr(" \u00b7 %1\u00b0").arg(qRound(m_canvas->rotationDeg())));
+    m_rateLabel->setText(m_sim->isRunning() ? tr("Sim %1 steps/s").arg(m_sim->stepsPerSecond(), 0, 'f', 0)
+                                            : tr("Sim paused"));
+    const QString backend = m_sim->backendName();
+    m_backendLabel->setText(tr("Backend: %1").arg(backend.isEmpty() ? tr("cpu") : backend));
+    m_dryingLabel->setText(m_drying->statusText());
+}
+
+void MainWindow::updateMaskOverlay()
+{
+    const core::Layer* l = m_session->activeLayer();
+    if (!l || l->mask.isNull()) {
+        m_canvas->setMaskOverlay(QImage());
+        return;
+    }
+    const int w = l->mask.width(), h = l->mask.height();
+    std::vector<float> dense(std::size_t(w) * std::size_t(h));
+    l->mask.readChannel(0, dense.data());
+    QImage img(w, h, QImage::Format_Grayscale8);
+    for (int y = 0; y < h; ++y) {
+        uchar* line = img.scanLine(y);
+        for (int x = 0; x < w; ++x) {
+            float v = std::clamp(dense[std::size_t(y) * std::size_t(w) + std::size_t(x)], 0.0f, 1.0f);
+            if (l->maskInverted)
+                v = 1.0f - v;
+            line[x] = uchar(v * 255.0f + 0.5f);
+        }
+    }
+    m_canvas->setMaskOverlay(img);
+}
+
+void MainWindow::updateReference()
+{
+    const core::Shot* s = m_session->shot();
+    if (!s || s->reference.data.isEmpty()) {
+        m_canvas->setReference(QImage(), 0.5, false);
+        return;
+    }
+    m_canvas->setReference(QImage::fromData(s->reference.data), s->reference.opacity, s->reference.above);
+    action(QStringLiteral("actionReferenceAbove"))->setChecked(s->reference.above);
+}
+
+// --- files ------------------------------------------------------------------------------------
+
+QStringList MainWindow::recentFiles()
+{
+    return QSettings().value(QStringLiteral("recentFiles")).toStringList();
+}
+
+void MainWindow::addRecentFile(const QString& path)
+{
+    QStringList files = recentFiles();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > kMaxRecent)
+        files.removeLast();
+    QSettings().setValue(QStringLiteral("recentFiles"), files);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_recentMenu->clear();
+    const QStringList files = recentFiles();
+    for (int i = 0; i < files.size(); ++i) {
+        const QString path = files.at(i);
+        QAction* a = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        a->setToolTip(path);
+        connect(a, &QAction::triggered, this, [this, path] {
+            if (maybeSave())
+                openFile(path);
+        });
+    }
+    m_recentMenu->setEnabled(!files.isEmpty());
+}
+
+bool MainWindow::maybeSave()
+{
+    const core::Project* p = m_session->project();
+    if (!p || (!p->isModified() && !m_recoveredUnsaved))
+        return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The project has changes that are not saved. Save them first?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Discard)
+        return true;
+    if (answer == QMessageBox::Save) {
+        // The save runs on a worker; the caller's action goes on only after it (not now).
+        fileSave();
+    }
+    return false;
+}
+
+void MainWindow::fileNew()
+{
+    if (!maybeSave())
+        return;
+    NewProjectDialog dialog(this);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    try {
+        setProject(core::Project::create(dialog.settings(), 1, 1, 1, dialog.layers()));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("New project"), QString::fromUtf8(e.what()));
+    }
+}
+
+void MainWindow::fileOpen()
+{
+    if (!maybeSave())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kFileFilter());
+    if (!path.isEmpty())
+        openFile(path);
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    return m_io->load(path);
+}
+
+bool MainWindow::fileSave()
+{
+    const core::Project* p = m_session->project();
+    if (!p)
+        return false;
+    if (p->filePath().isEmpty())
+        return fileSaveAs();
+    return saveTo(p->filePath());
+}
+
+bool MainWindow::fileSaveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), kFileFilter());
+    if (path.isEmpty())
+        return false;
+    if (!path.endsWith(QStringLiteral(".ugproj")))
+        path += QStringLiteral(".ugproj");
+    return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString& path)
+{
+    core::Project* p = m_session->project();
+    if (!p)
+        return false;
+    if (path.isEmpty())
+        return fileSave();
+    m_autosaver->waitForFinished();
+    return m_io->save(p, path);
+}
+
+void MainWindow::offerRecovery()
+{
+    const QStringList files = core::Autosaver::recoverableFiles();
+    if (files.isEmpty())
+        return;
+    const QString newest = files.first();
+    const auto answer = QMessageBox::question(
+        this, tr("Recover work"),
+        tr("Underglass did not close normally last time. Recover the work autosaved at %1?")
+            .arg(QLocale().toString(QFileInfo(newest).lastModified(), QLocale::ShortFormat)),
+        QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
+    if (answer == QMessageBox::Discard) {
+        for (const QString& f : files)
+            QFile::remove(f);
+        return;
+    }
+    if (answer != QMessageBox::Yes)
+        return;
+    auto c = std::make_shared<QMetaObject::Connection>();
+    *c = connect(this, &MainWindow::projectOpened, this, [this, c, newest](const QString& path) {
+        disconnect(*c);
+        if (path != newest)
+            return;
+        // Recovered work has no file yet: Save asks where, and closing asks first.
+        if (m_session->project())
+            m_session->project()->setFilePath(QString());
+        m_recoveredUnsaved = true;
+        QFile::remove(newest);
+        updateTitle();
+    });
+    openFile(newest);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+    if (m_io->isBusy()) {
+        m_closeAfterSave = true;
+        e->ignore();
+        return;
+    }
+    if (!m_closeAfterSave && !maybeSave()) {
+        const core::Project* p = m_session->project();
+        // maybeSave() started a save: close when it is done.
+        if (p && m_io->isBusy())
+            m_closeAfterSave = true;
+        e->ignore();
+        return;
+    }
+    QSettings settings;
+    settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
+    settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));
+    m_tools->saveSettings();
+    m_autosaver->waitForFinished();
+    m_autosaver->discardRecovery();
+    e->accept();
+}
+
+// --- reference, settings ------------------------------------------------------------------
+
+void MainWindow::importReference()
+{
+    core::Project* p = m_session->project();
+    if (!p || !m_session->shot())
+        return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import Reference Image"), QString(),
+                                                      tr("Images (*.png *.jpg *.jpeg)"));
+    if (path.isEmpty())
+        return;
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly) || QImage::fromData(f.peek(64 << 20)).isNull()) {
+        QMessageBox::warning(this, tr("Reference image"), tr("%1 is not an image Underglass can read.").arg(path));
+        return;
+    }
+    core::ReferenceImage r = m_session->shot()->reference;
+    r.data = f.readAll();
+    r.sourceName = QFileInfo(path).fileName();
+    p->undoStack()->push(new core::SetReferenceCommand(p, m_session->shotId(), r));
+}
+
+void MainWindow::setReferenceOpacity()
+{
+    core::Project* p = m_session->project();
+    if (!p || !m_session->shot())
+        return;
+    core::ReferenceImage r = m_session->shot()->reference;
+    bool ok = false;
+    const int v = QInputDialog::getInt(this, tr("Reference opacity"), tr("Opacity (%)"), qRound(r.opacity * 100), 0,
+                                       100, 5, &ok);
+    if (!ok)
+        return;
+    r.opacity = float(v) / 100.0f;
+    p->undoStack()->push(new core::SetReferenceCommand(p, m_session->shotId(), r));
+}
+
+void MainWindow::toggleReferenceAbove(bool above)
+{
+    core::Project* p = m_session->project();
+    if (!p || !m_session->shot())
+        return;
+    core::ReferenceImage r = m_session->shot()->reference;
+    if (r.above == above)
+        return;
+    r.above = above;
+    p->undoStack()->push(new core::SetReferenceCommand(p, m_session->shotId(), r));
+}
+
+void MainWindow::setUndoBudgetDialog()
+{
+    bool ok = false;
+    const int mb = QInputDialog::getInt(
+        this, tr("Undo memory budget"),
+        tr("Paint kept for undo, in MiB (0: no limit). Now %1 MiB.").arg(m_budget->usedBytes() >> 20),
+        int(m_budget->budgetBytes() >> 20), 0, 1 << 20, 64, &ok);
+    if (!ok)
+        return;
+    m_budget->setBudgetBytes(std::size_t(mb) << 20);
+    QSettings().setValue(QStringLiteral("undo/budgetMB"), mb);
+}
+
+void MainWindow::setAutosaveDialog()
+{
+    bool ok = false;
+    const int s = QInputDialog::getInt(this, tr("Autosave"), tr("Autosave every (seconds, 0: never)"),
+                                       m_autosaver->intervalSeconds(), 0, 3600, 30, &ok);
+    if (!ok)
+        return;
+    m_autosaver->setIntervalSeconds(s);
+    QSettings().setValue(QStringLiteral("autosave/seconds"), s);
+}
+
+void MainWindow::setDisplayView(const QString& display, const QString& view)
+{
+    m_display = display;
+    m_view = view;
+    m_sim->setColorConfig(m_color, display, view);
+}
+
+// --- frames -----------------------------------------------------------------------------------
+
+void MainWindow::stepFrame(int delta)
+{
+    const int n = m_session->frameCount();
+    if (n > 0)
+        m_session->setFrameIndex(std::clamp(m_session->frameIndex() + delta, 0, n - 1));
+}
+
+void MainWindow::newFrame(bool copy)
+{
+    core::Project* p = m_session->project();
+    if (!p || !m_session->shot())
+        return;
+    const int at = m_session->frameIndex() + 1;
+    p->undoStack()->push(new core::InsertFrameCommand(p, m_session->shotId(), at,
+                                                      copy ? core::InsertFrameCommand::CopyOf
+                                                           : core::InsertFrameCommand::Blank,
+                                                      m_session->frameId()));
+    m_session->setFrameIndex(at);
+}
+
+void MainWindow::deleteFrame()
+{
+    core::Project* p = m_session->project();
+    if (!p || m_session->frameCount() <= 1)
+        return;
+    p->undoStack()->push(new core::RemoveFrameCommand(p, m_session->shotId(), m_session->frameId()));
+}
+
+void MainWindow::toggleFlip()
+{
+    QAction* a = action(QStringLiteral("actionFlip"));
+    if (m_flip->isActive()) {
+        m_flip->stop();
+        a->setChecked(false);
+        return;
+    }
+    if (m_session->frameCount() < 2) {
+        a->setChecked(false);
+        statusBar()->showMessage(tr("Only one frame: nothing to flip"), 2000);
+        return;
+    }
+    const double fps = m_session->project() ? m_session->project()->settings().fps : 24.0;
+    m_flip->start(int(1000.0 / fps));
+    a->setChecked(true);
+}
+
+// --- help ---------------------------------------------------------------------------------------
+
+void MainWindow::showShortcuts()
+{
+    QString text = QStringLiteral("<table>");
+    for (QAction* a : actions())
+        if (!a->shortcut().isEmpty())
+            text += QStringLiteral("<tr><td><b>%1</b></td><td>&nbsp;&nbsp;%2</td></tr>")
+                        .arg(a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped(),
+                             a->text().remove(QLatin1Char('&')).toHtmlEscaped());
+    text += QStringLiteral("</table><p>") +
+            tr("Middle-drag pans, Shift+middle-drag or right-drag rotates, the wheel zooms (Shift+wheel rotates).") +
+            QStringLiteral("</p>");
+    QMessageBox::information(this, tr("Keyboard Shortcuts"), text);
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(this, tr("About Underglass"),
+                       tr("<b>Underglass</b> %1<p>Paint-on-glass animation with physically simulated media.</p>")
+                           .arg(QCoreApplication::applicationVersion()));
+}
+
+} // namespace ug::ui

@@ -1,0 +1,150 @@
+#pragma once
+// The application window: the live canvas in the middle, docks around it (tools, palette,
+// layers, drying, history, paint library) whose layout is remembered, menus and toolbar,
+// and the status bar (canvas size, zoom, simulation rate and backend, frame, drying).
+// It wires the pieces together and owns the file workflow: new, open, save, save as,
+// recent files, autosave and crash recovery, the unsaved-changes prompt.
+#include <core/Document.h>
+
+#include <QMainWindow>
+#include <QPointer>
+
+#include <memory>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTimer;
+class QUndoView;
+
+namespace ug::core {
+class Autosaver;
+class ColorConfig;
+class Project;
+}
+namespace ug::input {
+class InputRegistry;
+class InputRouter;
+class InputSource;
+}
+
+namespace ug::ui {
+
+class CanvasView;
+class DryingDock;
+class LayersDock;
+class PaintLibrary;
+class PaintLibraryDock;
+class PaletteDock;
+class ProjectIo;
+class ProjectSession;
+class SimulationController;
+class ToolsDock;
+class UndoBudget;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // A fresh default project (used at start and by tests).
+    void newDefaultProject();
+    void setProject(std::unique_ptr<core::Project> project);
+    // Opens a file through the worker; the result arrives later (projectOpened / ioFailed).
+    bool openFile(const QString& path);
+    // Saves to `path` (empty: the project's own file, or ask); false when nothing was started.
+    bool saveTo(const QString& path);
+    // Asks about recovery copies left by a crashed session (called once at start).
+    void offerRecovery();
+
+    ProjectSession* session() const { return m_session; }
+    SimulationController* simulation() const { return m_sim; }
+    CanvasView* canvas() const { return m_canvas; }
+    ToolsDock* toolsDock() const { return m_tools; }
+    PaletteDock* paletteDock() const { return m_palette; }
+    LayersDock* layersDock() const { return m_layers; }
+    DryingDock* dryingDock() const { return m_drying; }
+    PaintLibraryDock* paintLibraryDock() const { return m_libraryDock; }
+    UndoBudget* undoBudget() const { return m_budget; }
+    ProjectIo* io() const { return m_io; }
+    core::Autosaver* autosaver() const { return m_autosaver; }
+    QList<input::InputSource*> inputSources() const;
+    QAction* action(const QString& objectName) const;
+    bool isFlipping() const;
+
+    static QStringList recentFiles();
+
+Q_SIGNALS:
+    void projectOpened(const QString& path);
+    void projectSaved(const QString& path);
+    void ioFailed(const QString& message);
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void createActions();
+    void createMenus();
+    void createDocks();
+    void createStatusBar();
+    void connectProject(core::Project* project);
+    void updateTitle();
+    void updateStatus();
+    void updateMaskOverlay();
+    void updateReference();
+    void updateRecentMenu();
+    void addRecentFile(const QString& path);
+    bool maybeSave(); // true: go on (saved, discarded, or nothing to save)
+    void fileNew();
+    void fileOpen();
+    bool fileSave();
+    bool fileSaveAs();
+    void importReference();
+    void setReferenceOpacity();
+    void toggleReferenceAbove(bool above);
+    void setUndoBudgetDialog();
+    void setAutosaveDialog();
+    void stepFrame(int delta);
+    void newFrame(bool copy);
+    void deleteFrame();
+    void toggleFlip();
+    void showShortcuts();
+    void about();
+    void setDisplayView(const QString& display, const QString& view);
+    QAction* makeAction(const QString& name, const QString& text, const QKeySequence& key = {});
+
+    ProjectSession* m_session;
+    SimulationController* m_sim = nullptr;
+    CanvasView* m_canvas = nullptr;
+    ToolsDock* m_tools = nullptr;
+    PaletteDock* m_palette = nullptr;
+    LayersDock* m_layers = nullptr;
+    DryingDock* m_drying = nullptr;
+    PaintLibraryDock* m_libraryDock = nullptr;
+    QUndoView* m_history = nullptr;
+    std::unique_ptr<PaintLibrary> m_library;
+    UndoBudget* m_budget = nullptr;
+    ProjectIo* m_io = nullptr;
+    core::Autosaver* m_autosaver = nullptr;
+    std::unique_ptr<input::InputRegistry> m_registry;
+    input::InputRouter* m_router = nullptr;
+    QList<QPointer<input::InputSource>> m_sources;
+    std::shared_ptr<const core::ColorConfig> m_color;
+    QString m_display, m_view;
+    QTimer* m_flip = nullptr;
+    QMenu* m_recentMenu = nullptr;
+    QMenu* m_viewMenu = nullptr;
+    QMenu* m_displayMenu = nullptr;
+    QLabel* m_sizeLabel = nullptr;
+    QLabel* m_zoomLabel = nullptr;
+    QLabel* m_rateLabel = nullptr;
+    QLabel* m_backendLabel = nullptr;
+    QLabel* m_frameLabel = nullptr;
+    QLabel* m_dryingLabel = nullptr;
+    bool m_closeAfterSave = false;
+    bool m_recoveredUnsaved = false;
+};
+
+} // namespace ug::ui

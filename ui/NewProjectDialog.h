@@ -1,0 +1,44 @@
+#pragma once
+// File > New: the canvas size in cells and in millimetres (kept in proportion), the frame
+// rate, the substrate and how many layers the first shot starts with.
+#include <core/Document.h>
+
+#include <QDialog>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace ug::ui {
+
+class NewProjectDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    explicit NewProjectDialog(QWidget* parent = nullptr);
+
+    core::ProjectSettings settings() const;
+    int layers() const;
+    void setCanvas(int widthCells, int heightCells, double widthMm, double heightMm);
+
+private:
+    void syncFromWidth();
+    void updateInfo();
+
+    QLineEdit* m_name;
+    QSpinBox* m_width;
+    QSpinBox* m_height;
+    QDoubleSpinBox* m_widthMm;
+    QDoubleSpinBox* m_heightMm;
+    QCheckBox* m_square;
+    QDoubleSpinBox* m_fps;
+    QComboBox* m_substrate;
+    QSpinBox* m_layers;
+    QLabel* m_info;
+    bool m_syncing = false;
+};
+
+} // namespace ug::ui

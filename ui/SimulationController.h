@@ -1,0 +1,129 @@
+#pragma once
+// Runs the live simulation of the current frame on a worker thread, so the GUI never waits
+// on a step. The GUI posts work (contacts, tool changes, "reload from the document") to a
+// queue; the worker owns a core::FrameSimulation, drains the queue, steps at a fixed
+// simulation dt paced to real time, composites, applies the OCIO display transform and
+// publishes the newest finished image (a shared_ptr swapped under a mutex). When a stroke
+// ends the GUI pushes one undo step from its before/after canvases: nothing is
+// re-simulated on undo; undo, redo, frame switches and loads reset the worker from the
+// document instead.
+#include <core/Document.h>
+#include <core/ToolSettings.h>
+#include <input/SessionSink.h>
+
+#include <QImage>
+#include <QObject>
+#include <QPointer>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace ug::core {
+class ColorConfig;
+class FrameSimulation;
+class Project;
+}
+
+namespace ug::ui {
+
+class ProjectSession;
+
+class SimulationController : public QObject, public input::SessionSink
+{
+    Q_OBJECT
+public:
+    explicit SimulationController(ProjectSession* session, QObject* parent = nullptr);
+    ~SimulationController() override;
+
+    // --- GUI thread ---------------------------------------------------------------------
+    void onContact(const input::Contact& contact) override;
+    void onCommand(const input::SessionCommand& command) override;
+
+    void setActiveTool(core::ToolId tool);
+    core::ToolId activeTool() const { return m_tool; }
+    void setToolSettings(core::ToolId tool, const core::ToolSettings& settings);
+    // Dries the active layer of the current frame as one undo step.
+    void dryNow();
+    // Stops stepping (the canvas keeps showing the last image); contacts still apply.
+    void setRunning(bool running);
+    bool isRunning() const { return m_running.load(); }
+    // Simulated seconds per step; the worker paces steps to real time.
+    void setStepDt(double seconds);
+    double stepDt() const { return m_stepDt.load(); }
+    void setColorConfig(std::shared_ptr<const core::ColorConfig> config, const QString& display, const QString& view);
+
+    // The newest finished display image (RGBA8, one pixel per canvas cell); null before the first.
+    std::shared_ptr<const QImage> latestImage() const;
+    quint64 imageSerial() const { return m_imageSerial.load(); }
+    double stepsPerSecond() const { return m_stepsPerSecond.load(); }
+    QString backendName() const;
+    bool isStrokeActive() const { return m_strokeActive.load(); }
+    // Blocks until the worker has done everything posted so far and delivered finished
+    // strokes (tests and shutdown); false on timeout.
+    bool waitForIdle(int timeoutMs = 5000);
+
+Q_SIGNALS:
+    void imageReady();
+    void strokeCommitted();
+    void warning(const QString& message);
+    void rateChanged(double stepsPerSecond);
+
+private:
+    using Task = std::function<void(std::unique_ptr<core::FrameSimulation>&)>;
+    struct Finished
+    {
+        core::Id shotId = 0, frameId = 0, layerId = 0;
+        sim::CanvasState before, after;
+        bool layerChanged = false;
+        core::Layer layerAfter;
+        QString text;
+    };
+
+    void post(Task task);
+    void reload();               // whole frame from the document
+    void reloadLayers();         // layer properties only (or reload when the layers changed)
+    void onProjectChanged(core::Project* project);
+    void onCanvasChanged(core::Id shotId, core::Id frameId, core::Id layerId);
+    void syncActiveLayer();
+    void deliverFinished();
+    void run();                  // the worker loop
+    void publish(core::FrameSimulation& sim);
+    void finishStroke(core::FrameSimulation& sim, QString text);
+
+    ProjectSession* m_session;
+    QPointer<core::Project> m_project;
+    core::ToolId m_tool = core::ToolId::Brush;
+    std::vector<core::Id> m_layerIds; // the worker's layers, as last loaded
+    bool m_ownPush = false;
+
+    std::thread m_thread;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    std::condition_variable m_idle;
+    std::deque<Task> m_tasks;
+    bool m_busy = false;
+    bool m_stop = false;
+    bool m_needComposite = true;
+    std::unique_ptr<core::FrameSimulation> m_sim; // worker-owned once created
+    std::shared_ptr<const QImage> m_image;
+    std::vector<Finished> m_finished;
+    std::shared_ptr<const core::ColorConfig> m_config;
+    QString m_display, m_view;
+    QString m_backend;
+
+    std::atomic<bool> m_running{true};
+    std::atomic<double> m_stepDt{1.0 / 60.0};
+    std::atomic<double> m_stepsPerSecond{0.0};
+    std::atomic<quint64> m_imageSerial{0};
+    std::atomic<bool> m_imageNotifyPending{false};
+    std::atomic<bool> m_strokeActive{false};
+    std::atomic<int> m_pendingDeliveries{0};
+};
+
+} // namespace ug::ui
