@@ -8,6 +8,9 @@ add_library(ugCore STATIC
     ToolSettings.h ToolSettings.cpp
     ToolEngine.h ToolEngine.cpp
     FrameSimulation.h FrameSimulation.cpp
+    SessionReplayer.h SessionReplayer.cpp
+    Exporter.h Exporter.cpp
+    Resimulator.h Resimulator.cpp
     ProjectFill.h ProjectFill.cpp
     LayerModel.h LayerModel.cpp
     TimelineModel.h TimelineModel.cpp
@@ -24,6 +27,7 @@ target_link_libraries(ugCore
     PUBLIC ug::sim ug::input Qt6::Core Qt6::Gui
     PRIVATE Qt6::Concurrent PkgConfig::SQLITE3 PkgConfig::ZSTD PkgConfig::OCIO PkgConfig::OIIO)
 ug_compile_options(ugCore)
+target_compile_definitions(ugCore PRIVATE UG_VERSION_STRING="${PROJECT_VERSION}")
 ug_strict_qt(ugCore)
 qt_add_resources(ugCore ugcore_pigments PREFIX /underglass BASE ${CMAKE_SOURCE_DIR}/resources
     FILES ${CMAKE_SOURCE_DIR}/resources/pigments/curtis.json)

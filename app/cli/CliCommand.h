@@ -25,5 +25,7 @@ int runNew(const QStringList& arguments);
 int runInfo(const QStringList& arguments);
 int runValidate(const QStringList& arguments);
 int runTrack(const QStringList& arguments);
+int runReplay(const QStringList& arguments);
+int runExport(const QStringList& arguments);
 
 } // namespace ug::cli

@@ -14,6 +14,8 @@ const std::array kCommands = {
     CliCommand{"new", QT_TRANSLATE_NOOP("cli", "Create a project file"), &runNew},
     CliCommand{"info", QT_TRANSLATE_NOOP("cli", "Describe a project file (--json for programs)"), &runInfo},
     CliCommand{"validate", QT_TRANSLATE_NOOP("cli", "Check a project file; exit 1 naming the problem"), &runValidate},
+    CliCommand{"export", QT_TRANSLATE_NOOP("cli", "Export shots as colour-managed image sequences"), &runExport},
+    CliCommand{"replay", QT_TRANSLATE_NOOP("cli", "Build a project by replaying a recorded session"), &runReplay},
     CliCommand{"track", QT_TRANSLATE_NOOP("cli", "Track an FTIR video; contacts as JSON Lines on stdout"), &runTrack},
 };
 

@@ -1,0 +1,129 @@
+// underglass-cli replay SESSION --out FILE.ugproj [--scale K] [--force]
+#include "CliCommand.h"
+#include "CliUtil.h"
+
+#include <core/Project.h>
+#include <core/ProjectStore.h>
+#include <core/SessionReplayer.h>
+
+#include <input/SessionPlayer.h>
+#include <input/SessionReader.h>
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QTextStream>
+
+namespace ug::cli {
+
+namespace {
+// Counts the events on their way to the replayer, for progress and Ctrl-C.
+class CountingSink : public input::SessionSink
+{
+public:
+    CountingSink(core::SessionReplayer& r, qint64 total) : m_r(r), m_total(total), m_progress(QCoreApplication::translate("cli", "replaying")) {}
+    void onContact(const input::Contact& c) override
+    {
+        if (m_stopped)
+            return;
+        m_r.onContact(c);
+        tick();
+    }
+    void onCommand(const input::SessionCommand& c) override
+    {
+        if (m_stopped)
+            return;
+        m_r.onCommand(c);
+        tick();
+    }
+    bool stopped() const { return m_stopped; }
+    void finish() { m_progress.finish(); }
+
+private:
+    void tick()
+    {
+        ++m_done;
+        if (m_done % 64 == 0 || m_done == m_total)
+            m_stopped = !m_callback(m_done, m_total) || m_stopped;
+    }
+    core::SessionReplayer& m_r;
+    qint64 m_total;
+    qint64 m_done = 0;
+    bool m_stopped = false;
+    ProgressPrinter m_progress;
+    core::ProjectStore::Progress m_callback = m_progress.callback();
+};
+} // namespace
+
+int runReplay(const QStringList& arguments)
+{
+    const QString cmd = QStringLiteral("replay");
+    QCommandLineParser p;
+    p.setApplicationDescription(QCoreApplication::translate("cli", "Build a project by replaying a recorded session (.ugsession)."));
+    p.addHelpOption();
+    p.addPositionalArgument(QStringLiteral("SESSION"), QCoreApplication::translate("cli", "The .ugsession file."));
+    p.addOption({QStringLiteral("out"), QCoreApplication::translate("cli", "The .ugproj file to write."), QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("scale"), QCoreApplication::translate("cli", "Simulate at K times the recorded resolution (same size in mm)."), QStringLiteral("K"), QStringLiteral("1")});
+    p.addOption({QStringLiteral("threads"), QCoreApplication::translate("cli", "Simulation threads (0: all cores). The result does not depend on it."), QStringLiteral("N"), QStringLiteral("0")});
+    p.addOption({QStringLiteral("force"), QCoreApplication::translate("cli", "Overwrite an existing output file.")});
+    if (!p.parse(arguments))
+        return usageError(cmd, p.errorText());
+    if (p.isSet(QStringLiteral("help"))) {
+        QTextStream(stdout) << p.helpText();
+        return ExitOk;
+    }
+    if (p.positionalArguments().size() != 1)
+        return usageError(cmd, QCoreApplication::translate("cli", "expected one SESSION"));
+    if (!p.isSet(QStringLiteral("out")))
+        return usageError(cmd, QCoreApplication::translate("cli", "--out FILE is required"));
+    double scale = 1.0;
+    int threads = 0;
+    QString err;
+    if (!parseDouble(QStringLiteral("--scale"), p.value(QStringLiteral("scale")), 0.125, 16.0, scale, err) ||
+        !parseInt(QStringLiteral("--threads"), p.value(QStringLiteral("threads")), 0, 256, threads, err))
+        return usageError(cmd, err);
+    const QString out = p.value(QStringLiteral("out"));
+    if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
+        return fail(QCoreApplication::translate("cli", "%1: the file exists (use --force to overwrite)").arg(out));
+
+    input::SessionHeader header;
+    QList<input::SessionEvent> events;
+    if (!input::SessionReader::readAll(p.positionalArguments().first(), &header, &events, &err))
+        return fail(err);
+    auto project = core::SessionReplayer::createProject(header, scale, &err);
+    if (!project)
+        return fail(QStringLiteral("%1: %2").arg(p.positionalArguments().first(), err));
+    const core::Id shot = project->scenes().front().shots.front().id;
+    core::SessionReplayer replayer(*project, shot, 0, sim::Backend::Cpu, threads);
+    replayer.setHeader(header);
+    CountingSink sink(replayer, events.size());
+    input::SessionPlayer player;
+    player.setSink(&sink);
+    player.setEvents(events);
+    // Headless, event by event, so that Ctrl-C stops between events.
+    while (!player.atEnd() && !sink.stopped() && !replayer.hasError())
+        player.playAll();
+    sink.finish();
+    if (replayer.hasError())
+        return fail(QStringLiteral("%1: %2").arg(p.positionalArguments().first(), replayer.error()));
+    if (sink.stopped())
+        return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(out));
+    replayer.finish();
+    if (p.isSet(QStringLiteral("force")))
+        QFile::remove(out);
+    ProgressPrinter saving(QCoreApplication::translate("cli", "saving"));
+    const auto r = core::ProjectStore::save(*project, out, saving.callback());
+    saving.finish();
+    if (!r.ok)
+        return fail(r.error);
+    QTextStream(stderr) << QCoreApplication::translate("cli", "replayed %1 events into %2: %3 frame(s), %4x%5 cells")
+                               .arg(events.size())
+                               .arg(out)
+                               .arg(project->frameCount())
+                               .arg(project->settings().geometry.width)
+                               .arg(project->settings().geometry.height)
+                        << "\n";
+    return ExitOk;
+}
+
+} // namespace ug::cli

@@ -1,0 +1,403 @@
+#include "Exporter.h"
+
+#include "FrameSimulation.h"
+#include "Project.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace ug::core {
+
+namespace {
+QString tr(const char* s)
+{
+    return QCoreApplication::translate("ug::core::Exporter", s);
+}
+
+// CIE xy of R, G, B and white, for the EXR chromaticities attribute.
+bool chromaticitiesFor(const QString& space, std::array<float, 8>& out)
+{
+    static const std::map<QString, std::array<float, 8>> known = {
+        {QStringLiteral("Linear Rec.709 (sRGB)"), {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+        {QStringLiteral("sRGB Encoded Rec.709"), {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+        {QStringLiteral("Gamma 2.4 Rec.709"), {0.64f, 0.33f, 0.30f, 0.60f, 0.15f, 0.06f, 0.3127f, 0.3290f}},
+        {QStringLiteral("ACEScg"), {0.713f, 0.293f, 0.165f, 0.830f, 0.128f, 0.044f, 0.32168f, 0.33767f}},
+        {QStringLiteral("ACES2065-1"), {0.7347f, 0.2653f, 0.0f, 1.0f, 0.0001f, -0.077f, 0.32168f, 0.33767f}},
+    };
+    auto it = known.find(space);
+    if (it == known.end())
+        return false;
+    out = it->second;
+    return true;
+}
+
+QString oiioFormat(ExportOptions::Format f)
+{
+    switch (f) {
+    case ExportOptions::Format::Exr: return QStringLiteral("openexr");
+    case ExportOptions::Format::Tiff: return QStringLiteral("tiff");
+    case ExportOptions::Format::Png: return QStringLiteral("png");
+    case ExportOptions::Format::Dpx: return QStringLiteral("dpx");
+    }
+    return {};
+}
+
+int defaultBits(ExportOptions::Format f)
+{
+    switch (f) {
+    case ExportOptions::Format::Exr: return 16;
+    case ExportOptions::Format::Tiff: return 16;
+    case ExportOptions::Format::Png: return 8;
+    case ExportOptions::Format::Dpx: return 10;
+    }
+    return 8;
+}
+} // namespace
+
+bool ExportOptions::formatFromName(const QString& name, Format& out)
+{
+    const QString n = name.toLower();
+    if (n == QLatin1String("exr"))
+        out = Format::Exr;
+    else if (n == QLatin1String("tiff") || n == QLatin1String("tif"))
+        out = Format::Tiff;
+    else if (n == QLatin1String("png"))
+        out = Format::Png;
+    else if (n == QLatin1String("dpx"))
+        out = Format::Dpx;
+    else
+        return false;
+    return true;
+}
+
+QString ExportOptions::extension(Format f)
+{
+    switch (f) {
+    case Format::Exr: return QStringLiteral("exr");
+    case Format::Tiff: return QStringLiteral("tif");
+    case Format::Png: return QStringLiteral("png");
+    case Format::Dpx: return QStringLiteral("dpx");
+    }
+    return {};
+}
+
+QString ExportOptions::effectiveColorSpace(const ColorConfig& config) const
+{
+    if (!colorSpace.isEmpty())
+        return config.canonicalName(colorSpace);
+    if (format == Format::Exr)
+        return config.workingSpace();
+    return config.hasColorSpace(QStringLiteral("sRGB Encoded Rec.709")) ? QStringLiteral("sRGB Encoded Rec.709")
+                                                                        : config.workingSpace();
+}
+
+QString ExportOptions::fileName(int frame) const
+{
+    static const QRegularExpression hashes(QStringLiteral("#+"));
+    static const QRegularExpression printf(QStringLiteral("%0?(\\d*)d"));
+    QString name = pattern;
+    QRegularExpressionMatch m = hashes.match(QFileInfo(name).fileName());
+    if (m.hasMatch()) {
+        const int width = int(m.capturedLength());
+        const int at = int(name.lastIndexOf(m.captured(0)));
+        name.replace(at, width, QString::number(frame).rightJustified(width, QLatin1Char('0')));
+        return name;
+    }
+    m = printf.match(name);
+    if (m.hasMatch()) {
+        const int width = m.captured(1).isEmpty() ? 0 : m.captured(1).toInt();
+        name.replace(m.capturedStart(), m.capturedLength(), QString::number(frame).rightJustified(width, QLatin1Char('0')));
+    }
+    return name;
+}
+
+QString ExportOptions::validate(const ColorConfig& config) const
+{
+    if (pattern.isEmpty())
+        return tr("--out: an output pattern is required, e.g. frames/shot_####.exr");
+    static const QRegularExpression frameField(QStringLiteral("#+|%0?\\d*d"));
+    if (!frameField.match(QFileInfo(pattern).fileName()).hasMatch())
+        return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
+    const QString dir = QFileInfo(pattern).absolutePath();
+    QFileInfo d(dir);
+    if (!d.exists())
+        return tr("the output folder %1 does not exist").arg(dir);
+    if (!d.isDir() || !d.isWritable())
+        return tr("the output folder %1 is not writable").arg(dir);
+    if (!display.isEmpty() || !view.isEmpty()) {
+        if (!config.displays().contains(display))
+            return tr("unknown display '%1' (the config has: %2)").arg(display, config.displays().join(QStringLiteral(", ")));
+        if (!config.views(display).contains(view))
+            return tr("unknown view '%1' for display '%2' (it has: %3)")
+                .arg(view, display, config.views(display).join(QStringLiteral(", ")));
+    } else if (!colorSpace.isEmpty() && !config.hasColorSpace(colorSpace)) {
+        return tr("unknown colour space '%1' (the config has: %2)").arg(colorSpace, config.colorSpaces().join(QStringLiteral(", ")));
+    }
+    if (!(scale > 0.0 && scale <= 8.0) || !std::isfinite(scale))
+        return tr("--scale %1 is outside 0..8").arg(scale);
+    const int b = bits == 0 ? defaultBits(format) : bits;
+    switch (format) {
+    case Format::Exr:
+        if (b != 16 && b != 32)
+            return tr("EXR is written as half (16) or float (32), not %1 bits").arg(b);
+        {
+            static const QStringList comps{QStringLiteral("none"), QStringLiteral("rle"), QStringLiteral("zips"),
+                                           QStringLiteral("zip"), QStringLiteral("piz"), QStringLiteral("pxr24"),
+                                           QStringLiteral("b44"), QStringLiteral("b44a"), QStringLiteral("dwaa"),
+                                           QStringLiteral("dwab")};
+            if (!comps.contains(exrCompression))
+                return tr("unknown EXR compression '%1' (%2)").arg(exrCompression, comps.join(QStringLiteral(", ")));
+        }
+        break;
+    case Format::Png:
+        if (b != 8 && b != 16)
+            return tr("PNG is written with 8 or 16 bits, not %1").arg(b);
+        break;
+    case Format::Tiff:
+        if (b != 8 && b != 16 && b != 32)
+            return tr("TIFF is written with 8, 16 or 32 bits, not %1").arg(b);
+        break;
+    case Format::Dpx:
+        if (b != 10 && b != 16)
+            return tr("DPX is written with 10 or 16 bits, not %1").arg(b);
+        if (alpha)
+            return tr("DPX export does not carry alpha; use EXR, TIFF or PNG");
+        break;
+    }
+    if (aovs && format != Format::Exr)
+        return tr("AOVs need EXR (they are extra channels of the same file)");
+    if (first > 0 && last > 0 && first > last)
+        return tr("frame range %1-%2 is empty").arg(first).arg(last);
+    return {};
+}
+
+std::pair<int, int> Exporter::frameRange(const Shot& shot)
+{
+    int n = 0;
+    for (const Frame& f : shot.frames)
+        n += f.hold;
+    return {1, n};
+}
+
+Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const ExportOptions& options,
+                                      const std::shared_ptr<const ColorConfig>& config, const Progress& progress)
+{
+    Result r;
+    const Shot* shot = project.shot(shotId);
+    if (!shot) {
+        r.error = tr("no shot with id %1").arg(shotId);
+        return r;
+    }
+    if (const QString e = options.validate(*config); !e.isEmpty()) {
+        r.error = e;
+        return r;
+    }
+    const auto [shotFirst, shotLast] = frameRange(*shot);
+    const int first = options.first > 0 ? options.first : shotFirst;
+    const int last = options.last > 0 ? options.last : shotLast;
+    if (first < shotFirst || last > shotLast) {
+        r.error = tr("frame range %1-%2 is outside the shot's frames %3-%4").arg(first).arg(last).arg(shotFirst).arg(shotLast);
+        return r;
+    }
+    const QString outSpace = options.effectiveColorSpace(*config);
+    const bool useDisplay = !options.display.isEmpty();
+    const int bits = options.bits == 0 ? defaultBits(options.format) : options.bits;
+    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    if (options.format == ExportOptions::Format::Exr)
+        type = bits == 32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF;
+    else if (bits == 32)
+        type = OIIO::TypeDesc::FLOAT;
+    else if (bits > 8)
+        type = OIIO::TypeDesc::UINT16;
+
+    // The frame each timeline number shows.
+    std::vector<int> drawingOf;
+    for (int i = 0; i < int(shot->frames.size()); ++i)
+        for (int h = 0; h < shot->frames[std::size_t(i)].hold; ++h)
+            drawingOf.push_back(i);
+
+    std::unique_ptr<FrameSimulation> sim;
+    int simFrame = -1;
+    sim::Image image;
+    std::vector<float> aovPixels;
+    QStringList aovNames;
+    const int total = last - first + 1;
+    for (int number = first; number <= last; ++number) {
+        const int drawing = drawingOf[std::size_t(number - 1)];
+        if (drawing != simFrame) {
+            if (!sim)
+                sim = std::make_unique<FrameSimulation>(project.settings(), *shot, drawing);
+            else
+                sim->load(project.settings(), *shot, drawing);
+            simFrame = drawing;
+            image = sim->composite(options.alpha);
+            QString err;
+            const int ch = image.channels;
+            bool ok = true;
+            if (useDisplay) {
+                if (ch == 4) {
+                    ok = config->applyDisplay(image.pixels.data(), image.width, image.height, options.display, options.view, &err);
+                } else {
+                    std::vector<float> rgba(std::size_t(image.width) * std::size_t(image.height) * 4, 1.0f);
+                    for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i)
+                        for (int c = 0; c < 3; ++c)
+                            rgba[i * 4 + std::size_t(c)] = image.pixels[i * 3 + std::size_t(c)];
+                    ok = config->applyDisplay(rgba.data(), image.width, image.height, options.display, options.view, &err);
+                    for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i)
+                        for (int c = 0; c < 3; ++c)
+                            image.pixels[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
+                }
+            } else if (outSpace != config->workingSpace()) {
+                ok = config->convert(image.pixels.data(), image.width, image.height, ch, config->workingSpace(), outSpace, &err);
+            }
+            if (!ok) {
+                r.error = err;
+                return r;
+            }
+            if (options.aovs) {
+                // Data channels, never colour managed: sums over the visible layers.
+                const auto& g = project.settings().geometry;
+                const std::size_t cells = std::size_t(g.width) * std::size_t(g.height);
+                aovNames = {QStringLiteral("water"), QStringLiteral("height"), QStringLiteral("wetness")};
+                std::map<int, int> pigmentIndex;
+                for (int l = 0; l < sim->layerCount(); ++l)
+                    for (int p : sim->layer(l).pigmentSlots)
+                        if (p >= 0 && !pigmentIndex.count(p)) {
+                            pigmentIndex[p] = int(aovNames.size());
+                            aovNames << QStringLiteral("density.") +
+                                            QString::fromStdString(project.settings().palette[std::size_t(p)].name)
+                                                .replace(QLatin1Char(' '), QLatin1Char('_'));
+                        }
+                const std::size_t n = std::size_t(aovNames.size());
+                aovPixels.assign(cells * n, 0.0f);
+                std::vector<float> plane(cells);
+                auto accumulate = [&](const sim::CanvasState& s, int channel, std::size_t aov, bool max) {
+                    s.grid().readChannel(channel, plane.data());
+                    for (std::size_t i = 0; i < cells; ++i) {
+                        float& dst = aovPixels[i * n + aov];
+                        dst = max ? std::max(dst, plane[i]) : dst + plane[i];
+                    }
+                };
+                for (int l = 0; l < sim->layerCount(); ++l) {
+                    if (!sim->layer(l).visible)
+                        continue;
+                    const sim::CanvasState s = sim->state(l);
+                    accumulate(s, int(sim::Channel::Water), 0, false);
+                    accumulate(s, int(sim::Channel::PaintVolume), 1, false);
+                    accumulate(s, int(sim::Channel::Wetness), 2, true);
+                    const auto& slots = sim->layer(l).pigmentSlots;
+                    for (std::size_t k = 0; k < slots.size(); ++k)
+                        if (slots[k] >= 0) {
+                            accumulate(s, sim::CanvasState::suspendedChannel(int(k)), std::size_t(pigmentIndex[slots[k]]), false);
+                            accumulate(s, sim::CanvasState::depositedChannel(int(k)), std::size_t(pigmentIndex[slots[k]]), false);
+                        }
+                }
+            }
+        }
+
+        // Assemble the channels, then resample.
+        const int colourCh = image.channels;
+        const int nAov = options.aovs ? int(aovNames.size()) : 0;
+        const int nch = colourCh + nAov;
+        OIIO::ImageSpec spec(image.width, image.height, nch, OIIO::TypeDesc::FLOAT);
+        std::vector<std::string> names = {"R", "G", "B"};
+        if (colourCh == 4) {
+            names.push_back("A");
+            spec.alpha_channel = 3;
+        }
+        for (const QString& a : aovNames.mid(0, nAov))
+            names.push_back(a.toStdString());
+        spec.channelnames = names;
+        OIIO::ImageBuf buf(spec);
+        {
+            std::vector<float> all(std::size_t(image.width) * std::size_t(image.height) * std::size_t(nch));
+            for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i) {
+                for (int c = 0; c < colourCh; ++c)
+                    all[i * std::size_t(nch) + std::size_t(c)] = image.pixels[i * std::size_t(colourCh) + std::size_t(c)];
+                for (int a = 0; a < nAov; ++a)
+                    all[i * std::size_t(nch) + std::size_t(colourCh + a)] = aovPixels[i * std::size_t(nAov) + std::size_t(a)];
+            }
+            buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, all.data());
+        }
+        if (options.scale != 1.0) {
+            const int w = std::max(1, int(std::lround(image.width * options.scale)));
+            const int h = std::max(1, int(std::lround(image.height * options.scale)));
+            OIIO::ImageBuf resized = OIIO::ImageBufAlgo::resize(buf, "", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, nch));
+            if (resized.has_error()) {
+                r.error = tr("cannot resample frame %1: %2").arg(number).arg(QString::fromStdString(resized.geterror()));
+                return r;
+            }
+            buf = std::move(resized);
+        }
+
+        OIIO::ImageSpec outSpec(buf.spec().width, buf.spec().height, nch, type);
+        outSpec.channelnames = names;
+        outSpec.alpha_channel = colourCh == 4 ? 3 : -1;
+        const QString colourName = useDisplay ? options.display + QStringLiteral(" / ") + options.view : outSpace;
+        outSpec.attribute("oiio:ColorSpace", colourName.toStdString());
+        outSpec.attribute("Software", "Underglass " UG_VERSION_STRING);
+        outSpec.attribute("underglass:frame", number);
+        outSpec.attribute("underglass:shot", shot->name.toStdString());
+        const ShotRef ref = project.shotRef(shotId);
+        outSpec.attribute("underglass:scene", project.scenes()[std::size_t(ref.scene)].name.toStdString());
+        outSpec.attribute("underglass:colorspace", colourName.toStdString());
+        if (colourCh == 4)
+            outSpec.attribute("oiio:UnassociatedAlpha", 0);
+        if (options.format == ExportOptions::Format::Exr) {
+            outSpec.attribute("compression", options.exrCompression.toStdString());
+            std::array<float, 8> chroma;
+            if (!useDisplay && chromaticitiesFor(outSpace, chroma))
+                outSpec.attribute("chromaticities", OIIO::TypeDesc(OIIO::TypeDesc::FLOAT, 8), chroma.data());
+            const int fpsNum = int(std::lround(project.settings().fps * 1000.0));
+            const int rational[2] = {fpsNum, 1000};
+            outSpec.attribute("FramesPerSecond", OIIO::TypeRational, rational);
+        }
+        if (options.format == ExportOptions::Format::Dpx && bits == 10)
+            outSpec.attribute("oiio:BitsPerSample", 10);
+        if (options.format == ExportOptions::Format::Tiff)
+            outSpec.attribute("compression", "zip");
+
+        const QString target = options.fileName(number);
+        const QString temp = target + QStringLiteral(".partial");
+        auto out = OIIO::ImageOutput::create(oiioFormat(options.format).toStdString());
+        if (!out) {
+            r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));
+            return r;
+        }
+        std::vector<float> pixels(std::size_t(outSpec.width) * std::size_t(outSpec.height) * std::size_t(nch));
+        buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
+        const bool written = out->open(temp.toStdString(), outSpec) &&
+                             out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+        if (!written) {
+            r.error = tr("%1: cannot write: %2").arg(target, QString::fromStdString(out->geterror()));
+            QFile::remove(temp);
+            return r;
+        }
+        if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(target).constData()) != 0) {
+            r.error = tr("%1: cannot rename the finished frame into place").arg(target);
+            QFile::remove(temp);
+            return r;
+        }
+        r.written << target;
+        if (progress && !progress(number - first + 1, total)) {
+            r.cancelled = true;
+            r.error = tr("cancelled after %1 of %2 frames").arg(number - first + 1).arg(total);
+            return r;
+        }
+    }
+    r.ok = true;
+    return r;
+}
+
+} // namespace ug::core

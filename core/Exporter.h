@@ -1,0 +1,69 @@
+#pragma once
+// Writes a shot as a colour-managed image sequence: composite each frame (Kubelka-Munk, in
+// the working space), convert to the output colour space with OCIO, write with OIIO.
+//
+// Frame numbers are the shot's timeline numbers (1-based, a held drawing repeated), so a
+// frame range means the same frames on every machine and a farm can split a shot by range.
+// Each file is written under a temporary name and renamed into place: an export that is
+// cancelled or killed never leaves a damaged frame. Output is deterministic: the same
+// project and options give the same bytes.
+#include "ColorConfig.h"
+#include "Document.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <functional>
+#include <memory>
+
+namespace ug::core {
+
+class Project;
+
+struct ExportOptions
+{
+    enum class Format { Exr, Tiff, Png, Dpx };
+    Format format = Format::Exr;
+    QString pattern;             // "out/shot_####.exr": # run = zero-padded frame number; also %04d
+    int first = -1;              // timeline frame numbers, inclusive; -1: the shot's first / last
+    int last = -1;
+    QString colorSpace;          // output colour space; empty: the format's default (see below)
+    QString display, view;       // when both set: a display/view transform instead of colorSpace
+    double scale = 1.0;          // resample the output by this factor
+    bool alpha = false;          // paint over a transparent substrate, premultiplied RGBA
+    bool exrHalf = true;         // EXR: half or float
+    QString exrCompression = QStringLiteral("zip");
+    bool aovs = false;           // EXR: water, paint height, wetness and each pigment's density
+    int bits = 0;                // PNG 8 or 16, TIFF 16, DPX 10; 0: the format's default
+
+    // Working space for EXR, sRGB-encoded Rec.709 for integer formats.
+    QString effectiveColorSpace(const ColorConfig& config) const;
+    static bool formatFromName(const QString& name, Format& out);
+    static QString extension(Format f);
+    // Empty when valid, else names the option and what is wrong.
+    QString validate(const ColorConfig& config) const;
+    // The file name of a frame number.
+    QString fileName(int frame) const;
+};
+
+class Exporter
+{
+public:
+    // (frames done, frames total); returning false cancels after the current frame.
+    using Progress = std::function<bool(int done, int total)>;
+    struct Result
+    {
+        bool ok = false;
+        bool cancelled = false;
+        QString error;
+        QStringList written;
+    };
+
+    // The shot's timeline numbers: [first, last] counting holds.
+    static std::pair<int, int> frameRange(const Shot& shot);
+
+    static Result exportShot(const Project& project, Id shotId, const ExportOptions& options,
+                             const std::shared_ptr<const ColorConfig>& config, const Progress& progress = {});
+};
+
+} // namespace ug::core

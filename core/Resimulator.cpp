@@ -1,0 +1,210 @@
+#include "Resimulator.h"
+
+#include "Project.h"
+#include "SessionReplayer.h"
+#include "commands/LayerCommands.h"
+
+#include <input/SessionReader.h>
+
+#include <QCoreApplication>
+#include <QUndoStack>
+
+#include <cmath>
+
+namespace ug::core {
+
+namespace {
+QString tr(const char* s)
+{
+    return QCoreApplication::translate("ug::core::Resimulator", s);
+}
+
+bool sameLayer(const Layer& a, const Layer& b)
+{
+    return a.name == b.name && a.medium == b.medium && a.visible == b.visible && a.locked == b.locked &&
+           a.opacity == b.opacity && a.dryingSpeed == b.dryingSpeed && a.permanentlyWet == b.permanentlyWet &&
+           a.pigmentSlots == b.pigmentSlots && a.maskEnabled == b.maskEnabled && a.maskInverted == b.maskInverted &&
+           a.mask.isNull() == b.mask.isNull() && (a.mask.isNull() || a.mask == b.mask);
+}
+
+sim::TiledGrid resampleMask(const sim::TiledGrid& mask, int width, int height)
+{
+    if (mask.isNull() || (mask.width() == width && mask.height() == height))
+        return mask;
+    sim::TiledGrid out(width, height, 1);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const int sx = std::min(mask.width() - 1, int((x + 0.5) * mask.width() / width));
+            const int sy = std::min(mask.height() - 1, int((y + 0.5) * mask.height() / height));
+            const float v = mask.at(0, sx, sy);
+            if (v != 0.0f)
+                out.set(0, x, y, v);
+        }
+    return out;
+}
+} // namespace
+
+bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer>& layers,
+                              std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error)
+{
+    if (recording.isEmpty()) {
+        *error = tr("it has no recorded input");
+        return false;
+    }
+    input::SessionHeader header;
+    QList<input::SessionEvent> events;
+    if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, error))
+        return false;
+    // A scratch document holding just this frame: the replay runs through the same code as
+    // a live session, and the real document is not touched.
+    Project scratch;
+    Scene scene;
+    scene.id = 1;
+    Shot shot;
+    shot.id = 2;
+    shot.layers = layers;
+    Frame frame;
+    frame.id = 3;
+    frame.canvases = states;
+    shot.frames.push_back(std::move(frame));
+    scene.shots.push_back(std::move(shot));
+    std::vector<Scene> scenes;
+    scenes.push_back(std::move(scene));
+    Id next = 4;
+    for (const Layer& l : layers)
+        next = std::max(next, l.id + 1);
+    scratch.resetDocument(settings, std::move(scenes), next);
+    SessionReplayer replayer(scratch, 2, 0);
+    replayer.setRecordFrames(false);
+    for (const input::SessionEvent& e : events) {
+        if (e.kind == input::SessionEvent::Kind::Command) {
+            // Structure belongs to the real shot: the recording's frame change only marks its start.
+            if (e.command.type == QLatin1String("frame.new") || e.command.type == QLatin1String("frame.select"))
+                continue;
+            if (e.command.type == QLatin1String("layer.add")) {
+                *error = tr("its recording adds a layer, which re-simulation cannot follow");
+                return false;
+            }
+            replayer.onCommand(e.command);
+        } else {
+            replayer.onContact(e.contact);
+        }
+        if (replayer.hasError()) {
+            *error = replayer.error();
+            return false;
+        }
+    }
+    replayer.finish();
+    const Shot* s = scratch.shot(2);
+    layers = s->layers;
+    states = s->frames.front().canvases;
+    return true;
+}
+
+Resimulator::Result Resimulator::rippleForward(Project& project, Id shotId, int editedFrame, const Progress& progress)
+{
+    Result r;
+    const Shot* shot = project.shot(shotId);
+    if (!shot || editedFrame < 0 || editedFrame >= int(shot->frames.size())) {
+        r.error = tr("no frame %1 in that shot").arg(editedFrame + 1);
+        return r;
+    }
+    const int total = int(shot->frames.size()) - editedFrame - 1;
+    std::vector<Layer> layers = shot->layers;
+    std::vector<sim::CanvasState> states = shot->frames[std::size_t(editedFrame)].canvases;
+    std::vector<std::vector<sim::CanvasState>> results;
+    for (int k = editedFrame + 1; k < int(shot->frames.size()); ++k) {
+        QString err;
+        if (!replayFrame(project.settings(), layers, states, shot->frames[std::size_t(k)].recordedInput, &err)) {
+            r.error = tr("frame %1: %2").arg(k + 1).arg(err);
+            return r;
+        }
+        results.push_back(states);
+        ++r.framesDone;
+        if (progress && !progress(r.framesDone, total)) {
+            r.cancelled = true;
+            r.error = tr("cancelled");
+            return r; // nothing was written
+        }
+    }
+    QUndoStack* stack = project.undoStack();
+    stack->beginMacro(tr("Re-run forward from frame %1").arg(editedFrame + 1));
+    for (std::size_t l = 0; l < layers.size(); ++l)
+        if (!sameLayer(layers[l], shot->layers[l]))
+            stack->push(new SetLayerCommand(&project, shotId, layers[l], tr("Layer settings")));
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        const Frame& f = project.shot(shotId)->frames[std::size_t(editedFrame + 1) + i];
+        for (std::size_t l = 0; l < results[i].size(); ++l)
+            if (!(results[i][l] == f.canvases[l]))
+                stack->push(new PaintCommand(&project, shotId, f.id, project.shot(shotId)->layers[l].id, f.canvases[l],
+                                             results[i][l], tr("Re-simulate")));
+    }
+    stack->endMacro();
+    r.ok = true;
+    return r;
+}
+
+std::unique_ptr<Project> Resimulator::resimulatedShot(const Project& project, Id shotId, double scale, Result* result,
+                                                      const Progress& progress)
+{
+    Result local;
+    Result& r = result ? *result : local;
+    const Shot* shot = project.shot(shotId);
+    if (!shot) {
+        r.error = tr("no shot with id %1").arg(shotId);
+        return nullptr;
+    }
+    if (!(scale > 0.0 && scale <= 16.0)) {
+        r.error = tr("scale %1 is outside 0..16").arg(scale);
+        return nullptr;
+    }
+    ProjectSettings settings = project.settings();
+    settings.geometry.width = std::max(1, int(std::lround(settings.geometry.width * scale)));
+    settings.geometry.height = std::max(1, int(std::lround(settings.geometry.height * scale)));
+    std::vector<Layer> layers = shot->layers;
+    for (Layer& l : layers)
+        l.mask = resampleMask(l.mask, settings.geometry.width, settings.geometry.height);
+    const sim::CanvasState blank(settings.geometry.width, settings.geometry.height, settings.pigmentSlotsPerLayer);
+    std::vector<sim::CanvasState> states(layers.size(), blank);
+    Shot out;
+    out.id = shot->id;
+    out.name = shot->name;
+    out.reference = shot->reference;
+    const int total = int(shot->frames.size());
+    for (int k = 0; k < total; ++k) {
+        const Frame& src = shot->frames[std::size_t(k)];
+        QString err;
+        if (!replayFrame(settings, layers, states, src.recordedInput, &err)) {
+            r.error = tr("frame %1: %2").arg(k + 1).arg(err);
+            return nullptr;
+        }
+        Frame f;
+        f.id = src.id;
+        f.hold = src.hold;
+        f.isKey = src.isKey;
+        f.keyLabel = src.keyLabel;
+        f.recordedInput = src.recordedInput;
+        f.canvases = states;
+        out.frames.push_back(std::move(f));
+        ++r.framesDone;
+        if (progress && !progress(r.framesDone, total)) {
+            r.cancelled = true;
+            r.error = tr("cancelled");
+            return nullptr;
+        }
+    }
+    out.layers = layers;
+    const ShotRef ref = project.shotRef(shotId);
+    Scene scene;
+    scene.id = project.scenes()[std::size_t(ref.scene)].id;
+    scene.name = project.scenes()[std::size_t(ref.scene)].name;
+    scene.shots.push_back(std::move(out));
+    std::vector<Scene> scenes;
+    scenes.push_back(std::move(scene));
+    auto p = std::make_unique<Project>();
+    p->resetDocument(settings, std::move(scenes), project.nextId());
+    r.ok = true;
+    return p;
+}
+
+} // namespace ug::core
