@@ -15,7 +15,7 @@ ug_add_test(NAME test_input_sources SOURCES test_input_sources.cpp
 ug_add_test(NAME test_input_session SOURCES test_input_session.cpp
     LIBS ug::input ug::input_plugins LABELS input TIMEOUT 60)
 ug_add_test(NAME test_input_ftir SOURCES test_input_ftir.cpp
-    LIBS ug::input ugFtirSynth opencv_imgproc LABELS input TIMEOUT 120)
+    LIBS ug::input ug::input_plugins ugFtirSynth opencv_imgproc LABELS input TIMEOUT 120)
 target_compile_definitions(test_input_ftir PRIVATE UG_FTIR_SYNTH="$<TARGET_FILE:ug_ftir_synth>")
 add_dependencies(test_input_ftir ug_ftir_synth)
 ug_add_test(NAME test_input_usb SOURCES test_input_usb.cpp

@@ -10,12 +10,15 @@
 #include <input/FtirCapture.h>
 #include <input/FtirCornerCalibrator.h>
 #include <input/FtirTracker.h>
+#include <input/InputRegistry.h>
+#include <ftir/FtirSource.h>
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QMap>
 #include <QProcess>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -272,6 +275,50 @@ private Q_SLOTS:
         for (const Contact& c : ends)
             QCOMPARE(c.phase, ContactPhase::Up);
         QVERIFY(tracker.tracks().isEmpty());
+    }
+
+    void pluginSourceMatchesTheTracker()
+    {
+        // The FTIR plugin, as the application uses it: its own capture thread, contacts
+        // delivered on ours, the same contacts as the tracker run directly on the file.
+        InputRegistry registry;
+        std::unique_ptr<InputSource> source(registry.create(QStringLiteral("ftir")));
+        QVERIFY2(source, qPrintable(registry.errorString()));
+        auto* ftir = qobject_cast<FtirSource*>(source.get());
+        QVERIFY(ftir);
+        QVariantMap settings = ftir->settings();
+        settings.insert(QStringLiteral("videoFile"), m_video);
+        settings.insert(QStringLiteral("calibration"), m_calibration.toVariantMap());
+        ftir->setSettings(settings);
+        ftir->setRealTime(false);
+        QSignalSpy contacts(ftir, &InputSource::contactReady);
+        QSignalSpy finished(ftir, &FtirSource::finished);
+        QVERIFY(ftir->start());
+        QVERIFY(finished.wait(30000));
+        QTRY_VERIFY(!ftir->isRunning());
+
+        FtirCapture capture;
+        QVERIFY(capture.openFile(m_video));
+        FtirTracker tracker;
+        tracker.setCalibration(m_calibration);
+        QList<Contact> direct;
+        cv::Mat frame;
+        qint64 t = 0;
+        while (capture.read(&frame, &t))
+            direct += tracker.process(frame, t);
+        direct += tracker.finish(t);
+        QCoreApplication::processEvents(); // the last queued batch
+        QCOMPARE(contacts.size(), direct.size());
+        for (qsizetype i = 0; i < direct.size(); ++i)
+            QVERIFY2(contacts.at(i).at(0).value<Contact>().isIdenticalTo(direct[i]), qPrintable(QString::number(i)));
+
+        // A missing video is reported, not crashed on.
+        FtirSource broken;
+        broken.setVideoFile(m_dir.filePath(QStringLiteral("gone.mkv")));
+        QSignalSpy errors(&broken, &InputSource::errorOccurred);
+        broken.start();
+        QVERIFY(errors.wait(5000));
+        QCOMPARE(errors.first().at(0).toString(), m_dir.filePath(QStringLiteral("gone.mkv")) + QStringLiteral(": no such file"));
     }
 
     void unreadableVideoIsRefused()
