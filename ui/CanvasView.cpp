@@ -212,7 +212,7 @@ void CanvasView::paintGL()
     QPainter p(this);
     p.fillRect(rect(), QColor(58, 60, 64));
     p.setRenderHint(QPainter::Antialiasing);
-    p.setRenderHint(QPainter::SmoothPixmapTransform, m_zoom * pxPerMm() * m_sizeMm.width() / std::max(1, m_cells.width()) < 2.0);
+    p.setRenderHint(QPainter::SmoothPixmapTransform); // paint is continuous: filter the cells
     p.setTransform(canvasToWidget());
     const QRectF canvas(QPointF(0, 0), m_sizeMm);
 

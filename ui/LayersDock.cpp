@@ -50,7 +50,7 @@ LayersDock::LayersDock(ProjectSession* session, QWidget* parent)
     };
     button(QStringLiteral("addLayer"), tr("+"), tr("Add a layer above the active one"), [this] { addLayer(); });
     button(QStringLiteral("removeLayer"), tr("\u2212"), tr("Delete the active layer"), [this] { removeLayer(); });
-    button(QStringLiteral("duplicateLayer"), tr("\u29c9"), tr("Duplicate the active layer"),
+    button(QStringLiteral("duplicateLayer"), tr("Dup"), tr("Duplicate the active layer"),
            [this] { duplicateLayer(); });
     button(QStringLiteral("raiseLayer"), tr("\u25b2"), tr("Move the layer up"), [this] { moveLayer(+1); });
     button(QStringLiteral("lowerLayer"), tr("\u25bc"), tr("Move the layer down"), [this] { moveLayer(-1); });

@@ -37,7 +37,9 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
+#include <QScreen>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
@@ -179,8 +181,11 @@ MainWindow::MainWindow(QWidget* parent)
         m_sim->setToolSettings(core::ToolId(t), m_tools->settings(core::ToolId(t)));
     m_canvas->setFootprint(m_tools->settings(m_tools->activeTool()).sizeMm,
                            m_tools->settings(m_tools->activeTool()).hardness);
-    resize(1500, 920);
-    restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray());
+    // First start: fill the screen (a window manager may still maximize it its own way).
+    if (!restoreGeometry(settings.value(QStringLiteral("mainWindow/geometry")).toByteArray())) {
+        const QScreen* s = QGuiApplication::primaryScreen();
+        resize(s ? s->availableGeometry().size() : QSize(1500, 920));
+    }
     restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
     updateRecentMenu();
     newDefaultProject();
@@ -466,7 +471,18 @@ void MainWindow::createMenus()
     add(help, "actionShortcuts");
     add(help, "actionAbout");
 
+    // Icons from the style for the generic file and edit actions; the rest read as words.
+    const std::pair<const char*, QStyle::StandardPixmap> icons[] = {
+        {"actionNew", QStyle::SP_FileIcon},          {"actionOpen", QStyle::SP_DialogOpenButton},
+        {"actionSave", QStyle::SP_DialogSaveButton}, {"actionUndo", QStyle::SP_ArrowBack},
+        {"actionRedo", QStyle::SP_ArrowForward},     {"actionPreviousFrame", QStyle::SP_MediaSkipBackward},
+        {"actionNextFrame", QStyle::SP_MediaSkipForward}, {"actionFlip", QStyle::SP_MediaPlay},
+        {"actionPauseSimulation", QStyle::SP_MediaPause}};
+    for (const auto& [name, icon] : icons)
+        action(QLatin1String(name))->setIcon(style()->standardIcon(icon));
+
     QToolBar* bar = addToolBar(tr("Main"));
+    bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     bar->setObjectName(QStringLiteral("MainToolBar"));
     for (const char* a : {"actionNew", "actionOpen", "actionSave"})
         bar->addAction(action(QLatin1String(a)));
@@ -585,8 +601,10 @@ void MainWindow::updateStatus()
     m_zoomLabel->setText(tr("Zoom %1%").arg(qRound(m_canvas->zoom() * 100.0)));
     if (m_canvas->rotationDeg() != 0.0)
         m_zoomLabel->setText(m_zoomLabel->text() + tr(" \u00b7 %1\u00b0").arg(qRound(m_canvas->rotationDeg())));
-    m_rateLabel->setText(m_sim->isRunning() ? tr("Sim %1 steps/s").arg(m_sim->stepsPerSecond(), 0, 'f', 0)
-                                            : tr("Sim paused"));
+    const double rate = m_sim->stepsPerSecond();
+    m_rateLabel->setText(!m_sim->isRunning() ? tr("Sim paused")
+                         : rate < 0.5        ? tr("Sim at rest")
+                                             : tr("Sim %1 steps/s").arg(rate, 0, 'f', 0));
     const QString backend = m_sim->backendName();
     m_backendLabel->setText(tr("Backend: %1").arg(backend.isEmpty() ? tr("cpu") : backend));
     m_dryingLabel->setText(m_drying->statusText());

@@ -1,0 +1,4 @@
+# The desktop application driven through its real widgets (QTest mouse, tablet and touch
+# events) under a private X server: QOpenGLWidget needs a real GL platform.
+ug_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp LIBS ug::ui LABELS ui XVFB TIMEOUT 170)
+ug_add_test(NAME tst_undobudget SOURCES tst_undobudget.cpp LIBS ug::ui LABELS ui TIMEOUT 60)

@@ -1,0 +1,481 @@
+// The application through its real widgets: strokes from synthesized mouse, tablet and
+// touch events reach the document through the worker simulation and undo exactly; layer,
+// mask and drying controls make undoable edits; files round-trip through the GUI; the
+// window renders paint.
+#include <ui/CanvasView.h>
+#include <ui/DryingDock.h>
+#include <ui/LayersDock.h>
+#include <ui/MainWindow.h>
+#include <ui/PaintLibraryDock.h>
+#include <ui/PaletteDock.h>
+#include <ui/ProjectIo.h>
+#include <ui/ProjectSession.h>
+#include <ui/SimulationController.h>
+#include <ui/ToolsDock.h>
+
+#include <core/LayerModel.h>
+#include <core/Palette.h>
+#include <core/Project.h>
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
+#include <QListView>
+#include <QPointingDevice>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTabletEvent>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace ug;
+
+namespace {
+QTemporaryDir* g_home = nullptr;
+}
+
+class TestMainWindow : public QObject
+{
+    Q_OBJECT
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+
+    core::Project* project() const { return m_window->session()->project(); }
+    QUndoStack* stack() const { return project()->undoStack(); }
+    ui::CanvasView* canvas() const { return m_window->canvas(); }
+    const sim::CanvasState& activeCanvas() const
+    {
+        const ui::ProjectSession* s = m_window->session();
+        return *project()->canvas(s->shotId(), s->frameId(), s->activeLayerId());
+    }
+    QPoint at(double xMm, double yMm) const
+    {
+        return canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint();
+    }
+    // A small canvas keeps the tests quick: 256 x 192 cells, 80 x 60 mm, two layers.
+    void smallProject(int layers = 2)
+    {
+        core::ProjectSettings s;
+        s.name = QStringLiteral("test");
+        s.geometry = sim::CanvasGeometry{256, 192, 80.0, 60.0};
+        s.palette = core::Palette::defaultPalette();
+        m_window->setProject(core::Project::create(s, 1, 1, 1, layers));
+        QVERIFY(m_window->simulation()->waitForIdle());
+    }
+    void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 12)
+    {
+        // The delay argument advances QTest's event timestamps with the real wait, so the
+        // source's velocities agree with the router's clock.
+        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
+        for (int i = 1; i <= steps; ++i) {
+            const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
+            QTest::mouseMove(canvas(), at(p.x(), p.y()), 8);
+        }
+        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
+    }
+    bool waitForSteps(int count)
+    {
+        if (!m_window->simulation()->waitForIdle())
+            return false;
+        QElapsedTimer t;
+        t.start();
+        while (stack()->count() != count && t.elapsed() < 5000)
+            QTest::qWait(10);
+        if (stack()->count() != count)
+            qWarning("undo steps: %d, expected %d", int(stack()->count()), count);
+        return stack()->count() == count;
+    }
+    static double pigmentTotal(const sim::CanvasState& c)
+    {
+        double sum = 0.0;
+        for (int k = 0; k < c.pigmentSlots(); ++k)
+            sum += c.totalSuspended(k) + c.totalDeposited(k);
+        return sum;
+    }
+    QAbstractButton* button(QWidget* in, const QString& name) const
+    {
+        auto* b = in->findChild<QAbstractButton*>(name);
+        if (!b)
+            qWarning("no button %s", qPrintable(name));
+        return b;
+    }
+
+private Q_SLOTS:
+    void init()
+    {
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->resize(1400, 900);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->activateWindow();
+        smallProject();
+        m_window->toolsDock()->setActiveTool(core::ToolId::Brush);
+        core::ToolSettings brush = core::ToolSettings::defaultsFor(core::ToolId::Brush);
+        brush.sizeMm = 6.0;
+        brush.load = 1.0;
+        m_window->toolsDock()->setSettings(core::ToolId::Brush, brush);
+    }
+
+    void cleanup()
+    {
+        if (project())
+            stack()->setClean(); // no unsaved-changes prompt
+        m_window->close();
+        m_window.reset();
+    }
+
+    void mouseStrokeUndoRedo()
+    {
+        const sim::CanvasState before = activeCanvas();
+        QCOMPARE(pigmentTotal(before), 0.0);
+        mouseStroke({10, 20}, {60, 35});
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState after = activeCanvas();
+        QVERIFY(!(after == before));
+        QVERIFY(pigmentTotal(after) > 0.0);
+        QVERIFY(stack()->text(0).contains(core::toolName(core::ToolId::Brush)));
+
+        m_window->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(activeCanvas() == before); // exactly: tiles swapped back, nothing re-simulated
+        m_window->action(QStringLiteral("actionRedo"))->trigger();
+        QVERIFY(activeCanvas() == after);
+
+        // Undo also resets the live simulation: a stroke after an undo starts from the undone state.
+        m_window->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(m_window->simulation()->waitForIdle());
+        mouseStroke({10, 50}, {20, 50}, 4);
+        QVERIFY(waitForSteps(1));
+        m_window->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(activeCanvas() == before);
+    }
+
+    void tabletStroke()
+    {
+        QPointingDevice pen(QStringLiteral("test pen"), 4242, QInputDevice::DeviceType::Stylus,
+                            QPointingDevice::PointerType::Pen,
+                            QInputDevice::Capability::Position | QInputDevice::Capability::Pressure, 1, 2);
+        const sim::CanvasState before = activeCanvas();
+        auto send = [&](QEvent::Type type, QPointF mm, double pressure) {
+            const QPointF pos = canvas()->canvasToWidget().map(mm);
+            QTabletEvent e(type, &pen, pos, canvas()->mapToGlobal(pos), pressure, 0, 0, 0, 0, 0, Qt::NoModifier,
+                           Qt::LeftButton, type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton);
+            QApplication::sendEvent(canvas(), &e);
+        };
+        send(QEvent::TabletPress, {20, 10}, 0.3);
+        for (int i = 1; i <= 10; ++i) {
+            QTest::qWait(8);
+            send(QEvent::TabletMove, {20.0 + 4.0 * i, 10.0 + 3.0 * i}, 0.3 + 0.07 * i);
+        }
+        send(QEvent::TabletRelease, {60, 40}, 0.0);
+        QVERIFY(waitForSteps(1));
+        QVERIFY(pigmentTotal(activeCanvas()) > 0.0);
+        stack()->undo();
+        QVERIFY(activeCanvas() == before);
+    }
+
+    void touchStroke()
+    {
+        QPointingDevice* device = QTest::createTouchDevice();
+        const sim::CanvasState before = activeCanvas();
+        QTest::touchEvent(canvas(), device).press(0, at(30, 30));
+        for (int i = 1; i <= 8; ++i) {
+            QTest::qWait(8);
+            QTest::touchEvent(canvas(), device).move(0, at(30 + 3 * i, 30));
+        }
+        QTest::touchEvent(canvas(), device).release(0, at(54, 30));
+        QVERIFY(waitForSteps(1));
+        QVERIFY(pigmentTotal(activeCanvas()) > 0.0);
+        stack()->undo();
+        QVERIFY(activeCanvas() == before);
+    }
+
+    void lockedLayerRefusesPaint()
+    {
+        ui::LayersDock* dock = m_window->layersDock();
+        QTest::mouseClick(button(dock, QStringLiteral("lockLayer")), Qt::LeftButton);
+        QVERIFY(m_window->session()->activeLayer()->locked);
+        QCOMPARE(stack()->count(), 1); // the lock is itself an undo step
+        const sim::CanvasState before = activeCanvas();
+        mouseStroke({10, 10}, {40, 40}, 5);
+        QVERIFY(m_window->simulation()->waitForIdle());
+        QTest::qWait(50);
+        QCOMPARE(stack()->count(), 1);
+        QVERIFY(activeCanvas() == before);
+    }
+
+    void layerOperations()
+    {
+        ui::LayersDock* dock = m_window->layersDock();
+        core::LayerModel* model = dock->model();
+        ui::ProjectSession* s = m_window->session();
+        QCOMPARE(model->rowCount(), 2);
+        const core::Id first = s->activeLayerId();
+
+        QTest::mouseClick(button(dock, QStringLiteral("addLayer")), Qt::LeftButton);
+        QCOMPARE(model->rowCount(), 3);
+        QVERIFY(s->activeLayerId() != first);
+        QCOMPARE(model->rowOf(s->activeLayerId()), 0); // above the one that was active (the top)
+
+        QTest::mouseClick(button(dock, QStringLiteral("duplicateLayer")), Qt::LeftButton);
+        QCOMPARE(model->rowCount(), 4);
+
+        // Rename through the list's editor.
+        QListView* view = dock->view();
+        const QModelIndex top = model->index(0);
+        view->edit(top);
+        auto* editor = view->findChild<QLineEdit*>();
+        QVERIFY(editor);
+        editor->setText(QStringLiteral("Sky"));
+        QTest::keyClick(editor, Qt::Key_Return);
+        QTRY_COMPARE(model->index(0).data().toString(), QStringLiteral("Sky"));
+
+        // Hide through the check box role, opacity through the slider, medium through the combo.
+        QVERIFY(model->setData(model->index(0), Qt::Unchecked, Qt::CheckStateRole));
+        QVERIFY(!s->activeLayer()->visible);
+        dock->findChild<QSlider*>(QStringLiteral("layerOpacity"))->setValue(40);
+        QCOMPARE(s->activeLayer()->opacity, 0.4f);
+        auto* medium = dock->findChild<QComboBox*>(QStringLiteral("layerMedium"));
+        medium->setCurrentIndex(int(sim::Medium::Gouache));
+        Q_EMIT medium->activated(int(sim::Medium::Gouache));
+        QCOMPARE(s->activeLayer()->medium, sim::Medium::Gouache);
+
+        // Reorder: the active layer down one.
+        const core::Id moved = s->activeLayerId();
+        QTest::mouseClick(button(dock, QStringLiteral("lowerLayer")), Qt::LeftButton);
+        QCOMPARE(model->rowOf(moved), 1);
+        QTest::mouseClick(button(dock, QStringLiteral("raiseLayer")), Qt::LeftButton);
+        QCOMPARE(model->rowOf(moved), 0);
+
+        QTest::mouseClick(button(dock, QStringLiteral("removeLayer")), Qt::LeftButton);
+        QCOMPARE(model->rowCount(), 3);
+
+        // Every step undoes: back to the two layers we started with.
+        while (stack()->canUndo())
+            stack()->undo();
+        QCOMPARE(model->rowCount(), 2);
+        QVERIFY(project()->layer(s->shotId(), first));
+
+        // A stroke still paints after all that (the worker followed the layer changes).
+        stack()->clear();
+        mouseStroke({10, 10}, {30, 30}, 5);
+        QVERIFY(waitForSteps(1));
+    }
+
+    void maskPaintInvertEnable()
+    {
+        ui::LayersDock* dock = m_window->layersDock();
+        ui::ProjectSession* s = m_window->session();
+        QTest::mouseClick(button(dock, QStringLiteral("paintMask")), Qt::LeftButton);
+        QCOMPARE(m_window->toolsDock()->activeTool(), core::ToolId::MaskBrush);
+        core::ToolSettings ms = m_window->toolsDock()->settings(core::ToolId::MaskBrush);
+        ms.sizeMm = 20.0;
+        ms.hardness = 1.0;
+        m_window->toolsDock()->setSettings(core::ToolId::MaskBrush, ms);
+        QVERIFY(s->activeLayer()->mask.isNull());
+        // Mask the left part of the canvas.
+        for (double y = 5; y <= 55; y += 10) {
+            mouseStroke({2, y}, {30, y}, 4);
+            QVERIFY(m_window->simulation()->waitForIdle());
+        }
+        QTRY_VERIFY_WITH_TIMEOUT(!s->activeLayer()->mask.isNull(), 5000);
+        QVERIFY(s->activeLayer()->mask.at(0, 40, 90) > 0.5f);   // 12.5 mm, 28 mm: masked
+        QVERIFY(s->activeLayer()->mask.at(0, 220, 90) == 0.0f); // 69 mm: free
+
+        auto* enabled = dock->findChild<QCheckBox*>(QStringLiteral("maskEnabled"));
+        auto* inverted = dock->findChild<QCheckBox*>(QStringLiteral("maskInverted"));
+        QTest::mouseClick(enabled, Qt::LeftButton);
+        QVERIFY(s->activeLayer()->maskEnabled);
+
+        // With the mask on, a brush stroke across the canvas leaves the masked part bare.
+        m_window->toolsDock()->setActiveTool(core::ToolId::Brush);
+        QVERIFY(m_window->simulation()->waitForIdle());
+        const int before = stack()->count();
+        mouseStroke({5, 28}, {75, 28}, 20);
+        QVERIFY(waitForSteps(before + 1));
+        const sim::CanvasState& c = activeCanvas();
+        auto pigmentAt = [&](int x, int y) {
+            double v = 0.0;
+            for (int k = 0; k < c.pigmentSlots(); ++k)
+                v += c.grid().at(sim::CanvasState::suspendedChannel(k), x, y) +
+                     c.grid().at(sim::CanvasState::depositedChannel(k), x, y);
+            return v;
+        };
+        QCOMPARE(pigmentAt(40, 90), 0.0);
+        QVERIFY(pigmentAt(200, 90) > 0.0);
+
+        QTest::mouseClick(inverted, Qt::LeftButton);
+        QVERIFY(s->activeLayer()->maskInverted);
+        m_window->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(!s->activeLayer()->maskInverted);
+        QVERIFY(m_window->canvas()->isMaskOverlayVisible());
+    }
+
+    void drying()
+    {
+        ui::DryingDock* dock = m_window->dryingDock();
+        ui::ProjectSession* s = m_window->session();
+        auto* pause = dock->findChild<QCheckBox*>(QStringLiteral("dryingPaused"));
+        QTest::mouseClick(pause, Qt::LeftButton);
+        QVERIFY(project()->settings().dryingPaused);
+        QCOMPARE(dock->statusText(), ui::DryingDock::tr("Drying paused"));
+        QVERIFY(m_window->action(QStringLiteral("actionPauseDrying"))->isChecked());
+        auto* wet = dock->findChild<QCheckBox*>(QStringLiteral("permanentlyWet"));
+        QTest::mouseClick(wet, Qt::LeftButton);
+        QVERIFY(s->activeLayer()->permanentlyWet);
+        QCOMPARE(dock->statusText(), ui::DryingDock::tr("Layer stays wet"));
+        stack()->undo();
+        stack()->undo();
+        QVERIFY(!project()->settings().dryingPaused && !s->activeLayer()->permanentlyWet);
+
+        // Dry now: one undo step; the water is gone, undo brings it back exactly.
+        stack()->clear();
+        mouseStroke({10, 30}, {50, 30}, 8);
+        QVERIFY(waitForSteps(1));
+        QVERIFY(m_window->simulation()->waitForIdle());
+        QTest::mouseClick(button(dock, QStringLiteral("dryNow")), Qt::LeftButton);
+        QVERIFY(waitForSteps(2));
+        QCOMPARE(stack()->text(1), ui::SimulationController::tr("Dry now"));
+        const sim::CanvasState dried = activeCanvas();
+        QCOMPARE(dried.total(sim::Channel::Water), 0.0);
+        stack()->undo();
+        QVERIFY(activeCanvas().total(sim::Channel::Water) > 0.0);
+        stack()->redo();
+        QVERIFY(activeCanvas() == dried);
+    }
+
+    void saveOpenRoundTrip()
+    {
+        mouseStroke({10, 10}, {70, 50}, 10);
+        QVERIFY(waitForSteps(1));
+        QVERIFY(project()->isModified());
+        const sim::CanvasState painted = activeCanvas();
+        const QString path = g_home->filePath(QStringLiteral("round.ugproj"));
+        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+        QVERIFY(m_window->saveTo(path));
+        QVERIFY(saved.wait(10000));
+        QVERIFY(!project()->isModified());
+        QCOMPARE(project()->filePath(), path);
+        QVERIFY(m_window->windowTitle().startsWith(QStringLiteral("round.ugproj")));
+        QCOMPARE(ui::MainWindow::recentFiles().value(0), path);
+
+        m_window->newDefaultProject();
+        QVERIFY(!(activeCanvas() == painted));
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        QVERIFY(m_window->openFile(path));
+        QVERIFY(opened.wait(10000));
+        QVERIFY(activeCanvas() == painted);
+        QVERIFY(!project()->isModified());
+        QCOMPARE(project()->settings().geometry.width, 256);
+
+        // A bad file: a clear message, the open project stays.
+        const QString bad = g_home->filePath(QStringLiteral("bad.ugproj"));
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not a project");
+        f.close();
+        QSignalSpy failed(m_window.get(), &ui::MainWindow::ioFailed);
+        QTimer::singleShot(300, [] {
+            if (QWidget* w = QApplication::activeModalWidget())
+                w->close();
+        });
+        QVERIFY(m_window->openFile(bad));
+        QVERIFY(failed.wait(10000));
+        QVERIFY(failed.first().first().toString().contains(QStringLiteral("bad.ugproj")));
+        QVERIFY(activeCanvas() == painted);
+    }
+
+    void paintLibraryStamp()
+    {
+        mouseStroke({10, 10}, {40, 40}, 8);
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState painted = activeCanvas();
+        ui::PaintLibraryDock* lib = m_window->paintLibraryDock();
+        QString error;
+        QVERIFY2(lib->saveActiveLayer(QStringLiteral("wash"), &error), qPrintable(error));
+        m_window->action(QStringLiteral("actionBlankFrame"))->trigger();
+        QCOMPARE(m_window->session()->frameIndex(), 1);
+        QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+        const int steps = stack()->count();
+        QVERIFY2(lib->stampIntoActiveLayer(QStringLiteral("wash"), &error), qPrintable(error));
+        QCOMPARE(stack()->count(), steps + 1);
+        QVERIFY(activeCanvas() == painted);
+        stack()->undo();
+        QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+    }
+
+    void frameShortcuts()
+    {
+        ui::ProjectSession* s = m_window->session();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        canvas()->setFocus();
+        QTest::keyClick(m_window.get(), Qt::Key_N);
+        QCOMPARE(s->frameCount(), 2);
+        QCOMPARE(s->frameIndex(), 1);
+        QTest::keyClick(m_window.get(), Qt::Key_Comma);
+        QCOMPARE(s->frameIndex(), 0);
+        QTest::keyClick(m_window.get(), Qt::Key_Period);
+        QCOMPARE(s->frameIndex(), 1);
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(m_window->isFlipping());
+        QTest::qWait(150);
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(!m_window->isFlipping());
+    }
+
+    void rendersNotBlank()
+    {
+        // Real paint of several pigments, then a screenshot of the whole window.
+        for (int i = 0; i < 3; ++i) {
+            m_window->paletteDock()->setCurrentPigment(i * 4);
+            m_window->toolsDock()->setPigment(i * 4);
+            mouseStroke({10.0 + 20 * i, 10}, {20.0 + 20 * i, 50}, 8);
+        }
+        QVERIFY(waitForSteps(3));
+        const quint64 serial = m_window->simulation()->imageSerial();
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->simulation()->imageSerial() > serial || serial > 0, 5000);
+        QTest::qWait(200);
+        const QImage shot = m_window->grab().toImage();
+        QVERIFY(!shot.isNull());
+        const QImage gl = canvas()->grabFramebuffer();
+        QVERIFY(!gl.isNull());
+        // The canvas shows paint: pixels inside the canvas differ from the bare glass.
+        QSet<QRgb> colours;
+        const QRect r = canvas()->canvasToWidget().mapRect(QRectF(0, 0, 80, 60)).toRect().intersected(gl.rect());
+        const double scale = gl.width() / double(canvas()->width());
+        for (int y = r.top(); y < r.bottom(); y += 3)
+            for (int x = r.left(); x < r.right(); x += 3)
+                colours.insert(gl.pixel(int(x * scale), int(y * scale)) & 0xF0F0F0);
+        QVERIFY2(colours.size() > 20, qPrintable(QString::number(colours.size())));
+        QSet<QRgb> window;
+        for (int y = 0; y < shot.height(); y += 7)
+            for (int x = 0; x < shot.width(); x += 7)
+                window.insert(shot.pixel(x, y));
+        QVERIFY(window.size() > 50);
+        if (qEnvironmentVariableIsSet("UG_SCREENSHOT"))
+            shot.save(qEnvironmentVariable("UG_SCREENSHOT"));
+    }
+};
+
+int main(int argc, char** argv)
+{
+    // Settings, recent files, recovery copies and the paint library go to a private home.
+    QTemporaryDir home;
+    g_home = &home;
+    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
+    QApplication::setApplicationName(QStringLiteral("tst_mainwindow"));
+    TestMainWindow t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "tst_mainwindow.moc"
