@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace ug::sim {
@@ -637,9 +638,17 @@ ToolResult CpuStepper::push(const ToolOp& op)
     for (int s = 0; s < n; ++s) {
         const double cx = op.x + op.vx * h * (s + 0.5), cy = op.y + op.vy * h * (s + 0.5);
         const FootprintSampler fp(op, cx, cy);
+        const double reach = fp.extentMm() + 4.0 * dx;
         runPass(tiles, outs, int(outs.size()) + 1, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             const TileInfo ti = tileInfo(g, tile);
+            // A tile the footprint does not reach (with the halo) keeps its content.
+            const double tx0 = ti.x0 * dx, ty0 = ti.y0 * dx, tx1 = tx0 + kTileSize * dx, ty1 = ty0 + kTileSize * dx;
+            if (cx + reach < tx0 || cx - reach > tx1 || cy + reach < ty0 || cy - reach > ty1) {
+                for (std::size_t j = 0; j < outs.size(); ++j)
+                    std::memcpy(o[j], g.plane(tile, outs[j]), kPlaneBytes);
+                return;
+            }
             WindowArena& A = WindowArena::local();
             Window ow = A.alloc(PushParams::kHaloOpen), uw = A.alloc(2), vw = A.alloc(2);
             Window qw = A.alloc(1), wet = A.alloc(1), mobD = A.alloc(1), mobV = A.alloc(1);
