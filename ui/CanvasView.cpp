@@ -4,6 +4,8 @@
 
 #include <QEvent>
 #include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <QPainter>
 #include <QScreen>
 #include <QTabletEvent>
@@ -209,8 +211,10 @@ void CanvasView::resizeGL(int, int)
 
 void CanvasView::paintGL()
 {
+    // A GL clear is far cheaper than a painted rectangle on a software rasterizer.
+    QOpenGLContext::currentContext()->functions()->glClearColor(58 / 255.f, 60 / 255.f, 64 / 255.f, 1.f);
+    QOpenGLContext::currentContext()->functions()->glClear(GL_COLOR_BUFFER_BIT);
     QPainter p(this);
-    p.fillRect(rect(), QColor(58, 60, 64));
     p.setRenderHint(QPainter::Antialiasing);
     p.setRenderHint(QPainter::SmoothPixmapTransform); // paint is continuous: filter the cells
     p.setTransform(canvasToWidget());

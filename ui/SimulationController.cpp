@@ -13,6 +13,12 @@
 #include <QThread>
 #include <QUndoStack>
 
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -128,7 +134,9 @@ void SimulationController::reload()
             haveTools = true;
             sim->load(settings, one, 0);
         } else {
-            sim = std::make_unique<core::FrameSimulation>(settings, one, 0);
+            // One core stays with the GUI thread.
+            const int threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
+            sim = std::make_unique<core::FrameSimulation>(settings, one, 0, sim::Backend::Cpu, threads);
         }
         if (haveTools)
             for (int t = 0; t < core::kToolCount; ++t)
@@ -418,6 +426,11 @@ void SimulationController::publish(core::FrameSimulation& sim)
 
 void SimulationController::run()
 {
+#ifdef __linux__
+    // Below the GUI thread: a busy simulation must never make the view stutter. Linux nice
+    // values are per thread and inherited, so the simulation's pool threads get it too.
+    setpriority(PRIO_PROCESS, pid_t(syscall(SYS_gettid)), 8);
+#endif
     Clock::time_point nextTick = Clock::now();
     Clock::time_point lastComposite{};
     Clock::time_point rateStart = Clock::now();

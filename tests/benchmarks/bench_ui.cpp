@@ -1,0 +1,117 @@
+// How responsive the canvas stays while the simulation runs: the main window with the
+// default 1024 x 768 canvas, a brush stroke drawn continuously by synthesized mouse events,
+// and the canvas asked to redraw as often as it can. Prints redraws per second, the longest
+// gap between two redraws, how many new simulation images reached the view and the
+// simulation's own step rate, measured over the same seconds.
+// Run it under a real GL platform: xvfb-run -a build/tests/benchmarks/bench_ui [seconds] [--no-stroke]
+#include <ui/CanvasView.h>
+#include <ui/MainWindow.h>
+#include <ui/SimulationController.h>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QMouseEvent>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+int main(int argc, char** argv)
+{
+    QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("UnderglassBench"));
+    const double seconds = argc > 1 ? std::max(1.0, std::atof(argv[1])) : 5.0;
+    // "--no-stroke": the same redraw loop with the simulation at rest, for comparison.
+    const bool stroke = !(argc > 2 && qstrcmp(argv[2], "--no-stroke") == 0);
+
+    ug::ui::MainWindow window;
+    // UG_BENCH_SIZE=WxH: another window size (the default is a laptop-sized 1400 x 900).
+    const QStringList size = qEnvironmentVariable("UG_BENCH_SIZE", QStringLiteral("1400x900")).split(QLatin1Char('x'));
+    window.resize(size.value(0).toInt() > 0 ? size.value(0).toInt() : 1400, size.value(1).toInt() > 0 ? size.value(1).toInt() : 900);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) {
+        std::fprintf(stderr, "bench_ui: the window was not exposed (no display?)\n");
+        return 1;
+    }
+    ug::ui::CanvasView* canvas = window.canvas();
+    ug::ui::SimulationController* sim = window.simulation();
+    sim->waitForIdle();
+
+    // The stroke: a slow figure of eight over the canvas, one mouse event every 8 ms.
+    QElapsedTimer clock;
+    clock.start();
+    auto posAt = [&](double t) {
+        const QSizeF mm = canvas->canvasSizeMm();
+        const QPointF p(mm.width() * (0.5 + 0.35 * std::sin(0.7 * t)), mm.height() * (0.5 + 0.3 * std::sin(1.4 * t)));
+        return canvas->canvasToWidget().map(p);
+    };
+    auto send = [&](QEvent::Type type, QPointF pos) {
+        QMouseEvent e(type, pos, canvas->mapToGlobal(pos), Qt::LeftButton,
+                      type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(canvas, &e);
+    };
+    QTimer strokeTimer;
+    if (stroke) {
+        send(QEvent::MouseButtonPress, posAt(0.0));
+        QObject::connect(&strokeTimer, &QTimer::timeout,
+                         [&] { send(QEvent::MouseMove, posAt(clock.elapsed() / 1000.0)); });
+        strokeTimer.start(8);
+    }
+
+    // Redraw as fast as the GUI thread allows; count what got painted.
+    quint64 redraws = 0;
+    qint64 lastRedraw = 0, maxGap = 0;
+    bool measuring = false;
+    QObject::connect(canvas, &ug::ui::CanvasView::redrawn, [&] {
+        const qint64 now = clock.nsecsElapsed();
+        if (measuring) {
+            ++redraws;
+            if (lastRedraw > 0)
+                maxGap = std::max(maxGap, now - lastRedraw);
+        }
+        lastRedraw = now;
+    });
+    QTimer redrawTimer;
+    QObject::connect(&redrawTimer, &QTimer::timeout, canvas, qOverload<>(&QWidget::update));
+    redrawTimer.start(0);
+
+    QTest::qWait(1000); // warm up: the stroke is wet, the simulation busy
+    const quint64 images0 = sim->imageSerial();
+    measuring = true;
+    lastRedraw = 0;
+    QElapsedTimer span;
+    span.start();
+    const std::clock_t cpu0 = std::clock();
+    double rateSum = 0.0;
+    int rateSamples = 0;
+    while (span.elapsed() < qint64(seconds * 1000)) {
+        QTest::qWait(250);
+        rateSum += sim->stepsPerSecond();
+        ++rateSamples;
+    }
+    measuring = false;
+    const double cpuSeconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+    const double elapsed = span.nsecsElapsed() / 1e9;
+    const quint64 images = sim->imageSerial() - images0;
+    strokeTimer.stop();
+    redrawTimer.stop();
+    if (stroke)
+        send(QEvent::MouseButtonRelease, posAt(clock.elapsed() / 1000.0));
+    sim->waitForIdle(10000);
+
+    std::printf("BENCH ui.canvas.redraws_per_s %.1f 1/s\n", redraws / elapsed);
+    std::printf("BENCH ui.canvas.max_redraw_gap_ms %.1f ms\n", maxGap / 1e6);
+    std::printf("BENCH ui.canvas.sim_images_per_s %.1f 1/s\n", images / elapsed);
+    // Process CPU (GUI, GL rasterizer and simulation threads) per second of wall time: on a
+    // machine shared with other work, this says how much of it the benchmark actually got.
+    std::printf("BENCH ui.process.cpu_cores %.2f cores\n", cpuSeconds / elapsed);
+    std::printf("BENCH ui.sim.steps_per_s %.1f 1/s\n", rateSamples ? rateSum / rateSamples : 0.0);
+    return 0;
+}
