@@ -13,7 +13,9 @@
 #include <ui/SimulationController.h>
 #include <ui/ToolsDock.h>
 
+#include <core/Autosaver.h>
 #include <core/LayerModel.h>
+#include <core/ProjectStore.h>
 #include <core/Palette.h>
 #include <core/Project.h>
 
@@ -25,6 +27,8 @@
 #include <QElapsedTimer>
 #include <QLineEdit>
 #include <QListView>
+#include <QMessageBox>
+#include <QDir>
 #include <QPointingDevice>
 #include <QSignalSpy>
 #include <QSlider>
@@ -105,6 +109,16 @@ private:
         if (!b)
             qWarning("no button %s", qPrintable(name));
         return b;
+    }
+
+    // Answers the next modal message box with `which` (it runs its own event loop).
+    static void answerNextMessageBox(QMessageBox::StandardButton which)
+    {
+        QTimer::singleShot(200, [which] {
+            if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget()))
+                if (QAbstractButton* b = box->button(which))
+                    b->click();
+        });
     }
 
 private Q_SLOTS:
@@ -427,6 +441,64 @@ private Q_SLOTS:
         QTest::qWait(150);
         QTest::keyClick(m_window.get(), Qt::Key_Space);
         QVERIFY(!m_window->isFlipping());
+    }
+
+    void unsavedChangesPrompt()
+    {
+        mouseStroke({10, 10}, {30, 30}, 4);
+        QVERIFY(waitForSteps(1));
+        QVERIFY(m_window->isWindowModified());
+        answerNextMessageBox(QMessageBox::Cancel);
+        QVERIFY(!m_window->close());
+        QVERIFY(m_window->isVisible());
+        answerNextMessageBox(QMessageBox::Discard);
+        QVERIFY(m_window->close());
+    }
+
+    void cancelledSaveKeepsTheFile()
+    {
+        mouseStroke({10, 10}, {30, 30}, 4);
+        QVERIFY(waitForSteps(1));
+        const QString path = g_home->filePath(QStringLiteral("cancel.ugproj"));
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        QVERIFY(m_window->saveTo(path));
+        QVERIFY(saved.wait(10000));
+        const sim::CanvasState first = activeCanvas();
+        mouseStroke({40, 40}, {70, 50}, 6);
+        QVERIFY(waitForSteps(2));
+        QVERIFY(m_window->io()->save(project(), path));
+        m_window->io()->cancel();
+        QVERIFY(saved.wait(10000));
+        const auto result = saved.last().at(1).value<core::ProjectStore::Result>();
+        QVERIFY(result.cancelled);
+        QVERIFY(project()->isModified());
+        std::unique_ptr<core::Project> back;
+        QVERIFY(core::ProjectStore::load(path, back).ok);
+        const ui::ProjectSession* s = m_window->session();
+        QVERIFY(*back->canvas(s->shotId(), s->frameId(), s->activeLayerId()) == first);
+    }
+
+    void crashRecoveryOnStart()
+    {
+        // A recovery copy with no live lock: what a crashed session leaves.
+        mouseStroke({10, 10}, {60, 40}, 8);
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState painted = activeCanvas();
+        QDir().mkpath(core::Autosaver::recoveryDirectory());
+        const QString orphan = core::Autosaver::recoveryDirectory() + QStringLiteral("/untitled-1-1.ugproj");
+        QVERIFY(core::ProjectStore::save(*project(), orphan).ok);
+        QCOMPARE(core::Autosaver::recoverableFiles(), QStringList{orphan});
+
+        m_window->newDefaultProject();
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        answerNextMessageBox(QMessageBox::Yes);
+        m_window->offerRecovery();
+        QVERIFY(opened.wait(10000));
+        QTRY_VERIFY(project()->filePath().isEmpty());
+        QVERIFY(activeCanvas() == painted);
+        QVERIFY(m_window->isWindowModified()); // recovered work is unsaved work
+        QVERIFY(!QFile::exists(orphan));
+        answerNextMessageBox(QMessageBox::Discard);
     }
 
     void rendersNotBlank()
