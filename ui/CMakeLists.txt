@@ -19,6 +19,7 @@ add_library(ugUi STATIC
     ProjectIo.h ProjectIo.cpp
     PaintLibrary.h PaintLibrary.cpp
     PaintLibraryDock.h PaintLibraryDock.cpp
+    LanguageSetting.h LanguageSetting.cpp
 )
 add_library(ug::ui ALIAS ugUi)
 set_target_properties(ugUi PROPERTIES AUTOMOC ON)

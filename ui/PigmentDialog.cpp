@@ -153,6 +153,8 @@ void PigmentDialog::pickColor(bool white)
 
 void PigmentDialog::recompute()
 {
+    if (!m_buttons)
+        return; // still being built
     paintButton(m_whiteButton, m_overWhite);
     paintButton(m_blackButton, m_overBlack);
     sim::Pigment p;

@@ -401,7 +401,7 @@ void SimulationController::publish(core::FrameSimulation& sim)
         for (std::size_t i = 0; i < n * 4; ++i)
             if (i % 4 != 3)
                 rgba[i] = srgbEncode(rgba[i]);
-    QImage out(w, h, QImage::Format_RGBA8888);
+    QImage out(w, h, QImage::Format_RGBX8888); // opaque: the view draws it without blending
     for (int y = 0; y < h; ++y) {
         uchar* line = out.scanLine(y);
         const float* src = rgba.data() + std::size_t(y) * std::size_t(w) * 4;

@@ -7,7 +7,9 @@
 #include <ui/LayersDock.h>
 #include <ui/MainWindow.h>
 #include <ui/PaintLibraryDock.h>
+#include <ui/NewProjectDialog.h>
 #include <ui/PaletteDock.h>
+#include <ui/PigmentDialog.h>
 #include <ui/ProjectIo.h>
 #include <ui/ProjectSession.h>
 #include <ui/SimulationController.h>
@@ -16,6 +18,7 @@
 #include <core/Autosaver.h>
 #include <core/LayerModel.h>
 #include <core/ProjectStore.h>
+#include <core/commands/StructureCommands.h>
 #include <core/Palette.h>
 #include <core/Project.h>
 
@@ -29,6 +32,9 @@
 #include <QListView>
 #include <QMessageBox>
 #include <QDir>
+#include <QDockWidget>
+#include <QLabel>
+#include <QListWidget>
 #include <QPointingDevice>
 #include <QSignalSpy>
 #include <QSlider>
@@ -499,6 +505,61 @@ private Q_SLOTS:
         QVERIFY(m_window->isWindowModified()); // recovered work is unsaved work
         QVERIFY(!QFile::exists(orphan));
         answerNextMessageBox(QMessageBox::Discard);
+    }
+
+    void dockLayoutRestored()
+    {
+        QDockWidget* drying = m_window->findChild<QDockWidget*>(QStringLiteral("DryingDock"));
+        QVERIFY(drying && drying->isVisible());
+        drying->hide();
+        stack()->setClean();
+        QVERIFY(m_window->close());
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        drying = m_window->findChild<QDockWidget*>(QStringLiteral("DryingDock"));
+        QVERIFY(drying && !drying->isVisible());
+        drying->show();
+    }
+
+    void newProjectDialog()
+    {
+        ui::NewProjectDialog dialog;
+        dialog.setCanvas(2048, 1024, 300.0, 150.0);
+        const core::ProjectSettings s = dialog.settings();
+        QCOMPARE(s.geometry.width, 2048);
+        QCOMPARE(s.geometry.height, 1024);
+        QCOMPARE(s.geometry.widthMm, 300.0);
+        QCOMPARE(s.geometry.heightMm, 150.0); // square cells: height follows
+        QCOMPARE(s.fps, 24.0);
+        QVERIFY(!s.palette.empty());
+    }
+
+    void pigmentDialogSwatch()
+    {
+        ui::PigmentDialog dialog;
+        dialog.setName(QStringLiteral("Rust"));
+        dialog.setSwatch(QColor(200, 120, 90), QColor(60, 30, 25));
+        QVERIFY(dialog.isValid());
+        const sim::Pigment p = dialog.pigment();
+        QCOMPARE(QString::fromStdString(p.name), QStringLiteral("Rust"));
+        QVERIFY(p.K[2] > p.K[0]); // reddish: blue is absorbed most
+        QVERIFY(p.S[0] > 0.0f);
+        // Darker over white than over black cannot be a paint layer: refused with a reason.
+        dialog.setSwatch(QColor(40, 40, 40), QColor(90, 90, 90));
+        QVERIFY(!dialog.isValid());
+        QVERIFY(!dialog.findChild<QLabel*>(QStringLiteral("pigmentError"))->text().isEmpty());
+        dialog.setKS({0.2f, 0.5f, 0.9f}, {0.1f, 0.1f, 0.1f});
+        QVERIFY(dialog.isValid());
+
+        // Adding it to the palette is one undo step and shows in the list.
+        core::ProjectSettings s = project()->settings();
+        const int before = int(s.palette.size());
+        s.palette.push_back(dialog.pigment());
+        stack()->push(new core::SetSettingsCommand(project(), s, QStringLiteral("Add pigment")));
+        QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before + 1);
+        stack()->undo();
+        QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before);
     }
 
     void rendersNotBlank()
