@@ -129,12 +129,6 @@ QString ExportOptions::validate(const ColorConfig& config) const
     static const QRegularExpression frameField(QStringLiteral("#+|%0?\\d*d"));
     if (!frameField.match(QFileInfo(pattern).fileName()).hasMatch())
         return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
-    const QString dir = QFileInfo(pattern).absolutePath();
-    QFileInfo d(dir);
-    if (!d.exists())
-        return tr("the output folder %1 does not exist").arg(dir);
-    if (!d.isDir() || !d.isWritable())
-        return tr("the output folder %1 is not writable").arg(dir);
     if (!display.isEmpty() || !view.isEmpty()) {
         if (!config.displays().contains(display))
             return tr("unknown display '%1' (the config has: %2)").arg(display, config.displays().join(QStringLiteral(", ")));
@@ -182,6 +176,17 @@ QString ExportOptions::validate(const ColorConfig& config) const
     return {};
 }
 
+QString ExportOptions::checkOutputFolder() const
+{
+    const QString dir = QFileInfo(pattern).absolutePath();
+    QFileInfo d(dir);
+    if (!d.exists())
+        return tr("the output folder %1 does not exist").arg(dir);
+    if (!d.isDir() || !d.isWritable())
+        return tr("the output folder %1 is not a writable folder").arg(dir);
+    return {};
+}
+
 std::pair<int, int> Exporter::frameRange(const Shot& shot)
 {
     int n = 0;
@@ -194,15 +199,26 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                                       const std::shared_ptr<const ColorConfig>& config, const Progress& progress)
 {
     Result r;
+    // The staging folder goes once the export ends, however it ends.
+    struct Cleanup
+    {
+        QString dir;
+        ~Cleanup()
+        {
+            if (!dir.isEmpty())
+                QDir(dir).removeRecursively();
+        }
+    } cleanup{QFileInfo(options.fileName(1)).absolutePath() + QStringLiteral("/.underglass-partial-%1").arg(QCoreApplication::applicationPid())};
     const Shot* shot = project.shot(shotId);
     if (!shot) {
         r.error = tr("no shot with id %1").arg(shotId);
         return r;
     }
-    if (const QString e = options.validate(*config); !e.isEmpty()) {
-        r.error = e;
-        return r;
-    }
+    for (const QString& e : {options.validate(*config), options.checkOutputFolder()})
+        if (!e.isEmpty()) {
+            r.error = e;
+            return r;
+        }
     const auto [shotFirst, shotLast] = frameRange(*shot);
     const int first = options.first > 0 ? options.first : shotFirst;
     const int last = options.last > 0 ? options.last : shotLast;
@@ -347,7 +363,11 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         const QString colourName = useDisplay ? options.display + QStringLiteral(" / ") + options.view : outSpace;
         outSpec.attribute("oiio:ColorSpace", colourName.toStdString());
         outSpec.attribute("Software", "Underglass " UG_VERSION_STRING);
-        outSpec.attribute("underglass:frame", number);
+        // PNG and DPX keep text metadata only.
+        if (options.format == ExportOptions::Format::Exr || options.format == ExportOptions::Format::Tiff)
+            outSpec.attribute("underglass:frame", number);
+        else
+            outSpec.attribute("underglass:frame", std::to_string(number));
         outSpec.attribute("underglass:shot", shot->name.toStdString());
         const ShotRef ref = project.shotRef(shotId);
         outSpec.attribute("underglass:scene", project.scenes()[std::size_t(ref.scene)].name.toStdString());
@@ -367,9 +387,24 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             outSpec.attribute("oiio:BitsPerSample", 10);
         if (options.format == ExportOptions::Format::Tiff)
             outSpec.attribute("compression", "zip");
+        // Formats without custom attributes carry the facts in their description; and the
+        // writers' automatic time stamp would make two exports of the same frame differ.
+        outSpec.attribute("ImageDescription", QStringLiteral("Underglass scene '%1', shot '%2', frame %3, colour space '%4'")
+                                                  .arg(project.scenes()[std::size_t(ref.scene)].name, shot->name)
+                                                  .arg(number)
+                                                  .arg(colourName)
+                                                  .toStdString());
+        outSpec.attribute("DateTime", "1970:01:01 00:00:00");
 
+        // Written in a hidden folder beside the target under its final name (DPX records the
+        // file name in its header), then renamed into place in one step.
         const QString target = options.fileName(number);
-        const QString temp = target + QStringLiteral(".partial");
+        const QString stagingDir = QFileInfo(target).absolutePath() + QStringLiteral("/.underglass-partial-%1").arg(QCoreApplication::applicationPid());
+        if (!QDir().mkpath(stagingDir)) {
+            r.error = tr("%1: cannot create a staging folder").arg(stagingDir);
+            return r;
+        }
+        const QString temp = stagingDir + QLatin1Char('/') + QFileInfo(target).fileName();
         auto out = OIIO::ImageOutput::create(oiioFormat(options.format).toStdString());
         if (!out) {
             r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));

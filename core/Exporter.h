@@ -42,6 +42,8 @@ struct ExportOptions
     static QString extension(Format f);
     // Empty when valid, else names the option and what is wrong.
     QString validate(const ColorConfig& config) const;
+    // Empty when the pattern's folder exists and is writable.
+    QString checkOutputFolder() const;
     // The file name of a frame number.
     QString fileName(int frame) const;
 };

@@ -1,5 +1,8 @@
 # Qt Test suites, one folder per library, plus benchmarks/ (built, not run by CI).
 foreach(dir sim core input ui export farm packaging)
+    if(dir STREQUAL "ui" AND NOT TARGET ug::ui)
+        continue()
+    endif()
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
         add_subdirectory(${dir})
     endif()

@@ -149,6 +149,8 @@ int runExport(const QStringList& arguments)
         so.pattern = QString(pattern).replace(QLatin1String("{shot}"), QString(shot.name).replace(QLatin1Char('/'), QLatin1Char('_')));
         if (const QString e = so.validate(*config); !e.isEmpty())
             return usageError(cmd, e);
+        if (const QString e = so.checkOutputFolder(); !e.isEmpty())
+            return fail(e);
         const core::Project* source = project.get();
         core::Id shotId = shot.id;
         std::unique_ptr<core::Project> resim;

@@ -1,0 +1,285 @@
+// Sessions replayed into projects: determinism, per-frame recordings, ripple re-simulation
+// (equal, bit for bit, to replaying the edited session), cancel, re-simulation at scale.
+#include "TestUtil.h"
+
+#include <core/FrameSimulation.h>
+#include <core/Resimulator.h>
+#include <core/SessionReplayer.h>
+
+#include <input/SessionPlayer.h>
+#include <input/SessionReader.h>
+#include <input/SessionWriter.h>
+
+#include <QtTest>
+
+using namespace ug;
+using namespace ug::core;
+
+namespace {
+// Builds a session in memory, event by event.
+class SessionBuilder
+{
+public:
+    SessionBuilder()
+    {
+        m_header.canvasWidthMm = 16.0;
+        m_header.canvasHeightMm = 12.0;
+        m_header.canvasWidthCells = 64;
+        m_header.canvasHeightCells = 48;
+        m_header.settings = {{QStringLiteral("layers"), 2}, {QStringLiteral("fps"), 12},
+                             {QStringLiteral("media"), QJsonArray{QStringLiteral("watercolour"), QStringLiteral("gouache")}}};
+    }
+    void command(const QString& type, const QJsonObject& args = {})
+    {
+        m_t += 1000;
+        input::SessionEvent e;
+        e.kind = input::SessionEvent::Kind::Command;
+        e.command.timeUs = m_t;
+        e.command.type = type;
+        e.command.args = args;
+        m_events.append(e);
+    }
+    void stroke(double x0, double y0, double x1, double y1, int n = 10)
+    {
+        const quint32 id = m_nextId++;
+        for (int i = 0; i <= n + 1; ++i) {
+            m_t += 8000;
+            input::SessionEvent e;
+            e.kind = input::SessionEvent::Kind::Contact;
+            e.contact.id = id;
+            e.contact.timeUs = m_t;
+            e.contact.phase = i == 0 ? input::ContactPhase::Down : i == n + 1 ? input::ContactPhase::Up : input::ContactPhase::Move;
+            const double s = std::min(i, n) / double(n);
+            e.contact.positionMm = {x0 + (x1 - x0) * s, y0 + (y1 - y0) * s};
+            e.contact.tool = input::ToolHint::Mouse;
+            m_events.append(e);
+        }
+    }
+    const input::SessionHeader& header() const { return m_header; }
+    QList<input::SessionEvent> events() const { return m_events; }
+    // Inserts `other`'s events before event `at` (times shifted to keep order).
+    void insert(int at, const QList<input::SessionEvent>& more) { m_events = m_events.mid(0, at) + more + m_events.mid(at); }
+    int size() const { return int(m_events.size()); }
+    qint64 time() const { return m_t; }
+    void setTime(qint64 t) { m_t = t; }
+
+private:
+    input::SessionHeader m_header;
+    QList<input::SessionEvent> m_events;
+    qint64 m_t = 0;
+    quint32 m_nextId = 1;
+};
+
+qint64 timeOf(const input::SessionEvent& e)
+{
+    return e.kind == input::SessionEvent::Kind::Contact ? e.contact.timeUs : e.command.timeUs;
+}
+void shiftTime(input::SessionEvent& e, qint64 by)
+{
+    if (e.kind == input::SessionEvent::Kind::Contact)
+        e.contact.timeUs += by;
+    else
+        e.command.timeUs += by;
+}
+// Inserts `more` before event `at`, keeping the spacing inside both streams: the inserted
+// events follow event at-1, and everything after moves later by their span.
+QList<input::SessionEvent> spliced(const QList<input::SessionEvent>& events, int at, QList<input::SessionEvent> more)
+{
+    const qint64 base = at > 0 ? timeOf(events[at - 1]) : 0;
+    const qint64 first = timeOf(more.front());
+    for (auto& e : more)
+        shiftTime(e, base + 1000 - first);
+    const qint64 span = timeOf(more.back()) - base;
+    QList<input::SessionEvent> out = events.mid(0, at) + more;
+    for (auto e : events.mid(at)) {
+        shiftTime(e, span);
+        out.append(e);
+    }
+    return out;
+}
+
+std::unique_ptr<Project> replay(const input::SessionHeader& h, const QList<input::SessionEvent>& events, QString* error = nullptr, int threads = 0)
+{
+    QString err;
+    auto p = SessionReplayer::createProject(h, 1.0, &err);
+    if (!p)
+        return nullptr;
+    SessionReplayer r(*p, p->scenes()[0].shots[0].id, 0, sim::Backend::Cpu, threads);
+    r.setHeader(h);
+    input::SessionPlayer player;
+    player.setSink(&r);
+    player.setEvents(events);
+    player.playAll();
+    r.finish();
+    if (r.hasError()) {
+        if (error)
+            *error = r.error();
+        return nullptr;
+    }
+    return p;
+}
+
+// Four frames: paint, then three frames made by pushing.
+SessionBuilder animation()
+{
+    SessionBuilder b;
+    b.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("brush")}});
+    b.command(QStringLiteral("tool.settings"), {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("pigment"), 10}, {QStringLiteral("size"), 3.0}});
+    b.stroke(2, 4, 12, 5);
+    b.command(QStringLiteral("layer.select"), {{QStringLiteral("index"), 1}});
+    b.command(QStringLiteral("tool.settings"), {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("pigment"), 2}});
+    b.stroke(3, 8, 11, 9);
+    b.command(QStringLiteral("sim.step"), {{QStringLiteral("dt"), 0.05}, {QStringLiteral("count"), 3}});
+    b.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("finger")}});
+    for (int f = 1; f < 4; ++f) {
+        b.command(QStringLiteral("frame.new"));
+        b.stroke(3 + f, 8, 6 + f, 8.5);
+        b.command(QStringLiteral("sim.step"), {{QStringLiteral("dt"), 0.08}});
+    }
+    return b;
+}
+
+const Shot& firstShot(const Project& p)
+{
+    return p.scenes().front().shots.front();
+}
+} // namespace
+
+class TestReplay : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void replayIsDeterministic()
+    {
+        const SessionBuilder b = animation();
+        auto a = replay(b.header(), b.events(), nullptr, 1);
+        auto c = replay(b.header(), b.events(), nullptr, 2);
+        QVERIFY(a && c);
+        QCOMPARE(a->frameCount(), 4);
+        QVERIFY(test::sameDocument(*a, *c));
+        // Frames differ from each other: the pushes did something.
+        QVERIFY(!(firstShot(*a).frames[1].canvases[1] == firstShot(*a).frames[2].canvases[1]));
+        for (const Frame& f : firstShot(*a).frames)
+            QVERIFY(!f.recordedInput.isEmpty());
+    }
+
+    void rippleEqualsReplayingTheEditedSession()
+    {
+        SessionBuilder b = animation();
+        auto p = replay(b.header(), b.events());
+        QVERIFY(p);
+        const Shot& shot = firstShot(*p);
+        // The edit: one more brush stroke on frame 2 (index 1), after its recorded input.
+        SessionBuilder extra;
+        extra.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("brush")}});
+        extra.stroke(1, 1, 8, 2);
+        extra.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("finger")}});
+        {
+            FrameSimulation sim(p->settings(), shot, 1);
+            sim.setActiveLayer(1);
+            sim.tools().setActiveTool(ToolId::Brush);
+            ToolSettings s = sim.tools().settings(ToolId::Brush);
+            s.pigment = 2;
+            s.sizeMm = 4.0;
+            sim.tools().setSettings(ToolId::Brush, s);
+            for (const auto& e : extra.events())
+                if (e.kind == input::SessionEvent::Kind::Contact)
+                    sim.applyContact(e.contact);
+            pushStroke(*p, shot.id, shot.frames[1].id, sim.takeStroke());
+        }
+        const auto before = std::make_unique<Project>();
+        before->resetDocument(p->settings(), p->scenes(), p->nextId());
+        const int steps = p->undoStack()->index();
+        const auto r = Resimulator::rippleForward(*p, shot.id, 1);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QCOMPARE(r.framesDone, 2);
+        QCOMPARE(p->undoStack()->index(), steps + 1); // one undo step
+
+        // The same edit inside the session: at the end of frame 2's input.
+        QList<input::SessionEvent> events = b.events();
+        int at = 0, frameNews = 0;
+        for (int i = 0; i < events.size(); ++i)
+            if (events[i].kind == input::SessionEvent::Kind::Command && events[i].command.type == QLatin1String("frame.new") && ++frameNews == 2)
+                at = i;
+        QList<input::SessionEvent> edit = extra.events();
+        input::SessionEvent brush;
+        brush.kind = input::SessionEvent::Kind::Command;
+        brush.command.type = QStringLiteral("tool.settings");
+        brush.command.args = {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("pigment"), 2}, {QStringLiteral("size"), 4.0}};
+        edit.prepend(brush);
+        events = spliced(events, at, edit);
+        auto q = replay(b.header(), events);
+        QVERIFY(q);
+        for (int f = 0; f < 4; ++f)
+            for (int l = 0; l < 2; ++l)
+                QVERIFY2(firstShot(*p).frames[std::size_t(f)].canvases[std::size_t(l)] == firstShot(*q).frames[std::size_t(f)].canvases[std::size_t(l)],
+                         qPrintable(QStringLiteral("frame %1 layer %2 differs").arg(f + 1).arg(l + 1)));
+        p->undoStack()->undo();
+        QVERIFY(test::sameDocument(*p, *before));
+    }
+
+    void cancelledRippleLeavesTheDocument()
+    {
+        const SessionBuilder b = animation();
+        auto p = replay(b.header(), b.events());
+        QVERIFY(p);
+        const auto before = std::make_unique<Project>();
+        before->resetDocument(p->settings(), p->scenes(), p->nextId());
+        const int count = p->undoStack()->count();
+        const auto r = Resimulator::rippleForward(*p, firstShot(*p).id, 0, [](int done, int) { return done < 2; });
+        QVERIFY(r.cancelled);
+        QCOMPARE(p->undoStack()->count(), count);
+        QVERIFY(test::sameDocument(*p, *before));
+    }
+
+    void resimulationReproducesTheShot()
+    {
+        const SessionBuilder b = animation();
+        auto p = replay(b.header(), b.events());
+        QVERIFY(p);
+        Resimulator::Result r;
+        auto same = Resimulator::resimulatedShot(*p, firstShot(*p).id, 1.0, &r);
+        QVERIFY2(same, qPrintable(r.error));
+        for (int f = 0; f < 4; ++f)
+            for (int l = 0; l < 2; ++l)
+                QVERIFY(firstShot(*same).frames[std::size_t(f)].canvases[std::size_t(l)] == firstShot(*p).frames[std::size_t(f)].canvases[std::size_t(l)]);
+        auto big = Resimulator::resimulatedShot(*p, firstShot(*p).id, 2.0, &r);
+        QVERIFY2(big, qPrintable(r.error));
+        QCOMPARE(big->settings().geometry.width, 128);
+        QCOMPARE(big->settings().geometry.widthMm, 16.0);
+        // Same physical strokes: about the same pigment per mm^2 (4x the cells, each a quarter).
+        const double small = firstShot(*p).frames[3].canvases[1].totalDeposited(0) + firstShot(*p).frames[3].canvases[1].totalSuspended(0);
+        const double large = firstShot(*big).frames[3].canvases[1].totalDeposited(0) + firstShot(*big).frames[3].canvases[1].totalSuspended(0);
+        QVERIFY2(std::abs(large / 4.0 - small) < 0.35 * small, qPrintable(QStringLiteral("%1 vs %2").arg(large / 4.0).arg(small)));
+    }
+
+    void badCommandsNameTheProblem_data()
+    {
+        QTest::addColumn<QString>("type");
+        QTest::addColumn<QJsonObject>("args");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("unknown") << QStringLiteral("paint.magic") << QJsonObject{} << QStringLiteral("command 'paint.magic' at 0.001 s: unknown command");
+        QTest::newRow("tool") << QStringLiteral("tool.select") << QJsonObject{{QStringLiteral("tool"), QStringLiteral("chisel")}}
+                              << QStringLiteral("command 'tool.select' at 0.001 s: unknown tool 'chisel'");
+        QTest::newRow("layer") << QStringLiteral("layer.select") << QJsonObject{{QStringLiteral("index"), 5}}
+                               << QStringLiteral("command 'layer.select' at 0.001 s: layer 5 does not exist (the shot has 2)");
+        QTest::newRow("dt") << QStringLiteral("sim.step") << QJsonObject{{QStringLiteral("dt"), 100}}
+                            << QStringLiteral("command 'sim.step' at 0.001 s: dt 100 is outside 0..10 s");
+        QTest::newRow("size") << QStringLiteral("tool.settings") << QJsonObject{{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("size"), -3}}
+                              << QStringLiteral("command 'tool.settings' at 0.001 s: tool size -3 is outside 0.05..500 mm");
+    }
+    void badCommandsNameTheProblem()
+    {
+        QFETCH(QString, type);
+        QFETCH(QJsonObject, args);
+        QFETCH(QString, error);
+        SessionBuilder b;
+        b.command(type, args);
+        QString err;
+        QVERIFY(!replay(b.header(), b.events(), &err));
+        QCOMPARE(err, error);
+    }
+};
+
+QTEST_MAIN(TestReplay)
+#include "tst_replay.moc"

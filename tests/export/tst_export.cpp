@@ -1,0 +1,357 @@
+// Export: pixels against OCIO's own ocioconvert, metadata as oiiotool reads it, AOVs,
+// alpha, frame ranges, cancellation, re-simulation, and clear errors for bad arguments.
+#include <core/ColorConfig.h>
+#include <core/Exporter.h>
+#include <core/FrameSimulation.h>
+#include <core/Palette.h>
+#include <core/Project.h>
+#include <core/ProjectFill.h>
+#include <core/ProjectStore.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
+
+#include <QtTest>
+
+using namespace ug;
+using namespace ug::core;
+
+namespace {
+struct Pixels
+{
+    OIIO::ImageSpec spec;
+    std::vector<float> data;
+    int channel(const char* name) const
+    {
+        for (int i = 0; i < spec.nchannels; ++i)
+            if (spec.channelnames[std::size_t(i)] == name)
+                return i;
+        return -1;
+    }
+    float at(int x, int y, int c) const { return data[(std::size_t(y) * spec.width + x) * spec.nchannels + c]; }
+};
+
+Pixels readImage(const QString& path)
+{
+    Pixels p;
+    auto in = OIIO::ImageInput::open(path.toStdString());
+    if (!in)
+        return p;
+    p.spec = in->spec();
+    p.data.resize(std::size_t(p.spec.width) * p.spec.height * p.spec.nchannels);
+    in->read_image(0, 0, 0, p.spec.nchannels, OIIO::TypeDesc::FLOAT, p.data.data());
+    return p;
+}
+
+QString run(const QString& program, const QStringList& args, int* rc, QString* err = nullptr, const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment())
+{
+    QProcess p;
+    p.setProcessEnvironment(env);
+    p.start(program, args);
+    p.waitForFinished(300000);
+    *rc = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    if (err)
+        *err = QString::fromUtf8(p.readAllStandardError());
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+const QString kCli = QStringLiteral(UG_CLI);
+const QString kConfig = QStringLiteral(UG_SOURCE_DIR "/resources/ocio/config.ocio");
+} // namespace
+
+class TestExport : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QString m_project;
+    QString path(const QString& n) const { return m_dir.filePath(n); }
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        ProjectSettings s;
+        s.name = QStringLiteral("export");
+        s.geometry = {160, 96, 40.0, 24.0};
+        s.palette = Palette::defaultPalette();
+        auto p = Project::create(s, 1, 1, 3, 2);
+        // Real paint through the tools: pigment in slots, water, impasto height.
+        const Shot& shot = p->scenes()[0].shots[0];
+        for (int f = 0; f < 3; ++f) {
+            FrameSimulation sim(p->settings(), shot, f, sim::Backend::Cpu, 1);
+            for (int layer = 0; layer < 2; ++layer) {
+                sim.setActiveLayer(layer);
+                ToolSettings b = sim.tools().settings(ToolId::Brush);
+                b.pigment = layer == 0 ? 4 : 2;
+                b.sizeMm = 6;
+                sim.tools().setSettings(ToolId::Brush, b);
+                input::Contact c;
+                c.capabilities = 0;
+                for (int i = 0; i <= 10; ++i) {
+                    c.phase = i == 0 ? input::ContactPhase::Down : input::ContactPhase::Move;
+                    c.positionMm = {5.0 + 2.5 * i + f, 6.0 + layer * 8.0};
+                    c.timeUs = i * 10000;
+                    sim.applyContact(c);
+                }
+                c.phase = input::ContactPhase::Up;
+                sim.applyContact(c);
+                pushStroke(*p, shot.id, shot.frames[std::size_t(f)].id, sim.takeStroke());
+            }
+        }
+        Layer l = p->scenes()[0].shots[0].layers[1];
+        l.medium = sim::Medium::Impasto;
+        p->setLayer(shot.id, l);
+        p->setFrameMeta(shot.id, shot.frames[1].id, 2, true, QStringLiteral("hold")); // timeline frames 1, 2-3, 4
+        m_project = path(QStringLiteral("export.ugproj"));
+        QVERIFY(ProjectStore::save(*p, m_project).ok);
+    }
+
+    void pixelsMatchOcioconvert_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QString>("space");
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("exr float ACEScg") << QStringLiteral("exr") << QStringLiteral("ACEScg") << QStringList{QStringLiteral("--float")} << 1e-3;
+        QTest::newRow("exr half ACES2065-1") << QStringLiteral("exr") << QStringLiteral("ACES2065-1") << QStringList{} << 1e-3;
+        QTest::newRow("png 8 sRGB") << QStringLiteral("png") << QStringLiteral("sRGB Encoded Rec.709") << QStringList{} << 1.0 / 255.0;
+        QTest::newRow("png 16 sRGB") << QStringLiteral("png") << QStringLiteral("sRGB Encoded Rec.709") << QStringList{QStringLiteral("--bits"), QStringLiteral("16")} << 1.0 / 65535.0;
+        QTest::newRow("tiff 16 gamma 2.4") << QStringLiteral("tiff") << QStringLiteral("Gamma 2.4 Rec.709") << QStringList{} << 1.0 / 65535.0;
+        QTest::newRow("dpx 10 sRGB") << QStringLiteral("dpx") << QStringLiteral("sRGB Encoded Rec.709") << QStringList{} << 1.0 / 1023.0;
+    }
+    void pixelsMatchOcioconvert()
+    {
+        QFETCH(QString, format);
+        QFETCH(QString, space);
+        QFETCH(QStringList, extra);
+        QFETCH(double, tolerance);
+        int rc = 0;
+        QString err;
+        // The linear data, exported without conversion, as float.
+        const QString lin = path(QStringLiteral("lin_####.exr"));
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("exr"), QStringLiteral("--float"),
+                   QStringLiteral("--colorspace"), QStringLiteral("Linear Rec.709 (sRGB)"), QStringLiteral("--frames"), QStringLiteral("2"),
+                   QStringLiteral("--out"), lin}, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
+        const QString outPattern = path(QStringLiteral("out_####.") + ext);
+        run(kCli, QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format, QStringLiteral("--colorspace"), space,
+                              QStringLiteral("--frames"), QStringLiteral("2"), QStringLiteral("--out"), outPattern} + extra, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        // OCIO's own tool on the same linear data.
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("OCIO"), kConfig);
+        const QString ref = path(QStringLiteral("ref.exr"));
+        run(QStringLiteral("ocioconvert"), {path(QStringLiteral("lin_0002.exr")), QStringLiteral("Linear Rec.709 (sRGB)"), ref, space}, &rc, &err, env);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const Pixels a = readImage(path(QStringLiteral("out_0002.") + ext));
+        const Pixels b = readImage(ref);
+        QCOMPARE(a.spec.width, 160);
+        QCOMPARE(b.spec.width, 160);
+        double worst = 0.0;
+        const bool integer = format != QLatin1String("exr");
+        const bool half = format == QLatin1String("exr") && !extra.contains(QStringLiteral("--float"));
+        for (int y = 0; y < a.spec.height; ++y)
+            for (int x = 0; x < a.spec.width; ++x)
+                for (const char* c : {"R", "G", "B"}) {
+                    double expect = b.at(x, y, b.channel(c));
+                    if (integer)
+                        expect = std::clamp(expect, 0.0, 1.0);
+                    double d = std::abs(a.at(x, y, a.channel(c)) - expect);
+                    if (half)
+                        d /= std::max(1.0, std::abs(expect)); // half: relative precision
+                    worst = std::max(worst, d);
+                }
+        qInfo("worst difference %.3g (tolerance %.3g)", worst, tolerance);
+        QVERIFY(worst <= tolerance + 1e-7);
+    }
+
+    void metadataAsOiiotoolReadsIt_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<QStringList>("expected");
+        QTest::newRow("exr") << QStringLiteral("exr") << QStringList{QStringLiteral("--compression"), QStringLiteral("piz")}
+                             << QStringList{QStringLiteral("half"), QStringLiteral("compression: \"piz\""), QStringLiteral("underglass:colorspace: \"Linear Rec.709 (sRGB)\""),
+                                            QStringLiteral("chromaticities: 0.64, 0.33, 0.3, 0.6, 0.15, 0.06, 0.3127, 0.329"),
+                                            QStringLiteral("underglass:frame: 3"), QStringLiteral("underglass:shot: \"Shot 1\""), QStringLiteral("FramesPerSecond: 24000/1000")};
+        QTest::newRow("tiff") << QStringLiteral("tiff") << QStringList{} << QStringList{QStringLiteral("uint16"), QStringLiteral("ImageDescription: \"Underglass scene 'Scene 1', shot 'Shot 1', frame 3, colour space 'sRGB Encoded Rec.709'\"")};
+        QTest::newRow("png8") << QStringLiteral("png") << QStringList{} << QStringList{QStringLiteral("uint8"), QStringLiteral("underglass:frame: \"3\""), QStringLiteral("oiio:ColorSpace: \"sRGB Encoded Rec.709\"")};
+        QTest::newRow("png16") << QStringLiteral("png") << QStringList{QStringLiteral("--bits"), QStringLiteral("16")} << QStringList{QStringLiteral("uint16")};
+        QTest::newRow("dpx") << QStringLiteral("dpx") << QStringList{} << QStringList{QStringLiteral("oiio:BitsPerSample: 10")};
+    }
+    void metadataAsOiiotoolReadsIt()
+    {
+        QFETCH(QString, format);
+        QFETCH(QStringList, extra);
+        QFETCH(QStringList, expected);
+        int rc = 0;
+        QString err;
+        const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
+        const QString out = path(QStringLiteral("meta_") + format + QStringLiteral("_####.") + ext);
+        run(kCli, QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format, QStringLiteral("--frames"), QStringLiteral("3"),
+                              QStringLiteral("--out"), out} + extra, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const QString info = run(QStringLiteral("oiiotool"), {QStringLiteral("--info"), QStringLiteral("-v"), ExportOptions{ExportOptions::Format::Png, out}.fileName(3)}, &rc);
+        QCOMPARE(rc, 0);
+        for (const QString& e : expected)
+            QVERIFY2(info.contains(e), qPrintable(QStringLiteral("'%1' not in:\n%2").arg(e, info)));
+        QVERIFY(info.contains(QRegularExpression(QStringLiteral("160 x +96, 3 channel"))));
+    }
+
+    void exportIsDeterministic()
+    {
+        // Same project, same options: the same bytes (what a farm split relies on).
+        for (const QString& format : {QStringLiteral("exr"), QStringLiteral("tiff"), QStringLiteral("png"), QStringLiteral("dpx")}) {
+            const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
+            QByteArray first;
+            for (int run_ = 0; run_ < 2; ++run_) {
+                int rc = 0;
+                QString err;
+                QDir().mkpath(path(QStringLiteral("det%1").arg(run_)));
+                const QString out = path(QStringLiteral("det%1/d_####.").arg(run_) + ext);
+                run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), format, QStringLiteral("--frames"), QStringLiteral("4"),
+                           QStringLiteral("--out"), out}, &rc, &err);
+                QVERIFY2(rc == 0, qPrintable(err));
+                QFile f(path(QStringLiteral("det%1/d_0004.").arg(run_) + ext));
+                QVERIFY(f.open(QIODevice::ReadOnly));
+                const QByteArray bytes = f.readAll();
+                if (run_ == 0)
+                    first = bytes;
+                else
+                    QVERIFY2(bytes == first, qPrintable(format));
+            }
+            if (format == QLatin1String("tiff"))
+                QTest::qWait(1100); // a time stamp would now differ
+        }
+    }
+
+    void aovsArePresentAndRight()
+    {
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("exr"), QStringLiteral("--float"), QStringLiteral("--aovs"),
+                   QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"), path(QStringLiteral("aov_####.exr"))}, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const Pixels px = readImage(path(QStringLiteral("aov_0001.exr")));
+        for (const char* c : {"R", "G", "B", "water", "height", "wetness", "density.Cerulean_Blue", "density.Cadmium_Yellow"})
+            QVERIFY2(px.channel(c) >= 0, c);
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        const Shot& shot = p->scenes()[0].shots[0];
+        double worst = 0.0, total = 0.0;
+        for (int y = 0; y < 96; y += 3)
+            for (int x = 0; x < 160; x += 3) {
+                const auto& c0 = shot.frames[0].canvases[0];
+                const auto& c1 = shot.frames[0].canvases[1];
+                const double water = c0.at(sim::Channel::Water, x, y) + c1.at(sim::Channel::Water, x, y);
+                const double cer = c0.grid().at(sim::CanvasState::suspendedChannel(0), x, y) + c0.grid().at(sim::CanvasState::depositedChannel(0), x, y);
+                worst = std::max({worst, std::abs(px.at(x, y, px.channel("water")) - water),
+                                  std::abs(px.at(x, y, px.channel("density.Cerulean_Blue")) - cer),
+                                  std::abs(double(px.at(x, y, px.channel("height"))) - (double(c0.at(sim::Channel::PaintVolume, x, y)) + c1.at(sim::Channel::PaintVolume, x, y)))});
+                total += water;
+            }
+        QVERIFY(total > 0.0);
+        QVERIFY(worst < 1e-6);
+    }
+
+    void alphaOverTransparentSubstrate()
+    {
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--alpha"),
+                   QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"), path(QStringLiteral("alpha_####.png"))}, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const Pixels px = readImage(path(QStringLiteral("alpha_0001.png")));
+        QCOMPARE(px.spec.nchannels, 4);
+        const int a = px.channel("A");
+        QVERIFY(a >= 0);
+        QCOMPARE(px.at(150, 90, a), 0.0f); // no paint there
+        float most = 0.0f;
+        for (int x = 0; x < 160; ++x)
+            most = std::max(most, px.at(x, 6 * 4, a));
+        QVERIFY(most > 0.05f);
+    }
+
+    void framesFollowTheTimelineAndScale()
+    {
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--scale"), QStringLiteral("0.5"),
+                   QStringLiteral("--out"), path(QStringLiteral("tl/f_%04d.png"))}, &rc, &err);
+        QCOMPARE(rc, 1); // the folder does not exist yet
+        QVERIFY2(err.contains(QStringLiteral("the output folder")) && err.contains(QStringLiteral("does not exist")), qPrintable(err));
+        QDir().mkpath(path(QStringLiteral("tl")));
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--scale"), QStringLiteral("0.5"),
+                   QStringLiteral("--out"), path(QStringLiteral("tl/f_%04d.png"))}, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const QStringList files = QDir(path(QStringLiteral("tl"))).entryList(QDir::Files, QDir::Name);
+        QCOMPARE(files, (QStringList{QStringLiteral("f_0001.png"), QStringLiteral("f_0002.png"), QStringLiteral("f_0003.png"), QStringLiteral("f_0004.png")}));
+        QCOMPARE(readImage(path(QStringLiteral("tl/f_0002.png"))).spec.width, 80);
+        // A held drawing is the same image on each frame it is exposed.
+        QCOMPARE(readImage(path(QStringLiteral("tl/f_0002.png"))).data, readImage(path(QStringLiteral("tl/f_0003.png"))).data);
+    }
+
+    void cancelLeavesOnlyWholeFrames()
+    {
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        QDir().mkpath(path(QStringLiteral("cancel")));
+        ExportOptions o;
+        o.format = ExportOptions::Format::Exr;
+        o.pattern = path(QStringLiteral("cancel/c_####.exr"));
+        const auto r = Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin(), [](int done, int) { return done < 2; });
+        QVERIFY(r.cancelled);
+        // Only whole frames under their names, and no staging folder left behind.
+        QCOMPARE(QDir(path(QStringLiteral("cancel"))).entryList(QDir::Files | QDir::Dirs | QDir::Hidden | QDir::NoDotAndDotDot),
+                 (QStringList{QStringLiteral("c_0001.exr"), QStringLiteral("c_0002.exr")}));
+    }
+
+    void badArgumentsGiveOneClearError_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("exitCode");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("unknown colour space") << QStringList{QStringLiteral("--format"), QStringLiteral("exr"), QStringLiteral("--colorspace"), QStringLiteral("Rec.2999")}
+                                              << 2 << QStringLiteral("unknown colour space 'Rec.2999'");
+        QTest::newRow("bad range") << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--frames"), QStringLiteral("3-1")} << 2
+                                   << QStringLiteral("--frames 3-1 is empty or starts before frame 1");
+        QTest::newRow("range outside") << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--frames"), QStringLiteral("2-9")} << 1
+                                       << QStringLiteral("frame range 2-9 is outside the shot's frames 1-4");
+        QTest::newRow("unknown format") << QStringList{QStringLiteral("--format"), QStringLiteral("gif")} << 2 << QStringLiteral("unknown format 'gif' (exr, tiff, png, dpx)");
+        QTest::newRow("aovs not exr") << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--aovs")} << 2
+                                      << QStringLiteral("AOVs need EXR (they are extra channels of the same file)");
+        QTest::newRow("no such shot") << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--shot"), QStringLiteral("7")} << 1
+                                      << QStringLiteral("has no shot '7'");
+    }
+    void badArgumentsGiveOneClearError()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, exitCode);
+        QFETCH(QString, message);
+        int rc = 0;
+        QString err;
+        run(kCli, QStringList{QStringLiteral("export"), m_project} + args + QStringList{QStringLiteral("--out"), path(QStringLiteral("bad_####.exr"))}, &rc, &err);
+        QCOMPARE(rc, exitCode);
+        QVERIFY2(err.contains(message), qPrintable(err));
+        // One error line (progress lines aside), and for usage errors the --help hint.
+        QCOMPARE(err.count(QStringLiteral("underglass-cli")), exitCode == 2 ? 2 : 1);
+    }
+
+    void unwritableFolderIsAClearError()
+    {
+        // A file where the folder should be: unwritable for anyone, root included.
+        const QString notDir = path(QStringLiteral("notadir"));
+        QFile f(notDir);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--out"), notDir + QStringLiteral("/x_####.png")}, &rc, &err);
+        QCOMPARE(rc, 1);
+        QVERIFY2(err.contains(QStringLiteral("the output folder %1 is not a writable folder").arg(notDir)), qPrintable(err));
+    }
+};
+
+QTEST_MAIN(TestExport)
+#include "tst_export.moc"
