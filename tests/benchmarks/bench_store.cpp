@@ -105,6 +105,7 @@ int main(int argc, char** argv)
     std::printf("BENCH store.load.mb_per_s %.1f MB/s\n", mb / load);
     std::printf("BENCH store.fread.mb_per_s %.1f MB/s\n", mb / rawRead);
     std::printf("BENCH store.load.ratio_to_fread %.2f 1\n", rawRead / load);
+    std::printf("BENCH store.load.ratio_to_fwrite %.2f 1\n", rawWrite / load);
     std::printf("BENCH store.resave_unchanged.s %.3f s\n", resave);
     std::printf("BENCH store.file.compression %.2f 1\n", rawBytes / double(QFileInfo(file).size()));
     std::printf("# planes written %lld (resave wrote %lld)\n", (long long)w.planesWritten, (long long)again.planesWritten);
