@@ -5,6 +5,7 @@ add_library(ugUi STATIC
     ProjectSession.h ProjectSession.cpp
     SimulationController.h SimulationController.cpp
     CanvasView.h CanvasView.cpp
+    CanvasWindow.h CanvasWindow.cpp
     ToolsDock.h ToolsDock.cpp
     FootprintPreview.h FootprintPreview.cpp
     PaletteDock.h PaletteDock.cpp

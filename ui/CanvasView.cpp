@@ -1,5 +1,7 @@
 #include "CanvasView.h"
 
+#include "CanvasWindow.h"
+
 #include <input/InputSource.h>
 
 #include <QEvent>
@@ -8,7 +10,9 @@
 #include <QOpenGLFunctions>
 #include <QPainter>
 #include <QScreen>
+#include <QResizeEvent>
 #include <QTabletEvent>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <algorithm>
@@ -16,15 +20,31 @@
 
 namespace ug::ui {
 
-CanvasView::CanvasView(QWidget* parent) : QOpenGLWidget(parent)
+CanvasView::CanvasView(QWidget* parent) : QWidget(parent), m_gl(new CanvasWindow(this))
 {
     setObjectName(QStringLiteral("canvasView"));
-    setMouseTracking(true);
-    setAttribute(Qt::WA_AcceptTouchEvents);
-    setAttribute(Qt::WA_TabletTracking);
-    setFocusPolicy(Qt::StrongFocus);
-    setCursor(Qt::BlankCursor);
+    m_gl->setObjectName(QStringLiteral("canvasWindow"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    QWidget* container = QWidget::createWindowContainer(m_gl, this);
+    container->setFocusPolicy(Qt::NoFocus);
+    layout->addWidget(container);
     setMinimumSize(200, 200);
+}
+
+void CanvasView::requestRedraw()
+{
+    m_gl->update();
+}
+
+QWindow* CanvasView::inputWindow() const
+{
+    return m_gl;
+}
+
+QImage CanvasView::grabFramebuffer()
+{
+    return m_gl->grabFramebuffer();
 }
 
 CanvasView::~CanvasView() = default;
@@ -39,13 +59,13 @@ void CanvasView::setCanvasSize(QSizeF sizeMm, QSize cells)
         fitToView();
     }
     updateSources();
-    update();
+    requestRedraw();
 }
 
 void CanvasView::setImage(std::shared_ptr<const QImage> image)
 {
     m_image = std::move(image);
-    update();
+    requestRedraw();
 }
 
 double CanvasView::pxPerMm() const
@@ -83,7 +103,7 @@ void CanvasView::setZoom(double zoom, QPointF anchor)
     m_pan += anchor - moved;
     m_fitPending = false;
     updateSources();
-    update();
+    requestRedraw();
     Q_EMIT viewChanged();
 }
 
@@ -96,7 +116,7 @@ void CanvasView::setRotationDeg(double deg)
         deg += 360.0;
     m_rotation = deg;
     updateSources();
-    update();
+    requestRedraw();
     Q_EMIT viewChanged();
 }
 
@@ -104,7 +124,7 @@ void CanvasView::setPan(QPointF pan)
 {
     m_pan = pan;
     updateSources();
-    update();
+    requestRedraw();
     Q_EMIT viewChanged();
 }
 
@@ -128,7 +148,7 @@ void CanvasView::fitToView()
     m_pan = QPointF();
     m_rotation = 0.0;
     updateSources();
-    update();
+    requestRedraw();
     Q_EMIT viewChanged();
 }
 
@@ -136,7 +156,7 @@ void CanvasView::setFootprint(double diameterMm, double hardness)
 {
     m_footprintMm = diameterMm;
     m_hardness = hardness;
-    update();
+    requestRedraw();
 }
 
 void CanvasView::setMaskOverlay(const QImage& mask)
@@ -156,13 +176,13 @@ void CanvasView::setMaskOverlay(const QImage& mask)
         }
         m_mask = tint;
     }
-    update();
+    requestRedraw();
 }
 
 void CanvasView::setMaskOverlayVisible(bool visible)
 {
     m_maskVisible = visible;
-    update();
+    requestRedraw();
 }
 
 void CanvasView::setReference(const QImage& image, double opacity, bool above)
@@ -170,22 +190,22 @@ void CanvasView::setReference(const QImage& image, double opacity, bool above)
     m_reference = image;
     m_referenceOpacity = opacity;
     m_referenceAbove = above;
-    update();
+    requestRedraw();
 }
 
 void CanvasView::setReferenceVisible(bool visible)
 {
     m_referenceVisible = visible;
-    update();
+    requestRedraw();
 }
 
 void CanvasView::addInputSource(input::InputSource* source)
 {
     m_sources.append(source);
-    source->attach(this);
+    source->attach(m_gl);
     // Our own filter must run first (filters run newest first) so the cursor follows strokes.
-    removeEventFilter(this);
-    installEventFilter(this);
+    m_gl->removeEventFilter(this);
+    m_gl->installEventFilter(this);
     updateSources();
 }
 
@@ -200,28 +220,29 @@ void CanvasView::updateSources()
         }
 }
 
-void CanvasView::initializeGL() {}
-
-void CanvasView::resizeGL(int, int)
+void CanvasView::resizeEvent(QResizeEvent* e)
 {
+    QWidget::resizeEvent(e);
     if (m_fitPending)
         fitToView();
     updateSources();
 }
 
-void CanvasView::paintGL()
+void CanvasView::paintCanvas(QPaintDevice* device)
 {
     // A GL clear is far cheaper than a painted rectangle on a software rasterizer.
     QOpenGLContext::currentContext()->functions()->glClearColor(58 / 255.f, 60 / 255.f, 64 / 255.f, 1.f);
     QOpenGLContext::currentContext()->functions()->glClear(GL_COLOR_BUFFER_BIT);
-    QPainter p(this);
-    p.setRenderHint(QPainter::Antialiasing);
+    QPainter p(device);
     p.setRenderHint(QPainter::SmoothPixmapTransform); // paint is continuous: filter the cells
     p.setTransform(canvasToWidget());
     const QRectF canvas(QPointF(0, 0), m_sizeMm);
 
-    // Drop shadow, so the glass reads as an object on the desk.
-    p.fillRect(canvas.translated(m_sizeMm.width() * 0.006, m_sizeMm.width() * 0.006), QColor(0, 0, 0, 90));
+    // Drop shadow, so the glass reads as an object on the desk: only the strips that show
+    // (blending a whole canvas-sized rectangle costs a software rasterizer dearly).
+    const double sh = m_sizeMm.width() * 0.006;
+    p.fillRect(QRectF(canvas.right(), canvas.top() + sh, sh, canvas.height()), QColor(0, 0, 0, 90));
+    p.fillRect(QRectF(canvas.left() + sh, canvas.bottom(), canvas.width() - sh, sh), QColor(0, 0, 0, 90));
     const bool referenceBelow = !m_reference.isNull() && m_referenceVisible && !m_referenceAbove;
     if (referenceBelow) {
         // Under the glass, on the light table: light passes the drawing, then the paint.
@@ -246,6 +267,7 @@ void CanvasView::paintGL()
     if (m_maskVisible && !m_mask.isNull())
         p.drawImage(canvas, m_mask);
 
+    p.setRenderHint(QPainter::Antialiasing); // for the outlines and the cursor, not the image
     QPen border(QColor(20, 20, 22));
     border.setCosmetic(true);
     p.setPen(border);
@@ -283,77 +305,80 @@ void CanvasView::paintGL()
 
 bool CanvasView::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched == this) {
+    if (watched == m_gl) {
         switch (event->type()) {
         case QEvent::MouseMove:
         case QEvent::MouseButtonPress:
             m_cursor = static_cast<QMouseEvent*>(event)->position();
             m_cursorInside = true;
-            update();
+            requestRedraw();
             break;
         case QEvent::TabletMove:
         case QEvent::TabletPress:
             m_cursor = static_cast<QTabletEvent*>(event)->position();
             m_cursorInside = true;
-            update();
+            requestRedraw();
             break;
         default: break;
         }
     }
-    return QOpenGLWidget::eventFilter(watched, event);
+    return QWidget::eventFilter(watched, event);
 }
 
-void CanvasView::mousePressEvent(QMouseEvent* e)
+bool CanvasView::handleCanvasEvent(QEvent* event)
 {
-    if (e->button() == Qt::MiddleButton || (e->button() == Qt::RightButton)) {
-        m_drag = (e->modifiers() & Qt::ShiftModifier) || e->button() == Qt::RightButton ? Drag::Rotate : Drag::Pan;
-        m_dragLast = e->position();
+    switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        if (e->button() == Qt::MiddleButton || e->button() == Qt::RightButton) {
+            m_drag = (e->modifiers() & Qt::ShiftModifier) || e->button() == Qt::RightButton ? Drag::Rotate : Drag::Pan;
+            m_dragLast = e->position();
+            e->accept();
+            return true;
+        }
+        return false;
+    }
+    case QEvent::MouseMove: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        if (m_drag == Drag::Pan) {
+            setPan(m_pan + (e->position() - m_dragLast));
+            m_dragLast = e->position();
+            return true;
+        }
+        if (m_drag == Drag::Rotate) {
+            const QPointF c(width() / 2.0 + m_pan.x(), height() / 2.0 + m_pan.y());
+            const double a0 = std::atan2(m_dragLast.y() - c.y(), m_dragLast.x() - c.x());
+            const double a1 = std::atan2(e->position().y() - c.y(), e->position().x() - c.x());
+            setRotationDeg(m_rotation + (a1 - a0) * 180.0 / M_PI);
+            m_dragLast = e->position();
+            return true;
+        }
+        return false;
+    }
+    case QEvent::MouseButtonRelease: {
+        auto* e = static_cast<QMouseEvent*>(event);
+        if (m_drag != Drag::None && (e->button() == Qt::MiddleButton || e->button() == Qt::RightButton)) {
+            m_drag = Drag::None;
+            return true;
+        }
+        return false;
+    }
+    case QEvent::Wheel: {
+        auto* e = static_cast<QWheelEvent*>(event);
+        const double steps = e->angleDelta().y() / 120.0;
+        if (e->modifiers() & Qt::ShiftModifier)
+            setRotationDeg(m_rotation + steps * 15.0);
+        else
+            setZoom(m_zoom * std::pow(1.15, steps), e->position());
         e->accept();
-        return;
+        return true;
     }
-    QOpenGLWidget::mousePressEvent(e);
-}
-
-void CanvasView::mouseMoveEvent(QMouseEvent* e)
-{
-    if (m_drag == Drag::Pan) {
-        setPan(m_pan + (e->position() - m_dragLast));
-        m_dragLast = e->position();
-    } else if (m_drag == Drag::Rotate) {
-        const QPointF c(width() / 2.0 + m_pan.x(), height() / 2.0 + m_pan.y());
-        const double a0 = std::atan2(m_dragLast.y() - c.y(), m_dragLast.x() - c.x());
-        const double a1 = std::atan2(e->position().y() - c.y(), e->position().x() - c.x());
-        setRotationDeg(m_rotation + (a1 - a0) * 180.0 / M_PI);
-        m_dragLast = e->position();
+    case QEvent::Leave:
+        m_cursorInside = false;
+        requestRedraw();
+        return false;
+    default: return false;
     }
-    QOpenGLWidget::mouseMoveEvent(e);
-}
-
-void CanvasView::mouseReleaseEvent(QMouseEvent* e)
-{
-    if (m_drag != Drag::None && (e->button() == Qt::MiddleButton || e->button() == Qt::RightButton)) {
-        m_drag = Drag::None;
-        e->accept();
-        return;
-    }
-    QOpenGLWidget::mouseReleaseEvent(e);
-}
-
-void CanvasView::wheelEvent(QWheelEvent* e)
-{
-    const double steps = e->angleDelta().y() / 120.0;
-    if (e->modifiers() & Qt::ShiftModifier)
-        setRotationDeg(m_rotation + steps * 15.0);
-    else
-        setZoom(m_zoom * std::pow(1.15, steps), e->position());
-    e->accept();
-}
-
-void CanvasView::leaveEvent(QEvent* e)
-{
-    m_cursorInside = false;
-    update();
-    QOpenGLWidget::leaveEvent(e);
 }
 
 } // namespace ug::ui

@@ -4,12 +4,13 @@
 // zoom and rotation, the tool's footprint as the cursor, the active layer's mask as a red
 // overlay and the shot's reference image above or below the paint.
 //
-// Input plugins attach to this widget and read its events; the view gives them the
-// widget-to-canvas-millimetre transform whenever it changes. Painting never waits on the
-// simulation: paintGL only draws the last image it was handed.
+// The GL surface is a CanvasWindow (a native QOpenGLWindow, see there why) filling this
+// widget. Input plugins attach to that window (inputWindow()) and read its events; the view
+// gives them the widget-to-canvas-millimetre transform whenever it changes. Painting never
+// waits on the simulation: it only draws the last image it was handed.
 #include <QImage>
 #include <QList>
-#include <QOpenGLWidget>
+#include <QWidget>
 #include <QPointer>
 #include <QTransform>
 
@@ -21,7 +22,9 @@ class InputSource;
 
 namespace ug::ui {
 
-class CanvasView : public QOpenGLWidget
+class CanvasWindow;
+
+class CanvasView : public QWidget
 {
     Q_OBJECT
 public:
@@ -63,21 +66,22 @@ public:
 
     // Redraws done since construction (the benchmark reads it).
     quint64 redrawCount() const { return m_redraws; }
+    void requestRedraw();
+    // Where pointer, tablet and touch events arrive (tests send theirs here).
+    QWindow* inputWindow() const;
+    QImage grabFramebuffer();
+
+    // For CanvasWindow: draw into it, and handle its view events (pan, zoom, cursor).
+    void paintCanvas(QPaintDevice* device);
+    bool handleCanvasEvent(QEvent* event);
 
 Q_SIGNALS:
     void viewChanged();
     void redrawn();
 
 protected:
-    void initializeGL() override;
-    void paintGL() override;
-    void resizeGL(int w, int h) override;
+    void resizeEvent(QResizeEvent* e) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
-    void mousePressEvent(QMouseEvent* e) override;
-    void mouseMoveEvent(QMouseEvent* e) override;
-    void mouseReleaseEvent(QMouseEvent* e) override;
-    void wheelEvent(QWheelEvent* e) override;
-    void leaveEvent(QEvent* e) override;
 
 private:
     void updateSources();
@@ -103,6 +107,7 @@ private:
     enum class Drag { None, Pan, Rotate } m_drag = Drag::None;
     QPointF m_dragLast;
     QList<QPointer<input::InputSource>> m_sources;
+    CanvasWindow* m_gl = nullptr;
     quint64 m_redraws = 0;
 };
 

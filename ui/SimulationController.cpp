@@ -102,7 +102,14 @@ void SimulationController::onProjectChanged(core::Project* project)
             if (shot == m_session->shotId())
                 reload();
         });
-        connect(project, &core::Project::settingsChanged, this, [this] { reload(); });
+        // Drying and palette edits keep the live paint; a new substrate needs a new paper.
+        connect(project, &core::Project::settingsChanged, this, [this] {
+            const core::ProjectSettings& s = m_project->settings();
+            if (s.substrate != m_substrate || s.paperSeed != m_paperSeed)
+                reload();
+            else
+                reloadLayers();
+        });
     }
     reload();
 }
@@ -122,6 +129,8 @@ void SimulationController::reload()
         m_layerIds.push_back(l.id);
     const int active = std::max(0, p->layerIndex(shot->id, m_session->activeLayerId()));
     core::ProjectSettings settings = p->settings();
+    m_substrate = settings.substrate;
+    m_paperSeed = settings.paperSeed;
     core::Shot one = oneFrameShot(*shot, frame);
     const core::ToolId tool = m_tool;
     post([this, settings = std::move(settings), one = std::move(one), active, tool](

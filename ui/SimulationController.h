@@ -101,6 +101,8 @@ private:
     core::ToolId m_tool = core::ToolId::Brush;
     std::vector<core::Id> m_layerIds; // the worker's layers, as last loaded
     bool m_ownPush = false;
+    sim::Substrate m_substrate = sim::Substrate::Glass; // of the paper last loaded
+    std::uint32_t m_paperSeed = 0;
 
     std::thread m_thread;
     mutable std::mutex m_mutex;

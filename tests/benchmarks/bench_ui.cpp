@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
+#include <QWindow>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -53,9 +54,9 @@ int main(int argc, char** argv)
         return canvas->canvasToWidget().map(p);
     };
     auto send = [&](QEvent::Type type, QPointF pos) {
-        QMouseEvent e(type, pos, canvas->mapToGlobal(pos), Qt::LeftButton,
+        QMouseEvent e(type, pos, canvas->inputWindow()->mapToGlobal(pos), Qt::LeftButton,
                       type == QEvent::MouseButtonRelease ? Qt::NoButton : Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(canvas, &e);
+        QApplication::sendEvent(canvas->inputWindow(), &e);
     };
     QTimer strokeTimer;
     if (stroke) {
@@ -79,7 +80,7 @@ int main(int argc, char** argv)
         lastRedraw = now;
     });
     QTimer redrawTimer;
-    QObject::connect(&redrawTimer, &QTimer::timeout, canvas, qOverload<>(&QWidget::update));
+    QObject::connect(&redrawTimer, &QTimer::timeout, canvas, &ug::ui::CanvasView::requestRedraw);
     redrawTimer.start(0);
 
     QTest::qWait(1000); // warm up: the stroke is wet, the simulation busy

@@ -83,12 +83,12 @@ private:
     {
         // The delay argument advances QTest's event timestamps with the real wait, so the
         // source's velocities agree with the router's clock.
-        QTest::mousePress(canvas(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
+        QTest::mousePress(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
         for (int i = 1; i <= steps; ++i) {
             const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
-            QTest::mouseMove(canvas(), at(p.x(), p.y()), 8);
+            QTest::mouseMove(canvas()->inputWindow(), at(p.x(), p.y()), 8);
         }
-        QTest::mouseRelease(canvas(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
+        QTest::mouseRelease(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
     }
     bool waitForSteps(int count)
     {
@@ -184,9 +184,9 @@ private Q_SLOTS:
         const sim::CanvasState before = activeCanvas();
         auto send = [&](QEvent::Type type, QPointF mm, double pressure) {
             const QPointF pos = canvas()->canvasToWidget().map(mm);
-            QTabletEvent e(type, &pen, pos, canvas()->mapToGlobal(pos), pressure, 0, 0, 0, 0, 0, Qt::NoModifier,
+            QTabletEvent e(type, &pen, pos, canvas()->inputWindow()->mapToGlobal(pos), pressure, 0, 0, 0, 0, 0, Qt::NoModifier,
                            Qt::LeftButton, type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton);
-            QApplication::sendEvent(canvas(), &e);
+            QApplication::sendEvent(canvas()->inputWindow(), &e);
         };
         send(QEvent::TabletPress, {20, 10}, 0.3);
         for (int i = 1; i <= 10; ++i) {
@@ -204,12 +204,12 @@ private Q_SLOTS:
     {
         QPointingDevice* device = QTest::createTouchDevice();
         const sim::CanvasState before = activeCanvas();
-        QTest::touchEvent(canvas(), device).press(0, at(30, 30));
+        QTest::touchEvent(canvas()->inputWindow(), device).press(0, at(30, 30));
         for (int i = 1; i <= 8; ++i) {
             QTest::qWait(8);
-            QTest::touchEvent(canvas(), device).move(0, at(30 + 3 * i, 30));
+            QTest::touchEvent(canvas()->inputWindow(), device).move(0, at(30 + 3 * i, 30));
         }
-        QTest::touchEvent(canvas(), device).release(0, at(54, 30));
+        QTest::touchEvent(canvas()->inputWindow(), device).release(0, at(54, 30));
         QVERIFY(waitForSteps(1));
         QVERIFY(pigmentTotal(activeCanvas()) > 0.0);
         stack()->undo();
