@@ -2,6 +2,7 @@
 #include "CliCommand.h"
 #include "CliUtil.h"
 
+#include <core/Exporter.h>
 #include <core/Project.h>
 #include <core/ProjectStore.h>
 
@@ -44,6 +45,8 @@ QJsonObject describe(const core::Project& p)
             ho[QStringLiteral("id")] = qint64(sh.id);
             ho[QStringLiteral("name")] = sh.name;
             ho[QStringLiteral("frames")] = int(sh.frames.size());
+            // Timeline length, holds counted: what `export` without --frames writes (1..N).
+            ho[QStringLiteral("timeline_frames")] = core::Exporter::frameRange(sh).second;
             int keys = 0;
             for (const auto& f : sh.frames)
                 keys += f.isKey ? 1 : 0;
