@@ -32,3 +32,8 @@ target_include_directories(ugSim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ugSim PUBLIC Threads::Threads)
 set_target_properties(ugSim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ug_compile_options(ugSim)
+
+# The GL compute backend (QtGui's OpenGL); plain ug::sim does not depend on it.
+if(TARGET Qt6::Gui AND TARGET Qt6::OpenGL)
+    add_subdirectory(gl)
+endif()

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace ug::sim {
@@ -56,12 +58,75 @@ StepStats& StepStats::operator+=(const StepStats& o)
 
 Stepper::~Stepper() = default;
 
-std::unique_ptr<Stepper> createStepper(Backend backend, const LayerSetup& setup, int threads)
+namespace {
+struct BackendRegistry
+{
+    std::mutex mutex;
+    std::map<int, StepperFactory> factories;
+    static BackendRegistry& instance()
+    {
+        static BackendRegistry r;
+        return r;
+    }
+};
+} // namespace
+
+const char* backendName(Backend backend)
 {
     switch (backend) {
-    case Backend::Cpu: return std::make_unique<CpuStepper>(setup, threads);
+    case Backend::Cpu: return "cpu";
+    case Backend::Gl: return "gl";
     }
-    throw std::invalid_argument("unknown simulation backend " + std::to_string(int(backend)));
+    return "unknown";
+}
+
+bool parseBackend(const std::string& name, Backend& out)
+{
+    for (Backend b : {Backend::Cpu, Backend::Gl})
+        if (name == backendName(b)) {
+            out = b;
+            return true;
+        }
+    return false;
+}
+
+void registerBackend(Backend backend, StepperFactory factory)
+{
+    if (backend == Backend::Cpu)
+        throw std::invalid_argument("the cpu simulation backend is built in and cannot be replaced");
+    BackendRegistry& r = BackendRegistry::instance();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    if (factory)
+        r.factories[int(backend)] = std::move(factory);
+    else
+        r.factories.erase(int(backend));
+}
+
+bool isBackendRegistered(Backend backend)
+{
+    if (backend == Backend::Cpu)
+        return true;
+    BackendRegistry& r = BackendRegistry::instance();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    return r.factories.count(int(backend)) > 0;
+}
+
+std::unique_ptr<Stepper> createStepper(Backend backend, const LayerSetup& setup, int threads)
+{
+    if (backend == Backend::Cpu)
+        return std::make_unique<CpuStepper>(setup, threads);
+    StepperFactory f;
+    {
+        BackendRegistry& r = BackendRegistry::instance();
+        std::lock_guard<std::mutex> lock(r.mutex);
+        const auto it = r.factories.find(int(backend));
+        if (it != r.factories.end())
+            f = it->second;
+    }
+    if (!f)
+        throw std::runtime_error(std::string("simulation backend ") + backendName(backend) +
+                                 " is not available in this program (ug::sim_gl registers it)");
+    return f(setup, threads);
 }
 
 CpuStepper::CpuStepper(const LayerSetup& setup, int threads) : m_pool(std::make_unique<ThreadPool>(threads))

@@ -9,7 +9,9 @@
 #include "LayerSetup.h"
 #include "ToolOp.h"
 
+#include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace ug::sim {
@@ -62,9 +64,23 @@ public:
     virtual std::vector<int> activeTiles() const = 0;
 };
 
-enum class Backend { Cpu };
+// Cpu: the reference (always there). Gl: GL 4.3 compute (ug::sim_gl), present only after
+// that library registered itself (ug::sim::gl::registerGlBackend()), so ug::sim stays free of Qt.
+enum class Backend { Cpu, Gl };
 
-// threads <= 0: one per hardware thread.
+// "cpu", "gl".
+const char* backendName(Backend backend);
+// Parses backendName()'s text; false for an unknown name.
+bool parseBackend(const std::string& name, Backend& out);
+
+using StepperFactory = std::function<std::unique_ptr<Stepper>(const LayerSetup& setup, int threads)>;
+// Installs (or, with an empty factory, removes) the factory of a backend that lives outside
+// ug::sim. Backend::Cpu cannot be replaced (std::invalid_argument). Thread-safe.
+void registerBackend(Backend backend, StepperFactory factory);
+bool isBackendRegistered(Backend backend);
+
+// threads <= 0: one per hardware thread. Throws std::runtime_error for a backend that is not
+// registered (naming it), and whatever the backend throws (e.g. no GL 4.3 context).
 std::unique_ptr<Stepper> createStepper(Backend backend, const LayerSetup& setup, int threads = 0);
 
 } // namespace ug::sim

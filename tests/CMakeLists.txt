@@ -1,5 +1,5 @@
 # Qt Test suites, one folder per library, plus benchmarks/ (built, not run by CI).
-foreach(dir sim core input ui export farm packaging)
+foreach(dir sim gl core input ui export farm packaging)
     if(dir STREQUAL "ui" AND NOT TARGET ug::ui)
         continue()
     endif()

@@ -13,6 +13,12 @@ public:
     float weight(double xMm, double yMm) const;
     // Extent from the centre (mm) beyond which the weight is zero.
     double extentMm() const { return m_extent; }
+    // The disc's frame, for backends that evaluate weight() themselves (sim/gl).
+    double centreX() const { return m_cx; }
+    double centreY() const { return m_cy; }
+    double tiltCos() const { return m_tiltCos; }
+    double tiltSin() const { return m_tiltSin; }
+    double stretch() const { return m_stretch; }
 
 private:
     const ToolOp& m_op;

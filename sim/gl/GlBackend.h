@@ -1,0 +1,18 @@
+#pragma once
+// Selection of the GL backend: availability with the reason, and registration with
+// sim::createStepper (ug::sim itself knows nothing of Qt or GL).
+#include <string>
+
+namespace ug::sim::gl {
+
+// True when a GL 4.3 core context with working compute shaders can be made here (needs a
+// QGuiApplication, on its thread). Otherwise false and *why says why, so a caller can fall
+// back to the CPU backend and tell the user.
+bool glBackendAvailable(std::string* why = nullptr);
+// Registers Backend::Gl with sim::registerBackend (idempotent); returns glBackendAvailable.
+bool registerGlBackend(std::string* why = nullptr);
+// GL_RENDERER and GL_VERSION of the context ("" when unavailable).
+std::string glRenderer();
+std::string glVersion();
+
+} // namespace ug::sim::gl

@@ -1,0 +1,253 @@
+#include "GlContext.h"
+
+#include <QGuiApplication>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions_4_3_Core>
+#include <QOpenGLVersionFunctionsFactory>
+#include <QSurfaceFormat>
+#include <QThread>
+
+#include <stdexcept>
+
+namespace ug::sim::gl {
+
+void GlProgram::set(const char* name, int v)
+{
+    if (const GLint l = location(name); l >= 0)
+        m_f->glProgramUniform1i(m_id, l, v);
+}
+void GlProgram::set(const char* name, unsigned v)
+{
+    if (const GLint l = location(name); l >= 0)
+        m_f->glProgramUniform1ui(m_id, l, v);
+}
+void GlProgram::set(const char* name, float v)
+{
+    if (const GLint l = location(name); l >= 0)
+        m_f->glProgramUniform1f(m_id, l, v);
+}
+void GlProgram::set(const char* name, double v)
+{
+    if (const GLint l = location(name); l >= 0)
+        m_f->glProgramUniform1d(m_id, l, v);
+}
+void GlProgram::set(const char* name, const float* v, int count)
+{
+    if (const GLint l = location(name); l >= 0)
+        m_f->glProgramUniform1fv(m_id, l, count, v);
+}
+GLint GlProgram::location(const char* name)
+{
+    const auto it = m_locations.find(name);
+    if (it != m_locations.end())
+        return it->second;
+    const GLint l = m_f->glGetUniformLocation(m_id, name);
+    m_locations.emplace(name, l);
+    return l;
+}
+
+namespace {
+thread_local std::weak_ptr<GlContext> t_context;
+}
+
+GlContext::GlContext()
+{
+    if (!QGuiApplication::instance())
+        throw std::runtime_error("GL backend needs a QGuiApplication (none exists)");
+    if (QThread::currentThread() != QGuiApplication::instance()->thread())
+        throw std::runtime_error("GL backend must be created on the GUI thread (QOffscreenSurface)");
+    QSurfaceFormat fmt;
+    fmt.setRenderableType(QSurfaceFormat::OpenGL);
+    fmt.setVersion(4, 3);
+    fmt.setProfile(QSurfaceFormat::CoreProfile);
+    m_context = new QOpenGLContext;
+    m_context->setFormat(fmt);
+    if (!m_context->create()) {
+        delete m_context;
+        m_context = nullptr;
+        throw std::runtime_error("GL backend: cannot create an OpenGL 4.3 core context");
+    }
+    const QSurfaceFormat got = m_context->format();
+    if (got.majorVersion() < 4 || (got.majorVersion() == 4 && got.minorVersion() < 3)) {
+        const std::string v = std::to_string(got.majorVersion()) + "." + std::to_string(got.minorVersion());
+        delete m_context;
+        m_context = nullptr;
+        throw std::runtime_error("GL backend needs OpenGL 4.3 (compute shaders); the context is " + v);
+    }
+    m_surface = new QOffscreenSurface;
+    m_surface->setFormat(got);
+    m_surface->create();
+    if (!m_surface->isValid() || !m_context->makeCurrent(m_surface)) {
+        delete m_surface;
+        delete m_context;
+        m_surface = nullptr;
+        m_context = nullptr;
+        throw std::runtime_error("GL backend: cannot make the offscreen OpenGL context current");
+    }
+    m_f = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_3_Core>(m_context);
+    if (!m_f || !m_f->initializeOpenGLFunctions()) {
+        m_context->doneCurrent();
+        delete m_surface;
+        delete m_context;
+        m_surface = nullptr;
+        m_context = nullptr;
+        throw std::runtime_error("GL backend: the driver lacks the OpenGL 4.3 core functions");
+    }
+    auto str = [&](unsigned e) {
+        const auto* s = reinterpret_cast<const char*>(m_f->glGetString(e));
+        return std::string(s ? s : "?");
+    };
+    m_renderer = str(0x1F01 /*GL_RENDERER*/);
+    m_version = str(0x1F02 /*GL_VERSION*/);
+    GLint blocks = 0;
+    m_f->glGetIntegerv(0x90DB /*GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS*/, &blocks);
+    if (blocks < 14) {
+        m_context->doneCurrent();
+        delete m_surface;
+        delete m_context;
+        m_surface = nullptr;
+        m_context = nullptr;
+        throw std::runtime_error("GL backend needs 14 storage buffers per compute shader; " + m_renderer +
+                                 " offers " + std::to_string(blocks));
+    }
+}
+
+GlContext::~GlContext()
+{
+    if (m_context) {
+        m_context->makeCurrent(m_surface);
+        for (auto& p : m_programs)
+            m_f->glDeleteProgram(p.second->id());
+        m_context->doneCurrent();
+    }
+    delete m_context;
+    delete m_surface;
+}
+
+std::shared_ptr<GlContext> GlContext::current()
+{
+    if (auto c = t_context.lock())
+        return c;
+    std::shared_ptr<GlContext> c(new GlContext);
+    // A trivial compute program proves that compute works here.
+    c->program("probe", {"layout(std430, binding = 0) buffer P { float p[]; }; void main() { p[0] = 1.0; }"}, 1, 1);
+    t_context = c;
+    return c;
+}
+
+bool GlContext::available(std::string* why)
+{
+    try {
+        current();
+        return true;
+    } catch (const std::exception& e) {
+        if (why)
+            *why = e.what();
+        return false;
+    }
+}
+
+void GlContext::makeCurrent()
+{
+    if (QOpenGLContext::currentContext() != m_context)
+        m_context->makeCurrent(m_surface);
+}
+
+GlProgram& GlContext::program(const std::string& name, const std::vector<const char*>& parts, int localX, int localY,
+                              const std::string& defines)
+{
+    const auto it = m_programs.find(name);
+    if (it != m_programs.end())
+        return *it->second;
+    makeCurrent();
+    std::string src = "#version 430 core\n#define LOCAL_X " + std::to_string(localX) + "\n#define LOCAL_Y " +
+                      std::to_string(localY) + "\n" + defines + "\n";
+    bool prelude = false;
+    for (const char* p : parts)
+        prelude = prelude || std::string(p).find("local_size_x") != std::string::npos;
+    if (!prelude)
+        src += "layout(local_size_x = LOCAL_X, local_size_y = LOCAL_Y) in;\n";
+    for (const char* p : parts)
+        src += p;
+    const GLuint sh = m_f->glCreateShader(0x91B9 /*GL_COMPUTE_SHADER*/);
+    const char* s = src.c_str();
+    m_f->glShaderSource(sh, 1, &s, nullptr);
+    m_f->glCompileShader(sh);
+    GLint ok = 0;
+    m_f->glGetShaderiv(sh, 0x8B81 /*GL_COMPILE_STATUS*/, &ok);
+    if (!ok) {
+        char log[8192] = {};
+        m_f->glGetShaderInfoLog(sh, sizeof log, nullptr, log);
+        m_f->glDeleteShader(sh);
+        throw std::runtime_error("GL backend: compute shader " + name + " does not compile: " + log);
+    }
+    const GLuint prog = m_f->glCreateProgram();
+    m_f->glAttachShader(prog, sh);
+    m_f->glLinkProgram(prog);
+    m_f->glDeleteShader(sh);
+    m_f->glGetProgramiv(prog, 0x8B82 /*GL_LINK_STATUS*/, &ok);
+    if (!ok) {
+        char log[8192] = {};
+        m_f->glGetProgramInfoLog(prog, sizeof log, nullptr, log);
+        m_f->glDeleteProgram(prog);
+        throw std::runtime_error("GL backend: compute program " + name + " does not link: " + log);
+    }
+    auto p = std::make_unique<GlProgram>(m_f, prog);
+    GlProgram& ref = *p;
+    m_programs.emplace(name, std::move(p));
+    return ref;
+}
+
+GLuint GlContext::createBuffer(std::size_t bytes, const void* data)
+{
+    makeCurrent();
+    GLuint id = 0;
+    m_f->glGenBuffers(1, &id);
+    m_f->glBindBuffer(0x90D2 /*GL_SHADER_STORAGE_BUFFER*/, id);
+    m_f->glBufferData(0x90D2, GLsizeiptr(std::max<std::size_t>(bytes, 16)), data, 0x88EA /*GL_DYNAMIC_COPY*/);
+    if (!data) {
+        const float zero = 0.0f;
+        m_f->glClearBufferData(0x90D2, 0x822E /*GL_R32F*/, 0x1903 /*GL_RED*/, 0x1406 /*GL_FLOAT*/, &zero);
+    }
+    m_f->glBindBuffer(0x90D2, 0);
+    return id;
+}
+
+void GlContext::deleteBuffer(GLuint& id)
+{
+    if (id) {
+        makeCurrent();
+        m_f->glDeleteBuffers(1, &id);
+    }
+    id = 0;
+}
+
+void GlContext::clearBuffer(GLuint id, std::size_t offset, std::size_t bytes)
+{
+    const float zero = 0.0f;
+    m_f->glBindBuffer(0x90D2, id);
+    m_f->glClearBufferSubData(0x90D2, 0x822E, GLintptr(offset), GLsizeiptr(bytes), 0x1903, 0x1406, &zero);
+    m_f->glBindBuffer(0x90D2, 0);
+}
+
+void GlContext::bind(int binding, GLuint id)
+{
+    m_f->glBindBufferBase(0x90D2, GLuint(binding), id);
+}
+
+void GlContext::dispatch(GlProgram& p, int gx, int gy, int gz)
+{
+    if (gx <= 0 || gy <= 0 || gz <= 0)
+        return;
+    m_f->glUseProgram(p.id());
+    m_f->glDispatchCompute(GLuint(gx), GLuint(gy), GLuint(gz));
+    barrier();
+}
+
+void GlContext::barrier()
+{
+    m_f->glMemoryBarrier(0x00002000 /*GL_SHADER_STORAGE_BARRIER_BIT*/ | 0x00000200 /*GL_BUFFER_UPDATE_BARRIER_BIT*/);
+}
+
+} // namespace ug::sim::gl

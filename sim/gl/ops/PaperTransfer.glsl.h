@@ -1,0 +1,220 @@
+#pragma once
+// GL twin of ops/PaperTransfer, split in two passes because a tile's water and each pigment
+// slot are independent given the new water: kPaperWater (absorption, evaporation, capillary
+// flow; per-cell amounts for the drying accounts) then kPaperPigment per slot (diffusion,
+// granulation drift, deposition and lifting, settling). kPaperSums adds the per-cell amounts
+// per tile in the CPU's order (rows of doubles), so the accounts are deterministic.
+namespace ug::sim::gl::glsl {
+
+inline constexpr const char* kPaperWater = R"GLSL(
+layout(std430, binding = 3) readonly buffer B3 { float W[]; };
+layout(std430, binding = 4) readonly buffer B4 { float S[]; };
+layout(std430, binding = 5) readonly buffer B5 { float Hp[]; };
+layout(std430, binding = 6) readonly buffer B6 { float Ab[]; };
+layout(std430, binding = 7) readonly buffer B7 { float M[]; };
+layout(std430, binding = 8) writeonly buffer B8 { float Wout[]; };
+layout(std430, binding = 9) writeonly buffer B9 { float Sout[]; };
+layout(std430, binding = 10) writeonly buffer B10 { float WetOut[]; };
+layout(std430, binding = 11) writeonly buffer B11 { float Eout[]; };
+layout(std430, binding = 12) writeonly buffer B12 { float CEout[]; };
+layout(std430, binding = 13) writeonly buffer B13 { float Aout[]; };
+uniform float uDt;
+uniform float uSpeed;
+uniform float uAbsorption;
+uniform float uEvaporation;
+uniform float uEdgeEvaporation;
+uniform float uCapEvaporation;
+uniform float uCapRate;
+uniform float uCapSource;
+uniform float uCapMin;
+uniform float uCapMax;
+uniform float uCapScale;
+uniform float uWetThreshold;
+uniform float uFullWater;
+float capOf(float h)
+{
+    precise float r = uCapScale * (uCapMin + h * (uCapMax - uCapMin));
+    return r;
+}
+float capFlux(float sa, float ca, float oa, float sb, float cb, float ob)
+{
+    precise float src = uCapSource * ca;
+    if (oa <= 0.0 || ob <= 0.0 || ca <= 0.0 || sa <= src || sa <= sb)
+        return 0.0;
+    precise float r = uCapRate * max(0.0, min(sa - sb, cb - sb)) * 0.25;
+    return r;
+}
+void main()
+{
+    cellOfInvocation();
+    ivec2 c = gCell;
+    float w = W[gIdx];
+    float s = S[gIdx];
+    float o = openAt(c);
+    if (o <= 0.0) {
+        Wout[gIdx] = w;
+        Sout[gIdx] = s;
+        WetOut[gIdx] = 0.0;
+        Eout[gIdx] = 0.0;
+        CEout[gIdx] = 0.0;
+        Aout[gIdx] = 0.0;
+        return;
+    }
+    precise float wn = w;
+    float h = Hp[gIdx];
+    precise float cc = capOf(h);
+    precise float a0 = min(uAbsorption * Ab[gIdx] * uSpeed * uDt, cc - s);
+    precise float a = min(max(a0, 0.0), wn);
+    wn = wn - a;
+    float m = M[gIdx];
+    precise float edge = m > 0.0 ? 1.0 - m : 0.0;
+    precise float e = min(wn, uEvaporation * uSpeed * uDt * (1.0 + uEdgeEvaporation * edge));
+    wn = wn - e;
+    if (wn < uWetThreshold && uSpeed > 0.0) {
+        e = e + wn;
+        wn = 0.0;
+    }
+    float sl = RD(S, c - DX), sr = RD(S, c + DX), su = RD(S, c - DY), sd = RD(S, c + DY);
+    float ol = openAt(c - DX), orr = openAt(c + DX), ou = openAt(c - DY), od = openAt(c + DY);
+    precise float cl = capOf(RD(Hp, c - DX));
+    precise float cr = capOf(RD(Hp, c + DX));
+    precise float cu = capOf(RD(Hp, c - DY));
+    precise float cd = capOf(RD(Hp, c + DY));
+    precise float in4 = ((capFlux(sl, cl, ol, s, cc, 1.0) + capFlux(sr, cr, orr, s, cc, 1.0)) +
+                         capFlux(su, cu, ou, s, cc, 1.0)) + capFlux(sd, cd, od, s, cc, 1.0);
+    precise float out4 = ((capFlux(s, cc, 1.0, sl, cl, ol) + capFlux(s, cc, 1.0, sr, cr, orr)) +
+                          capFlux(s, cc, 1.0, su, cu, ou)) + capFlux(s, cc, 1.0, sd, cd, od);
+    precise float sn = max(0.0, ((s + a) + in4) - out4);
+    precise float ce = 0.0;
+    if (wn <= 0.0) {
+        ce = min(sn, uCapEvaporation * uSpeed * uDt);
+        sn = sn - ce;
+    }
+    precise float wet = min(1.0, (wn + 0.5 * sn) / uFullWater);
+    Wout[gIdx] = wn;
+    Sout[gIdx] = sn;
+    WetOut[gIdx] = wet;
+    Eout[gIdx] = e;
+    CEout[gIdx] = ce;
+    Aout[gIdx] = a;
+}
+)GLSL";
+
+inline constexpr const char* kPaperPigment = R"GLSL(
+layout(std430, binding = 3) readonly buffer B3 { float G[]; };
+layout(std430, binding = 4) readonly buffer B4 { float D[]; };
+layout(std430, binding = 5) readonly buffer B5 { float M[]; };
+layout(std430, binding = 6) readonly buffer B6 { float Hp[]; };
+layout(std430, binding = 7) readonly buffer B7 { float Wnew[]; };
+layout(std430, binding = 8) writeonly buffer B8 { float Gout[]; };
+layout(std430, binding = 9) writeonly buffer B9 { float Dout[]; };
+uniform float uDt;
+uniform float uFullWater;
+uniform float uDepositRate;
+uniform float uLiftRate;
+uniform float uPigmentDiffusion;
+uniform float uGranulationDrift;
+uniform int uSettleWhenDry;
+uniform float uDensity;
+uniform float uStaining;
+uniform float uGranulation;
+float face(float ga, float gb, float ma)
+{
+    if (!(ma > 0.0))
+        return 0.0;
+    precise float r = uPigmentDiffusion * (ga - gb);
+    return r;
+}
+float downhill(float drift, float ga, float ha, float gb, float hb, float ma)
+{
+    if (ma <= 0.0)
+        return 0.0;
+    precise float dh = ha - hb;
+    precise float r;
+    if (dh > 0.0) {
+        precise float t = drift * dh;
+        r = min(0.125, t) * ga;
+    } else {
+        precise float t = -drift * dh;
+        r = -min(0.125, t) * gb;
+    }
+    return r;
+}
+void main()
+{
+    cellOfInvocation();
+    ivec2 c = gCell;
+    float g0 = G[gIdx];
+    float d0 = D[gIdx];
+    if (openAt(c) <= 0.0) {
+        Gout[gIdx] = g0;
+        Dout[gIdx] = d0;
+        return;
+    }
+    float wn = Wnew[gIdx];
+    float m = M[gIdx];
+    float h = Hp[gIdx];
+    precise float wf = clamp(wn / uFullWater, 0.0, 1.0);
+    bool wet = m > 0.0 || wn > 0.0;
+    precise float g = g0;
+    if (m > 0.0 && uPigmentDiffusion > 0.0) {
+        float ml = RD(M, c - DX), mr = RD(M, c + DX), mu = RD(M, c - DY), md = RD(M, c + DY);
+        float gl = RD(G, c - DX), gr = RD(G, c + DX), gu = RD(G, c - DY), gd = RD(G, c + DY);
+        precise float fs = ((face(gl, g0, ml) + face(gr, g0, mr)) + face(gu, g0, mu)) + face(gd, g0, md);
+        g = g + fs;
+        precise float drift = uGranulationDrift * uGranulation;
+        if (drift > 0.0) {
+            precise float ds = ((downhill(drift, gl, RD(Hp, c - DX), g0, h, ml) +
+                                 downhill(drift, gr, RD(Hp, c + DX), g0, h, mr)) +
+                                downhill(drift, gu, RD(Hp, c - DY), g0, h, mu)) +
+                               downhill(drift, gd, RD(Hp, c + DY), g0, h, md);
+            g = g + ds;
+        }
+    }
+    precise float d = d0;
+    if (wet) {
+        float gam = uGranulation;
+        precise float kd = uDepositRate * uDensity * uDt * (1.0 - wf) * (1.0 - h * gam);
+        precise float dn = g * clamp(kd, 0.0, 1.0);
+        precise float ku = uLiftRate * uDensity / uStaining * uDt * wf * (1.0 - (1.0 - h) * gam);
+        precise float up = d * clamp(ku, 0.0, 1.0);
+        g = (g - dn) + up;
+        d = (d + dn) - up;
+    }
+    if (wn <= 0.0 && uSettleWhenDry != 0) {
+        d = d + g;
+        g = 0.0;
+    }
+    Gout[gIdx] = max(0.0, g);
+    Dout[gIdx] = max(0.0, d);
+}
+)GLSL";
+
+inline constexpr const char* kPaperSums = R"GLSL(
+layout(std430, binding = 3) readonly buffer B3 { float E[]; };
+layout(std430, binding = 4) readonly buffer B4 { float CE[]; };
+layout(std430, binding = 5) readonly buffer B5 { float A[]; };
+layout(std430, binding = 6) writeonly buffer B6 { double outSum[]; };
+uniform int uCount;
+void main()
+{
+    int gid = int(gl_GlobalInvocationID.x);
+    if (gid >= uCount * 3)
+        return;
+    int li = gid / 3, q = gid % 3;
+    int base = tileList[li] * 4096;
+    precise double total = 0.0LF;
+    for (int y = 0; y < 64; ++y) {
+        precise double row = 0.0LF;
+        for (int x = 0; x < 64; ++x) {
+            int i = base + y * 64 + x;
+            float v = q == 0 ? E[i] : (q == 1 ? CE[i] : A[i]);
+            row = row + double(v);
+        }
+        total = total + row;
+    }
+    outSum[gid] = total;
+}
+)GLSL";
+
+} // namespace ug::sim::gl::glsl

@@ -1,0 +1,305 @@
+#pragma once
+// GL twin of ops/ToolKernels: the pointwise tool operations, on a packed work buffer that
+// holds the touched tiles' channels side by side ([tile][channel][cell]; a kernel may bind
+// only 16 buffers). Every amount the CPU adds to a ToolResult is written per cell, one slot
+// per addition, and kToolSums adds them per tile in the CPU's cell order in double.
+//
+// Work channels: 0 water, 1 paper water, 2 volume, 3 wetness, 4 dry volume,
+// 5 + k suspended k, 5 + slots + k deposited k. Result slots: 0..2 water taken, 3 water
+// given, 4 volume taken, 5 volume given, 6 cells touched, 7 + k pigment given k,
+// 7 + slots + 2k (+1) pigment taken k.
+namespace ug::sim::gl::glsl {
+
+inline constexpr const char* kTool = R"GLSL(
+layout(std430, binding = 3) buffer B3 { float wk[]; };
+layout(std430, binding = 4) readonly buffer B4 { float Hp[]; };
+layout(std430, binding = 5) writeonly buffer B5 { float res[]; };
+uniform int uKind;
+uniform int uSlots;
+uniform int uFluid;
+uniform int uImpasto;
+uniform float uStrength;
+uniform float uPressure;
+uniform float uWater;
+uniform float uDrybrush;
+uniform float uAmount;
+uniform float uWsum;
+uniform float uWeights[16];
+uniform float uFullWater;
+uniform float uWetThreshold;
+uniform float uGrainSoftness;
+uniform float uDryAmount;
+uniform float uToothCapacity;
+uniform uint uSeed;
+uniform double uDx;
+int gBase;  // work index of channel 0 of this cell
+int gRes;   // result index of slot 0 of this cell
+int gNch;
+int gNv;
+#define WK(ch) wk[gBase + (ch) * 4096]
+#define RES(j) res[gRes + (j) * 4096]
+float smoothstepF(float a, float b, float x)
+{
+    precise float t = clamp((x - a) / (b - a), 0.0, 1.0);
+    precise float r = t * t * (3.0 - 2.0 * t);
+    return r;
+}
+void settle(int i)
+{
+    for (int k = 0; k < uSlots; ++k) {
+        precise float d = WK(5 + uSlots + k) + WK(5 + k);
+        WK(5 + uSlots + k) = d;
+        WK(5 + k) = 0.0;
+    }
+}
+void main()
+{
+    cellOfInvocation();
+    int li = int(gl_WorkGroupID.z);
+    int i = gLocal.y * 64 + gLocal.x;
+    gNch = 5 + 2 * uSlots;
+    gNv = 7 + 3 * uSlots;
+    gBase = li * gNch * 4096 + i;
+    gRes = li * gNv * 4096 + i;
+    for (int j = 0; j < gNv; ++j)
+        RES(j) = 0.0;
+    if (gCell.x >= uWidth || gCell.y >= uHeight)
+        return;
+    if (uHasMask != 0 && maskBuf[gIdx] >= 0.5)
+        return;
+    int x0 = (gTile % uTilesX) * 64, y0 = (gTile / uTilesX) * 64;
+    precise double x0Mm = (double(x0) + 0.5LF) * uDx;
+    precise double y0Mm = (double(y0) + 0.5LF) * uDx;
+    precise double mx = x0Mm + double(gLocal.x) * uDx;
+    precise double my = y0Mm + double(gLocal.y) * uDx;
+    float f0 = fpWeight(mx, my);
+    if (f0 <= 0.0)
+        return;
+    RES(6) = 1.0;
+    float h = Hp[gIdx];
+    int S = uSlots;
+    if (uKind == 0) { // Deposit
+        if (h < uDrybrush)
+            return;
+        precise float f = f0 * uPressure * uStrength;
+        if (uImpasto != 0) {
+            float target = uAmount;
+            float pv = WK(2);
+            if (target > pv) {
+                precise float add = (target - pv) * f;
+                precise float nv = pv + add;
+                WK(2) = nv;
+                RES(5) = add;
+                for (int k = 0; k < S; ++k) {
+                    precise float g = uWsum > 0.0 ? add * uWeights[k] / uWsum : 0.0;
+                    precise float ns = WK(5 + k) + g;
+                    WK(5 + k) = ns;
+                    RES(7 + k) = g;
+                }
+            } else if (pv > 0.0) {
+                precise float frac = (pv - target) / pv * f * 0.5;
+                precise float taken = pv * frac;
+                RES(4) = taken;
+                precise float nv = pv - taken;
+                WK(2) = nv;
+                for (int k = 0; k < S; ++k) {
+                    precise float g = WK(5 + k) * frac;
+                    precise float ns = WK(5 + k) - g;
+                    WK(5 + k) = ns;
+                    RES(7 + S + 2 * k) = g;
+                }
+            }
+            if (WK(2) > 0.0)
+                WK(3) = 1.0;
+            return;
+        }
+        if (uFluid != 0) {
+            float ww = WK(0);
+            float target = uWater;
+            if (target > ww) {
+                precise float add = (target - ww) * f;
+                precise float nw = ww + add;
+                WK(0) = nw;
+                RES(3) = add;
+            } else {
+                precise float take = (ww - target) * f * 0.5;
+                precise float nw = ww - take;
+                WK(0) = nw;
+                RES(0) = take;
+            }
+        }
+        for (int k = 0; k < S; ++k) {
+            precise float b = uWsum > 0.0 ? uAmount * uWeights[k] / uWsum : 0.0;
+            float g = WK(5 + k);
+            if (b > g) {
+                precise float add = (b - g) * f;
+                precise float ng = g + add;
+                WK(5 + k) = ng;
+                RES(7 + k) = add;
+            } else {
+                precise float take = (g - b) * f * 0.5;
+                precise float ng = g - take;
+                WK(5 + k) = ng;
+                RES(7 + S + 2 * k) = take;
+                float d = WK(5 + S + k);
+                precise float lift = d * f * 0.05;
+                precise float nd = d - lift;
+                WK(5 + S + k) = nd;
+                RES(7 + S + 2 * k + 1) = lift;
+            }
+        }
+        if (uFluid != 0) {
+            precise float wr = min(1.0, WK(0) / uFullWater);
+            WK(3) = max(WK(3), wr);
+        }
+        return;
+    }
+    if (uKind == 8) { // DryDeposit
+        float p = uPressure;
+        float soft = uGrainSoftness;
+        precise float lo = 1.0 - p - soft;
+        precise float hi = 1.0 - p + soft;
+        float grain = smoothstepF(lo, hi, h);
+        precise float f = f0 * uStrength * grain * uDryAmount;
+        precise float present = 0.0;
+        for (int k = 0; k < S; ++k)
+            present = present + WK(5 + S + k);
+        precise float room = max(0.0, uToothCapacity * (0.4 + 0.6 * h) - present);
+        precise float want = 0.0;
+        for (int k = 0; k < S; ++k) {
+            precise float wv = uWsum > 0.0 ? f * uAmount * uWeights[k] / uWsum : 0.0;
+            want = want + wv;
+        }
+        precise float scale = want > room ? room / want : 1.0;
+        for (int k = 0; k < S; ++k) {
+            precise float add = uWsum > 0.0 ? scale * f * uAmount * uWeights[k] / uWsum : 0.0;
+            precise float nd = WK(5 + S + k) + add;
+            WK(5 + S + k) = nd;
+            RES(7 + k) = add;
+        }
+        return;
+    }
+    if (uKind == 2) { // Absorb
+        precise float tex = 0.4 + 0.6 * toolTexture(uSeed, mx, my, 0.3LF);
+        precise float f = clamp(f0 * uStrength * tex, 0.0, 1.0);
+        if (uFluid != 0) {
+            precise float take = WK(0) * f;
+            precise float nw = WK(0) - take;
+            WK(0) = nw;
+            RES(0) = take;
+            precise float take2 = WK(1) * f * 0.5;
+            precise float ns = WK(1) - take2;
+            WK(1) = ns;
+            RES(1) = take2;
+        }
+        for (int k = 0; k < S; ++k) {
+            precise float take = WK(5 + k) * f;
+            precise float ng = WK(5 + k) - take;
+            WK(5 + k) = ng;
+            RES(7 + S + 2 * k) = take;
+        }
+        return;
+    }
+    precise float f = clamp(f0 * uStrength, 0.0, 1.0);
+    if (uKind == 3) { // RemovePigment
+        for (int k = 0; k < S; ++k) {
+            if (uWsum > 0.0 && uWeights[k] <= 0.0)
+                continue;
+            precise float tg = WK(5 + k) * f;
+            precise float td = WK(5 + S + k) * f;
+            precise float ng = WK(5 + k) - tg;
+            precise float nd = WK(5 + S + k) - td;
+            WK(5 + k) = ng;
+            WK(5 + S + k) = nd;
+            precise float t = tg + td;
+            RES(7 + S + 2 * k) = t;
+        }
+        return;
+    }
+    if (uKind == 4) { // RemoveWater
+        if (uFluid != 0) {
+            precise float take = WK(0) * f;
+            precise float nw = WK(0) - take;
+            WK(0) = nw;
+            RES(0) = take;
+            precise float take2 = WK(1) * f;
+            precise float ns = WK(1) - take2;
+            WK(1) = ns;
+            RES(1) = take2;
+        }
+        return;
+    }
+    if (uKind == 5) { // Dry
+        if (uFluid != 0) {
+            precise float take = WK(0) * f;
+            precise float nw = WK(0) - take;
+            WK(0) = nw;
+            RES(0) = take;
+            if (nw < uWetThreshold) {
+                RES(1) = nw;
+                WK(0) = 0.0;
+                settle(i);
+            }
+            precise float take2 = WK(1) * f;
+            precise float ns = WK(1) - take2;
+            WK(1) = ns;
+            RES(2) = take2;
+        }
+        if (uImpasto != 0) {
+            precise float nwet = max(0.0, WK(3) - f);
+            WK(3) = nwet;
+            if (nwet <= 0.0) {
+                precise float dv = WK(4) + WK(2);
+                WK(4) = dv;
+                WK(2) = 0.0;
+                settle(i);
+            }
+        }
+        return;
+    }
+    if (uKind == 6) { // Wet
+        float drop = smoothstepF(0.45, 0.65, toolTexture(uSeed, mx, my, 0.2LF));
+        if (uFluid != 0) {
+            precise float add = uWater * f0 * uStrength * drop;
+            precise float nw = WK(0) + add;
+            WK(0) = nw;
+            RES(3) = add;
+        }
+        return;
+    }
+}
+)GLSL";
+
+// One invocation per (listed tile, accumulator): adds that accumulator's per-cell slots in the
+// CPU's order (cells row by row, slots in the order the CPU adds them).
+inline constexpr const char* kToolSums = R"GLSL(
+layout(std430, binding = 3) readonly buffer B3 { float res[]; };
+layout(std430, binding = 4) writeonly buffer B4 { double outSum[]; };
+uniform int uCount;
+uniform int uSlots;
+void main()
+{
+    int nAcc = 5 + 2 * uSlots; // water taken, water given, volume taken, volume given, cells, given[k], taken[k]
+    int gid = int(gl_GlobalInvocationID.x);
+    if (gid >= uCount * nAcc)
+        return;
+    int li = gid / nAcc, a = gid % nAcc;
+    int nv = 7 + 3 * uSlots;
+    int s0 = 0, ns = 1;
+    if (a == 0) { s0 = 0; ns = 3; }
+    else if (a == 1) s0 = 3;
+    else if (a == 2) s0 = 4;
+    else if (a == 3) s0 = 5;
+    else if (a == 4) s0 = 6;
+    else if (a < 5 + uSlots) s0 = 7 + (a - 5);
+    else { s0 = 7 + uSlots + 2 * (a - 5 - uSlots); ns = 2; }
+    int base = li * nv * 4096;
+    precise double acc = 0.0LF;
+    for (int i = 0; i < 4096; ++i)
+        for (int s = 0; s < ns; ++s)
+            acc = acc + double(res[base + (s0 + s) * 4096 + i]);
+    outSum[gid] = acc;
+}
+)GLSL";
+
+} // namespace ug::sim::gl::glsl
