@@ -25,6 +25,7 @@
 #include <QAbstractButton>
 #include <QAction>
 #include <QApplication>
+#include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -560,6 +561,40 @@ private Q_SLOTS:
         QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before + 1);
         stack()->undo();
         QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before);
+    }
+
+    void referenceAboveAndBelow()
+    {
+        QImage red(64, 48, QImage::Format_RGB32);
+        red.fill(QColor(220, 30, 30));
+        QByteArray png;
+        QBuffer buf(&png);
+        buf.open(QIODevice::WriteOnly);
+        red.save(&buf, "PNG");
+        core::ReferenceImage ref;
+        ref.data = png;
+        ref.opacity = 1.0f;
+        ref.above = true;
+        const core::Id shot = m_window->session()->shotId();
+        stack()->push(new core::SetReferenceCommand(project(), shot, ref));
+        QVERIFY(m_window->action(QStringLiteral("actionReferenceAbove"))->isChecked());
+        auto centre = [this] {
+            QTest::qWait(100);
+            const QImage gl = canvas()->grabFramebuffer();
+            const QPointF c = canvas()->canvasToWidget().map(QPointF(40, 30)) * (gl.width() / double(canvas()->width()));
+            return QColor(gl.pixel(c.toPoint()));
+        };
+        QColor c = centre();
+        QVERIFY2(c.red() > 180 && c.green() < 80, qPrintable(c.name()));
+        // Under the glass at half opacity: a light red seen through clear glass.
+        ref.above = false;
+        ref.opacity = 0.5f;
+        stack()->push(new core::SetReferenceCommand(project(), shot, ref));
+        c = centre();
+        QVERIFY2(c.red() > 200 && c.green() > 90 && c.green() < 200, qPrintable(c.name()));
+        m_window->action(QStringLiteral("actionShowReference"))->trigger(); // hide it
+        c = centre();
+        QVERIFY2(c.green() > 200, qPrintable(c.name()));
     }
 
     void rendersNotBlank()
