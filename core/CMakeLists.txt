@@ -11,6 +11,9 @@ add_library(ugCore STATIC
     SessionReplayer.h SessionReplayer.cpp
     Exporter.h Exporter.cpp
     Resimulator.h Resimulator.cpp
+    OnionSkin.h OnionSkin.cpp
+    Flipbook.h Flipbook.cpp
+    Guide.h Guide.cpp
     ProjectFill.h ProjectFill.cpp
     LayerModel.h LayerModel.cpp
     TimelineModel.h TimelineModel.cpp

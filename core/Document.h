@@ -9,6 +9,9 @@
 #include <sim/Medium.h>
 #include <sim/Pigment.h>
 #include <sim/TiledGrid.h>
+#include <sim/brush/BrushPreset.h>
+
+#include "Guide.h"
 
 #include <QByteArray>
 #include <QString>
@@ -65,6 +68,7 @@ struct Shot
     std::vector<Layer> layers; // bottom to top
     std::vector<Frame> frames;
     ReferenceImage reference;
+    std::vector<Guide> guides; // keyframed targets drawn over the canvas
 };
 
 struct Scene
@@ -85,6 +89,8 @@ struct ProjectSettings
     bool dryingPaused = false;
     int pigmentSlotsPerLayer = 4;
     std::vector<sim::Pigment> palette;
+    // The virtual brushes (round, flat, ... knife), editable; saved with the project.
+    std::vector<sim::brush::BrushPreset> brushPresets = sim::brush::BrushPreset::defaults();
 };
 
 } // namespace ug::core

@@ -419,6 +419,19 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             QFile::remove(temp);
             return r;
         }
+        if (options.format == ExportOptions::Format::Dpx) {
+            // DPX records the file name it was written under (offset 36, 100 bytes): make it
+            // the final name, not the staging path, so a frame's bytes do not depend on where
+            // or under which temporary name it was made.
+            QFile f(temp);
+            QByteArray name = QFileInfo(target).fileName().toUtf8().left(99);
+            name.resize(100, '\0');
+            if (!f.open(QIODevice::ReadWrite) || !f.seek(36) || f.write(name) != 100) {
+                r.error = tr("%1: cannot write: %2").arg(target, f.errorString());
+                QFile::remove(temp);
+                return r;
+            }
+        }
         if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(target).constData()) != 0) {
             r.error = tr("%1: cannot rename the finished frame into place").arg(target);
             QFile::remove(temp);

@@ -109,6 +109,7 @@ void FrameSimulation::load(const ProjectSettings& settings, const Shot& shot, in
         m_steppers[l]->setState(frame.canvases[l]);
     }
     m_active = std::clamp(m_active, 0, std::max(0, int(m_layers.size()) - 1));
+    m_tools.setBrushPresets(settings.brushPresets);
     m_tools.reset();
     m_open.reset();
     m_pending.reset();
@@ -121,6 +122,8 @@ void FrameSimulation::updateLayers(const ProjectSettings& settings, const Shot& 
     m_settings.dryingSpeed = settings.dryingSpeed;
     m_settings.dryingPaused = settings.dryingPaused;
     m_settings.palette = settings.palette;
+    m_settings.brushPresets = settings.brushPresets;
+    m_tools.setBrushPresets(settings.brushPresets);
     for (std::size_t l = 0; l < m_layers.size(); ++l) {
         m_layers[l] = shot.layers[l];
         const sim::CanvasState keep = m_steppers[l]->state();
@@ -201,6 +204,7 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
     std::optional<Open> opening;
     if (!locked && contact.phase == input::ContactPhase::Down && m_tools.activeContacts() == 0)
         opening = Open{layer, m_steppers[std::size_t(layer)]->state(), m_layers[std::size_t(layer)], ToolId::Brush};
+    m_tools.setCanvasCellMm(m_settings.geometry.cellSizeMm());
     auto out = m_tools.process(contact, [this, layer, locked](int palette) { return locked ? -1 : slotFor(layer, palette); });
     if (out.strokeStarted && opening) {
         opening->tool = out.tool;
@@ -219,7 +223,8 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
                 out.op.pigment.amount > 0.0f && std::all_of(out.op.pigment.weights.begin(), out.op.pigment.weights.end(),
                                                              [](float w) { return w == 0.0f; }))
                 r.warning = tr("layer '%1' has no free pigment slot").arg(m_layers[std::size_t(layer)].name);
-            m_steppers[std::size_t(m_open->layer)]->apply(out.op);
+            // The brush keeps its reservoir from what really moved.
+            m_tools.feedBack(contact, m_steppers[std::size_t(m_open->layer)]->apply(out.op));
         }
         r.applied = true;
     }

@@ -256,6 +256,14 @@ void Project::setReference(Id shotId, const ReferenceImage& reference)
     }
 }
 
+void Project::setGuides(Id shotId, const std::vector<Guide>& guides)
+{
+    if (Shot* s = shotMut(shotId)) {
+        s->guides = guides;
+        Q_EMIT guidesChanged(shotId);
+    }
+}
+
 void Project::insertFrame(Id shotId, int index, Frame frame)
 {
     Shot* s = shotMut(shotId);

@@ -72,6 +72,7 @@ public:
     Shot takeShot(Id shotId);
     void setShotName(Id shotId, const QString& name);
     void setReference(Id shotId, const ReferenceImage& reference);
+    void setGuides(Id shotId, const std::vector<Guide>& guides);
     void insertFrame(Id shotId, int index, Frame frame);
     Frame takeFrame(Id shotId, int index);
     void moveFrame(Id shotId, int from, int to);
@@ -93,6 +94,7 @@ Q_SIGNALS:
     void layersChanged(ug::core::Id shotId);         // layers added/removed/moved/properties
     void canvasChanged(ug::core::Id shotId, ug::core::Id frameId, ug::core::Id layerId);
     void referenceChanged(ug::core::Id shotId);
+    void guidesChanged(ug::core::Id shotId);
     void filePathChanged(const QString& path);
 
 private:

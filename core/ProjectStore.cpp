@@ -6,6 +6,9 @@
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentMap>
 
@@ -19,6 +22,7 @@
 #include <cstring>
 #include <map>
 #include <numeric>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -221,13 +225,13 @@ std::int64_t Db::pragmaInt(const char* sql)
 
 // --- schema ----------------------------------------------------------------------------
 
-const char* const kSchemaV2 = R"sql(
+const char* const kSchemaCurrent = R"sql(
 CREATE TABLE meta(key TEXT PRIMARY KEY, value) WITHOUT ROWID;
 CREATE TABLE palette(idx INTEGER PRIMARY KEY, name TEXT NOT NULL, k_r REAL, k_g REAL, k_b REAL,
     s_r REAL, s_g REAL, s_b REAL, density REAL, staining REAL, granulation REAL);
 CREATE TABLE scenes(id INTEGER PRIMARY KEY, ord INTEGER NOT NULL, name TEXT NOT NULL);
 CREATE TABLE shots(id INTEGER PRIMARY KEY, scene_id INTEGER NOT NULL, ord INTEGER NOT NULL, name TEXT NOT NULL,
-    ref_data BLOB, ref_name TEXT, ref_opacity REAL, ref_above INTEGER);
+    ref_data BLOB, ref_name TEXT, ref_opacity REAL, ref_above INTEGER, guides TEXT);
 CREATE TABLE layers(id INTEGER PRIMARY KEY, shot_id INTEGER NOT NULL, ord INTEGER NOT NULL, name TEXT NOT NULL,
     medium TEXT NOT NULL, visible INTEGER, locked INTEGER, opacity REAL, drying_speed REAL,
     permanently_wet INTEGER, slots TEXT, mask_grid INTEGER, mask_enabled INTEGER, mask_inverted INTEGER);
@@ -249,6 +253,133 @@ void migrateFrom1(Db& db)
             "ALTER TABLE shots ADD COLUMN ref_opacity REAL;"
             "ALTER TABLE shots ADD COLUMN ref_above INTEGER;"
             "PRAGMA user_version = 2;");
+}
+
+// Schema 2 had no keyframed guides.
+void migrateFrom2(Db& db)
+{
+    db.exec("ALTER TABLE shots ADD COLUMN guides TEXT; PRAGMA user_version = 3;");
+}
+
+void migrate(Db& db, std::int64_t from)
+{
+    if (from <= 1)
+        migrateFrom1(db);
+    if (from <= 2)
+        migrateFrom2(db);
+}
+
+// --- brush presets: a JSON array in meta 'brush_presets' (absent: the defaults) ---------
+
+constexpr int kMaxBrushPresets = 16; // keeps the JSON well inside a meta value's 10000 characters
+
+struct BrushField
+{
+    const char* key;
+    double sim::brush::BrushPreset::*real;
+    int sim::brush::BrushPreset::*integer;
+    bool sim::brush::BrushPreset::*flag;
+};
+using BP = sim::brush::BrushPreset;
+const BrushField kBrushFields[] = {
+    {"length_mm", &BP::lengthMm, nullptr, nullptr},
+    {"width_mm", &BP::widthMm, nullptr, nullptr},
+    {"thickness_mm", &BP::thicknessMm, nullptr, nullptr},
+    {"taper", &BP::taper, nullptr, nullptr},
+    {"tip_shape", &BP::tipShape, nullptr, nullptr},
+    {"chisel", &BP::chisel, nullptr, nullptr},
+    {"stiffness", &BP::stiffness, nullptr, nullptr},
+    {"flat_stiffness", &BP::flatStiffness, nullptr, nullptr},
+    {"rest_curve", &BP::restCurve, nullptr, nullptr},
+    {"friction", &BP::friction, nullptr, nullptr},
+    {"friction_anisotropy", &BP::frictionAnisotropy, nullptr, nullptr},
+    {"splay", &BP::splay, nullptr, nullptr},
+    {"press_depth", &BP::pressDepth, nullptr, nullptr},
+    {"capacity", &BP::capacity, nullptr, nullptr},
+    {"streaks", &BP::streaks, nullptr, nullptr},
+    {"bristles", nullptr, &BP::bristles, nullptr},
+    {"segments", nullptr, &BP::segments, nullptr},
+    {"rigid", nullptr, nullptr, &BP::rigid},
+};
+
+QString brushPresetsToJson(const std::vector<BP>& presets)
+{
+    QJsonArray a;
+    for (const BP& p : presets) {
+        QJsonObject o;
+        o.insert(QStringLiteral("name"), QString::fromStdString(p.name));
+        for (const BrushField& f : kBrushFields) {
+            const QString key = QString::fromLatin1(f.key);
+            if (f.real)
+                o.insert(key, p.*f.real);
+            else if (f.integer)
+                o.insert(key, p.*f.integer);
+            else
+                o.insert(key, p.*f.flag);
+        }
+        a.append(o);
+    }
+    return QString::fromUtf8(QJsonDocument(a).toJson(QJsonDocument::Compact));
+}
+
+// Every field must be there with its type; values as BrushPreset::validate() wants them.
+bool brushPresetsFromJson(const QString& text, std::vector<BP>& out, QString* why)
+{
+    QJsonParseError err;
+    const QJsonDocument d = QJsonDocument::fromJson(text.toUtf8(), &err);
+    if (err.error != QJsonParseError::NoError || !d.isArray()) {
+        *why = err.error != QJsonParseError::NoError ? tr("is not valid JSON (%1)").arg(err.errorString())
+                                                    : tr("is not a JSON array");
+        return false;
+    }
+    const QJsonArray a = d.array();
+    if (a.size() > kMaxBrushPresets) {
+        *why = tr("has %1 presets, at most %2").arg(a.size()).arg(kMaxBrushPresets);
+        return false;
+    }
+    out.clear();
+    for (qsizetype i = 0; i < a.size(); ++i) {
+        if (!a[i].isObject()) {
+            *why = tr("preset %1 is not an object").arg(i + 1);
+            return false;
+        }
+        const QJsonObject o = a[i].toObject();
+        BP p;
+        if (!o.value(QStringLiteral("name")).isString()) {
+            *why = tr("preset %1 has no name").arg(i + 1);
+            return false;
+        }
+        p.name = o.value(QStringLiteral("name")).toString().toStdString();
+        for (const BrushField& f : kBrushFields) {
+            const QJsonValue v = o.value(QString::fromLatin1(f.key));
+            const bool ok = f.flag ? v.isBool() : v.isDouble();
+            if (!ok || (f.integer && v.toDouble() != std::floor(v.toDouble()))) {
+                *why = tr("preset %1 ('%2'): '%3' is missing or not a %4")
+                           .arg(i + 1)
+                           .arg(QString::fromStdString(p.name), QString::fromLatin1(f.key),
+                                f.flag ? tr("boolean") : (f.integer ? tr("whole number") : tr("number")));
+                return false;
+            }
+            if (f.real)
+                p.*f.real = v.toDouble();
+            else if (f.integer)
+                p.*f.integer = int(std::clamp(v.toDouble(), -1e6, 1e6));
+            else
+                p.*f.flag = v.toBool();
+        }
+        try {
+            p.validate();
+        } catch (const std::invalid_argument& e) {
+            *why = tr("preset %1: %2").arg(i + 1).arg(QString::fromStdString(e.what()));
+            return false;
+        }
+        if (sim::brush::BrushPreset::find(out, p.name) >= 0) {
+            *why = tr("preset %1: the name '%2' is used twice").arg(i + 1).arg(QString::fromStdString(p.name));
+            return false;
+        }
+        out.push_back(std::move(p));
+    }
+    return true;
 }
 
 // --- preflight -------------------------------------------------------------------------
@@ -382,6 +513,11 @@ void Loader::readMeta()
     st.dryingPaused = metaInt("drying_paused", 0, 1) != 0;
     st.pigmentSlotsPerLayer = int(metaInt("pigment_slots", 0, sim::kMaxPigmentSlots));
     m_doc.nextId = Id(metaInt("next_id", 1, std::int64_t(1) << 53));
+    if (auto it = m_meta.find(QStringLiteral("brush_presets")); it != m_meta.end()) {
+        QString why;
+        if (!brushPresetsFromJson(it->second.toString(), st.brushPresets, &why))
+            bad(tr("project setting 'brush_presets' %1").arg(why));
+    }
 }
 
 void Loader::readPalette()
@@ -596,7 +732,7 @@ DocumentSnapshot Loader::run()
         bad(tr("the project has no scene"));
     std::map<std::int64_t, Shot*> shots;
     {
-        Stmt s(m_db, "SELECT id, scene_id, name, ref_data, ref_name, ref_opacity, ref_above FROM shots ORDER BY ord, id");
+        Stmt s(m_db, "SELECT id, scene_id, name, ref_data, ref_name, ref_opacity, ref_above, guides FROM shots ORDER BY ord, id");
         std::vector<std::pair<std::int64_t, Shot>> rows;
         while (s.step()) {
             if (rows.size() >= 100000)
@@ -614,6 +750,13 @@ DocumentSnapshot Loader::run()
             if (!(sh.reference.opacity >= 0.0f && sh.reference.opacity <= 1.0f))
                 bad(tr("shot %1 has reference opacity %2, expected 0 to 1").arg(s.integer(0)).arg(sh.reference.opacity));
             sh.reference.above = s.integer(6) != 0;
+            if (s.type(7) != SQLITE_NULL) {
+                if (s.bytes(7) > 64 * 1024 * 1024)
+                    bad(tr("the guides of shot %1 are larger than 64 MB").arg(s.integer(0)));
+                QString why;
+                if (!guidesFromJson(s.blob(7), sh.guides, &why))
+                    bad(tr("shot %1: %2").arg(s.integer(0)).arg(why));
+            }
             if (!sceneIndex.count(s.integer(1)))
                 bad(tr("shot %1 belongs to scene %2, which does not exist").arg(s.integer(0)).arg(s.integer(1)));
             rows.emplace_back(s.integer(1), std::move(sh));
@@ -807,8 +950,7 @@ DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& 
         copy.raise();
     }
     sqlite3_backup_finish(b);
-    if (version == 1)
-        migrateFrom1(copy);
+    migrate(copy, version);
     Loader loader(copy, progress);
     return loader.run();
 }
@@ -835,6 +977,9 @@ void writeMeta(Db& db, const DocumentSnapshot& doc)
     put("drying_paused", std::int64_t(st.dryingPaused));
     put("pigment_slots", std::int64_t(st.pigmentSlotsPerLayer));
     put("next_id", std::int64_t(doc.nextId));
+    if (st.brushPresets.size() > std::size_t(kMaxBrushPresets))
+        fail(tr("the project has %1 brush presets; at most %2 can be saved").arg(st.brushPresets.size()).arg(kMaxBrushPresets));
+    put("brush_presets", brushPresetsToJson(st.brushPresets));
     put("app_version", QCoreApplication::applicationVersion());
 }
 
@@ -957,8 +1102,8 @@ void Saver::run()
     const QStringList maskChannels{QStringLiteral("mask")};
 
     Stmt scene(m_db, "INSERT INTO scenes(id, ord, name) VALUES(?, ?, ?)");
-    Stmt shot(m_db, "INSERT INTO shots(id, scene_id, ord, name, ref_data, ref_name, ref_opacity, ref_above) "
-                    "VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
+    Stmt shot(m_db, "INSERT INTO shots(id, scene_id, ord, name, ref_data, ref_name, ref_opacity, ref_above, guides) "
+                    "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)");
     Stmt layer(m_db, "INSERT INTO layers(id, shot_id, ord, name, medium, visible, locked, opacity, drying_speed, "
                      "permanently_wet, slots, mask_grid, mask_enabled, mask_inverted) "
                      "VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
@@ -974,6 +1119,8 @@ void Saver::run()
             if (!sh.reference.data.isEmpty())
                 shot.bind(5, sh.reference.data);
             shot.bind(6, sh.reference.sourceName).bind(7, double(sh.reference.opacity)).bind(8, std::int64_t(sh.reference.above));
+            if (!sh.guides.empty())
+                shot.bind(9, QString::fromUtf8(guidesToJson(sh.guides)));
             shot.run();
             for (std::size_t li = 0; li < sh.layers.size(); ++li) {
                 const Layer& l = sh.layers[li];
@@ -1086,7 +1233,7 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         if (!existing || db.pragmaInt("PRAGMA user_version") == 0) {
             db.exec("PRAGMA page_size = 32768;");
             db.exec("BEGIN IMMEDIATE");
-            db.exec(kSchemaV2);
+            db.exec(kSchemaCurrent);
             db.exec(QStringLiteral("PRAGMA application_id = %1; PRAGMA user_version = %2;")
                         .arg(kApplicationId)
                         .arg(kSchemaVersion)
@@ -1101,8 +1248,8 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
                          .arg(kOldestSchema)
                          .arg(kSchemaVersion));
             db.exec("BEGIN IMMEDIATE");
-            if (v == 1)
-                migrateFrom1(db);
+            if (v < kSchemaVersion)
+                migrate(db, v);
         }
         try {
             Saver saver(db, doc, progress, r);

@@ -34,7 +34,7 @@ class ProjectStore
 {
 public:
     static constexpr std::uint32_t kApplicationId = 0x55475052; // "UGPR"
-    static constexpr int kSchemaVersion = 2;
+    static constexpr int kSchemaVersion = 3;
     static constexpr int kOldestSchema = 1;
 
     // Progress reports (done, total) in units of planes; returning false cancels.

@@ -10,6 +10,11 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kTapSeconds = 1.0 / 120.0; // what a contact that just landed covers
 constexpr double kMaxIntervalSeconds = 0.1; // a stalled stream does not become one huge jump
+constexpr double kMousePress = 0.75;        // brush pressure of a device that measures none
+constexpr double kSyntheticTilt = 0.5;      // rad: a synthetic handle leans this far into the motion
+constexpr double kLeanSeconds = 0.06;       // how quickly the synthetic lean follows the motion
+constexpr double kBrushSizeMm = 4.0;        // tool size at which a preset has its own sizes
+constexpr double kMaxFootprintCells = 128.0; // a huge brush on a fine canvas: coarser footprint
 
 sim::ToolKind kindOf(ToolId t)
 {
@@ -50,6 +55,105 @@ void ToolEngine::setSettings(ToolId tool, const ToolSettings& settings)
     if (!err.isEmpty())
         throw std::invalid_argument(err.toStdString());
     m_settings[std::size_t(tool)] = settings;
+}
+
+void ToolEngine::setBrushPresets(const std::vector<sim::brush::BrushPreset>& presets)
+{
+    for (const auto& p : presets)
+        p.validate();
+    m_presets = presets;
+}
+
+const sim::brush::BrushLoad* ToolEngine::brushLoad(const input::Contact& contact) const
+{
+    auto it = m_contacts.find(contact.key());
+    return it != m_contacts.end() && it->second.load ? &*it->second.load : nullptr;
+}
+
+const sim::brush::Tuft* ToolEngine::tuft(const input::Contact& contact) const
+{
+    auto it = m_contacts.find(contact.key());
+    return it != m_contacts.end() && it->second.tuft ? &*it->second.tuft : nullptr;
+}
+
+void ToolEngine::feedBack(const input::Contact& contact, const sim::ToolResult& result)
+{
+    auto it = m_contacts.find(contact.key());
+    if (it != m_contacts.end() && it->second.load)
+        it->second.load->apply(result, m_cellMm * m_cellMm);
+}
+
+void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor) const
+{
+    const ToolSettings& s = m_settings[std::size_t(ToolId::Brush)];
+    sim::brush::BrushPreset preset;
+    if (m_activeBrush >= 0 && m_activeBrush < int(m_presets.size()))
+        preset = m_presets[std::size_t(m_activeBrush)];
+    else if (!m_presets.empty())
+        preset = m_presets.front();
+    const double scale = std::clamp(s.sizeMm / kBrushSizeMm, 0.01, 100.0);
+    sim::brush::BrushPreset scaled = preset;
+    scaled.lengthMm *= scale;
+    scaled.widthMm *= scale;
+    scaled.thicknessMm *= scale;
+    // The camera table sees the real brush's contact: use it; everything else drives a tuft.
+    if (!(c.has(input::Contact::HasFootprint) && !c.footprint.isEmpty()))
+        t.tuft.emplace(preset, scale);
+    t.load.emplace(sim::brush::BrushLoad::capacityFor(scaled));
+    const int slot = slotFor ? slotFor(s.pigment) : -1;
+    t.load->reload(slot < sim::kMaxPigmentSlots ? slot : -1, s.load, s.water);
+}
+
+bool ToolEngine::brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift) const
+{
+    const ToolSettings& s = m_settings[std::size_t(ToolId::Brush)];
+    if (t.tuft) {
+        constexpr double deg = 3.14159265358979323846 / 180.0;
+        const double p = lift ? 0.0
+                              : (c.has(input::Contact::HasPressure)
+                                     ? std::pow(std::clamp(c.pressure, 0.0, 1.0), s.pressureResponse)
+                                     : kMousePress);
+        double tx = 0.0, ty = 0.0;
+        if (c.has(input::Contact::HasTilt)) {
+            tx = c.tiltXDeg * deg;
+            ty = c.tiltYDeg * deg;
+        } else {
+            // Mouse and touch: the handle leans into the motion, so the tuft trails it.
+            const double speed = std::hypot(op.vx, op.vy);
+            const double a = 1.0 - std::exp(-std::max(dt, 0.0) / kLeanSeconds);
+            if (speed > 1.0) {
+                t.leanX += a * (op.vx / speed - t.leanX);
+                t.leanY += a * (op.vy / speed - t.leanY);
+            }
+            tx = std::atan(t.leanX * std::tan(kSyntheticTilt));
+            ty = std::atan(t.leanY * std::tan(kSyntheticTilt));
+        }
+        const double rot = c.has(input::Contact::HasRotation) ? c.rotationDeg * deg : 0.0;
+        const sim::brush::HandlePose pose = t.tuft->poseFor(c.positionMm.x(), c.positionMm.y(), p, tx, ty, rot);
+        if (down)
+            t.tuft->reset(pose);
+        else
+            t.tuft->update(pose, dt);
+        double x0, y0, x1, y1;
+        if (!t.tuft->contactBounds(x0, y0, x1, y1))
+            return false;
+        const double cx = op.x + 0.5 * op.vx * op.dt, cy = op.y + 0.5 * op.vy * op.dt;
+        const double extent = std::max({cx - x0, x1 - cx, cy - y0, y1 - cy});
+        op.footprint = t.tuft->footprint(std::max(m_cellMm, extent / kMaxFootprintCells), cx, cy);
+        if (op.footprint.isEmpty())
+            return false;
+        // The contact's weights carry the pressure; the transfer rate is the tool's.
+        op.pressure = 1.0;
+        op.strength = s.strength;
+        op.tiltX = op.tiltY = 0.0;
+    }
+    double area = 0.0;
+    for (float v : op.footprint.values)
+        area += v;
+    area *= op.footprint.cellMm * op.footprint.cellMm;
+    if (t.load)
+        t.load->fill(op, area);
+    return true;
 }
 
 ToolId ToolEngine::toolFor(const input::Contact& contact) const
@@ -119,14 +223,17 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
     case input::ContactPhase::Down: {
         out.strokeStarted = m_contacts.empty();
         const ToolId tool = toolFor(c);
-        m_contacts[key] = {tool, x, y, c.timeUs};
+        Track& t = m_contacts[key];
+        t = Track{tool, x, y, c.timeUs, std::nullopt, std::nullopt};
         out.tool = tool;
+        if (tool == ToolId::Brush)
+            startBrush(t, c, slotFor);
         if (actsOnDown(tool)) {
             fillOp(out.op, tool, c, slotFor);
             out.op.x = x;
             out.op.y = y;
             out.op.dt = kTapSeconds;
-            out.hasOp = true;
+            out.hasOp = tool == ToolId::Brush ? brushOp(out.op, t, c, kTapSeconds, true, false) : true;
         }
         break;
     }
@@ -153,7 +260,7 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
             out.op.vx = (x - t.x) / dt;
             out.op.vy = (y - t.y) / dt;
         }
-        out.hasOp = true;
+        out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, false) : true;
         t.x = x;
         t.y = y;
         t.timeUs = c.timeUs;
@@ -164,6 +271,18 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
         if (it == m_contacts.end())
             return out;
         out.tool = it->second.tool;
+        Track& t = it->second;
+        if (t.tool == ToolId::Brush && t.tuft) {
+            // The brush leaves the glass: one last sample lifts the tuft, tip last.
+            const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, kTapSeconds, kMaxIntervalSeconds);
+            fillOp(out.op, t.tool, c, slotFor);
+            out.op.x = t.x;
+            out.op.y = t.y;
+            out.op.dt = dt;
+            out.op.vx = (x - t.x) / dt;
+            out.op.vy = (y - t.y) / dt;
+            out.hasOp = brushOp(out.op, t, c, dt, false, true);
+        }
         m_contacts.erase(it);
         out.strokeEnded = m_contacts.empty();
         break;

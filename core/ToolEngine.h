@@ -6,15 +6,27 @@
 // kept: a move becomes an operation covering the interval since that sample, with the
 // contact's own velocity (from the camera's flow) or the one its motion implies. Time
 // comes from the contacts' timestamps, never from a clock, so a replay is bit-identical.
+//
+// The brush is a virtual tuft (sim::brush::Tuft) per contact, made on Down from the active
+// brush preset (size scales it, load and water fill its reservoir): each sample moves its
+// handle (tablet pressure and tilt, or a synthetic pose for mouse and touch) and the op's
+// footprint is the deformed tuft's contact; what the stepper reports moving (feedBack())
+// keeps the reservoir honest, so the brush runs dry and carries what it picks up. A camera
+// brush contact with an observed footprint uses that footprint, with the same reservoir.
 #include "ToolSettings.h"
 
 #include <input/Contact.h>
 #include <input/ToolMapper.h>
 #include <sim/ToolOp.h>
+#include <sim/brush/BrushLoad.h>
+#include <sim/brush/BrushPreset.h>
+#include <sim/brush/Tuft.h>
 
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
+#include <vector>
 
 namespace ug::core {
 
@@ -28,6 +40,14 @@ public:
     // Throws std::invalid_argument with ToolSettings::validate()'s message.
     void setSettings(ToolId tool, const ToolSettings& settings);
     const ToolSettings& settings(ToolId tool) const { return m_settings[std::size_t(tool)]; }
+    // Brush presets (empty: the built-in round) and which one the Brush tool uses.
+    // Throws std::invalid_argument (BrushPreset::validate's message) for a bad preset.
+    void setBrushPresets(const std::vector<sim::brush::BrushPreset>& presets);
+    const std::vector<sim::brush::BrushPreset>& brushPresets() const { return m_presets; }
+    void setActiveBrush(int index) { m_activeBrush = index; }
+    int activeBrush() const { return m_activeBrush; }
+    // Cell size of the canvas the ops land on: the brush footprint is rasterised at it.
+    void setCanvasCellMm(double mm) { m_cellMm = mm > 0.0 ? mm : m_cellMm; }
     input::ToolMapper& mapper() { return m_mapper; }
     const input::ToolMapper& mapper() const { return m_mapper; }
 
@@ -41,6 +61,11 @@ public:
     };
     // `slotFor` maps a palette index to the active layer's pigment slot (-1: none free).
     Output process(const input::Contact& contact, const std::function<int(int)>& slotFor);
+    // What the stepper did with the op `process` returned for this contact: the brush books it.
+    void feedBack(const input::Contact& contact, const sim::ToolResult& result);
+    // The brush reservoir of a contact still down (null when it has none).
+    const sim::brush::BrushLoad* brushLoad(const input::Contact& contact) const;
+    const sim::brush::Tuft* tuft(const input::Contact& contact) const;
     int activeContacts() const { return int(m_contacts.size()); }
     void reset() { m_contacts.clear(); }
 
@@ -54,13 +79,23 @@ private:
         ToolId tool;
         double x, y;
         qint64 timeUs;
+        std::optional<sim::brush::Tuft> tuft;   // brush: the deforming tuft (none for a camera footprint)
+        std::optional<sim::brush::BrushLoad> load; // brush: what it carries
+        double leanX = 0.0, leanY = 0.0;        // synthetic pose: where the handle leans (0..1)
     };
     void fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, const std::function<int(int)>& slotFor) const;
+    void startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor) const;
+    // Moves the brush to the contact (pressure 0 when lifting) and sets the op's footprint and
+    // load; false when nothing touches the glass.
+    bool brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift) const;
 
     ToolId m_active = ToolId::Brush;
     std::array<ToolSettings, kToolCount> m_settings;
     input::ToolMapper m_mapper;
     std::map<quint64, Track> m_contacts;
+    std::vector<sim::brush::BrushPreset> m_presets = sim::brush::BrushPreset::defaults();
+    int m_activeBrush = 0;
+    double m_cellMm = 0.2;
 };
 
 } // namespace ug::core

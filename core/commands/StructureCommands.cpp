@@ -174,6 +174,29 @@ bool SetReferenceCommand::mergeWith(const QUndoCommand* other)
     return true;
 }
 
+SetGuidesCommand::SetGuidesCommand(Project* project, Id shotId, const std::vector<Guide>& guides, const QString& text)
+    : m_project(project), m_shotId(shotId), m_new(guides)
+{
+    const Shot* s = project->shot(shotId);
+    if (!s)
+        throw std::invalid_argument("no shot with id " + std::to_string(shotId));
+    for (const Guide& g : guides)
+        if (const QString e = g.validate(); !e.isEmpty())
+            throw std::invalid_argument(e.toStdString());
+    m_old = s->guides;
+    setText(text);
+}
+
+void SetGuidesCommand::redo()
+{
+    m_project->setGuides(m_shotId, m_new);
+}
+
+void SetGuidesCommand::undo()
+{
+    m_project->setGuides(m_shotId, m_old);
+}
+
 SetSettingsCommand::SetSettingsCommand(Project* project, const ProjectSettings& settings, const QString& text)
     : m_project(project), m_old(project->settings()), m_new(settings)
 {

@@ -101,6 +101,21 @@ private:
     ReferenceImage m_new;
 };
 
+class SetGuidesCommand : public QUndoCommand
+{
+public:
+    // Throws std::invalid_argument with Guide::validate()'s message.
+    SetGuidesCommand(Project* project, Id shotId, const std::vector<Guide>& guides, const QString& text);
+    void redo() override;
+    void undo() override;
+
+private:
+    Project* m_project;
+    Id m_shotId;
+    std::vector<Guide> m_old;
+    std::vector<Guide> m_new;
+};
+
 class SetSettingsCommand : public QUndoCommand
 {
 public:

@@ -36,7 +36,7 @@ inline bool sameDocument(const core::Project& a, const core::Project& b)
             const auto& ha = sa.shots[h];
             const auto& hb = sb.shots[h];
             if (ha.id != hb.id || ha.name != hb.name || ha.layers.size() != hb.layers.size() ||
-                ha.frames.size() != hb.frames.size() || !(ha.reference == hb.reference))
+                ha.frames.size() != hb.frames.size() || !(ha.reference == hb.reference) || !(ha.guides == hb.guides))
                 return false;
             for (std::size_t l = 0; l < ha.layers.size(); ++l) {
                 const auto& la = ha.layers[l];

@@ -64,6 +64,12 @@ private Q_SLOTS:
         r.sourceName = QStringLiteral("bird.png");
         r.above = true;
         p->undoStack()->push(new SetReferenceCommand(p.get(), s.id, r));
+        Guide g;
+        g.name = QStringLiteral("flight path");
+        g.outline = {{0, 0}, {3, 1}, {1, 4}};
+        g.setKey({0, {10, 10}, 0, 1, 1, GuideKey::Easing::Ease});
+        g.setKey({3, {20, 12}, 45, 2, 0.5, GuideKey::Easing::Linear});
+        p->undoStack()->push(new SetGuidesCommand(p.get(), s.id, {g}, QStringLiteral("guide")));
         p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[2].id, 2, true, QStringLiteral("key é")));
         p->setRecordedInput(s.id, s.frames[1].id, QByteArray("{\"t\":1}\n"));
         sim::CanvasState c = s.frames[0].canvases[0];
@@ -141,7 +147,7 @@ private Q_SLOTS:
         // Make it a schema-1 file: no recorded input, no reference image columns.
         execSql(file, "ALTER TABLE frames DROP COLUMN input; ALTER TABLE shots DROP COLUMN ref_data;"
                       "ALTER TABLE shots DROP COLUMN ref_name; ALTER TABLE shots DROP COLUMN ref_opacity;"
-                      "ALTER TABLE shots DROP COLUMN ref_above; PRAGMA user_version = 1;");
+                      "ALTER TABLE shots DROP COLUMN ref_above; ALTER TABLE shots DROP COLUMN guides; PRAGMA user_version = 1;");
         std::unique_ptr<Project> q;
         const auto r = ProjectStore::load(file, q);
         QVERIFY2(r.ok, qPrintable(r.error));

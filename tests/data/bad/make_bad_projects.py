@@ -77,7 +77,7 @@ expect("wrong-application-id", "FILE: not an Underglass project (application id 
 # 4. written by a newer version
 p = copy("newer-schema")
 db = sqlite3.connect(p); db.execute("PRAGMA user_version = 99"); db.commit(); db.close()
-expect("newer-schema", "FILE: written by a newer Underglass (schema 99); this version reads schemas 1 to 2")
+expect("newer-schema", "FILE: written by a newer Underglass (schema 99); this version reads schemas 1 to 3")
 
 # 5. a plane that a grid refers to is missing
 p = copy("missing-tile")
@@ -137,9 +137,10 @@ expect("huge-canvas", "FILE: project setting 'width' is 1000000, expected 1 to 1
 # 13. a damaged plane list in a grid
 p = copy("damaged-grid")
 db = sqlite3.connect(p)
-(gid,) = db.execute("SELECT id FROM grids ORDER BY id LIMIT 1").fetchone()
+(gid, width, height, channels) = db.execute("SELECT id, width, height, channels FROM grids ORDER BY id LIMIT 1").fetchone()
+tiles = ((width + 63) // 64) * ((height + 63) // 64)
 db.execute("UPDATE grids SET planes=? WHERE id=?", (b"\x00" * 32, gid)); db.commit(); db.close()
-expect("damaged-grid", f"FILE: grid {gid} has a damaged plane list (? bytes declared, {16 * 16} expected)")
+expect("damaged-grid", f"FILE: grid {gid} has a damaged plane list (? bytes declared, {tiles * len(channels.split(',')) * 16} expected)")
 
 # 14. a bomb that does not declare its size at all
 p = copy("bomb-unknown-size")

@@ -1,0 +1,229 @@
+// The timeline's core: onion-skin selection and composition against expected pixels,
+// flipbook timing with a fake clock, keyframed guide interpolation and its undo.
+#include "TestUtil.h"
+
+#include <core/Flipbook.h>
+#include <core/Guide.h>
+#include <core/OnionSkin.h>
+#include <core/commands/FrameCommands.h>
+#include <core/commands/StructureCommands.h>
+
+#include <QtTest>
+
+using namespace ug;
+using namespace ug::core;
+
+namespace {
+sim::Image solid(int w, int h, float r, float g, float b)
+{
+    sim::Image img;
+    img.width = w;
+    img.height = h;
+    img.channels = 3;
+    img.pixels.assign(std::size_t(w) * std::size_t(h) * 3, 0.f);
+    for (std::size_t i = 0; i < std::size_t(w) * std::size_t(h); ++i) {
+        img.pixels[i * 3] = r;
+        img.pixels[i * 3 + 1] = g;
+        img.pixels[i * 3 + 2] = b;
+    }
+    return img;
+}
+} // namespace
+
+class TestTimeline : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void onionPicksNeighbours_data()
+    {
+        QTest::addColumn<int>("current");
+        QTest::addColumn<int>("before");
+        QTest::addColumn<int>("after");
+        QTest::addColumn<int>("step");
+        QTest::addColumn<bool>("keysOnly");
+        QTest::addColumn<QList<int>>("expected");
+        QTest::newRow("2 and 1") << 5 << 2 << 1 << 1 << false << QList<int>{4, 3, 6};
+        QTest::newRow("clipped at start") << 1 << 3 << 0 << 1 << false << QList<int>{0};
+        QTest::newRow("step 2") << 6 << 2 << 2 << 2 << false << QList<int>{4, 2, 8};
+        QTest::newRow("keys only") << 5 << 2 << 2 << 1 << true << QList<int>{3, 0, 7};
+        QTest::newRow("ten each way") << 4 << 10 << 10 << 1 << false << QList<int>{3, 2, 1, 0, 5, 6, 7, 8, 9};
+    }
+    void onionPicksNeighbours()
+    {
+        QFETCH(int, current);
+        QFETCH(int, before);
+        QFETCH(int, after);
+        QFETCH(int, step);
+        QFETCH(bool, keysOnly);
+        QFETCH(QList<int>, expected);
+        auto p = test::makeProject(64, 64, 10, 1, false);
+        Shot shot = p->scenes()[0].shots[0];
+        for (int k : {0, 3, 7})
+            shot.frames[std::size_t(k)].isKey = true;
+        OnionSkinSettings s;
+        s.enabled = true;
+        s.before = before;
+        s.after = after;
+        s.step = step;
+        s.keysOnly = keysOnly;
+        s.opacity = 0.8f;
+        s.falloff = 0.5f;
+        QList<int> got;
+        for (const OnionFrame& f : OnionSkin::frames(shot, current, s))
+            got << f.frame;
+        QCOMPARE(got, expected);
+        const auto fs = OnionSkin::frames(shot, current, s);
+        if (fs.size() >= 2 && fs[1].offset < 0) {
+            QCOMPARE(fs[0].opacity, 0.8f);
+            QCOMPARE(fs[1].opacity, 0.4f); // falloff per further neighbour
+            QVERIFY(fs[0].tint == s.pastTint);
+        }
+    }
+
+    void onionComposesExpectedPixels()
+    {
+        OnionSkinSettings s;
+        s.enabled = true;
+        s.pastTint = {1.f, 0.f, 0.f};
+        s.futureTint = {0.f, 0.f, 1.f};
+        // A neighbour half-dark (density 0.5) at opacity 0.8 under a live pixel of 0.9 grey:
+        // under multiplies the live colour by 1 - a + a*tint, a = 0.8 * 0.5.
+        sim::Image live = solid(2, 1, 0.9f, 0.9f, 0.9f);
+        const sim::Image past = solid(2, 1, 0.5f, 0.5f, 0.5f);
+        OnionFrame f{0, -1, 0.8f, s.pastTint};
+        OnionSkin::compose(live, {{&past, f}}, s);
+        QCOMPARE(live.at(0, 0, 0), 0.9f);
+        QVERIFY(qAbs(live.at(0, 0, 1) - 0.9f * 0.6f) < 1e-6f);
+        QVERIFY(qAbs(live.at(1, 0, 2) - 0.9f * 0.6f) < 1e-6f);
+        // Over blends towards the tinted backdrop instead.
+        s.over = true;
+        sim::Image live2 = solid(1, 1, 0.2f, 0.2f, 0.2f);
+        const sim::Image future = solid(1, 1, 0.f, 0.f, 0.f); // density 1
+        OnionSkin::compose(live2, {{&future, OnionFrame{1, 1, 0.5f, s.futureTint}}}, s);
+        QVERIFY(qAbs(live2.at(0, 0, 0) - 0.1f) < 1e-6f);
+        QVERIFY(qAbs(live2.at(0, 0, 2) - 0.6f) < 1e-6f);
+        // An empty neighbour (backdrop white) changes nothing.
+        sim::Image live3 = solid(1, 1, 0.3f, 0.4f, 0.5f);
+        const sim::Image blank = solid(1, 1, 1.f, 1.f, 1.f);
+        OnionSkin::compose(live3, {{&blank, f}}, s);
+        QCOMPARE(live3.at(0, 0, 1), 0.4f);
+    }
+
+    void onionSettingsAreChecked()
+    {
+        OnionSkinSettings s;
+        s.before = 11;
+        QCOMPARE(s.validate(), QStringLiteral("onion skin frames before 11 is outside 0..10"));
+        s.before = 2;
+        s.step = 0;
+        QCOMPARE(s.validate(), QStringLiteral("onion skin step 0 is outside 1..100"));
+    }
+
+    void flipbookTiming_data()
+    {
+        QTest::addColumn<int>("mode");
+        QTest::addColumn<QList<int>>("frames"); // frame due at t = k/24 s + 1 ms
+        QTest::newRow("once") << int(Flipbook::Mode::Once) << QList<int>{1, 2, 3, 4, -1, -1};
+        QTest::newRow("loop") << int(Flipbook::Mode::Loop) << QList<int>{1, 2, 3, 4, 1, 2};
+        QTest::newRow("ping-pong") << int(Flipbook::Mode::PingPong) << QList<int>{1, 2, 3, 4, 3, 2, 1, 2};
+    }
+    void flipbookTiming()
+    {
+        QFETCH(int, mode);
+        QFETCH(QList<int>, frames);
+        Flipbook fb(24.0, 1, 4, Flipbook::Mode(mode));
+        QList<int> got;
+        for (int k = 0; k < frames.size(); ++k)
+            got << fb.frameAt(std::int64_t(k) * 1000000 / 24 + 1000);
+        QCOMPARE(got, frames);
+    }
+
+    void flipbookCountsLateFramesWithAFakeClock()
+    {
+        Flipbook fb(24.0, 1, 48, Flipbook::Mode::Loop);
+        std::int64_t now = 1'000'000;
+        fb.start(now);
+        // A 60 Hz display: every frame slot gets shown, none late.
+        for (int i = 0; i < 120; ++i) {
+            fb.present(now);
+            now += 16667;
+        }
+        QCOMPARE(fb.lateFrames(), std::int64_t(0));
+        QCOMPARE(fb.shownFrames(), std::int64_t(48)); // 2 s at 24 fps, each slot once
+        // A stall of 200 ms drops the slots it covers: 200 ms * 24 fps = 4.8, 4 whole slots.
+        now += 200000;
+        fb.present(now);
+        QCOMPARE(fb.lateFrames(), std::int64_t(4));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Flipbook(0.0, 1, 2, Flipbook::Mode::Loop));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Flipbook(24.0, 3, 2, Flipbook::Mode::Loop));
+    }
+
+    void guideInterpolates()
+    {
+        Guide g;
+        g.outline = {{1, 0}};
+        g.setKey({10, {0, 0}, 0, 1, 1, GuideKey::Easing::Linear});
+        g.setKey({20, {10, 20}, 90, 4, 0, GuideKey::Easing::Ease});
+        g.setKey({30, {10, 20}, 90, 4, 1, GuideKey::Easing::Hold});
+        g.setKey({40, {0, 0}, 0, 1, 1, GuideKey::Easing::Linear});
+        // Held before the first key and after the last.
+        QCOMPARE(g.evaluate(0).positionMm, QPointF(0, 0));
+        QCOMPARE(g.evaluate(99).positionMm, QPointF(0, 0));
+        // Linear halfway; scale geometric (1 -> 4 halfway is 2).
+        const GuideKey mid = g.evaluate(15);
+        QCOMPARE(mid.positionMm, QPointF(5, 10));
+        QCOMPARE(mid.rotationDeg, 45.0);
+        QCOMPARE(mid.scale, 2.0);
+        QCOMPARE(mid.opacity, 0.5);
+        // Ease: smoothstep, slower than linear near the keys, equal halfway.
+        QVERIFY(qAbs(g.evaluate(25).opacity - 0.5) < 1e-12);
+        QVERIFY(g.evaluate(22).opacity < 0.2);
+        // Hold: stays until the next key.
+        QCOMPARE(g.evaluate(39.9).positionMm, QPointF(10, 20));
+        // Placement: rotate 90 and scale 2 of (1, 0) around the origin at (5, 10).
+        const auto placed = g.placedOutline(mid);
+        QVERIFY(qAbs(placed[0].x() - (5 + 2 * std::cos(M_PI / 4))) < 1e-9);
+        // Replace a key at an existing frame.
+        g.setKey({20, {1, 1}, 0, 1, 1, GuideKey::Easing::Linear});
+        QCOMPARE(g.keys.size(), std::size_t(4));
+        QVERIFY(g.removeKey(30));
+        QCOMPARE(g.keys.size(), std::size_t(3));
+    }
+
+    void guidesRoundTripAndAreChecked()
+    {
+        Guide g;
+        g.name = QStringLiteral("bird");
+        g.kind = Guide::Kind::Reference;
+        g.outline = {{0.5, -1.25}, {3, 4}};
+        g.setKey({2, {3.5, 7.25}, 12.5, 1.5, 0.75, GuideKey::Easing::Ease});
+        std::vector<Guide> back;
+        QString err;
+        QVERIFY(guidesFromJson(guidesToJson({g}), back, &err));
+        QCOMPARE(back.size(), std::size_t(1));
+        QVERIFY(back[0] == g);
+        QVERIFY(!guidesFromJson(QByteArray(R"([{"name":"x","kind":"outline","keys":[{"frame":1,"scale":-2}]}])"), back, &err));
+        QCOMPARE(err, QStringLiteral("guide 'x': scale -2 at frame 1 is outside 0..1000"));
+        QVERIFY(!guidesFromJson(QByteArray(R"([{"name":"x","kind":"spline"}])"), back, &err));
+        QCOMPARE(err, QStringLiteral("guide 'x' has unknown kind 'spline'"));
+    }
+
+    void guideEditsAreUndoable()
+    {
+        auto p = test::makeProject(64, 64, 3, 1, false);
+        const Id shot = p->scenes()[0].shots[0].id;
+        Guide g;
+        g.name = QStringLiteral("path");
+        g.setKey({0, {1, 1}, 0, 1, 1, GuideKey::Easing::Linear});
+        p->undoStack()->push(new SetGuidesCommand(p.get(), shot, {g}, QStringLiteral("Add guide")));
+        QCOMPARE(p->shot(shot)->guides.size(), std::size_t(1));
+        p->undoStack()->undo();
+        QVERIFY(p->shot(shot)->guides.empty());
+        Guide bad = g;
+        bad.keys[0].opacity = 3;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SetGuidesCommand(p.get(), shot, {bad}, {}));
+    }
+};
+
+QTEST_MAIN(TestTimeline)
+#include "tst_timeline.moc"
