@@ -15,6 +15,23 @@
 
 namespace ug::ui {
 
+namespace {
+// Retries a missed lookup under "ug::any", where translations/ files every message again:
+// some messages are looked up by a file's context that lupdate does not see.
+class FallbackTranslator : public QTranslator
+{
+public:
+    using QTranslator::QTranslator;
+    QString translate(const char* context, const char* source, const char* disambiguation, int n) const override
+    {
+        QString t = QTranslator::translate(context, source, disambiguation, n);
+        if (t.isNull())
+            t = QTranslator::translate("ug::any", source, disambiguation, n);
+        return t;
+    }
+};
+} // namespace
+
 QString LanguageSetting::translationsDir()
 {
     const QString env = qEnvironmentVariable("UG_TRANSLATIONS_DIR");
@@ -48,7 +65,7 @@ QString LanguageSetting::installTranslators(QCoreApplication& app)
     const QLocale locale = chosen.isEmpty() ? QLocale::system() : QLocale(chosen);
     if (!chosen.isEmpty())
         QLocale::setDefault(locale);
-    auto* ours = new QTranslator(&app);
+    auto* ours = new FallbackTranslator(&app);
     if (!ours->load(locale, QStringLiteral("underglass"), QStringLiteral("_"), translationsDir())) {
         delete ours;
         return QStringLiteral("en");

@@ -4,6 +4,8 @@
 #include <core/ProjectFill.h>
 
 #include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
 #include <QRegularExpression>
 #include <QTextStream>
 
@@ -25,6 +27,13 @@ QString tr(const char* s)
     return QCoreApplication::translate("cli", s);
 }
 } // namespace
+
+QString installedDataPath(const QString& relative)
+{
+    const QString path = QDir::cleanPath(QCoreApplication::applicationDirPath() +
+                                         QStringLiteral("/../share/underglass/") + relative);
+    return QFileInfo::exists(path) ? path : QString();
+}
 
 bool parseSize(const QString& text, int& w, int& h, QString& error)
 {

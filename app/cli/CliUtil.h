@@ -22,6 +22,10 @@ bool parseInt(const QString& option, const QString& text, int lo, int hi, int& o
 bool parseInt64(const QString& option, const QString& text, qint64 lo, qint64 hi, qint64& out, QString& error);
 bool parseDouble(const QString& option, const QString& text, double lo, double hi, double& out, QString& error);
 
+// An installed data file or folder: <exe>/../share/underglass/RELATIVE (so /usr/share/underglass
+// for /usr/bin/underglass-cli); empty when it is not there.
+QString installedDataPath(const QString& relative);
+
 std::vector<sim::Pigment> defaultPalette();
 void fillProject(core::Project& project, std::uint32_t seed);
 

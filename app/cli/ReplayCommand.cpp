@@ -86,13 +86,21 @@ int runReplay(const QStringList& arguments)
     if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
         return fail(QCoreApplication::translate("cli", "%1: the file exists (use --force to overwrite)").arg(out));
 
+    // A session that is not a file here may be one of the installed ones (demo/demo.ugsession).
+    QString session = p.positionalArguments().first();
+    if (!QFileInfo::exists(session)) {
+        const QString installed = installedDataPath(QStringLiteral("demo/") + QFileInfo(session).fileName());
+        if (!installed.isEmpty())
+            session = installed;
+    }
+
     input::SessionHeader header;
     QList<input::SessionEvent> events;
-    if (!input::SessionReader::readAll(p.positionalArguments().first(), &header, &events, &err))
+    if (!input::SessionReader::readAll(session, &header, &events, &err))
         return fail(err);
     auto project = core::SessionReplayer::createProject(header, scale, &err);
     if (!project)
-        return fail(QStringLiteral("%1: %2").arg(p.positionalArguments().first(), err));
+        return fail(QStringLiteral("%1: %2").arg(session, err));
     const core::Id shot = project->scenes().front().shots.front().id;
     core::SessionReplayer replayer(*project, shot, 0, sim::Backend::Cpu, threads);
     replayer.setHeader(header);
@@ -105,7 +113,7 @@ int runReplay(const QStringList& arguments)
         player.playAll();
     sink.finish();
     if (replayer.hasError())
-        return fail(QStringLiteral("%1: %2").arg(p.positionalArguments().first(), replayer.error()));
+        return fail(QStringLiteral("%1: %2").arg(session, replayer.error()));
     if (sink.stopped())
         return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(out));
     replayer.finish();

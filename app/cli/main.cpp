@@ -1,8 +1,12 @@
 // underglass-cli: batch front end. Thin: every command calls into ug::core / ug::input.
 #include "CliCommand.h"
+#include "CliUtil.h"
 
 #include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QLocale>
 #include <QTextStream>
+#include <QTranslator>
 
 #include <array>
 #include <cstdio>
@@ -10,6 +14,21 @@
 namespace ug::cli {
 
 namespace {
+// Retries a missed lookup under "ug::any", where translations/ files every message again:
+// some messages are looked up by a file's context that lupdate does not see.
+class FallbackTranslator : public QTranslator
+{
+public:
+    using QTranslator::QTranslator;
+    QString translate(const char* context, const char* source, const char* disambiguation, int n) const override
+    {
+        QString t = QTranslator::translate(context, source, disambiguation, n);
+        if (t.isNull())
+            t = QTranslator::translate("ug::any", source, disambiguation, n);
+        return t;
+    }
+};
+
 const std::array kCommands = {
     CliCommand{"new", QT_TRANSLATE_NOOP("cli", "Create a project file"), &runNew},
     CliCommand{"info", QT_TRANSLATE_NOOP("cli", "Describe a project file (--json for programs)"), &runInfo},
@@ -53,6 +72,18 @@ int main(int argc, char** argv)
     QCoreApplication::setApplicationName(QStringLiteral("underglass-cli"));
     QCoreApplication::setOrganizationName(QStringLiteral("Underglass"));
     QCoreApplication::setApplicationVersion(QStringLiteral(UG_VERSION));
+    // Messages in the language of the locale (LANGUAGE, LC_ALL, LC_MESSAGES, LANG), when
+    // there is a translation; see translations/.
+    ug::cli::FallbackTranslator ours;
+    QTranslator qt;
+    const QString translations = ug::cli::installedDataPath(QStringLiteral("translations"));
+    if (!translations.isEmpty() &&
+        ours.load(QLocale::system(), QStringLiteral("underglass"), QStringLiteral("_"), translations)) {
+        if (qt.load(QLocale::system(), QStringLiteral("qtbase"), QStringLiteral("_"),
+                    QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+            QCoreApplication::installTranslator(&qt);
+        QCoreApplication::installTranslator(&ours);
+    }
 
     QStringList args = QCoreApplication::arguments();
     if (args.size() < 2) {

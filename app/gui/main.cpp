@@ -1,5 +1,6 @@
 // underglass: the desktop application. Thin on purpose: the window and everything in it
 // live in ug::ui.
+#include <ui/LanguageSetting.h>
 #include <ui/MainWindow.h>
 
 #include <QApplication>
@@ -15,6 +16,7 @@ int main(int argc, char** argv)
     QApplication::setApplicationName(QStringLiteral("Underglass"));
     QApplication::setOrganizationName(QStringLiteral("Underglass"));
     QApplication::setApplicationVersion(QStringLiteral(UG_VERSION));
+    ug::ui::LanguageSetting::installTranslators(app);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QApplication::translate("main", "Paint-on-glass animation"));
@@ -25,6 +27,7 @@ int main(int argc, char** argv)
     parser.process(app);
 
     ug::ui::MainWindow window;
+    ug::ui::LanguageSetting::addMenuTo(&window);
     window.show();
     const QStringList files = parser.positionalArguments();
     if (!files.isEmpty())

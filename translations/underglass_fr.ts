@@ -1,0 +1,2290 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="fr_FR" sourcelanguage="en_GB">
+<context>
+    <name>cli</name>
+    <message>
+        <source>expected one FILE</source>
+        <translation>un seul FILE attendu</translation>
+    </message>
+    <message>
+        <source>Describe an Underglass project.</source>
+        <translation>Décrire un projet Underglass.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file.</source>
+        <translation>Le fichier .ugproj.</translation>
+    </message>
+    <message>
+        <source>Print JSON on stdout, for programs.</source>
+        <translation>Écrire du JSON sur la sortie standard, pour les programmes.</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>chargement</translation>
+    </message>
+    <message>
+        <source>Project:   %1</source>
+        <translation>Projet :   %1</translation>
+    </message>
+    <message>
+        <source>Canvas:    %1x%2 cells, %3x%4 mm, %5</source>
+        <translation>Support :  %1x%2 cellules, %3x%4 mm, %5</translation>
+    </message>
+    <message>
+        <source>Frame rate: %1 fps</source>
+        <translation>Cadence : %1 i/s</translation>
+    </message>
+    <message>
+        <source>Palette:   %1 pigments</source>
+        <translation>Palette :  %1 pigments</translation>
+    </message>
+    <message>
+        <source>Scene &apos;%1&apos;</source>
+        <translation>Scène « %1 »</translation>
+    </message>
+    <message>
+        <source>Shot &apos;%1&apos;: %2 frames, %3 layers</source>
+        <translation>Plan « %1 » : %2 images, %3 calques</translation>
+    </message>
+    <message>
+        <source>Check an Underglass project; exit 0 when it is sound, 1 naming the first problem.</source>
+        <translation>Vérifier un projet Underglass ; code de sortie 0 s&apos;il est sain, 1 en nommant le premier problème.</translation>
+    </message>
+    <message>
+        <source>%1: ok</source>
+        <translation>%1 : ok</translation>
+    </message>
+    <message>
+        <source>Create a project file</source>
+        <translation>Créer un fichier de projet</translation>
+    </message>
+    <message>
+        <source>Describe a project file (--json for programs)</source>
+        <translation>Décrire un fichier de projet (--json pour les programmes)</translation>
+    </message>
+    <message>
+        <source>Check a project file; exit 1 naming the problem</source>
+        <translation>Vérifier un fichier de projet ; code de sortie 1 en nommant le problème</translation>
+    </message>
+    <message>
+        <source>Export shots as colour-managed image sequences</source>
+        <translation>Exporter des plans en séquences d&apos;images à gestion des couleurs</translation>
+    </message>
+    <message>
+        <source>Build a project by replaying a recorded session</source>
+        <translation>Construire un projet en rejouant une session enregistrée</translation>
+    </message>
+    <message>
+        <source>Track an FTIR video; contacts as JSON Lines on stdout</source>
+        <translation>Suivre une vidéo FTIR ; contacts en JSON Lines sur la sortie standard</translation>
+    </message>
+    <message>
+        <source>Usage: underglass-cli COMMAND [options]</source>
+        <translation>Usage : underglass-cli COMMANDE [options]</translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation>Commandes :</translation>
+    </message>
+    <message>
+        <source>Run &apos;underglass-cli COMMAND --help&apos; for a command&apos;s options.</source>
+        <translation>Lancez « underglass-cli COMMANDE --help » pour les options d&apos;une commande.</translation>
+    </message>
+    <message>
+        <source>Try &apos;underglass-cli %1 --help&apos;.</source>
+        <translation>Essayez « underglass-cli %1 --help ».</translation>
+    </message>
+    <message>
+        <source>unknown command &apos;%1&apos;</source>
+        <translation>commande inconnue « %1 »</translation>
+    </message>
+    <message>
+        <source>Create an Underglass project file.</source>
+        <translation>Créer un fichier de projet Underglass.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file to create.</source>
+        <translation>Le fichier .ugproj à créer.</translation>
+    </message>
+    <message>
+        <source>Canvas size in cells.</source>
+        <translation>Taille du support en cellules.</translation>
+    </message>
+    <message>
+        <source>Canvas size in millimetres.</source>
+        <translation>Taille du support en millimètres.</translation>
+    </message>
+    <message>
+        <source>Frame rate.</source>
+        <translation>Cadence d&apos;images.</translation>
+    </message>
+    <message>
+        <source>Number of scenes.</source>
+        <translation>Nombre de scènes.</translation>
+    </message>
+    <message>
+        <source>Shots per scene.</source>
+        <translation>Plans par scène.</translation>
+    </message>
+    <message>
+        <source>Frames per shot.</source>
+        <translation>Images par plan.</translation>
+    </message>
+    <message>
+        <source>Layers per shot.</source>
+        <translation>Calques par plan.</translation>
+    </message>
+    <message>
+        <source>glass, hot-press, cold-press or rough.</source>
+        <translation>glass, hot-press, cold-press ou rough.</translation>
+    </message>
+    <message>
+        <source>Fill every layer with non-trivial paint; each frame changes about 5% of the tiles of its predecessor.</source>
+        <translation>Remplir chaque calque de peinture non triviale ; chaque image change environ 5 % des tuiles de la précédente.</translation>
+    </message>
+    <message>
+        <source>Seed for --fill and the paper texture.</source>
+        <translation>Graine pour --fill et la texture du papier.</translation>
+    </message>
+    <message>
+        <source>Overwrite an existing file.</source>
+        <translation>Écraser un fichier existant.</translation>
+    </message>
+    <message>
+        <source>expected one FILE, got %1</source>
+        <translation>un seul FILE attendu, %1 reçus</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos; (glass, hot-press, cold-press, rough)</source>
+        <translation>support inconnu « %1 » (glass, hot-press, cold-press, rough)</translation>
+    </message>
+    <message>
+        <source>%1: the file exists (use --force to overwrite)</source>
+        <translation>%1 : le fichier existe (utilisez --force pour l&apos;écraser)</translation>
+    </message>
+    <message>
+        <source>saving</source>
+        <translation>enregistrement</translation>
+    </message>
+    <message>
+        <source>created %1: %2x%3 cells, %4 scene(s), %5 shot(s), %6 frame(s), %7 layer(s)</source>
+        <translation>%1 créé : %2x%3 cellules, %4 scène(s), %5 plan(s), %6 image(s), %7 calque(s)</translation>
+    </message>
+    <message>
+        <source>replaying</source>
+        <translation>relecture</translation>
+    </message>
+    <message>
+        <source>Build a project by replaying a recorded session (.ugsession).</source>
+        <translation>Construire un projet en rejouant une session enregistrée (.ugsession).</translation>
+    </message>
+    <message>
+        <source>The .ugsession file.</source>
+        <translation>Le fichier .ugsession.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file to write.</source>
+        <translation>Le fichier .ugproj à écrire.</translation>
+    </message>
+    <message>
+        <source>Simulate at K times the recorded resolution (same size in mm).</source>
+        <translation>Simuler à K fois la résolution enregistrée (même taille en mm).</translation>
+    </message>
+    <message>
+        <source>Simulation threads (0: all cores). The result does not depend on it.</source>
+        <translation>Threads de simulation (0 : tous les cœurs). Le résultat n&apos;en dépend pas.</translation>
+    </message>
+    <message>
+        <source>Overwrite an existing output file.</source>
+        <translation>Écraser un fichier de sortie existant.</translation>
+    </message>
+    <message>
+        <source>expected one SESSION</source>
+        <translation>une seule SESSION attendue</translation>
+    </message>
+    <message>
+        <source>--out FILE is required</source>
+        <translation>--out FILE est obligatoire</translation>
+    </message>
+    <message>
+        <source>interrupted; %1 was not written</source>
+        <translation>interrompu ; %1 n&apos;a pas été écrit</translation>
+    </message>
+    <message>
+        <source>replayed %1 events into %2: %3 frame(s), %4x%5 cells</source>
+        <translation>%1 événements rejoués dans %2 : %3 image(s), %4x%5 cellules</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Paint-on-glass animation</source>
+        <translation>Animation de peinture sur verre</translation>
+    </message>
+    <message>
+        <source>A project to open (.ugproj)</source>
+        <translation>Un projet à ouvrir (.ugproj)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::cli</name>
+    <message>
+        <source>--size &apos;%1&apos; is not WxH (e.g. 1024x1024)</source>
+        <translation>--size « %1 » n&apos;est pas LxH (p. ex. 1024x1024)</translation>
+    </message>
+    <message>
+        <source>--size %1 is outside 1x1 to 16384x16384</source>
+        <translation>--size %1 est hors de 1x1 à 16384x16384</translation>
+    </message>
+    <message>
+        <source>--mm &apos;%1&apos; is not a positive WxH in millimetres (e.g. 200x150)</source>
+        <translation>--mm « %1 » n&apos;est pas un LxH positif en millimètres (p. ex. 200x150)</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; must be a whole number from %3 to %4</source>
+        <translation>%1 « %2 » doit être un nombre entier de %3 à %4</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; must be a number from %3 to %4</source>
+        <translation>%1 « %2 » doit être un nombre de %3 à %4</translation>
+    </message>
+    <message>
+        <source>Export shots as colour-managed image sequences.</source>
+        <translation>Exporter des plans en séquences d&apos;images à gestion des couleurs.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file.</source>
+        <translation>Le fichier .ugproj.</translation>
+    </message>
+    <message>
+        <source>Scene by number (1-based) or name; default 1.</source>
+        <translation>Scène par numéro (à partir de 1) ou nom ; 1 par défaut.</translation>
+    </message>
+    <message>
+        <source>Shot by number (1-based) or name; default 1.</source>
+        <translation>Plan par numéro (à partir de 1) ou nom ; 1 par défaut.</translation>
+    </message>
+    <message>
+        <source>Every shot of the scene (the pattern may use {shot}).</source>
+        <translation>Tous les plans de la scène (le motif peut utiliser {shot}).</translation>
+    </message>
+    <message>
+        <source>Timeline frame range A-B (inclusive), or one frame A.</source>
+        <translation>Plage d&apos;images A-B de la timeline (incluse), ou une image A.</translation>
+    </message>
+    <message>
+        <source>exr, tiff, png or dpx.</source>
+        <translation>exr, tiff, png ou dpx.</translation>
+    </message>
+    <message>
+        <source>Output colour space (default: the working space for EXR, sRGB Encoded Rec.709 otherwise).</source>
+        <translation>Espace colorimétrique de sortie (par défaut : l&apos;espace de travail pour EXR, sinon sRGB Encoded Rec.709).</translation>
+    </message>
+    <message>
+        <source>Apply a display/view transform instead of --colorspace (with --view).</source>
+        <translation>Appliquer une transformation display/view au lieu de --colorspace (avec --view).</translation>
+    </message>
+    <message>
+        <source>The view of --display.</source>
+        <translation>La vue de --display.</translation>
+    </message>
+    <message>
+        <source>Resolution scale K (with --resimulate: simulate at K times the resolution).</source>
+        <translation>Échelle de résolution K (avec --resimulate : simuler à K fois la résolution).</translation>
+    </message>
+    <message>
+        <source>Output pattern, e.g. frames/shot_####.exr (# = frame number digits).</source>
+        <translation>Motif de sortie, p. ex. frames/shot_####.exr (# = chiffres du numéro d&apos;image).</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (premultiplied RGBA).</source>
+        <translation>Peinture sur un support transparent (RVBA prémultiplié).</translation>
+    </message>
+    <message>
+        <source>EXR: add water, height, wetness and pigment density channels.</source>
+        <translation>EXR : ajouter les canaux d&apos;eau, de hauteur, d&apos;humidité et de densité des pigments.</translation>
+    </message>
+    <message>
+        <source>EXR: 32-bit float instead of half.</source>
+        <translation>EXR : flottant 32 bits au lieu de half.</translation>
+    </message>
+    <message>
+        <source>EXR compression (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab).</source>
+        <translation>Compression EXR (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab).</translation>
+    </message>
+    <message>
+        <source>Bits per channel: PNG 8|16, TIFF 8|16|32, DPX 10|16.</source>
+        <translation>Bits par canal : PNG 8|16, TIFF 8|16|32, DPX 10|16.</translation>
+    </message>
+    <message>
+        <source>Re-run the shot from its recorded input instead of exporting the stored paint.</source>
+        <translation>Recalculer le plan à partir de ses entrées enregistrées au lieu d&apos;exporter la peinture stockée.</translation>
+    </message>
+    <message>
+        <source>expected one FILE</source>
+        <translation>un seul FILE attendu</translation>
+    </message>
+    <message>
+        <source>--format exr|tiff|png|dpx is required</source>
+        <translation>--format exr|tiff|png|dpx est obligatoire</translation>
+    </message>
+    <message>
+        <source>--out PATTERN is required</source>
+        <translation>--out PATTERN est obligatoire</translation>
+    </message>
+    <message>
+        <source>--shot and --all-shots exclude each other</source>
+        <translation>--shot et --all-shots s&apos;excluent mutuellement</translation>
+    </message>
+    <message>
+        <source>--display and --view go together</source>
+        <translation>--display et --view vont ensemble</translation>
+    </message>
+    <message>
+        <source>--display/--view and --colorspace exclude each other</source>
+        <translation>--display/--view et --colorspace s&apos;excluent mutuellement</translation>
+    </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (exr, tiff, png, dpx)</source>
+        <translation>format inconnu « %1 » (exr, tiff, png, dpx)</translation>
+    </message>
+    <message>
+        <source>--float is for EXR; use --bits for other formats</source>
+        <translation>--float est pour EXR ; utilisez --bits pour les autres formats</translation>
+    </message>
+    <message>
+        <source>--frames &apos;%1&apos; is not A-B or A (frame numbers from 1)</source>
+        <translation>--frames « %1 » n&apos;est pas A-B ou A (numéros d&apos;image à partir de 1)</translation>
+    </message>
+    <message>
+        <source>--frames %1 is empty or starts before frame 1</source>
+        <translation>--frames %1 est vide ou commence avant l&apos;image 1</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>chargement</translation>
+    </message>
+    <message>
+        <source>%1: no scene &apos;%2&apos; (it has %3)</source>
+        <translation>%1 : pas de scène « %2 » (il en a %3)</translation>
+    </message>
+    <message>
+        <source>%1: scene &apos;%2&apos; has no shot &apos;%3&apos; (it has %4)</source>
+        <translation>%1 : la scène « %2 » n&apos;a pas de plan « %3 » (elle en a %4)</translation>
+    </message>
+    <message>
+        <source>--all-shots needs {shot} in --out so that shots do not overwrite each other</source>
+        <translation>--all-shots exige {shot} dans --out pour que les plans ne s&apos;écrasent pas</translation>
+    </message>
+    <message>
+        <source>re-simulating %1</source>
+        <translation>recalcul de %1</translation>
+    </message>
+    <message>
+        <source>exporting %1</source>
+        <translation>export de %1</translation>
+    </message>
+    <message>
+        <source>interrupted: %1; the frames written are complete</source>
+        <translation>interrompu : %1 ; les images écrites sont complètes</translation>
+    </message>
+    <message>
+        <source>%1: %2 frames, %3 .. %4</source>
+        <translation>%1 : %2 images, %3 .. %4</translation>
+    </message>
+    <message>
+        <source>exported %1 frame(s)</source>
+        <translation>%1 image(s) exportée(s)</translation>
+    </message>
+    <message>
+        <source>Track fingers, brushes and tissue in an FTIR infrared video; print the contacts as JSON Lines.</source>
+        <translation>Suivre doigts, pinceaux et mouchoirs dans une vidéo infrarouge FTIR ; écrire les contacts en JSON Lines.</translation>
+    </message>
+    <message>
+        <source>The infrared video (any format OpenCV reads)</source>
+        <translation>La vidéo infrarouge (tout format lu par OpenCV)</translation>
+    </message>
+    <message>
+        <source>Camera-to-canvas calibration (JSON, as saved by Underglass)</source>
+        <translation>Calibration caméra-support (JSON, telle qu&apos;enregistrée par Underglass)</translation>
+    </message>
+    <message>
+        <source>Canvas size in mm when there is no calibration (default: 1 mm per pixel)</source>
+        <translation>Taille du support en mm sans calibration (par défaut : 1 mm par pixel)</translation>
+    </message>
+    <message>
+        <source>Leave the footprint masks out</source>
+        <translation>Omettre les masques d&apos;empreinte</translation>
+    </message>
+    <message>
+        <source>expected exactly one VIDEO</source>
+        <translation>exactement une VIDEO attendue</translation>
+    </message>
+    <message>
+        <source>--canvas-mm &apos;%1&apos; is not a positive WxH in millimetres (e.g. 400x300)</source>
+        <translation>--canvas-mm « %1 » n&apos;est pas un LxH positif en millimètres (p. ex. 400x300)</translation>
+    </message>
+    <message>
+        <source>the calibration is for a %1 x %2 mm canvas, not %3</source>
+        <translation>la calibration est pour un support de %1 x %2 mm, pas %3</translation>
+    </message>
+    <message>
+        <source>%1: the calibration is for a %2 x %3 camera, the video is %4 x %5</source>
+        <translation>%1 : la calibration est pour une caméra %2 x %3, la vidéo fait %4 x %5</translation>
+    </message>
+    <message>
+        <source>track: frame %1 of %2 (%3%)</source>
+        <translation>suivi : image %1 sur %2 (%3 %)</translation>
+    </message>
+    <message>
+        <source>track: frame %1</source>
+        <translation>suivi : image %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>track: %1 frames, %2 contact events%3</source>
+        <translation>suivi : %1 images, %2 événements de contact%3</translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation> (interrompu)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core</name>
+    <message>
+        <source>%1 stroke</source>
+        <translation>trait %1</translation>
+    </message>
+    <message>
+        <source>cannot compress canvas data: %1</source>
+        <translation>impossible de compresser les données du support : %1</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1 : fichier introuvable</translation>
+    </message>
+    <message>
+        <source>%1: not a file</source>
+        <translation>%1 : pas un fichier</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1 : lecture impossible : %2</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (not an SQLite database)</source>
+        <translation>%1 : pas un projet Underglass (pas une base de données SQLite)</translation>
+    </message>
+    <message>
+        <source>%1: the file is truncated (%2 bytes)</source>
+        <translation>%1 : le fichier est tronqué (%2 octets)</translation>
+    </message>
+    <message>
+        <source>%1: the file is truncated (%2 of %3 bytes)</source>
+        <translation>%1 : le fichier est tronqué (%2 octets sur %3)</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (application id 0x%2)</source>
+        <translation>%1 : pas un projet Underglass (application id 0x%2)</translation>
+    </message>
+    <message>
+        <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
+        <translation>%1 : écrit par un Underglass plus récent (schéma %2) ; cette version lit les schémas %3 à %4</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (schema %2)</source>
+        <translation>%1 : pas un projet Underglass (schéma %2)</translation>
+    </message>
+    <message>
+        <source>the guides are not a JSON array</source>
+        <translation>les guides ne sont pas un tableau JSON</translation>
+    </message>
+    <message>
+        <source>more than 1000 guides</source>
+        <translation>plus de 1000 guides</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has unknown kind &apos;%2&apos;</source>
+        <translation>le guide « %1 » a un type inconnu « %2 »</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has a malformed outline point</source>
+        <translation>le guide « %1 » a un point de contour mal formé</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has unknown easing &apos;%2&apos;</source>
+        <translation>le guide « %1 » a un lissage inconnu « %2 »</translation>
+    </message>
+    <message>
+        <source>is not valid JSON (%1)</source>
+        <translation>n&apos;est pas du JSON valide (%1)</translation>
+    </message>
+    <message>
+        <source>is not a JSON array</source>
+        <translation>n&apos;est pas un tableau JSON</translation>
+    </message>
+    <message>
+        <source>has %1 presets, at most %2</source>
+        <translation>a %1 préréglages, au plus %2</translation>
+    </message>
+    <message>
+        <source>preset %1 is not an object</source>
+        <translation>le préréglage %1 n&apos;est pas un objet</translation>
+    </message>
+    <message>
+        <source>preset %1 has no name</source>
+        <translation>le préréglage %1 n&apos;a pas de nom</translation>
+    </message>
+    <message>
+        <source>preset %1 (&apos;%2&apos;): &apos;%3&apos; is missing or not a %4</source>
+        <translation>préréglage %1 (« %2 ») : « %3 » manque ou n&apos;est pas un %4</translation>
+    </message>
+    <message>
+        <source>boolean</source>
+        <translation>booléen</translation>
+    </message>
+    <message>
+        <source>whole number</source>
+        <translation>nombre entier</translation>
+    </message>
+    <message>
+        <source>number</source>
+        <translation>nombre</translation>
+    </message>
+    <message>
+        <source>preset %1: %2</source>
+        <translation>préréglage %1 : %2</translation>
+    </message>
+    <message>
+        <source>preset %1: the name &apos;%2&apos; is used twice</source>
+        <translation>préréglage %1 : le nom « %2 » est utilisé deux fois</translation>
+    </message>
+    <message>
+        <source>the project has %1 brush presets; at most %2 can be saved</source>
+        <translation>le projet a %1 préréglages de pinceau ; au plus %2 peuvent être enregistrés</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ColorConfig</name>
+    <message>
+        <source>%1: not a usable OpenColorIO config: %2</source>
+        <translation>%1 : configuration OpenColorIO inutilisable : %2</translation>
+    </message>
+    <message>
+        <source>display &apos;%1&apos; view &apos;%2&apos;: %3</source>
+        <translation>display « %1 » vue « %2 » : %3</translation>
+    </message>
+    <message>
+        <source>unknown colour space &apos;%1&apos; (the config has: %2)</source>
+        <translation>espace colorimétrique inconnu « %1 » (la configuration a : %2)</translation>
+    </message>
+    <message>
+        <source>colour conversion needs 3 or 4 channels, not %1</source>
+        <translation>la conversion des couleurs exige 3 ou 4 canaux, pas %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; to &apos;%2&apos;: %3</source>
+        <translation>« %1 » vers « %2 » : %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Db</name>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1 : ouverture impossible : %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ExportOptions</name>
+    <message>
+        <source>--out: an output pattern is required, e.g. frames/shot_####.exr</source>
+        <translation>--out : un motif de sortie est obligatoire, p. ex. frames/shot_####.exr</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos; has no frame number field (# or %04d)</source>
+        <translation>--out « %1 » n&apos;a pas de champ de numéro d&apos;image (# ou %04d)</translation>
+    </message>
+    <message>
+        <source>the output folder %1 does not exist</source>
+        <translation>le dossier de sortie %1 n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>the output folder %1 is not a writable folder</source>
+        <translation>le dossier de sortie %1 n&apos;est pas accessible en écriture</translation>
+    </message>
+    <message>
+        <source>unknown display &apos;%1&apos; (the config has: %2)</source>
+        <translation>display inconnu « %1 » (la configuration a : %2)</translation>
+    </message>
+    <message>
+        <source>unknown view &apos;%1&apos; for display &apos;%2&apos; (it has: %3)</source>
+        <translation>vue inconnue « %1 » pour le display « %2 » (il a : %3)</translation>
+    </message>
+    <message>
+        <source>unknown colour space &apos;%1&apos; (the config has: %2)</source>
+        <translation>espace colorimétrique inconnu « %1 » (la configuration a : %2)</translation>
+    </message>
+    <message>
+        <source>--scale %1 is outside 0..8</source>
+        <translation>--scale %1 est hors de 0..8</translation>
+    </message>
+    <message>
+        <source>EXR is written as half (16) or float (32), not %1 bits</source>
+        <translation>l&apos;EXR s&apos;écrit en half (16) ou float (32), pas en %1 bits</translation>
+    </message>
+    <message>
+        <source>unknown EXR compression &apos;%1&apos; (%2)</source>
+        <translation>compression EXR inconnue « %1 » (%2)</translation>
+    </message>
+    <message>
+        <source>PNG is written with 8 or 16 bits, not %1</source>
+        <translation>le PNG s&apos;écrit en 8 ou 16 bits, pas %1</translation>
+    </message>
+    <message>
+        <source>TIFF is written with 8, 16 or 32 bits, not %1</source>
+        <translation>le TIFF s&apos;écrit en 8, 16 ou 32 bits, pas %1</translation>
+    </message>
+    <message>
+        <source>DPX is written with 10 or 16 bits, not %1</source>
+        <translation>le DPX s&apos;écrit en 10 ou 16 bits, pas %1</translation>
+    </message>
+    <message>
+        <source>DPX export does not carry alpha; use EXR, TIFF or PNG</source>
+        <translation>l&apos;export DPX ne porte pas d&apos;alpha ; utilisez EXR, TIFF ou PNG</translation>
+    </message>
+    <message>
+        <source>AOVs need EXR (they are extra channels of the same file)</source>
+        <translation>les AOV exigent l&apos;EXR (ce sont des canaux supplémentaires du même fichier)</translation>
+    </message>
+    <message>
+        <source>frame range %1-%2 is empty</source>
+        <translation>la plage d&apos;images %1-%2 est vide</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Exporter</name>
+    <message>
+        <source>no shot with id %1</source>
+        <translation>aucun plan avec l&apos;id %1</translation>
+    </message>
+    <message>
+        <source>frame range %1-%2 is outside the shot&apos;s frames %3-%4</source>
+        <translation>la plage d&apos;images %1-%2 est hors des images %3-%4 du plan</translation>
+    </message>
+    <message>
+        <source>cannot resample frame %1: %2</source>
+        <translation>impossible de rééchantillonner l&apos;image %1 : %2</translation>
+    </message>
+    <message>
+        <source>cannot write %1 files: %2</source>
+        <translation>impossible d&apos;écrire des fichiers %1 : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1 : écriture impossible : %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot rename the finished frame into place</source>
+        <translation>%1 : impossible de renommer l&apos;image terminée à sa place</translation>
+    </message>
+    <message>
+        <source>cancelled after %1 of %2 frames</source>
+        <translation>annulé après %1 images sur %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot create a staging folder</source>
+        <translation>%1 : impossible de créer un dossier temporaire</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::FrameSimulation</name>
+    <message>
+        <source>layer &apos;%1&apos; is locked</source>
+        <translation>le calque « %1 » est verrouillé</translation>
+    </message>
+    <message>
+        <source>layer &apos;%1&apos; has no free pigment slot</source>
+        <translation>le calque « %1 » n&apos;a plus d&apos;emplacement de pigment libre</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Guide</name>
+    <message>
+        <source>guide &apos;%1&apos; has %2 outline points, at most 100000</source>
+        <translation>le guide « %1 » a %2 points de contour, au plus 100000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has an outline point outside the canvas range</source>
+        <translation>le guide « %1 » a un point de contour hors du support</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: keys must be at increasing frames (%2 after %3)</source>
+        <translation>guide « %1 » : les clés doivent être sur des images croissantes (%2 après %3)</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: key frame %2 is outside 0..1000000</source>
+        <translation>guide « %1 » : l&apos;image clé %2 est hors de 0..1000000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: scale %2 at frame %3 is outside 0..1000</source>
+        <translation>guide « %1 » : l&apos;échelle %2 à l&apos;image %3 est hors de 0..1000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: opacity %2 at frame %3 is outside 0..1</source>
+        <translation>guide « %1 » : l&apos;opacité %2 à l&apos;image %3 est hors de 0..1</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: key at frame %2 has a non-finite value</source>
+        <translation>guide « %1 » : la clé à l&apos;image %2 a une valeur non finie</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::LayerModel</name>
+    <message>
+        <source>Rename layer</source>
+        <translation>Renommer le calque</translation>
+    </message>
+    <message>
+        <source>Show layer</source>
+        <translation>Afficher le calque</translation>
+    </message>
+    <message>
+        <source>Hide layer</source>
+        <translation>Masquer le calque</translation>
+    </message>
+    <message>
+        <source>Lock layer</source>
+        <translation>Verrouiller le calque</translation>
+    </message>
+    <message>
+        <source>Unlock layer</source>
+        <translation>Déverrouiller le calque</translation>
+    </message>
+    <message>
+        <source>Layer opacity</source>
+        <translation>Opacité du calque</translation>
+    </message>
+    <message>
+        <source>Layer medium</source>
+        <translation>Médium du calque</translation>
+    </message>
+    <message>
+        <source>Layer drying speed</source>
+        <translation>Vitesse de séchage du calque</translation>
+    </message>
+    <message>
+        <source>Keep layer wet</source>
+        <translation>Garder le calque humide</translation>
+    </message>
+    <message>
+        <source>Let layer dry</source>
+        <translation>Laisser sécher le calque</translation>
+    </message>
+    <message>
+        <source>Enable mask</source>
+        <translation>Activer le masque</translation>
+    </message>
+    <message>
+        <source>Disable mask</source>
+        <translation>Désactiver le masque</translation>
+    </message>
+    <message>
+        <source>Invert mask</source>
+        <translation>Inverser le masque</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Loader</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is missing</source>
+        <translation>le paramètre de projet « %1 » manque</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is %2, expected %3 to %4</source>
+        <translation>le paramètre de projet « %1 » vaut %2, attendu de %3 à %4</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos;</source>
+        <translation>support inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>palette entry %1 is out of sequence</source>
+        <translation>l&apos;entrée de palette %1 est hors séquence</translation>
+    </message>
+    <message>
+        <source>the palette has more than 256 pigments</source>
+        <translation>la palette a plus de 256 pigments</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos; has an invalid value %2</source>
+        <translation>le pigment « %1 » a une valeur invalide %2</translation>
+    </message>
+    <message>
+        <source>too many canvas grids</source>
+        <translation>trop de grilles de support</translation>
+    </message>
+    <message>
+        <source>grid %1 is %2x%3 cells, the canvas is %4x%5</source>
+        <translation>la grille %1 fait %2x%3 cellules, le support %4x%5</translation>
+    </message>
+    <message>
+        <source>grid %1 has %2 channels</source>
+        <translation>la grille %1 a %2 canaux</translation>
+    </message>
+    <message>
+        <source>grid %1 has a damaged plane list (%2 bytes declared, %3 expected)</source>
+        <translation>la grille %1 a une liste de plans endommagée (%2 octets déclarés, %3 attendus)</translation>
+    </message>
+    <message>
+        <source>grid %1 has a damaged plane list</source>
+        <translation>la grille %1 a une liste de plans endommagée</translation>
+    </message>
+    <message>
+        <source>plane %1 is %2 bytes compressed, more than the %3 allowed</source>
+        <translation>le plan %1 fait %2 octets compressé, plus que les %3 permis</translation>
+    </message>
+    <message>
+        <source>plane %1 is not compressed data</source>
+        <translation>le plan %1 n&apos;est pas une donnée compressée</translation>
+    </message>
+    <message>
+        <source>plane %1 declares %2 bytes uncompressed, expected %3</source>
+        <translation>le plan %1 déclare %2 octets non compressés, attendu %3</translation>
+    </message>
+    <message>
+        <source>plane %1 cannot be decompressed: %2</source>
+        <translation>le plan %1 ne peut pas être décompressé : %2</translation>
+    </message>
+    <message>
+        <source>short data</source>
+        <translation>données trop courtes</translation>
+    </message>
+    <message>
+        <source>plane %1 is damaged (its content does not match its hash)</source>
+        <translation>le plan %1 est endommagé (son contenu ne correspond pas à son empreinte)</translation>
+    </message>
+    <message>
+        <source>a plane has a %1-byte key, expected %2</source>
+        <translation>un plan a une clé de %1 octets, attendu %2</translation>
+    </message>
+    <message>
+        <source>plane %1 uses unknown codec %2</source>
+        <translation>le plan %1 utilise le codec inconnu %2</translation>
+    </message>
+    <message>
+        <source>%1 refers to grid %2, which does not exist</source>
+        <translation>%1 fait référence à la grille %2, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>grid %1 has unknown channel &apos;%2&apos;</source>
+        <translation>la grille %1 a un canal inconnu « %2 »</translation>
+    </message>
+    <message>
+        <source>plane %1 of %2 is missing</source>
+        <translation>le plan %1 de %2 manque</translation>
+    </message>
+    <message>
+        <source>more than 10000 scenes</source>
+        <translation>plus de 10000 scènes</translation>
+    </message>
+    <message>
+        <source>the project has no scene</source>
+        <translation>le projet n&apos;a aucune scène</translation>
+    </message>
+    <message>
+        <source>more than 100000 shots</source>
+        <translation>plus de 100000 plans</translation>
+    </message>
+    <message>
+        <source>the reference image of shot %1 is larger than 512 MB</source>
+        <translation>l&apos;image de référence du plan %1 dépasse 512 Mo</translation>
+    </message>
+    <message>
+        <source>shot %1 has reference opacity %2, expected 0 to 1</source>
+        <translation>le plan %1 a une opacité de référence %2, attendu de 0 à 1</translation>
+    </message>
+    <message>
+        <source>shot %1 belongs to scene %2, which does not exist</source>
+        <translation>le plan %1 appartient à la scène %2, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>scene %1 has no shot</source>
+        <translation>la scène %1 n&apos;a aucun plan</translation>
+    </message>
+    <message>
+        <source>too many layers</source>
+        <translation>trop de calques</translation>
+    </message>
+    <message>
+        <source>layer %1 belongs to shot %2, which does not exist</source>
+        <translation>le calque %1 appartient au plan %2, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>shot %1 has more than 256 layers</source>
+        <translation>le plan %1 a plus de 256 calques</translation>
+    </message>
+    <message>
+        <source>layer %1 has unknown medium &apos;%2&apos;</source>
+        <translation>le calque %1 a un médium inconnu « %2 »</translation>
+    </message>
+    <message>
+        <source>layer %1 has opacity %2, expected 0 to 1</source>
+        <translation>le calque %1 a une opacité %2, attendu de 0 à 1</translation>
+    </message>
+    <message>
+        <source>layer %1 has drying speed %2, expected 0 to 100</source>
+        <translation>le calque %1 a une vitesse de séchage %2, attendu de 0 à 100</translation>
+    </message>
+    <message>
+        <source>layer %1 has %2 pigment slots, the project %3</source>
+        <translation>le calque %1 a %2 emplacements de pigment, le projet %3</translation>
+    </message>
+    <message>
+        <source>layer %1 refers to pigment %2, which is not in the palette</source>
+        <translation>le calque %1 fait référence au pigment %2, absent de la palette</translation>
+    </message>
+    <message>
+        <source>layer id %1 is used twice</source>
+        <translation>l&apos;id de calque %1 est utilisé deux fois</translation>
+    </message>
+    <message>
+        <source>too many frames</source>
+        <translation>trop d&apos;images</translation>
+    </message>
+    <message>
+        <source>frame %1 belongs to shot %2, which does not exist</source>
+        <translation>l&apos;image %1 appartient au plan %2, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>frame %1 has hold %2, expected 1 to 1000</source>
+        <translation>l&apos;image %1 a une durée de %2, attendu de 1 à 1000</translation>
+    </message>
+    <message>
+        <source>the recorded input of frame %1 is larger than 256 MB</source>
+        <translation>les entrées enregistrées de l&apos;image %1 dépassent 256 Mo</translation>
+    </message>
+    <message>
+        <source>frame id %1 is used twice</source>
+        <translation>l&apos;id d&apos;image %1 est utilisé deux fois</translation>
+    </message>
+    <message>
+        <source>shot %1 has no frame</source>
+        <translation>le plan %1 n&apos;a aucune image</translation>
+    </message>
+    <message>
+        <source>shot %1 has no layer</source>
+        <translation>le plan %1 n&apos;a aucun calque</translation>
+    </message>
+    <message>
+        <source>the mask of layer %1</source>
+        <translation>le masque du calque %1</translation>
+    </message>
+    <message>
+        <source>a canvas refers to frame %1, which does not exist</source>
+        <translation>un support fait référence à l&apos;image %1, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>a canvas of frame %1 refers to layer %2, which does not exist</source>
+        <translation>un support de l&apos;image %1 fait référence au calque %2, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>frame %1 and layer %2 belong to different shots</source>
+        <translation>l&apos;image %1 et le calque %2 appartiennent à des plans différents</translation>
+    </message>
+    <message>
+        <source>grid %1 (frame %2, layer %3)</source>
+        <translation>grille %1 (image %2, calque %3)</translation>
+    </message>
+    <message>
+        <source>frame %1 has no canvas for layer %2</source>
+        <translation>l&apos;image %1 n&apos;a pas de support pour le calque %2</translation>
+    </message>
+    <message>
+        <source>project setting &apos;next_id&apos; is %1, but id %2 is in use</source>
+        <translation>le paramètre de projet « next_id » vaut %1, mais l&apos;id %2 est utilisé</translation>
+    </message>
+    <message>
+        <source>project setting &apos;brush_presets&apos; %1</source>
+        <translation>paramètre de projet « brush_presets » %1</translation>
+    </message>
+    <message>
+        <source>the guides of shot %1 are larger than 64 MB</source>
+        <translation>les guides du plan %1 dépassent 64 Mo</translation>
+    </message>
+    <message>
+        <source>shot %1: %2</source>
+        <translation>plan %1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::OnionSkin</name>
+    <message>
+        <source>onion skin %1 %2 is outside %3</source>
+        <translation>pelure d&apos;oignon %1 : %2 est hors de %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Palette</name>
+    <message>
+        <source>not valid JSON at offset %1: %2</source>
+        <translation>JSON invalide à la position %1 : %2</translation>
+    </message>
+    <message>
+        <source>a palette is a JSON array of pigments</source>
+        <translation>une palette est un tableau JSON de pigments</translation>
+    </message>
+    <message>
+        <source>a palette holds at most 256 pigments, this one %1</source>
+        <translation>une palette contient au plus 256 pigments, celle-ci %1</translation>
+    </message>
+    <message>
+        <source>pigment %1 has no name</source>
+        <translation>le pigment %1 n&apos;a pas de nom</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be a number from 0 to 1e6</source>
+        <translation>pigment « %1 » : %2 doit être un nombre de 0 à 1e6</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be an array of 3 numbers (r, g, b)</source>
+        <translation>pigment « %1 » : %2 doit être un tableau de 3 nombres (r, v, b)</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: staining must be above 0</source>
+        <translation>pigment « %1 » : le pouvoir tachant doit être supérieur à 0</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Project</name>
+    <message>
+        <source>Scene %1</source>
+        <translation>Scène %1</translation>
+    </message>
+    <message>
+        <source>Shot %1</source>
+        <translation>Plan %1</translation>
+    </message>
+    <message>
+        <source>Layer %1</source>
+        <translation>Calque %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ProjectStore</name>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <source>out of memory</source>
+        <translation>mémoire insuffisante</translation>
+    </message>
+    <message>
+        <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
+        <translation>%1 : écrit par un Underglass plus récent (schéma %2) ; cette version lit les schémas %3 à %4</translation>
+    </message>
+    <message>
+        <source>%1: cannot create: %2</source>
+        <translation>%1 : création impossible : %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Resimulator</name>
+    <message>
+        <source>it has no recorded input</source>
+        <translation>il n&apos;a pas d&apos;entrées enregistrées</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>entrées enregistrées</translation>
+    </message>
+    <message>
+        <source>its recording adds a layer, which re-simulation cannot follow</source>
+        <translation>son enregistrement ajoute un calque, ce que le recalcul ne peut pas suivre</translation>
+    </message>
+    <message>
+        <source>no frame %1 in that shot</source>
+        <translation>pas d&apos;image %1 dans ce plan</translation>
+    </message>
+    <message>
+        <source>frame %1: %2</source>
+        <translation>image %1 : %2</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>annulé</translation>
+    </message>
+    <message>
+        <source>Re-run forward from frame %1</source>
+        <translation>Recalculer à partir de l&apos;image %1</translation>
+    </message>
+    <message>
+        <source>Layer settings</source>
+        <translation>Réglages du calque</translation>
+    </message>
+    <message>
+        <source>Re-simulate</source>
+        <translation>Recalculer</translation>
+    </message>
+    <message>
+        <source>no shot with id %1</source>
+        <translation>aucun plan avec l&apos;id %1</translation>
+    </message>
+    <message>
+        <source>scale %1 is outside 0..16</source>
+        <translation>l&apos;échelle %1 est hors de 0..16</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Saver</name>
+    <message>
+        <source>cannot compress canvas data: %1</source>
+        <translation>impossible de compresser les données du support : %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::SessionReplayer</name>
+    <message>
+        <source>scale %1 is outside 0..16</source>
+        <translation>l&apos;échelle %1 est hors de 0..16</translation>
+    </message>
+    <message>
+        <source>the session&apos;s substrate &apos;%1&apos; is unknown</source>
+        <translation>le support « %1 » de la session est inconnu</translation>
+    </message>
+    <message>
+        <source>the session&apos;s layer %1 has unknown medium &apos;%2&apos;</source>
+        <translation>le calque %1 de la session a un médium inconnu « %2 »</translation>
+    </message>
+    <message>
+        <source>the session&apos;s canvas cannot be made: %1</source>
+        <translation>le support de la session ne peut pas être créé : %1</translation>
+    </message>
+    <message>
+        <source>tool.state names unknown tool &apos;%1&apos;</source>
+        <translation>tool.state nomme un outil inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>tool.state selects layer %1 of %2</source>
+        <translation>tool.state choisit le calque %1 sur %2</translation>
+    </message>
+    <message>
+        <source>contact %1 at %2 s: %3</source>
+        <translation>contact %1 à %2 s : %3</translation>
+    </message>
+    <message>
+        <source>command &apos;%1&apos; at %2 s: %3</source>
+        <translation>commande « %1 » à %2 s : %3</translation>
+    </message>
+    <message>
+        <source>unknown tool &apos;%1&apos;</source>
+        <translation>outil inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>pigment %1 is not in the palette</source>
+        <translation>le pigment %1 n&apos;est pas dans la palette</translation>
+    </message>
+    <message>
+        <source>layer %1 does not exist (the shot has %2)</source>
+        <translation>le calque %1 n&apos;existe pas (le plan en a %2)</translation>
+    </message>
+    <message>
+        <source>unknown medium &apos;%1&apos;</source>
+        <translation>médium inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>Layer</source>
+        <translation>Calque</translation>
+    </message>
+    <message>
+        <source>Layer settings</source>
+        <translation>Réglages du calque</translation>
+    </message>
+    <message>
+        <source>frame %1 does not exist (the shot has %2)</source>
+        <translation>l&apos;image %1 n&apos;existe pas (le plan en a %2)</translation>
+    </message>
+    <message>
+        <source>dt %1 is outside 0..10 s</source>
+        <translation>dt %1 est hors de 0..10 s</translation>
+    </message>
+    <message>
+        <source>count %1 is outside 1..100000</source>
+        <translation>le nombre %1 est hors de 1..100000</translation>
+    </message>
+    <message>
+        <source>drying speed %1 is outside 0..100</source>
+        <translation>la vitesse de séchage %1 est hors de 0..100</translation>
+    </message>
+    <message>
+        <source>unknown command</source>
+        <translation>commande inconnue</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Tools</name>
+    <message>
+        <source>Brush</source>
+        <translation>Pinceau</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>Doigt</translation>
+    </message>
+    <message>
+        <source>Palette knife</source>
+        <translation>Couteau à peindre</translation>
+    </message>
+    <message>
+        <source>Tissue</source>
+        <translation>Mouchoir</translation>
+    </message>
+    <message>
+        <source>Sponge</source>
+        <translation>Éponge</translation>
+    </message>
+    <message>
+        <source>Pencil</source>
+        <translation>Crayon</translation>
+    </message>
+    <message>
+        <source>Pastel</source>
+        <translation>Pastel</translation>
+    </message>
+    <message>
+        <source>Pigment eraser</source>
+        <translation>Gomme à pigment</translation>
+    </message>
+    <message>
+        <source>Water eraser</source>
+        <translation>Gomme à eau</translation>
+    </message>
+    <message>
+        <source>Dryer</source>
+        <translation>Séchoir</translation>
+    </message>
+    <message>
+        <source>Water spray</source>
+        <translation>Vaporisateur</translation>
+    </message>
+    <message>
+        <source>Mask brush</source>
+        <translation>Pinceau de masque</translation>
+    </message>
+    <message>
+        <source>Mask eraser</source>
+        <translation>Gomme de masque</translation>
+    </message>
+    <message>
+        <source>tool %1 %2 is outside %3</source>
+        <translation>outil %1 : %2 est hors de %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::DryingDock</name>
+    <message>
+        <source>Drying</source>
+        <translation>Séchage</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Vitesse</translation>
+    </message>
+    <message>
+        <source>Pause drying</source>
+        <translation>Suspendre le séchage</translation>
+    </message>
+    <message>
+        <source>Active layer stays wet</source>
+        <translation>Le calque actif reste humide</translation>
+    </message>
+    <message>
+        <source>×</source>
+        <translation>×</translation>
+    </message>
+    <message>
+        <source>Layer drying speed</source>
+        <translation>Vitesse de séchage du calque</translation>
+    </message>
+    <message>
+        <source>Layer speed</source>
+        <translation>Vitesse du calque</translation>
+    </message>
+    <message>
+        <source>Dry now</source>
+        <translation>Sécher maintenant</translation>
+    </message>
+    <message>
+        <source>Dry the active layer of this frame at once (undoable)</source>
+        <translation>Sécher tout de suite le calque actif de cette image (annulable)</translation>
+    </message>
+    <message>
+        <source>Layer stays wet</source>
+        <translation>Le calque reste humide</translation>
+    </message>
+    <message>
+        <source>Drying paused</source>
+        <translation>Séchage suspendu</translation>
+    </message>
+    <message>
+        <source>Drying ×%1</source>
+        <translation>Séchage ×%1</translation>
+    </message>
+    <message>
+        <source>Resume drying</source>
+        <translation>Reprendre le séchage</translation>
+    </message>
+    <message>
+        <source>Drying speed</source>
+        <translation>Vitesse de séchage</translation>
+    </message>
+    <message>
+        <source>Keep layer wet</source>
+        <translation>Garder le calque humide</translation>
+    </message>
+    <message>
+        <source>Let layer dry</source>
+        <translation>Laisser sécher le calque</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::FootprintPreview</name>
+    <message>
+        <source>%1 mm in %2 mm</source>
+        <translation>%1 mm sur %2 mm</translation>
+    </message>
+    <message>
+        <source>pressure → strength</source>
+        <translation>pression → force</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::LanguageSetting</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Langue</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>The language will change the next time Underglass starts.</source>
+        <translation>La langue changera au prochain démarrage d&apos;Underglass.</translation>
+    </message>
+    <message>
+        <source>System Language</source>
+        <translation>Langue du système</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::LayersDock</name>
+    <message>
+        <source>Layers</source>
+        <translation>Calques</translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation>+</translation>
+    </message>
+    <message>
+        <source>Add a layer above the active one</source>
+        <translation>Ajouter un calque au-dessus du calque actif</translation>
+    </message>
+    <message>
+        <source>−</source>
+        <translation>−</translation>
+    </message>
+    <message>
+        <source>Delete the active layer</source>
+        <translation>Supprimer le calque actif</translation>
+    </message>
+    <message>
+        <source>Dup</source>
+        <translation>Dupl.</translation>
+    </message>
+    <message>
+        <source>Duplicate the active layer</source>
+        <translation>Dupliquer le calque actif</translation>
+    </message>
+    <message>
+        <source>▲</source>
+        <translation>▲</translation>
+    </message>
+    <message>
+        <source>Move the layer up</source>
+        <translation>Monter le calque</translation>
+    </message>
+    <message>
+        <source>▼</source>
+        <translation>▼</translation>
+    </message>
+    <message>
+        <source>Move the layer down</source>
+        <translation>Descendre le calque</translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Verrou</translation>
+    </message>
+    <message>
+        <source>Lock the layer against painting</source>
+        <translation>Verrouiller le calque contre la peinture</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <source>Medium</source>
+        <translation>Médium</translation>
+    </message>
+    <message>
+        <source>Paint mask</source>
+        <translation>Peindre le masque</translation>
+    </message>
+    <message>
+        <source>Paint where the paint may not go</source>
+        <translation>Peindre là où la peinture ne doit pas aller</translation>
+    </message>
+    <message>
+        <source>Erase mask</source>
+        <translation>Gommer le masque</translation>
+    </message>
+    <message>
+        <source>Mask on</source>
+        <translation>Masque actif</translation>
+    </message>
+    <message>
+        <source>Inverted</source>
+        <translation>Inversé</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Afficher</translation>
+    </message>
+    <message>
+        <source>Show the mask as a red overlay on the canvas</source>
+        <translation>Afficher le masque en surimpression rouge sur le support</translation>
+    </message>
+    <message>
+        <source>Layer %1</source>
+        <translation>Calque %1</translation>
+    </message>
+    <message>
+        <source>Clear mask</source>
+        <translation>Effacer le masque</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::MainWindow</name>
+    <message>
+        <source>Underglass projects (*.ugproj)</source>
+        <translation>Projets Underglass (*.ugproj)</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Échec de l&apos;enregistrement</translation>
+    </message>
+    <message>
+        <source>Save cancelled; the file on disk is as it was.</source>
+        <translation>Enregistrement annulé ; le fichier sur le disque est inchangé.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 enregistré</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Ouverture impossible</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 ouvert</translation>
+    </message>
+    <message>
+        <source>Colour configuration: %1</source>
+        <translation>Configuration des couleurs : %1</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Historique</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;ouvert&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;New…</source>
+        <translation>&amp;Nouveau…</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Ouvrir…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Enregistrer &amp;sous…</translation>
+    </message>
+    <message>
+        <source>Import &amp;Reference Image…</source>
+        <translation>Importer une image de &amp;référence…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quitter</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Annuler</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>&amp;Rétablir</translation>
+    </message>
+    <message>
+        <source>Undo &amp;Memory Budget…</source>
+        <translation>&amp;Mémoire pour l&apos;annulation…</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>Intervalle d&apos;enregistrement &amp;automatique…</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>Zoom &amp;avant</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>Zoom a&amp;rrière</translation>
+    </message>
+    <message>
+        <source>&amp;Fit Canvas</source>
+        <translation>&amp;Ajuster le support</translation>
+    </message>
+    <message>
+        <source>Actual &amp;Size</source>
+        <translation>&amp;Taille réelle</translation>
+    </message>
+    <message>
+        <source>Rotate &amp;Left</source>
+        <translation>Pivoter à &amp;gauche</translation>
+    </message>
+    <message>
+        <source>Rotate &amp;Right</source>
+        <translation>Pivoter à &amp;droite</translation>
+    </message>
+    <message>
+        <source>Reset R&amp;otation</source>
+        <translation>Réinitialiser la r&amp;otation</translation>
+    </message>
+    <message>
+        <source>Show &amp;Mask Overlay</source>
+        <translation>Afficher la surimpression du &amp;masque</translation>
+    </message>
+    <message>
+        <source>Show R&amp;eference Image</source>
+        <translation>Afficher l&apos;image de r&amp;éférence</translation>
+    </message>
+    <message>
+        <source>Reference &amp;Above Paint</source>
+        <translation>Référence &amp;au-dessus de la peinture</translation>
+    </message>
+    <message>
+        <source>Reference O&amp;pacity…</source>
+        <translation>O&amp;pacité de la référence…</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>&amp;Plein écran</translation>
+    </message>
+    <message>
+        <source>&amp;Pause Simulation</source>
+        <translation>Suspendre la &amp;simulation</translation>
+    </message>
+    <message>
+        <source>&amp;Dry Now</source>
+        <translation>Sécher &amp;maintenant</translation>
+    </message>
+    <message>
+        <source>Pause Dr&amp;ying</source>
+        <translation>Suspendre le sé&amp;chage</translation>
+    </message>
+    <message>
+        <source>&amp;Bigger Tool</source>
+        <translation>Outil plus &amp;grand</translation>
+    </message>
+    <message>
+        <source>&amp;Smaller Tool</source>
+        <translation>Outil plus &amp;petit</translation>
+    </message>
+    <message>
+        <source>&amp;New Layer</source>
+        <translation>&amp;Nouveau calque</translation>
+    </message>
+    <message>
+        <source>&amp;Duplicate Layer</source>
+        <translation>&amp;Dupliquer le calque</translation>
+    </message>
+    <message>
+        <source>De&amp;lete Layer</source>
+        <translation>&amp;Supprimer le calque</translation>
+    </message>
+    <message>
+        <source>Move Layer &amp;Up</source>
+        <translation>&amp;Monter le calque</translation>
+    </message>
+    <message>
+        <source>Move Layer Do&amp;wn</source>
+        <translation>D&amp;escendre le calque</translation>
+    </message>
+    <message>
+        <source>&amp;Lock / Unlock Layer</source>
+        <translation>&amp;Verrouiller / déverrouiller le calque</translation>
+    </message>
+    <message>
+        <source>&amp;Hide / Show Layer</source>
+        <translation>&amp;Masquer / afficher le calque</translation>
+    </message>
+    <message>
+        <source>&amp;Paint Mask</source>
+        <translation>&amp;Peindre le masque</translation>
+    </message>
+    <message>
+        <source>&amp;Erase Mask</source>
+        <translation>&amp;Gommer le masque</translation>
+    </message>
+    <message>
+        <source>&amp;Invert Mask</source>
+        <translation>&amp;Inverser le masque</translation>
+    </message>
+    <message>
+        <source>E&amp;nable Mask</source>
+        <translation>&amp;Activer le masque</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Mask</source>
+        <translation>&amp;Effacer le masque</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Frame</source>
+        <translation>Image &amp;précédente</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation>Image &amp;suivante</translation>
+    </message>
+    <message>
+        <source>New Frame from &amp;This One</source>
+        <translation>Nouvelle image à partir de &amp;celle-ci</translation>
+    </message>
+    <message>
+        <source>New &amp;Blank Frame</source>
+        <translation>Nouvelle image &amp;vierge</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Frame</source>
+        <translation>Supprimer l&apos;i&amp;mage</translation>
+    </message>
+    <message>
+        <source>&amp;Flip</source>
+        <translation>&amp;Feuilleter</translation>
+    </message>
+    <message>
+        <source>Flip through the shot&apos;s frames at the project&apos;s frame rate</source>
+        <translation>Feuilleter les images du plan à la cadence du projet</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>&amp;About Underglass</source>
+        <translation>À &amp;propos d&apos;Underglass</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Fichier</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Ouvrir un fichier &amp;récent</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>É&amp;dition</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;Affichage</translation>
+    </message>
+    <message>
+        <source>&amp;Display Transform</source>
+        <translation>&amp;Transformation d&apos;affichage</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>D&amp;ocks</source>
+        <translation>&amp;Panneaux</translation>
+    </message>
+    <message>
+        <source>&amp;Canvas</source>
+        <translation>&amp;Support</translation>
+    </message>
+    <message>
+        <source>&amp;Layer</source>
+        <translation>&amp;Calque</translation>
+    </message>
+    <message>
+        <source>&amp;Mask</source>
+        <translation>&amp;Masque</translation>
+    </message>
+    <message>
+        <source>F&amp;rame</source>
+        <translation>&amp;Image</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>Ai&amp;de</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Principale</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Annuler : %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Rétablir : %1</translation>
+    </message>
+    <message>
+        <source>Underglass</source>
+        <translation>Underglass</translation>
+    </message>
+    <message>
+        <source>%1[*] — Underglass</source>
+        <translation>%1[*] — Underglass</translation>
+    </message>
+    <message>
+        <source>%1 × %2 px · %3 × %4 mm</source>
+        <translation>%1 × %2 px · %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2</source>
+        <translation>Image %1 / %2</translation>
+    </message>
+    <message>
+        <source>Zoom %1%</source>
+        <translation>Zoom %1 %</translation>
+    </message>
+    <message>
+        <source> · %1°</source>
+        <translation> · %1°</translation>
+    </message>
+    <message>
+        <source>Sim paused</source>
+        <translation>Simulation suspendue</translation>
+    </message>
+    <message>
+        <source>Sim at rest</source>
+        <translation>Simulation au repos</translation>
+    </message>
+    <message>
+        <source>Sim %1 steps/s</source>
+        <translation>Simulation %1 pas/s</translation>
+    </message>
+    <message>
+        <source>Backend: %1</source>
+        <translation>Moteur : %1</translation>
+    </message>
+    <message>
+        <source>cpu</source>
+        <translation>cpu</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Modifications non enregistrées</translation>
+    </message>
+    <message>
+        <source>The project has changes that are not saved. Save them first?</source>
+        <translation>Le projet a des modifications non enregistrées. Les enregistrer d&apos;abord ?</translation>
+    </message>
+    <message>
+        <source>New project</source>
+        <translation>Nouveau projet</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Ouvrir un projet</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Enregistrer le projet</translation>
+    </message>
+    <message>
+        <source>Recover work</source>
+        <translation>Récupérer le travail</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the work autosaved at %1?</source>
+        <translation>Underglass ne s&apos;est pas fermé normalement la dernière fois. Récupérer le travail enregistré automatiquement à %1 ?</translation>
+    </message>
+    <message>
+        <source>Import Reference Image</source>
+        <translation>Importer une image de référence</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg)</source>
+        <translation>Images (*.png *.jpg *.jpeg)</translation>
+    </message>
+    <message>
+        <source>Reference image</source>
+        <translation>Image de référence</translation>
+    </message>
+    <message>
+        <source>%1 is not an image Underglass can read.</source>
+        <translation>%1 n&apos;est pas une image qu&apos;Underglass sait lire.</translation>
+    </message>
+    <message>
+        <source>Reference opacity</source>
+        <translation>Opacité de la référence</translation>
+    </message>
+    <message>
+        <source>Opacity (%)</source>
+        <translation>Opacité (%)</translation>
+    </message>
+    <message>
+        <source>Undo memory budget</source>
+        <translation>Mémoire pour l&apos;annulation</translation>
+    </message>
+    <message>
+        <source>Paint kept for undo, in MiB (0: no limit). Now %1 MiB.</source>
+        <translation>Peinture conservée pour l&apos;annulation, en Mio (0 : sans limite). Actuellement %1 Mio.</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <translation>Enregistrement automatique</translation>
+    </message>
+    <message>
+        <source>Autosave every (seconds, 0: never)</source>
+        <translation>Enregistrer automatiquement toutes les (secondes, 0 : jamais)</translation>
+    </message>
+    <message>
+        <source>Only one frame: nothing to flip</source>
+        <translation>Une seule image : rien à feuilleter</translation>
+    </message>
+    <message>
+        <source>Middle-drag pans, Shift+middle-drag or right-drag rotates, the wheel zooms (Shift+wheel rotates).</source>
+        <translation>Glisser avec le bouton du milieu déplace, Maj+bouton du milieu ou glisser avec le bouton droit fait pivoter, la molette zoome (Maj+molette fait pivoter).</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Raccourcis clavier</translation>
+    </message>
+    <message>
+        <source>About Underglass</source>
+        <translation>À propos d&apos;Underglass</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Paint-on-glass animation with physically simulated media.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Animation de peinture sur verre avec des médiums simulés physiquement.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::MediumNames</name>
+    <message>
+        <source>Watercolour</source>
+        <translation>Aquarelle</translation>
+    </message>
+    <message>
+        <source>Gouache</source>
+        <translation>Gouache</translation>
+    </message>
+    <message>
+        <source>Impasto</source>
+        <translation>Empâtement</translation>
+    </message>
+    <message>
+        <source>Pastel</source>
+        <translation>Pastel</translation>
+    </message>
+    <message>
+        <source>Pencil</source>
+        <translation>Crayon</translation>
+    </message>
+    <message>
+        <source>Glass over light table</source>
+        <translation>Verre sur table lumineuse</translation>
+    </message>
+    <message>
+        <source>Hot-pressed paper</source>
+        <translation>Papier satiné</translation>
+    </message>
+    <message>
+        <source>Cold-pressed paper</source>
+        <translation>Papier grain fin</translation>
+    </message>
+    <message>
+        <source>Rough paper</source>
+        <translation>Papier grain torchon</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::NewProjectDialog</name>
+    <message>
+        <source>New Project</source>
+        <translation>Nouveau projet</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Sans titre</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Canvas</source>
+        <translation>Support</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Glass</source>
+        <translation>Verre</translation>
+    </message>
+    <message>
+        <source>Square cells (height in mm follows the pixels)</source>
+        <translation>Cellules carrées (la hauteur en mm suit les pixels)</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> i/s</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>Cadence</translation>
+    </message>
+    <message>
+        <source>Substrate</source>
+        <translation>Support</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>Calques</translation>
+    </message>
+    <message>
+        <source>One cell is %1 mm (%2 cells per mm).</source>
+        <translation>Une cellule mesure %1 mm (%2 cellules par mm).</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaintLibrary</name>
+    <message>
+        <source>There is no layer to save.</source>
+        <translation>Il n&apos;y a aucun calque à enregistrer.</translation>
+    </message>
+    <message>
+        <source>There is no layer to stamp into.</source>
+        <translation>Il n&apos;y a aucun calque où tamponner.</translation>
+    </message>
+    <message>
+        <source>The asset &apos;%1&apos; holds no paint.</source>
+        <translation>L&apos;élément « %1 » ne contient pas de peinture.</translation>
+    </message>
+    <message>
+        <source>The asset &apos;%1&apos; is %2 × %3 cells; this canvas is %4 × %5.</source>
+        <translation>L&apos;élément « %1 » fait %2 × %3 cellules ; ce support fait %4 × %5.</translation>
+    </message>
+    <message>
+        <source>The pigment &apos;%1&apos; of the asset is not in this project&apos;s palette.</source>
+        <translation>Le pigment « %1 » de l&apos;élément n&apos;est pas dans la palette de ce projet.</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; has no free pigment slot for &apos;%2&apos;.</source>
+        <translation>Le calque « %1 » n&apos;a pas d&apos;emplacement de pigment libre pour « %2 ».</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaintLibraryDock</name>
+    <message>
+        <source>Paint Library</source>
+        <translation>Bibliothèque de peinture</translation>
+    </message>
+    <message>
+        <source>Save layer…</source>
+        <translation>Enregistrer le calque…</translation>
+    </message>
+    <message>
+        <source>Keep the active layer of this frame as an asset</source>
+        <translation>Garder le calque actif de cette image comme élément</translation>
+    </message>
+    <message>
+        <source>Stamp</source>
+        <translation>Tamponner</translation>
+    </message>
+    <message>
+        <source>Stamp the selected asset into the active layer</source>
+        <translation>Tamponner l&apos;élément choisi dans le calque actif</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Save to Paint Library</source>
+        <translation>Enregistrer dans la bibliothèque de peinture</translation>
+    </message>
+    <message>
+        <source>Asset name</source>
+        <translation>Nom de l&apos;élément</translation>
+    </message>
+    <message>
+        <source>Wash</source>
+        <translation>Lavis</translation>
+    </message>
+    <message>
+        <source>Saved &apos;%1&apos; to the paint library</source>
+        <translation>« %1 » enregistré dans la bibliothèque de peinture</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; is locked.</source>
+        <translation>Le calque « %1 » est verrouillé.</translation>
+    </message>
+    <message>
+        <source>Stamp &apos;%1&apos;</source>
+        <translation>Tamponner « %1 »</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaletteDock</name>
+    <message>
+        <source>Palette</source>
+        <translation>Palette</translation>
+    </message>
+    <message>
+        <source>The medium of the active layer</source>
+        <translation>Le médium du calque actif</translation>
+    </message>
+    <message>
+        <source>Layer medium</source>
+        <translation>Médium du calque</translation>
+    </message>
+    <message>
+        <source>Medium</source>
+        <translation>Médium</translation>
+    </message>
+    <message>
+        <source>Substrate</source>
+        <translation>Support</translation>
+    </message>
+    <message>
+        <source>New pigment…</source>
+        <translation>Nouveau pigment…</translation>
+    </message>
+    <message>
+        <source>%1 (user)</source>
+        <translation>%1 (utilisateur)</translation>
+    </message>
+    <message>
+        <source>K %1 %2 %3, S %4 %5 %6</source>
+        <translation>K %1 %2 %3, S %4 %5 %6</translation>
+    </message>
+    <message>
+        <source>Add pigment</source>
+        <translation>Ajouter un pigment</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PigmentDialog</name>
+    <message>
+        <source>New Pigment</source>
+        <translation>Nouveau pigment</translation>
+    </message>
+    <message>
+        <source>My pigment</source>
+        <translation>Mon pigment</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source>By absorption K and scattering S</source>
+        <translation>Par absorption K et diffusion S</translation>
+    </message>
+    <message>
+        <source>By a swatch over white and over black</source>
+        <translation>Par un échantillon sur blanc et sur noir</translation>
+    </message>
+    <message>
+        <source>Pick…</source>
+        <translation>Choisir…</translation>
+    </message>
+    <message>
+        <source>Over white</source>
+        <translation>Sur blanc</translation>
+    </message>
+    <message>
+        <source>Over black</source>
+        <translation>Sur noir</translation>
+    </message>
+    <message>
+        <source>Red</source>
+        <translation>Rouge</translation>
+    </message>
+    <message>
+        <source>Green</source>
+        <translation>Vert</translation>
+    </message>
+    <message>
+        <source>Blue</source>
+        <translation>Bleu</translation>
+    </message>
+    <message>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>Density</source>
+        <translation>Densité</translation>
+    </message>
+    <message>
+        <source>Staining</source>
+        <translation>Pouvoir tachant</translation>
+    </message>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulation</translation>
+    </message>
+    <message>
+        <source>Swatch over white</source>
+        <translation>Échantillon sur blanc</translation>
+    </message>
+    <message>
+        <source>Swatch over black</source>
+        <translation>Échantillon sur noir</translation>
+    </message>
+    <message>
+        <source>The pigment needs a name.</source>
+        <translation>Le pigment doit avoir un nom.</translation>
+    </message>
+    <message>
+        <source>This swatch cannot be a paint layer: %1</source>
+        <translation>Cet échantillon ne peut pas être une couche de peinture : %1</translation>
+    </message>
+    <message>
+        <source>K and S cannot all be zero: the pigment would be invisible.</source>
+        <translation>K et S ne peuvent pas être tous nuls : le pigment serait invisible.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::ProjectIo</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Saving %1…</source>
+        <translation>Enregistrement de %1…</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>Ouverture de %1…</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::SimulationController</name>
+    <message>
+        <source>Dry now</source>
+        <translation>Sécher maintenant</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::ToolsDock</name>
+    <message>
+        <source>Tools</source>
+        <translation>Outils</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Taille</translation>
+    </message>
+    <message>
+        <source>Below 1 the tool responds to a light touch, above 1 it needs a firm one</source>
+        <translation>En dessous de 1 l&apos;outil répond à un toucher léger, au-dessus de 1 il demande un appui ferme</translation>
+    </message>
+    <message>
+        <source>Pressure response</source>
+        <translation>Réponse à la pression</translation>
+    </message>
+    <message>
+        <source>How much pigment the tool carries</source>
+        <translation>Quantité de pigment que porte l&apos;outil</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Charge</translation>
+    </message>
+    <message>
+        <source>Water</source>
+        <translation>Eau</translation>
+    </message>
+    <message>
+        <source>Hardness</source>
+        <translation>Dureté</translation>
+    </message>
+    <message>
+        <source>Strength</source>
+        <translation>Force</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,2290 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="nl_NL" sourcelanguage="en_GB">
+<context>
+    <name>cli</name>
+    <message>
+        <source>expected one FILE</source>
+        <translation>één FILE verwacht</translation>
+    </message>
+    <message>
+        <source>Describe an Underglass project.</source>
+        <translation>Beschrijf een Underglass-project.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file.</source>
+        <translation>Het .ugproj-bestand.</translation>
+    </message>
+    <message>
+        <source>Print JSON on stdout, for programs.</source>
+        <translation>Schrijf JSON naar stdout, voor programma&apos;s.</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>laden</translation>
+    </message>
+    <message>
+        <source>Project:   %1</source>
+        <translation>Project:   %1</translation>
+    </message>
+    <message>
+        <source>Canvas:    %1x%2 cells, %3x%4 mm, %5</source>
+        <translation>Doek:      %1x%2 cellen, %3x%4 mm, %5</translation>
+    </message>
+    <message>
+        <source>Frame rate: %1 fps</source>
+        <translation>Beeldsnelheid: %1 fps</translation>
+    </message>
+    <message>
+        <source>Palette:   %1 pigments</source>
+        <translation>Palet:     %1 pigmenten</translation>
+    </message>
+    <message>
+        <source>Scene &apos;%1&apos;</source>
+        <translation>Scène &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Shot &apos;%1&apos;: %2 frames, %3 layers</source>
+        <translation>Shot &apos;%1&apos;: %2 beelden, %3 lagen</translation>
+    </message>
+    <message>
+        <source>Check an Underglass project; exit 0 when it is sound, 1 naming the first problem.</source>
+        <translation>Controleer een Underglass-project; afsluitcode 0 als het in orde is, 1 met het eerste probleem.</translation>
+    </message>
+    <message>
+        <source>%1: ok</source>
+        <translation>%1: in orde</translation>
+    </message>
+    <message>
+        <source>Create a project file</source>
+        <translation>Maak een projectbestand</translation>
+    </message>
+    <message>
+        <source>Describe a project file (--json for programs)</source>
+        <translation>Beschrijf een projectbestand (--json voor programma&apos;s)</translation>
+    </message>
+    <message>
+        <source>Check a project file; exit 1 naming the problem</source>
+        <translation>Controleer een projectbestand; afsluitcode 1 met het probleem</translation>
+    </message>
+    <message>
+        <source>Export shots as colour-managed image sequences</source>
+        <translation>Exporteer shots als kleurbeheerde beeldreeksen</translation>
+    </message>
+    <message>
+        <source>Build a project by replaying a recorded session</source>
+        <translation>Bouw een project door een opgenomen sessie af te spelen</translation>
+    </message>
+    <message>
+        <source>Track an FTIR video; contacts as JSON Lines on stdout</source>
+        <translation>Volg een FTIR-video; contacten als JSON Lines op stdout</translation>
+    </message>
+    <message>
+        <source>Usage: underglass-cli COMMAND [options]</source>
+        <translation>Gebruik: underglass-cli OPDRACHT [opties]</translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation>Opdrachten:</translation>
+    </message>
+    <message>
+        <source>Run &apos;underglass-cli COMMAND --help&apos; for a command&apos;s options.</source>
+        <translation>Voer &apos;underglass-cli OPDRACHT --help&apos; uit voor de opties van een opdracht.</translation>
+    </message>
+    <message>
+        <source>Try &apos;underglass-cli %1 --help&apos;.</source>
+        <translation>Probeer &apos;underglass-cli %1 --help&apos;.</translation>
+    </message>
+    <message>
+        <source>unknown command &apos;%1&apos;</source>
+        <translation>onbekende opdracht &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Create an Underglass project file.</source>
+        <translation>Maak een Underglass-projectbestand.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file to create.</source>
+        <translation>Het .ugproj-bestand dat gemaakt wordt.</translation>
+    </message>
+    <message>
+        <source>Canvas size in cells.</source>
+        <translation>Grootte van het doek in cellen.</translation>
+    </message>
+    <message>
+        <source>Canvas size in millimetres.</source>
+        <translation>Grootte van het doek in millimeters.</translation>
+    </message>
+    <message>
+        <source>Frame rate.</source>
+        <translation>Beeldsnelheid.</translation>
+    </message>
+    <message>
+        <source>Number of scenes.</source>
+        <translation>Aantal scènes.</translation>
+    </message>
+    <message>
+        <source>Shots per scene.</source>
+        <translation>Shots per scène.</translation>
+    </message>
+    <message>
+        <source>Frames per shot.</source>
+        <translation>Beelden per shot.</translation>
+    </message>
+    <message>
+        <source>Layers per shot.</source>
+        <translation>Lagen per shot.</translation>
+    </message>
+    <message>
+        <source>glass, hot-press, cold-press or rough.</source>
+        <translation>glass, hot-press, cold-press of rough.</translation>
+    </message>
+    <message>
+        <source>Fill every layer with non-trivial paint; each frame changes about 5% of the tiles of its predecessor.</source>
+        <translation>Vul elke laag met niet-triviale verf; elk beeld verandert ongeveer 5% van de tegels van het vorige.</translation>
+    </message>
+    <message>
+        <source>Seed for --fill and the paper texture.</source>
+        <translation>Startwaarde voor --fill en de papierstructuur.</translation>
+    </message>
+    <message>
+        <source>Overwrite an existing file.</source>
+        <translation>Overschrijf een bestaand bestand.</translation>
+    </message>
+    <message>
+        <source>expected one FILE, got %1</source>
+        <translation>één FILE verwacht, %1 gekregen</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos; (glass, hot-press, cold-press, rough)</source>
+        <translation>onbekende ondergrond &apos;%1&apos; (glass, hot-press, cold-press, rough)</translation>
+    </message>
+    <message>
+        <source>%1: the file exists (use --force to overwrite)</source>
+        <translation>%1: het bestand bestaat al (gebruik --force om te overschrijven)</translation>
+    </message>
+    <message>
+        <source>saving</source>
+        <translation>opslaan</translation>
+    </message>
+    <message>
+        <source>created %1: %2x%3 cells, %4 scene(s), %5 shot(s), %6 frame(s), %7 layer(s)</source>
+        <translation>%1 gemaakt: %2x%3 cellen, %4 scène(s), %5 shot(s), %6 beeld(en), %7 la(a)g(en)</translation>
+    </message>
+    <message>
+        <source>replaying</source>
+        <translation>afspelen</translation>
+    </message>
+    <message>
+        <source>Build a project by replaying a recorded session (.ugsession).</source>
+        <translation>Bouw een project door een opgenomen sessie (.ugsession) af te spelen.</translation>
+    </message>
+    <message>
+        <source>The .ugsession file.</source>
+        <translation>Het .ugsession-bestand.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file to write.</source>
+        <translation>Het .ugproj-bestand dat geschreven wordt.</translation>
+    </message>
+    <message>
+        <source>Simulate at K times the recorded resolution (same size in mm).</source>
+        <translation>Simuleer op K keer de opgenomen resolutie (zelfde grootte in mm).</translation>
+    </message>
+    <message>
+        <source>Simulation threads (0: all cores). The result does not depend on it.</source>
+        <translation>Simulatiethreads (0: alle kernen). Het resultaat hangt er niet van af.</translation>
+    </message>
+    <message>
+        <source>Overwrite an existing output file.</source>
+        <translation>Overschrijf een bestaand uitvoerbestand.</translation>
+    </message>
+    <message>
+        <source>expected one SESSION</source>
+        <translation>één SESSION verwacht</translation>
+    </message>
+    <message>
+        <source>--out FILE is required</source>
+        <translation>--out FILE is verplicht</translation>
+    </message>
+    <message>
+        <source>interrupted; %1 was not written</source>
+        <translation>onderbroken; %1 is niet geschreven</translation>
+    </message>
+    <message>
+        <source>replayed %1 events into %2: %3 frame(s), %4x%5 cells</source>
+        <translation>%1 gebeurtenissen afgespeeld naar %2: %3 beeld(en), %4x%5 cellen</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Paint-on-glass animation</source>
+        <translation>Animatie met verf op glas</translation>
+    </message>
+    <message>
+        <source>A project to open (.ugproj)</source>
+        <translation>Een project om te openen (.ugproj)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::cli</name>
+    <message>
+        <source>--size &apos;%1&apos; is not WxH (e.g. 1024x1024)</source>
+        <translation>--size &apos;%1&apos; is niet BxH (bijv. 1024x1024)</translation>
+    </message>
+    <message>
+        <source>--size %1 is outside 1x1 to 16384x16384</source>
+        <translation>--size %1 ligt buiten 1x1 tot 16384x16384</translation>
+    </message>
+    <message>
+        <source>--mm &apos;%1&apos; is not a positive WxH in millimetres (e.g. 200x150)</source>
+        <translation>--mm &apos;%1&apos; is geen positieve BxH in millimeters (bijv. 200x150)</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; must be a whole number from %3 to %4</source>
+        <translation>%1 &apos;%2&apos; moet een geheel getal van %3 tot %4 zijn</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; must be a number from %3 to %4</source>
+        <translation>%1 &apos;%2&apos; moet een getal van %3 tot %4 zijn</translation>
+    </message>
+    <message>
+        <source>Export shots as colour-managed image sequences.</source>
+        <translation>Exporteer shots als kleurbeheerde beeldreeksen.</translation>
+    </message>
+    <message>
+        <source>The .ugproj file.</source>
+        <translation>Het .ugproj-bestand.</translation>
+    </message>
+    <message>
+        <source>Scene by number (1-based) or name; default 1.</source>
+        <translation>Scène op nummer (vanaf 1) of naam; standaard 1.</translation>
+    </message>
+    <message>
+        <source>Shot by number (1-based) or name; default 1.</source>
+        <translation>Shot op nummer (vanaf 1) of naam; standaard 1.</translation>
+    </message>
+    <message>
+        <source>Every shot of the scene (the pattern may use {shot}).</source>
+        <translation>Elk shot van de scène (het patroon mag {shot} gebruiken).</translation>
+    </message>
+    <message>
+        <source>Timeline frame range A-B (inclusive), or one frame A.</source>
+        <translation>Beeldbereik A-B op de tijdlijn (inclusief), of één beeld A.</translation>
+    </message>
+    <message>
+        <source>exr, tiff, png or dpx.</source>
+        <translation>exr, tiff, png of dpx.</translation>
+    </message>
+    <message>
+        <source>Output colour space (default: the working space for EXR, sRGB Encoded Rec.709 otherwise).</source>
+        <translation>Uitvoerkleurruimte (standaard: de werkruimte voor EXR, anders sRGB Encoded Rec.709).</translation>
+    </message>
+    <message>
+        <source>Apply a display/view transform instead of --colorspace (with --view).</source>
+        <translation>Pas een display/view-transformatie toe in plaats van --colorspace (met --view).</translation>
+    </message>
+    <message>
+        <source>The view of --display.</source>
+        <translation>De view van --display.</translation>
+    </message>
+    <message>
+        <source>Resolution scale K (with --resimulate: simulate at K times the resolution).</source>
+        <translation>Resolutieschaal K (met --resimulate: simuleer op K keer de resolutie).</translation>
+    </message>
+    <message>
+        <source>Output pattern, e.g. frames/shot_####.exr (# = frame number digits).</source>
+        <translation>Uitvoerpatroon, bijv. frames/shot_####.exr (# = cijfers van het beeldnummer).</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (premultiplied RGBA).</source>
+        <translation>Verf op een transparante ondergrond (voorvermenigvuldigde RGBA).</translation>
+    </message>
+    <message>
+        <source>EXR: add water, height, wetness and pigment density channels.</source>
+        <translation>EXR: voeg kanalen toe voor water, hoogte, natheid en pigmentdichtheid.</translation>
+    </message>
+    <message>
+        <source>EXR: 32-bit float instead of half.</source>
+        <translation>EXR: 32-bit float in plaats van half.</translation>
+    </message>
+    <message>
+        <source>EXR compression (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab).</source>
+        <translation>EXR-compressie (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab).</translation>
+    </message>
+    <message>
+        <source>Bits per channel: PNG 8|16, TIFF 8|16|32, DPX 10|16.</source>
+        <translation>Bits per kanaal: PNG 8|16, TIFF 8|16|32, DPX 10|16.</translation>
+    </message>
+    <message>
+        <source>Re-run the shot from its recorded input instead of exporting the stored paint.</source>
+        <translation>Simuleer het shot opnieuw vanuit de opgenomen invoer in plaats van de opgeslagen verf te exporteren.</translation>
+    </message>
+    <message>
+        <source>expected one FILE</source>
+        <translation>één FILE verwacht</translation>
+    </message>
+    <message>
+        <source>--format exr|tiff|png|dpx is required</source>
+        <translation>--format exr|tiff|png|dpx is verplicht</translation>
+    </message>
+    <message>
+        <source>--out PATTERN is required</source>
+        <translation>--out PATTERN is verplicht</translation>
+    </message>
+    <message>
+        <source>--shot and --all-shots exclude each other</source>
+        <translation>--shot en --all-shots sluiten elkaar uit</translation>
+    </message>
+    <message>
+        <source>--display and --view go together</source>
+        <translation>--display en --view horen bij elkaar</translation>
+    </message>
+    <message>
+        <source>--display/--view and --colorspace exclude each other</source>
+        <translation>--display/--view en --colorspace sluiten elkaar uit</translation>
+    </message>
+    <message>
+        <source>unknown format &apos;%1&apos; (exr, tiff, png, dpx)</source>
+        <translation>onbekend formaat &apos;%1&apos; (exr, tiff, png, dpx)</translation>
+    </message>
+    <message>
+        <source>--float is for EXR; use --bits for other formats</source>
+        <translation>--float is voor EXR; gebruik --bits voor andere formaten</translation>
+    </message>
+    <message>
+        <source>--frames &apos;%1&apos; is not A-B or A (frame numbers from 1)</source>
+        <translation>--frames &apos;%1&apos; is niet A-B of A (beeldnummers vanaf 1)</translation>
+    </message>
+    <message>
+        <source>--frames %1 is empty or starts before frame 1</source>
+        <translation>--frames %1 is leeg of begint vóór beeld 1</translation>
+    </message>
+    <message>
+        <source>loading</source>
+        <translation>laden</translation>
+    </message>
+    <message>
+        <source>%1: no scene &apos;%2&apos; (it has %3)</source>
+        <translation>%1: geen scène &apos;%2&apos; (het heeft er %3)</translation>
+    </message>
+    <message>
+        <source>%1: scene &apos;%2&apos; has no shot &apos;%3&apos; (it has %4)</source>
+        <translation>%1: scène &apos;%2&apos; heeft geen shot &apos;%3&apos; (ze heeft er %4)</translation>
+    </message>
+    <message>
+        <source>--all-shots needs {shot} in --out so that shots do not overwrite each other</source>
+        <translation>--all-shots heeft {shot} in --out nodig, zodat shots elkaar niet overschrijven</translation>
+    </message>
+    <message>
+        <source>re-simulating %1</source>
+        <translation>%1 opnieuw simuleren</translation>
+    </message>
+    <message>
+        <source>exporting %1</source>
+        <translation>%1 exporteren</translation>
+    </message>
+    <message>
+        <source>interrupted: %1; the frames written are complete</source>
+        <translation>onderbroken: %1; de geschreven beelden zijn volledig</translation>
+    </message>
+    <message>
+        <source>%1: %2 frames, %3 .. %4</source>
+        <translation>%1: %2 beelden, %3 .. %4</translation>
+    </message>
+    <message>
+        <source>exported %1 frame(s)</source>
+        <translation>%1 beeld(en) geëxporteerd</translation>
+    </message>
+    <message>
+        <source>Track fingers, brushes and tissue in an FTIR infrared video; print the contacts as JSON Lines.</source>
+        <translation>Volg vingers, penselen en tissues in een infrarood FTIR-video; schrijf de contacten als JSON Lines.</translation>
+    </message>
+    <message>
+        <source>The infrared video (any format OpenCV reads)</source>
+        <translation>De infraroodvideo (elk formaat dat OpenCV leest)</translation>
+    </message>
+    <message>
+        <source>Camera-to-canvas calibration (JSON, as saved by Underglass)</source>
+        <translation>Kalibratie van camera naar doek (JSON, zoals Underglass die opslaat)</translation>
+    </message>
+    <message>
+        <source>Canvas size in mm when there is no calibration (default: 1 mm per pixel)</source>
+        <translation>Grootte van het doek in mm als er geen kalibratie is (standaard: 1 mm per pixel)</translation>
+    </message>
+    <message>
+        <source>Leave the footprint masks out</source>
+        <translation>Laat de afdrukmaskers weg</translation>
+    </message>
+    <message>
+        <source>expected exactly one VIDEO</source>
+        <translation>precies één VIDEO verwacht</translation>
+    </message>
+    <message>
+        <source>--canvas-mm &apos;%1&apos; is not a positive WxH in millimetres (e.g. 400x300)</source>
+        <translation>--canvas-mm &apos;%1&apos; is geen positieve BxH in millimeters (bijv. 400x300)</translation>
+    </message>
+    <message>
+        <source>the calibration is for a %1 x %2 mm canvas, not %3</source>
+        <translation>de kalibratie is voor een doek van %1 x %2 mm, niet %3</translation>
+    </message>
+    <message>
+        <source>%1: the calibration is for a %2 x %3 camera, the video is %4 x %5</source>
+        <translation>%1: de kalibratie is voor een camera van %2 x %3, de video is %4 x %5</translation>
+    </message>
+    <message>
+        <source>track: frame %1 of %2 (%3%)</source>
+        <translation>volgen: beeld %1 van %2 (%3%)</translation>
+    </message>
+    <message>
+        <source>track: frame %1</source>
+        <translation>volgen: beeld %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>track: %1 frames, %2 contact events%3</source>
+        <translation>volgen: %1 beelden, %2 contactgebeurtenissen%3</translation>
+    </message>
+    <message>
+        <source> (interrupted)</source>
+        <translation> (onderbroken)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core</name>
+    <message>
+        <source>%1 stroke</source>
+        <translation>%1-streek</translation>
+    </message>
+    <message>
+        <source>cannot compress canvas data: %1</source>
+        <translation>kan de doekgegevens niet comprimeren: %1</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: bestand bestaat niet</translation>
+    </message>
+    <message>
+        <source>%1: not a file</source>
+        <translation>%1: geen bestand</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: kan niet lezen: %2</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (not an SQLite database)</source>
+        <translation>%1: geen Underglass-project (geen SQLite-database)</translation>
+    </message>
+    <message>
+        <source>%1: the file is truncated (%2 bytes)</source>
+        <translation>%1: het bestand is afgekapt (%2 bytes)</translation>
+    </message>
+    <message>
+        <source>%1: the file is truncated (%2 of %3 bytes)</source>
+        <translation>%1: het bestand is afgekapt (%2 van %3 bytes)</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (application id 0x%2)</source>
+        <translation>%1: geen Underglass-project (application id 0x%2)</translation>
+    </message>
+    <message>
+        <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
+        <translation>%1: geschreven door een nieuwere Underglass (schema %2); deze versie leest schema&apos;s %3 tot %4</translation>
+    </message>
+    <message>
+        <source>%1: not an Underglass project (schema %2)</source>
+        <translation>%1: geen Underglass-project (schema %2)</translation>
+    </message>
+    <message>
+        <source>the guides are not a JSON array</source>
+        <translation>de hulplijnen zijn geen JSON-array</translation>
+    </message>
+    <message>
+        <source>more than 1000 guides</source>
+        <translation>meer dan 1000 hulplijnen</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has unknown kind &apos;%2&apos;</source>
+        <translation>hulplijn &apos;%1&apos; heeft onbekende soort &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has a malformed outline point</source>
+        <translation>hulplijn &apos;%1&apos; heeft een misvormd contourpunt</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has unknown easing &apos;%2&apos;</source>
+        <translation>hulplijn &apos;%1&apos; heeft onbekende easing &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>is not valid JSON (%1)</source>
+        <translation>is geen geldige JSON (%1)</translation>
+    </message>
+    <message>
+        <source>is not a JSON array</source>
+        <translation>is geen JSON-array</translation>
+    </message>
+    <message>
+        <source>has %1 presets, at most %2</source>
+        <translation>heeft %1 voorinstellingen, hoogstens %2</translation>
+    </message>
+    <message>
+        <source>preset %1 is not an object</source>
+        <translation>voorinstelling %1 is geen object</translation>
+    </message>
+    <message>
+        <source>preset %1 has no name</source>
+        <translation>voorinstelling %1 heeft geen naam</translation>
+    </message>
+    <message>
+        <source>preset %1 (&apos;%2&apos;): &apos;%3&apos; is missing or not a %4</source>
+        <translation>voorinstelling %1 (&apos;%2&apos;): &apos;%3&apos; ontbreekt of is geen %4</translation>
+    </message>
+    <message>
+        <source>boolean</source>
+        <translation>booleaanse waarde</translation>
+    </message>
+    <message>
+        <source>whole number</source>
+        <translation>geheel getal</translation>
+    </message>
+    <message>
+        <source>number</source>
+        <translation>getal</translation>
+    </message>
+    <message>
+        <source>preset %1: %2</source>
+        <translation>voorinstelling %1: %2</translation>
+    </message>
+    <message>
+        <source>preset %1: the name &apos;%2&apos; is used twice</source>
+        <translation>voorinstelling %1: de naam &apos;%2&apos; wordt twee keer gebruikt</translation>
+    </message>
+    <message>
+        <source>the project has %1 brush presets; at most %2 can be saved</source>
+        <translation>het project heeft %1 penseelvoorinstellingen; hoogstens %2 kunnen worden opgeslagen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ColorConfig</name>
+    <message>
+        <source>%1: not a usable OpenColorIO config: %2</source>
+        <translation>%1: geen bruikbare OpenColorIO-configuratie: %2</translation>
+    </message>
+    <message>
+        <source>display &apos;%1&apos; view &apos;%2&apos;: %3</source>
+        <translation>display &apos;%1&apos; view &apos;%2&apos;: %3</translation>
+    </message>
+    <message>
+        <source>unknown colour space &apos;%1&apos; (the config has: %2)</source>
+        <translation>onbekende kleurruimte &apos;%1&apos; (de configuratie heeft: %2)</translation>
+    </message>
+    <message>
+        <source>colour conversion needs 3 or 4 channels, not %1</source>
+        <translation>kleurconversie heeft 3 of 4 kanalen nodig, geen %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; to &apos;%2&apos;: %3</source>
+        <translation>&apos;%1&apos; naar &apos;%2&apos;: %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Db</name>
+    <message>
+        <source>%1: cannot open: %2</source>
+        <translation>%1: kan niet openen: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ExportOptions</name>
+    <message>
+        <source>--out: an output pattern is required, e.g. frames/shot_####.exr</source>
+        <translation>--out: een uitvoerpatroon is verplicht, bijv. frames/shot_####.exr</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos; has no frame number field (# or %04d)</source>
+        <translation>--out &apos;%1&apos; heeft geen veld voor het beeldnummer (# of %04d)</translation>
+    </message>
+    <message>
+        <source>the output folder %1 does not exist</source>
+        <translation>de uitvoermap %1 bestaat niet</translation>
+    </message>
+    <message>
+        <source>the output folder %1 is not a writable folder</source>
+        <translation>de uitvoermap %1 is geen beschrijfbare map</translation>
+    </message>
+    <message>
+        <source>unknown display &apos;%1&apos; (the config has: %2)</source>
+        <translation>onbekende display &apos;%1&apos; (de configuratie heeft: %2)</translation>
+    </message>
+    <message>
+        <source>unknown view &apos;%1&apos; for display &apos;%2&apos; (it has: %3)</source>
+        <translation>onbekende view &apos;%1&apos; voor display &apos;%2&apos; (die heeft: %3)</translation>
+    </message>
+    <message>
+        <source>unknown colour space &apos;%1&apos; (the config has: %2)</source>
+        <translation>onbekende kleurruimte &apos;%1&apos; (de configuratie heeft: %2)</translation>
+    </message>
+    <message>
+        <source>--scale %1 is outside 0..8</source>
+        <translation>--scale %1 ligt buiten 0..8</translation>
+    </message>
+    <message>
+        <source>EXR is written as half (16) or float (32), not %1 bits</source>
+        <translation>EXR wordt geschreven als half (16) of float (32), niet %1 bits</translation>
+    </message>
+    <message>
+        <source>unknown EXR compression &apos;%1&apos; (%2)</source>
+        <translation>onbekende EXR-compressie &apos;%1&apos; (%2)</translation>
+    </message>
+    <message>
+        <source>PNG is written with 8 or 16 bits, not %1</source>
+        <translation>PNG wordt geschreven met 8 of 16 bits, niet %1</translation>
+    </message>
+    <message>
+        <source>TIFF is written with 8, 16 or 32 bits, not %1</source>
+        <translation>TIFF wordt geschreven met 8, 16 of 32 bits, niet %1</translation>
+    </message>
+    <message>
+        <source>DPX is written with 10 or 16 bits, not %1</source>
+        <translation>DPX wordt geschreven met 10 of 16 bits, niet %1</translation>
+    </message>
+    <message>
+        <source>DPX export does not carry alpha; use EXR, TIFF or PNG</source>
+        <translation>DPX-export draagt geen alfa; gebruik EXR, TIFF of PNG</translation>
+    </message>
+    <message>
+        <source>AOVs need EXR (they are extra channels of the same file)</source>
+        <translation>AOV&apos;s vereisen EXR (het zijn extra kanalen van hetzelfde bestand)</translation>
+    </message>
+    <message>
+        <source>frame range %1-%2 is empty</source>
+        <translation>beeldbereik %1-%2 is leeg</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Exporter</name>
+    <message>
+        <source>no shot with id %1</source>
+        <translation>geen shot met id %1</translation>
+    </message>
+    <message>
+        <source>frame range %1-%2 is outside the shot&apos;s frames %3-%4</source>
+        <translation>beeldbereik %1-%2 ligt buiten de beelden %3-%4 van het shot</translation>
+    </message>
+    <message>
+        <source>cannot resample frame %1: %2</source>
+        <translation>kan beeld %1 niet herbemonsteren: %2</translation>
+    </message>
+    <message>
+        <source>cannot write %1 files: %2</source>
+        <translation>kan geen %1-bestanden schrijven: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kan niet schrijven: %2</translation>
+    </message>
+    <message>
+        <source>%1: cannot rename the finished frame into place</source>
+        <translation>%1: kan het voltooide beeld niet naar zijn plaats hernoemen</translation>
+    </message>
+    <message>
+        <source>cancelled after %1 of %2 frames</source>
+        <translation>geannuleerd na %1 van %2 beelden</translation>
+    </message>
+    <message>
+        <source>%1: cannot create a staging folder</source>
+        <translation>%1: kan geen tijdelijke map maken</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::FrameSimulation</name>
+    <message>
+        <source>layer &apos;%1&apos; is locked</source>
+        <translation>laag &apos;%1&apos; is vergrendeld</translation>
+    </message>
+    <message>
+        <source>layer &apos;%1&apos; has no free pigment slot</source>
+        <translation>laag &apos;%1&apos; heeft geen vrije pigmentplaats</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Guide</name>
+    <message>
+        <source>guide &apos;%1&apos; has %2 outline points, at most 100000</source>
+        <translation>hulplijn &apos;%1&apos; heeft %2 contourpunten, hoogstens 100000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos; has an outline point outside the canvas range</source>
+        <translation>hulplijn &apos;%1&apos; heeft een contourpunt buiten het doek</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: keys must be at increasing frames (%2 after %3)</source>
+        <translation>hulplijn &apos;%1&apos;: sleutels moeten op oplopende beelden staan (%2 na %3)</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: key frame %2 is outside 0..1000000</source>
+        <translation>hulplijn &apos;%1&apos;: sleutelbeeld %2 ligt buiten 0..1000000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: scale %2 at frame %3 is outside 0..1000</source>
+        <translation>hulplijn &apos;%1&apos;: schaal %2 op beeld %3 ligt buiten 0..1000</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: opacity %2 at frame %3 is outside 0..1</source>
+        <translation>hulplijn &apos;%1&apos;: dekking %2 op beeld %3 ligt buiten 0..1</translation>
+    </message>
+    <message>
+        <source>guide &apos;%1&apos;: key at frame %2 has a non-finite value</source>
+        <translation>hulplijn &apos;%1&apos;: sleutel op beeld %2 heeft een niet-eindige waarde</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::LayerModel</name>
+    <message>
+        <source>Rename layer</source>
+        <translation>Laag hernoemen</translation>
+    </message>
+    <message>
+        <source>Show layer</source>
+        <translation>Laag tonen</translation>
+    </message>
+    <message>
+        <source>Hide layer</source>
+        <translation>Laag verbergen</translation>
+    </message>
+    <message>
+        <source>Lock layer</source>
+        <translation>Laag vergrendelen</translation>
+    </message>
+    <message>
+        <source>Unlock layer</source>
+        <translation>Laag ontgrendelen</translation>
+    </message>
+    <message>
+        <source>Layer opacity</source>
+        <translation>Dekking van de laag</translation>
+    </message>
+    <message>
+        <source>Layer medium</source>
+        <translation>Medium van de laag</translation>
+    </message>
+    <message>
+        <source>Layer drying speed</source>
+        <translation>Droogsnelheid van de laag</translation>
+    </message>
+    <message>
+        <source>Keep layer wet</source>
+        <translation>Laag nat houden</translation>
+    </message>
+    <message>
+        <source>Let layer dry</source>
+        <translation>Laag laten drogen</translation>
+    </message>
+    <message>
+        <source>Enable mask</source>
+        <translation>Masker inschakelen</translation>
+    </message>
+    <message>
+        <source>Disable mask</source>
+        <translation>Masker uitschakelen</translation>
+    </message>
+    <message>
+        <source>Invert mask</source>
+        <translation>Masker omkeren</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Loader</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is missing</source>
+        <translation>projectinstelling &apos;%1&apos; ontbreekt</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is %2, expected %3 to %4</source>
+        <translation>projectinstelling &apos;%1&apos; is %2, verwacht %3 tot %4</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos;</source>
+        <translation>onbekende ondergrond &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>palette entry %1 is out of sequence</source>
+        <translation>paletitem %1 staat niet op volgorde</translation>
+    </message>
+    <message>
+        <source>the palette has more than 256 pigments</source>
+        <translation>het palet heeft meer dan 256 pigmenten</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos; has an invalid value %2</source>
+        <translation>pigment &apos;%1&apos; heeft een ongeldige waarde %2</translation>
+    </message>
+    <message>
+        <source>too many canvas grids</source>
+        <translation>te veel doekrasters</translation>
+    </message>
+    <message>
+        <source>grid %1 is %2x%3 cells, the canvas is %4x%5</source>
+        <translation>raster %1 is %2x%3 cellen, het doek is %4x%5</translation>
+    </message>
+    <message>
+        <source>grid %1 has %2 channels</source>
+        <translation>raster %1 heeft %2 kanalen</translation>
+    </message>
+    <message>
+        <source>grid %1 has a damaged plane list (%2 bytes declared, %3 expected)</source>
+        <translation>raster %1 heeft een beschadigde vlakkenlijst (%2 bytes opgegeven, %3 verwacht)</translation>
+    </message>
+    <message>
+        <source>grid %1 has a damaged plane list</source>
+        <translation>raster %1 heeft een beschadigde vlakkenlijst</translation>
+    </message>
+    <message>
+        <source>plane %1 is %2 bytes compressed, more than the %3 allowed</source>
+        <translation>vlak %1 is %2 bytes gecomprimeerd, meer dan de toegestane %3</translation>
+    </message>
+    <message>
+        <source>plane %1 is not compressed data</source>
+        <translation>vlak %1 bevat geen gecomprimeerde gegevens</translation>
+    </message>
+    <message>
+        <source>plane %1 declares %2 bytes uncompressed, expected %3</source>
+        <translation>vlak %1 geeft %2 bytes ongecomprimeerd op, verwacht %3</translation>
+    </message>
+    <message>
+        <source>plane %1 cannot be decompressed: %2</source>
+        <translation>vlak %1 kan niet gedecomprimeerd worden: %2</translation>
+    </message>
+    <message>
+        <source>short data</source>
+        <translation>te weinig gegevens</translation>
+    </message>
+    <message>
+        <source>plane %1 is damaged (its content does not match its hash)</source>
+        <translation>vlak %1 is beschadigd (de inhoud komt niet overeen met de hash)</translation>
+    </message>
+    <message>
+        <source>a plane has a %1-byte key, expected %2</source>
+        <translation>een vlak heeft een sleutel van %1 bytes, verwacht %2</translation>
+    </message>
+    <message>
+        <source>plane %1 uses unknown codec %2</source>
+        <translation>vlak %1 gebruikt onbekende codec %2</translation>
+    </message>
+    <message>
+        <source>%1 refers to grid %2, which does not exist</source>
+        <translation>%1 verwijst naar raster %2, dat niet bestaat</translation>
+    </message>
+    <message>
+        <source>grid %1 has unknown channel &apos;%2&apos;</source>
+        <translation>raster %1 heeft onbekend kanaal &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>plane %1 of %2 is missing</source>
+        <translation>vlak %1 van %2 ontbreekt</translation>
+    </message>
+    <message>
+        <source>more than 10000 scenes</source>
+        <translation>meer dan 10000 scènes</translation>
+    </message>
+    <message>
+        <source>the project has no scene</source>
+        <translation>het project heeft geen scène</translation>
+    </message>
+    <message>
+        <source>more than 100000 shots</source>
+        <translation>meer dan 100000 shots</translation>
+    </message>
+    <message>
+        <source>the reference image of shot %1 is larger than 512 MB</source>
+        <translation>de referentieafbeelding van shot %1 is groter dan 512 MB</translation>
+    </message>
+    <message>
+        <source>shot %1 has reference opacity %2, expected 0 to 1</source>
+        <translation>shot %1 heeft referentiedekking %2, verwacht 0 tot 1</translation>
+    </message>
+    <message>
+        <source>shot %1 belongs to scene %2, which does not exist</source>
+        <translation>shot %1 hoort bij scène %2, die niet bestaat</translation>
+    </message>
+    <message>
+        <source>scene %1 has no shot</source>
+        <translation>scène %1 heeft geen shot</translation>
+    </message>
+    <message>
+        <source>too many layers</source>
+        <translation>te veel lagen</translation>
+    </message>
+    <message>
+        <source>layer %1 belongs to shot %2, which does not exist</source>
+        <translation>laag %1 hoort bij shot %2, dat niet bestaat</translation>
+    </message>
+    <message>
+        <source>shot %1 has more than 256 layers</source>
+        <translation>shot %1 heeft meer dan 256 lagen</translation>
+    </message>
+    <message>
+        <source>layer %1 has unknown medium &apos;%2&apos;</source>
+        <translation>laag %1 heeft onbekend medium &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>layer %1 has opacity %2, expected 0 to 1</source>
+        <translation>laag %1 heeft dekking %2, verwacht 0 tot 1</translation>
+    </message>
+    <message>
+        <source>layer %1 has drying speed %2, expected 0 to 100</source>
+        <translation>laag %1 heeft droogsnelheid %2, verwacht 0 tot 100</translation>
+    </message>
+    <message>
+        <source>layer %1 has %2 pigment slots, the project %3</source>
+        <translation>laag %1 heeft %2 pigmentplaatsen, het project %3</translation>
+    </message>
+    <message>
+        <source>layer %1 refers to pigment %2, which is not in the palette</source>
+        <translation>laag %1 verwijst naar pigment %2, dat niet in het palet zit</translation>
+    </message>
+    <message>
+        <source>layer id %1 is used twice</source>
+        <translation>laag-id %1 wordt twee keer gebruikt</translation>
+    </message>
+    <message>
+        <source>too many frames</source>
+        <translation>te veel beelden</translation>
+    </message>
+    <message>
+        <source>frame %1 belongs to shot %2, which does not exist</source>
+        <translation>beeld %1 hoort bij shot %2, dat niet bestaat</translation>
+    </message>
+    <message>
+        <source>frame %1 has hold %2, expected 1 to 1000</source>
+        <translation>beeld %1 heeft duur %2, verwacht 1 tot 1000</translation>
+    </message>
+    <message>
+        <source>the recorded input of frame %1 is larger than 256 MB</source>
+        <translation>de opgenomen invoer van beeld %1 is groter dan 256 MB</translation>
+    </message>
+    <message>
+        <source>frame id %1 is used twice</source>
+        <translation>beeld-id %1 wordt twee keer gebruikt</translation>
+    </message>
+    <message>
+        <source>shot %1 has no frame</source>
+        <translation>shot %1 heeft geen beeld</translation>
+    </message>
+    <message>
+        <source>shot %1 has no layer</source>
+        <translation>shot %1 heeft geen laag</translation>
+    </message>
+    <message>
+        <source>the mask of layer %1</source>
+        <translation>het masker van laag %1</translation>
+    </message>
+    <message>
+        <source>a canvas refers to frame %1, which does not exist</source>
+        <translation>een doek verwijst naar beeld %1, dat niet bestaat</translation>
+    </message>
+    <message>
+        <source>a canvas of frame %1 refers to layer %2, which does not exist</source>
+        <translation>een doek van beeld %1 verwijst naar laag %2, die niet bestaat</translation>
+    </message>
+    <message>
+        <source>frame %1 and layer %2 belong to different shots</source>
+        <translation>beeld %1 en laag %2 horen bij verschillende shots</translation>
+    </message>
+    <message>
+        <source>grid %1 (frame %2, layer %3)</source>
+        <translation>raster %1 (beeld %2, laag %3)</translation>
+    </message>
+    <message>
+        <source>frame %1 has no canvas for layer %2</source>
+        <translation>beeld %1 heeft geen doek voor laag %2</translation>
+    </message>
+    <message>
+        <source>project setting &apos;next_id&apos; is %1, but id %2 is in use</source>
+        <translation>projectinstelling &apos;next_id&apos; is %1, maar id %2 is in gebruik</translation>
+    </message>
+    <message>
+        <source>project setting &apos;brush_presets&apos; %1</source>
+        <translation>projectinstelling &apos;brush_presets&apos; %1</translation>
+    </message>
+    <message>
+        <source>the guides of shot %1 are larger than 64 MB</source>
+        <translation>de hulplijnen van shot %1 zijn groter dan 64 MB</translation>
+    </message>
+    <message>
+        <source>shot %1: %2</source>
+        <translation>shot %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::OnionSkin</name>
+    <message>
+        <source>onion skin %1 %2 is outside %3</source>
+        <translation>uienschil %1 %2 ligt buiten %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Palette</name>
+    <message>
+        <source>not valid JSON at offset %1: %2</source>
+        <translation>geen geldige JSON op positie %1: %2</translation>
+    </message>
+    <message>
+        <source>a palette is a JSON array of pigments</source>
+        <translation>een palet is een JSON-array van pigmenten</translation>
+    </message>
+    <message>
+        <source>a palette holds at most 256 pigments, this one %1</source>
+        <translation>een palet bevat hoogstens 256 pigmenten, dit %1</translation>
+    </message>
+    <message>
+        <source>pigment %1 has no name</source>
+        <translation>pigment %1 heeft geen naam</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be a number from 0 to 1e6</source>
+        <translation>pigment &apos;%1&apos;: %2 moet een getal van 0 tot 1e6 zijn</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be an array of 3 numbers (r, g, b)</source>
+        <translation>pigment &apos;%1&apos;: %2 moet een array van 3 getallen zijn (r, g, b)</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: staining must be above 0</source>
+        <translation>pigment &apos;%1&apos;: kleurkracht moet groter zijn dan 0</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Project</name>
+    <message>
+        <source>Scene %1</source>
+        <translation>Scène %1</translation>
+    </message>
+    <message>
+        <source>Shot %1</source>
+        <translation>Shot %1</translation>
+    </message>
+    <message>
+        <source>Layer %1</source>
+        <translation>Laag %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::ProjectStore</name>
+    <message>
+        <source>cancelled</source>
+        <translation>geannuleerd</translation>
+    </message>
+    <message>
+        <source>out of memory</source>
+        <translation>onvoldoende geheugen</translation>
+    </message>
+    <message>
+        <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
+        <translation>%1: geschreven door een nieuwere Underglass (schema %2); deze versie leest schema&apos;s %3 tot %4</translation>
+    </message>
+    <message>
+        <source>%1: cannot create: %2</source>
+        <translation>%1: kan niet maken: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Resimulator</name>
+    <message>
+        <source>it has no recorded input</source>
+        <translation>het heeft geen opgenomen invoer</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>opgenomen invoer</translation>
+    </message>
+    <message>
+        <source>its recording adds a layer, which re-simulation cannot follow</source>
+        <translation>de opname voegt een laag toe, wat hersimulatie niet kan volgen</translation>
+    </message>
+    <message>
+        <source>no frame %1 in that shot</source>
+        <translation>geen beeld %1 in dat shot</translation>
+    </message>
+    <message>
+        <source>frame %1: %2</source>
+        <translation>beeld %1: %2</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>geannuleerd</translation>
+    </message>
+    <message>
+        <source>Re-run forward from frame %1</source>
+        <translation>Opnieuw doorrekenen vanaf beeld %1</translation>
+    </message>
+    <message>
+        <source>Layer settings</source>
+        <translation>Laaginstellingen</translation>
+    </message>
+    <message>
+        <source>Re-simulate</source>
+        <translation>Opnieuw simuleren</translation>
+    </message>
+    <message>
+        <source>no shot with id %1</source>
+        <translation>geen shot met id %1</translation>
+    </message>
+    <message>
+        <source>scale %1 is outside 0..16</source>
+        <translation>schaal %1 ligt buiten 0..16</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Saver</name>
+    <message>
+        <source>cannot compress canvas data: %1</source>
+        <translation>kan de doekgegevens niet comprimeren: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::SessionReplayer</name>
+    <message>
+        <source>scale %1 is outside 0..16</source>
+        <translation>schaal %1 ligt buiten 0..16</translation>
+    </message>
+    <message>
+        <source>the session&apos;s substrate &apos;%1&apos; is unknown</source>
+        <translation>de ondergrond &apos;%1&apos; van de sessie is onbekend</translation>
+    </message>
+    <message>
+        <source>the session&apos;s layer %1 has unknown medium &apos;%2&apos;</source>
+        <translation>laag %1 van de sessie heeft onbekend medium &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>the session&apos;s canvas cannot be made: %1</source>
+        <translation>het doek van de sessie kan niet gemaakt worden: %1</translation>
+    </message>
+    <message>
+        <source>tool.state names unknown tool &apos;%1&apos;</source>
+        <translation>tool.state noemt onbekend gereedschap &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>tool.state selects layer %1 of %2</source>
+        <translation>tool.state kiest laag %1 van %2</translation>
+    </message>
+    <message>
+        <source>contact %1 at %2 s: %3</source>
+        <translation>contact %1 op %2 s: %3</translation>
+    </message>
+    <message>
+        <source>command &apos;%1&apos; at %2 s: %3</source>
+        <translation>opdracht &apos;%1&apos; op %2 s: %3</translation>
+    </message>
+    <message>
+        <source>unknown tool &apos;%1&apos;</source>
+        <translation>onbekend gereedschap &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>pigment %1 is not in the palette</source>
+        <translation>pigment %1 zit niet in het palet</translation>
+    </message>
+    <message>
+        <source>layer %1 does not exist (the shot has %2)</source>
+        <translation>laag %1 bestaat niet (het shot heeft er %2)</translation>
+    </message>
+    <message>
+        <source>unknown medium &apos;%1&apos;</source>
+        <translation>onbekend medium &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Layer</source>
+        <translation>Laag</translation>
+    </message>
+    <message>
+        <source>Layer settings</source>
+        <translation>Laaginstellingen</translation>
+    </message>
+    <message>
+        <source>frame %1 does not exist (the shot has %2)</source>
+        <translation>beeld %1 bestaat niet (het shot heeft er %2)</translation>
+    </message>
+    <message>
+        <source>dt %1 is outside 0..10 s</source>
+        <translation>dt %1 ligt buiten 0..10 s</translation>
+    </message>
+    <message>
+        <source>count %1 is outside 1..100000</source>
+        <translation>aantal %1 ligt buiten 1..100000</translation>
+    </message>
+    <message>
+        <source>drying speed %1 is outside 0..100</source>
+        <translation>droogsnelheid %1 ligt buiten 0..100</translation>
+    </message>
+    <message>
+        <source>unknown command</source>
+        <translation>onbekende opdracht</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::Tools</name>
+    <message>
+        <source>Brush</source>
+        <translation>Penseel</translation>
+    </message>
+    <message>
+        <source>Finger</source>
+        <translation>Vinger</translation>
+    </message>
+    <message>
+        <source>Palette knife</source>
+        <translation>Paletmes</translation>
+    </message>
+    <message>
+        <source>Tissue</source>
+        <translation>Tissue</translation>
+    </message>
+    <message>
+        <source>Sponge</source>
+        <translation>Spons</translation>
+    </message>
+    <message>
+        <source>Pencil</source>
+        <translation>Potlood</translation>
+    </message>
+    <message>
+        <source>Pastel</source>
+        <translation>Pastel</translation>
+    </message>
+    <message>
+        <source>Pigment eraser</source>
+        <translation>Pigmentgum</translation>
+    </message>
+    <message>
+        <source>Water eraser</source>
+        <translation>Watergum</translation>
+    </message>
+    <message>
+        <source>Dryer</source>
+        <translation>Föhn</translation>
+    </message>
+    <message>
+        <source>Water spray</source>
+        <translation>Waterverstuiver</translation>
+    </message>
+    <message>
+        <source>Mask brush</source>
+        <translation>Maskerpenseel</translation>
+    </message>
+    <message>
+        <source>Mask eraser</source>
+        <translation>Maskergum</translation>
+    </message>
+    <message>
+        <source>tool %1 %2 is outside %3</source>
+        <translation>gereedschap %1 %2 ligt buiten %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::DryingDock</name>
+    <message>
+        <source>Drying</source>
+        <translation>Drogen</translation>
+    </message>
+    <message>
+        <source>×%1</source>
+        <translation>×%1</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Snelheid</translation>
+    </message>
+    <message>
+        <source>Pause drying</source>
+        <translation>Drogen pauzeren</translation>
+    </message>
+    <message>
+        <source>Active layer stays wet</source>
+        <translation>Actieve laag blijft nat</translation>
+    </message>
+    <message>
+        <source>×</source>
+        <translation>×</translation>
+    </message>
+    <message>
+        <source>Layer drying speed</source>
+        <translation>Droogsnelheid van de laag</translation>
+    </message>
+    <message>
+        <source>Layer speed</source>
+        <translation>Laagsnelheid</translation>
+    </message>
+    <message>
+        <source>Dry now</source>
+        <translation>Nu drogen</translation>
+    </message>
+    <message>
+        <source>Dry the active layer of this frame at once (undoable)</source>
+        <translation>Droog de actieve laag van dit beeld meteen (ongedaan te maken)</translation>
+    </message>
+    <message>
+        <source>Layer stays wet</source>
+        <translation>Laag blijft nat</translation>
+    </message>
+    <message>
+        <source>Drying paused</source>
+        <translation>Drogen gepauzeerd</translation>
+    </message>
+    <message>
+        <source>Drying ×%1</source>
+        <translation>Drogen ×%1</translation>
+    </message>
+    <message>
+        <source>Resume drying</source>
+        <translation>Drogen hervatten</translation>
+    </message>
+    <message>
+        <source>Drying speed</source>
+        <translation>Droogsnelheid</translation>
+    </message>
+    <message>
+        <source>Keep layer wet</source>
+        <translation>Laag nat houden</translation>
+    </message>
+    <message>
+        <source>Let layer dry</source>
+        <translation>Laag laten drogen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::FootprintPreview</name>
+    <message>
+        <source>%1 mm in %2 mm</source>
+        <translation>%1 mm in %2 mm</translation>
+    </message>
+    <message>
+        <source>pressure → strength</source>
+        <translation>druk → kracht</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::LanguageSetting</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Taal</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Taal</translation>
+    </message>
+    <message>
+        <source>The language will change the next time Underglass starts.</source>
+        <translation>De taal verandert de volgende keer dat Underglass start.</translation>
+    </message>
+    <message>
+        <source>System Language</source>
+        <translation>Systeemtaal</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::LayersDock</name>
+    <message>
+        <source>Layers</source>
+        <translation>Lagen</translation>
+    </message>
+    <message>
+        <source>+</source>
+        <translation>+</translation>
+    </message>
+    <message>
+        <source>Add a layer above the active one</source>
+        <translation>Voeg een laag toe boven de actieve</translation>
+    </message>
+    <message>
+        <source>−</source>
+        <translation>−</translation>
+    </message>
+    <message>
+        <source>Delete the active layer</source>
+        <translation>Verwijder de actieve laag</translation>
+    </message>
+    <message>
+        <source>Dup</source>
+        <translation>Dupl.</translation>
+    </message>
+    <message>
+        <source>Duplicate the active layer</source>
+        <translation>Dupliceer de actieve laag</translation>
+    </message>
+    <message>
+        <source>▲</source>
+        <translation>▲</translation>
+    </message>
+    <message>
+        <source>Move the layer up</source>
+        <translation>Verplaats de laag omhoog</translation>
+    </message>
+    <message>
+        <source>▼</source>
+        <translation>▼</translation>
+    </message>
+    <message>
+        <source>Move the layer down</source>
+        <translation>Verplaats de laag omlaag</translation>
+    </message>
+    <message>
+        <source>Lock</source>
+        <translation>Slot</translation>
+    </message>
+    <message>
+        <source>Lock the layer against painting</source>
+        <translation>Vergrendel de laag tegen schilderen</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Dekking</translation>
+    </message>
+    <message>
+        <source>Medium</source>
+        <translation>Medium</translation>
+    </message>
+    <message>
+        <source>Paint mask</source>
+        <translation>Masker schilderen</translation>
+    </message>
+    <message>
+        <source>Paint where the paint may not go</source>
+        <translation>Schilder waar de verf niet mag komen</translation>
+    </message>
+    <message>
+        <source>Erase mask</source>
+        <translation>Masker gummen</translation>
+    </message>
+    <message>
+        <source>Mask on</source>
+        <translation>Masker aan</translation>
+    </message>
+    <message>
+        <source>Inverted</source>
+        <translation>Omgekeerd</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Tonen</translation>
+    </message>
+    <message>
+        <source>Show the mask as a red overlay on the canvas</source>
+        <translation>Toon het masker als rode laag over het doek</translation>
+    </message>
+    <message>
+        <source>Layer %1</source>
+        <translation>Laag %1</translation>
+    </message>
+    <message>
+        <source>Clear mask</source>
+        <translation>Masker wissen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::MainWindow</name>
+    <message>
+        <source>Underglass projects (*.ugproj)</source>
+        <translation>Underglass-projecten (*.ugproj)</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Opslaan mislukt</translation>
+    </message>
+    <message>
+        <source>Save cancelled; the file on disk is as it was.</source>
+        <translation>Opslaan geannuleerd; het bestand op schijf is ongewijzigd.</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 opgeslagen</translation>
+    </message>
+    <message>
+        <source>Cannot open</source>
+        <translation>Kan niet openen</translation>
+    </message>
+    <message>
+        <source>Opened %1</source>
+        <translation>%1 geopend</translation>
+    </message>
+    <message>
+        <source>Colour configuration: %1</source>
+        <translation>Kleurconfiguratie: %1</translation>
+    </message>
+    <message>
+        <source>History</source>
+        <translation>Geschiedenis</translation>
+    </message>
+    <message>
+        <source>&lt;opened&gt;</source>
+        <translation>&lt;geopend&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;New…</source>
+        <translation>&amp;Nieuw…</translation>
+    </message>
+    <message>
+        <source>&amp;Open…</source>
+        <translation>&amp;Openen…</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>Op&amp;slaan</translation>
+    </message>
+    <message>
+        <source>Save &amp;As…</source>
+        <translation>Opslaan &amp;als…</translation>
+    </message>
+    <message>
+        <source>Import &amp;Reference Image…</source>
+        <translation>&amp;Referentieafbeelding importeren…</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Afsluiten</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Ongedaan maken</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>Opnieuw &amp;doen</translation>
+    </message>
+    <message>
+        <source>Undo &amp;Memory Budget…</source>
+        <translation>&amp;Geheugen voor ongedaan maken…</translation>
+    </message>
+    <message>
+        <source>&amp;Autosave Interval…</source>
+        <translation>Interval voor &amp;automatisch opslaan…</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;In</source>
+        <translation>&amp;Inzoomen</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;Out</source>
+        <translation>&amp;Uitzoomen</translation>
+    </message>
+    <message>
+        <source>&amp;Fit Canvas</source>
+        <translation>Doek &amp;passend maken</translation>
+    </message>
+    <message>
+        <source>Actual &amp;Size</source>
+        <translation>&amp;Werkelijke grootte</translation>
+    </message>
+    <message>
+        <source>Rotate &amp;Left</source>
+        <translation>Naar &amp;links draaien</translation>
+    </message>
+    <message>
+        <source>Rotate &amp;Right</source>
+        <translation>Naar &amp;rechts draaien</translation>
+    </message>
+    <message>
+        <source>Reset R&amp;otation</source>
+        <translation>Draaiing &amp;herstellen</translation>
+    </message>
+    <message>
+        <source>Show &amp;Mask Overlay</source>
+        <translation>&amp;Masker over doek tonen</translation>
+    </message>
+    <message>
+        <source>Show R&amp;eference Image</source>
+        <translation>R&amp;eferentieafbeelding tonen</translation>
+    </message>
+    <message>
+        <source>Reference &amp;Above Paint</source>
+        <translation>Referentie &amp;boven de verf</translation>
+    </message>
+    <message>
+        <source>Reference O&amp;pacity…</source>
+        <translation>&amp;Dekking van de referentie…</translation>
+    </message>
+    <message>
+        <source>F&amp;ull Screen</source>
+        <translation>&amp;Volledig scherm</translation>
+    </message>
+    <message>
+        <source>&amp;Pause Simulation</source>
+        <translation>Simulatie &amp;pauzeren</translation>
+    </message>
+    <message>
+        <source>&amp;Dry Now</source>
+        <translation>Nu &amp;drogen</translation>
+    </message>
+    <message>
+        <source>Pause Dr&amp;ying</source>
+        <translation>Drogen pa&amp;uzeren</translation>
+    </message>
+    <message>
+        <source>&amp;Bigger Tool</source>
+        <translation>&amp;Groter gereedschap</translation>
+    </message>
+    <message>
+        <source>&amp;Smaller Tool</source>
+        <translation>&amp;Kleiner gereedschap</translation>
+    </message>
+    <message>
+        <source>&amp;New Layer</source>
+        <translation>&amp;Nieuwe laag</translation>
+    </message>
+    <message>
+        <source>&amp;Duplicate Layer</source>
+        <translation>Laag &amp;dupliceren</translation>
+    </message>
+    <message>
+        <source>De&amp;lete Layer</source>
+        <translation>Laag &amp;verwijderen</translation>
+    </message>
+    <message>
+        <source>Move Layer &amp;Up</source>
+        <translation>Laag &amp;omhoog</translation>
+    </message>
+    <message>
+        <source>Move Layer Do&amp;wn</source>
+        <translation>Laag o&amp;mlaag</translation>
+    </message>
+    <message>
+        <source>&amp;Lock / Unlock Layer</source>
+        <translation>Laag ver&amp;grendelen / ontgrendelen</translation>
+    </message>
+    <message>
+        <source>&amp;Hide / Show Layer</source>
+        <translation>Laag ver&amp;bergen / tonen</translation>
+    </message>
+    <message>
+        <source>&amp;Paint Mask</source>
+        <translation>Masker &amp;schilderen</translation>
+    </message>
+    <message>
+        <source>&amp;Erase Mask</source>
+        <translation>Masker &amp;gummen</translation>
+    </message>
+    <message>
+        <source>&amp;Invert Mask</source>
+        <translation>Masker &amp;omkeren</translation>
+    </message>
+    <message>
+        <source>E&amp;nable Mask</source>
+        <translation>Masker &amp;inschakelen</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Mask</source>
+        <translation>Masker &amp;wissen</translation>
+    </message>
+    <message>
+        <source>&amp;Previous Frame</source>
+        <translation>&amp;Vorig beeld</translation>
+    </message>
+    <message>
+        <source>&amp;Next Frame</source>
+        <translation>V&amp;olgend beeld</translation>
+    </message>
+    <message>
+        <source>New Frame from &amp;This One</source>
+        <translation>Nieuw beeld uit &amp;dit beeld</translation>
+    </message>
+    <message>
+        <source>New &amp;Blank Frame</source>
+        <translation>Nieuw &amp;leeg beeld</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Frame</source>
+        <translation>Beeld ve&amp;rwijderen</translation>
+    </message>
+    <message>
+        <source>&amp;Flip</source>
+        <translation>&amp;Bladeren</translation>
+    </message>
+    <message>
+        <source>Flip through the shot&apos;s frames at the project&apos;s frame rate</source>
+        <translation>Blader door de beelden van het shot op de beeldsnelheid van het project</translation>
+    </message>
+    <message>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Sneltoetsen</translation>
+    </message>
+    <message>
+        <source>&amp;About Underglass</source>
+        <translation>&amp;Over Underglass</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Bestand</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Recent geopend</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>Be&amp;werken</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>Beel&amp;d</translation>
+    </message>
+    <message>
+        <source>&amp;Display Transform</source>
+        <translation>&amp;Weergavetransformatie</translation>
+    </message>
+    <message>
+        <source>%1 — %2</source>
+        <translation>%1 — %2</translation>
+    </message>
+    <message>
+        <source>D&amp;ocks</source>
+        <translation>&amp;Panelen</translation>
+    </message>
+    <message>
+        <source>&amp;Canvas</source>
+        <translation>&amp;Doek</translation>
+    </message>
+    <message>
+        <source>&amp;Layer</source>
+        <translation>&amp;Laag</translation>
+    </message>
+    <message>
+        <source>&amp;Mask</source>
+        <translation>&amp;Masker</translation>
+    </message>
+    <message>
+        <source>F&amp;rame</source>
+        <translation>&amp;Frame</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>Main</source>
+        <translation>Hoofd</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Naamloos</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>%1 &amp;ongedaan maken</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>%1 opnieuw &amp;doen</translation>
+    </message>
+    <message>
+        <source>Underglass</source>
+        <translation>Underglass</translation>
+    </message>
+    <message>
+        <source>%1[*] — Underglass</source>
+        <translation>%1[*] — Underglass</translation>
+    </message>
+    <message>
+        <source>%1 × %2 px · %3 × %4 mm</source>
+        <translation>%1 × %2 px · %3 × %4 mm</translation>
+    </message>
+    <message>
+        <source>Frame %1 / %2</source>
+        <translation>Beeld %1 / %2</translation>
+    </message>
+    <message>
+        <source>Zoom %1%</source>
+        <translation>Zoom %1%</translation>
+    </message>
+    <message>
+        <source> · %1°</source>
+        <translation> · %1°</translation>
+    </message>
+    <message>
+        <source>Sim paused</source>
+        <translation>Simulatie gepauzeerd</translation>
+    </message>
+    <message>
+        <source>Sim at rest</source>
+        <translation>Simulatie in rust</translation>
+    </message>
+    <message>
+        <source>Sim %1 steps/s</source>
+        <translation>Simulatie %1 stappen/s</translation>
+    </message>
+    <message>
+        <source>Backend: %1</source>
+        <translation>Backend: %1</translation>
+    </message>
+    <message>
+        <source>cpu</source>
+        <translation>cpu</translation>
+    </message>
+    <message>
+        <source>&amp;%1 %2</source>
+        <translation>&amp;%1 %2</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Niet-opgeslagen wijzigingen</translation>
+    </message>
+    <message>
+        <source>The project has changes that are not saved. Save them first?</source>
+        <translation>Het project heeft wijzigingen die niet zijn opgeslagen. Eerst opslaan?</translation>
+    </message>
+    <message>
+        <source>New project</source>
+        <translation>Nieuw project</translation>
+    </message>
+    <message>
+        <source>Open Project</source>
+        <translation>Project openen</translation>
+    </message>
+    <message>
+        <source>Save Project</source>
+        <translation>Project opslaan</translation>
+    </message>
+    <message>
+        <source>Recover work</source>
+        <translation>Werk herstellen</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the work autosaved at %1?</source>
+        <translation>Underglass is de vorige keer niet normaal afgesloten. Het werk herstellen dat om %1 automatisch is opgeslagen?</translation>
+    </message>
+    <message>
+        <source>Import Reference Image</source>
+        <translation>Referentieafbeelding importeren</translation>
+    </message>
+    <message>
+        <source>Images (*.png *.jpg *.jpeg)</source>
+        <translation>Afbeeldingen (*.png *.jpg *.jpeg)</translation>
+    </message>
+    <message>
+        <source>Reference image</source>
+        <translation>Referentieafbeelding</translation>
+    </message>
+    <message>
+        <source>%1 is not an image Underglass can read.</source>
+        <translation>%1 is geen afbeelding die Underglass kan lezen.</translation>
+    </message>
+    <message>
+        <source>Reference opacity</source>
+        <translation>Dekking van de referentie</translation>
+    </message>
+    <message>
+        <source>Opacity (%)</source>
+        <translation>Dekking (%)</translation>
+    </message>
+    <message>
+        <source>Undo memory budget</source>
+        <translation>Geheugen voor ongedaan maken</translation>
+    </message>
+    <message>
+        <source>Paint kept for undo, in MiB (0: no limit). Now %1 MiB.</source>
+        <translation>Verf die bewaard blijft voor ongedaan maken, in MiB (0: geen limiet). Nu %1 MiB.</translation>
+    </message>
+    <message>
+        <source>Autosave</source>
+        <translation>Automatisch opslaan</translation>
+    </message>
+    <message>
+        <source>Autosave every (seconds, 0: never)</source>
+        <translation>Automatisch opslaan elke (seconden, 0: nooit)</translation>
+    </message>
+    <message>
+        <source>Only one frame: nothing to flip</source>
+        <translation>Maar één beeld: niets om door te bladeren</translation>
+    </message>
+    <message>
+        <source>Middle-drag pans, Shift+middle-drag or right-drag rotates, the wheel zooms (Shift+wheel rotates).</source>
+        <translation>Slepen met de middelste knop verschuift, Shift+middelste knop of rechts slepen draait, het wieltje zoomt (Shift+wieltje draait).</translation>
+    </message>
+    <message>
+        <source>Keyboard Shortcuts</source>
+        <translation>Sneltoetsen</translation>
+    </message>
+    <message>
+        <source>About Underglass</source>
+        <translation>Over Underglass</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Paint-on-glass animation with physically simulated media.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Animatie met verf op glas, met fysisch gesimuleerde media.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::MediumNames</name>
+    <message>
+        <source>Watercolour</source>
+        <translation>Aquarel</translation>
+    </message>
+    <message>
+        <source>Gouache</source>
+        <translation>Gouache</translation>
+    </message>
+    <message>
+        <source>Impasto</source>
+        <translation>Impasto</translation>
+    </message>
+    <message>
+        <source>Pastel</source>
+        <translation>Pastel</translation>
+    </message>
+    <message>
+        <source>Pencil</source>
+        <translation>Potlood</translation>
+    </message>
+    <message>
+        <source>Glass over light table</source>
+        <translation>Glas op lichtbak</translation>
+    </message>
+    <message>
+        <source>Hot-pressed paper</source>
+        <translation>Warmgeperst papier</translation>
+    </message>
+    <message>
+        <source>Cold-pressed paper</source>
+        <translation>Koudgeperst papier</translation>
+    </message>
+    <message>
+        <source>Rough paper</source>
+        <translation>Ruw papier</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::NewProjectDialog</name>
+    <message>
+        <source>New Project</source>
+        <translation>Nieuw project</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Naamloos</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Naam</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>Canvas</source>
+        <translation>Doek</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Glass</source>
+        <translation>Glas</translation>
+    </message>
+    <message>
+        <source>Square cells (height in mm follows the pixels)</source>
+        <translation>Vierkante cellen (hoogte in mm volgt de pixels)</translation>
+    </message>
+    <message>
+        <source> fps</source>
+        <translation> bps</translation>
+    </message>
+    <message>
+        <source>Frame rate</source>
+        <translation>Beeldsnelheid</translation>
+    </message>
+    <message>
+        <source>Substrate</source>
+        <translation>Ondergrond</translation>
+    </message>
+    <message>
+        <source>Layers</source>
+        <translation>Lagen</translation>
+    </message>
+    <message>
+        <source>One cell is %1 mm (%2 cells per mm).</source>
+        <translation>Eén cel is %1 mm (%2 cellen per mm).</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaintLibrary</name>
+    <message>
+        <source>There is no layer to save.</source>
+        <translation>Er is geen laag om op te slaan.</translation>
+    </message>
+    <message>
+        <source>There is no layer to stamp into.</source>
+        <translation>Er is geen laag om in te stempelen.</translation>
+    </message>
+    <message>
+        <source>The asset &apos;%1&apos; holds no paint.</source>
+        <translation>Het element &apos;%1&apos; bevat geen verf.</translation>
+    </message>
+    <message>
+        <source>The asset &apos;%1&apos; is %2 × %3 cells; this canvas is %4 × %5.</source>
+        <translation>Het element &apos;%1&apos; is %2 × %3 cellen; dit doek is %4 × %5.</translation>
+    </message>
+    <message>
+        <source>The pigment &apos;%1&apos; of the asset is not in this project&apos;s palette.</source>
+        <translation>Het pigment &apos;%1&apos; van het element zit niet in het palet van dit project.</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; has no free pigment slot for &apos;%2&apos;.</source>
+        <translation>De laag &apos;%1&apos; heeft geen vrije pigmentplaats voor &apos;%2&apos;.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaintLibraryDock</name>
+    <message>
+        <source>Paint Library</source>
+        <translation>Verfbibliotheek</translation>
+    </message>
+    <message>
+        <source>Save layer…</source>
+        <translation>Laag bewaren…</translation>
+    </message>
+    <message>
+        <source>Keep the active layer of this frame as an asset</source>
+        <translation>Bewaar de actieve laag van dit beeld als element</translation>
+    </message>
+    <message>
+        <source>Stamp</source>
+        <translation>Stempelen</translation>
+    </message>
+    <message>
+        <source>Stamp the selected asset into the active layer</source>
+        <translation>Stempel het gekozen element in de actieve laag</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Verwijderen</translation>
+    </message>
+    <message>
+        <source>Save to Paint Library</source>
+        <translation>Bewaren in de verfbibliotheek</translation>
+    </message>
+    <message>
+        <source>Asset name</source>
+        <translation>Naam van het element</translation>
+    </message>
+    <message>
+        <source>Wash</source>
+        <translation>Was</translation>
+    </message>
+    <message>
+        <source>Saved &apos;%1&apos; to the paint library</source>
+        <translation>&apos;%1&apos; bewaard in de verfbibliotheek</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; is locked.</source>
+        <translation>De laag &apos;%1&apos; is vergrendeld.</translation>
+    </message>
+    <message>
+        <source>Stamp &apos;%1&apos;</source>
+        <translation>&apos;%1&apos; stempelen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PaletteDock</name>
+    <message>
+        <source>Palette</source>
+        <translation>Palet</translation>
+    </message>
+    <message>
+        <source>The medium of the active layer</source>
+        <translation>Het medium van de actieve laag</translation>
+    </message>
+    <message>
+        <source>Layer medium</source>
+        <translation>Medium van de laag</translation>
+    </message>
+    <message>
+        <source>Medium</source>
+        <translation>Medium</translation>
+    </message>
+    <message>
+        <source>Substrate</source>
+        <translation>Ondergrond</translation>
+    </message>
+    <message>
+        <source>New pigment…</source>
+        <translation>Nieuw pigment…</translation>
+    </message>
+    <message>
+        <source>%1 (user)</source>
+        <translation>%1 (eigen)</translation>
+    </message>
+    <message>
+        <source>K %1 %2 %3, S %4 %5 %6</source>
+        <translation>K %1 %2 %3, S %4 %5 %6</translation>
+    </message>
+    <message>
+        <source>Add pigment</source>
+        <translation>Pigment toevoegen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::PigmentDialog</name>
+    <message>
+        <source>New Pigment</source>
+        <translation>Nieuw pigment</translation>
+    </message>
+    <message>
+        <source>My pigment</source>
+        <translation>Mijn pigment</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Naam</translation>
+    </message>
+    <message>
+        <source>By absorption K and scattering S</source>
+        <translation>Via absorptie K en verstrooiing S</translation>
+    </message>
+    <message>
+        <source>By a swatch over white and over black</source>
+        <translation>Via een staal op wit en op zwart</translation>
+    </message>
+    <message>
+        <source>Pick…</source>
+        <translation>Kiezen…</translation>
+    </message>
+    <message>
+        <source>Over white</source>
+        <translation>Op wit</translation>
+    </message>
+    <message>
+        <source>Over black</source>
+        <translation>Op zwart</translation>
+    </message>
+    <message>
+        <source>Red</source>
+        <translation>Rood</translation>
+    </message>
+    <message>
+        <source>Green</source>
+        <translation>Groen</translation>
+    </message>
+    <message>
+        <source>Blue</source>
+        <translation>Blauw</translation>
+    </message>
+    <message>
+        <source>K</source>
+        <translation>K</translation>
+    </message>
+    <message>
+        <source>S</source>
+        <translation>S</translation>
+    </message>
+    <message>
+        <source>Density</source>
+        <translation>Dichtheid</translation>
+    </message>
+    <message>
+        <source>Staining</source>
+        <translation>Kleurkracht</translation>
+    </message>
+    <message>
+        <source>Granulation</source>
+        <translation>Granulatie</translation>
+    </message>
+    <message>
+        <source>Swatch over white</source>
+        <translation>Staal op wit</translation>
+    </message>
+    <message>
+        <source>Swatch over black</source>
+        <translation>Staal op zwart</translation>
+    </message>
+    <message>
+        <source>The pigment needs a name.</source>
+        <translation>Het pigment heeft een naam nodig.</translation>
+    </message>
+    <message>
+        <source>This swatch cannot be a paint layer: %1</source>
+        <translation>Dit staal kan geen verflaag zijn: %1</translation>
+    </message>
+    <message>
+        <source>K and S cannot all be zero: the pigment would be invisible.</source>
+        <translation>K en S kunnen niet allemaal nul zijn: het pigment zou onzichtbaar zijn.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::ProjectIo</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message>
+        <source>Saving %1…</source>
+        <translation>%1 opslaan…</translation>
+    </message>
+    <message>
+        <source>Opening %1…</source>
+        <translation>%1 openen…</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::SimulationController</name>
+    <message>
+        <source>Dry now</source>
+        <translation>Nu drogen</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::ToolsDock</name>
+    <message>
+        <source>Tools</source>
+        <translation>Gereedschap</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Size</source>
+        <translation>Grootte</translation>
+    </message>
+    <message>
+        <source>Below 1 the tool responds to a light touch, above 1 it needs a firm one</source>
+        <translation>Onder 1 reageert het gereedschap op een lichte aanraking, boven 1 vraagt het stevige druk</translation>
+    </message>
+    <message>
+        <source>Pressure response</source>
+        <translation>Drukgevoeligheid</translation>
+    </message>
+    <message>
+        <source>How much pigment the tool carries</source>
+        <translation>Hoeveel pigment het gereedschap meeneemt</translation>
+    </message>
+    <message>
+        <source>Load</source>
+        <translation>Lading</translation>
+    </message>
+    <message>
+        <source>Water</source>
+        <translation>Water</translation>
+    </message>
+    <message>
+        <source>Hardness</source>
+        <translation>Hardheid</translation>
+    </message>
+    <message>
+        <source>Strength</source>
+        <translation>Kracht</translation>
+    </message>
+</context>
+</TS>
