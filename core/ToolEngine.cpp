@@ -253,7 +253,11 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
         out.op.x = t.x;
         out.op.y = t.y;
         out.op.dt = dt;
-        if (c.has(input::Contact::HasVelocity)) {
+        // A camera contact's velocity comes from optical flow inside its footprint (a turning
+        // tissue), which its motion alone does not show. Pointer devices' velocities are just
+        // their motion, measured on the device's clock: recompute it on the stream's clock,
+        // which is the one recorded and replayed.
+        if (c.has(input::Contact::HasVelocity) && c.has(input::Contact::HasFootprint)) {
             out.op.vx = c.velocityMmPerS.x();
             out.op.vy = c.velocityMmPerS.y();
         } else {

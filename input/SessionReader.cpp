@@ -186,13 +186,10 @@ int SessionReader::lineNumber() const
     return d->line;
 }
 
-bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<SessionEvent>* events, QString* error)
+namespace {
+// Reads every event of an opened reader.
+bool drain(SessionReader& reader, SessionHeader* header, QList<SessionEvent>* events, QString* error)
 {
-    SessionReader reader;
-    if (!reader.open(path)) {
-        *error = reader.errorString();
-        return false;
-    }
     QList<SessionEvent> all;
     SessionEvent e;
     while (reader.next(&e))
@@ -206,6 +203,17 @@ bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<Se
     *events = std::move(all);
     return true;
 }
+} // namespace
+
+bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<SessionEvent>* events, QString* error)
+{
+    SessionReader reader;
+    if (!reader.open(path)) {
+        *error = reader.errorString();
+        return false;
+    }
+    return drain(reader, header, events, error);
+}
 
 bool SessionReader::readAll(const QByteArray& data, const QString& name, SessionHeader* header,
                             QList<SessionEvent>* events, QString* error)
@@ -218,18 +226,7 @@ bool SessionReader::readAll(const QByteArray& data, const QString& name, Session
         *error = reader.errorString();
         return false;
     }
-    QList<SessionEvent> all;
-    SessionEvent e;
-    while (reader.next(&e))
-        all.append(e);
-    if (reader.hasError()) {
-        *error = reader.errorString();
-        return false;
-    }
-    if (header)
-        *header = reader.header();
-    *events = std::move(all);
-    return true;
+    return drain(reader, header, events, error);
 }
 
 } // namespace ug::input
