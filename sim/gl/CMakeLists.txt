@@ -4,6 +4,8 @@ add_library(ugSimGl STATIC
     GlContext.h GlContext.cpp
     GlStepper.h GlStepper.cpp
     GlBackend.h GlBackend.cpp
+    GlCompositor.h GlCompositor.cpp Compositor.glsl.h
+    OcioDisplayPass.h OcioDisplayPass.cpp
     ops/Common.glsl.h
     ops/Occupancy.glsl.h
     ops/WaterVelocity.glsl.h

@@ -73,7 +73,10 @@ struct GlStepper::Impl
     std::size_t fpCap = 0;
 
     CanvasState resident;
-    std::vector<std::uint8_t> dirty, forced, touched, stepped;
+    // dirty: written on the GPU since the last download. forced: handed over as a plane (the
+    // CPU counts a present plane as paint even when it holds zeros). maybe: may hold non-zero
+    // values on the GPU (occupancy queries look only there).
+    std::vector<std::uint8_t> dirty, forced, maybe, touched, stepped;
     std::vector<float> maxW, maxUV;
     StepStats last, totals;
     int pendingSums = 0;
@@ -131,6 +134,7 @@ struct GlStepper::Impl
         const std::size_t n = std::size_t(tiles) * std::size_t(C);
         dirty.assign(n, 0);
         forced.assign(n, 0);
+        maybe.assign(n, 0);
         touched.assign(std::size_t(tiles), 0);
         stepped.assign(std::size_t(tiles), 0);
         maxW.assign(std::size_t(tiles), 0.0f);
@@ -261,6 +265,7 @@ struct GlStepper::Impl
             for (int ch : outs) {
                 dirty[std::size_t(t) * std::size_t(C) + std::size_t(ch)] = 1;
                 forced[std::size_t(t) * std::size_t(C) + std::size_t(ch)] = 0;
+                maybe[std::size_t(t) * std::size_t(C) + std::size_t(ch)] = 1;
             }
     }
     void compacted(const std::vector<int>& list)
@@ -284,24 +289,58 @@ struct GlStepper::Impl
         int mode;
         int a, b;
     };
-    // Runs occupancy queries over all tiles; returns nonzero flags [query][tile] and fills
-    // maxima of query 0 / 1 into maxW / maxUV when asked.
+    // Runs occupancy queries over the tiles that may hold something in the queried channels;
+    // returns nonzero flags [query][tile] and the maxima of query 0 / 1 in maxW / maxUV.
     std::vector<unsigned> occupancy(const std::vector<Query>& qs, bool maxima)
     {
+        std::vector<int> list;
+        for (int t = 0; t < tiles; ++t) {
+            bool any = false;
+            for (const Query& q : qs)
+                any = any || maybe[std::size_t(t) * std::size_t(C) + std::size_t(q.a)] ||
+                      maybe[std::size_t(t) * std::size_t(C) + std::size_t(q.b)];
+            if (any)
+                list.push_back(t);
+        }
+        std::vector<unsigned> nz(qs.size() * std::size_t(tiles), 0u);
+        if (maxima) {
+            std::fill(maxW.begin(), maxW.end(), 0.0f);
+            std::fill(maxUV.begin(), maxUV.end(), 0.0f);
+        }
+        const int n = int(list.size());
+        if (n == 0)
+            return nz;
+        setList(listB, list);
         GlProgram& p = ctx->program("occupancy", {glsl::kPrelude, glsl::kOccupancy}, 256, 1);
         p.set("uTilesX", tilesX);
         for (std::size_t q = 0; q < qs.size(); ++q) {
             p.set("uMode", qs[q].mode);
-            p.set("uOffset", int(q) * tiles);
-            bindCommon(listAll);
+            p.set("uOffset", int(q) * n);
+            bindCommon(listB);
             bindN({cur[std::size_t(qs[q].a)], cur[std::size_t(qs[q].b)], occMax, occNz});
-            ctx->dispatch(p, 1, 1, tiles);
+            ctx->dispatch(p, 1, 1, n);
         }
-        std::vector<unsigned> nz(qs.size() * std::size_t(tiles));
-        download(occNz, 0, nz.size() * 4, nz.data());
+        std::vector<unsigned> got(qs.size() * std::size_t(n));
+        download(occNz, 0, got.size() * 4, got.data());
+        std::vector<float> mx;
         if (maxima) {
-            download(occMax, 0, std::size_t(tiles) * 4, maxW.data());
-            download(occMax, std::size_t(tiles) * 4, std::size_t(tiles) * 4, maxUV.data());
+            mx.resize(std::size_t(2 * n));
+            download(occMax, 0, mx.size() * 4, mx.data());
+        }
+        for (int i = 0; i < n; ++i) {
+            const int t = list[std::size_t(i)];
+            for (std::size_t q = 0; q < qs.size(); ++q) {
+                const unsigned v = got[q * std::size_t(n) + std::size_t(i)];
+                nz[q * std::size_t(tiles) + std::size_t(t)] = v;
+                if (!v) {
+                    maybe[std::size_t(t) * std::size_t(C) + std::size_t(qs[q].a)] = 0;
+                    maybe[std::size_t(t) * std::size_t(C) + std::size_t(qs[q].b)] = 0;
+                }
+            }
+            if (maxima) {
+                maxW[std::size_t(t)] = mx[std::size_t(i)];
+                maxUV[std::size_t(t)] = mx[std::size_t(n + i)];
+            }
         }
         return nz;
     }
@@ -975,6 +1014,7 @@ void GlStepper::Impl::setState(const CanvasState& state)
             const std::size_t i = std::size_t(t) * std::size_t(C) + std::size_t(c);
             const PlanePtr& np = g.planePtr(t, c);
             forced[i] = np ? 1 : 0;
+            maybe[i] = np ? 1 : 0;
             if (!dirty[i] && np == r.planePtr(t, c)) {
                 ++transfer.planesSkipped;
                 continue;

@@ -120,9 +120,10 @@ void conform(const char* name, const LayerSetup& setup, const Scenario& run)
     const Diff d = compareStates(sg, sw);
     const StepStats& tg = got->totals();
     const StepStats& tw = want.totals();
-    qInfo("%s [%s]: worst cell error %.3g of tolerance (%s), max abs %.3g, totals rel %.3g; evaporated %.9g/%.9g, "
-          "absorbed %.9g/%.9g",
-          name, got->backendName(), d.worstRatio, d.where.c_str(), d.maxAbs, d.maxTotalRel, tg.evaporated,
+    qInfo("%s [%s]: bit-identical %s; worst cell error %.3g of tolerance (%s), max abs %.3g, totals rel %.3g; "
+          "evaporated %.9g/%.9g, absorbed %.9g/%.9g",
+          name, got->backendName(), sg == sw ? "yes" : "no", d.worstRatio, d.where.c_str(), d.maxAbs, d.maxTotalRel,
+          tg.evaporated,
           tw.evaporated, tg.absorbed, tw.absorbed);
     if (kExact) {
         QVERIFY2(sg == sw, name);
