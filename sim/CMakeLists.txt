@@ -24,6 +24,10 @@ add_library(ugSim STATIC
     ops/PushTransport.h ops/PushTransport.cpp
     ops/ToolKernels.h ops/ToolKernels.cpp
     ops/PaintDrying.h ops/PaintDrying.cpp
+    brush/Vec3.h brush/HandlePose.h
+    brush/BrushPreset.h brush/BrushPreset.cpp
+    brush/Tuft.h brush/Tuft.cpp
+    brush/BrushLoad.h brush/BrushLoad.cpp
 )
 add_library(ug::sim ALIAS ugSim)
 ug_expose_headers(ugSim sim)

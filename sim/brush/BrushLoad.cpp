@@ -1,0 +1,98 @@
+#include "BrushLoad.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace ug::sim::brush {
+
+namespace {
+double clamp01(double v)
+{
+    return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+// One op may hand over at most this share of what the brush holds (the stepper's bilinear
+// resampling of the footprint can cover a little more area than the footprint's own sum).
+constexpr double kMaxShare = 0.9;
+} // namespace
+
+BrushLoad::BrushLoad(double capacityMm3) : m_capacity(capacityMm3)
+{
+    if (!std::isfinite(capacityMm3) || capacityMm3 <= 0.0) {
+        std::ostringstream s;
+        s << "brush capacity must be positive and finite, got " << capacityMm3 << " mm^3";
+        throw std::invalid_argument(s.str());
+    }
+}
+
+double BrushLoad::capacityFor(const BrushPreset& p)
+{
+    // Elliptic bundle, width and thickness following the taper profile; at least a trace.
+    const int n = 64;
+    double volume = 0.0;
+    for (int k = 0; k < n; ++k) {
+        const double s = (k + 0.5) / n;
+        const double prof = std::max(0.05, 1.0 - p.taper * std::pow(s, p.tipShape));
+        const double thin = std::min(1.0, prof) * (1.0 - p.chisel * s);
+        volume += 0.25 * 3.14159265358979323846 * p.widthMm * p.thicknessMm * prof * thin * p.lengthMm / n;
+    }
+    return std::max(1e-6, volume * p.capacity);
+}
+
+double BrushLoad::totalPigment() const
+{
+    double s = 0.0;
+    for (double v : m_pigment)
+        s += v;
+    return s;
+}
+
+void BrushLoad::reload(int slot, double load, double water)
+{
+    m_pigment.fill(0.0);
+    m_water = clamp01(water) * m_capacity;
+    addPigment(slot, load);
+}
+
+void BrushLoad::addPigment(int slot, double load)
+{
+    if (slot < 0 || slot >= kMaxPigmentSlots)
+        return;
+    m_pigment[std::size_t(slot)] += clamp01(load) * pigmentCapacity();
+}
+
+void BrushLoad::clean(double water)
+{
+    m_pigment.fill(0.0);
+    m_water = clamp01(water) * m_capacity;
+}
+
+void BrushLoad::fill(ToolOp& op, double area) const
+{
+    const double wet = m_water / m_capacity;
+    op.water = std::min(1e4, kFullWaterMm * wet);
+    const double total = totalPigment();
+    op.pigment = PigmentLoad{};
+    if (total > 0.0) {
+        for (int k = 0; k < kMaxPigmentSlots; ++k)
+            op.pigment.weights[std::size_t(k)] = float(m_pigment[std::size_t(k)] / total);
+        op.pigment.amount = float(std::min(1e4, total / pigmentCapacity()));
+    }
+    // The op gives at most target x weight over the footprint; both the water and each
+    // pigment's target are proportional to what the brush holds, so one bound covers all.
+    const double reach = kFullWaterMm * area * op.pressure * op.strength;
+    if (reach > kMaxShare * m_capacity)
+        op.strength *= kMaxShare * m_capacity / reach;
+}
+
+void BrushLoad::apply(const ToolResult& r, double cellArea)
+{
+    m_water = std::max(0.0, m_water + (r.waterTaken - r.waterGiven) * cellArea);
+    for (int k = 0; k < kMaxPigmentSlots; ++k) {
+        double& p = m_pigment[std::size_t(k)];
+        p = std::max(0.0, p + (r.pigmentTaken[std::size_t(k)] - r.pigmentGiven[std::size_t(k)]) * cellArea);
+    }
+}
+
+} // namespace ug::sim::brush

@@ -1,0 +1,57 @@
+#pragma once
+// The paint a virtual brush carries: water and several pigments at once (a dirty brush),
+// exchanged with the canvas in both directions through Deposit operations.
+//
+// Amounts are physical: water in mm^3, pigment in thickness x mm^2 (the stepper's per-area
+// amounts times the area they cover), so a stroke behaves the same at any canvas resolution.
+// The brush presents its load to the canvas as concentrations proportional to what it holds
+// (fill()); the stepper's ToolResult then says what really moved, and apply() books it, so the
+// reservoir stays consistent: it runs dry as it deposits and gains what it picks up.
+#include "BrushPreset.h"
+
+#include "../ToolOp.h"
+
+#include <array>
+
+namespace ug::sim::brush {
+
+class BrushLoad
+{
+public:
+    // Water film (mm) a full brush lays where it touches: ToolOp::water at full load.
+    static constexpr double kFullWaterMm = 0.3;
+
+    BrushLoad() = default;
+    // capacity: mm^3 of water the brush holds when full (> 0 and finite, else invalid_argument).
+    explicit BrushLoad(double capacityMm3);
+    // What a tuft of this (scaled) preset holds: its bundle volume x preset.capacity.
+    static double capacityFor(const BrushPreset& scaledPreset);
+
+    double capacity() const { return m_capacity; }
+    double water() const { return m_water; }
+    double pigment(int slot) const { return m_pigment[std::size_t(slot)]; }
+    double totalPigment() const;
+    // Pigment a full load of one pigment means (thickness x mm^2).
+    double pigmentCapacity() const { return m_capacity / kFullWaterMm; }
+
+    // Dips the brush in pigment `slot` (-1: none) to `load` (0..1 of a full load) and water to
+    // `water` (0..1); whatever it carried is gone.
+    void reload(int slot, double load, double water);
+    // Picks up a second pigment from the palette on top of what is there (0..1 of a full load).
+    void addPigment(int slot, double load);
+    // Rinsed: no pigment left, water at `water` (0..1) of the capacity.
+    void clean(double water = 1.0);
+
+    // Sets op.water and op.pigment from the load and lowers op.strength so that the op cannot
+    // give more than the brush holds. footprintAreaMm2: sum of footprint weights x sample area.
+    void fill(ToolOp& op, double footprintAreaMm2) const;
+    // Books what the stepper moved: ToolResult sums (per-cell amounts) x the cell area (mm^2).
+    void apply(const ToolResult& result, double cellAreaMm2);
+
+private:
+    double m_capacity = 1.0;
+    double m_water = 0.0;
+    std::array<double, kMaxPigmentSlots> m_pigment{};
+};
+
+} // namespace ug::sim::brush

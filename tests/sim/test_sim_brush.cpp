@@ -1,0 +1,392 @@
+// The virtual brush (sim/brush): the tuft deforms under the handle, its contact is the
+// footprint, and its load exchanges pigment and water with the canvas in both directions.
+#include "SimTestUtil.h"
+
+#include <sim/brush/BrushLoad.h>
+#include <sim/brush/BrushPreset.h>
+#include <sim/brush/Tuft.h>
+
+#include <QtTest/QtTest>
+
+#include <cmath>
+
+using namespace ug::sim;
+using namespace ug::sim::brush;
+using namespace ug::sim::test;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+BrushPreset preset(const char* name)
+{
+    const auto all = BrushPreset::defaults();
+    const int i = BrushPreset::find(all, name);
+    return i >= 0 ? all[std::size_t(i)] : BrushPreset{};
+}
+
+// Second moments of a footprint (mm, around its own centroid).
+struct Shape
+{
+    double area = 0.0;  // mm^2 of weight
+    double cx = 0.0, cy = 0.0; // centroid, relative to the footprint's centre
+    double major = 0.0, minor = 0.0; // 4 sigma along the principal axes (mm)
+    double angle = 0.0; // principal axis, degrees in (-90, 90]
+    double ratio() const { return major / std::max(minor, 1e-9); }
+};
+
+Shape shapeOf(const Footprint& f)
+{
+    Shape s;
+    double m = 0, mx = 0, my = 0, mxx = 0, myy = 0, mxy = 0;
+    for (int j = 0; j < f.height; ++j)
+        for (int i = 0; i < f.width; ++i) {
+            const double v = f.values[std::size_t(j * f.width + i)];
+            const double x = (i + 0.5 - 0.5 * f.width) * f.cellMm, y = (j + 0.5 - 0.5 * f.height) * f.cellMm;
+            m += v;
+            mx += v * x;
+            my += v * y;
+            mxx += v * x * x;
+            myy += v * y * y;
+            mxy += v * x * y;
+        }
+    if (m <= 0.0)
+        return s;
+    s.area = m * f.cellMm * f.cellMm;
+    s.cx = mx / m;
+    s.cy = my / m;
+    const double a = mxx / m - s.cx * s.cx, b = myy / m - s.cy * s.cy, c = mxy / m - s.cx * s.cy;
+    const double tr = 0.5 * (a + b), dis = std::sqrt(std::max(0.0, tr * tr - (a * b - c * c)));
+    s.major = 4.0 * std::sqrt(std::max(0.0, tr + dis));
+    s.minor = 4.0 * std::sqrt(std::max(0.0, tr - dis));
+    s.angle = 0.5 * std::atan2(2.0 * c, a - b) * 180.0 / kPi;
+    return s;
+}
+
+// Angle between two axis directions (degrees, 0..90).
+double axisDiff(double a, double b)
+{
+    double d = std::fmod(std::abs(a - b), 180.0);
+    return std::min(d, 180.0 - d);
+}
+
+// A tuft settled under a still pose.
+Tuft pressed(const BrushPreset& p, double pressure, double tiltX, double tiltY, double rotation)
+{
+    Tuft t(p);
+    const HandlePose pose = t.poseFor(0.0, 0.0, pressure, tiltX, tiltY, rotation);
+    t.reset(pose);
+    for (int k = 0; k < 10; ++k)
+        t.update(pose, 0.005);
+    return t;
+}
+
+// Extent (mm) of the footprint across the x axis (rows holding weight > 0.25).
+double extentY(const Footprint& f)
+{
+    int j0 = f.height, j1 = -1;
+    for (int j = 0; j < f.height; ++j)
+        for (int i = 0; i < f.width; ++i)
+            if (f.values[std::size_t(j * f.width + i)] > 0.25f) {
+                j0 = std::min(j0, j);
+                j1 = std::max(j1, j);
+            }
+    return j1 < j0 ? 0.0 : (j1 - j0 + 1) * f.cellMm;
+}
+} // namespace
+
+class TestSimBrush : public QObject
+{
+    Q_OBJECT
+private Q_SLOTS:
+    void presetsAreValidAndBadValuesNamed()
+    {
+        const auto all = BrushPreset::defaults();
+        QCOMPARE(int(all.size()), 7);
+        const char* names[] = {"round", "flat", "filbert", "fan", "rigger", "mop", "knife"};
+        for (int i = 0; i < 7; ++i) {
+            QCOMPARE(QString::fromStdString(all[std::size_t(i)].name), QString::fromLatin1(names[i]));
+            all[std::size_t(i)].validate();
+            Tuft t(all[std::size_t(i)]); // every preset builds a tuft and touches when pressed
+            const HandlePose pose = t.poseFor(0, 0, 0.8, 0.5, 0.0, kPi / 2);
+            t.reset(pose);
+            t.update(pose, 0.01);
+            QVERIFY2(t.inContact(), names[i]);
+        }
+        QVERIFY(preset("knife").rigid);
+        BrushPreset bad = preset("flat");
+        bad.lengthMm = std::nan("");
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, bad.validate());
+        try {
+            bad.validate();
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString::fromLatin1(e.what()), QStringLiteral("brush preset 'flat' lengthMm must be in [0.1, 200], got nan"));
+        }
+        bad = preset("round");
+        bad.segments = 1;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Tuft{bad});
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Tuft(preset("round"), 0.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, BrushLoad(-1.0));
+    }
+
+    void pressedRoundIsWiderThanLight()
+    {
+        const BrushPreset round = preset("round");
+        const Tuft light = pressed(round, 0.15, 0.3, 0.0, 0.0);
+        const Tuft hard = pressed(round, 0.9, 0.3, 0.0, 0.0);
+        const Shape l = shapeOf(light.footprint(0.05, 0, 0));
+        const Shape h = shapeOf(hard.footprint(0.05, 0, 0));
+        qInfo("round 4 mm: light (p 0.15) area %.2f mm^2 width %.2f mm; pressed (p 0.9) area %.2f mm^2 width %.2f mm",
+              l.area, l.minor, h.area, h.minor);
+        QVERIFY(l.area > 0.0);
+        QVERIFY(h.area > 4.0 * l.area);
+        QVERIFY(h.minor > 1.5 * l.minor); // wider across the stroke, not only longer
+        QVERIFY(hard.compression() > light.compression());
+        // Pressing bends the tuft more: more elastic energy.
+        QVERIFY(hard.energy() > light.energy());
+    }
+
+    void tiltedFlatIsElongatedAlongItsWideSide()
+    {
+        const BrushPreset flat = preset("flat");
+        // Handle leaning towards +x, wide side along y.
+        const Shape a = shapeOf(pressed(flat, 0.4, 0.6, 0.0, kPi / 2).footprint(0.05, 0, 0));
+        // The same pose turned by 90 degrees: leaning towards +y, wide side along x.
+        const Shape b = shapeOf(pressed(flat, 0.4, 0.0, 0.6, 0.0).footprint(0.05, 0, 0));
+        qInfo("flat 8 mm tilted 34 deg: %.2f x %.2f mm (ratio %.1f) at %.1f deg; turned: %.2f x %.2f mm at %.1f deg",
+              a.major, a.minor, a.ratio(), a.angle, b.major, b.minor, b.angle);
+        QVERIFY(a.ratio() > 4.0);
+        QVERIFY(axisDiff(a.angle, 90.0) < 5.0);
+        QVERIFY(b.ratio() > 4.0);
+        QVERIFY(axisDiff(b.angle, 0.0) < 5.0);
+        QVERIFY(std::abs(a.area - b.area) < 0.05 * a.area); // the same contact, turned
+        QVERIFY(a.major > 0.8 * flat.widthMm);
+        // A tilted round brush lies down along its tilt instead.
+        const Shape r = shapeOf(pressed(preset("round"), 0.5, 0.6, 0.0, 0.0).footprint(0.05, 0, 0));
+        qInfo("round tilted towards +x: %.2f x %.2f mm at %.1f deg", r.major, r.minor, r.angle);
+        QVERIFY(r.ratio() > 1.5);
+        QVERIFY(axisDiff(r.angle, 0.0) < 10.0);
+    }
+
+    void dragTrailsAndTapersAtLiftOff()
+    {
+        const BrushPreset round = preset("round");
+        Tuft t(round);
+        double x = 0.0;
+        HandlePose pose = t.poseFor(x, 0.0, 0.6, 0.0, 0.0, 0.0);
+        t.reset(pose);
+        double midArea = 0.0, midWidth = 0.0;
+        for (int k = 0; k < 60; ++k) { // 100 mm/s at 200 Hz
+            x += 0.5;
+            pose = t.poseFor(x, 0.0, 0.6, 0.0, 0.0, 0.0);
+            t.update(pose, 0.005);
+            const Footprint f = t.footprint(0.05, x, 0.0);
+            if (k == 59) {
+                midArea = shapeOf(f).area;
+                midWidth = extentY(f);
+                const Shape s = shapeOf(f);
+                qInfo("dragging: tip %.2f mm behind the handle, footprint centroid %.2f mm behind, %.2f mm wide",
+                      x - t.nodes().back().x, -s.cx, midWidth);
+                QVERIFY(x - t.nodes().back().x > 0.3 * round.lengthMm); // the tuft trails
+                QVERIFY(s.cx < -0.2 * round.lengthMm);                  // and so does its contact
+                QVERIFY(std::abs(t.nodes().back().y) < 0.5);            // straight behind
+            }
+        }
+        // Lifting while moving: the contact narrows to the tip, then leaves the glass.
+        const double tipBefore = t.nodes().back().x, handleBefore = x;
+        double lastArea = midArea, lastWidth = midWidth, prevArea = midArea;
+        int shrinking = 0, samples = 0;
+        for (int k = 1; k <= 12; ++k) {
+            x += 0.5;
+            pose = t.poseFor(x, 0.0, 0.6 * (1.0 - k / 12.0), 0.0, 0.0, 0.0);
+            t.update(pose, 0.005);
+            const Footprint f = t.footprint(0.05, x, 0.0);
+            const double area = shapeOf(f).area;
+            if (area > 0.0) {
+                lastArea = area;
+                lastWidth = extentY(f);
+                ++samples;
+                shrinking += area < prevArea ? 1 : 0;
+            }
+            prevArea = area;
+        }
+        qInfo("lift-off: area %.2f -> %.2f mm^2, width %.2f -> %.2f mm over %d samples; tip moved %.2f mm, handle %.2f mm",
+              midArea, lastArea, midWidth, lastWidth, samples, t.nodes().back().x - tipBefore, x - handleBefore);
+        QVERIFY(lastArea < 0.4 * midArea);
+        QVERIFY(lastWidth < 0.6 * midWidth);
+        QVERIFY(shrinking >= samples - 3); // the taper is (nearly) monotone
+        // Released, the trailing tip springs forward: it travels further than the handle (the flick).
+        QVERIFY(t.nodes().back().x - tipBefore > 1.2 * (x - handleBefore));
+        // Lifted clear: nothing touches.
+        pose.height += round.lengthMm;
+        t.update(pose, 0.005);
+        QVERIFY(!t.inContact());
+        QVERIFY(t.footprint(0.05, x, 0.0).isEmpty());
+    }
+
+    void energyNeverRisesWhenStill()
+    {
+        for (const char* name : {"round", "flat", "rigger", "mop", "fan"}) {
+            Tuft t(preset(name));
+            double x = 0.0;
+            HandlePose pose = t.poseFor(x, 0.0, 0.7, 0.4, -0.2, 0.3);
+            t.reset(pose);
+            for (int k = 0; k < 20; ++k) {
+                x += 0.7;
+                pose = t.poseFor(x, 0.3 * k, 0.7, 0.4, -0.2, 0.3);
+                t.update(pose, 0.005);
+            }
+            // Press harder and stop: the deformed tuft relaxes, never gaining energy.
+            pose = t.poseFor(x, 6.0, 0.9, 0.2, 0.1, 0.3);
+            t.update(pose, 0.005);
+            double e = t.energy();
+            const double e0 = e;
+            for (int k = 0; k < 200; ++k) {
+                t.update(pose, k % 2 ? 0.005 : 0.02);
+                const double now = t.energy();
+                QVERIFY2(now <= e, qPrintable(QStringLiteral("%1: step %2 energy %3 -> %4").arg(QLatin1String(name)).arg(k).arg(e, 0, 'g', 17).arg(now, 0, 'g', 17)));
+                e = now;
+            }
+            qInfo("%s: energy %.6g -> %.6g over 200 still samples", name, e0, e);
+        }
+    }
+
+    void sameSamplesSameTuft()
+    {
+        auto run = [](Tuft& t, int from, int to) {
+            for (int k = from; k < to; ++k) {
+                const double p = 0.5 + 0.4 * std::sin(k * 0.1);
+                const HandlePose pose = t.poseFor(0.3 * k, 2.0 * std::sin(k * 0.05), p, 0.5 * std::cos(k * 0.03), 0.2, k * 0.01);
+                t.update(pose, 0.004 + 0.001 * (k % 3));
+            }
+        };
+        Tuft a(preset("filbert"), 1.3), b(preset("filbert"), 1.3);
+        const HandlePose start = a.poseFor(0, 0, 0.5, 0.5, 0.2, 0.0);
+        a.reset(start);
+        b.reset(start);
+        run(a, 0, 100);
+        run(b, 0, 100);
+        Tuft c = a; // a copy carries on exactly like the original
+        run(a, 100, 200);
+        run(b, 100, 200);
+        run(c, 100, 200);
+        for (std::size_t i = 0; i < a.nodes().size(); ++i) {
+            QVERIFY(a.nodes()[i] == b.nodes()[i]);
+            QVERIFY(a.nodes()[i] == c.nodes()[i]);
+        }
+        const Footprint fa = a.footprint(0.1, 60, 0), fb = b.footprint(0.1, 60, 0);
+        QCOMPARE(fa.width, fb.width);
+        QCOMPARE(fa.height, fb.height);
+        QVERIFY(fa.values == fb.values);
+        QCOMPARE(a.energy(), b.energy());
+    }
+
+    void brushRunsDryAndKeepsItsAccount()
+    {
+        // A loaded round brush along 60 mm of clean glass: the load leaves the brush and every
+        // bit of it is on the canvas (what the ToolResults report is what moved).
+        const double cell = 0.1;
+        auto st = createStepper(Backend::Cpu, setup(800, 80.0, Medium::Watercolour, Substrate::Glass, {curtis("Quinacridone Rose"), curtis("Cerulean Blue")}), 1);
+        Tuft t(preset("round"));
+        BrushLoad load(BrushLoad::capacityFor(t.preset()));
+        load.reload(0, 0.8, 0.8);
+        const double pigment0 = load.totalPigment(), water0 = load.water();
+        double x = 10.0;
+        HandlePose pose = t.poseFor(x, 40.0, 0.7, 0.0, 0.0, 0.0);
+        t.reset(pose);
+        std::vector<double> onBrush;
+        for (int k = 0; k < 120; ++k) {
+            const double x0 = x;
+            x += 0.5;
+            pose = t.poseFor(x, 40.0, 0.7, 0.0, 0.0, 0.0);
+            t.update(pose, 0.005);
+            ToolOp op;
+            op.kind = ToolKind::Deposit;
+            op.x = x0;
+            op.y = 40.0;
+            op.vx = (x - x0) / 0.005;
+            op.dt = 0.005;
+            op.footprint = t.footprint(cell, x0 + 0.5 * (x - x0), 40.0);
+            double area = 0.0;
+            for (float v : op.footprint.values)
+                area += v;
+            load.fill(op, area * cell * cell);
+            if (op.footprint.isEmpty())
+                continue;
+            load.apply(st->apply(op), cell * cell);
+            onBrush.push_back(load.totalPigment());
+        }
+        const CanvasState s = st->state();
+        const double canvasPigment = (s.totalSuspended(0) + s.totalDeposited(0)) * cell * cell;
+        const double canvasWater = s.total(Channel::Water) * cell * cell;
+        qInfo("brush pigment %.3f -> %.3f (canvas %.3f), water %.2f -> %.2f mm^3 (canvas %.2f)", pigment0,
+              load.totalPigment(), canvasPigment, water0, load.water(), canvasWater);
+        QCOMPARE(int(onBrush.size()), 120);
+        for (int q = 1; q < 4; ++q) // lower at every quarter of the stroke
+            QVERIFY(onBrush[std::size_t(30 * q + 29)] < onBrush[std::size_t(30 * q - 1)]);
+        QVERIFY(load.totalPigment() < 0.7 * pigment0);
+        QVERIFY(load.water() < 0.7 * water0);
+        QVERIFY(std::abs(load.totalPigment() + canvasPigment - pigment0) < 1e-4 * pigment0);
+        QVERIFY(std::abs(load.water() + canvasWater - water0) < 1e-4 * water0);
+        QCOMPARE(load.pigment(1), 0.0);
+        // The deposit weakens as the brush empties: the last quarter lays less than the first.
+        auto laid = [&](double xa, double xb) {
+            double sum = 0.0;
+            for (int y = 0; y < s.height(); ++y)
+                for (int xc = int(xa / cell); xc < int(xb / cell); ++xc)
+                    sum += pigmentAt(s, 0, xc, y);
+            return sum;
+        };
+        QVERIFY(laid(55.0, 65.0) < 0.8 * laid(15.0, 25.0));
+    }
+
+    void brushPicksUpFromARicherCanvas()
+    {
+        const double cell = 0.1;
+        auto st = createStepper(Backend::Cpu, setup(400, 40.0, Medium::Watercolour, Substrate::Glass, {curtis("Quinacridone Rose"), curtis("Cerulean Blue")}), 1);
+        // A wet blue wash where the brush will pass.
+        ToolOp wash = deposit(20.0, 20.0, 8.0, 0.4, 1, 2.0f);
+        wash.hardness = 1.0;
+        st->apply(wash);
+        const CanvasState before = st->state();
+        Tuft t(preset("round"));
+        BrushLoad load(BrushLoad::capacityFor(t.preset()));
+        load.reload(0, 0.3, 0.3); // a little rose, a damp brush
+        double x = 8.0;
+        HandlePose pose = t.poseFor(x, 20.0, 0.8, 0.0, 0.0, 0.0);
+        t.reset(pose);
+        for (int k = 0; k < 48; ++k) {
+            const double x0 = x;
+            x += 0.5;
+            pose = t.poseFor(x, 20.0, 0.8, 0.0, 0.0, 0.0);
+            t.update(pose, 0.005);
+            ToolOp op;
+            op.kind = ToolKind::Deposit;
+            op.x = x0;
+            op.y = 20.0;
+            op.vx = 100.0;
+            op.dt = 0.005;
+            op.footprint = t.footprint(cell, x0 + 0.25, 20.0);
+            double area = 0.0;
+            for (float v : op.footprint.values)
+                area += v;
+            load.fill(op, area * cell * cell);
+            if (!op.footprint.isEmpty())
+                load.apply(st->apply(op), cell * cell);
+        }
+        const CanvasState after = st->state();
+        const double blueLost = (before.totalSuspended(1) + before.totalDeposited(1) - after.totalSuspended(1) -
+                                 after.totalDeposited(1)) * cell * cell;
+        qInfo("picked up blue %.4f (canvas lost %.4f); rose left on the brush %.4f; brush water %.2f mm^3", load.pigment(1),
+              blueLost, load.pigment(0), load.water());
+        QVERIFY(load.pigment(1) > 0.0);             // a dirty brush now
+        QVERIFY(std::abs(load.pigment(1) - blueLost) < 1e-4 * std::max(blueLost, 1e-9) + 1e-9);
+        QVERIFY(load.water() > 0.3 * load.capacity()); // the thirsty brush drank from the wash
+        // Cleaning empties it.
+        load.clean(1.0);
+        QCOMPARE(load.totalPigment(), 0.0);
+        QCOMPARE(load.water(), load.capacity());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimBrush)
+#include "test_sim_brush.moc"
