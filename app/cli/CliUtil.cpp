@@ -1,6 +1,11 @@
 #include "CliUtil.h"
 
 #include <core/Palette.h>
+
+#ifdef UG_HAVE_SIM_GL
+#include <sim/gl/GlBackend.h>
+#include <QGuiApplication>
+#endif
 #include <core/ProjectFill.h>
 
 #include <QCoreApplication>
@@ -98,6 +103,25 @@ bool parseDouble(const QString& option, const QString& text, double lo, double h
     }
     out = v;
     return true;
+}
+
+bool enableGlBackend(QString* why)
+{
+#ifdef UG_HAVE_SIM_GL
+    std::string reason;
+    if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) {
+        *why = tr("the command runs without a window system (start it with a display)");
+        return false;
+    }
+    if (!sim::gl::registerGlBackend(&reason)) {
+        *why = QString::fromStdString(reason);
+        return false;
+    }
+    return true;
+#else
+    *why = tr("this build has no OpenGL backend");
+    return false;
+#endif
 }
 
 std::vector<sim::Pigment> defaultPalette()

@@ -27,6 +27,9 @@ bool parseDouble(const QString& option, const QString& text, double lo, double h
 QString installedDataPath(const QString& relative);
 
 std::vector<sim::Pigment> defaultPalette();
+// Registers the OpenGL backend when this build has it and a GL 4.3 context can be made
+// (the CLI then runs a QGuiApplication, see main.cpp); false with the reason otherwise.
+bool enableGlBackend(QString* why);
 void fillProject(core::Project& project, std::uint32_t seed);
 
 // Progress on stderr: a bar on a terminal, a line per 10% otherwise. Stops the work

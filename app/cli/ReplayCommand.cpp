@@ -9,6 +9,8 @@
 #include <input/SessionPlayer.h>
 #include <input/SessionReader.h>
 
+#include <sim/Stepper.h>
+
 #include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -66,6 +68,7 @@ int runReplay(const QStringList& arguments)
     p.addOption({QStringLiteral("scale"), QCoreApplication::translate("cli", "Simulate at K times the recorded resolution (same size in mm)."), QStringLiteral("K"), QStringLiteral("1")});
     p.addOption({QStringLiteral("threads"), QCoreApplication::translate("cli", "Simulation threads (0: all cores). The result does not depend on it."), QStringLiteral("N"), QStringLiteral("0")});
     p.addOption({QStringLiteral("force"), QCoreApplication::translate("cli", "Overwrite an existing output file.")});
+    p.addOption({QStringLiteral("backend"), QCoreApplication::translate("cli", "Simulation backend: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display)."), QStringLiteral("NAME"), QStringLiteral("cpu")});
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -82,6 +85,14 @@ int runReplay(const QStringList& arguments)
     if (!parseDouble(QStringLiteral("--scale"), p.value(QStringLiteral("scale")), 0.125, 16.0, scale, err) ||
         !parseInt(QStringLiteral("--threads"), p.value(QStringLiteral("threads")), 0, 256, threads, err))
         return usageError(cmd, err);
+    sim::Backend backend = sim::Backend::Cpu;
+    if (!sim::parseBackend(p.value(QStringLiteral("backend")).toStdString(), backend))
+        return usageError(cmd, QCoreApplication::translate("cli", "unknown backend '%1' (cpu, gl)").arg(p.value(QStringLiteral("backend"))));
+    if (backend == sim::Backend::Gl) {
+        QString why;
+        if (!enableGlBackend(&why))
+            return fail(QCoreApplication::translate("cli", "the GL backend is not available: %1").arg(why));
+    }
     const QString out = p.value(QStringLiteral("out"));
     if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
         return fail(QCoreApplication::translate("cli", "%1: the file exists (use --force to overwrite)").arg(out));
@@ -102,7 +113,7 @@ int runReplay(const QStringList& arguments)
     if (!project)
         return fail(QStringLiteral("%1: %2").arg(session, err));
     const core::Id shot = project->scenes().front().shots.front().id;
-    core::SessionReplayer replayer(*project, shot, 0, sim::Backend::Cpu, threads);
+    core::SessionReplayer replayer(*project, shot, 0, backend, threads);
     replayer.setHeader(header);
     CountingSink sink(replayer, events.size());
     input::SessionPlayer player;
@@ -124,6 +135,7 @@ int runReplay(const QStringList& arguments)
     saving.finish();
     if (!r.ok)
         return fail(r.error);
+    QTextStream(stderr) << QCoreApplication::translate("cli", "backend: %1").arg(QString::fromLatin1(replayer.simulation().backendName())) << "\n";
     QTextStream(stderr) << QCoreApplication::translate("cli", "replayed %1 events into %2: %3 frame(s), %4x%5 cells")
                                .arg(events.size())
                                .arg(out)

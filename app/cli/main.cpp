@@ -3,6 +3,11 @@
 #include "CliUtil.h"
 
 #include <QCoreApplication>
+#ifdef UG_HAVE_SIM_GL
+#include <QGuiApplication>
+#endif
+
+#include <memory>
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTextStream>
@@ -66,9 +71,33 @@ int usageError(const QString& command, const QString& message)
 
 } // namespace ug::cli
 
+namespace {
+// The GL backend needs a window-system connection: only then is the application a GUI one.
+bool wantsGl(int argc, char** argv)
+{
+    // Without a display Qt would abort; the command then says why GL is unavailable.
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        return false;
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray a(argv[i]);
+        if (a == "--backend=gl" || (a == "--backend" && i + 1 < argc && QByteArray(argv[i + 1]) == "gl"))
+            return true;
+    }
+    return false;
+}
+} // namespace
+
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
+#ifdef UG_HAVE_SIM_GL
+    std::unique_ptr<QCoreApplication> holder(wantsGl(argc, argv) ? new QGuiApplication(argc, argv)
+                                                                 : new QCoreApplication(argc, argv));
+#else
+    std::unique_ptr<QCoreApplication> holder(new QCoreApplication(argc, argv));
+#endif
+    QCoreApplication& app = *holder;
+    Q_UNUSED(app);
     QCoreApplication::setApplicationName(QStringLiteral("underglass-cli"));
     QCoreApplication::setOrganizationName(QStringLiteral("Underglass"));
     QCoreApplication::setApplicationVersion(QStringLiteral(UG_VERSION));
