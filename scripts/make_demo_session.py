@@ -83,13 +83,15 @@ command("layer.set", index=1, name="Bird")
 BX, BY = 42.0, 50.0  # body centre, mm
 tool("brush", size=4.5, load=0.9, water=0.15, hardness=0.6, pigment=BURNT_UMBER)
 # body: an ellipse filled with strokes along its length
-for k in range(-4, 5):
-    dy = k * 1.4
-    half = 13.0 * math.sqrt(max(0.0, 1.0 - (dy / 6.5) ** 2))
-    stroke(segment(BX - half, BY + dy, BX + half, BY + dy * 0.9, 16))
+# (the tuft trails its handle by a few mm, so each stroke runs on past the outline)
+for k in range(-6, 7):
+    dy = k * 1.0
+    half = 14.0 * math.sqrt(max(0.0, 1.0 - (dy / 6.8) ** 2))
+    stroke(segment(BX - half, BY + dy, BX + half + 4.0, BY + dy * 0.9, 18))
+    stroke(segment(BX + half + 2.0, BY + dy * 0.9 + 0.5, BX - half - 2.0, BY + dy + 0.5, 18))
 # head
-for k in range(-2, 3):
-    stroke(segment(BX + 12, BY - 5 + k * 1.3, BX + 19, BY - 5 + k * 1.3, 8))
+for k in range(-3, 4):
+    stroke(segment(BX + 8, BY - 4 + k * 1.0, BX + 21, BY - 5 + k * 1.0, 10))
 # tail
 for k in range(3):
     stroke(segment(BX - 12, BY + k - 1, BX - 22, BY - 3 + k * 3, 10))
