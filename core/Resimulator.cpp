@@ -101,25 +101,27 @@ bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer
     return true;
 }
 
-Resimulator::Result Resimulator::rippleForward(Project& project, Id shotId, int editedFrame, const Progress& progress)
+Resimulator::Result Resimulator::computeRipple(const ProjectSettings& settings, const Shot& shot, int editedFrame,
+                                               Ripple* out, const Progress& progress)
 {
     Result r;
-    const Shot* shot = project.shot(shotId);
-    if (!shot || editedFrame < 0 || editedFrame >= int(shot->frames.size())) {
+    if (editedFrame < 0 || editedFrame >= int(shot.frames.size())) {
         r.error = tr("no frame %1 in that shot").arg(editedFrame + 1);
         return r;
     }
-    const int total = int(shot->frames.size()) - editedFrame - 1;
-    std::vector<Layer> layers = shot->layers;
-    std::vector<sim::CanvasState> states = shot->frames[std::size_t(editedFrame)].canvases;
-    std::vector<std::vector<sim::CanvasState>> results;
-    for (int k = editedFrame + 1; k < int(shot->frames.size()); ++k) {
+    const int total = int(shot.frames.size()) - editedFrame - 1;
+    Ripple ripple;
+    ripple.shotId = shot.id;
+    ripple.editedFrame = editedFrame;
+    std::vector<Layer> layers = shot.layers;
+    std::vector<sim::CanvasState> states = shot.frames[std::size_t(editedFrame)].canvases;
+    for (int k = editedFrame + 1; k < int(shot.frames.size()); ++k) {
         QString err;
-        if (!replayFrame(project.settings(), layers, states, shot->frames[std::size_t(k)].recordedInput, &err)) {
+        if (!replayFrame(settings, layers, states, shot.frames[std::size_t(k)].recordedInput, &err)) {
             r.error = tr("frame %1: %2").arg(k + 1).arg(err);
             return r;
         }
-        results.push_back(states);
+        ripple.frames.push_back(states);
         ++r.framesDone;
         if (progress && !progress(r.framesDone, total)) {
             r.cancelled = true;
@@ -127,20 +129,52 @@ Resimulator::Result Resimulator::rippleForward(Project& project, Id shotId, int 
             return r; // nothing was written
         }
     }
+    ripple.layers = std::move(layers);
+    if (out)
+        *out = std::move(ripple);
+    r.ok = true;
+    return r;
+}
+
+bool Resimulator::applyRipple(Project& project, const Ripple& ripple)
+{
+    const Shot* shot = project.shot(ripple.shotId);
+    if (!shot || ripple.layers.size() != shot->layers.size() ||
+        std::size_t(ripple.editedFrame + 1) + ripple.frames.size() != shot->frames.size())
+        return false;
+    for (std::size_t l = 0; l < shot->layers.size(); ++l)
+        if (ripple.layers[l].id != shot->layers[l].id)
+            return false;
+    const Id shotId = ripple.shotId;
+    const int editedFrame = ripple.editedFrame;
     QUndoStack* stack = project.undoStack();
     stack->beginMacro(tr("Re-run forward from frame %1").arg(editedFrame + 1));
-    for (std::size_t l = 0; l < layers.size(); ++l)
-        if (!sameLayer(layers[l], shot->layers[l]))
-            stack->push(new SetLayerCommand(&project, shotId, layers[l], tr("Layer settings")));
-    for (std::size_t i = 0; i < results.size(); ++i) {
+    for (std::size_t l = 0; l < ripple.layers.size(); ++l)
+        if (!sameLayer(ripple.layers[l], project.shot(shotId)->layers[l]))
+            stack->push(new SetLayerCommand(&project, shotId, ripple.layers[l], tr("Layer settings")));
+    for (std::size_t i = 0; i < ripple.frames.size(); ++i) {
         const Frame& f = project.shot(shotId)->frames[std::size_t(editedFrame + 1) + i];
-        for (std::size_t l = 0; l < results[i].size(); ++l)
-            if (!(results[i][l] == f.canvases[l]))
+        for (std::size_t l = 0; l < ripple.frames[i].size(); ++l)
+            if (!(ripple.frames[i][l] == f.canvases[l]))
                 stack->push(new PaintCommand(&project, shotId, f.id, project.shot(shotId)->layers[l].id, f.canvases[l],
-                                             results[i][l], tr("Re-simulate")));
+                                             ripple.frames[i][l], tr("Re-simulate")));
     }
     stack->endMacro();
-    r.ok = true;
+    return true;
+}
+
+Resimulator::Result Resimulator::rippleForward(Project& project, Id shotId, int editedFrame, const Progress& progress)
+{
+    const Shot* shot = project.shot(shotId);
+    if (!shot) {
+        Result r;
+        r.error = tr("no frame %1 in that shot").arg(editedFrame + 1);
+        return r;
+    }
+    Ripple ripple;
+    Result r = computeRipple(project.settings(), *shot, editedFrame, &ripple, progress);
+    if (r.ok)
+        applyRipple(project, ripple);
     return r;
 }
 

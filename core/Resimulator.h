@@ -34,8 +34,25 @@ public:
     static bool replayFrame(const ProjectSettings& settings, std::vector<Layer>& layers,
                             std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error);
 
+    // What a ripple produced, not yet in any document: the shot's layers after the replay
+    // and, for each frame after the edited one, its new canvases (one per layer).
+    struct Ripple
+    {
+        Id shotId = 0;
+        int editedFrame = -1;
+        std::vector<Layer> layers;
+        std::vector<std::vector<sim::CanvasState>> frames;
+    };
+
     // Replays frames editedFrame+1 .. last onto the edited frame's state, as one undo step.
     static Result rippleForward(Project& project, Id shotId, int editedFrame, const Progress& progress = {});
+    // The replay half of rippleForward, on a snapshot of the shot: touches no document, so
+    // it may run on a worker thread. `out` is filled only when the result is ok.
+    static Result computeRipple(const ProjectSettings& settings, const Shot& shot, int editedFrame, Ripple* out,
+                                const Progress& progress = {});
+    // The other half: pushes a computed ripple onto the project's undo stack as one step.
+    // False (nothing pushed) when the shot no longer has the frames or layers it was made for.
+    static bool applyRipple(Project& project, const Ripple& ripple);
 
     // The shot re-simulated from blank at `scale` times its resolution, in a new project
     // holding that shot alone. Null on failure or cancel (see *result).

@@ -21,6 +21,19 @@ add_library(ugUi STATIC
     PaintLibrary.h PaintLibrary.cpp
     PaintLibraryDock.h PaintLibraryDock.cpp
     LanguageSetting.h LanguageSetting.cpp
+    FrameRenderer.h FrameRenderer.cpp
+    BackgroundRenderer.h BackgroundRenderer.cpp
+    ThumbnailCache.h ThumbnailCache.cpp
+    TimelineDelegate.h TimelineDelegate.cpp
+    TimelineDock.h TimelineDock.cpp
+    FrameOperations.h FrameOperations.cpp
+    OnionSkinCache.h OnionSkinCache.cpp
+    OnionSkinDock.h OnionSkinDock.cpp
+    FlipbookCache.h FlipbookCache.cpp
+    FlipbookPlayer.h FlipbookPlayer.cpp
+    GuidesDock.h GuidesDock.cpp
+    RippleRunner.h RippleRunner.cpp
+    RippleDiffDialog.h RippleDiffDialog.cpp
 )
 add_library(ug::ui ALIAS ugUi)
 set_target_properties(ugUi PROPERTIES AUTOMOC ON)

@@ -267,6 +267,41 @@ void CanvasView::paintCanvas(QPaintDevice* device)
     if (m_maskVisible && !m_mask.isNull())
         p.drawImage(canvas, m_mask);
 
+    // Guides: the targets the paint is pushed towards, posed for this frame.
+    for (const core::Guide& g : m_guides) {
+        if (!g.visible || g.keys.empty())
+            continue;
+        const core::GuideKey pose = g.evaluate(m_guideFrame);
+        if (g.kind == core::Guide::Kind::Reference) {
+            if (m_reference.isNull())
+                continue;
+            p.save();
+            p.translate(pose.positionMm);
+            p.rotate(pose.rotationDeg);
+            p.scale(pose.scale, pose.scale);
+            p.setOpacity(std::clamp(pose.opacity, 0.0, 1.0));
+            p.drawImage(canvas, m_reference);
+            p.restore();
+            continue;
+        }
+        const std::vector<QPointF> pts = g.placedOutline(pose);
+        if (pts.size() < 2)
+            continue;
+        QPen pen(QColor(40, 200, 230, int(255 * std::clamp(pose.opacity, 0.0, 1.0))), 2.0);
+        pen.setCosmetic(true);
+        p.setPen(pen);
+        p.setBrush(Qt::NoBrush);
+        p.setRenderHint(QPainter::Antialiasing);
+        p.drawPolygon(pts.data(), int(pts.size()));
+        p.setRenderHint(QPainter::Antialiasing, false);
+    }
+    if (m_guideDrawing && !m_guidePoints.empty()) {
+        QPen pen(QColor(255, 120, 200), 1.5, Qt::DashLine);
+        pen.setCosmetic(true);
+        p.setPen(pen);
+        p.drawPolyline(m_guidePoints.data(), int(m_guidePoints.size()));
+    }
+
     p.setRenderHint(QPainter::Antialiasing); // for the outlines and the cursor, not the image
     QPen border(QColor(20, 20, 22));
     border.setCosmetic(true);
@@ -303,8 +338,36 @@ void CanvasView::paintCanvas(QPaintDevice* device)
     Q_EMIT redrawn();
 }
 
+void CanvasView::setGuides(const std::vector<core::Guide>& guides, double frame)
+{
+    m_guides = guides;
+    m_guideFrame = frame;
+    requestRedraw();
+}
+
+void CanvasView::setGuideDrawing(bool on, const std::vector<QPointF>& pointsSoFar)
+{
+    m_guideDrawing = on;
+    m_guidePoints = pointsSoFar;
+    requestRedraw();
+}
+
 bool CanvasView::eventFilter(QObject* watched, QEvent* event)
 {
+    if (watched == m_gl && m_guideDrawing) {
+        // Drawing a guide: the left button places points and paints nothing.
+        if (event->type() == QEvent::MouseButtonPress) {
+            auto* e = static_cast<QMouseEvent*>(event);
+            if (e->button() == Qt::LeftButton) {
+                Q_EMIT guidePointClicked(widgetToCanvas().map(e->position()));
+                return true;
+            }
+        }
+        if ((event->type() == QEvent::MouseMove || event->type() == QEvent::MouseButtonRelease) &&
+            (static_cast<QMouseEvent*>(event)->buttons() & Qt::LeftButton ||
+             static_cast<QMouseEvent*>(event)->button() == Qt::LeftButton))
+            return true;
+    }
     if (watched == m_gl) {
         switch (event->type()) {
         case QEvent::MouseMove:

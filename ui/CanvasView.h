@@ -8,6 +8,8 @@
 // widget. Input plugins attach to that window (inputWindow()) and read its events; the view
 // gives them the widget-to-canvas-millimetre transform whenever it changes. Painting never
 // waits on the simulation: it only draws the last image it was handed.
+#include <core/Guide.h>
+
 #include <QImage>
 #include <QList>
 #include <QWidget>
@@ -64,6 +66,12 @@ public:
 
     void addInputSource(input::InputSource* source);
 
+    // Keyframed guides, drawn where their interpolation puts them at `frame`.
+    void setGuides(const std::vector<core::Guide>& guides, double frame);
+    // Guide outline drawing: left clicks become guidePointClicked (mm) instead of paint.
+    void setGuideDrawing(bool on, const std::vector<QPointF>& pointsSoFar);
+    bool isGuideDrawing() const { return m_guideDrawing; }
+
     // Redraws done since construction (the benchmark reads it).
     quint64 redrawCount() const { return m_redraws; }
     void requestRedraw();
@@ -78,6 +86,7 @@ public:
 Q_SIGNALS:
     void viewChanged();
     void redrawn();
+    void guidePointClicked(QPointF mm);
 
 protected:
     void resizeEvent(QResizeEvent* e) override;
@@ -107,6 +116,10 @@ private:
     enum class Drag { None, Pan, Rotate } m_drag = Drag::None;
     QPointF m_dragLast;
     QList<QPointer<input::InputSource>> m_sources;
+    std::vector<core::Guide> m_guides;
+    double m_guideFrame = 0.0;
+    bool m_guideDrawing = false;
+    std::vector<QPointF> m_guidePoints;
     CanvasWindow* m_gl = nullptr;
     quint64 m_redraws = 0;
 };

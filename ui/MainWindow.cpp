@@ -2,6 +2,14 @@
 
 #include "CanvasView.h"
 #include "DryingDock.h"
+#include "FlipbookCache.h"
+#include "FlipbookPlayer.h"
+#include "FrameOperations.h"
+#include "GuidesDock.h"
+#include "OnionSkinCache.h"
+#include "OnionSkinDock.h"
+#include "RippleRunner.h"
+#include "TimelineDock.h"
 #include "LayersDock.h"
 #include "NewProjectDialog.h"
 #include "PaintLibrary.h"
@@ -34,6 +42,7 @@
 #include <QImageReader>
 #include <QInputDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
@@ -73,7 +82,11 @@ MainWindow::MainWindow(QWidget* parent)
     m_budget = new UndoBudget(this);
     m_io = new ProjectIo(this, this);
     m_autosaver = new core::Autosaver(this);
-    m_flip = new QTimer(this);
+    m_frames = new FrameOperations(m_session, m_sim, this);
+    m_onion = new OnionSkinCache(m_session, m_sim, this);
+    m_flipCache = new FlipbookCache(this);
+    m_player = new FlipbookPlayer(this);
+    m_ripple = new RippleRunner(m_session, m_sim, this);
 
     QString colorError;
     m_color = core::ColorConfig::load(&colorError);
@@ -84,6 +97,9 @@ MainWindow::MainWindow(QWidget* parent)
     }
 
     createDocks();
+    m_timeline->setColorConfig(m_color, m_display, m_view);
+    m_flipCache->setColorConfig(m_color, m_display, m_view);
+    m_ripple->setColorConfig(m_color, m_display, m_view);
     createActions();
     createMenus();
     createStatusBar();
@@ -103,7 +119,10 @@ MainWindow::MainWindow(QWidget* parent)
         }
     }
 
-    connect(m_sim, &SimulationController::imageReady, this, [this] { m_canvas->setImage(m_sim->latestImage()); });
+    connect(m_sim, &SimulationController::imageReady, this, [this] {
+        if (!m_player->isPlaying()) // the flipbook owns the view while it plays
+            m_canvas->setImage(m_sim->latestImage());
+    });
     connect(m_sim, &SimulationController::rateChanged, this, &MainWindow::updateStatus);
     connect(m_sim, &SimulationController::warning, this,
             [this](const QString& w) { statusBar()->showMessage(w, 4000); });
@@ -112,6 +131,30 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_session, &ProjectSession::currentFrameChanged, this, [this] {
         updateStatus();
         updateReference();
+        // Scrubbing: show the frame at once from the flipbook cache while the live
+        // simulation loads it.
+        const QImage cached = m_flipCache->image(m_session->frameIndex());
+        if (!cached.isNull() && !m_player->isPlaying())
+            m_canvas->setImage(std::make_shared<const QImage>(cached));
+    });
+    connect(m_session, &ProjectSession::currentFrameChanged, this, [this] {
+        if (m_flipCache && m_session->project())
+            m_flipCache->setProject(m_session->project(), m_session->shotId());
+    });
+    connect(m_player, &FlipbookPlayer::frameDue, this, &MainWindow::showFlipFrame);
+    connect(m_player, &FlipbookPlayer::stopped, this, [this] {
+        action(QStringLiteral("actionFlip"))->setChecked(false);
+        m_timeline->setPlayhead(-1);
+        m_canvas->setImage(m_sim->latestImage());
+    });
+    connect(m_frames, &FrameOperations::timeFrozen, this,
+            [this] { action(QStringLiteral("actionPauseSimulation"))->setChecked(true); });
+    connect(m_frames, &FrameOperations::message, this, [this](const QString& m) { statusBar()->showMessage(m, 3000); });
+    connect(m_sim, &SimulationController::rehearsalChanged, this, [this](bool on) {
+        action(QStringLiteral("actionRehearse"))->setChecked(on);
+        action(QStringLiteral("actionKeepRehearsal"))->setEnabled(on);
+        action(QStringLiteral("actionDiscardRehearsal"))->setEnabled(on);
+        statusBar()->showMessage(on ? tr("Rehearsing: strokes are not kept until you choose Keep") : QString(), on ? 0 : 1);
     });
     connect(m_session, &ProjectSession::activeLayerChanged, this, &MainWindow::updateMaskOverlay);
     connect(m_tools, &ToolsDock::activeToolChanged, this, [this](core::ToolId t) {
@@ -166,11 +209,6 @@ MainWindow::MainWindow(QWidget* parent)
                 statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 3000);
                 Q_EMIT projectOpened(path);
             });
-    connect(m_flip, &QTimer::timeout, this, [this] {
-        const int n = m_session->frameCount();
-        if (n > 0)
-            m_session->setFrameIndex((m_session->frameIndex() + 1) % n);
-    });
 
     QSettings settings;
     m_budget->setBudgetBytes(std::size_t(settings.value(QStringLiteral("undo/budgetMB"), 1024).toLongLong()) << 20);
@@ -218,7 +256,7 @@ QAction* MainWindow::action(const QString& objectName) const
 
 bool MainWindow::isFlipping() const
 {
-    return m_flip->isActive();
+    return m_player->isPlaying();
 }
 
 // --- construction -------------------------------------------------------------------------
@@ -255,6 +293,15 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, history);
     tabifyDockWidget(history, m_libraryDock);
     history->raise();
+    m_timeline = new TimelineDock(m_session, this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_timeline);
+    m_onionDock = new OnionSkinDock(m_onion, this);
+    m_guides = new GuidesDock(m_session, m_canvas, this);
+    addDockWidget(Qt::RightDockWidgetArea, m_onionDock);
+    addDockWidget(Qt::RightDockWidgetArea, m_guides);
+    tabifyDockWidget(m_drying, m_onionDock);
+    tabifyDockWidget(m_onionDock, m_guides);
+    m_drying->raise();
     connect(m_libraryDock, &PaintLibraryDock::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 3000); });
 }
@@ -279,12 +326,16 @@ void MainWindow::createActions()
     QAction* undo = makeAction(QStringLiteral("actionUndo"), tr("&Undo"), QKeySequence::Undo);
     QAction* redo = makeAction(QStringLiteral("actionRedo"), tr("&Redo"), QKeySequence::Redo);
     connect(undo, &QAction::triggered, this, [this] {
-        if (m_session->project())
-            m_session->project()->undoStack()->undo();
+        if (!m_session->project())
+            return;
+        m_sim->recordCommand(QStringLiteral("undo")); // the frame's recording replays it
+        m_session->project()->undoStack()->undo();
     });
     connect(redo, &QAction::triggered, this, [this] {
-        if (m_session->project())
-            m_session->project()->undoStack()->redo();
+        if (!m_session->project())
+            return;
+        m_sim->recordCommand(QStringLiteral("redo"));
+        m_session->project()->undoStack()->redo();
     });
     connect(makeAction(QStringLiteral("actionUndoBudget"), tr("Undo &Memory Budget\u2026")), &QAction::triggered,
             this, &MainWindow::setUndoBudgetDialog);
@@ -380,8 +431,68 @@ void MainWindow::createActions()
             &QAction::triggered, this, [this] { newFrame(true); });
     connect(makeAction(QStringLiteral("actionBlankFrame"), tr("New &Blank Frame"), QKeySequence(Qt::SHIFT | Qt::Key_N)),
             &QAction::triggered, this, [this] { newFrame(false); });
-    connect(makeAction(QStringLiteral("actionDeleteFrame"), tr("&Delete Frame")), &QAction::triggered, this,
-            &MainWindow::deleteFrame);
+    connect(makeAction(QStringLiteral("actionInsertFrame"), tr("&Insert Blank Frame Before"), QKeySequence(Qt::Key_Insert)),
+            &QAction::triggered, m_frames, &FrameOperations::insertBlankFrame);
+    connect(makeAction(QStringLiteral("actionDuplicateFrame"), tr("D&uplicate Frame"), QKeySequence(Qt::SHIFT | Qt::Key_D)),
+            &QAction::triggered, m_frames, &FrameOperations::duplicateFrame);
+    connect(makeAction(QStringLiteral("actionDeleteFrame"), tr("&Delete Frame"), QKeySequence(Qt::CTRL | Qt::Key_Delete)),
+            &QAction::triggered, this, &MainWindow::deleteFrame);
+    connect(makeAction(QStringLiteral("actionMoveFrameLeft"), tr("Move Frame &Earlier"), QKeySequence(Qt::ALT | Qt::Key_Comma)),
+            &QAction::triggered, this, [this] { m_frames->moveFrame(-1); });
+    connect(makeAction(QStringLiteral("actionMoveFrameRight"), tr("Move Frame &Later"), QKeySequence(Qt::ALT | Qt::Key_Period)),
+            &QAction::triggered, this, [this] { m_frames->moveFrame(+1); });
+    connect(makeAction(QStringLiteral("actionHoldFrame"), tr("&Hold\u2026"), QKeySequence(Qt::Key_H)), &QAction::triggered,
+            this, [this] {
+                const core::Frame* f = m_session->project() ? m_session->project()->frame(m_session->shotId(), m_session->frameId()) : nullptr;
+                if (!f)
+                    return;
+                bool ok = false;
+                const int n = QInputDialog::getInt(this, tr("Hold"), tr("Expose this drawing for (frames)"), f->hold, 1, 1000, 1, &ok);
+                if (ok)
+                    m_frames->setHold(n);
+            });
+    connect(makeAction(QStringLiteral("actionToggleKey"), tr("&Keyframe"), QKeySequence(Qt::Key_K)), &QAction::triggered,
+            m_frames, &FrameOperations::toggleKey);
+    connect(makeAction(QStringLiteral("actionKeyLabel"), tr("Key &Label\u2026"), QKeySequence(Qt::SHIFT | Qt::Key_K)),
+            &QAction::triggered, this, [this] {
+                const core::Frame* f = m_session->project() ? m_session->project()->frame(m_session->shotId(), m_session->frameId()) : nullptr;
+                if (!f)
+                    return;
+                bool ok = false;
+                const QString label = QInputDialog::getText(this, tr("Key pose"), tr("Label"), QLineEdit::Normal, f->keyLabel, &ok);
+                if (ok)
+                    m_frames->setKeyLabel(label);
+            });
+    connect(makeAction(QStringLiteral("actionPreviousKey"), tr("Pre&vious Keyframe"), QKeySequence(Qt::CTRL | Qt::Key_Comma)),
+            &QAction::triggered, this, [this] { m_frames->jumpToKey(-1); });
+    connect(makeAction(QStringLiteral("actionNextKey"), tr("Next Ke&yframe"), QKeySequence(Qt::CTRL | Qt::Key_Period)),
+            &QAction::triggered, this, [this] { m_frames->jumpToKey(+1); });
+    QAction* freeze = makeAction(QStringLiteral("actionFreezeTime"), tr("&Freeze Time on New Frame"));
+    freeze->setCheckable(true);
+    freeze->setToolTip(tr("Pause the simulation when a new frame is made, instead of letting wet paint dry on"));
+    connect(freeze, &QAction::toggled, m_frames, &FrameOperations::setFreezeTimeOnNewFrame);
+    connect(makeAction(QStringLiteral("actionRerunForward"), tr("&Re-run Forward"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R)),
+            &QAction::triggered, this, [this] { m_ripple->run(); });
+    QAction* rehearse = makeAction(QStringLiteral("actionRehearse"), tr("Re&hearse"), QKeySequence(Qt::Key_R));
+    rehearse->setCheckable(true);
+    rehearse->setToolTip(tr("Try pushes on a scratch copy of this frame, then keep or discard them"));
+    connect(rehearse, &QAction::triggered, this, [this](bool on) {
+        if (on)
+            m_sim->startRehearsal();
+        else
+            m_sim->discardRehearsal();
+    });
+    QAction* keep = makeAction(QStringLiteral("actionKeepRehearsal"), tr("&Keep Rehearsal"), QKeySequence(Qt::SHIFT | Qt::Key_R));
+    keep->setEnabled(false);
+    connect(keep, &QAction::triggered, this, [this] { m_sim->keepRehearsal(); });
+    QAction* discard = makeAction(QStringLiteral("actionDiscardRehearsal"), tr("D&iscard Rehearsal"), QKeySequence(Qt::ALT | Qt::Key_R));
+    discard->setEnabled(false);
+    connect(discard, &QAction::triggered, this, [this] { m_sim->discardRehearsal(); });
+    QAction* onion = makeAction(QStringLiteral("actionOnionSkin"), tr("&Onion Skin"), QKeySequence(Qt::Key_O));
+    onion->setCheckable(true);
+    connect(onion, &QAction::toggled, m_onion, &OnionSkinCache::setEnabled);
+    connect(m_onion, &OnionSkinCache::settingsChanged, onion,
+            [onion](const core::OnionSkinSettings& s) { onion->setChecked(s.enabled); });
     QAction* flip = makeAction(QStringLiteral("actionFlip"), tr("&Flip"), QKeySequence(Qt::Key_Space));
     flip->setCheckable(true);
     flip->setToolTip(tr("Flip through the shot's frames at the project's frame rate"));
@@ -464,8 +575,26 @@ void MainWindow::createMenus()
     for (const char* a : {"actionPreviousFrame", "actionNextFrame", "actionFlip"})
         add(frame, a);
     frame->addSeparator();
-    for (const char* a : {"actionNewFrame", "actionBlankFrame", "actionDeleteFrame"})
+    for (const char* a : {"actionNewFrame", "actionBlankFrame", "actionInsertFrame", "actionDuplicateFrame",
+                          "actionDeleteFrame", "actionMoveFrameLeft", "actionMoveFrameRight", "actionHoldFrame"})
         add(frame, a);
+    frame->addSeparator();
+    for (const char* a : {"actionToggleKey", "actionKeyLabel", "actionPreviousKey", "actionNextKey"})
+        add(frame, a);
+    frame->addSeparator();
+    for (const char* a : {"actionOnionSkin", "actionFreezeTime", "actionRerunForward"})
+        add(frame, a);
+    frame->addSeparator();
+    for (const char* a : {"actionRehearse", "actionKeepRehearsal", "actionDiscardRehearsal"})
+        add(frame, a);
+    QList<QAction*> context;
+    for (const char* a : {"actionNewFrame", "actionBlankFrame", "actionInsertFrame", "actionDuplicateFrame",
+                          "actionDeleteFrame", "", "actionMoveFrameLeft", "actionMoveFrameRight", "actionHoldFrame", "",
+                          "actionToggleKey", "actionKeyLabel", "", "actionRerunForward"})
+        context << (*a ? action(QLatin1String(a)) : nullptr);
+    m_timeline->setContextActions(context);
+    m_timeline->setFlipAction(action(QStringLiteral("actionFlip")));
+    connect(m_timeline, &TimelineDock::labelRequested, action(QStringLiteral("actionKeyLabel")), &QAction::trigger);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     add(help, "actionShortcuts");
@@ -527,8 +656,9 @@ void MainWindow::newDefaultProject()
 
 void MainWindow::setProject(std::unique_ptr<core::Project> project)
 {
-    if (m_flip->isActive())
+    if (m_player->isPlaying())
         toggleFlip();
+    m_flipCache->setProject(nullptr, 0);
     m_autosaver->setProject(nullptr);
     m_budget->setStack(nullptr);
     m_history->setStack(nullptr);
@@ -752,6 +882,7 @@ bool MainWindow::saveTo(const QString& path)
     if (path.isEmpty())
         return fileSave();
     m_autosaver->waitForFinished();
+    commitForSave();
     return m_io->save(p, path);
 }
 
@@ -890,6 +1021,16 @@ void MainWindow::setDisplayView(const QString& display, const QString& view)
     m_display = display;
     m_view = view;
     m_sim->setColorConfig(m_color, display, view);
+    m_timeline->setColorConfig(m_color, display, view);
+    m_flipCache->setColorConfig(m_color, display, view);
+    m_ripple->setColorConfig(m_color, display, view);
+}
+
+void MainWindow::commitForSave()
+{
+    // Paint that went on drying after the last stroke, and the frame's recording so far.
+    m_sim->commitLive();
+    m_sim->storeRecording();
 }
 
 // --- frames -----------------------------------------------------------------------------------
@@ -903,30 +1044,22 @@ void MainWindow::stepFrame(int delta)
 
 void MainWindow::newFrame(bool copy)
 {
-    core::Project* p = m_session->project();
-    if (!p || !m_session->shot())
-        return;
-    const int at = m_session->frameIndex() + 1;
-    p->undoStack()->push(new core::InsertFrameCommand(p, m_session->shotId(), at,
-                                                      copy ? core::InsertFrameCommand::CopyOf
-                                                           : core::InsertFrameCommand::Blank,
-                                                      m_session->frameId()));
-    m_session->setFrameIndex(at);
+    if (copy)
+        m_frames->newFrameFromThis();
+    else
+        m_frames->newBlankFrame();
 }
 
 void MainWindow::deleteFrame()
 {
-    core::Project* p = m_session->project();
-    if (!p || m_session->frameCount() <= 1)
-        return;
-    p->undoStack()->push(new core::RemoveFrameCommand(p, m_session->shotId(), m_session->frameId()));
+    m_frames->deleteFrame();
 }
 
 void MainWindow::toggleFlip()
 {
     QAction* a = action(QStringLiteral("actionFlip"));
-    if (m_flip->isActive()) {
-        m_flip->stop();
+    if (m_player->isPlaying()) {
+        m_player->stop();
         a->setChecked(false);
         return;
     }
@@ -935,9 +1068,26 @@ void MainWindow::toggleFlip()
         statusBar()->showMessage(tr("Only one frame: nothing to flip"), 2000);
         return;
     }
+    m_sim->commitLive();
+    const auto [first, last] = m_timeline->flipRange();
+    m_flipCache->setProject(m_session->project(), m_session->shotId());
+    m_flipCache->fill(first, last);
+    std::vector<int> holds;
+    for (const core::Frame& f : m_session->shot()->frames)
+        holds.push_back(f.hold);
     const double fps = m_session->project() ? m_session->project()->settings().fps : 24.0;
-    m_flip->start(int(1000.0 / fps));
-    a->setChecked(true);
+    a->setChecked(m_player->play(fps, holds, first, last, m_timeline->flipMode()));
+}
+
+void MainWindow::showFlipFrame(int frameIndex)
+{
+    m_timeline->setPlayhead(frameIndex);
+    const QImage img = m_flipCache->image(frameIndex);
+    if (!img.isNull())
+        m_canvas->setImage(std::make_shared<const QImage>(img));
+    else if (frameIndex == m_session->frameIndex())
+        m_canvas->setImage(m_sim->latestImage());
+    // Not cached yet: the previous picture stays up until the cache has it.
 }
 
 // --- help ---------------------------------------------------------------------------------------

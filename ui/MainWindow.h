@@ -32,6 +32,14 @@ namespace ug::ui {
 
 class CanvasView;
 class DryingDock;
+class FlipbookCache;
+class FlipbookPlayer;
+class FrameOperations;
+class GuidesDock;
+class OnionSkinCache;
+class OnionSkinDock;
+class RippleRunner;
+class TimelineDock;
 class LayersDock;
 class PaintLibrary;
 class PaintLibraryDock;
@@ -68,6 +76,14 @@ public:
     DryingDock* dryingDock() const { return m_drying; }
     PaintLibraryDock* paintLibraryDock() const { return m_libraryDock; }
     UndoBudget* undoBudget() const { return m_budget; }
+    TimelineDock* timelineDock() const { return m_timeline; }
+    FrameOperations* frameOperations() const { return m_frames; }
+    OnionSkinCache* onionSkin() const { return m_onion; }
+    OnionSkinDock* onionSkinDock() const { return m_onionDock; }
+    FlipbookCache* flipbookCache() const { return m_flipCache; }
+    FlipbookPlayer* flipbookPlayer() const { return m_player; }
+    GuidesDock* guidesDock() const { return m_guides; }
+    RippleRunner* ripple() const { return m_ripple; }
     ProjectIo* io() const { return m_io; }
     core::Autosaver* autosaver() const { return m_autosaver; }
     QList<input::InputSource*> inputSources() const;
@@ -110,6 +126,8 @@ private:
     void newFrame(bool copy);
     void deleteFrame();
     void toggleFlip();
+    void showFlipFrame(int frameIndex);
+    void commitForSave();
     void showShortcuts();
     void about();
     void setDisplayView(const QString& display, const QString& view);
@@ -133,7 +151,14 @@ private:
     QList<QPointer<input::InputSource>> m_sources;
     std::shared_ptr<const core::ColorConfig> m_color;
     QString m_display, m_view;
-    QTimer* m_flip = nullptr;
+    TimelineDock* m_timeline = nullptr;
+    FrameOperations* m_frames = nullptr;
+    OnionSkinCache* m_onion = nullptr;
+    OnionSkinDock* m_onionDock = nullptr;
+    FlipbookCache* m_flipCache = nullptr;
+    FlipbookPlayer* m_player = nullptr;
+    GuidesDock* m_guides = nullptr;
+    RippleRunner* m_ripple = nullptr;
     QMenu* m_recentMenu = nullptr;
     QMenu* m_viewMenu = nullptr;
     QMenu* m_displayMenu = nullptr;

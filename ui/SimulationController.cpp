@@ -1,12 +1,20 @@
 #include "SimulationController.h"
 
+#include "FrameRenderer.h"
 #include "ProjectSession.h"
 #include "StrokeCommand.h"
 
 #include <core/ColorConfig.h>
 #include <core/FrameSimulation.h>
 #include <core/Project.h>
+#include <core/SessionReplayer.h>
 #include <core/commands/LayerCommands.h>
+#include <input/Contact.h>
+#include <input/SessionHeader.h>
+#include <input/SessionWriter.h>
+
+#include <QBuffer>
+#include <QJsonObject>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -23,37 +31,28 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <future>
 
 namespace ug::ui {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 
-// A shot holding only the frame the simulation needs: copying the whole shot would copy
-// every frame's plane pointers.
 core::Shot oneFrameShot(const core::Shot& shot, int frameIndex)
 {
-    core::Shot s;
-    s.id = shot.id;
-    s.name = shot.name;
-    s.layers = shot.layers;
-    s.frames.push_back(shot.frames[std::size_t(frameIndex)]);
-    return s;
+    return FrameRenderer::oneFrameShot(shot, frameIndex);
 }
 
-inline quint8 toByte(float v)
+QJsonObject settingsJson(core::ToolId tool, const core::ToolSettings& s)
 {
-    if (!(v > 0.0f))
-        return 0;
-    if (v >= 1.0f)
-        return 255;
-    return quint8(v * 255.0f + 0.5f);
-}
-
-float srgbEncode(float v)
-{
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    return {{QStringLiteral("tool"), QLatin1String(core::toolKey(tool))},
+            {QStringLiteral("size"), s.sizeMm},
+            {QStringLiteral("pressure_response"), s.pressureResponse},
+            {QStringLiteral("load"), s.load},
+            {QStringLiteral("water"), s.water},
+            {QStringLiteral("hardness"), s.hardness},
+            {QStringLiteral("strength"), s.strength},
+            {QStringLiteral("pigment"), s.pigment}};
 }
 } // namespace
 
@@ -91,6 +90,16 @@ void SimulationController::onProjectChanged(core::Project* project)
 {
     if (m_project)
         disconnect(m_project, nullptr, this, nullptr);
+    if (m_project != project) {
+        // Another document: nothing of the old one's live state or recording carries over.
+        m_loadedFrameId = m_loadedShotId = 0;
+        m_recordFrameId = m_recordShotId = 0;
+        m_rehearsing = false;
+        post([this](std::unique_ptr<core::FrameSimulation>&) {
+            m_recWriter.reset();
+            m_recBuffer.reset();
+        });
+    }
     m_project = project;
     if (project) {
         connect(project, &core::Project::canvasChanged, this, &SimulationController::onCanvasChanged);
@@ -119,8 +128,30 @@ void SimulationController::reload()
     const core::Project* p = m_session->project();
     const core::Shot* shot = m_session->shot();
     const int frame = m_session->frameIndex();
+    {
+        // A frame that is left gets its recording stored.
+        const bool leaving = m_session->frameId() != m_loadedFrameId || m_session->shotId() != m_loadedShotId;
+        // Leaving a frame, or its layers changing under the worker: what the paint did
+        // since the last stroke goes into the document first. (Edits that re-read the same
+        // frame commit before they push: FrameOperations.)
+        std::vector<core::Id> ids;
+        if (shot)
+            for (const core::Layer& l : shot->layers)
+                ids.push_back(l.id);
+        if (m_loadedFrameId != 0 && p == m_project && (leaving || ids != m_layerIds)) {
+            if (leaving && m_rehearsing)
+                discardRehearsalState(); // leaving a rehearsal drops it: nothing to commit
+            else
+                commitLive();
+        }
+        if (leaving && m_recordFrameId != 0 && m_recordFrameId != m_session->frameId())
+            storeRecording(true);
+    }
+    m_loadedShotId = m_session->shotId();
+    m_loadedFrameId = m_session->frameId();
     if (!p || !shot || frame < 0 || shot->layers.empty()) {
         m_layerIds.clear();
+        m_loadedFrameId = 0;
         post([](std::unique_ptr<core::FrameSimulation>& sim) { sim.reset(); });
         return;
     }
@@ -173,11 +204,17 @@ void SimulationController::reloadLayers()
     core::Shot layersOnly;
     layersOnly.id = shot->id;
     layersOnly.layers = shot->layers;
-    post([this, settings = std::move(settings), layersOnly = std::move(layersOnly)](
+    const bool dryingChanged = settings.dryingSpeed != m_recDryingSpeed || settings.dryingPaused != m_recDryingPaused;
+    m_recDryingSpeed = settings.dryingSpeed;
+    m_recDryingPaused = settings.dryingPaused;
+    post([this, settings = std::move(settings), layersOnly = std::move(layersOnly), dryingChanged](
              std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim)
             return;
         sim->updateLayers(settings, layersOnly);
+        if (dryingChanged)
+            recCommand(QStringLiteral("drying.set"), {{QStringLiteral("speed"), double(settings.dryingSpeed)},
+                                                      {QStringLiteral("paused"), settings.dryingPaused}});
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
     });
@@ -190,9 +227,11 @@ void SimulationController::syncActiveLayer()
     if (it == m_layerIds.end())
         return;
     const int index = int(it - m_layerIds.begin());
-    post([index](std::unique_ptr<core::FrameSimulation>& sim) {
-        if (sim && index < sim->layerCount())
+    post([this, index](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (sim && index < sim->layerCount() && index != sim->activeLayer()) {
             sim->setActiveLayer(index);
+            recCommand(QStringLiteral("layer.select"), {{QStringLiteral("index"), index}});
+        }
     });
 }
 
@@ -222,6 +261,7 @@ void SimulationController::onContact(const input::Contact& contact)
         if (!sim)
             return;
         const core::FrameSimulation::ContactResult r = sim->applyContact(contact);
+        recContact(contact);
         m_strokeActive = sim->isStrokeActive();
         if (!r.warning.isEmpty())
             QMetaObject::invokeMethod(this, [this, w = r.warning] { Q_EMIT warning(w); }, Qt::QueuedConnection);
@@ -254,9 +294,11 @@ void SimulationController::onCommand(const input::SessionCommand& command)
 void SimulationController::setActiveTool(core::ToolId tool)
 {
     m_tool = tool;
-    post([tool](std::unique_ptr<core::FrameSimulation>& sim) {
-        if (sim)
+    post([this, tool](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (sim && sim->tools().activeTool() != tool) {
             sim->tools().setActiveTool(tool);
+            recCommand(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QLatin1String(core::toolKey(tool))}});
+        }
     });
 }
 
@@ -266,7 +308,10 @@ void SimulationController::setToolSettings(core::ToolId tool, const core::ToolSe
         if (!sim)
             return;
         try {
+            const bool changed = !(sim->tools().settings(tool) == settings);
             sim->tools().setSettings(tool, settings);
+            if (changed)
+                recCommand(QStringLiteral("tool.settings"), settingsJson(tool, settings));
         } catch (const std::exception& e) {
             QMetaObject::invokeMethod(
                 this, [this, w = QString::fromUtf8(e.what())] { Q_EMIT warning(w); }, Qt::QueuedConnection);
@@ -288,6 +333,7 @@ void SimulationController::dryNow()
         f.layerId = sim->layer(l).id;
         f.before = sim->state(l);
         sim->dryNow(l);
+        recCommand(QStringLiteral("dry.now"), {{QStringLiteral("layer"), l}});
         f.after = sim->state(l);
         f.text = tr("Dry now");
         std::lock_guard lock(m_mutex);
@@ -309,6 +355,11 @@ void SimulationController::deliverFinished()
     for (Finished& f : done) {
         if (!p || !p->canvas(f.shotId, f.frameId, f.layerId))
             continue; // the frame or layer went away while the stroke was painted
+        if (m_rehearsing && f.frameId == m_rehearsalFrameId) {
+            if (f.layerChanged)
+                m_rehearsalLayers[f.layerId] = f.layerAfter;
+            continue; // rehearsed: the worker keeps it, the undo stack does not
+        }
         m_ownPush = true;
         try {
             QUndoStack* stack = p->undoStack();
@@ -385,38 +436,35 @@ bool SimulationController::waitForIdle(int timeoutMs)
 
 void SimulationController::publish(core::FrameSimulation& sim)
 {
-    const sim::Image img = sim.composite(false);
+    sim::Image img = sim.composite(false);
     std::shared_ptr<const core::ColorConfig> config;
     QString display, view;
+    core::OnionSkinSettings onion;
+    std::vector<OnionNeighbour> neighbours;
+    std::array<float, 3> backdrop;
     {
         std::lock_guard lock(m_mutex);
         config = m_config;
         display = m_display;
         view = m_view;
+        onion = m_onion;
+        if (onion.enabled)
+            neighbours = m_onionFrames;
+        backdrop = m_onionBackdrop;
     }
-    const int w = img.width, h = img.height, ch = img.channels;
-    const std::size_t n = std::size_t(w) * std::size_t(h);
-    std::vector<float> rgba(n * 4);
-    for (std::size_t i = 0; i < n; ++i) {
-        rgba[i * 4 + 0] = img.pixels[i * std::size_t(ch) + 0];
-        rgba[i * 4 + 1] = img.pixels[i * std::size_t(ch) + 1];
-        rgba[i * 4 + 2] = img.pixels[i * std::size_t(ch) + 2];
-        rgba[i * 4 + 3] = 1.0f;
+    if (onion.enabled && !neighbours.empty()) {
+        std::vector<std::pair<const sim::Image*, core::OnionFrame>> list;
+        for (const OnionNeighbour& n : neighbours)
+            if (n.image)
+                list.emplace_back(n.image.get(), n.frame);
+        core::OnionSkin::compose(img, list, onion, backdrop);
+        if (onion.wetOverlay)
+            for (const OnionNeighbour& n : neighbours)
+                for (const sim::CanvasState& st : n.wet)
+                    if (st.width() == img.width && st.height() == img.height)
+                        core::OnionSkin::overlayWet(img, st, n.frame.tint, std::min(1.f, n.frame.opacity * 1.5f));
     }
-    bool displayed = false;
-    if (config && !display.isEmpty())
-        displayed = config->applyDisplay(rgba.data(), w, h, display, view);
-    if (!displayed)
-        for (std::size_t i = 0; i < n * 4; ++i)
-            if (i % 4 != 3)
-                rgba[i] = srgbEncode(rgba[i]);
-    QImage out(w, h, QImage::Format_RGBX8888); // opaque: the view draws it without blending
-    for (int y = 0; y < h; ++y) {
-        uchar* line = out.scanLine(y);
-        const float* src = rgba.data() + std::size_t(y) * std::size_t(w) * 4;
-        for (int x = 0; x < w * 4; ++x)
-            line[x] = toByte(src[x]);
-    }
+    QImage out = FrameRenderer::toDisplay(img, config.get(), display, view);
     auto image = std::make_shared<const QImage>(std::move(out));
     {
         std::lock_guard lock(m_mutex);
@@ -453,7 +501,7 @@ void SimulationController::run()
             const bool stepping = m_sim && m_running && simActive;
             if (m_tasks.empty() && !m_stop) {
                 if (!stepping && !m_needComposite) {
-                    m_wake.wait(lock, [&] { return m_stop || !m_tasks.empty() || (m_running && simActive); });
+                    m_wake.wait(lock, [&] { return m_stop || !m_tasks.empty() || (m_running && simActive) || m_needComposite; });
                 } else {
                     Clock::time_point until = stepping ? nextTick : Clock::time_point::max();
                     if (m_needComposite)
@@ -489,6 +537,7 @@ void SimulationController::run()
                 const double dt = m_stepDt.load();
                 try {
                     m_sim->step(dt);
+                    recStep(dt);
                 } catch (const std::exception& e) {
                     QMetaObject::invokeMethod(
                         this, [this, w = QString::fromUtf8(e.what())] { Q_EMIT warning(w); }, Qt::QueuedConnection);
@@ -543,6 +592,295 @@ void SimulationController::run()
         }
     }
     m_sim.reset();
+}
+
+// --- committing the live paint ----------------------------------------------------------------
+
+bool SimulationController::runSync(const std::function<void(std::unique_ptr<core::FrameSimulation>&)>& task)
+{
+    auto done = std::make_shared<std::promise<void>>();
+    std::future<void> f = done->get_future();
+    post([task, done](std::unique_ptr<core::FrameSimulation>& sim) {
+        try {
+            task(sim);
+        } catch (...) {
+        }
+        done->set_value();
+    });
+    f.wait(); // the worker never waits on the GUI, and a step is short
+    return true;
+}
+
+std::vector<sim::CanvasState> SimulationController::liveStates(core::Id* frameId)
+{
+    std::vector<sim::CanvasState> states;
+    core::Id frame = 0;
+    runSync([&](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim)
+            return;
+        states = sim->states();
+        frame = sim->frameId();
+    });
+    if (frameId)
+        *frameId = frame;
+    return states;
+}
+
+bool SimulationController::commitLive()
+{
+    if (m_rehearsing || !m_project)
+        return false;
+    bool have = false, stroke = false;
+    core::Id shotId = 0, frameId = 0;
+    std::vector<sim::CanvasState> states;
+    runSync([&](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim)
+            return;
+        have = true;
+        stroke = sim->isStrokeActive();
+        shotId = sim->shotId();
+        frameId = sim->frameId();
+        if (!stroke)
+            states = sim->states();
+    });
+    if (!have)
+        return true;
+    if (stroke || states.size() != m_layerIds.size())
+        return false;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+        const sim::CanvasState* c = m_project->canvas(shotId, frameId, m_layerIds[i]);
+        if (!c || *c == states[i])
+            continue;
+        m_ownPush = true;
+        m_project->setCanvas(shotId, frameId, m_layerIds[i], std::move(states[i]));
+        m_ownPush = false;
+    }
+    return true;
+}
+
+// --- recording ----------------------------------------------------------------------------------
+
+void SimulationController::startRecording(core::Id shotId, core::Id frameId)
+{
+    const core::Project* p = m_session->project();
+    if (!p)
+        return;
+    if (m_recordFrameId != 0 && m_recordFrameId != frameId)
+        storeRecording(true);
+    m_recordShotId = shotId;
+    m_recordFrameId = frameId;
+    input::SessionHeader header;
+    const auto& g = p->settings().geometry;
+    header.canvasWidthMm = g.widthMm;
+    header.canvasHeightMm = g.heightMm;
+    header.canvasWidthCells = g.width;
+    header.canvasHeightCells = g.height;
+    header.application = QStringLiteral("Underglass");
+    header.settings = {{QStringLiteral("fps"), p->settings().fps}};
+    m_recDryingSpeed = p->settings().dryingSpeed;
+    m_recDryingPaused = p->settings().dryingPaused;
+    post([this, header, frameId](std::unique_ptr<core::FrameSimulation>& sim) {
+        m_recWriter.reset();
+        m_recBuffer.reset();
+        if (!sim || sim->frameId() != frameId)
+            return;
+        m_recBuffer = std::make_unique<QBuffer>();
+        m_recBuffer->open(QIODevice::ReadWrite);
+        m_recWriter = std::make_unique<input::SessionWriter>();
+        m_recWriter->open(m_recBuffer.get(), header);
+        m_recStepCount = 0;
+        m_recRehearsalMark = -1;
+        recStart(*sim);
+    });
+}
+
+void SimulationController::storeRecording()
+{
+    storeRecording(false);
+}
+
+void SimulationController::storeRecording(bool finish)
+{
+    if (m_recordFrameId == 0)
+        return;
+    QByteArray data;
+    runSync([&](std::unique_ptr<core::FrameSimulation>&) { data = recTake(finish); });
+    const core::Id shot = m_recordShotId, frame = m_recordFrameId;
+    if (finish)
+        m_recordFrameId = m_recordShotId = 0;
+    if (m_project && m_project->frame(shot, frame) && !data.isEmpty() && m_project->frame(shot, frame)->recordedInput != data)
+        m_project->setRecordedInput(shot, frame, data);
+}
+
+void SimulationController::recordCommand(const QString& type)
+{
+    post([this, type](std::unique_ptr<core::FrameSimulation>&) { recCommand(type, {}); });
+}
+
+void SimulationController::recStart(core::FrameSimulation& sim)
+{
+    if (!m_recWriter)
+        return;
+    m_recWriter->writeCommand(core::SessionReplayer::toolState(sim, m_recLastUs));
+}
+
+void SimulationController::recFlushSteps()
+{
+    if (!m_recWriter || m_recStepCount == 0)
+        return;
+    input::SessionCommand c;
+    c.timeUs = m_recLastUs;
+    c.type = QStringLiteral("sim.step");
+    c.args = {{QStringLiteral("dt"), m_recStepDt}, {QStringLiteral("count"), m_recStepCount}};
+    m_recWriter->writeCommand(c);
+    m_recStepCount = 0;
+}
+
+void SimulationController::recContact(const input::Contact& contact)
+{
+    if (!m_recWriter)
+        return;
+    recFlushSteps();
+    input::Contact c = contact;
+    c.timeUs = std::max(c.timeUs, m_recLastUs);
+    m_recLastUs = c.timeUs;
+    m_recWriter->writeContact(c);
+}
+
+void SimulationController::recCommand(const QString& type, const QJsonObject& args)
+{
+    if (!m_recWriter)
+        return;
+    recFlushSteps();
+    input::SessionCommand c;
+    c.timeUs = m_recLastUs;
+    c.type = type;
+    c.args = args;
+    m_recWriter->writeCommand(c);
+}
+
+void SimulationController::recStep(double dt)
+{
+    if (!m_recWriter)
+        return;
+    if (m_recStepCount > 0 && (dt != m_recStepDt || m_recStepCount >= 100000))
+        recFlushSteps();
+    m_recStepDt = dt;
+    ++m_recStepCount;
+}
+
+QByteArray SimulationController::recTake(bool close)
+{
+    if (!m_recWriter)
+        return {};
+    recFlushSteps();
+    QByteArray data = m_recBuffer->data();
+    if (close) {
+        m_recWriter->close();
+        m_recWriter.reset();
+        m_recBuffer.reset();
+    }
+    return data;
+}
+
+// --- rehearsal ----------------------------------------------------------------------------------
+
+void SimulationController::startRehearsal()
+{
+    if (m_rehearsing || !m_project)
+        return;
+    commitLive();
+    m_rehearsing = true;
+    m_rehearsalFrameId = m_session->frameId();
+    m_rehearsalLayers.clear();
+    post([this](std::unique_ptr<core::FrameSimulation>&) {
+        recFlushSteps();
+        m_recRehearsalMark = m_recBuffer ? m_recBuffer->size() : -1;
+    });
+    Q_EMIT rehearsalChanged(true);
+}
+
+bool SimulationController::keepRehearsal()
+{
+    if (!m_rehearsing)
+        return false;
+    waitForIdle();
+    core::Id frameId = 0;
+    std::vector<sim::CanvasState> states = liveStates(&frameId);
+    m_rehearsing = false;
+    post([this](std::unique_ptr<core::FrameSimulation>&) { m_recRehearsalMark = -1; });
+    core::Project* p = m_project;
+    const core::Id shotId = m_session->shotId();
+    bool pushed = false;
+    if (p && frameId == m_rehearsalFrameId && states.size() == m_layerIds.size()) {
+        QUndoStack* stack = p->undoStack();
+        m_ownPush = true;
+        stack->beginMacro(tr("Rehearsal"));
+        for (auto it = m_rehearsalLayers.begin(); it != m_rehearsalLayers.end(); ++it)
+            if (p->layer(shotId, it.key()))
+                stack->push(new core::SetLayerCommand(p, shotId, it.value(), tr("Rehearsal")));
+        for (std::size_t i = 0; i < states.size(); ++i) {
+            const sim::CanvasState* c = p->canvas(shotId, frameId, m_layerIds[i]);
+            if (c && !(*c == states[i])) {
+                stack->push(new StrokeCommand(p, shotId, frameId, m_layerIds[i], *c, states[i], tr("Rehearsal")));
+                pushed = true;
+            }
+        }
+        stack->endMacro();
+        m_ownPush = false;
+    }
+    m_rehearsalLayers.clear();
+    Q_EMIT rehearsalChanged(false);
+    return pushed;
+}
+
+void SimulationController::discardRehearsalState()
+{
+    m_rehearsing = false;
+    m_rehearsalLayers.clear();
+    post([this](std::unique_ptr<core::FrameSimulation>&) {
+        if (m_recBuffer && m_recRehearsalMark >= 0) {
+            // The rehearsed input never happened: the recording goes back to where it began.
+            m_recStepCount = 0;
+            QByteArray& b = m_recBuffer->buffer();
+            b.truncate(m_recRehearsalMark);
+            m_recBuffer->seek(m_recRehearsalMark);
+        }
+        m_recRehearsalMark = -1;
+    });
+    Q_EMIT rehearsalChanged(false);
+}
+
+void SimulationController::discardRehearsal()
+{
+    if (!m_rehearsing)
+        return;
+    waitForIdle();
+    discardRehearsalState();
+    // Back to the document, which still holds the frame as it was when the rehearsal began.
+    m_loadedFrameId = m_session->frameId();
+    reload();
+}
+
+// --- onion skin ---------------------------------------------------------------------------------
+
+void SimulationController::setOnionSkin(const core::OnionSkinSettings& settings, std::vector<OnionNeighbour> neighbours,
+                                        std::array<float, 3> backdrop)
+{
+    {
+        std::lock_guard lock(m_mutex);
+        m_onion = settings;
+        m_onionFrames = std::move(neighbours);
+        m_onionBackdrop = backdrop;
+        m_needComposite = true;
+    }
+    m_wake.notify_all();
+}
+
+core::OnionSkinSettings SimulationController::onionSkin() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_onion;
 }
 
 } // namespace ug::ui

@@ -8,13 +8,17 @@
 // re-simulated on undo; undo, redo, frame switches and loads reset the worker from the
 // document instead.
 #include <core/Document.h>
+#include <core/OnionSkin.h>
 #include <core/ToolSettings.h>
 #include <input/SessionSink.h>
 
 #include <QImage>
+#include <QJsonObject>
+#include <QMap>
 #include <QObject>
 #include <QPointer>
 
+#include <array>
 #include <atomic>
 #include <condition_variable>
 #include <deque>
@@ -23,6 +27,13 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+
+class QBuffer;
+
+namespace ug::input {
+class SessionWriter;
+struct SessionCommand;
+}
 
 namespace ug::core {
 class ColorConfig;
@@ -64,6 +75,43 @@ public:
     double stepsPerSecond() const { return m_stepsPerSecond.load(); }
     QString backendName() const;
     bool isStrokeActive() const { return m_strokeActive.load(); }
+    // Writes the worker's current states of its frame into the document without an undo
+    // step (paint that went on drying after the last stroke is no edit). Waits for the
+    // worker; does nothing while a stroke is in flight or while rehearsing. True when the
+    // document now holds what the artist sees.
+    bool commitLive();
+    // The worker's current states of its frame (waits for the worker).
+    std::vector<sim::CanvasState> liveStates(core::Id* frameId = nullptr);
+
+    // Per-frame recording: from now on the live input that shapes `frameId` (contacts,
+    // tool and layer commands, the worker's steps) is written as a session into a buffer,
+    // stored as the frame's recordedInput when the frame is left, or by storeRecording().
+    void startRecording(core::Id shotId, core::Id frameId);
+    void storeRecording(); // writes what was recorded so far into the document
+    bool isRecording() const { return m_recordFrameId != 0; }
+    core::Id recordingFrameId() const { return m_recordFrameId; }
+    // Records a GUI command (undo / redo) into the frame's recording, in the worker's order.
+    void recordCommand(const QString& type);
+
+    // Rehearsal: strokes go to the worker but not onto the undo stack; keepRehearsal()
+    // pushes one paint step from the rehearsal's start to now, discardRehearsal() goes back.
+    void startRehearsal();
+    bool keepRehearsal();
+    void discardRehearsal();
+    bool isRehearsing() const { return m_rehearsing; }
+
+    // Onion skin: neighbour composites (scene-linear, from the onion cache) composed under
+    // or over the live image before the display transform; wet states for the overlay.
+    struct OnionNeighbour
+    {
+        std::shared_ptr<const sim::Image> image;
+        core::OnionFrame frame;
+        std::vector<sim::CanvasState> wet; // the neighbour's canvases when the overlay is on
+    };
+    void setOnionSkin(const core::OnionSkinSettings& settings, std::vector<OnionNeighbour> neighbours,
+                      std::array<float, 3> backdrop);
+    core::OnionSkinSettings onionSkin() const;
+
     // Blocks until the worker has done everything posted so far and delivered finished
     // strokes (tests and shutdown); false on timeout.
     bool waitForIdle(int timeoutMs = 5000);
@@ -73,6 +121,7 @@ Q_SIGNALS:
     void strokeCommitted();
     void warning(const QString& message);
     void rateChanged(double stepsPerSecond);
+    void rehearsalChanged(bool rehearsing);
 
 private:
     using Task = std::function<void(std::unique_ptr<core::FrameSimulation>&)>;
@@ -95,11 +144,25 @@ private:
     void run();                  // the worker loop
     void publish(core::FrameSimulation& sim);
     void finishStroke(core::FrameSimulation& sim, QString text);
+    // Worker thread: the recording of the live frame.
+    void recStart(core::FrameSimulation& sim);
+    void recContact(const input::Contact& contact);
+    void recCommand(const QString& type, const QJsonObject& args);
+    void recStep(double dt);
+    void recFlushSteps();
+    QByteArray recTake(bool close);
+    void storeRecording(bool finish);
+    void discardRehearsalState();
 
     ProjectSession* m_session;
     QPointer<core::Project> m_project;
     core::ToolId m_tool = core::ToolId::Brush;
     std::vector<core::Id> m_layerIds; // the worker's layers, as last loaded
+    core::Id m_loadedShotId = 0, m_loadedFrameId = 0; // the frame last posted to the worker
+    float m_recDryingSpeed = -1.f;
+    bool m_recDryingPaused = false;
+    bool runSync(const std::function<void(std::unique_ptr<core::FrameSimulation>&)>& task);
+    QMap<core::Id, core::Layer> m_rehearsalLayers; // layer changes of rehearsed strokes
     bool m_ownPush = false;
     sim::Substrate m_substrate = sim::Substrate::Glass; // of the paper last loaded
     std::uint32_t m_paperSeed = 0;
@@ -126,6 +189,22 @@ private:
     std::atomic<bool> m_imageNotifyPending{false};
     std::atomic<bool> m_strokeActive{false};
     std::atomic<int> m_pendingDeliveries{0};
+
+    // Recording (the ids are the GUI's view; the buffer and writer belong to the worker).
+    core::Id m_recordShotId = 0, m_recordFrameId = 0;
+    std::unique_ptr<QBuffer> m_recBuffer;
+    std::unique_ptr<input::SessionWriter> m_recWriter;
+    qint64 m_recLastUs = 0;
+    double m_recStepDt = 0.0;
+    int m_recStepCount = 0;
+    qint64 m_recRehearsalMark = -1; // buffer size when the rehearsal began
+
+    bool m_rehearsing = false;
+    core::Id m_rehearsalFrameId = 0;
+
+    core::OnionSkinSettings m_onion;           // under m_mutex
+    std::vector<OnionNeighbour> m_onionFrames; // under m_mutex
+    std::array<float, 3> m_onionBackdrop{1.f, 1.f, 1.f};
 };
 
 } // namespace ug::ui

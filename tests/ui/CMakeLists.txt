@@ -2,3 +2,5 @@
 # events) under a private X server: QOpenGLWidget needs a real GL platform.
 ug_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp LIBS ug::ui LABELS ui XVFB TIMEOUT 170)
 ug_add_test(NAME tst_undobudget SOURCES tst_undobudget.cpp LIBS ug::ui LABELS ui TIMEOUT 60)
+# The timeline, onion skin, flipbook, guides, ripple re-runs and rehearsal, through the window.
+ug_add_test(NAME tst_timelinedock SOURCES tst_timelinedock.cpp LIBS ug::ui LABELS ui XVFB TIMEOUT 120)

@@ -1,0 +1,474 @@
+// The timeline side of the application through its real widgets: frame operations and
+// their undo through the timeline, copy-on-write sharing between frames made from frames,
+// the onion skin in the canvas framebuffer, flipbook timing with a fake clock, guides drawn
+// where their interpolation says, ripple re-simulation from the GUI (and its cancel), and
+// rehearsal keep/discard; plus the live paint committed into the document and recorded
+// per frame so that a replay of a GUI-made frame reproduces it.
+#include <ui/CanvasView.h>
+#include <ui/FlipbookCache.h>
+#include <ui/FlipbookPlayer.h>
+#include <ui/FrameOperations.h>
+#include <ui/FrameRenderer.h>
+#include <ui/GuidesDock.h>
+#include <ui/MainWindow.h>
+#include <ui/OnionSkinCache.h>
+#include <ui/ProjectSession.h>
+#include <ui/RippleRunner.h>
+#include <ui/SimulationController.h>
+#include <ui/TimelineDock.h>
+#include <ui/ToolsDock.h>
+
+#include <core/ColorConfig.h>
+#include <core/OnionSkin.h>
+#include <core/Palette.h>
+#include <core/Project.h>
+#include <core/Resimulator.h>
+#include <core/TimelineModel.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QHeaderView>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace ug;
+using core::TimelineModel;
+
+class TestTimeline : public QObject
+{
+    Q_OBJECT
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+
+    core::Project* project() const { return m_window->session()->project(); }
+    ui::ProjectSession* session() const { return m_window->session(); }
+    QUndoStack* stack() const { return project()->undoStack(); }
+    ui::CanvasView* canvas() const { return m_window->canvas(); }
+    ui::SimulationController* sim() const { return m_window->simulation(); }
+    const core::Shot& shot() const { return *session()->shot(); }
+    const sim::CanvasState& canvasOf(int frame, int layer) const
+    {
+        return shot().frames[std::size_t(frame)].canvases[std::size_t(layer)];
+    }
+    int activeLayerIndex() const { return project()->layerIndex(session()->shotId(), session()->activeLayerId()); }
+    QPoint at(double xMm, double yMm) const { return canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint(); }
+    void smallProject(int layers = 1)
+    {
+        core::ProjectSettings s;
+        s.name = QStringLiteral("timeline");
+        s.geometry = sim::CanvasGeometry{128, 96, 80.0, 60.0};
+        s.palette = core::Palette::defaultPalette();
+        m_window->setProject(core::Project::create(s, 1, 1, 1, layers));
+        QVERIFY(sim()->waitForIdle());
+    }
+    void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 10)
+    {
+        QTest::mousePress(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
+        for (int i = 1; i <= steps; ++i) {
+            const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
+            QTest::mouseMove(canvas()->inputWindow(), at(p.x(), p.y()), 8);
+        }
+        QTest::mouseRelease(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
+    }
+    bool waitForSteps(int count)
+    {
+        if (!sim()->waitForIdle())
+            return false;
+        QElapsedTimer t;
+        t.start();
+        while (stack()->count() != count && t.elapsed() < 5000)
+            QTest::qWait(10);
+        if (stack()->count() != count)
+            qWarning("undo steps: %d, expected %d", int(stack()->count()), count);
+        return stack()->count() == count;
+    }
+    static double pigment(const sim::CanvasState& c)
+    {
+        double sum = 0.0;
+        for (int k = 0; k < c.pigmentSlots(); ++k)
+            sum += c.totalSuspended(k) + c.totalDeposited(k);
+        return sum;
+    }
+    QAction* act(const char* name) const { return m_window->action(QLatin1String(name)); }
+    QTableView* timeline() const { return m_window->timelineDock()->view(); }
+    QPoint cellCentre(int row, int column) const
+    {
+        return timeline()->visualRect(timeline()->model()->index(row, column)).center();
+    }
+    // The framebuffer pixel over a canvas point.
+    QColor framebufferAt(const QImage& fb, double xMm, double yMm) const
+    {
+        const double scale = fb.width() / double(canvas()->width());
+        const QPointF p = canvas()->canvasToWidget().map(QPointF(xMm, yMm)) * scale;
+        return fb.pixelColor(int(p.x()), int(p.y()));
+    }
+    bool waitForImage()
+    {
+        const quint64 serial = sim()->imageSerial();
+        QElapsedTimer t;
+        t.start();
+        while (sim()->imageSerial() <= serial && t.elapsed() < 5000)
+            QTest::qWait(10);
+        QTest::qWait(100);
+        return sim()->imageSerial() > serial;
+    }
+    void setBrush(core::ToolId tool = core::ToolId::Brush, double size = 6.0)
+    {
+        m_window->toolsDock()->setActiveTool(tool);
+        core::ToolSettings s = core::ToolSettings::defaultsFor(tool);
+        s.sizeMm = size;
+        if (tool == core::ToolId::Brush)
+            s.load = 1.0;
+        m_window->toolsDock()->setSettings(tool, s);
+    }
+
+private Q_SLOTS:
+    void init()
+    {
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->resize(1400, 950);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->activateWindow();
+        smallProject();
+        setBrush();
+    }
+
+    void cleanup()
+    {
+        if (project())
+            stack()->setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    void frameOperationsThroughTimeline()
+    {
+        auto* model = m_window->timelineDock()->model();
+        QCOMPARE(model->columnCount(), 1);
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        // Next frame from this one: a copy-on-write copy, sharing every plane.
+        act("actionNewFrame")->trigger();
+        QCOMPARE(model->columnCount(), 2);
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(model->index(0, 1).data(TimelineModel::SharedWithPreviousRole).toBool());
+        QVERIFY(!model->index(0, 0).data(TimelineModel::SharedWithPreviousRole).toBool());
+        QVERIFY(pigment(canvasOf(1, 0)) > 0.0);
+        // Pushing it on: it no longer shares.
+        setBrush(core::ToolId::Finger);
+        mouseStroke({20, 20}, {40, 40});
+        QVERIFY(waitForSteps(3));
+        QVERIFY(!model->index(0, 1).data(TimelineModel::SharedWithPreviousRole).toBool());
+        // Scrub: pressing on the first column makes it current.
+        QTest::mouseClick(timeline()->viewport(), Qt::LeftButton, Qt::NoModifier, cellCentre(0, 0));
+        QCOMPARE(session()->frameIndex(), 0);
+        QTest::mousePress(timeline()->viewport(), Qt::LeftButton, Qt::NoModifier, cellCentre(0, 0));
+        QTest::mouseMove(timeline()->viewport(), cellCentre(0, 1));
+        QCOMPARE(session()->frameIndex(), 1);
+        QTest::mouseRelease(timeline()->viewport(), Qt::LeftButton, Qt::NoModifier, cellCentre(0, 1));
+        // Duplicate, hold, key, move, delete: each one undo step.
+        const int base = stack()->count();
+        act("actionDuplicateFrame")->trigger();
+        QCOMPARE(model->columnCount(), 3);
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(model->setData(model->index(0, 1), 3, TimelineModel::HoldRole));
+        QCOMPARE(model->index(0, 2).data(TimelineModel::FrameNumberRole).toInt(), 5);
+        act("actionToggleKey")->trigger();
+        QVERIFY(model->index(0, 1).data(TimelineModel::IsKeyRole).toBool());
+        const core::Id moved = session()->frameId();
+        act("actionMoveFrameRight")->trigger();
+        QCOMPARE(project()->frameIndex(session()->shotId(), moved), 2);
+        act("actionDeleteFrame")->trigger();
+        QCOMPARE(model->columnCount(), 2);
+        QCOMPARE(stack()->count(), base + 5);
+        // Jump between keys.
+        for (int i = 0; i < 5; ++i)
+            stack()->undo();
+        QCOMPARE(model->columnCount(), 2);
+        QCOMPARE(model->index(0, 1).data(TimelineModel::HoldRole).toInt(), 1);
+        session()->setFrameIndex(0);
+        act("actionToggleKey")->trigger();
+        session()->setFrameIndex(1);
+        act("actionPreviousKey")->trigger();
+        QCOMPARE(session()->frameIndex(), 0);
+        QVERIFY(m_window->grab().width() > 0);
+    }
+
+    void livePaintCommittedBeforeNextFrame()
+    {
+        // Wet paint keeps moving after the stroke; "next frame" copies what the artist sees.
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState atStrokeEnd = canvasOf(0, 0);
+        QTest::qWait(400);
+        const std::vector<sim::CanvasState> live = sim()->liveStates();
+        QVERIFY(!(live[0] == atStrokeEnd)); // it went on flowing and drying
+        act("actionNewFrame")->trigger();
+        QVERIFY(!(canvasOf(0, 0) == atStrokeEnd));
+        QVERIFY(canvasOf(1, 0) == canvasOf(0, 0));
+        QCOMPARE(stack()->count(), 2); // the drying made no undo step
+    }
+
+    void onionSkinInCanvas()
+    {
+        mouseStroke({20, 30}, {60, 30});
+        mouseStroke({20, 32}, {60, 32});
+        QVERIFY(waitForSteps(2));
+        act("actionBlankFrame")->trigger(); // frame 2 holds no paint
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(250);
+        const QImage off = canvas()->grabFramebuffer();
+
+        core::OnionSkinSettings s = m_window->onionSkin()->settings();
+        s.before = 1;
+        s.after = 0;
+        s.opacity = 0.8f;
+        m_window->onionSkin()->setSettings(s);
+        QTest::keyClick(m_window.get(), Qt::Key_O);
+        QVERIFY(m_window->onionSkin()->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->onionSkin()->isReady(), 5000);
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(300); // the worker composes within its 33 ms composite interval
+        // Expected: the neighbour's composite composed under the live (blank) frame, through
+        // the display transform the view uses.
+        ui::FrameRenderer r(1);
+        sim::Image live = r.composite(project()->settings(), shot(), 1);
+        const sim::Image neighbour = r.composite(project()->settings(), shot(), 0);
+        std::array<float, 3> backdrop{live.at(0, 0, 0), live.at(0, 0, 1), live.at(0, 0, 2)};
+        core::OnionFrame f{0, -1, 0.8f, s.pastTint};
+        core::OnionSkin::compose(live, {{&neighbour, f}}, m_window->onionSkin()->settings(), backdrop);
+        const auto config = core::ColorConfig::load();
+        const QImage expected = ui::FrameRenderer::toDisplay(live, config.get(), config ? config->defaultDisplay() : QString(),
+                                                             config ? config->defaultView(config->defaultDisplay()) : QString());
+        // The neighbour's darkest cell: where its paint is surely.
+        int cx = 0, cy = 0;
+        for (int y = 0; y < neighbour.height; ++y)
+            for (int x = 0; x < neighbour.width; ++x)
+                if (neighbour.at(x, y, 1) < neighbour.at(cx, cy, 1))
+                    cx = x, cy = y;
+        QVERIFY(neighbour.at(cx, cy, 1) < 0.6f);
+        const double mmX = (cx + 0.5) * 80.0 / 128.0, mmY = (cy + 0.5) * 60.0 / 96.0;
+        const QColor want = expected.pixelColor(cx, cy);
+        const QColor shown = sim()->latestImage()->pixelColor(cx, cy);
+        QVERIFY2(std::abs(want.red() - shown.red()) <= 3 && std::abs(want.green() - shown.green()) <= 3 &&
+                     std::abs(want.blue() - shown.blue()) <= 3,
+                 qPrintable(want.name() + QStringLiteral(" vs ") + shown.name()));
+        const QImage on = canvas()->grabFramebuffer();
+        const QColor onPx = framebufferAt(on, mmX, mmY);
+        const QColor offPx = framebufferAt(off, mmX, mmY);
+        // The framebuffer is the same picture, filtered and scaled: within 16 levels.
+        QVERIFY2(std::abs(onPx.red() - want.red()) <= 16 && std::abs(onPx.green() - want.green()) <= 16 &&
+                     std::abs(onPx.blue() - want.blue()) <= 16,
+                 qPrintable(onPx.name() + QStringLiteral(" vs ") + want.name()));
+        // And it differs from the bare glass: the past tint (reddish) shows.
+        QVERIFY2(offPx.green() - onPx.green() > 20, qPrintable(offPx.name() + QStringLiteral(" / ") + onPx.name()));
+        QVERIFY(onPx.red() > onPx.green());
+        QTest::keyClick(m_window.get(), Qt::Key_O);
+        QVERIFY(!m_window->onionSkin()->isEnabled());
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(300);
+        const QColor again = framebufferAt(canvas()->grabFramebuffer(), mmX, mmY);
+        QVERIFY(std::abs(again.green() - offPx.green()) <= 3);
+    }
+
+    void flipbookFakeClock()
+    {
+        for (int i = 0; i < 3; ++i)
+            act("actionBlankFrame")->trigger();
+        QCOMPARE(session()->frameCount(), 4);
+        ui::FlipbookPlayer* player = m_window->flipbookPlayer();
+        qint64 now = 1'000'000;
+        player->setClock([&now] { return now; });
+        player->setTimerEnabled(false);
+        QList<int> shown;
+        connect(player, &ui::FlipbookPlayer::frameDue, this, [&shown](int f) { shown << f; });
+        // Frame 2 held for two exposures; 24 fps, looped.
+        QVERIFY(player->play(24.0, {1, 2, 1, 1}, 0, 3, core::Flipbook::Mode::Loop));
+        QCOMPARE(shown, QList<int>{0});
+        const qint64 slot = 1'000'000 / 24;
+        for (int k = 1; k <= 5; ++k) {
+            now = 1'000'000 + k * slot + 10;
+            player->tick();
+        }
+        QCOMPARE(shown, (QList<int>{0, 1, 2, 3, 0}));
+        QCOMPARE(player->flipbook()->lateFrames(), 0);
+        now += 3 * slot; // two slots pass unseen
+        player->tick();
+        QCOMPARE(player->flipbook()->lateFrames(), 2);
+        player->stop();
+        QVERIFY(!m_window->isFlipping());
+        shown.clear();
+        const qint64 start = now;
+        QVERIFY(player->play(24.0, {1, 1, 1}, 0, 2, core::Flipbook::Mode::PingPong));
+        for (int k = 1; k <= 4; ++k) {
+            now = start + k * slot + 10;
+            player->tick();
+        }
+        QCOMPARE(shown, (QList<int>{0, 1, 2, 1, 0}));
+        player->stop();
+        // Through the window: the flipbook shows frames from its cache.
+        player->setClock({});
+        player->setTimerEnabled(true);
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(m_window->isFlipping());
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->flipbookCache()->isComplete(0, 3), 10000);
+        QTest::qWait(200);
+        const int f = player->currentFrame();
+        QVERIFY(f >= 0);
+        QTRY_VERIFY(canvas()->image() && *canvas()->image() == m_window->flipbookCache()->image(player->currentFrame()));
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(!m_window->isFlipping());
+    }
+
+    void guideDrawnWhereInterpolated()
+    {
+        act("actionBlankFrame")->trigger();
+        act("actionBlankFrame")->trigger();
+        session()->setFrameIndex(0);
+        ui::GuidesDock* g = m_window->guidesDock();
+        g->startOutline();
+        QVERIFY(canvas()->isGuideDrawing());
+        for (QPointF p : {QPointF(10, 10), QPointF(30, 10), QPointF(30, 25), QPointF(10, 25)})
+            QTest::mouseClick(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(p.x(), p.y()));
+        const int steps = stack()->count();
+        QVERIFY(g->finishOutline());
+        QCOMPARE(stack()->count(), steps + 1);
+        QCOMPARE(shot().guides.size(), std::size_t(1));
+        QCOMPARE(shot().guides[0].outline.size(), std::size_t(4));
+        QVERIFY(pigment(canvasOf(0, 0)) == 0.0); // the clicks painted nothing
+        // A key at frame 3, 30 mm to the right, linear.
+        session()->setFrameIndex(2);
+        core::GuideKey k = g->pose();
+        QVERIFY(std::abs(k.positionMm.x() - shot().guides[0].keys[0].positionMm.x()) < 0.5);
+        k.positionMm += QPointF(30, 0);
+        g->setPose(k);
+        g->setKeyHere();
+        QCOMPARE(shot().guides[0].keys.size(), std::size_t(2));
+        session()->setFrameIndex(1);
+        const core::GuideKey mid = shot().guides[0].evaluate(1);
+        QVERIFY(std::abs(mid.positionMm.x() - (shot().guides[0].keys[0].positionMm.x() + 15)) < 0.6);
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(150);
+        const QImage fb = canvas()->grabFramebuffer();
+        auto cyanNear = [&](QPointF mm) {
+            const double scale = fb.width() / double(canvas()->width());
+            const QPointF p = canvas()->canvasToWidget().map(mm) * scale;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx) {
+                    const QColor c = fb.pixelColor(int(p.x()) + dx, int(p.y()) + dy);
+                    if (c.blue() > c.red() + 80 && c.green() > c.red() + 60)
+                        return true;
+                }
+            return false;
+        };
+        const std::vector<QPointF> placed = shot().guides[0].placedOutline(mid);
+        const QPointF topMid = (placed[0] + placed[1]) / 2.0;
+        QVERIFY(cyanNear(topMid));
+        QVERIFY(!cyanNear(topMid - QPointF(15, 0) + QPointF(0, 7))); // not where frame 1 had it inside
+        stack()->undo();
+        QCOMPARE(shot().guides[0].keys.size(), std::size_t(1));
+    }
+
+    void rippleFromGui()
+    {
+        // Frame 2 painted, frame 3 made from it with a push, then frame 2 edited.
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        mouseStroke({15, 25}, {65, 35});
+        QVERIFY(waitForSteps(2));
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 2);
+        QVERIFY(sim()->isRecording());
+        setBrush(core::ToolId::Finger, 8.0);
+        mouseStroke({30, 20}, {45, 45});
+        QVERIFY(waitForSteps(4));
+        QTest::qWait(300); // the pushed paint goes on moving: recorded as sim.step
+        act("actionPauseSimulation")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        act("actionPreviousFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->waitForIdle());
+        const QByteArray rec = shot().frames[2].recordedInput;
+        QVERIFY(rec.contains("sim.step"));
+        QVERIFY(rec.contains("tool.state"));
+        QVERIFY(rec.contains("tool.select"));
+        const std::vector<sim::CanvasState> stored3 = shot().frames[2].canvases;
+        // Replaying frame 3's recording on its unedited predecessor reproduces it, bit for bit.
+        {
+            std::vector<core::Layer> layers = shot().layers;
+            std::vector<sim::CanvasState> states = shot().frames[1].canvases;
+            QString err;
+            QVERIFY2(core::Resimulator::replayFrame(project()->settings(), layers, states, rec, &err), qPrintable(err));
+            QVERIFY(states == stored3);
+        }
+        // Edit frame 2 and re-run forward; first a cancelled run leaves everything as it was.
+        setBrush(core::ToolId::Brush, 6.0);
+        mouseStroke({10, 45}, {70, 45});
+        QVERIFY(waitForSteps(5));
+        const int steps = stack()->count();
+        ui::RippleRunner* ripple = m_window->ripple();
+        ripple->setShowDifferences(false);
+        ripple->setCancelAfter(1);
+        core::Resimulator::Result r = ripple->run(1);
+        QVERIFY(r.cancelled);
+        QCOMPARE(stack()->count(), steps);
+        QVERIFY(shot().frames[2].canvases == stored3);
+        ripple->setCancelAfter(-1);
+        r = ripple->run(1);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QCOMPARE(stack()->count(), steps + 1); // one undo step
+        QVERIFY(!(shot().frames[2].canvases == stored3));
+        QVERIFY(pigment(shot().frames[2].canvases[0]) > pigment(stored3[0]));
+        stack()->undo();
+        QVERIFY(shot().frames[2].canvases == stored3);
+    }
+
+    void rehearseKeepDiscard()
+    {
+        const int steps = stack()->count();
+        act("actionRehearse")->trigger();
+        QVERIFY(sim()->isRehearsing());
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(100);
+        QCOMPARE(stack()->count(), steps);
+        QVERIFY(pigment(sim()->liveStates()[0]) > 0.0);
+        QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+        act("actionDiscardRehearsal")->trigger();
+        QVERIFY(!sim()->isRehearsing());
+        QVERIFY(sim()->waitForIdle());
+        QCOMPARE(pigment(sim()->liveStates()[0]), 0.0);
+        QCOMPARE(stack()->count(), steps);
+        act("actionRehearse")->trigger();
+        mouseStroke({10, 20}, {60, 30});
+        mouseStroke({10, 40}, {60, 40});
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(100);
+        act("actionKeepRehearsal")->trigger();
+        QVERIFY(!sim()->isRehearsing());
+        QCOMPARE(stack()->count(), steps + 1); // two strokes, one step
+        QVERIFY(pigment(canvasOf(0, 0)) > 0.0);
+        stack()->undo();
+        QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+    }
+};
+
+int main(int argc, char** argv)
+{
+    QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
+    QApplication::setApplicationName(QStringLiteral("tst_timelinedock"));
+    TestTimeline t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "tst_timelinedock.moc"

@@ -1,0 +1,93 @@
+#include "FlipbookPlayer.h"
+
+#include <QTimer>
+
+#include <chrono>
+
+namespace ug::ui {
+
+FlipbookPlayer::FlipbookPlayer(QObject* parent) : QObject(parent), m_timer(new QTimer(this))
+{
+    m_timer->setTimerType(Qt::PreciseTimer);
+    connect(m_timer, &QTimer::timeout, this, &FlipbookPlayer::tick);
+}
+
+FlipbookPlayer::~FlipbookPlayer() = default;
+
+void FlipbookPlayer::setClock(Clock clock)
+{
+    m_clock = std::move(clock);
+}
+
+void FlipbookPlayer::setTimerEnabled(bool on)
+{
+    m_timerEnabled = on;
+    if (!on)
+        m_timer->stop();
+}
+
+bool FlipbookPlayer::play(double fps, const std::vector<int>& holds, int firstFrame, int lastFrame,
+                          core::Flipbook::Mode mode)
+{
+    stop();
+    if (holds.empty() || firstFrame < 0 || lastFrame >= int(holds.size()) || firstFrame > lastFrame || !(fps > 0))
+        return false;
+    m_numberToFrame.clear();
+    int firstNumber = 0, lastNumber = 0;
+    for (int i = 0; i < int(holds.size()); ++i) {
+        if (i == firstFrame)
+            firstNumber = int(m_numberToFrame.size()) + 1;
+        for (int h = 0; h < std::max(1, holds[std::size_t(i)]); ++h)
+            m_numberToFrame.push_back(i);
+        if (i == lastFrame)
+            lastNumber = int(m_numberToFrame.size());
+    }
+    try {
+        m_book = std::make_unique<core::Flipbook>(fps, firstNumber, lastNumber, mode);
+    } catch (const std::exception&) {
+        return false;
+    }
+    m_lastShown = -1;
+    m_current = -1;
+    const qint64 now = m_clock ? m_clock()
+                               : std::chrono::duration_cast<std::chrono::microseconds>(
+                                     std::chrono::steady_clock::now().time_since_epoch()).count();
+    m_book->start(now);
+    tick();
+    if (m_timerEnabled) // well inside one frame's slot, so no slot passes unseen
+        m_timer->start(std::max(1, int(250.0 / fps)));
+    return true;
+}
+
+void FlipbookPlayer::stop()
+{
+    m_timer->stop();
+    if (!m_book)
+        return;
+    m_book.reset();
+    Q_EMIT stopped();
+}
+
+void FlipbookPlayer::tick()
+{
+    if (!m_book)
+        return;
+    const qint64 now = m_clock ? m_clock()
+                               : std::chrono::duration_cast<std::chrono::microseconds>(
+                                     std::chrono::steady_clock::now().time_since_epoch()).count();
+    const int number = m_book->present(now);
+    if (number < 0) {
+        stop();
+        return;
+    }
+    if (m_book->shownFrames() == m_lastShown)
+        return; // this slot's frame is already up
+    m_lastShown = m_book->shownFrames();
+    const int frame = m_numberToFrame[std::size_t(number - 1)];
+    const bool changed = frame != m_current;
+    m_current = frame;
+    if (changed)
+        Q_EMIT frameDue(frame);
+}
+
+} // namespace ug::ui

@@ -1,0 +1,146 @@
+#include "FrameOperations.h"
+
+#include "ProjectSession.h"
+#include "SimulationController.h"
+
+#include <core/Project.h>
+#include <core/commands/FrameCommands.h>
+
+#include <QUndoStack>
+
+namespace ug::ui {
+
+FrameOperations::FrameOperations(ProjectSession* session, SimulationController* sim, QObject* parent)
+    : QObject(parent), m_session(session), m_sim(sim)
+{
+}
+
+bool FrameOperations::ready() const
+{
+    return m_session->project() && m_session->shot() && m_session->frameIndex() >= 0;
+}
+
+void FrameOperations::insert(int at, bool copy, bool go, bool record)
+{
+    core::Project* p = m_session->project();
+    m_sim->commitLive();
+    m_sim->storeRecording();
+    auto* cmd = new core::InsertFrameCommand(p, m_session->shotId(), at,
+                                             copy ? core::InsertFrameCommand::CopyOf : core::InsertFrameCommand::Blank,
+                                             m_session->frameId());
+    cmd->setText(copy ? (record ? tr("New frame from this one") : tr("Duplicate frame")) : tr("New blank frame"));
+    p->undoStack()->push(cmd);
+    const core::Id id = cmd->frameId();
+    if (go) {
+        m_session->setFrameIndex(p->frameIndex(m_session->shotId(), id));
+        if (record)
+            m_sim->startRecording(m_session->shotId(), id);
+    }
+}
+
+void FrameOperations::newFrameFromThis()
+{
+    if (!ready())
+        return;
+    insert(m_session->frameIndex() + 1, true, true, true);
+    if (m_freeze && m_sim->isRunning()) {
+        m_sim->setRunning(false);
+        Q_EMIT timeFrozen();
+    }
+}
+
+void FrameOperations::newBlankFrame()
+{
+    if (ready())
+        insert(m_session->frameIndex() + 1, false, true, false);
+}
+
+void FrameOperations::insertBlankFrame()
+{
+    if (ready())
+        insert(m_session->frameIndex(), false, true, false);
+}
+
+void FrameOperations::duplicateFrame()
+{
+    if (ready())
+        insert(m_session->frameIndex() + 1, true, false, false);
+}
+
+void FrameOperations::deleteFrame()
+{
+    core::Project* p = m_session->project();
+    if (!ready() || m_session->frameCount() <= 1)
+        return;
+    m_sim->commitLive();
+    p->undoStack()->push(new core::RemoveFrameCommand(p, m_session->shotId(), m_session->frameId()));
+}
+
+void FrameOperations::moveFrame(int delta)
+{
+    core::Project* p = m_session->project();
+    if (!ready())
+        return;
+    const int from = m_session->frameIndex();
+    const int to = std::clamp(from + delta, 0, m_session->frameCount() - 1);
+    if (to == from)
+        return;
+    m_sim->commitLive();
+    p->undoStack()->push(new core::MoveFrameCommand(p, m_session->shotId(), from, to));
+}
+
+void FrameOperations::setHold(int exposures)
+{
+    core::Project* p = m_session->project();
+    if (!ready() || exposures < 1)
+        return;
+    m_sim->commitLive();
+    const core::Frame* f = p->frame(m_session->shotId(), m_session->frameId());
+    if (f->hold == exposures)
+        return;
+    p->undoStack()->push(
+        new core::SetFrameMetaCommand(p, m_session->shotId(), f->id, exposures, f->isKey, f->keyLabel));
+}
+
+void FrameOperations::toggleKey()
+{
+    core::Project* p = m_session->project();
+    if (!ready())
+        return;
+    m_sim->commitLive();
+    const core::Frame* f = p->frame(m_session->shotId(), m_session->frameId());
+    p->undoStack()->push(new core::SetFrameMetaCommand(p, m_session->shotId(), f->id, f->hold, !f->isKey,
+                                                       f->isKey ? QString() : f->keyLabel));
+}
+
+void FrameOperations::setKeyLabel(const QString& label)
+{
+    core::Project* p = m_session->project();
+    if (!ready())
+        return;
+    m_sim->commitLive();
+    const core::Frame* f = p->frame(m_session->shotId(), m_session->frameId());
+    if (f->isKey && f->keyLabel == label)
+        return;
+    p->undoStack()->push(new core::SetFrameMetaCommand(p, m_session->shotId(), f->id, f->hold, true, label));
+}
+
+void FrameOperations::jumpToKey(int direction)
+{
+    const core::Shot* s = m_session->shot();
+    if (!ready())
+        return;
+    for (int i = m_session->frameIndex() + direction; i >= 0 && i < int(s->frames.size()); i += direction)
+        if (s->frames[std::size_t(i)].isKey) {
+            goToFrame(i);
+            return;
+        }
+    Q_EMIT message(direction > 0 ? tr("No keyframe after this one") : tr("No keyframe before this one"));
+}
+
+void FrameOperations::goToFrame(int index)
+{
+    m_session->setFrameIndex(index);
+}
+
+} // namespace ug::ui

@@ -1,0 +1,62 @@
+#pragma once
+// The onion skin's neighbour frames, composited (scene-linear, before the display
+// transform) on a background thread and kept by frame id until their paint changes. Each
+// time the current frame, the settings or a neighbour change, it hands the simulation
+// controller the neighbours that are ready; the worker composes them with the live frame
+// (core::OnionSkin::compose) before the display transform.
+#include <core/Document.h>
+#include <core/OnionSkin.h>
+
+#include <QHash>
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+
+namespace ug::core {
+class Project;
+}
+
+namespace ug::ui {
+
+class BackgroundRenderer;
+class ProjectSession;
+class SimulationController;
+
+class OnionSkinCache : public QObject
+{
+    Q_OBJECT
+public:
+    OnionSkinCache(ProjectSession* session, SimulationController* sim, QObject* parent = nullptr);
+    ~OnionSkinCache() override;
+
+    void setSettings(const core::OnionSkinSettings& settings);
+    const core::OnionSkinSettings& settings() const { return m_settings; }
+    void setEnabled(bool on);
+    bool isEnabled() const { return m_settings.enabled; }
+    // True when every neighbour the settings ask for is composed into the live image.
+    bool isReady() const { return m_ready; }
+
+Q_SIGNALS:
+    void settingsChanged(const ug::core::OnionSkinSettings& settings);
+    void readyChanged(bool ready);
+
+private:
+    void onProjectChanged(core::Project* project);
+    void update();
+    void request(core::Id frameId, int frameIndex);
+
+    ProjectSession* m_session;
+    SimulationController* m_sim;
+    QPointer<core::Project> m_project;
+    core::OnionSkinSettings m_settings;
+    QHash<core::Id, std::shared_ptr<const sim::Image>> m_images;
+    QHash<core::Id, quint64> m_requested;
+    quint64 m_generation = 0;
+    std::array<float, 3> m_backdrop{1.f, 1.f, 1.f};
+    bool m_backdropValid = false;
+    bool m_ready = true;
+    std::unique_ptr<BackgroundRenderer> m_renderer;
+};
+
+} // namespace ug::ui
