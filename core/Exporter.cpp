@@ -180,8 +180,10 @@ QString ExportOptions::checkOutputFolder() const
 {
     const QString dir = QFileInfo(pattern).absolutePath();
     QFileInfo d(dir);
-    if (!d.exists())
-        return tr("the output folder %1 does not exist").arg(dir);
+    // A missing folder is made, as a render would; one that cannot be made is an error.
+    if (!d.exists() && !QDir().mkpath(dir))
+        return tr("the output folder %1 cannot be created").arg(dir);
+    d.refresh();
     if (!d.isDir() || !d.isWritable())
         return tr("the output folder %1 is not a writable folder").arg(dir);
     return {};

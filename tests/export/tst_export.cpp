@@ -277,11 +277,8 @@ private Q_SLOTS:
     {
         int rc = 0;
         QString err;
-        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--scale"), QStringLiteral("0.5"),
-                   QStringLiteral("--out"), path(QStringLiteral("tl/f_%04d.png"))}, &rc, &err);
-        QCOMPARE(rc, 1); // the folder does not exist yet
-        QVERIFY2(err.contains(QStringLiteral("the output folder")) && err.contains(QStringLiteral("does not exist")), qPrintable(err));
-        QDir().mkpath(path(QStringLiteral("tl")));
+        // The output folder does not exist yet: the export makes it.
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("tl"))));
         run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--scale"), QStringLiteral("0.5"),
                    QStringLiteral("--out"), path(QStringLiteral("tl/f_%04d.png"))}, &rc, &err);
         QVERIFY2(rc == 0, qPrintable(err));
