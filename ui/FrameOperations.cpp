@@ -32,6 +32,9 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
     p->undoStack()->push(cmd);
     const core::Id id = cmd->frameId();
     if (go) {
+        // The copy holds the paint as it was committed above; the predecessor must too,
+        // or the new frame's recording would not start from its predecessor.
+        m_sim->skipNextLeaveCommit();
         m_session->setFrameIndex(p->frameIndex(m_session->shotId(), id));
         if (record)
             m_sim->startRecording(m_session->shotId(), id);

@@ -12,6 +12,7 @@
 #include <QGridLayout>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QUndoStack>
 #include <QVBoxLayout>
 
@@ -74,7 +75,13 @@ GuidesDock::GuidesDock(ProjectSession* session, CanvasView* canvas, QWidget* par
     keys->addWidget(removeKey, 0, 1);
     layout->addLayout(keys);
     layout->addStretch(1);
-    setWidget(w);
+    // In a scroll area: its form must not widen the dock column it shares with others.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(w);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    setWidget(scroll);
 
     connect(m_draw, &QPushButton::toggled, this, [this](bool on) {
         if (m_updating)

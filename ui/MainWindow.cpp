@@ -292,16 +292,20 @@ void MainWindow::createDocks()
     addDockWidget(Qt::RightDockWidgetArea, m_drying);
     addDockWidget(Qt::RightDockWidgetArea, history);
     tabifyDockWidget(history, m_libraryDock);
-    history->raise();
     m_timeline = new TimelineDock(m_session, this);
+    // The side docks keep the full height; the timeline sits under the canvas only.
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     addDockWidget(Qt::BottomDockWidgetArea, m_timeline);
     m_onionDock = new OnionSkinDock(m_onion, this);
     m_guides = new GuidesDock(m_session, m_canvas, this);
-    addDockWidget(Qt::RightDockWidgetArea, m_onionDock);
-    addDockWidget(Qt::RightDockWidgetArea, m_guides);
-    tabifyDockWidget(m_drying, m_onionDock);
+    // Beside the timeline they belong to (a tab each), where their width costs no column.
+    addDockWidget(Qt::BottomDockWidgetArea, m_onionDock);
+    addDockWidget(Qt::BottomDockWidgetArea, m_guides);
+    tabifyDockWidget(m_timeline, m_onionDock);
     tabifyDockWidget(m_onionDock, m_guides);
-    m_drying->raise();
+    history->raise();
+    m_timeline->raise();
     connect(m_libraryDock, &PaintLibraryDock::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 3000); });
 }

@@ -7,6 +7,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSpinBox>
 
 namespace ug::ui {
@@ -70,7 +71,13 @@ OnionSkinDock::OnionSkinDock(OnionSkinCache* cache, QWidget* parent)
     form->addRow(m_keysOnly);
     form->addRow(m_over);
     form->addRow(m_wet);
-    setWidget(w);
+    // In a scroll area: its form must not widen the dock column it shares with others.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(w);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    setWidget(scroll);
 
     for (QCheckBox* c : {m_enabled, m_keysOnly, m_over, m_wet})
         connect(c, &QCheckBox::toggled, this, &OnionSkinDock::apply);

@@ -141,9 +141,11 @@ void SimulationController::reload()
         if (m_loadedFrameId != 0 && p == m_project && (leaving || ids != m_layerIds)) {
             if (leaving && m_rehearsing)
                 discardRehearsalState(); // leaving a rehearsal drops it: nothing to commit
-            else
+            else if (!(leaving && m_skipLeaveCommit))
                 commitLive();
         }
+        if (leaving)
+            m_skipLeaveCommit = false;
         if (leaving && m_recordFrameId != 0 && m_recordFrameId != m_session->frameId())
             storeRecording(true);
     }

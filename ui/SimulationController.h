@@ -80,6 +80,9 @@ public:
     // worker; does nothing while a stroke is in flight or while rehearsing. True when the
     // document now holds what the artist sees.
     bool commitLive();
+    // The next frame change does not commit: the frame just committed was copied, and
+    // what its paint does after that belongs to no frame (FrameOperations, next frame).
+    void skipNextLeaveCommit() { m_skipLeaveCommit = true; }
     // The worker's current states of its frame (waits for the worker).
     std::vector<sim::CanvasState> liveStates(core::Id* frameId = nullptr);
 
@@ -200,6 +203,7 @@ private:
     qint64 m_recRehearsalMark = -1; // buffer size when the rehearsal began
 
     bool m_rehearsing = false;
+    bool m_skipLeaveCommit = false;
     core::Id m_rehearsalFrameId = 0;
 
     core::OnionSkinSettings m_onion;           // under m_mutex

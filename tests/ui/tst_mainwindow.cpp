@@ -376,10 +376,11 @@ private Q_SLOTS:
         mouseStroke({10, 10}, {70, 50}, 10);
         QVERIFY(waitForSteps(1));
         QVERIFY(project()->isModified());
-        const sim::CanvasState painted = activeCanvas();
         const QString path = g_home->filePath(QStringLiteral("round.ugproj"));
         QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
         QVERIFY(m_window->saveTo(path));
+        // Saving first writes the live paint (still drying after the stroke) into the document.
+        const sim::CanvasState painted = activeCanvas();
         QVERIFY(saved.wait(10000));
         QVERIFY(!project()->isModified());
         QCOMPARE(project()->filePath(), path);
