@@ -16,6 +16,7 @@ add_library(ugUi STATIC
     MediumNames.h MediumNames.cpp
     StrokeCommand.h StrokeCommand.cpp
     UndoBudget.h UndoBudget.cpp
+    ExportDialog.h ExportDialog.cpp
     NewProjectDialog.h NewProjectDialog.cpp
     ProjectIo.h ProjectIo.cpp
     PaintLibrary.h PaintLibrary.cpp

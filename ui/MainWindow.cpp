@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "ExportDialog.h"
+
 #include "CanvasView.h"
 #include "DryingDock.h"
 #include "FlipbookCache.h"
@@ -321,6 +323,8 @@ void MainWindow::createActions()
             &MainWindow::fileSave);
     connect(makeAction(QStringLiteral("actionSaveAs"), tr("Save &As\u2026"), QKeySequence::SaveAs),
             &QAction::triggered, this, &MainWindow::fileSaveAs);
+    connect(makeAction(QStringLiteral("actionExport"), tr("&Export Image Sequence\u2026"), QKeySequence(tr("Ctrl+E"))),
+            &QAction::triggered, this, &MainWindow::exportSequence);
     connect(makeAction(QStringLiteral("actionImportReference"), tr("Import &Reference Image\u2026")),
             &QAction::triggered, this, &MainWindow::importReference);
     connect(makeAction(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
@@ -521,6 +525,7 @@ void MainWindow::createMenus()
     add(file, "actionSave");
     add(file, "actionSaveAs");
     file->addSeparator();
+    add(file, "actionExport");
     add(file, "actionImportReference");
     file->addSeparator();
     add(file, "actionQuit");
@@ -948,6 +953,17 @@ void MainWindow::closeEvent(QCloseEvent* e)
 }
 
 // --- reference, settings ------------------------------------------------------------------
+
+void MainWindow::exportSequence()
+{
+    core::Project* p = m_session->project();
+    if (!p)
+        return;
+    // The paint that kept flowing since the last stroke belongs in what is exported.
+    m_sim->commitLive();
+    ExportDialog dialog(p, m_session->shotId(), std::max(0, m_session->frameIndex()), m_color, this);
+    dialog.exec();
+}
 
 void MainWindow::importReference()
 {

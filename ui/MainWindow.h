@@ -118,6 +118,7 @@ private:
     bool fileSave();
     bool fileSaveAs();
     void importReference();
+    void exportSequence();
     void setReferenceOpacity();
     void toggleReferenceAbove(bool above);
     void setUndoBudgetDialog();

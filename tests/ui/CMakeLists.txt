@@ -4,3 +4,4 @@ ug_add_test(NAME tst_mainwindow SOURCES tst_mainwindow.cpp LIBS ug::ui LABELS ui
 ug_add_test(NAME tst_undobudget SOURCES tst_undobudget.cpp LIBS ug::ui LABELS ui TIMEOUT 60)
 # The timeline, onion skin, flipbook, guides, ripple re-runs and rehearsal, through the window.
 ug_add_test(NAME tst_timelinedock SOURCES tst_timelinedock.cpp LIBS ug::ui LABELS ui XVFB TIMEOUT 120)
+ug_add_test(NAME tst_exportdialog SOURCES tst_exportdialog.cpp LIBS ug::ui LABELS ui export XVFB TIMEOUT 120)

@@ -1,0 +1,72 @@
+#pragma once
+// File > Export: a shot as a colour-managed image sequence (core::Exporter) with a preview
+// of the current frame as the file will hold it, progress and cancel. The export runs on a
+// worker over a snapshot of the document, so the GUI keeps working.
+#include <core/Document.h>
+#include <core/Exporter.h>
+
+#include <QDialog>
+
+#include <memory>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QSpinBox;
+
+namespace ug::core {
+class ColorConfig;
+class Project;
+} // namespace ug::core
+
+namespace ug::ui {
+
+class ExportDialog : public QDialog
+{
+    Q_OBJECT
+public:
+    ExportDialog(core::Project* project, core::Id shotId, int frameIndex, std::shared_ptr<const core::ColorConfig> config,
+                 QWidget* parent = nullptr);
+    ~ExportDialog() override;
+
+    // The options as the dialog sets them (validated by core when exporting).
+    core::ExportOptions options() const;
+    void setPattern(const QString& pattern);
+    // Runs the export with a progress dialog; false when it failed or was cancelled, with
+    // the reason in lastError(). Public so tests can drive it.
+    bool runExport();
+    QString lastError() const { return m_lastError; }
+    QStringList written() const { return m_written; }
+    QImage previewImage() const;
+
+private:
+    void updateEnabled();
+    void updatePreview();
+    void browse();
+
+    core::Project* m_project;
+    core::Id m_shotId;
+    int m_frameIndex;
+    std::shared_ptr<const core::ColorConfig> m_config;
+    QComboBox* m_format;
+    QComboBox* m_colorSpace;
+    QCheckBox* m_useDisplay;
+    QComboBox* m_display;
+    QComboBox* m_view;
+    QSpinBox* m_first;
+    QSpinBox* m_last;
+    QDoubleSpinBox* m_scale;
+    QCheckBox* m_alpha;
+    QCheckBox* m_aovs;
+    QComboBox* m_depth;
+    QComboBox* m_compression;
+    QLineEdit* m_pattern;
+    QLabel* m_preview;
+    QLabel* m_status;
+    QStringList m_written;
+    QString m_lastError;
+};
+
+} // namespace ug::ui
