@@ -226,7 +226,8 @@ MainWindow::MainWindow(QWidget* parent)
         const QScreen* s = QGuiApplication::primaryScreen();
         resize(s ? s->availableGeometry().size() : QSize(1500, 920));
     }
-    restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion);
+    if (!restoreState(settings.value(QStringLiteral("mainWindow/state")).toByteArray(), kStateVersion))
+        resizeDocks({m_timeline}, {240}, Qt::Vertical); // first start: the canvas keeps the height
     updateRecentMenu();
     newDefaultProject();
     if (!colorError.isEmpty())

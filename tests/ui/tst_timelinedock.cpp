@@ -28,6 +28,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QHeaderView>
+#include <QScreen>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -91,6 +93,12 @@ private:
         for (int k = 0; k < c.pigmentSlots(); ++k)
             sum += c.totalSuspended(k) + c.totalDeposited(k);
         return sum;
+    }
+    // What the X server shows (the native GL canvas included, which QWidget::grab misses).
+    QImage screen() const
+    {
+        const QRect r = m_window->frameGeometry();
+        return QGuiApplication::primaryScreen()->grabWindow(0, r.x(), r.y(), r.width(), r.height()).toImage();
     }
     QAction* act(const char* name) const { return m_window->action(QLatin1String(name)); }
     QTableView* timeline() const { return m_window->timelineDock()->view(); }
@@ -455,6 +463,34 @@ private Q_SLOTS:
         QVERIFY(pigment(canvasOf(0, 0)) > 0.0);
         stack()->undo();
         QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+    }
+
+    // UG_TIMELINE_SHOT=DIR UG_TIMELINE_PROJECT=demo.ugproj: screenshots for the user guide.
+    void screenshots()
+    {
+        const QString dir = qEnvironmentVariable("UG_TIMELINE_SHOT");
+        if (dir.isEmpty())
+            QSKIP("UG_TIMELINE_SHOT not set");
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        QVERIFY(m_window->openFile(qEnvironmentVariable("UG_TIMELINE_PROJECT")));
+        QVERIFY(opened.wait(20000));
+        session()->setFrameIndex(8);
+        core::OnionSkinSettings s = m_window->onionSkin()->settings();
+        s.enabled = true;
+        s.before = 3;
+        s.after = 2;
+        s.opacity = 0.6f;
+        m_window->onionSkin()->setSettings(s);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->onionSkin()->isReady(), 20000);
+        QTest::qWait(3000); // thumbnails
+        screen().save(dir + QStringLiteral("/timeline-onion.png"));
+        s.enabled = false;
+        m_window->onionSkin()->setSettings(s);
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->flipbookCache()->isComplete(0, session()->frameCount() - 1), 60000);
+        QTest::qWait(700);
+        screen().save(dir + QStringLiteral("/timeline-flipbook.png"));
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
     }
 };
 
