@@ -145,6 +145,12 @@ private Q_SLOTS:
         const sim::CanvasState after = sim2.takeStroke().after;
         QCOMPARE(after.at(sim::Channel::Water, 30, 30), 0.0f);
         QVERIFY(after.total(sim::Channel::Water) > 0.0);
+        // Beyond the mask the brush lays pigment too (it did not spend it on masked cells).
+        double pigment = 0.0;
+        for (int k = 0; k < after.pigmentSlots(); ++k)
+            pigment += after.totalSuspended(k) + after.totalDeposited(k);
+        qInfo("pigment beyond the mask %g, water %g", pigment, after.total(sim::Channel::Water));
+        QVERIFY(pigment > 0.0);
         p->undoStack()->undo();
         QVERIFY(firstShot(*p).layers[0].mask.isNull());
     }
