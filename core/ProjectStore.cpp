@@ -1163,6 +1163,9 @@ void Saver::run()
         }
     }
     m_result.planesReused = std::int64_t(m_referenced.size() - m_new.size());
+    // A cancel asked for while the document was written still stops this save.
+    if (m_progress && !m_progress(0, std::int64_t(m_new.size())))
+        throw Cancelled{};
     writePlanes();
     // Drop planes no grid refers to any more.
     Stmt del(m_db, "DELETE FROM planes WHERE hash = ?");
@@ -1254,6 +1257,9 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         try {
             Saver saver(db, doc, progress, r);
             saver.run();
+            // The last moment to cancel: nothing is committed yet.
+            if (progress && !progress(r.planesWritten, r.planesWritten))
+                throw Cancelled{};
             db.exec("COMMIT");
         } catch (...) {
             sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
