@@ -155,6 +155,42 @@ private Q_SLOTS:
         QVERIFY(firstShot(*p).layers[0].mask.isNull());
     }
 
+    void brushAfterMaskInTheSameSimulation()
+    {
+        // As the application does it: one live simulation, the mask painted, then enabled
+        // (the layer settings reloaded), then a long brush stroke across it.
+        auto p = test::makeProject(256, 192, 1, 1, false);
+        FrameSimulation sim(p->settings(), firstShot(*p), 0, sim::Backend::Cpu, 1);
+        sim.tools().setActiveTool(ToolId::MaskBrush);
+        ToolSettings m = sim.tools().settings(ToolId::MaskBrush);
+        m.sizeMm = 20.0;
+        m.hardness = 1.0;
+        sim.tools().setSettings(ToolId::MaskBrush, m);
+        for (double y = 5; y <= 35; y += 10) {
+            for (const auto& c : stroke(2, y, 20, y, 4))
+                sim.applyContact(c);
+            pushStroke(*p, firstShot(*p).id, firstShot(*p).frames[0].id, sim.takeStroke());
+        }
+        Shot shot = firstShot(*p);
+        shot.layers[0].maskEnabled = true;
+        sim.load(p->settings(), shot, 0); // the application reloads the frame
+        sim.tools().setActiveTool(ToolId::Brush);
+        for (const auto& c : stroke(3, 18, 48, 18, 60))
+            sim.applyContact(c);
+        const sim::CanvasState after = sim.takeStroke().after;
+        double left = 0.0, right = 0.0;
+        for (int y = 80; y <= 100; ++y)
+            for (int x = 0; x < 256; ++x) {
+                double v = 0.0;
+                for (int k = 0; k < after.pigmentSlots(); ++k)
+                    v += after.grid().at(sim::CanvasState::suspendedChannel(k), x, y) + after.grid().at(sim::CanvasState::depositedChannel(k), x, y);
+                (x < 100 ? left : right) += v;
+            }
+        qInfo("pigment under the mask %g, beyond it %g", left, right);
+        QCOMPARE(left, 0.0);
+        QVERIFY(right > 0.0);
+    }
+
     void sameContactsSamePaint()
     {
         auto p = test::makeProject(128, 96, 1, 1, false);
