@@ -245,7 +245,9 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         for (int h = 0; h < shot->frames[std::size_t(i)].hold; ++h)
             drawingOf.push_back(i);
 
-    std::unique_ptr<FrameSimulation> sim;
+    // Compositing needs no simulation: the stored canvases, their pigments, the paper.
+    const sim::Paper paper(project.settings().substrate, project.settings().paperSeed, project.settings().geometry);
+    const sim::Compositor compositor;
     int simFrame = -1;
     sim::Image image;
     std::vector<float> aovPixels;
@@ -254,12 +256,19 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
     for (int number = first; number <= last; ++number) {
         const int drawing = drawingOf[std::size_t(number - 1)];
         if (drawing != simFrame) {
-            if (!sim)
-                sim = std::make_unique<FrameSimulation>(project.settings(), *shot, drawing);
-            else
-                sim->load(project.settings(), *shot, drawing);
             simFrame = drawing;
-            image = sim->composite(options.alpha);
+            const Frame& frame = shot->frames[std::size_t(drawing)];
+            std::vector<sim::CompositeLayer> stack(shot->layers.size());
+            for (std::size_t l = 0; l < shot->layers.size(); ++l) {
+                stack[l].state = &frame.canvases[l];
+                stack[l].pigments = FrameSimulation::slotPigments(project.settings(), shot->layers[l]);
+                stack[l].medium = shot->layers[l].medium;
+                stack[l].opacity = shot->layers[l].opacity;
+                stack[l].visible = shot->layers[l].visible;
+            }
+            sim::CompositeSettings cs;
+            cs.withAlpha = options.alpha;
+            image = compositor.composite(stack, paper, cs);
             QString err;
             const int ch = image.channels;
             bool ok = true;
@@ -289,8 +298,8 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                 const std::size_t cells = std::size_t(g.width) * std::size_t(g.height);
                 aovNames = {QStringLiteral("water"), QStringLiteral("height"), QStringLiteral("wetness")};
                 std::map<int, int> pigmentIndex;
-                for (int l = 0; l < sim->layerCount(); ++l)
-                    for (int p : sim->layer(l).pigmentSlots)
+                for (const Layer& layer : shot->layers)
+                    for (int p : layer.pigmentSlots)
                         if (p >= 0 && !pigmentIndex.count(p)) {
                             pigmentIndex[p] = int(aovNames.size());
                             aovNames << QStringLiteral("density.") +
@@ -307,14 +316,14 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                         dst = max ? std::max(dst, plane[i]) : dst + plane[i];
                     }
                 };
-                for (int l = 0; l < sim->layerCount(); ++l) {
-                    if (!sim->layer(l).visible)
+                for (std::size_t l = 0; l < shot->layers.size(); ++l) {
+                    if (!shot->layers[l].visible)
                         continue;
-                    const sim::CanvasState s = sim->state(l);
+                    const sim::CanvasState& s = frame.canvases[l];
                     accumulate(s, int(sim::Channel::Water), 0, false);
                     accumulate(s, int(sim::Channel::PaintVolume), 1, false);
                     accumulate(s, int(sim::Channel::Wetness), 2, true);
-                    const auto& slots = sim->layer(l).pigmentSlots;
+                    const auto& slots = shot->layers[l].pigmentSlots;
                     for (std::size_t k = 0; k < slots.size(); ++k)
                         if (slots[k] >= 0) {
                             accumulate(s, sim::CanvasState::suspendedChannel(int(k)), std::size_t(pigmentIndex[slots[k]]), false);

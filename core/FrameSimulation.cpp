@@ -65,20 +65,26 @@ sim::LayerSetup FrameSimulation::setupFor(const Layer& layer) const
     s.geometry = m_settings.geometry;
     s.paper = m_paper;
     s.params = sim::SimParams::forMedium(layer.medium);
-    s.pigments.resize(layer.pigmentSlots.size());
-    for (std::size_t k = 0; k < layer.pigmentSlots.size(); ++k) {
-        const int p = layer.pigmentSlots[k];
-        if (p >= 0 && p < int(m_settings.palette.size()))
-            s.pigments[k] = m_settings.palette[std::size_t(p)];
-        else if (!m_settings.palette.empty())
-            s.pigments[k] = m_settings.palette.front(); // unused slot: holds no pigment
-    }
+    s.pigments = slotPigments(m_settings, layer);
     s.mask = effectiveMask(layer);
     s.drying.globalSpeed = m_settings.dryingSpeed;
     s.drying.layerSpeed = layer.dryingSpeed;
     s.drying.paused = m_settings.dryingPaused;
     s.drying.permanentlyWet = layer.permanentlyWet;
     return s;
+}
+
+std::vector<sim::Pigment> FrameSimulation::slotPigments(const ProjectSettings& settings, const Layer& layer)
+{
+    std::vector<sim::Pigment> out(layer.pigmentSlots.size());
+    for (std::size_t k = 0; k < layer.pigmentSlots.size(); ++k) {
+        const int p = layer.pigmentSlots[k];
+        if (p >= 0 && p < int(settings.palette.size()))
+            out[k] = settings.palette[std::size_t(p)];
+        else if (!settings.palette.empty())
+            out[k] = settings.palette.front(); // unused slot: holds no pigment
+    }
+    return out;
 }
 
 std::vector<sim::Pigment> FrameSimulation::slotPigments(int layer) const

@@ -79,6 +79,8 @@ public:
     sim::Image composite(bool withAlpha = false) const;
     // The pigments of a layer's slots, for compositing elsewhere.
     std::vector<sim::Pigment> slotPigments(int layer) const;
+    // The same for any layer of a project: slot k -> palette entry (unused slots hold none).
+    static std::vector<sim::Pigment> slotPigments(const ProjectSettings& settings, const Layer& layer);
 
 private:
     sim::LayerSetup setupFor(const Layer& layer) const;

@@ -215,6 +215,22 @@
         <source>replayed %1 events into %2: %3 frame(s), %4x%5 cells</source>
         <translation>%1 événements rejoués dans %2 : %3 image(s), %4x%5 cellules</translation>
     </message>
+    <message>
+        <source>Simulation backend: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display).</source>
+        <translation>Moteur de simulation : cpu (la référence, par défaut) ou gl (calcul OpenGL 4.3 ; exige un affichage).</translation>
+    </message>
+    <message>
+        <source>unknown backend &apos;%1&apos; (cpu, gl)</source>
+        <translation>moteur inconnu « %1 » (cpu, gl)</translation>
+    </message>
+    <message>
+        <source>the GL backend is not available: %1</source>
+        <translation>le moteur GL n&apos;est pas disponible : %1</translation>
+    </message>
+    <message>
+        <source>backend: %1</source>
+        <translation>moteur : %1</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -453,6 +469,14 @@
         <source> (interrupted)</source>
         <translation> (interrompu)</translation>
     </message>
+    <message>
+        <source>the command runs without a window system (start it with a display)</source>
+        <translation>la commande s&apos;exécute sans système de fenêtrage (lancez-la avec un affichage)</translation>
+    </message>
+    <message>
+        <source>this build has no OpenGL backend</source>
+        <translation>cette version compilée n&apos;a pas de moteur OpenGL</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -614,10 +638,6 @@
         <translation>--out « %1 » n&apos;a pas de champ de numéro d&apos;image (# ou %04d)</translation>
     </message>
     <message>
-        <source>the output folder %1 does not exist</source>
-        <translation>le dossier de sortie %1 n&apos;existe pas</translation>
-    </message>
-    <message>
         <source>the output folder %1 is not a writable folder</source>
         <translation>le dossier de sortie %1 n&apos;est pas accessible en écriture</translation>
     </message>
@@ -668,6 +688,10 @@
     <message>
         <source>frame range %1-%2 is empty</source>
         <translation>la plage d&apos;images %1-%2 est vide</translation>
+    </message>
+    <message>
+        <source>the output folder %1 cannot be created</source>
+        <translation>le dossier de sortie %1 ne peut pas être créé</translation>
     </message>
 </context>
 <context>
@@ -1365,6 +1389,153 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::ExportDialog</name>
+    <message>
+        <source>Export Image Sequence</source>
+        <translation>Exporter une séquence d&apos;images</translation>
+    </message>
+    <message>
+        <source>OpenEXR</source>
+        <translation>OpenEXR</translation>
+    </message>
+    <message>
+        <source>TIFF</source>
+        <translation>TIFF</translation>
+    </message>
+    <message>
+        <source>PNG</source>
+        <translation>PNG</translation>
+    </message>
+    <message>
+        <source>DPX</source>
+        <translation>DPX</translation>
+    </message>
+    <message>
+        <source>Default for the format</source>
+        <translation>Par défaut selon le format</translation>
+    </message>
+    <message>
+        <source>Apply a display and view instead</source>
+        <translation>Appliquer plutôt un affichage et une vue</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (alpha)</source>
+        <translation>Peinture sur un support transparent (alpha)</translation>
+    </message>
+    <message>
+        <source>Add water, height, wetness and pigment channels (EXR)</source>
+        <translation>Ajouter les canaux d&apos;eau, de hauteur, d&apos;humidité et de pigments (EXR)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>à</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Format :</translation>
+    </message>
+    <message>
+        <source>Bit depth:</source>
+        <translation>Profondeur de bits :</translation>
+    </message>
+    <message>
+        <source>EXR compression:</source>
+        <translation>Compression EXR :</translation>
+    </message>
+    <message>
+        <source>Colour space:</source>
+        <translation>Espace colorimétrique :</translation>
+    </message>
+    <message>
+        <source>Display:</source>
+        <translation>Affichage :</translation>
+    </message>
+    <message>
+        <source>View:</source>
+        <translation>Vue :</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>Images :</translation>
+    </message>
+    <message>
+        <source>Resolution scale:</source>
+        <translation>Échelle de résolution :</translation>
+    </message>
+    <message>
+        <source>Files:</source>
+        <translation>Fichiers :</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exporter</translation>
+    </message>
+    <message>
+        <source>16-bit half</source>
+        <translation>16 bits half</translation>
+    </message>
+    <message>
+        <source>32-bit float</source>
+        <translation>32 bits flottant</translation>
+    </message>
+    <message>
+        <source>16-bit</source>
+        <translation>16 bits</translation>
+    </message>
+    <message>
+        <source>8-bit</source>
+        <translation>8 bits</translation>
+    </message>
+    <message>
+        <source>10-bit</source>
+        <translation>10 bits</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exporter vers</translation>
+    </message>
+    <message>
+        <source>Image sequence (*.%1)</source>
+        <translation>Séquence d&apos;images (*.%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) in %1, from frame %2 to %3</source>
+        <translation>
+            <numerusform>%n image dans %1, de l&apos;image %2 à %3</numerusform>
+            <numerusform>%n images dans %1, de l&apos;image %2 à %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exporting %n frame(s)…</source>
+        <translation>
+            <numerusform>Export de %n image…</numerusform>
+            <numerusform>Export de %n images…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n frame(s) written, each one whole.</source>
+        <translation>
+            <numerusform>Export annulé : %n image écrite, complète.</numerusform>
+            <numerusform>Export annulé : %n images écrites, chacune complète.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) written: %1 … %2</source>
+        <translation>
+            <numerusform>%n image écrite : %1 … %2</numerusform>
+            <numerusform>%n images écrites : %1 … %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::FootprintPreview</name>
     <message>
         <source>%1 mm in %2 mm</source>
@@ -1373,6 +1544,136 @@
     <message>
         <source>pressure → strength</source>
         <translation>pression → force</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::FrameOperations</name>
+    <message>
+        <source>New frame from this one</source>
+        <translation>Nouvelle image à partir de celle-ci</translation>
+    </message>
+    <message>
+        <source>Duplicate frame</source>
+        <translation>Dupliquer l&apos;image</translation>
+    </message>
+    <message>
+        <source>New blank frame</source>
+        <translation>Nouvelle image vierge</translation>
+    </message>
+    <message>
+        <source>No keyframe after this one</source>
+        <translation>Aucune image clé après celle-ci</translation>
+    </message>
+    <message>
+        <source>No keyframe before this one</source>
+        <translation>Aucune image clé avant celle-ci</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::GuidesDock</name>
+    <message>
+        <source>Guides</source>
+        <translation>Guides</translation>
+    </message>
+    <message>
+        <source>Draw outline</source>
+        <translation>Tracer un contour</translation>
+    </message>
+    <message>
+        <source>Click points on the canvas; click again here to close the outline</source>
+        <translation>Cliquez des points sur le support ; cliquez de nouveau ici pour fermer le contour</translation>
+    </message>
+    <message>
+        <source>Reference image</source>
+        <translation>Image de référence</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>Linear</source>
+        <translation>Linéaire</translation>
+    </message>
+    <message>
+        <source>Ease in and out</source>
+        <translation>Lissage à l&apos;entrée et à la sortie</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Maintien</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Rotation</source>
+        <translation>Rotation</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Échelle</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <source>To the next key</source>
+        <translation>Jusqu&apos;à la clé suivante</translation>
+    </message>
+    <message>
+        <source>Set key here</source>
+        <translation>Poser une clé ici</translation>
+    </message>
+    <message>
+        <source>Remove key</source>
+        <translation>Supprimer la clé</translation>
+    </message>
+    <message>
+        <source>Show guide</source>
+        <translation>Afficher le guide</translation>
+    </message>
+    <message>
+        <source>Hide guide</source>
+        <translation>Masquer le guide</translation>
+    </message>
+    <message>
+        <source>Outline %1</source>
+        <translation>Contour %1</translation>
+    </message>
+    <message>
+        <source>Add guide</source>
+        <translation>Ajouter un guide</translation>
+    </message>
+    <message>
+        <source>Reference %1</source>
+        <translation>Référence %1</translation>
+    </message>
+    <message>
+        <source>Remove guide</source>
+        <translation>Supprimer le guide</translation>
+    </message>
+    <message>
+        <source>Set guide key</source>
+        <translation>Poser une clé de guide</translation>
+    </message>
+    <message>
+        <source>Remove guide key</source>
+        <translation>Supprimer la clé de guide</translation>
     </message>
 </context>
 <context>
@@ -1923,6 +2224,102 @@
         <source>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Paint-on-glass animation with physically simulated media.&lt;/p&gt;</source>
         <translation>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Animation de peinture sur verre avec des médiums simulés physiquement.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Rehearsing: strokes are not kept until you choose Keep</source>
+        <translation>Essai : les traits ne sont pas conservés tant que vous ne choisissez pas Garder l&apos;essai</translation>
+    </message>
+    <message>
+        <source>&amp;Export Image Sequence…</source>
+        <translation>E&amp;xporter une séquence d&apos;images…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Blank Frame Before</source>
+        <translation>&amp;Insérer une image vierge avant</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Frame</source>
+        <translation>D&amp;upliquer l&apos;image</translation>
+    </message>
+    <message>
+        <source>Move Frame &amp;Earlier</source>
+        <translation>Déplacer l&apos;image plus &amp;tôt</translation>
+    </message>
+    <message>
+        <source>Move Frame &amp;Later</source>
+        <translation>Déplacer l&apos;image plus tar&amp;d</translation>
+    </message>
+    <message>
+        <source>&amp;Hold…</source>
+        <translation>Durée d&apos;e&amp;xposition…</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Durée d&apos;exposition</translation>
+    </message>
+    <message>
+        <source>Expose this drawing for (frames)</source>
+        <translation>Exposer ce dessin pendant (images)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyframe</source>
+        <translation>Image c&amp;lé</translation>
+    </message>
+    <message>
+        <source>Key &amp;Label…</source>
+        <translation>Li&amp;bellé de la clé…</translation>
+    </message>
+    <message>
+        <source>Key pose</source>
+        <translation>Pose clé</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Libellé</translation>
+    </message>
+    <message>
+        <source>Pre&amp;vious Keyframe</source>
+        <translation>Image clé précédent&amp;e</translation>
+    </message>
+    <message>
+        <source>Next Ke&amp;yframe</source>
+        <translation>Image clé suiva&amp;nte</translation>
+    </message>
+    <message>
+        <source>&amp;Freeze Time on New Frame</source>
+        <translation>Figer le temps à c&amp;haque nouvelle image</translation>
+    </message>
+    <message>
+        <source>Pause the simulation when a new frame is made, instead of letting wet paint dry on</source>
+        <translation>Suspendre la simulation à la création d&apos;une nouvelle image, au lieu de laisser la peinture humide continuer à sécher</translation>
+    </message>
+    <message>
+        <source>&amp;Re-run Forward</source>
+        <translation>&amp;Recalculer la suite</translation>
+    </message>
+    <message>
+        <source>Re&amp;hearse</source>
+        <translation>Essa&amp;yer</translation>
+    </message>
+    <message>
+        <source>Try pushes on a scratch copy of this frame, then keep or discard them</source>
+        <translation>Essayer des gestes sur une copie de brouillon de cette image, puis les garder ou les abandonner</translation>
+    </message>
+    <message>
+        <source>&amp;Keep Rehearsal</source>
+        <translation>&amp;Garder l&apos;essai</translation>
+    </message>
+    <message>
+        <source>D&amp;iscard Rehearsal</source>
+        <translation>&amp;Abandonner l&apos;essai</translation>
+    </message>
+    <message>
+        <source>&amp;Onion Skin</source>
+        <translation>Pelure d&apos;&amp;oignon</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -2016,6 +2413,65 @@
     <message>
         <source>One cell is %1 mm (%2 cells per mm).</source>
         <translation>Une cellule mesure %1 mm (%2 cellules par mm).</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::OnionSkinDock</name>
+    <message>
+        <source>Onion Skin</source>
+        <translation>Pelure d&apos;oignon</translation>
+    </message>
+    <message>
+        <source>Show onion skin</source>
+        <translation>Afficher la pelure d&apos;oignon</translation>
+    </message>
+    <message>
+        <source>Frames before</source>
+        <translation>Images avant</translation>
+    </message>
+    <message>
+        <source>Frames after</source>
+        <translation>Images après</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacité</translation>
+    </message>
+    <message>
+        <source>Falloff per frame</source>
+        <translation>Atténuation par image</translation>
+    </message>
+    <message>
+        <source>Every k-th frame</source>
+        <translation>Une image sur k</translation>
+    </message>
+    <message>
+        <source>Past tint</source>
+        <translation>Teinte passée</translation>
+    </message>
+    <message>
+        <source>Future tint</source>
+        <translation>Teinte future</translation>
+    </message>
+    <message>
+        <source>Keyframes only</source>
+        <translation>Images clés seulement</translation>
+    </message>
+    <message>
+        <source>Over the live frame</source>
+        <translation>Par-dessus l&apos;image en cours</translation>
+    </message>
+    <message>
+        <source>Show the neighbours&apos; wet areas</source>
+        <translation>Afficher les zones humides des images voisines</translation>
+    </message>
+    <message>
+        <source>Past frames&apos; tint</source>
+        <translation>Teinte des images passées</translation>
+    </message>
+    <message>
+        <source>Future frames&apos; tint</source>
+        <translation>Teinte des images futures</translation>
     </message>
 </context>
 <context>
@@ -2238,10 +2694,130 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::RippleDiffDialog</name>
+    <message>
+        <source>What the re-run changed</source>
+        <translation>Ce que le recalcul a changé</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Frame&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Image&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Before&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Avant&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;After&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Après&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Difference (×4)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Différence (×4)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No frame changed.</source>
+        <translation>Aucune image n&apos;a changé.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::RippleRunner</name>
+    <message>
+        <source>nothing to re-run</source>
+        <translation>rien à recalculer</translation>
+    </message>
+    <message>
+        <source>there are no frames after frame %1</source>
+        <translation>il n&apos;y a pas d&apos;images après l&apos;image %1</translation>
+    </message>
+    <message>
+        <source>Re-running frames %1–%2 from their recorded input…</source>
+        <translation>Recalcul des images %1–%2 à partir de leurs entrées enregistrées…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Re-run forward</source>
+        <translation>Recalculer la suite</translation>
+    </message>
+    <message>
+        <source>the shot changed while its frames were re-run</source>
+        <translation>le plan a changé pendant le recalcul de ses images</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::SimulationController</name>
     <message>
         <source>Dry now</source>
         <translation>Sécher maintenant</translation>
+    </message>
+    <message>
+        <source>Rehearsal</source>
+        <translation>Essai</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::TimelineDelegate</name>
+    <message>
+        <source>%1 ×%2</source>
+        <translation>%1 ×%2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::TimelineDock</name>
+    <message>
+        <source>Timeline</source>
+        <translation>Timeline</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation>Scène</translation>
+    </message>
+    <message>
+        <source>Shot</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Once</source>
+        <translation>Une fois</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>En boucle</translation>
+    </message>
+    <message>
+        <source>Ping-pong</source>
+        <translation>Aller-retour</translation>
+    </message>
+    <message>
+        <source>First frame the flipbook plays</source>
+        <translation>Première image du feuilletage</translation>
+    </message>
+    <message>
+        <source>Last frame the flipbook plays</source>
+        <translation>Dernière image du feuilletage</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>de</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>à</translation>
+    </message>
+    <message>
+        <source>Scene %1</source>
+        <translation>Scène %1</translation>
+    </message>
+    <message>
+        <source>Shot %1</source>
+        <translation>Plan %1</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2</source>
+        <translation>Image %1 sur %2</translation>
     </message>
 </context>
 <context>

@@ -215,6 +215,22 @@
         <source>replayed %1 events into %2: %3 frame(s), %4x%5 cells</source>
         <translation>%1 gebeurtenissen afgespeeld naar %2: %3 beeld(en), %4x%5 cellen</translation>
     </message>
+    <message>
+        <source>Simulation backend: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display).</source>
+        <translation>Simulatiebackend: cpu (de referentie, standaard) of gl (OpenGL 4.3-compute; vereist een display).</translation>
+    </message>
+    <message>
+        <source>unknown backend &apos;%1&apos; (cpu, gl)</source>
+        <translation>onbekende backend &apos;%1&apos; (cpu, gl)</translation>
+    </message>
+    <message>
+        <source>the GL backend is not available: %1</source>
+        <translation>de GL-backend is niet beschikbaar: %1</translation>
+    </message>
+    <message>
+        <source>backend: %1</source>
+        <translation>backend: %1</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -453,6 +469,14 @@
         <source> (interrupted)</source>
         <translation> (onderbroken)</translation>
     </message>
+    <message>
+        <source>the command runs without a window system (start it with a display)</source>
+        <translation>de opdracht draait zonder venstersysteem (start haar met een display)</translation>
+    </message>
+    <message>
+        <source>this build has no OpenGL backend</source>
+        <translation>deze build heeft geen OpenGL-backend</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -614,10 +638,6 @@
         <translation>--out &apos;%1&apos; heeft geen veld voor het beeldnummer (# of %04d)</translation>
     </message>
     <message>
-        <source>the output folder %1 does not exist</source>
-        <translation>de uitvoermap %1 bestaat niet</translation>
-    </message>
-    <message>
         <source>the output folder %1 is not a writable folder</source>
         <translation>de uitvoermap %1 is geen beschrijfbare map</translation>
     </message>
@@ -668,6 +688,10 @@
     <message>
         <source>frame range %1-%2 is empty</source>
         <translation>beeldbereik %1-%2 is leeg</translation>
+    </message>
+    <message>
+        <source>the output folder %1 cannot be created</source>
+        <translation>de uitvoermap %1 kan niet worden gemaakt</translation>
     </message>
 </context>
 <context>
@@ -1365,6 +1389,153 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::ExportDialog</name>
+    <message>
+        <source>Export Image Sequence</source>
+        <translation>Beeldreeks exporteren</translation>
+    </message>
+    <message>
+        <source>OpenEXR</source>
+        <translation>OpenEXR</translation>
+    </message>
+    <message>
+        <source>TIFF</source>
+        <translation>TIFF</translation>
+    </message>
+    <message>
+        <source>PNG</source>
+        <translation>PNG</translation>
+    </message>
+    <message>
+        <source>DPX</source>
+        <translation>DPX</translation>
+    </message>
+    <message>
+        <source>Default for the format</source>
+        <translation>Standaard voor het formaat</translation>
+    </message>
+    <message>
+        <source>Apply a display and view instead</source>
+        <translation>In plaats daarvan een display en view toepassen</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (alpha)</source>
+        <translation>Verf op een transparante ondergrond (alfa)</translation>
+    </message>
+    <message>
+        <source>Add water, height, wetness and pigment channels (EXR)</source>
+        <translation>Kanalen voor water, hoogte, natheid en pigment toevoegen (EXR)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Bladeren…</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>tot</translation>
+    </message>
+    <message>
+        <source>Format:</source>
+        <translation>Formaat:</translation>
+    </message>
+    <message>
+        <source>Bit depth:</source>
+        <translation>Bitdiepte:</translation>
+    </message>
+    <message>
+        <source>EXR compression:</source>
+        <translation>EXR-compressie:</translation>
+    </message>
+    <message>
+        <source>Colour space:</source>
+        <translation>Kleurruimte:</translation>
+    </message>
+    <message>
+        <source>Display:</source>
+        <translation>Display:</translation>
+    </message>
+    <message>
+        <source>View:</source>
+        <translation>View:</translation>
+    </message>
+    <message>
+        <source>Frames:</source>
+        <translation>Beelden:</translation>
+    </message>
+    <message>
+        <source>Resolution scale:</source>
+        <translation>Resolutieschaal:</translation>
+    </message>
+    <message>
+        <source>Files:</source>
+        <translation>Bestanden:</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Exporteren</translation>
+    </message>
+    <message>
+        <source>16-bit half</source>
+        <translation>16-bit half</translation>
+    </message>
+    <message>
+        <source>32-bit float</source>
+        <translation>32-bit float</translation>
+    </message>
+    <message>
+        <source>16-bit</source>
+        <translation>16-bit</translation>
+    </message>
+    <message>
+        <source>8-bit</source>
+        <translation>8-bit</translation>
+    </message>
+    <message>
+        <source>10-bit</source>
+        <translation>10-bit</translation>
+    </message>
+    <message>
+        <source>Export to</source>
+        <translation>Exporteren naar</translation>
+    </message>
+    <message>
+        <source>Image sequence (*.%1)</source>
+        <translation>Beeldreeks (*.%1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) in %1, from frame %2 to %3</source>
+        <translation>
+            <numerusform>%n beeld in %1, van beeld %2 tot %3</numerusform>
+            <numerusform>%n beelden in %1, van beeld %2 tot %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exporting %n frame(s)…</source>
+        <translation>
+            <numerusform>%n beeld exporteren…</numerusform>
+            <numerusform>%n beelden exporteren…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n frame(s) written, each one whole.</source>
+        <translation>
+            <numerusform>Export geannuleerd: %n beeld geschreven, volledig.</numerusform>
+            <numerusform>Export geannuleerd: %n beelden geschreven, elk volledig.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) written: %1 … %2</source>
+        <translation>
+            <numerusform>%n beeld geschreven: %1 … %2</numerusform>
+            <numerusform>%n beelden geschreven: %1 … %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::FootprintPreview</name>
     <message>
         <source>%1 mm in %2 mm</source>
@@ -1373,6 +1544,136 @@
     <message>
         <source>pressure → strength</source>
         <translation>druk → kracht</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::FrameOperations</name>
+    <message>
+        <source>New frame from this one</source>
+        <translation>Nieuw beeld uit dit beeld</translation>
+    </message>
+    <message>
+        <source>Duplicate frame</source>
+        <translation>Beeld dupliceren</translation>
+    </message>
+    <message>
+        <source>New blank frame</source>
+        <translation>Nieuw leeg beeld</translation>
+    </message>
+    <message>
+        <source>No keyframe after this one</source>
+        <translation>Geen sleutelbeeld na dit beeld</translation>
+    </message>
+    <message>
+        <source>No keyframe before this one</source>
+        <translation>Geen sleutelbeeld vóór dit beeld</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::GuidesDock</name>
+    <message>
+        <source>Guides</source>
+        <translation>Hulplijnen</translation>
+    </message>
+    <message>
+        <source>Draw outline</source>
+        <translation>Contour tekenen</translation>
+    </message>
+    <message>
+        <source>Click points on the canvas; click again here to close the outline</source>
+        <translation>Klik punten aan op het doek; klik hier opnieuw om de contour te sluiten</translation>
+    </message>
+    <message>
+        <source>Reference image</source>
+        <translation>Referentieafbeelding</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Verwijderen</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>°</source>
+        <translation>°</translation>
+    </message>
+    <message>
+        <source>Linear</source>
+        <translation>Lineair</translation>
+    </message>
+    <message>
+        <source>Ease in and out</source>
+        <translation>Vloeiend in en uit</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Vasthouden</translation>
+    </message>
+    <message>
+        <source>X</source>
+        <translation>X</translation>
+    </message>
+    <message>
+        <source>Y</source>
+        <translation>Y</translation>
+    </message>
+    <message>
+        <source>Rotation</source>
+        <translation>Draaiing</translation>
+    </message>
+    <message>
+        <source>Scale</source>
+        <translation>Schaal</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Dekking</translation>
+    </message>
+    <message>
+        <source>To the next key</source>
+        <translation>Naar de volgende sleutel</translation>
+    </message>
+    <message>
+        <source>Set key here</source>
+        <translation>Sleutel hier zetten</translation>
+    </message>
+    <message>
+        <source>Remove key</source>
+        <translation>Sleutel verwijderen</translation>
+    </message>
+    <message>
+        <source>Show guide</source>
+        <translation>Hulplijn tonen</translation>
+    </message>
+    <message>
+        <source>Hide guide</source>
+        <translation>Hulplijn verbergen</translation>
+    </message>
+    <message>
+        <source>Outline %1</source>
+        <translation>Contour %1</translation>
+    </message>
+    <message>
+        <source>Add guide</source>
+        <translation>Hulplijn toevoegen</translation>
+    </message>
+    <message>
+        <source>Reference %1</source>
+        <translation>Referentie %1</translation>
+    </message>
+    <message>
+        <source>Remove guide</source>
+        <translation>Hulplijn verwijderen</translation>
+    </message>
+    <message>
+        <source>Set guide key</source>
+        <translation>Hulplijnsleutel zetten</translation>
+    </message>
+    <message>
+        <source>Remove guide key</source>
+        <translation>Hulplijnsleutel verwijderen</translation>
     </message>
 </context>
 <context>
@@ -1923,6 +2224,102 @@
         <source>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Paint-on-glass animation with physically simulated media.&lt;/p&gt;</source>
         <translation>&lt;b&gt;Underglass&lt;/b&gt; %1&lt;p&gt;Animatie met verf op glas, met fysisch gesimuleerde media.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Rehearsing: strokes are not kept until you choose Keep</source>
+        <translation>Oefenen: streken worden pas bewaard als Behouden wordt gekozen</translation>
+    </message>
+    <message>
+        <source>&amp;Export Image Sequence…</source>
+        <translation>Beeldreeks &amp;exporteren…</translation>
+    </message>
+    <message>
+        <source>Ctrl+E</source>
+        <translation>Ctrl+E</translation>
+    </message>
+    <message>
+        <source>&amp;Insert Blank Frame Before</source>
+        <translation>Leeg beeld ervóór &amp;invoegen</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Frame</source>
+        <translation>Beeld du&amp;pliceren</translation>
+    </message>
+    <message>
+        <source>Move Frame &amp;Earlier</source>
+        <translation>Beeld &amp;eerder plaatsen</translation>
+    </message>
+    <message>
+        <source>Move Frame &amp;Later</source>
+        <translation>Beeld la&amp;ter plaatsen</translation>
+    </message>
+    <message>
+        <source>&amp;Hold…</source>
+        <translation>&amp;Aanhouden…</translation>
+    </message>
+    <message>
+        <source>Hold</source>
+        <translation>Aanhouden</translation>
+    </message>
+    <message>
+        <source>Expose this drawing for (frames)</source>
+        <translation>Deze tekening laten staan gedurende (beelden)</translation>
+    </message>
+    <message>
+        <source>&amp;Keyframe</source>
+        <translation>&amp;Sleutelbeeld</translation>
+    </message>
+    <message>
+        <source>Key &amp;Label…</source>
+        <translation>&amp;Naam van sleutelbeeld…</translation>
+    </message>
+    <message>
+        <source>Key pose</source>
+        <translation>Sleutelpose</translation>
+    </message>
+    <message>
+        <source>Label</source>
+        <translation>Naam</translation>
+    </message>
+    <message>
+        <source>Pre&amp;vious Keyframe</source>
+        <translation>Vori&amp;g sleutelbeeld</translation>
+    </message>
+    <message>
+        <source>Next Ke&amp;yframe</source>
+        <translation>Volgend sle&amp;utelbeeld</translation>
+    </message>
+    <message>
+        <source>&amp;Freeze Time on New Frame</source>
+        <translation>Tijd bevrie&amp;zen bij nieuw beeld</translation>
+    </message>
+    <message>
+        <source>Pause the simulation when a new frame is made, instead of letting wet paint dry on</source>
+        <translation>Pauzeer de simulatie wanneer een nieuw beeld wordt gemaakt, in plaats van natte verf verder te laten drogen</translation>
+    </message>
+    <message>
+        <source>&amp;Re-run Forward</source>
+        <translation>Vooruit opnieuw doorre&amp;kenen</translation>
+    </message>
+    <message>
+        <source>Re&amp;hearse</source>
+        <translation>Oe&amp;fenen</translation>
+    </message>
+    <message>
+        <source>Try pushes on a scratch copy of this frame, then keep or discard them</source>
+        <translation>Probeer streken uit op een kladkopie van dit beeld en behoud of verwerp ze daarna</translation>
+    </message>
+    <message>
+        <source>&amp;Keep Rehearsal</source>
+        <translation>Oefening be&amp;houden</translation>
+    </message>
+    <message>
+        <source>D&amp;iscard Rehearsal</source>
+        <translation>Oefening ver&amp;werpen</translation>
+    </message>
+    <message>
+        <source>&amp;Onion Skin</source>
+        <translation>Uiens&amp;chil</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -2016,6 +2413,65 @@
     <message>
         <source>One cell is %1 mm (%2 cells per mm).</source>
         <translation>Eén cel is %1 mm (%2 cellen per mm).</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::OnionSkinDock</name>
+    <message>
+        <source>Onion Skin</source>
+        <translation>Uienschil</translation>
+    </message>
+    <message>
+        <source>Show onion skin</source>
+        <translation>Uienschil tonen</translation>
+    </message>
+    <message>
+        <source>Frames before</source>
+        <translation>Beelden ervoor</translation>
+    </message>
+    <message>
+        <source>Frames after</source>
+        <translation>Beelden erna</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Dekking</translation>
+    </message>
+    <message>
+        <source>Falloff per frame</source>
+        <translation>Afname per beeld</translation>
+    </message>
+    <message>
+        <source>Every k-th frame</source>
+        <translation>Elk k-de beeld</translation>
+    </message>
+    <message>
+        <source>Past tint</source>
+        <translation>Tint ervoor</translation>
+    </message>
+    <message>
+        <source>Future tint</source>
+        <translation>Tint erna</translation>
+    </message>
+    <message>
+        <source>Keyframes only</source>
+        <translation>Alleen sleutelbeelden</translation>
+    </message>
+    <message>
+        <source>Over the live frame</source>
+        <translation>Boven het huidige beeld</translation>
+    </message>
+    <message>
+        <source>Show the neighbours&apos; wet areas</source>
+        <translation>Natte plekken van naburige beelden tonen</translation>
+    </message>
+    <message>
+        <source>Past frames&apos; tint</source>
+        <translation>Tint van eerdere beelden</translation>
+    </message>
+    <message>
+        <source>Future frames&apos; tint</source>
+        <translation>Tint van latere beelden</translation>
     </message>
 </context>
 <context>
@@ -2238,10 +2694,130 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::RippleDiffDialog</name>
+    <message>
+        <source>What the re-run changed</source>
+        <translation>Wat het opnieuw doorrekenen veranderde</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Frame&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Beeld&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Before&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Voor&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;After&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Na&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Difference (×4)&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Verschil (×4)&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>No frame changed.</source>
+        <translation>Geen enkel beeld is veranderd.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::RippleRunner</name>
+    <message>
+        <source>nothing to re-run</source>
+        <translation>niets om opnieuw door te rekenen</translation>
+    </message>
+    <message>
+        <source>there are no frames after frame %1</source>
+        <translation>er zijn geen beelden na beeld %1</translation>
+    </message>
+    <message>
+        <source>Re-running frames %1–%2 from their recorded input…</source>
+        <translation>Beelden %1–%2 opnieuw doorrekenen vanuit hun opgenomen invoer…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message>
+        <source>Re-run forward</source>
+        <translation>Vooruit opnieuw doorrekenen</translation>
+    </message>
+    <message>
+        <source>the shot changed while its frames were re-run</source>
+        <translation>het shot is veranderd terwijl de beelden opnieuw werden doorgerekend</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::SimulationController</name>
     <message>
         <source>Dry now</source>
         <translation>Nu drogen</translation>
+    </message>
+    <message>
+        <source>Rehearsal</source>
+        <translation>Oefening</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::TimelineDelegate</name>
+    <message>
+        <source>%1 ×%2</source>
+        <translation>%1 ×%2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::TimelineDock</name>
+    <message>
+        <source>Timeline</source>
+        <translation>Tijdlijn</translation>
+    </message>
+    <message>
+        <source>Scene</source>
+        <translation>Scène</translation>
+    </message>
+    <message>
+        <source>Shot</source>
+        <translation>Shot</translation>
+    </message>
+    <message>
+        <source>Once</source>
+        <translation>Eenmaal</translation>
+    </message>
+    <message>
+        <source>Loop</source>
+        <translation>Herhalen</translation>
+    </message>
+    <message>
+        <source>Ping-pong</source>
+        <translation>Pingpong</translation>
+    </message>
+    <message>
+        <source>First frame the flipbook plays</source>
+        <translation>Eerste beeld dat het flipboek afspeelt</translation>
+    </message>
+    <message>
+        <source>Last frame the flipbook plays</source>
+        <translation>Laatste beeld dat het flipboek afspeelt</translation>
+    </message>
+    <message>
+        <source>from</source>
+        <translation>van</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>tot</translation>
+    </message>
+    <message>
+        <source>Scene %1</source>
+        <translation>Scène %1</translation>
+    </message>
+    <message>
+        <source>Shot %1</source>
+        <translation>Shot %1</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2</source>
+        <translation>Beeld %1 van %2</translation>
     </message>
 </context>
 <context>

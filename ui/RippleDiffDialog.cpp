@@ -44,7 +44,7 @@ RippleDiffDialog::RippleDiffDialog(const core::ProjectSettings& settings, const 
     g->addWidget(new QLabel(tr("<b>Frame</b>"), grid), 0, 0);
     g->addWidget(new QLabel(tr("<b>Before</b>"), grid), 0, 1);
     g->addWidget(new QLabel(tr("<b>After</b>"), grid), 0, 2);
-    g->addWidget(new QLabel(tr("<b>Difference (\u00d74)</b>"), grid), 0, 3);
+    g->addWidget(new QLabel(tr("<b>Difference (×4)</b>"), grid), 0, 3);
     FrameRenderer renderer(1);
     const int downscale = std::max(1, settings.geometry.width / 200);
     const int maxRows = 16; // the first ones say enough; each costs two composites
