@@ -665,24 +665,9 @@ ToolResult CpuStepper::push(const ToolOp& op)
     const std::vector<int> tiles = dilate(touched);
     setStepped(tiles);
 
-    // What moves, and with which per-donor mobility (0: none, 1: deposits, 2: paint volume).
-    struct Moved
-    {
-        int channel;
-        int mobility;
-    };
-    std::vector<Moved> moved;
-    if (sp.fluid)
-        moved.push_back({chW, 0});
-    if (impasto)
-        moved.push_back({chPV, 2});
-    for (int k = 0; k < slots; ++k) {
-        moved.push_back({CanvasState::suspendedChannel(k), impasto ? 2 : 0});
-        if (sp.depositMobility > 0.0)
-            moved.push_back({CanvasState::depositedChannel(k), 1});
-    }
+    const std::vector<ops::PushedChannel> moved = ops::pushedChannels(sp, slots, impasto);
     std::vector<int> outs;
-    for (const Moved& m : moved)
+    for (const ops::PushedChannel& m : moved)
         outs.push_back(m.channel);
     // Impasto: the drying clock travels with the paint (as wetness * volume).
     if (impasto)

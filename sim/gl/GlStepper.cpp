@@ -12,6 +12,7 @@
 #include "ops/WaterVelocity.glsl.h"
 
 #include "ops/FootprintSampler.h"
+#include "ops/PushTransport.h"
 #include "ops/Window.h"
 
 #include <QOpenGLFunctions_4_3_Core>
@@ -786,23 +787,9 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
     setFlags(list, {});
     uploadFootprint(op);
 
-    struct Moved
-    {
-        int channel;
-        int mobility;
-    };
-    std::vector<Moved> moved;
-    if (sp.fluid)
-        moved.push_back({chW, 0});
-    if (impasto)
-        moved.push_back({chPV, 2});
-    for (int k = 0; k < slots; ++k) {
-        moved.push_back({CanvasState::suspendedChannel(k), impasto ? 2 : 0});
-        if (sp.depositMobility > 0.0)
-            moved.push_back({CanvasState::depositedChannel(k), 1});
-    }
+    const std::vector<ops::PushedChannel> moved = ops::pushedChannels(sp, slots, impasto);
     std::vector<int> outs;
-    for (const Moved& m : moved)
+    for (const ops::PushedChannel& m : moved)
         outs.push_back(m.channel);
     if (impasto)
         outs.push_back(chWet);
@@ -868,7 +855,7 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
         ctx->dispatch(pu, 5, 5, nr);
         bindN({pushU, pushV, pushFU, pushFV});
         ctx->dispatch(pf, 5, 5, nr);
-        for (const Moved& m : moved) {
+        for (const ops::PushedChannel& m : moved) {
             pt.set("uMob", m.mobility);
             pt.set("uQTimesWet", 0);
             pt.set("uDivNew", 0);

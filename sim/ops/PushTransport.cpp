@@ -4,6 +4,21 @@
 
 namespace ug::sim::ops {
 
+std::vector<PushedChannel> pushedChannels(const SimParams& params, int slots, bool impasto)
+{
+    std::vector<PushedChannel> moved;
+    if (params.fluid)
+        moved.push_back({int(Channel::Water), 0});
+    if (impasto)
+        moved.push_back({int(Channel::PaintVolume), 2});
+    for (int k = 0; k < slots; ++k) {
+        moved.push_back({CanvasState::suspendedChannel(k), impasto ? 2 : 0});
+        if (params.depositMobility > 0.0)
+            moved.push_back({CanvasState::depositedChannel(k), 1});
+    }
+    return moved;
+}
+
 namespace {
 constexpr int kT = kTileSize;
 }

@@ -9,6 +9,9 @@
 // contact's speed (tested). Substeps keep each face fraction at most `courant`.
 #include "FluxTransport.h"
 #include "FootprintSampler.h"
+#include "SimParams.h"
+
+#include <vector>
 
 namespace ug::sim::ops {
 
@@ -23,6 +26,16 @@ struct PushParams
     static constexpr int kHaloOpen = 3;
     static constexpr int kHaloVelocity = 2;
 };
+
+// What a push moves, and how: mobility 0 moves with the push, 1 at the deposits' mobility,
+// 2 at the paint volume's. One list for every backend, so they move the same channels in the
+// same order (for impasto the paint volume comes first).
+struct PushedChannel
+{
+    int channel;
+    int mobility;
+};
+std::vector<PushedChannel> pushedChannels(const SimParams& params, int slots, bool impasto);
 
 // Face velocity windows (halo 2) of the push field, zero on faces that touch a closed cell.
 void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Window& v);
