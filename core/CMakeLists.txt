@@ -3,12 +3,15 @@ add_library(ugCore STATIC
     Document.h
     Project.h Project.cpp
     ProjectStore.h ProjectStore.cpp
+    CanvasCodec.h CanvasCodec.cpp
+    BrushPresetJson.h BrushPresetJson.cpp
     Palette.h Palette.cpp
     ColorConfig.h ColorConfig.cpp
     ToolSettings.h ToolSettings.cpp
     ToolEngine.h ToolEngine.cpp
     FrameSimulation.h FrameSimulation.cpp
     SessionReplayer.h SessionReplayer.cpp
+    LiveSessionRecorder.h LiveSessionRecorder.cpp
     Exporter.h Exporter.cpp
     Resimulator.h Resimulator.cpp
     OnionSkin.h OnionSkin.cpp

@@ -142,6 +142,8 @@ void FrameSimulation::setActiveLayer(int index)
 {
     if (index < 0 || index >= layerCount())
         throw std::invalid_argument("layer index " + std::to_string(index) + " is outside the frame");
+    if (index != m_active)
+        m_tools.dropCarried(); // a carried brush's pigment slots are the old layer's
     m_active = index;
 }
 

@@ -55,6 +55,7 @@ public:
     ToolEngine& tools() { return m_tools; }
     const ToolEngine& tools() const { return m_tools; }
     const sim::Paper& paper() const { return *m_paper; }
+    const ProjectSettings& settings() const { return m_settings; }
     const char* backendName() const;
 
     struct ContactResult

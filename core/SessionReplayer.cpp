@@ -1,5 +1,7 @@
 #include "SessionReplayer.h"
 
+#include "BrushPresetJson.h"
+#include "CanvasCodec.h"
 #include "Palette.h"
 #include "Project.h"
 #include "commands/FrameCommands.h"
@@ -7,6 +9,7 @@
 
 #include <QCoreApplication>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QUndoStack>
 
 #include <cmath>
@@ -50,6 +53,31 @@ ToolSettings settingsFromJson(const QJsonObject& o, ToolSettings s)
 }
 } // namespace
 
+bool SessionReplayer::takeData(const QJsonValue& value, QByteArray& out, QString* why)
+{
+    if (!value.isString()) {
+        *why = tr("the data is not text");
+        return false;
+    }
+    QByteArray text;
+    if (value.toString() == QLatin1String("@parts")) {
+        text = std::exchange(m_pendingData, {});
+        if (text.isEmpty()) {
+            *why = tr("'@parts' with no data.part before it");
+            return false;
+        }
+    } else {
+        text = value.toString().toLatin1();
+    }
+    const auto r = QByteArray::fromBase64Encoding(text, QByteArray::AbortOnBase64DecodingErrors);
+    if (!r) {
+        *why = tr("the data is not base64");
+        return false;
+    }
+    out = *r;
+    return true;
+}
+
 std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHeader& header, double scale, QString* error)
 {
     const QJsonObject st = header.settings;
@@ -71,11 +99,42 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
     s.paperSeed = std::uint32_t(st.value(QStringLiteral("paper_seed")).toDouble(1));
     s.pigmentSlotsPerLayer = st.value(QStringLiteral("pigment_slots")).toInt(4);
     s.palette = Palette::defaultPalette();
+    if (st.contains(QStringLiteral("palette"))) {
+        QString why;
+        const QByteArray json = QJsonDocument(st.value(QStringLiteral("palette")).toArray()).toJson(QJsonDocument::Compact);
+        if (!st.value(QStringLiteral("palette")).isArray() || !Palette::fromJson(json, s.palette, why)) {
+            *error = tr("the session's palette is not valid: %1").arg(why.isEmpty() ? tr("not an array") : why);
+            return nullptr;
+        }
+    }
+    if (st.contains(QStringLiteral("brush_presets"))) {
+        QString why;
+        const QByteArray json = QJsonDocument(st.value(QStringLiteral("brush_presets")).toArray()).toJson(QJsonDocument::Compact);
+        if (!st.value(QStringLiteral("brush_presets")).isArray() || !brushPresetsFromJson(QString::fromUtf8(json), s.brushPresets, &why)) {
+            *error = tr("the session's brush presets are not valid: %1").arg(why.isEmpty() ? tr("not an array") : why);
+            return nullptr;
+        }
+    }
+    if (st.contains(QStringLiteral("drying_speed"))) {
+        s.dryingSpeed = float(st.value(QStringLiteral("drying_speed")).toDouble(-1));
+        if (!(s.dryingSpeed >= 0.0f && s.dryingSpeed <= 100.0f)) {
+            *error = tr("the session's drying speed %1 is outside 0..100").arg(s.dryingSpeed);
+            return nullptr;
+        }
+    }
+    s.dryingPaused = st.value(QStringLiteral("drying_paused")).toBool(false);
     const int layers = st.value(QStringLiteral("layers")).toInt(1);
     try {
         auto p = Project::create(s, 1, 1, 1, layers);
         const QJsonArray media = st.value(QStringLiteral("media")).toArray();
+        const QJsonArray names = st.value(QStringLiteral("layer_names")).toArray();
         Shot shot = p->scenes().front().shots.front();
+        for (int i = 0; i < names.size() && i < layers; ++i) {
+            Layer l = shot.layers[std::size_t(i)];
+            l.name = names[i].toString(l.name);
+            p->setLayer(shot.id, l);
+            shot.layers[std::size_t(i)] = l;
+        }
         for (int i = 0; i < media.size() && i < layers; ++i) {
             const auto m = sim::mediumFromId(media[i].toString().toStdString());
             if (!m) {
@@ -126,7 +185,18 @@ input::SessionCommand SessionReplayer::toolState(const FrameSimulation& sim, qin
     c.type = QStringLiteral("tool.state");
     c.args = {{QStringLiteral("active"), QLatin1String(toolKey(sim.tools().activeTool()))},
               {QStringLiteral("layer"), sim.activeLayer()},
+              {QStringLiteral("brush"), sim.tools().activeBrush()},
+              {QStringLiteral("keep_load"), sim.tools().keepBrushLoad()},
+              {QStringLiteral("clean_next"), sim.tools().cleanNext()},
               {QStringLiteral("tools"), tools}};
+    if (const auto& carried = sim.tools().carriedLoad()) {
+        QJsonArray pigment;
+        for (double p : carried->pigments())
+            pigment.append(p);
+        c.args.insert(QStringLiteral("carried"), QJsonObject{{QStringLiteral("capacity"), carried->capacity()},
+                                                             {QStringLiteral("water"), carried->water()},
+                                                             {QStringLiteral("pigment"), pigment}});
+    }
     return c;
 }
 
@@ -153,12 +223,43 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
         sim.tools().setSettings(t, s);
     }
     sim.tools().setActiveTool(active);
+    if (args.contains(QStringLiteral("brush"))) {
+        const int brush = args.value(QStringLiteral("brush")).toInt(-1);
+        if (brush < 0 || brush >= int(sim.tools().brushPresets().size())) {
+            *error = tr("tool.state selects brush %1 of %2").arg(brush + 1).arg(sim.tools().brushPresets().size());
+            return false;
+        }
+        sim.tools().setActiveBrush(brush);
+    }
+    sim.tools().setKeepBrushLoad(args.value(QStringLiteral("keep_load")).toBool(false));
+    std::optional<sim::brush::BrushLoad> carried;
+    if (args.contains(QStringLiteral("carried"))) {
+        const QJsonObject o = args.value(QStringLiteral("carried")).toObject();
+        const QJsonArray pigment = o.value(QStringLiteral("pigment")).toArray();
+        std::array<double, sim::kMaxPigmentSlots> amounts{};
+        bool ok = pigment.size() == sim::kMaxPigmentSlots;
+        for (int k = 0; ok && k < sim::kMaxPigmentSlots; ++k) {
+            ok = pigment[k].isDouble();
+            amounts[std::size_t(k)] = pigment[k].toDouble();
+        }
+        try {
+            carried.emplace(o.value(QStringLiteral("capacity")).toDouble(-1));
+            ok = ok && carried->restore(o.value(QStringLiteral("water")).toDouble(-1), amounts);
+        } catch (const std::invalid_argument&) {
+            ok = false;
+        }
+        if (!ok) {
+            *error = tr("tool.state: the brush's carried load is not valid");
+            return false;
+        }
+    }
     const int layer = args.value(QStringLiteral("layer")).toInt(0);
     if (layer < 0 || layer >= sim.layerCount()) {
         *error = tr("tool.state selects layer %1 of %2").arg(layer + 1).arg(sim.layerCount());
         return false;
     }
     sim.setActiveLayer(layer);
+    sim.tools().setCarried(carried, args.value(QStringLiteral("clean_next")).toBool(false)); // after: a layer change drops it
     return true;
 }
 
@@ -245,7 +346,9 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
     const QString& type = c.type;
     const QJsonObject& a = c.args;
     auto bad = [&](const QString& why) { fail(tr("command '%1' at %2 s: %3").arg(type).arg(c.timeUs * 1e-6).arg(why)); };
-    if (type != QLatin1String("frame.new") && type != QLatin1String("frame.select"))
+    const bool frameSwitch = type == QLatin1String("frame.new") || type == QLatin1String("frame.select") ||
+                             type == QLatin1String("frame.delete") || type == QLatin1String("frame.move");
+    if (!frameSwitch)
         record(nullptr, &c);
     try {
         const Shot* shot = m_project.shot(m_shotId);
@@ -279,10 +382,30 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             const auto m = sim::mediumFromId(a.value(QStringLiteral("medium")).toString(QStringLiteral("watercolour")).toStdString());
             if (!m)
                 return bad(tr("unknown medium '%1'").arg(a.value(QStringLiteral("medium")).toString()));
-            m_project.undoStack()->push(new AddLayerCommand(&m_project, m_shotId, int(shot->layers.size()),
+            const int at = a.value(QStringLiteral("index")).toInt(int(shot->layers.size()));
+            if (at < 0 || at > int(shot->layers.size()))
+                return bad(tr("layer index %1 is outside 0..%2").arg(at).arg(shot->layers.size()));
+            m_project.undoStack()->push(new AddLayerCommand(&m_project, m_shotId, at,
                                                             a.value(QStringLiteral("name")).toString(tr("Layer")), *m));
             reloadSimulation();
-            m_sim->setActiveLayer(m_sim->layerCount() - 1);
+            m_sim->setActiveLayer(at);
+        } else if (type == QLatin1String("layer.remove")) {
+            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            if (i < 0 || i >= int(shot->layers.size()) || shot->layers.size() < 2)
+                return bad(tr("layer %1 cannot be removed (the shot has %2)").arg(i).arg(shot->layers.size()));
+            commitLive();
+            m_project.undoStack()->push(new RemoveLayerCommand(&m_project, m_shotId, shot->layers[std::size_t(i)].id));
+            const int active = m_sim->activeLayer();
+            reloadSimulation();
+            m_sim->setActiveLayer(std::clamp(active > i ? active - 1 : active, 0, m_sim->layerCount() - 1));
+        } else if (type == QLatin1String("layer.move")) {
+            const int from = a.value(QStringLiteral("from")).toInt(-1), to = a.value(QStringLiteral("to")).toInt(-1);
+            const int n = int(shot->layers.size());
+            if (from < 0 || from >= n || to < 0 || to >= n)
+                return bad(tr("layer move %1 -> %2 is outside 0..%3").arg(from).arg(to).arg(n - 1));
+            commitLive();
+            m_project.undoStack()->push(new MoveLayerCommand(&m_project, m_shotId, from, to));
+            reloadSimulation();
         } else if (type == QLatin1String("layer.set")) {
             commitLive();
             const int i = a.value(QStringLiteral("index")).toInt(-1);
@@ -301,6 +424,30 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
                 l.opacity = float(a.value(QStringLiteral("opacity")).toDouble(-1));
             if (a.contains(QStringLiteral("drying_speed")))
                 l.dryingSpeed = float(a.value(QStringLiteral("drying_speed")).toDouble(-1));
+            if (a.contains(QStringLiteral("pigment_slots"))) {
+                const QJsonArray slots = a.value(QStringLiteral("pigment_slots")).toArray();
+                if (slots.size() > sim::kMaxPigmentSlots)
+                    return bad(tr("%1 pigment slots, at most %2").arg(slots.size()).arg(sim::kMaxPigmentSlots));
+                l.pigmentSlots.clear();
+                for (const QJsonValue& v : slots) {
+                    const int k = v.toInt(-2);
+                    if (k < -1 || k >= int(m_project.settings().palette.size()))
+                        return bad(tr("pigment slot names palette entry %1, which does not exist").arg(k));
+                    l.pigmentSlots.push_back(k);
+                }
+            }
+            if (a.value(QStringLiteral("mask_clear")).toBool(false))
+                l.mask = {};
+            if (a.contains(QStringLiteral("mask"))) {
+                QByteArray bytes;
+                QString why;
+                if (!takeData(a.value(QStringLiteral("mask")), bytes, &why) || !CanvasCodec::decode(bytes, l.mask, &why))
+                    return bad(tr("mask: %1").arg(why));
+                const auto& g = m_project.settings().geometry;
+                if (l.mask.width() != g.width || l.mask.height() != g.height || l.mask.channels() != 1)
+                    return bad(tr("the mask is %1x%2 cells with %3 channels; the canvas is %4x%5")
+                                   .arg(l.mask.width()).arg(l.mask.height()).arg(l.mask.channels()).arg(g.width).arg(g.height));
+            }
             for (auto [key, field] : {std::pair{"visible", &l.visible}, {"locked", &l.locked}, {"permanently_wet", &l.permanentlyWet},
                                       {"mask_enabled", &l.maskEnabled}, {"mask_inverted", &l.maskInverted}})
                 if (a.contains(QLatin1String(key)))
@@ -308,14 +455,39 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             m_project.undoStack()->push(new SetLayerCommand(&m_project, m_shotId, l, tr("Layer settings")));
             reloadSimulation();
         } else if (type == QLatin1String("frame.new")) {
+            const int at = a.value(QStringLiteral("index")).toInt(m_frameIndex + 1);
+            if (at < 0 || at > int(shot->frames.size()))
+                return bad(tr("frame index %1 is outside 0..%2").arg(at).arg(shot->frames.size()));
+            const bool blank = a.value(QStringLiteral("blank")).toBool(false);
             commitLive();
             storeFrameRecording();
-            auto* cmd = new InsertFrameCommand(&m_project, m_shotId, m_frameIndex + 1, InsertFrameCommand::CopyOf,
+            auto* cmd = new InsertFrameCommand(&m_project, m_shotId, at,
+                                               blank ? InsertFrameCommand::Blank : InsertFrameCommand::CopyOf,
                                                shot->frames[std::size_t(m_frameIndex)].id);
             m_project.undoStack()->push(cmd);
-            ++m_frameIndex;
+            m_frameIndex = at;
             reloadSimulation();
             record(nullptr, &c);
+        } else if (type == QLatin1String("frame.delete")) {
+            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            if (i < 0 || i >= int(shot->frames.size()) || shot->frames.size() < 2)
+                return bad(tr("frame %1 cannot be deleted (the shot has %2)").arg(i).arg(shot->frames.size()));
+            commitLive();
+            storeFrameRecording();
+            m_project.undoStack()->push(new RemoveFrameCommand(&m_project, m_shotId, shot->frames[std::size_t(i)].id));
+            if (i < m_frameIndex)
+                --m_frameIndex;
+            reloadSimulation(); // clamps the index when the last frame went
+        } else if (type == QLatin1String("frame.move")) {
+            const int from = a.value(QStringLiteral("from")).toInt(-1), to = a.value(QStringLiteral("to")).toInt(-1);
+            const int n = int(shot->frames.size());
+            if (from < 0 || from >= n || to < 0 || to >= n)
+                return bad(tr("frame move %1 -> %2 is outside 0..%3").arg(from).arg(to).arg(n - 1));
+            commitLive();
+            const Id current = shot->frames[std::size_t(m_frameIndex)].id;
+            m_project.undoStack()->push(new MoveFrameCommand(&m_project, m_shotId, from, to));
+            m_frameIndex = m_project.frameIndex(m_shotId, current);
+            reloadSimulation();
         } else if (type == QLatin1String("frame.select")) {
             const int i = a.value(QStringLiteral("index")).toInt(-1);
             if (i < 0 || i >= int(shot->frames.size()))
@@ -330,6 +502,72 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             const bool key = type == QLatin1String("frame.key") ? a.value(QStringLiteral("key")).toBool(true) : f.isKey;
             const QString label = type == QLatin1String("frame.key") ? a.value(QStringLiteral("label")).toString() : f.keyLabel;
             m_project.undoStack()->push(new SetFrameMetaCommand(&m_project, m_shotId, f.id, hold, key, label));
+        } else if (type == QLatin1String("data.part")) {
+            if (!a.value(QStringLiteral("data")).isString())
+                return bad(tr("no 'data' text"));
+            m_pendingData += a.value(QStringLiteral("data")).toString().toLatin1();
+            if (m_pendingData.size() > kMaxPendingData)
+                return bad(tr("data parts exceed %1 bytes").arg(kMaxPendingData));
+        } else if (type == QLatin1String("canvas.load")) {
+            const int i = a.value(QStringLiteral("layer")).toInt(-1);
+            if (i < 0 || i >= m_sim->layerCount())
+                return bad(tr("layer %1 does not exist (the shot has %2)").arg(i).arg(m_sim->layerCount()));
+            QByteArray bytes;
+            QString why;
+            sim::CanvasState state;
+            if (!takeData(a.value(QStringLiteral("data")), bytes, &why) || !CanvasCodec::decode(bytes, state, &why))
+                return bad(why);
+            const sim::CanvasState current = m_sim->state(i);
+            if (state.width() != current.width() || state.height() != current.height() ||
+                state.pigmentSlots() != current.pigmentSlots())
+                return bad(tr("the canvas is %1x%2 cells with %3 pigment slots; the layer's is %4x%5 with %6")
+                               .arg(state.width()).arg(state.height()).arg(state.pigmentSlots())
+                               .arg(current.width()).arg(current.height()).arg(current.pigmentSlots()));
+            m_sim->setState(i, state);
+            commitLive();
+        } else if (type == QLatin1String("palette.set")) {
+            commitLive();
+            ProjectSettings s = m_project.settings();
+            QString why;
+            const QByteArray json = QJsonDocument(a.value(QStringLiteral("palette")).toArray()).toJson(QJsonDocument::Compact);
+            if (!a.value(QStringLiteral("palette")).isArray() || !Palette::fromJson(json, s.palette, why))
+                return bad(why.isEmpty() ? tr("no 'palette' array") : why);
+            m_project.setSettings(s);
+            m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
+        } else if (type == QLatin1String("paper.set")) {
+            commitLive();
+            ProjectSettings s = m_project.settings();
+            const auto substrate = sim::substrateFromId(a.value(QStringLiteral("substrate")).toString().toStdString());
+            if (!substrate)
+                return bad(tr("unknown substrate '%1'").arg(a.value(QStringLiteral("substrate")).toString()));
+            s.substrate = *substrate;
+            s.paperSeed = std::uint32_t(a.value(QStringLiteral("seed")).toDouble(s.paperSeed));
+            m_project.setSettings(s);
+            reloadSimulation();
+        } else if (type == QLatin1String("brush.select")) {
+            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            if (i < 0 || i >= int(m_sim->tools().brushPresets().size()))
+                return bad(tr("brush %1 does not exist (there are %2)").arg(i).arg(m_sim->tools().brushPresets().size()));
+            m_sim->tools().setActiveBrush(i);
+        } else if (type == QLatin1String("brush.keep")) {
+            m_sim->tools().setKeepBrushLoad(a.value(QStringLiteral("on")).toBool(false));
+        } else if (type == QLatin1String("brush.reload")) {
+            m_sim->tools().reloadBrush();
+        } else if (type == QLatin1String("brush.clean")) {
+            m_sim->tools().cleanBrush();
+        } else if (type == QLatin1String("brush.presets")) {
+            commitLive();
+            ProjectSettings s = m_project.settings();
+            QString why;
+            const QByteArray json = QJsonDocument(a.value(QStringLiteral("presets")).toArray()).toJson(QJsonDocument::Compact);
+            if (!a.value(QStringLiteral("presets")).isArray() || !brushPresetsFromJson(QString::fromUtf8(json), s.brushPresets, &why))
+                return bad(why.isEmpty() ? tr("no 'presets' array") : why);
+            if (s.brushPresets.empty())
+                return bad(tr("no brush presets"));
+            m_project.setSettings(s);
+            m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
+            if (m_sim->tools().activeBrush() >= int(s.brushPresets.size()))
+                m_sim->tools().setActiveBrush(0);
         } else if (type == QLatin1String("sim.step")) {
             const double dt = a.value(QStringLiteral("dt")).toDouble(-1.0);
             const int count = a.value(QStringLiteral("count")).toInt(1);

@@ -11,10 +11,20 @@
 //   layer.select {index}          layer.add {name, medium}
 //   layer.set {index, name, medium, opacity, visible, locked, drying_speed, permanently_wet,
 //              mask_enabled, mask_inverted}
-//   frame.new {}  (next frame from this one)   frame.select {index}
+//   frame.new {blank, index}  (default: a copy of this frame after it; selects it)
+//   frame.select {index}          frame.delete {index}            frame.move {from, to}
+//   layer.remove {index}          layer.move {from, to}           layer.add also takes index
+//   palette.set {palette:[...]}   paper.set {substrate, seed}
 //   frame.key {label}             frame.hold {hold}
 //   sim.step {dt, count}          drying.set {speed, paused}      dry.now {layer}
 //   undo {}                       redo {}
+//   brush.select {index}          brush.presets {presets:[...]}   (as the project file's)
+//   brush.keep {on}               brush.reload {}                 brush.clean {}
+//   canvas.load {layer, data}     the active frame's canvas of that layer, exactly
+//   data.part {data}              base64 pieces of a long payload; a field "@parts" takes them
+//   layer.set also takes pigment_slots:[...], mask:data, mask_clear:true
+// Header settings: fps, substrate, paper_seed, pigment_slots, layers, media:[...],
+//   layer_names:[...], palette:[...], brush_presets:[...], drying_speed, drying_paused.
 #include "FrameSimulation.h"
 
 #include <input/SessionHeader.h>
@@ -22,6 +32,7 @@
 #include <input/SessionWriter.h>
 
 #include <QBuffer>
+#include <QJsonValue>
 
 #include <memory>
 
@@ -66,6 +77,8 @@ private:
     void storeFrameRecording();
     void record(const input::Contact* contact, const input::SessionCommand* command);
     void fail(const QString& message);
+    // The bytes of a data field: base64 text, or "@parts" for the data.part lines before it.
+    bool takeData(const QJsonValue& value, QByteArray& out, QString* why);
 
     Project& m_project;
     Id m_shotId;
@@ -76,6 +89,8 @@ private:
     QBuffer m_frameBuffer;
     std::unique_ptr<input::SessionWriter> m_frameWriter;
     QString m_error;
+    QByteArray m_pendingData;
+    static constexpr qsizetype kMaxPendingData = qsizetype(1) << 30;
 };
 
 } // namespace ug::core

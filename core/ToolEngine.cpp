@@ -10,6 +10,9 @@ namespace {
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr double kTapSeconds = 1.0 / 120.0; // what a contact that just landed covers
 constexpr double kMaxIntervalSeconds = 0.1; // a stalled stream does not become one huge jump
+// Samples closer in time than this (events delivered in a burst, a 1 kHz tablet) fold into
+// the next one: a motion over microseconds is no velocity a finger or brush has.
+constexpr double kMinIntervalSeconds = 0.002;
 constexpr double kMousePress = 0.75;        // brush pressure of a device that measures none
 constexpr double kSyntheticTilt = 0.5;      // rad: a synthetic handle leans this far into the motion
 constexpr double kLeanSeconds = 0.06;       // how quickly the synthetic lean follows the motion
@@ -81,9 +84,12 @@ void ToolEngine::feedBack(const input::Contact& contact, const sim::ToolResult& 
     auto it = m_contacts.find(contact.key());
     if (it != m_contacts.end() && it->second.load)
         it->second.load->apply(result, m_cellMm * m_cellMm);
+    else if (it == m_contacts.end() && m_carried && m_carriedFrom == contact.key())
+        m_carried->apply(result, m_cellMm * m_cellMm); // the lift's transfer, after process() let go
+    m_carriedFrom = 0;
 }
 
-void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor) const
+void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor)
 {
     const ToolSettings& s = m_settings[std::size_t(ToolId::Brush)];
     sim::brush::BrushPreset preset;
@@ -99,7 +105,17 @@ void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::functi
     // The camera table sees the real brush's contact: use it; everything else drives a tuft.
     if (!(c.has(input::Contact::HasFootprint) && !c.footprint.isEmpty()))
         t.tuft.emplace(preset, scale);
-    t.load.emplace(sim::brush::BrushLoad::capacityFor(scaled));
+    const double capacity = sim::brush::BrushLoad::capacityFor(scaled);
+    if (m_keepLoad && m_carried) {
+        t.load = m_carried->capacity() == capacity ? *m_carried : m_carried->scaled(capacity / m_carried->capacity());
+        return;
+    }
+    t.load.emplace(capacity);
+    if (m_cleanNext) {
+        t.load->clean(s.water);
+        m_cleanNext = false;
+        return;
+    }
     const int slot = slotFor ? slotFor(s.pigment) : -1;
     t.load->reload(slot < sim::kMaxPigmentSlots ? slot : -1, s.load, s.water);
 }
@@ -244,11 +260,8 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
         Track& t = it->second;
         out.tool = t.tool;
         const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, 0.0, kMaxIntervalSeconds);
-        if (dt <= 0.0) {
-            t.x = x;
-            t.y = y;
-            return out;
-        }
+        if (dt < kMinIntervalSeconds)
+            return out; // the next sample covers this motion too
         fillOp(out.op, t.tool, c, slotFor);
         out.op.x = t.x;
         out.op.y = t.y;
@@ -286,6 +299,10 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
             out.op.vx = (x - t.x) / dt;
             out.op.vy = (y - t.y) / dt;
             out.hasOp = brushOp(out.op, t, c, dt, false, true);
+        }
+        if (t.tool == ToolId::Brush && t.load && m_keepLoad) {
+            m_carried = t.load; // the lift's own transfer is booked by feedBack()
+            m_carriedFrom = key;
         }
         m_contacts.erase(it);
         out.strokeEnded = m_contacts.empty();

@@ -46,6 +46,21 @@ public:
     const std::vector<sim::brush::BrushPreset>& brushPresets() const { return m_presets; }
     void setActiveBrush(int index) { m_activeBrush = index; }
     int activeBrush() const { return m_activeBrush; }
+    // A dirty brush: with keep on, what the brush holds when it lifts is what it carries into
+    // the next stroke (until reloadBrush(), cleanBrush() or dropCarried()); off, every stroke
+    // starts freshly loaded from the palette. A bigger or smaller size scales what it holds.
+    void setKeepBrushLoad(bool on) { m_keepLoad = on; }
+    bool keepBrushLoad() const { return m_keepLoad; }
+    void reloadBrush() { m_carried.reset(); m_cleanNext = false; } // next stroke: loaded from the palette
+    void cleanBrush() { m_carried.reset(); m_cleanNext = true; }   // next stroke: rinsed, water only
+    void dropCarried() { m_carried.reset(); }                      // another layer: its pigment slots differ
+    const std::optional<sim::brush::BrushLoad>& carriedLoad() const { return m_carried; }
+    bool cleanNext() const { return m_cleanNext; }
+    void setCarried(std::optional<sim::brush::BrushLoad> load, bool cleanNext)
+    {
+        m_carried = std::move(load);
+        m_cleanNext = cleanNext;
+    }
     // Cell size of the canvas the ops land on: the brush footprint is rasterised at it.
     void setCanvasCellMm(double mm) { m_cellMm = mm > 0.0 ? mm : m_cellMm; }
     input::ToolMapper& mapper() { return m_mapper; }
@@ -84,7 +99,7 @@ private:
         double leanX = 0.0, leanY = 0.0;        // synthetic pose: where the handle leans (0..1)
     };
     void fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, const std::function<int(int)>& slotFor) const;
-    void startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor) const;
+    void startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor);
     // Moves the brush to the contact (pressure 0 when lifting) and sets the op's footprint and
     // load; false when nothing touches the glass.
     bool brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift) const;
@@ -96,6 +111,10 @@ private:
     std::vector<sim::brush::BrushPreset> m_presets = sim::brush::BrushPreset::defaults();
     int m_activeBrush = 0;
     double m_cellMm = 0.2;
+    bool m_keepLoad = false;
+    bool m_cleanNext = false;
+    std::optional<sim::brush::BrushLoad> m_carried;
+    quint64 m_carriedFrom = 0; // the contact whose lift m_carried came from, until its feedBack
 };
 
 } // namespace ug::core

@@ -23,14 +23,23 @@ bool FrameOperations::ready() const
 void FrameOperations::insert(int at, bool copy, bool go, bool record)
 {
     core::Project* p = m_session->project();
-    m_sim->commitLive();
+    // No step between the copy and what a recording says was copied.
+    m_sim->commitForNewFrame();
     m_sim->storeRecording();
-    auto* cmd = new core::InsertFrameCommand(p, m_session->shotId(), at,
-                                             copy ? core::InsertFrameCommand::CopyOf : core::InsertFrameCommand::Blank,
-                                             m_session->frameId());
-    cmd->setText(copy ? (record ? tr("New frame from this one") : tr("Duplicate frame")) : tr("New blank frame"));
-    p->undoStack()->push(cmd);
-    const core::Id id = cmd->frameId();
+    const bool before = at == m_session->frameIndex();
+    core::Id id = 0;
+    try {
+        auto* cmd = new core::InsertFrameCommand(p, m_session->shotId(), at,
+                                                 copy ? core::InsertFrameCommand::CopyOf : core::InsertFrameCommand::Blank,
+                                                 m_session->frameId());
+        cmd->setText(copy ? (record ? tr("New frame from this one") : tr("Duplicate frame")) : tr("New blank frame"));
+        p->undoStack()->push(cmd);
+        id = cmd->frameId();
+    } catch (...) {
+        m_sim->frameInserted(0, before, !copy, go);
+        throw;
+    }
+    m_sim->frameInserted(id, before, !copy, go);
     if (go) {
         // The copy holds the paint as it was committed above; the predecessor must too,
         // or the new frame's recording would not start from its predecessor.

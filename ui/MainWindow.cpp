@@ -39,6 +39,7 @@
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QFile>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImageReader>
@@ -128,6 +129,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_sim, &SimulationController::rateChanged, this, &MainWindow::updateStatus);
     connect(m_sim, &SimulationController::warning, this,
             [this](const QString& w) { statusBar()->showMessage(w, 4000); });
+    connect(m_sim, &SimulationController::sessionRecordingStopped, this, [this](const QString& path, const QString& why) {
+        updateRecordingUi();
+        notify(tr("Record Session"), tr("The session recording stopped: %1.\nEverything up to there is in %2.")
+                                          .arg(why, QDir::toNativeSeparators(path)));
+    });
     connect(m_canvas, &CanvasView::viewChanged, this, &MainWindow::updateStatus);
     connect(m_session, &ProjectSession::projectChanged, this, &MainWindow::connectProject);
     connect(m_session, &ProjectSession::currentFrameChanged, this, [this] {
@@ -328,6 +334,11 @@ void MainWindow::createActions()
             &QAction::triggered, this, &MainWindow::exportSequence);
     connect(makeAction(QStringLiteral("actionImportReference"), tr("Import &Reference Image\u2026")),
             &QAction::triggered, this, &MainWindow::importReference);
+    QAction* rec = makeAction(QStringLiteral("actionRecordSession"), tr("Record &Session…"));
+    rec->setCheckable(true);
+    rec->setToolTip(tr("Record everything you do from this frame on into a session file that "
+                       "underglass-cli replay turns back into the same project"));
+    connect(rec, &QAction::triggered, this, &MainWindow::toggleSessionRecording);
     connect(makeAction(QStringLiteral("actionQuit"), tr("&Quit"), QKeySequence::Quit), &QAction::triggered, this,
             &QWidget::close);
 
@@ -528,6 +539,7 @@ void MainWindow::createMenus()
     file->addSeparator();
     add(file, "actionExport");
     add(file, "actionImportReference");
+    add(file, "actionRecordSession");
     file->addSeparator();
     add(file, "actionQuit");
 
@@ -651,6 +663,80 @@ void MainWindow::createStatusBar()
     m_zoomLabel = label(QStringLiteral("statusZoom"));
     m_rateLabel = label(QStringLiteral("statusRate"));
     m_backendLabel = label(QStringLiteral("statusBackend"));
+    m_recordLabel = label(QStringLiteral("statusRecording"));
+    m_recordLabel->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
+    m_recordLabel->hide();
+}
+
+// --- session recording --------------------------------------------------------------------
+
+void MainWindow::notify(const QString& title, const QString& text)
+{
+    // Not modal: the artist may be mid-stroke, and scripted sessions must not stop here.
+    qWarning("%s: %s", qPrintable(title), qPrintable(text));
+    auto* box = new QMessageBox(QMessageBox::Information, title, text, QMessageBox::Ok, this);
+    box->setObjectName(QStringLiteral("recordingNotice"));
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+bool MainWindow::startSessionRecording(const QString& path)
+{
+    QString error;
+    if (!m_sim->startSessionRecording(path, &error)) {
+        statusBar()->showMessage(tr("Cannot record the session: %1").arg(error), 8000);
+        notify(tr("Record Session"), tr("Cannot record the session: %1").arg(error));
+        updateRecordingUi();
+        return false;
+    }
+    statusBar()->showMessage(tr("Recording the session to %1").arg(QFileInfo(path).fileName()), 4000);
+    updateRecordingUi();
+    return true;
+}
+
+bool MainWindow::stopSessionRecording()
+{
+    if (!m_sim->isRecordingSession())
+        return true;
+    const QString path = m_sim->sessionRecordingPath();
+    QString error;
+    const bool ok = m_sim->stopSessionRecording(&error);
+    if (ok)
+        statusBar()->showMessage(tr("Session recorded to %1").arg(QFileInfo(path).fileName()), 6000);
+    else
+        notify(tr("Record Session"), tr("The session recording could not be finished: %1").arg(error));
+    updateRecordingUi();
+    return ok;
+}
+
+void MainWindow::toggleSessionRecording(bool on)
+{
+    if (!on) {
+        stopSessionRecording();
+        return;
+    }
+    QString dir = QSettings().value(QStringLiteral("session/lastDir")).toString();
+    const QString path = QFileDialog::getSaveFileName(this, tr("Record Session"), dir,
+                                                      tr("Underglass sessions (*.ugsession)"));
+    if (path.isEmpty()) {
+        updateRecordingUi();
+        return;
+    }
+    QString file = path;
+    if (QFileInfo(file).suffix().isEmpty())
+        file += QStringLiteral(".ugsession");
+    QSettings().setValue(QStringLiteral("session/lastDir"), QFileInfo(file).absolutePath());
+    startSessionRecording(file);
+}
+
+void MainWindow::updateRecordingUi()
+{
+    const bool on = m_sim->isRecordingSession();
+    if (QAction* a = action(QStringLiteral("actionRecordSession")))
+        a->setChecked(on);
+    m_recordLabel->setVisible(on);
+    if (on)
+        m_recordLabel->setText(tr("● REC %1").arg(QFileInfo(m_sim->sessionRecordingPath()).fileName()));
 }
 
 // --- project --------------------------------------------------------------------------------
@@ -944,6 +1030,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
         e->ignore();
         return;
     }
+    stopSessionRecording();
     QSettings settings;
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));

@@ -66,6 +66,9 @@ public:
     bool saveTo(const QString& path);
     // Asks about recovery copies left by a crashed session (called once at start).
     void offerRecovery();
+    // File > Record Session without the file dialog (tests, scripts); false with a message shown.
+    bool startSessionRecording(const QString& path);
+    bool stopSessionRecording();
 
     ProjectSession* session() const { return m_session; }
     SimulationController* simulation() const { return m_sim; }
@@ -119,6 +122,9 @@ private:
     bool fileSaveAs();
     void importReference();
     void exportSequence();
+    void toggleSessionRecording(bool on);
+    void updateRecordingUi();
+    void notify(const QString& title, const QString& text);
     void setReferenceOpacity();
     void toggleReferenceAbove(bool above);
     void setUndoBudgetDialog();
@@ -167,6 +173,7 @@ private:
     QLabel* m_zoomLabel = nullptr;
     QLabel* m_rateLabel = nullptr;
     QLabel* m_backendLabel = nullptr;
+    QLabel* m_recordLabel = nullptr;
     QLabel* m_frameLabel = nullptr;
     QLabel* m_dryingLabel = nullptr;
     bool m_closeAfterSave = false;

@@ -99,6 +99,13 @@ void SimulationController::onProjectChanged(core::Project* project)
             m_recWriter.reset();
             m_recBuffer.reset();
         });
+        if (m_sessionRecording) {
+            post([this](std::unique_ptr<core::FrameSimulation>&) {
+                m_fileRec.finish(nullptr, {}, {}, nullptr);
+            });
+            m_sessionRecording = false;
+            Q_EMIT sessionRecordingStopped(m_sessionPath, tr("the recording ended where another document was opened"));
+        }
     }
     m_project = project;
     if (project) {
@@ -166,11 +173,16 @@ void SimulationController::reload()
     m_paperSeed = settings.paperSeed;
     core::Shot one = oneFrameShot(*shot, frame);
     const core::ToolId tool = m_tool;
-    post([this, settings = std::move(settings), one = std::move(one), active, tool](
+    auto frames = m_sessionRecording ? frameInfos() : std::vector<core::LiveSessionRecorder::FrameInfo>{};
+    post([this, settings = std::move(settings), one = std::move(one), active, tool, frames = std::move(frames)](
              std::unique_ptr<core::FrameSimulation>& sim) {
         std::array<core::ToolSettings, core::kToolCount> tools;
         bool haveTools = false;
+        int brush = 0;
+        core::LiveSessionRecorder::Snapshot before;
         if (sim) {
+            before = m_fileRec.capture(*sim);
+            brush = sim->tools().activeBrush();
             for (int t = 0; t < core::kToolCount; ++t)
                 tools[std::size_t(t)] = sim->tools().settings(core::ToolId(t));
             haveTools = true;
@@ -180,11 +192,15 @@ void SimulationController::reload()
             const int threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
             sim = std::make_unique<core::FrameSimulation>(settings, one, 0, sim::Backend::Cpu, threads);
         }
-        if (haveTools)
+        if (haveTools) {
             for (int t = 0; t < core::kToolCount; ++t)
                 sim->tools().setSettings(core::ToolId(t), tools[std::size_t(t)]);
+            sim->tools().setActiveBrush(std::min(brush, int(sim->tools().brushPresets().size()) - 1));
+        }
         sim->tools().setActiveTool(tool);
         sim->setActiveLayer(std::min(active, sim->layerCount() - 1));
+        m_holdSteps = false;
+        fileSynchronise(before, *sim, frames);
         std::lock_guard lock(m_mutex);
         m_backend = QString::fromLatin1(sim->backendName());
         m_needComposite = true;
@@ -209,11 +225,16 @@ void SimulationController::reloadLayers()
     const bool dryingChanged = settings.dryingSpeed != m_recDryingSpeed || settings.dryingPaused != m_recDryingPaused;
     m_recDryingSpeed = settings.dryingSpeed;
     m_recDryingPaused = settings.dryingPaused;
-    post([this, settings = std::move(settings), layersOnly = std::move(layersOnly), dryingChanged](
-             std::unique_ptr<core::FrameSimulation>& sim) {
+    auto frames = m_sessionRecording ? frameInfos() : std::vector<core::LiveSessionRecorder::FrameInfo>{};
+    post([this, settings = std::move(settings), layersOnly = std::move(layersOnly), dryingChanged,
+          frames = std::move(frames)](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim)
             return;
+        const core::LiveSessionRecorder::Snapshot before = m_fileRec.capture(*sim);
         sim->updateLayers(settings, layersOnly);
+        if (sim->tools().activeBrush() >= int(sim->tools().brushPresets().size()))
+            sim->tools().setActiveBrush(0);
+        fileSynchronise(before, *sim, frames);
         if (dryingChanged)
             recCommand(QStringLiteral("drying.set"), {{QStringLiteral("speed"), double(settings.dryingSpeed)},
                                                       {QStringLiteral("paused"), settings.dryingPaused}});
@@ -249,6 +270,7 @@ void SimulationController::onCanvasChanged(core::Id shotId, core::Id frameId, co
     post([this, index, state = *canvas](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim || index >= sim->layerCount())
             return;
+        m_fileRec.canvasSet(*sim, index, state);
         sim->setState(index, state);
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
@@ -535,7 +557,7 @@ void SimulationController::run()
                 for (int l = 0; l < m_sim->layerCount() && !simActive; ++l)
                     simActive = !m_sim->stepper(l).activeTiles().empty();
             }
-            if (simActive && now >= nextTick) {
+            if (simActive && now >= nextTick && !m_holdSteps.load()) {
                 const double dt = m_stepDt.load();
                 try {
                     m_sim->step(dt);
@@ -593,6 +615,8 @@ void SimulationController::run()
             m_busy = false;
         }
     }
+    if (m_fileRec.isOpen())
+        m_fileRec.finish(m_sim.get(), {}, {}, nullptr);
     m_sim.reset();
 }
 
@@ -740,6 +764,7 @@ void SimulationController::recFlushSteps()
 
 void SimulationController::recContact(const input::Contact& contact)
 {
+    m_fileRec.contact(contact);
     if (!m_recWriter)
         return;
     recFlushSteps();
@@ -751,6 +776,9 @@ void SimulationController::recContact(const input::Contact& contact)
 
 void SimulationController::recCommand(const QString& type, const QJsonObject& args)
 {
+    // The session file says what undo and drying changes did, from the document.
+    if (type != QLatin1String("undo") && type != QLatin1String("redo") && type != QLatin1String("drying.set"))
+        m_fileRec.command(type, args);
     if (!m_recWriter)
         return;
     recFlushSteps();
@@ -763,6 +791,7 @@ void SimulationController::recCommand(const QString& type, const QJsonObject& ar
 
 void SimulationController::recStep(double dt)
 {
+    m_fileRec.step(dt);
     if (!m_recWriter)
         return;
     if (m_recStepCount > 0 && (dt != m_recStepDt || m_recStepCount >= 100000))
@@ -783,6 +812,107 @@ QByteArray SimulationController::recTake(bool close)
         m_recBuffer.reset();
     }
     return data;
+}
+
+// --- session recording to a file ----------------------------------------------------------------
+
+std::vector<core::LiveSessionRecorder::FrameInfo> SimulationController::frameInfos() const
+{
+    std::vector<core::LiveSessionRecorder::FrameInfo> out;
+    if (const core::Shot* shot = m_session->shot())
+        for (const core::Frame& f : shot->frames)
+            out.push_back({f.id, f.hold, f.isKey, f.keyLabel});
+    return out;
+}
+
+void SimulationController::fileSynchronise(const core::LiveSessionRecorder::Snapshot& before, core::FrameSimulation& sim,
+                                           const std::vector<core::LiveSessionRecorder::FrameInfo>& frames)
+{
+    if (!m_fileRec.isOpen() || !before.valid)
+        return;
+    if (!m_fileRec.synchronise(before, sim, frames))
+        fileStopped();
+}
+
+void SimulationController::fileStopped()
+{
+    const QString path = m_fileRec.path(), reason = m_fileRec.stopReason();
+    QMetaObject::invokeMethod(
+        this,
+        [this, path, reason] {
+            if (!m_sessionRecording)
+                return;
+            m_sessionRecording = false;
+            Q_EMIT sessionRecordingStopped(path, reason);
+        },
+        Qt::QueuedConnection);
+}
+
+bool SimulationController::startSessionRecording(const QString& path, QString* error)
+{
+    if (m_sessionRecording) {
+        *error = tr("a session is already being recorded to '%1'").arg(m_sessionPath);
+        return false;
+    }
+    const core::Frame* frame = m_project ? m_project->frame(m_session->shotId(), m_session->frameId()) : nullptr;
+    if (!frame) {
+        *error = tr("there is no frame to record on");
+        return false;
+    }
+    commitLive();
+    const core::LiveSessionRecorder::FrameInfo info{frame->id, frame->hold, frame->isKey, frame->keyLabel};
+    bool ok = false;
+    QString why;
+    runSync([&](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim || sim->frameId() != info.id) {
+            why = tr("the frame is not loaded yet; try again");
+            return;
+        }
+        ok = m_fileRec.start(path, *sim, info, m_recLastUs, &why);
+    });
+    if (!ok) {
+        *error = why;
+        return false;
+    }
+    m_sessionRecording = true;
+    m_sessionPath = path;
+    return true;
+}
+
+bool SimulationController::stopSessionRecording(QString* error)
+{
+    if (!m_sessionRecording)
+        return true;
+    m_sessionRecording = false;
+    std::vector<core::LiveSessionRecorder::FrameInfo> frames = frameInfos();
+    std::map<core::Id, std::vector<sim::CanvasState>> canvases;
+    if (const core::Shot* shot = m_session->shot())
+        for (const core::Frame& f : shot->frames)
+            canvases[f.id] = f.canvases;
+    bool ok = false;
+    QString why;
+    runSync([&](std::unique_ptr<core::FrameSimulation>& sim) {
+        ok = m_fileRec.finish(sim && sim->shotId() == m_session->shotId() ? sim.get() : nullptr, frames, canvases, &why);
+    });
+    if (!ok && error)
+        *error = why;
+    return ok;
+}
+
+bool SimulationController::commitForNewFrame()
+{
+    runSync([this](std::unique_ptr<core::FrameSimulation>&) { m_holdSteps = true; });
+    return commitLive();
+}
+
+void SimulationController::frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go)
+{
+    post([this, frameId, beforeCurrent, blank, go](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (sim && frameId != 0)
+            m_fileRec.frameInserted(*sim, frameId, beforeCurrent, blank, go);
+        if (!go || frameId == 0)
+            m_holdSteps = false; // otherwise the new frame's load lets the steps go on
+    });
 }
 
 // --- rehearsal ----------------------------------------------------------------------------------

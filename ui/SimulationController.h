@@ -8,6 +8,7 @@
 // re-simulated on undo; undo, redo, frame switches and loads reset the worker from the
 // document instead.
 #include <core/Document.h>
+#include <core/LiveSessionRecorder.h>
 #include <core/OnionSkin.h>
 #include <core/ToolSettings.h>
 #include <input/SessionSink.h>
@@ -96,6 +97,19 @@ public:
     // Records a GUI command (undo / redo) into the frame's recording, in the worker's order.
     void recordCommand(const QString& type);
 
+    // Whole-session recording to a file (File > Record Session): everything the live frame
+    // and its successors go through, from now until stopSessionRecording(), replayable by
+    // `underglass-cli replay`. False with *error when the file cannot be written.
+    bool startSessionRecording(const QString& path, QString* error);
+    bool stopSessionRecording(QString* error);
+    bool isRecordingSession() const { return m_sessionRecording; }
+    QString sessionRecordingPath() const { return m_sessionPath; }
+
+    // FrameOperations: before making a frame from the live one, commit and stop stepping
+    // (so the copy and a replay's copy agree); after, say what was made (0: nothing).
+    bool commitForNewFrame();
+    void frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go);
+
     // Rehearsal: strokes go to the worker but not onto the undo stack; keepRehearsal()
     // pushes one paint step from the rehearsal's start to now, discardRehearsal() goes back.
     void startRehearsal();
@@ -125,6 +139,9 @@ Q_SIGNALS:
     void warning(const QString& message);
     void rateChanged(double stepsPerSecond);
     void rehearsalChanged(bool rehearsing);
+    // The session recording ended by itself (a change a session cannot hold); the file
+    // holds everything up to there.
+    void sessionRecordingStopped(const QString& path, const QString& reason);
 
 private:
     using Task = std::function<void(std::unique_ptr<core::FrameSimulation>&)>;
@@ -155,6 +172,10 @@ private:
     void recFlushSteps();
     QByteArray recTake(bool close);
     void storeRecording(bool finish);
+    std::vector<core::LiveSessionRecorder::FrameInfo> frameInfos() const; // the current shot's
+    void fileSynchronise(const core::LiveSessionRecorder::Snapshot& before, core::FrameSimulation& sim,
+                         const std::vector<core::LiveSessionRecorder::FrameInfo>& frames);
+    void fileStopped();
     void discardRehearsalState();
 
     ProjectSession* m_session;
@@ -195,6 +216,10 @@ private:
 
     // Recording (the ids are the GUI's view; the buffer and writer belong to the worker).
     core::Id m_recordShotId = 0, m_recordFrameId = 0;
+    core::LiveSessionRecorder m_fileRec; // worker-owned
+    bool m_sessionRecording = false;     // GUI's view
+    QString m_sessionPath;
+    std::atomic<bool> m_holdSteps{false};
     std::unique_ptr<QBuffer> m_recBuffer;
     std::unique_ptr<input::SessionWriter> m_recWriter;
     qint64 m_recLastUs = 0;

@@ -68,6 +68,27 @@ void BrushLoad::clean(double water)
     m_water = clamp01(water) * m_capacity;
 }
 
+BrushLoad BrushLoad::scaled(double factor) const
+{
+    BrushLoad b(m_capacity * factor);
+    b.m_water = m_water * factor;
+    for (std::size_t k = 0; k < m_pigment.size(); ++k)
+        b.m_pigment[k] = m_pigment[k] * factor;
+    return b;
+}
+
+bool BrushLoad::restore(double water, const std::array<double, kMaxPigmentSlots>& pigment)
+{
+    if (!std::isfinite(water) || water < 0.0 || water > m_capacity * (1.0 + 1e-9))
+        return false;
+    for (double p : pigment)
+        if (!std::isfinite(p) || p < 0.0)
+            return false;
+    m_water = water;
+    m_pigment = pigment;
+    return true;
+}
+
 void BrushLoad::fill(ToolOp& op, double area) const
 {
     const double wet = m_water / m_capacity;

@@ -41,6 +41,12 @@ public:
     void addPigment(int slot, double load);
     // Rinsed: no pigment left, water at `water` (0..1) of the capacity.
     void clean(double water = 1.0);
+    // The same brush made `factor` times bigger or smaller: everything it holds scales too.
+    BrushLoad scaled(double factor) const;
+    // A reservoir as a recording stored it; false (and unchanged) when an amount is negative,
+    // not finite, or the water exceeds the capacity.
+    bool restore(double water, const std::array<double, kMaxPigmentSlots>& pigment);
+    const std::array<double, kMaxPigmentSlots>& pigments() const { return m_pigment; }
 
     // Sets op.water and op.pigment from the load and lowers op.strength so that the op cannot
     // give more than the brush holds. footprintAreaMm2: sum of footprint weights x sample area.

@@ -5,3 +5,5 @@ ug_add_test(NAME tst_undobudget SOURCES tst_undobudget.cpp LIBS ug::ui LABELS ui
 # The timeline, onion skin, flipbook, guides, ripple re-runs and rehearsal, through the window.
 ug_add_test(NAME tst_timelinedock SOURCES tst_timelinedock.cpp LIBS ug::ui LABELS ui XVFB TIMEOUT 120)
 ug_add_test(NAME tst_exportdialog SOURCES tst_exportdialog.cpp LIBS ug::ui LABELS ui export XVFB TIMEOUT 120)
+# File > Record Session: a whole sitting in the window replays headless to the same shot.
+ug_add_test(NAME tst_sessionrecording SOURCES tst_sessionrecording.cpp LIBS ug::ui LABELS ui input XVFB TIMEOUT 150)

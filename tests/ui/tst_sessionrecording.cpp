@@ -1,0 +1,312 @@
+// File > Record Session: what an artist does in the window — strokes on a painted frame,
+// tool and layer changes, undo, new and duplicated frames, keys and holds, masks, going
+// back to an earlier frame — lands in a session file that `underglass-cli replay` (the
+// SessionReplayer) turns into the same shot, bit for bit. Changes a session cannot hold end
+// the recording with the reason, and the file still replays.
+#include <ui/CanvasView.h>
+#include <ui/FrameOperations.h>
+#include <ui/LayersDock.h>
+#include <ui/MainWindow.h>
+#include <ui/ProjectSession.h>
+#include <ui/SimulationController.h>
+#include <ui/ToolsDock.h>
+
+#include <core/LayerModel.h>
+#include <core/Palette.h>
+#include <core/Project.h>
+#include <core/SessionReplayer.h>
+#include <core/commands/FrameCommands.h>
+#include <core/commands/LayerCommands.h>
+#include <input/SessionPlayer.h>
+#include <input/SessionReader.h>
+
+#include <QAbstractButton>
+#include <QAction>
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QUndoStack>
+
+using namespace ug;
+
+class TestSessionRecording : public QObject
+{
+    Q_OBJECT
+
+private:
+    std::unique_ptr<ui::MainWindow> m_window;
+    QTemporaryDir m_dir;
+
+    core::Project* project() const { return m_window->session()->project(); }
+    QUndoStack* stack() const { return project()->undoStack(); }
+    ui::CanvasView* canvas() const { return m_window->canvas(); }
+    ui::SimulationController* sim() const { return m_window->simulation(); }
+    QPoint at(double xMm, double yMm) const { return canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint(); }
+
+    void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 8)
+    {
+        QTest::mousePress(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
+        for (int i = 1; i <= steps; ++i) {
+            const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
+            QTest::mouseMove(canvas()->inputWindow(), at(p.x(), p.y()), 8);
+        }
+        QTest::mouseRelease(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
+    }
+    bool settle(int count)
+    {
+        if (!sim()->waitForIdle())
+            return false;
+        QElapsedTimer t;
+        t.start();
+        while (stack()->index() != count && t.elapsed() < 5000)
+            QTest::qWait(10);
+        if (stack()->index() != count)
+            qWarning("undo steps: %d, expected %d", int(stack()->index()), count);
+        return stack()->index() == count && sim()->waitForIdle();
+    }
+    QAbstractButton* button(QWidget* in, const QString& name) const { return in->findChild<QAbstractButton*>(name); }
+
+    // Replays `path` headless as the CLI does; empty string or the error.
+    static QString replay(const QString& path, std::unique_ptr<core::Project>& out)
+    {
+        if (qEnvironmentVariableIsSet("UG_KEEP_SESSIONS")) // to look at them
+            QFile::copy(path, qEnvironmentVariable("UG_KEEP_SESSIONS") + QLatin1Char('/') + QFileInfo(path).fileName());
+        input::SessionHeader header;
+        QList<input::SessionEvent> events;
+        QString err;
+        if (!input::SessionReader::readAll(path, &header, &events, &err))
+            return err;
+        out = core::SessionReplayer::createProject(header, 1.0, &err);
+        if (!out)
+            return err;
+        core::SessionReplayer r(*out, out->scenes().front().shots.front().id, 0);
+        r.setHeader(header);
+        input::SessionPlayer player;
+        player.setSink(&r);
+        player.setEvents(events);
+        player.playAll();
+        if (r.hasError())
+            return r.error();
+        r.finish();
+        return {};
+    }
+
+    // The GUI's shot against the replayed one: frames, marks, layers, masks and paint.
+    static void compareShots(const core::Shot& gui, const core::Shot& rep)
+    {
+        QCOMPARE(rep.frames.size(), gui.frames.size());
+        QCOMPARE(rep.layers.size(), gui.layers.size());
+        for (std::size_t l = 0; l < gui.layers.size(); ++l) {
+            const core::Layer& a = gui.layers[l];
+            const core::Layer& b = rep.layers[l];
+            QCOMPARE(b.name, a.name);
+            QCOMPARE(b.medium, a.medium);
+            QCOMPARE(b.opacity, a.opacity);
+            QCOMPARE(b.visible, a.visible);
+            QCOMPARE(b.maskEnabled, a.maskEnabled);
+            QVERIFY(b.pigmentSlots == a.pigmentSlots);
+            QVERIFY2(b.mask == a.mask, qPrintable(QStringLiteral("mask of layer %1").arg(l)));
+        }
+        for (std::size_t f = 0; f < gui.frames.size(); ++f) {
+            const core::Frame& a = gui.frames[f];
+            const core::Frame& b = rep.frames[f];
+            QCOMPARE(b.hold, a.hold);
+            QCOMPARE(b.isKey, a.isKey);
+            QCOMPARE(b.keyLabel, a.keyLabel);
+            for (std::size_t l = 0; l < gui.layers.size(); ++l)
+                QVERIFY2(b.canvases[l] == a.canvases[l],
+                         qPrintable(QStringLiteral("frame %1 layer %2 differs").arg(f + 1).arg(l + 1)));
+        }
+    }
+
+    // Stops the paint moving, so what the window holds is final, then stops recording.
+    void stopAndCommit()
+    {
+        sim()->setRunning(false);
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(m_window->stopSessionRecording());
+        QVERIFY(sim()->commitLive());
+    }
+
+private Q_SLOTS:
+    void init()
+    {
+        QVERIFY(m_dir.isValid());
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->resize(1300, 850);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        core::ProjectSettings s;
+        s.name = QStringLiteral("recorded");
+        s.geometry = sim::CanvasGeometry{192, 128, 60.0, 40.0};
+        s.palette = core::Palette::defaultPalette();
+        m_window->setProject(core::Project::create(s, 1, 1, 1, 2));
+        QVERIFY(sim()->waitForIdle());
+        m_window->toolsDock()->setActiveTool(core::ToolId::Brush);
+        core::ToolSettings brush = core::ToolSettings::defaultsFor(core::ToolId::Brush);
+        brush.sizeMm = 5.0;
+        brush.load = 1.0;
+        m_window->toolsDock()->setSettings(core::ToolId::Brush, brush);
+    }
+
+    void cleanup()
+    {
+        if (project())
+            stack()->setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    void wholeSessionReplaysToTheSameShot()
+    {
+        // Paint before the recording starts: the file must carry it.
+        mouseStroke({8, 10}, {40, 14});
+        QVERIFY(settle(1));
+
+        const QString path = m_dir.filePath(QStringLiteral("take1.ugsession"));
+        QVERIFY(m_window->startSessionRecording(path));
+        QVERIFY(m_window->action(QStringLiteral("actionRecordSession"))->isChecked());
+        QVERIFY(QFile::exists(path + QStringLiteral(".part")));
+        int steps = stack()->index();
+
+        // A stroke, a size change, a stroke on the other layer, an undo of it.
+        mouseStroke({10, 25}, {50, 30});
+        QVERIFY(settle(++steps));
+        core::ToolSettings brush = m_window->toolsDock()->settings(core::ToolId::Brush);
+        brush.sizeMm = 3.0;
+        brush.pigment = 5;
+        m_window->toolsDock()->setSettings(core::ToolId::Brush, brush);
+        const core::Shot* shot = m_window->session()->shot();
+        m_window->session()->setActiveLayer(shot->layers[1].id);
+        mouseStroke({20, 5}, {20, 35});
+        QVERIFY(settle(++steps));
+        m_window->action(QStringLiteral("actionUndo"))->trigger();
+        QVERIFY(settle(--steps));
+        mouseStroke({30, 5}, {45, 35});
+        QVERIFY(settle(++steps));
+        QTest::qWait(150); // the paint flows a little
+
+        // Next frame from this one; push the paint with the finger.
+        m_window->frameOperations()->newFrameFromThis();
+        QVERIFY(settle(++steps));
+        m_window->toolsDock()->setActiveTool(core::ToolId::Finger);
+        mouseStroke({12, 26}, {22, 28});
+        QVERIFY(settle(++steps));
+
+        // A new layer on top, painted, with a lower opacity; a key and a hold.
+        QTest::mouseClick(button(m_window->layersDock(), QStringLiteral("addLayer")), Qt::LeftButton);
+        QVERIFY(sim()->waitForIdle());
+        steps = stack()->index();
+        m_window->toolsDock()->setActiveTool(core::ToolId::Brush);
+        mouseStroke({5, 30}, {55, 32});
+        QVERIFY(settle(++steps));
+        core::Layer top = *m_window->session()->activeLayer();
+        top.opacity = 0.6f;
+        top.name = QStringLiteral("Glaze");
+        stack()->push(new core::SetLayerCommand(project(), m_window->session()->shotId(), top, QStringLiteral("glaze")));
+        m_window->frameOperations()->toggleKey();
+        m_window->frameOperations()->setHold(2);
+        QVERIFY(sim()->waitForIdle());
+
+        // A duplicate (we stay), a blank frame we go to and paint, then back to the first.
+        m_window->frameOperations()->duplicateFrame();
+        m_window->frameOperations()->newBlankFrame();
+        QVERIFY(sim()->waitForIdle());
+        steps = stack()->index();
+        mouseStroke({10, 10}, {50, 10});
+        QVERIFY(settle(++steps));
+        m_window->frameOperations()->goToFrame(0);
+        QVERIFY(sim()->waitForIdle());
+        mouseStroke({10, 35}, {30, 20});
+        QVERIFY(settle(++steps));
+        m_window->frameOperations()->goToFrame(3);
+        QVERIFY(sim()->waitForIdle());
+        QTest::qWait(100);
+
+        stopAndCommit();
+        QVERIFY(QFile::exists(path));
+        QVERIFY(!QFile::exists(path + QStringLiteral(".part")));
+        QVERIFY(!m_window->action(QStringLiteral("actionRecordSession"))->isChecked());
+
+        std::unique_ptr<core::Project> replayed;
+        const QString err = replay(path, replayed);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        QCOMPARE(m_window->session()->shot()->frames.size(), std::size_t(4));
+        compareShots(*m_window->session()->shot(), replayed->scenes().front().shots.front());
+        if (QTest::currentTestFailed())
+            return;
+    }
+
+    void undoOfAFrameAndALayerIsRecorded()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("take2.ugsession"));
+        QVERIFY(m_window->startSessionRecording(path));
+        mouseStroke({10, 20}, {40, 20});
+        QVERIFY(settle(1));
+        m_window->frameOperations()->newFrameFromThis();
+        QVERIFY(settle(2));
+        mouseStroke({10, 30}, {40, 30});
+        QVERIFY(settle(3));
+        QTest::mouseClick(button(m_window->layersDock(), QStringLiteral("addLayer")), Qt::LeftButton);
+        QVERIFY(settle(4));
+        // Back through the layer, the stroke and the frame: the History view's kind of undo.
+        stack()->setIndex(1);
+        QVERIFY(sim()->waitForIdle());
+        mouseStroke({20, 5}, {25, 35});
+        QVERIFY(settle(2));
+        stopAndCommit();
+        std::unique_ptr<core::Project> replayed;
+        const QString err = replay(path, replayed);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        compareShots(*m_window->session()->shot(), replayed->scenes().front().shots.front());
+    }
+
+    void unrecordableChangeEndsTheRecording()
+    {
+        // A frame made before the recording began is outside it: selecting it ends the recording.
+        m_window->frameOperations()->newFrameFromThis();
+        QVERIFY(sim()->waitForIdle());
+        const QString path = m_dir.filePath(QStringLiteral("take3.ugsession"));
+        QVERIFY(m_window->startSessionRecording(path));
+        mouseStroke({10, 20}, {40, 20});
+        QVERIFY(sim()->waitForIdle());
+        QSignalSpy stopped(sim(), &ui::SimulationController::sessionRecordingStopped);
+        m_window->frameOperations()->goToFrame(0);
+        QVERIFY(sim()->waitForIdle());
+        QTRY_COMPARE(stopped.count(), 1);
+        QVERIFY(stopped.at(0).at(1).toString().contains(QStringLiteral("frame 1")));
+        QVERIFY(!m_window->action(QStringLiteral("actionRecordSession"))->isChecked());
+        QVERIFY(QFile::exists(path));
+        std::unique_ptr<core::Project> replayed;
+        const QString err = replay(path, replayed);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        QCOMPARE(replayed->scenes().front().shots.front().frames.size(), std::size_t(1));
+    }
+
+    void unwritableFileIsRefused()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("no/such/dir/take.ugsession"));
+        QVERIFY(!m_window->startSessionRecording(path));
+        QVERIFY(!sim()->isRecordingSession());
+        QVERIFY(!m_window->action(QStringLiteral("actionRecordSession"))->isChecked());
+    }
+};
+
+int main(int argc, char** argv)
+{
+    QTemporaryDir home;
+    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
+    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
+    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
+    QApplication app(argc, argv);
+    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
+    QApplication::setApplicationName(QStringLiteral("tst_sessionrecording"));
+    TestSessionRecording t;
+    return QTest::qExec(&t, argc, argv);
+}
+
+#include "tst_sessionrecording.moc"
