@@ -2,6 +2,7 @@
 // (equal, bit for bit, to replaying the edited session), cancel, re-simulation at scale.
 #include "TestUtil.h"
 
+#include <core/CanvasCodec.h>
 #include <core/FrameSimulation.h>
 #include <core/Resimulator.h>
 #include <core/SessionReplayer.h>
@@ -253,6 +254,85 @@ private Q_SLOTS:
         QVERIFY2(std::abs(large / 4.0 - small) < 0.35 * small, qPrintable(QStringLiteral("%1 vs %2").arg(large / 4.0).arg(small)));
     }
 
+    void canvasCodecIsExact()
+    {
+        sim::CanvasState c(100, 70, 2);
+        c.set(sim::Channel::Water, 3, 4, 0.25f);
+        c.set(sim::Channel::Water, 99, 69, -0.0f);
+        c.grid().set(sim::CanvasState::depositedChannel(1), 70, 10, 1e-30f);
+        const QByteArray bytes = CanvasCodec::encode(c);
+        sim::CanvasState back;
+        QString err;
+        QVERIFY2(CanvasCodec::decode(bytes, back, &err), qPrintable(err));
+        QVERIFY(back == c);
+        QCOMPARE(back.grid().nonEmptyPlanes(), c.grid().nonEmptyPlanes());
+        QCOMPARE(back.pigmentSlots(), 2);
+        sim::TiledGrid mask;
+        QVERIFY(!CanvasCodec::decode(bytes, mask, &err));
+        QCOMPARE(err, QStringLiteral("the data holds a canvas, not a mask"));
+        QVERIFY(!CanvasCodec::decode(bytes.left(bytes.size() - 3), back, &err));
+        QVERIFY(err.startsWith(QStringLiteral("the canvas data is damaged")));
+    }
+
+    // A long payload arrives in data.part pieces; a canvas.load sets the frame's paint exactly.
+    void canvasLoadInParts()
+    {
+        sim::CanvasState c(64, 48, 4);
+        for (int y = 0; y < 48; ++y)
+            for (int x = 0; x < 64; ++x)
+                c.set(sim::Channel::Water, x, y, float(x * y) * 1e-3f);
+        const QString text = QString::fromLatin1(CanvasCodec::encode(c).toBase64());
+        SessionBuilder b;
+        b.command(QStringLiteral("data.part"), {{QStringLiteral("data"), text.left(10)}});
+        b.command(QStringLiteral("data.part"), {{QStringLiteral("data"), text.mid(10)}});
+        b.command(QStringLiteral("canvas.load"), {{QStringLiteral("layer"), 1}, {QStringLiteral("data"), QStringLiteral("@parts")}});
+        QString err;
+        auto p = replay(b.header(), b.events(), &err);
+        QVERIFY2(p, qPrintable(err));
+        QVERIFY(firstShot(*p).frames[0].canvases[1] == c);
+    }
+
+    // A brush that keeps its load carries what it picked up into the next stroke; reload and
+    // clean say what the next stroke starts with; replay and the tool state agree.
+    void dirtyBrushBetweenStrokes()
+    {
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.settings"), {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("load"), 1.0},
+                                                    {QStringLiteral("size"), 3.0}, {QStringLiteral("pigment"), 2}});
+        b.command(QStringLiteral("brush.keep"), {{QStringLiteral("on"), true}});
+        b.stroke(2, 6, 14, 6, 30);
+        // Replayed by hand, to look at the tool state after the stroke.
+        auto q = SessionReplayer::createProject(b.header(), 1.0, nullptr);
+        QVERIFY(q);
+        SessionReplayer rr(*q, firstShot(*q).id, 0);
+        input::SessionPlayer player;
+        player.setSink(&rr);
+        player.setEvents(b.events());
+        player.playAll();
+        QVERIFY2(!rr.hasError(), qPrintable(rr.error()));
+        const auto& carried = rr.simulation().tools().carriedLoad();
+        QVERIFY(carried.has_value());
+        const double left = carried->totalPigment();
+        QVERIFY(left > 0.0);
+        QVERIFY(left < carried->pigmentCapacity()); // ran partly dry over the stroke
+        // The tool state round-trips the carried load exactly.
+        const input::SessionCommand st = SessionReplayer::toolState(rr.simulation(), 0);
+        rr.simulation().tools().reloadBrush();
+        QVERIFY(!rr.simulation().tools().carriedLoad());
+        QString why;
+        QVERIFY2(SessionReplayer::applyToolState(rr.simulation(), st.args, &why), qPrintable(why));
+        QCOMPARE(rr.simulation().tools().carriedLoad()->totalPigment(), left);
+        QVERIFY(rr.simulation().tools().keepBrushLoad());
+        // Clean: the next stroke lays water, no pigment, but picks pigment up from the wet stroke.
+        rr.simulation().tools().cleanBrush();
+        QVERIFY(rr.simulation().tools().cleanNext());
+        QVERIFY(!rr.simulation().tools().carriedLoad());
+        // Another layer drops what the brush carried (its pigment slots are the old layer's).
+        rr.simulation().tools().setCarried(*carried, false);
+        rr.simulation().setActiveLayer(rr.simulation().activeLayer() == 0 ? 1 : 0);
+        QVERIFY(!rr.simulation().tools().carriedLoad());
+    }
+
     void badCommandsNameTheProblem_data()
     {
         QTest::addColumn<QString>("type");
@@ -267,6 +347,27 @@ private Q_SLOTS:
                             << QStringLiteral("command 'sim.step' at 0.001 s: dt 100 is outside 0..10 s");
         QTest::newRow("size") << QStringLiteral("tool.settings") << QJsonObject{{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("size"), -3}}
                               << QStringLiteral("command 'tool.settings' at 0.001 s: tool size -3 is outside 0.05..500 mm");
+        QTest::newRow("canvas base64") << QStringLiteral("canvas.load") << QJsonObject{{QStringLiteral("layer"), 0}, {QStringLiteral("data"), QStringLiteral("!!")}}
+                                       << QStringLiteral("command 'canvas.load' at 0.001 s: the data is not base64");
+        QTest::newRow("canvas damaged") << QStringLiteral("canvas.load") << QJsonObject{{QStringLiteral("layer"), 0}, {QStringLiteral("data"), QStringLiteral("AAAA")}}
+                                        << QStringLiteral("command 'canvas.load' at 0.001 s: the canvas data is not a zstd frame");
+        QTest::newRow("canvas size")
+            << QStringLiteral("canvas.load")
+            << QJsonObject{{QStringLiteral("layer"), 1},
+                           {QStringLiteral("data"), QString::fromLatin1(CanvasCodec::encode(sim::CanvasState(32, 48, 4)).toBase64())}}
+            << QStringLiteral("command 'canvas.load' at 0.001 s: the canvas is 32x48 cells with 4 pigment slots; the layer's is 64x48 with 4");
+        QTest::newRow("parts") << QStringLiteral("canvas.load") << QJsonObject{{QStringLiteral("layer"), 0}, {QStringLiteral("data"), QStringLiteral("@parts")}}
+                               << QStringLiteral("command 'canvas.load' at 0.001 s: '@parts' with no data.part before it");
+        QTest::newRow("frame delete") << QStringLiteral("frame.delete") << QJsonObject{{QStringLiteral("index"), 0}}
+                                      << QStringLiteral("command 'frame.delete' at 0.001 s: frame 0 cannot be deleted (the shot has 1)");
+        QTest::newRow("layer move") << QStringLiteral("layer.move") << QJsonObject{{QStringLiteral("from"), 0}, {QStringLiteral("to"), 2}}
+                                    << QStringLiteral("command 'layer.move' at 0.001 s: layer move 0 -> 2 is outside 0..1");
+        QTest::newRow("slots") << QStringLiteral("layer.set") << QJsonObject{{QStringLiteral("index"), 0}, {QStringLiteral("pigment_slots"), QJsonArray{999}}}
+                               << QStringLiteral("command 'layer.set' at 0.001 s: pigment slot names palette entry 999, which does not exist");
+        QTest::newRow("brush") << QStringLiteral("brush.select") << QJsonObject{{QStringLiteral("index"), 7}}
+                               << QStringLiteral("command 'brush.select' at 0.001 s: brush 7 does not exist (there are 7)");
+        QTest::newRow("paper") << QStringLiteral("paper.set") << QJsonObject{{QStringLiteral("substrate"), QStringLiteral("vellum")}}
+                               << QStringLiteral("command 'paper.set' at 0.001 s: unknown substrate 'vellum'");
     }
     void badCommandsNameTheProblem()
     {
