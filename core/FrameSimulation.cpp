@@ -201,6 +201,13 @@ void FrameSimulation::applyMaskOp(int layer, const sim::ToolOp& op, bool erase)
     m_steppers[std::size_t(layer)]->setState(keep);
 }
 
+namespace {
+// A stroke is laid at steps of this fraction of its footprint's reach (half its size): the
+// density of a slow stroke, whose samples fall a few tenths of a millimetre apart.
+constexpr double kStrokeSpacing = 0.3;
+constexpr int kMaxStrokeSteps = 64;
+} // namespace
+
 FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contact& contact)
 {
     ContactResult r;
@@ -231,8 +238,50 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
                 out.op.pigment.amount > 0.0f && std::all_of(out.op.pigment.weights.begin(), out.op.pigment.weights.end(),
                                                              [](float w) { return w == 0.0f; }))
                 r.warning = tr("layer '%1' has no free pigment slot").arg(m_layers[std::size_t(layer)].name);
-            // The brush keeps its reservoir from what really moved.
-            m_tools.feedBack(contact, m_steppers[std::size_t(m_open->layer)]->apply(out.op));
+            // A fast stroke covers a long way between two samples: laid down at one spot it
+            // would leave a row of dabs, so it is laid at steps a fraction of the footprint
+            // apart, each from what the brush still holds. (Pushes substep themselves.)
+            sim::Stepper& stepper = *m_steppers[std::size_t(m_open->layer)];
+            const sim::ToolOp& op = out.op;
+            const double travel = std::hypot(op.vx, op.vy) * op.dt;
+            const double reach = op.footprint.isEmpty()
+                                     ? op.radius
+                                     : 0.5 * std::max(op.footprint.width, op.footprint.height) * op.footprint.cellMm;
+            const double spacing = std::max(m_settings.geometry.cellSizeMm(), kStrokeSpacing * reach);
+            const bool pointwise = op.kind != sim::ToolKind::Push && op.kind != sim::ToolKind::Spatula;
+            const int n = pointwise ? int(std::clamp(std::ceil(travel / spacing), 1.0, double(kMaxStrokeSteps))) : 1;
+            // Where the footprint's weight lies from its grid's centre: a tuft's contact sits
+            // where the handle is now, not in the middle of the interval.
+            double ox = 0.0, oy = 0.0;
+            if (n > 1 && !op.footprint.isEmpty()) {
+                double sum = 0.0;
+                const sim::Footprint& f = op.footprint;
+                for (int y = 0; y < f.height; ++y)
+                    for (int x = 0; x < f.width; ++x) {
+                        const double w = f.values[std::size_t(y * f.width + x)];
+                        sum += w;
+                        ox += w * (x - 0.5 * (f.width - 1)) * f.cellMm;
+                        oy += w * (y - 0.5 * (f.height - 1)) * f.cellMm;
+                    }
+                if (sum > 0.0) {
+                    ox /= sum;
+                    oy /= sum;
+                }
+            }
+            for (int i = 0; i < n; ++i) {
+                sim::ToolOp sub = op;
+                if (n > 1) {
+                    // Piece i ends (i + 1) / n of the way: the footprint's weight goes there.
+                    sub.dt = op.dt / n;
+                    const double f = double(i + 1) / n;
+                    sub.x = op.x + op.vx * op.dt * f - ox - 0.5 * op.vx * sub.dt;
+                    sub.y = op.y + op.vy * op.dt * f - oy - 0.5 * op.vy * sub.dt;
+                    if (i > 0)
+                        m_tools.refill(contact, sub);
+                }
+                // The brush keeps its reservoir from what really moved.
+                m_tools.feedBack(contact, stepper.apply(sub));
+            }
         }
         r.applied = true;
     }

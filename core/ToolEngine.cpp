@@ -89,6 +89,24 @@ void ToolEngine::feedBack(const input::Contact& contact, const sim::ToolResult& 
     m_carriedFrom = 0;
 }
 
+void ToolEngine::refill(const input::Contact& contact, sim::ToolOp& op) const
+{
+    const sim::brush::BrushLoad* load = nullptr;
+    const auto it = m_contacts.find(contact.key());
+    if (it != m_contacts.end() && it->second.load)
+        load = &*it->second.load;
+    else if (m_carried && m_carriedFrom == contact.key())
+        load = &*m_carried; // the lift, after process() let the contact go
+    if (!load)
+        return;
+    double area = 0.0;
+    for (float v : op.footprint.values)
+        area += v;
+    area *= op.footprint.cellMm * op.footprint.cellMm;
+    op.strength = m_settings[std::size_t(ToolId::Brush)].strength;
+    load->fill(op, area);
+}
+
 void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor)
 {
     const ToolSettings& s = m_settings[std::size_t(ToolId::Brush)];

@@ -76,6 +76,9 @@ public:
     };
     // `slotFor` maps a palette index to the active layer's pigment slot (-1: none free).
     Output process(const input::Contact& contact, const std::function<int(int)>& slotFor);
+    // A piece of this contact's op about to be applied after an earlier piece: the brush's
+    // water and pigment on it are set again from what the brush now holds.
+    void refill(const input::Contact& contact, sim::ToolOp& op) const;
     // What the stepper did with the op `process` returned for this contact: the brush books it.
     void feedBack(const input::Contact& contact, const sim::ToolResult& result);
     // The brush reservoir of a contact still down (null when it has none).

@@ -7,6 +7,7 @@ add_library(ugUi STATIC
     CanvasView.h CanvasView.cpp
     CanvasWindow.h CanvasWindow.cpp
     ToolsDock.h ToolsDock.cpp
+    BrushPresetDialog.h BrushPresetDialog.cpp
     FootprintPreview.h FootprintPreview.cpp
     PaletteDock.h PaletteDock.cpp
     PigmentDialog.h PigmentDialog.cpp

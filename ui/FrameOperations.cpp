@@ -36,10 +36,10 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         p->undoStack()->push(cmd);
         id = cmd->frameId();
     } catch (...) {
-        m_sim->frameInserted(0, before, !copy, go);
+        m_sim->frameInserted(0, before, !copy, go, false);
         throw;
     }
-    m_sim->frameInserted(id, before, !copy, go);
+    m_sim->frameInserted(id, before, !copy, go, go && record);
     if (go) {
         // The copy holds the paint as it was committed above; the predecessor must too,
         // or the new frame's recording would not start from its predecessor.

@@ -2,6 +2,7 @@
 
 #include "ExportDialog.h"
 
+#include "BrushPresetDialog.h"
 #include "CanvasView.h"
 #include "DryingDock.h"
 #include "FlipbookCache.h"
@@ -175,6 +176,17 @@ MainWindow::MainWindow(QWidget* parent)
             m_canvas->setFootprint(s.sizeMm, s.hardness);
     });
     connect(m_palette, &PaletteDock::pigmentSelected, m_tools, &ToolsDock::setPigment);
+    connect(m_tools, &ToolsDock::activeBrushChanged, m_sim, &SimulationController::setActiveBrush);
+    connect(m_tools, &ToolsDock::keepBrushLoadChanged, m_sim, &SimulationController::setKeepBrushLoad);
+    connect(m_tools, &ToolsDock::reloadBrushRequested, this, [this] {
+        m_sim->reloadBrush();
+        statusBar()->showMessage(tr("The brush is loaded again from the palette"), 2500);
+    });
+    connect(m_tools, &ToolsDock::cleanBrushRequested, this, [this] {
+        m_sim->cleanBrush();
+        statusBar()->showMessage(tr("The brush is clean: the next stroke carries water only"), 2500);
+    });
+    connect(m_tools, &ToolsDock::editBrushesRequested, this, &MainWindow::editBrushes);
     connect(m_layers, &LayersDock::maskToolRequested, this, [this](bool erase) {
         m_tools->setActiveTool(erase ? core::ToolId::MaskEraser : core::ToolId::MaskBrush);
         m_canvas->setMaskOverlayVisible(true);
@@ -223,6 +235,8 @@ MainWindow::MainWindow(QWidget* parent)
     m_autosaver->setIntervalSeconds(settings.value(QStringLiteral("autosave/seconds"), 120).toInt());
     m_tools->restoreSettings();
     m_sim->setActiveTool(m_tools->activeTool());
+    m_sim->setActiveBrush(m_tools->activeBrush());
+    m_sim->setKeepBrushLoad(m_tools->keepBrushLoad());
     for (int t = 0; t < core::kToolCount; ++t)
         m_sim->setToolSettings(core::ToolId(t), m_tools->settings(core::ToolId(t)));
     m_canvas->setFootprint(m_tools->settings(m_tools->activeTool()).sizeMm,
@@ -668,6 +682,42 @@ void MainWindow::createStatusBar()
     m_recordLabel->hide();
 }
 
+// --- brushes ------------------------------------------------------------------------------
+
+void MainWindow::refreshBrushes()
+{
+    const core::Project* p = m_session->project();
+    QStringList names;
+    if (p)
+        for (const sim::brush::BrushPreset& b : p->settings().brushPresets)
+            names << ToolsDock::brushDisplayName(QString::fromStdString(b.name));
+    m_tools->setBrushPresets(names);
+}
+
+void MainWindow::editBrushes()
+{
+    core::Project* p = m_session->project();
+    if (!p)
+        return;
+    BrushPresetDialog dialog(p->settings().brushPresets, this);
+    dialog.selectPreset(m_tools->activeBrush());
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    applyBrushPresets(dialog.presets());
+}
+
+bool MainWindow::applyBrushPresets(const std::vector<sim::brush::BrushPreset>& presets)
+{
+    core::Project* p = m_session->project();
+    if (!p || presets.empty() || presets == p->settings().brushPresets)
+        return false;
+    m_sim->commitLive();
+    core::ProjectSettings s = p->settings();
+    s.brushPresets = presets;
+    p->undoStack()->push(new core::SetSettingsCommand(p, s, tr("Edit brushes")));
+    return true;
+}
+
 // --- session recording --------------------------------------------------------------------
 
 void MainWindow::notify(const QString& title, const QString& text)
@@ -787,7 +837,9 @@ void MainWindow::connectProject(core::Project* p)
             const core::Project* q = m_session->project();
             if (q)
                 action(QStringLiteral("actionPauseDrying"))->setChecked(q->settings().dryingPaused);
+            refreshBrushes();
         });
+        refreshBrushes();
         const auto& g = p->settings().geometry;
         m_canvas->setCanvasSize(QSizeF(g.widthMm, g.heightMm), QSize(g.width, g.height));
         m_canvas->setImage(nullptr);

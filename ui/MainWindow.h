@@ -69,6 +69,8 @@ public:
     // File > Record Session without the file dialog (tests, scripts); false with a message shown.
     bool startSessionRecording(const QString& path);
     bool stopSessionRecording();
+    // The project's brushes replaced as one undo step (the brush dialog's OK); false when unchanged.
+    bool applyBrushPresets(const std::vector<sim::brush::BrushPreset>& presets);
 
     ProjectSession* session() const { return m_session; }
     SimulationController* simulation() const { return m_sim; }
@@ -124,6 +126,8 @@ private:
     void exportSequence();
     void toggleSessionRecording(bool on);
     void updateRecordingUi();
+    void refreshBrushes();
+    void editBrushes();
     void notify(const QString& title, const QString& text);
     void setReferenceOpacity();
     void toggleReferenceAbove(bool above);

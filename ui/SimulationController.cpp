@@ -173,16 +173,16 @@ void SimulationController::reload()
     m_paperSeed = settings.paperSeed;
     core::Shot one = oneFrameShot(*shot, frame);
     const core::ToolId tool = m_tool;
+    const int brush = m_brushIndex;
+    const bool keep = m_keepLoad;
     auto frames = m_sessionRecording ? frameInfos() : std::vector<core::LiveSessionRecorder::FrameInfo>{};
-    post([this, settings = std::move(settings), one = std::move(one), active, tool, frames = std::move(frames)](
-             std::unique_ptr<core::FrameSimulation>& sim) {
+    post([this, settings = std::move(settings), one = std::move(one), active, tool, brush, keep,
+          frames = std::move(frames)](std::unique_ptr<core::FrameSimulation>& sim) {
         std::array<core::ToolSettings, core::kToolCount> tools;
         bool haveTools = false;
-        int brush = 0;
         core::LiveSessionRecorder::Snapshot before;
         if (sim) {
             before = m_fileRec.capture(*sim);
-            brush = sim->tools().activeBrush();
             for (int t = 0; t < core::kToolCount; ++t)
                 tools[std::size_t(t)] = sim->tools().settings(core::ToolId(t));
             haveTools = true;
@@ -192,14 +192,15 @@ void SimulationController::reload()
             const int threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
             sim = std::make_unique<core::FrameSimulation>(settings, one, 0, sim::Backend::Cpu, threads);
         }
-        if (haveTools) {
+        if (haveTools)
             for (int t = 0; t < core::kToolCount; ++t)
                 sim->tools().setSettings(core::ToolId(t), tools[std::size_t(t)]);
-            sim->tools().setActiveBrush(std::min(brush, int(sim->tools().brushPresets().size()) - 1));
-        }
+        sim->tools().setActiveBrush(std::clamp(brush, 0, int(sim->tools().brushPresets().size()) - 1));
+        sim->tools().setKeepBrushLoad(keep);
         sim->tools().setActiveTool(tool);
         sim->setActiveLayer(std::min(active, sim->layerCount() - 1));
-        m_holdSteps = false;
+        if (!m_holdForRecording)
+            m_holdSteps = false;
         fileSynchronise(before, *sim, frames);
         std::lock_guard lock(m_mutex);
         m_backend = QString::fromLatin1(sim->backendName());
@@ -340,6 +341,48 @@ void SimulationController::setToolSettings(core::ToolId tool, const core::ToolSe
             QMetaObject::invokeMethod(
                 this, [this, w = QString::fromUtf8(e.what())] { Q_EMIT warning(w); }, Qt::QueuedConnection);
         }
+    });
+}
+
+void SimulationController::setActiveBrush(int index)
+{
+    m_brushIndex = std::max(0, index);
+    post([this, index](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim || index < 0 || index >= int(sim->tools().brushPresets().size()) || sim->tools().activeBrush() == index)
+            return;
+        sim->tools().setActiveBrush(index);
+        recCommand(QStringLiteral("brush.select"), {{QStringLiteral("index"), index}});
+    });
+}
+
+void SimulationController::setKeepBrushLoad(bool on)
+{
+    m_keepLoad = on;
+    post([this, on](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim || sim->tools().keepBrushLoad() == on)
+            return;
+        sim->tools().setKeepBrushLoad(on);
+        recCommand(QStringLiteral("brush.keep"), {{QStringLiteral("on"), on}});
+    });
+}
+
+void SimulationController::reloadBrush()
+{
+    post([this](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim)
+            return;
+        sim->tools().reloadBrush();
+        recCommand(QStringLiteral("brush.reload"), {});
+    });
+}
+
+void SimulationController::cleanBrush()
+{
+    post([this](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim)
+            return;
+        sim->tools().cleanBrush();
+        recCommand(QStringLiteral("brush.clean"), {});
     });
 }
 
@@ -689,8 +732,11 @@ bool SimulationController::commitLive()
 void SimulationController::startRecording(core::Id shotId, core::Id frameId)
 {
     const core::Project* p = m_session->project();
-    if (!p)
+    if (!p) {
+        m_holdForRecording = false;
+        m_holdSteps = false;
         return;
+    }
     if (m_recordFrameId != 0 && m_recordFrameId != frameId)
         storeRecording(true);
     m_recordShotId = shotId;
@@ -706,6 +752,8 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
     m_recDryingSpeed = p->settings().dryingSpeed;
     m_recDryingPaused = p->settings().dryingPaused;
     post([this, header, frameId](std::unique_ptr<core::FrameSimulation>& sim) {
+        m_holdForRecording = false;
+        m_holdSteps = false;
         m_recWriter.reset();
         m_recBuffer.reset();
         if (!sim || sim->frameId() != frameId)
@@ -905,13 +953,16 @@ bool SimulationController::commitForNewFrame()
     return commitLive();
 }
 
-void SimulationController::frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go)
+void SimulationController::frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go, bool record)
 {
-    post([this, frameId, beforeCurrent, blank, go](std::unique_ptr<core::FrameSimulation>& sim) {
+    post([this, frameId, beforeCurrent, blank, go, record](std::unique_ptr<core::FrameSimulation>& sim) {
         if (sim && frameId != 0)
             m_fileRec.frameInserted(*sim, frameId, beforeCurrent, blank, go);
+        // Otherwise the new frame's load lets the steps go on, or the start of its recording:
+        // no step may fall between a frame's first state and its recording.
+        m_holdForRecording = go && record && frameId != 0;
         if (!go || frameId == 0)
-            m_holdSteps = false; // otherwise the new frame's load lets the steps go on
+            m_holdSteps = false;
     });
 }
 

@@ -60,6 +60,12 @@ public:
     void setActiveTool(core::ToolId tool);
     core::ToolId activeTool() const { return m_tool; }
     void setToolSettings(core::ToolId tool, const core::ToolSettings& settings);
+    // The Brush tool's preset (index into the project's brushes) and its load between strokes.
+    void setActiveBrush(int index);
+    int activeBrush() const { return m_brushIndex; }
+    void setKeepBrushLoad(bool on);
+    void reloadBrush();
+    void cleanBrush();
     // Dries the active layer of the current frame as one undo step.
     void dryNow();
     // Stops stepping (the canvas keeps showing the last image); contacts still apply.
@@ -108,7 +114,8 @@ public:
     // FrameOperations: before making a frame from the live one, commit and stop stepping
     // (so the copy and a replay's copy agree); after, say what was made (0: nothing).
     bool commitForNewFrame();
-    void frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go);
+    // `record`: startRecording() of the new frame follows; the steps wait for it too.
+    void frameInserted(core::Id frameId, bool beforeCurrent, bool blank, bool go, bool record);
 
     // Rehearsal: strokes go to the worker but not onto the undo stack; keepRehearsal()
     // pushes one paint step from the rehearsal's start to now, discardRehearsal() goes back.
@@ -181,6 +188,8 @@ private:
     ProjectSession* m_session;
     QPointer<core::Project> m_project;
     core::ToolId m_tool = core::ToolId::Brush;
+    int m_brushIndex = 0;
+    bool m_keepLoad = false;
     std::vector<core::Id> m_layerIds; // the worker's layers, as last loaded
     core::Id m_loadedShotId = 0, m_loadedFrameId = 0; // the frame last posted to the worker
     float m_recDryingSpeed = -1.f;
@@ -220,6 +229,7 @@ private:
     bool m_sessionRecording = false;     // GUI's view
     QString m_sessionPath;
     std::atomic<bool> m_holdSteps{false};
+    std::atomic<bool> m_holdForRecording{false}; // worker: release the hold at startRecording, not at the load
     std::unique_ptr<QBuffer> m_recBuffer;
     std::unique_ptr<input::SessionWriter> m_recWriter;
     qint64 m_recLastUs = 0;

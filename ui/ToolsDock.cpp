@@ -3,7 +3,12 @@
 #include "FootprintPreview.h"
 
 #include <QButtonGroup>
+#include <QCheckBox>
+#include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QPushButton>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QSettings>
@@ -77,6 +82,50 @@ ToolsDock::ToolsDock(QWidget* parent) : QDockWidget(tr("Tools"), parent)
     m_strength = unitSlider(w, QStringLiteral("toolStrength"));
     form->addRow(tr("Strength"), m_strength);
     v->addLayout(form);
+
+    // The brush itself (shown while the Brush tool is active).
+    m_brushBox = new QGroupBox(tr("Brush"), w);
+    m_brushBox->setObjectName(QStringLiteral("brushBox"));
+    auto* bv = new QVBoxLayout(m_brushBox);
+    bv->setContentsMargins(4, 4, 4, 4);
+    auto* row = new QHBoxLayout;
+    m_brushPreset = new QComboBox(m_brushBox);
+    m_brushPreset->setObjectName(QStringLiteral("brushPreset"));
+    m_brushPreset->setToolTip(tr("The virtual brush: its tuft's shape, stiffness and friction"));
+    row->addWidget(m_brushPreset, 1);
+    auto* edit = new QPushButton(tr("Edit…"), m_brushBox);
+    edit->setObjectName(QStringLiteral("editBrushes"));
+    edit->setToolTip(tr("Edit the project's brushes"));
+    row->addWidget(edit);
+    bv->addLayout(row);
+    m_keepLoad = new QCheckBox(tr("Keep paint between strokes"), m_brushBox);
+    m_keepLoad->setObjectName(QStringLiteral("keepBrushLoad"));
+    m_keepLoad->setToolTip(tr("On: the brush carries what is left on it, and what it picked up, into the next "
+                              "stroke until you reload or clean it. Off: every stroke starts freshly loaded."));
+    bv->addWidget(m_keepLoad);
+    auto* row2 = new QHBoxLayout;
+    auto* reload = new QPushButton(tr("Reload"), m_brushBox);
+    reload->setObjectName(QStringLiteral("reloadBrush"));
+    reload->setToolTip(tr("Dip the brush in the palette: the next stroke starts with the tool's load and water"));
+    auto* clean = new QPushButton(tr("Clean"), m_brushBox);
+    clean->setObjectName(QStringLiteral("cleanBrush"));
+    clean->setToolTip(tr("Rinse the brush: the next stroke starts with water only, and picks pigment up from the canvas"));
+    row2->addWidget(reload);
+    row2->addWidget(clean);
+    bv->addLayout(row2);
+    v->addWidget(m_brushBox);
+    // Mouse-only, like the tool buttons: the keyboard stays with the canvas (Space flips,
+    // [ and ] size the brush), so a click here must not take it.
+    for (QWidget* c : {static_cast<QWidget*>(m_brushPreset), static_cast<QWidget*>(edit), static_cast<QWidget*>(m_keepLoad),
+                       static_cast<QWidget*>(reload), static_cast<QWidget*>(clean)})
+        c->setFocusPolicy(Qt::NoFocus);
+    connect(m_brushPreset, &QComboBox::activated, this, &ToolsDock::setActiveBrush);
+    connect(edit, &QPushButton::clicked, this, &ToolsDock::editBrushesRequested);
+    connect(m_keepLoad, &QCheckBox::toggled, this, &ToolsDock::setKeepBrushLoad);
+    connect(reload, &QPushButton::clicked, this, &ToolsDock::reloadBrushRequested);
+    connect(clean, &QPushButton::clicked, this, &ToolsDock::cleanBrushRequested);
+    setBrushPresets({});
+
     m_preview = new FootprintPreview(w);
     v->addWidget(m_preview);
     v->addStretch(1);
@@ -128,8 +177,59 @@ void ToolsDock::scaleSize(double factor)
     setSettings(m_active, s);
 }
 
+QString ToolsDock::brushDisplayName(const QString& name)
+{
+    static const std::pair<const char*, const char*> kBuiltIn[] = {
+        {"round", QT_TR_NOOP("Round")},   {"flat", QT_TR_NOOP("Flat")},   {"filbert", QT_TR_NOOP("Filbert")},
+        {"fan", QT_TR_NOOP("Fan")},       {"rigger", QT_TR_NOOP("Rigger")}, {"mop", QT_TR_NOOP("Mop")},
+        {"knife", QT_TR_NOOP("Palette knife")}};
+    for (const auto& [key, text] : kBuiltIn)
+        if (name == QLatin1String(key))
+            return tr(text);
+    return name;
+}
+
+void ToolsDock::setBrushPresets(const QStringList& names)
+{
+    m_updating = true;
+    m_brushPreset->clear();
+    if (names.isEmpty())
+        m_brushPreset->addItem(brushDisplayName(QStringLiteral("round")));
+    else
+        m_brushPreset->addItems(names);
+    m_updating = false;
+    const int keep = std::clamp(m_brush, 0, m_brushPreset->count() - 1);
+    m_brushPreset->setCurrentIndex(keep);
+    if (keep != m_brush) {
+        m_brush = keep;
+        Q_EMIT activeBrushChanged(keep);
+    }
+}
+
+void ToolsDock::setActiveBrush(int index)
+{
+    if (index < 0 || index >= m_brushPreset->count())
+        return;
+    m_brushPreset->setCurrentIndex(index);
+    if (index == m_brush)
+        return;
+    m_brush = index;
+    Q_EMIT activeBrushChanged(index);
+}
+
+void ToolsDock::setKeepBrushLoad(bool on)
+{
+    if (m_keepLoad->isChecked() != on)
+        m_keepLoad->setChecked(on); // comes back here through toggled()
+    if (on == m_keep)
+        return;
+    m_keep = on;
+    Q_EMIT keepBrushLoadChanged(on);
+}
+
 void ToolsDock::showSettings()
 {
+    m_brushBox->setVisible(m_active == core::ToolId::Brush);
     const core::ToolSettings& s = m_settings[std::size_t(m_active)];
     m_updating = true;
     m_size->setValue(s.sizeMm);
@@ -165,6 +265,8 @@ void ToolsDock::saveSettings() const
     QSettings q;
     q.beginGroup(QStringLiteral("tools"));
     q.setValue(QStringLiteral("active"), QLatin1String(core::toolKey(m_active)));
+    q.setValue(QStringLiteral("brushPreset"), m_brush);
+    q.setValue(QStringLiteral("keepBrushLoad"), m_keep);
     for (int t = 0; t < core::kToolCount; ++t) {
         const core::ToolSettings& s = m_settings[std::size_t(t)];
         q.beginGroup(QLatin1String(core::toolKey(core::ToolId(t))));
@@ -199,6 +301,8 @@ void ToolsDock::restoreSettings()
     core::ToolId active;
     if (core::toolFromKey(q.value(QStringLiteral("active")).toString(), active))
         setActiveTool(active);
+    setActiveBrush(q.value(QStringLiteral("brushPreset"), 0).toInt());
+    setKeepBrushLoad(q.value(QStringLiteral("keepBrushLoad"), false).toBool());
     q.endGroup();
 }
 

@@ -10,7 +10,10 @@
 #include <array>
 
 class QButtonGroup;
+class QCheckBox;
+class QComboBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QSlider;
 
 namespace ug::ui {
@@ -35,9 +38,24 @@ public:
     void saveSettings() const;
     void restoreSettings();
 
+    // The Brush tool's virtual brush: which of the project's presets, and whether it keeps
+    // what it carries between strokes (a dirty brush) or is loaded afresh for each one.
+    void setBrushPresets(const QStringList& names); // display names, in the project's order
+    int activeBrush() const { return m_brush; }
+    void setActiveBrush(int index);
+    bool keepBrushLoad() const { return m_keep; }
+    void setKeepBrushLoad(bool on);
+    // What a preset is called on screen: the built-in ones translated, others as named.
+    static QString brushDisplayName(const QString& presetName);
+
 Q_SIGNALS:
     void activeToolChanged(ug::core::ToolId tool);
     void settingsChanged(ug::core::ToolId tool, const ug::core::ToolSettings& settings);
+    void activeBrushChanged(int index);
+    void keepBrushLoadChanged(bool on);
+    void reloadBrushRequested();
+    void cleanBrushRequested();
+    void editBrushesRequested();
 
 private:
     void showSettings();
@@ -53,6 +71,11 @@ private:
     QSlider* m_hardness;
     QSlider* m_strength;
     FootprintPreview* m_preview;
+    QGroupBox* m_brushBox;
+    QComboBox* m_brushPreset;
+    QCheckBox* m_keepLoad;
+    int m_brush = 0;
+    bool m_keep = false;
     bool m_updating = false;
 };
 

@@ -75,6 +75,35 @@ private Q_SLOTS:
         QVERIFY(firstShot(*p).frames[0].canvases[1] == r.after);
     }
 
+    // A flick at 1.25 m/s (samples 10 mm apart, more than twice the brush's width) is one
+    // continuous line, not a row of dabs (laid at one spot per sample it had gaps with no
+    // pigment at all). The tuft lags after landing, so the line thins there but never breaks.
+    void fastStrokeIsContinuous()
+    {
+        auto p = test::makeProject(256, 96, 1, 1, false);
+        const Shot& s = firstShot(*p);
+        FrameSimulation sim(p->settings(), s, 0, sim::Backend::Cpu, 1);
+        ToolSettings b = sim.tools().settings(ToolId::Brush);
+        b.load = 1.0;
+        sim.tools().setSettings(ToolId::Brush, b);
+        for (const auto& c : stroke(5, 10, 45, 10, 4))
+            sim.applyContact(c);
+        QVERIFY(sim.hasPendingStroke());
+        const sim::CanvasState st = sim.takeStroke().after;
+        const int row = int(10 / 0.2);
+        double lo = 1e30, hi = 0.0;
+        for (int x = int(12 / 0.2); x <= int(40 / 0.2); ++x) {
+            double v = 0.0;
+            for (int dy = -2; dy <= 2; ++dy)
+                v += st.grid().at(sim::CanvasState::suspendedChannel(0), x, row + dy) +
+                     st.grid().at(sim::CanvasState::depositedChannel(0), x, row + dy);
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        QVERIFY(hi > 0.0);
+        QVERIFY2(lo > 0.15 * hi, qPrintable(QStringLiteral("pigment along the stroke %1..%2").arg(lo).arg(hi)));
+    }
+
     void fingerPushMovesPaintAndKeepsIt()
     {
         auto p = test::makeProject(128, 128, 1, 1, false);

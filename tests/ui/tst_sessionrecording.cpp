@@ -3,6 +3,7 @@
 // back to an earlier frame — lands in a session file that `underglass-cli replay` (the
 // SessionReplayer) turns into the same shot, bit for bit. Changes a session cannot hold end
 // the recording with the reason, and the file still replays.
+#include <ui/BrushPresetDialog.h>
 #include <ui/CanvasView.h>
 #include <ui/FrameOperations.h>
 #include <ui/LayersDock.h>
@@ -22,6 +23,11 @@
 
 #include <QAbstractButton>
 #include <QAction>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
@@ -285,6 +291,69 @@ private Q_SLOTS:
         const QString err = replay(path, replayed);
         QVERIFY2(err.isEmpty(), qPrintable(err));
         QCOMPARE(replayed->scenes().front().shots.front().frames.size(), std::size_t(1));
+    }
+
+    // The brush's preset, its load between strokes, reload and clean, and edited presets go
+    // through the tools dock and the brush dialog into the worker, the document and the file.
+    void brushControlsAreRecorded()
+    {
+        ui::ToolsDock* tools = m_window->toolsDock();
+        auto* box = tools->findChild<QWidget*>(QStringLiteral("brushBox"));
+        QVERIFY(box && box->isVisibleTo(tools));
+        auto* presets = tools->findChild<QComboBox*>(QStringLiteral("brushPreset"));
+        QCOMPARE(presets->count(), 7);
+        QCOMPARE(presets->itemText(6), ui::ToolsDock::brushDisplayName(QStringLiteral("knife")));
+
+        const QString path = m_dir.filePath(QStringLiteral("take4.ugsession"));
+        QVERIFY(m_window->startSessionRecording(path));
+        presets->setCurrentIndex(1); // flat
+        Q_EMIT presets->activated(1);
+        QCOMPARE(tools->activeBrush(), 1);
+        tools->findChild<QCheckBox*>(QStringLiteral("keepBrushLoad"))->setChecked(true);
+        mouseStroke({10, 20}, {45, 22});
+        QVERIFY(settle(1));
+        mouseStroke({10, 30}, {45, 30}); // with what the first stroke left on the brush
+        QVERIFY(settle(2));
+        QTest::mouseClick(tools->findChild<QPushButton*>(QStringLiteral("cleanBrush")), Qt::LeftButton);
+        mouseStroke({20, 10}, {20, 35}); // a clean brush drags the wet paint
+        QVERIFY(settle(3));
+        QTest::mouseClick(tools->findChild<QPushButton*>(QStringLiteral("reloadBrush")), Qt::LeftButton);
+
+        // A new preset from the dialog, one undo step; the dock lists it.
+        ui::BrushPresetDialog dialog(project()->settings().brushPresets, m_window.get());
+        dialog.selectPreset(4);
+        dialog.addPreset();
+        QCOMPARE(dialog.presets().size(), std::size_t(8));
+        QCOMPARE(dialog.presets()[5].name, std::string("rigger 2"));
+        auto* name = dialog.findChild<QLineEdit*>(QStringLiteral("brushName"));
+        name->setText(QStringLiteral("rigger"));
+        Q_EMIT name->textEdited(name->text());
+        QVERIFY(dialog.problem().contains(QStringLiteral("rigger"))); // two of that name
+        name->setText(QStringLiteral("liner"));
+        Q_EMIT name->textEdited(name->text());
+        dialog.findChild<QDoubleSpinBox*>(QStringLiteral("brushLength"))->setValue(25.0);
+        QVERIFY2(dialog.problem().isEmpty(), qPrintable(dialog.problem()));
+        QVERIFY(m_window->applyBrushPresets(dialog.presets()));
+        QVERIFY(settle(4));
+        QCOMPARE(presets->count(), 8);
+        QCOMPARE(presets->itemText(5), QStringLiteral("liner"));
+        QCOMPARE(project()->settings().brushPresets[5].lengthMm, 25.0);
+        presets->setCurrentIndex(5);
+        Q_EMIT presets->activated(5);
+        mouseStroke({5, 35}, {50, 5});
+        QVERIFY(settle(5));
+        stopAndCommit();
+
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        for (const char* type : {"\"brush.select\"", "\"brush.keep\"", "\"brush.clean\"", "\"brush.reload\"", "\"brush.presets\""})
+            QVERIFY2(text.contains(type), type);
+        std::unique_ptr<core::Project> replayed;
+        const QString err = replay(path, replayed);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        QVERIFY(replayed->settings().brushPresets == project()->settings().brushPresets);
+        compareShots(*m_window->session()->shot(), replayed->scenes().front().shots.front());
     }
 
     void unwritableFileIsRefused()
