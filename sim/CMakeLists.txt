@@ -36,6 +36,15 @@ target_include_directories(ugSim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ugSim PUBLIC Threads::Threads)
 set_target_properties(ugSim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ug_compile_options(ugSim)
+# The stage kernels are branch-free row loops (selects, not branches). Without trapping math
+# the compiler may evaluate both sides of a select and vectorise; without contraction it never
+# fuses a multiply and an add. Neither changes a value, so results stay bit-identical to the
+# scalar definitions (and to every build of them).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    set_source_files_properties(ops/WaterVelocity.cpp ops/RelaxDivergence.cpp ops/FluxTransport.cpp
+        ops/PaperTransfer.cpp ops/PushTransport.cpp
+        PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+endif()
 
 # The GL compute backend (QtGui's OpenGL); plain ug::sim does not depend on it.
 if(TARGET Qt6::Gui AND TARGET Qt6::OpenGL)

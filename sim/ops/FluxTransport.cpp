@@ -6,76 +6,100 @@ namespace ug::sim::ops {
 
 namespace {
 constexpr int kT = kTileSize;
+
+// Flux of face fractions `fr` between donor rows a (fraction > 0) and b (< 0), times the
+// donors' mobility when there is one. A select, not a branch, so the row loop vectorises.
+template <bool Mobile>
+inline void faceFlux(const float* __restrict fr, const float* __restrict a, const float* __restrict b,
+                     const float* __restrict ma, const float* __restrict mb, float* __restrict dst, int n)
+{
+    for (int x = 0; x < n; ++x) {
+        const float c = fr[x];
+        const float qa = Mobile ? ma[x] * a[x] : a[x];
+        const float qb = Mobile ? mb[x] * b[x] : b[x];
+        const float fa = c * qa, fb = c * qb;
+        dst[x] = c > 0.0f ? fa : fb;
+    }
 }
+
+template <bool Mobile>
+void transport(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
+{
+    alignas(64) float fluxU[kFaceStride + 3];
+    alignas(64) float fluxV[2][kT];
+    auto faceV = [&](int y, float* dst) {
+        faceFlux<Mobile>(f.fv + y * kT, q.row(y - 1), q.row(y), Mobile ? mobility->row(y - 1) : nullptr,
+                         Mobile ? mobility->row(y) : nullptr, dst, kT);
+    };
+    faceV(0, fluxV[0]);
+    for (int y = 0; y < kT; ++y) {
+        const float* r = q.row(y);
+        const float* m = Mobile ? mobility->row(y) : nullptr;
+        // Face x lies between donor cells x-1 (fraction > 0) and x (< 0).
+        faceFlux<Mobile>(f.fu + y * kFaceStride, r - 1, r, Mobile ? m - 1 : nullptr, m, fluxU, kT + 1);
+        float* below = fluxV[(y + 1) & 1];
+        const float* above = fluxV[y & 1];
+        faceV(y + 1, below);
+        float* __restrict o = out + y * kT;
+        for (int x = 0; x < kT; ++x)
+            o[x] = std::max(0.0f, r[x] + fluxU[x] - fluxU[x + 1] + above[x] - below[x]);
+    }
+}
+} // namespace
 
 void faceFractionsFromVelocity(const Window& u, const Window& v, const Window& open, float dtOverDx, FaceFractions& f)
 {
     // Limiter of each cell on [-1, kT]: sum of its outgoing face fractions.
     const int rs = kT + 2;
-    float lim[(kT + 2) * (kT + 2)];
-    auto L = [&](int x, int y) -> float& { return lim[(y + 1) * rs + (x + 1)]; };
+    alignas(64) float lim[(kT + 2) * (kT + 2)];
     for (int y = -1; y < kT + 1; ++y) {
-        const float* ur = u.row(y);
-        const float* vr = v.row(y);
-        const float* vd = v.row(y + 1);
+        const float* __restrict ur = u.row(y);
+        const float* __restrict vr = v.row(y);
+        const float* __restrict vd = v.row(y + 1);
+        float* __restrict L = lim + (y + 1) * rs + 1;
         for (int x = -1; x < kT + 1; ++x) {
             const float out = (std::max(0.0f, -ur[x]) + std::max(0.0f, ur[x + 1]) + std::max(0.0f, -vr[x]) +
                                std::max(0.0f, vd[x])) *
                               dtOverDx;
-            L(x, y) = out > 1.0f ? 1.0f / out : 1.0f;
+            const float inv = 1.0f / out;
+            L[x] = out > 1.0f ? inv : 1.0f;
         }
     }
     for (int y = 0; y < kT; ++y) {
-        const float* ur = u.row(y);
-        const float* o = open.row(y);
+        const float* __restrict ur = u.row(y);
+        const float* __restrict o = open.row(y);
+        const float* __restrict L = lim + (y + 1) * rs + 1;
+        float* __restrict fu = f.fu + y * kFaceStride;
         for (int x = 0; x <= kT; ++x) {
-            const float vel = ur[x];
-            const float c = (o[x] > 0.0f && o[x - 1] > 0.0f) ? vel * dtOverDx : 0.0f;
-            f.fu[y * kFaceStride + x] = c > 0.0f ? c * L(x - 1, y) : c * L(x, y);
+            const float cv = ur[x] * dtOverDx;
+            // A closed face carries +0 (what c = 0 times the finite limiter gives).
+            const float fp = cv * L[x - 1], fn = cv * L[x];
+            const float fr = cv > 0.0f ? fp : fn;
+            fu[x] = std::min(o[x], o[x - 1]) > 0.0f ? fr : 0.0f; // open holds 0 or 1
         }
     }
     for (int y = 0; y <= kT; ++y) {
-        const float* vr = v.row(y);
-        const float* o = open.row(y);
-        const float* oUp = open.row(y - 1);
+        const float* __restrict vr = v.row(y);
+        const float* __restrict o = open.row(y);
+        const float* __restrict oUp = open.row(y - 1);
+        const float* __restrict L = lim + (y + 1) * rs + 1;
+        const float* __restrict LUp = lim + y * rs + 1;
+        float* __restrict fv = f.fv + y * kT;
         for (int x = 0; x < kT; ++x) {
-            const float c = (o[x] > 0.0f && oUp[x] > 0.0f) ? vr[x] * dtOverDx : 0.0f;
-            f.fv[y * kT + x] = c > 0.0f ? c * L(x, y - 1) : c * L(x, y);
+            const float cv = vr[x] * dtOverDx;
+            const float fp = cv * LUp[x], fn = cv * L[x];
+            const float fr = cv > 0.0f ? fp : fn;
+            fv[x] = std::min(o[x], oUp[x]) > 0.0f ? fr : 0.0f;
         }
     }
 }
 
 void transportByFractions(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
 {
-    float fluxU[kFaceStride];
-    float fluxV[2][kT];
-    auto faceV = [&](int y, float* dst) {
-        const float* a = q.row(y - 1);
-        const float* b = q.row(y);
-        const float* ma = mobility ? mobility->row(y - 1) : nullptr;
-        const float* mb = mobility ? mobility->row(y) : nullptr;
-        const float* fr = f.fv + y * kT;
-        for (int x = 0; x < kT; ++x) {
-            const float c = fr[x];
-            dst[x] = c > 0.0f ? c * (ma ? ma[x] * a[x] : a[x]) : c * (mb ? mb[x] * b[x] : b[x]);
-        }
-    };
-    faceV(0, fluxV[0]);
-    for (int y = 0; y < kT; ++y) {
-        const float* r = q.row(y);
-        const float* m = mobility ? mobility->row(y) : nullptr;
-        const float* fr = f.fu + y * kFaceStride;
-        for (int x = 0; x <= kT; ++x) {
-            const float c = fr[x];
-            fluxU[x] = c > 0.0f ? c * (m ? m[x - 1] * r[x - 1] : r[x - 1]) : c * (m ? m[x] * r[x] : r[x]);
-        }
-        float* below = fluxV[(y + 1) & 1];
-        const float* above = fluxV[y & 1];
-        faceV(y + 1, below);
-        float* o = out + y * kT;
-        for (int x = 0; x < kT; ++x)
-            o[x] = std::max(0.0f, r[x] + fluxU[x] - fluxU[x + 1] + above[x] - below[x]);
-    }
+    if (mobility)
+        transport<true>(f, q, mobility, out);
+    else
+        transport<false>(f, q, mobility, out);
 }
 
 } // namespace ug::sim::ops

@@ -8,124 +8,195 @@ namespace {
 constexpr int kT = kTileSize;
 }
 
+// The cell rule, once per cell (the scalar definition this was written from):
+//   closed cell: everything stays, wetness 0, nothing counted;
+//   a = clamp(min(absorption ab S dt, c - s), 0, w); e = min(w - a, evaporation S dt (1 + edge (1 - M')));
+//   water below the threshold evaporates at once; capillary in/out fluxes by Curtis's rule;
+//   pigment diffusion and drift between wet cells, deposition / lifting where wet, settling
+//   where dry. The loops below evaluate exactly these float expressions in the same order,
+//   as branch-free selects over rows so that they vectorise; per-row sums are accumulated in
+//   double in cell order, as before.
 PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out)
 {
     PaperTransferSums sums;
-    auto capOf = [&](float h) { return p.capScale * (p.capMin + h * (p.capMax - p.capMin)); };
+    const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
+    const float capSource = p.capSource, capRate = p.capRate;
+    const float absorption = p.absorption, speed = p.speed, dt = p.dt;
+    const float evapStep = p.evaporation * p.speed * p.dt;
+    const float edgeEvaporation = p.edgeEvaporation, wetThreshold = p.wetThreshold;
+    const float capEvapStep = p.capEvaporation * p.speed * p.dt;
+    const float fullWater = p.fullWater;
+    const bool speedOn = p.speed > 0.0f;
+    const float pd = p.pigmentDiffusion;
+    const bool diffuse = p.pigmentDiffusion > 0.0f;
+    const float settle = p.settleWhenDry ? 1.0f : 0.0f;
+    auto capOf = [=](float h) { return capScale * (capMin + h * capRange); };
     // Capillary flux a -> b by Curtis's rule, the same float on both sides of a face.
-    auto capFlux = [&](float sa, float ca, float oa, float sb, float cb, float ob) -> float {
-        if (oa <= 0.0f || ob <= 0.0f || ca <= 0.0f || sa <= p.capSource * ca || sa <= sb)
-            return 0.0f;
-        return p.capRate * std::max(0.0f, std::min(sa - sb, cb - sb)) * 0.25f;
+    auto capFlux = [=](float sa, float ca, float oa, float sb, float cb, float ob) -> float {
+        float f = capRate * std::max(0.0f, std::min(sa - sb, cb - sb)) * 0.25f;
+        f = sa <= sb ? 0.0f : f;
+        f = sa <= capSource * ca ? 0.0f : f;
+        f = ca <= 0.0f ? 0.0f : f;
+        f = ob <= 0.0f ? 0.0f : f;
+        return oa <= 0.0f ? 0.0f : f;
     };
+    // Per-row scratch: the cell's new water, water fraction and conditions (0 or 1).
+    alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT], ceR[kT], aR[kT];
+    alignas(64) float capC[kT + 2];
     for (int y = 0; y < kT; ++y) {
-        const float* w = in.water->row(y);
-        const float* s = in.paperWater->row(y);
-        const float* sUp = in.paperWater->row(y - 1);
-        const float* sDn = in.paperWater->row(y + 1);
-        const float* h = in.height->row(y);
-        const float* hUp = in.height->row(y - 1);
-        const float* hDn = in.height->row(y + 1);
-        const float* ab = in.absorbency->row(y);
-        const float* m = in.wetMask->row(y);
-        const float* o = in.open->row(y);
-        const float* oUp = in.open->row(y - 1);
-        const float* oDn = in.open->row(y + 1);
-        double evap = 0.0, capEvap = 0.0, absorbed = 0.0;
+        const float* __restrict w = in.water->row(y);
+        const float* __restrict s = in.paperWater->row(y);
+        const float* __restrict sUp = in.paperWater->row(y - 1);
+        const float* __restrict sDn = in.paperWater->row(y + 1);
+        const float* __restrict h = in.height->row(y);
+        const float* __restrict hUp = in.height->row(y - 1);
+        const float* __restrict hDn = in.height->row(y + 1);
+        const float* __restrict ab = in.absorbency->row(y);
+        const float* __restrict m = in.wetMask->row(y);
+        const float* __restrict o = in.open->row(y);
+        const float* __restrict oUp = in.open->row(y - 1);
+        const float* __restrict oDn = in.open->row(y + 1);
+        const int i0 = y * kT;
+        float* __restrict cap = capC + 1;
+        for (int x = -1; x < kT + 1; ++x)
+            cap[x] = capOf(h[x]);
+        float* __restrict outW = out.water + i0;
+        float* __restrict outS = out.paperWater + i0;
+        float* __restrict outWet = out.wetness + i0;
+        // Absorption and evaporation.
         for (int x = 0; x < kT; ++x) {
-            const int i = y * kT + x;
-            if (o[x] <= 0.0f) {
-                // Closed cell (masked, or padding): nothing arrives, nothing settles.
-                out.water[i] = w[x];
-                out.paperWater[i] = s[x];
-                out.wetness[i] = 0.0f;
-                for (int k = 0; k < p.slots; ++k) {
-                    out.suspended[k][i] = in.suspended[k]->at(x, y);
-                    out.deposited[k][i] = in.deposited[k][i];
-                }
-                continue;
-            }
-            float wn = w[x];
-            const float c = capOf(h[x]);
+            const float c = cap[x];
             // Absorption into the paper.
-            const float a = std::clamp(std::min(p.absorption * ab[x] * p.speed * p.dt, c - s[x]), 0.0f, wn);
-            wn -= a;
+            const float a = clampSelect(std::min(absorption * ab[x] * speed * dt, c - s[x]), 0.0f, w[x]);
+            float wn = w[x] - a;
             // Evaporation, stronger towards the edge of the wet area (1 - M', WetMask).
             const float edge = m[x] > 0.0f ? 1.0f - m[x] : 0.0f;
-            float e = std::min(wn, p.evaporation * p.speed * p.dt * (1.0f + p.edgeEvaporation * edge));
-            wn -= e;
-            if (wn < p.wetThreshold && p.speed > 0.0f) {
-                e += wn;
-                wn = 0.0f;
+            const float e0 = std::min(wn, evapStep * (1.0f + edgeEvaporation * edge));
+            wn -= e0;
+            const bool gone = (wn < wetThreshold) & speedOn;
+            const float eAll = e0 + wn;
+            eR[x] = gone ? eAll : e0;
+            wnR[x] = gone ? 0.0f : wn;
+            aR[x] = a;
+        }
+        // Capillary diffusion from the old paper water: what flows in, then what flows out.
+        for (int x = 0; x < kT; ++x) {
+            const float c = cap[x], sc = s[x];
+            inR[x] = capFlux(s[x - 1], cap[x - 1], o[x - 1], sc, c, 1.0f) + capFlux(s[x + 1], cap[x + 1], o[x + 1], sc, c, 1.0f) +
+                     capFlux(sUp[x], capOf(hUp[x]), oUp[x], sc, c, 1.0f) + capFlux(sDn[x], capOf(hDn[x]), oDn[x], sc, c, 1.0f);
+        }
+        // Outflow: the source conditions of the centre cell are shared by its four faces (a
+        // cell that is no source gives 0 + 0 + 0 + 0 = 0).
+        auto outFlux = [=](float sa, float sb, float cb, float ob) -> float {
+            const float f = capRate * std::max(0.0f, std::min(sa - sb, cb - sb)) * 0.25f;
+            const float g = sa <= sb ? 0.0f : f;
+            return ob <= 0.0f ? 0.0f : g;
+        };
+        for (int x = 0; x < kT; ++x) {
+            const float c = cap[x], sc = s[x];
+            const float sum = outFlux(sc, s[x - 1], cap[x - 1], o[x - 1]) + outFlux(sc, s[x + 1], cap[x + 1], o[x + 1]) +
+                              outFlux(sc, sUp[x], capOf(hUp[x]), oUp[x]) + outFlux(sc, sDn[x], capOf(hDn[x]), oDn[x]);
+            const bool source = !(c <= 0.0f) & !(sc <= capSource * c);
+            const float out4 = source ? sum : 0.0f;
+            snR[x] = std::max(0.0f, sc + aR[x] + inR[x] - out4);
+        }
+        for (int x = 0; x < kT; ++x) {
+            const float wn = wnR[x];
+            const float sn = snR[x];
+            const bool noWater = wn <= 0.0f;
+            const float ce0 = std::min(sn, capEvapStep);
+            const float snE = sn - ce0;
+            ceR[x] = noWater ? ce0 : 0.0f;
+            snR[x] = noWater ? snE : sn;
+            wfR[x] = clampSelect(wn / fullWater, 0.0f, 1.0f);
+            dryR[x] = noWater ? settle : 0.0f;
+        }
+        // A closed cell (masked, or padding): nothing arrives, nothing settles, nothing counted.
+        for (int x = 0; x < kT; ++x) {
+            const float wetness = std::min(1.0f, (wnR[x] + 0.5f * snR[x]) / fullWater);
+            outWet[x] = o[x] <= 0.0f ? 0.0f : wetness;
+        }
+        for (int x = 0; x < kT; ++x)
+            outW[x] = blend(o[x] <= 0.0f, w[x], wnR[x]);
+        for (int x = 0; x < kT; ++x)
+            outS[x] = blend(o[x] <= 0.0f, s[x], snR[x]);
+        for (int x = 0; x < kT; ++x) {
+            openR[x] = o[x] <= 0.0f ? 0.0f : 1.0f;
+            wetR[x] = m[x] > 0.0f ? 1.0f : (wnR[x] > 0.0f ? 1.0f : 0.0f);
+        }
+        for (int x = 0; x < kT; ++x)
+            eR[x] = o[x] <= 0.0f ? 0.0f : eR[x];
+        for (int x = 0; x < kT; ++x)
+            ceR[x] = o[x] <= 0.0f ? 0.0f : ceR[x];
+        for (int x = 0; x < kT; ++x)
+            aR[x] = o[x] <= 0.0f ? 0.0f : aR[x];
+        // Pigment: deposition and lifting where wet, settling when the water is gone.
+        const float* __restrict mUp = in.wetMask->row(y - 1);
+        const float* __restrict mDn = in.wetMask->row(y + 1);
+        for (int k = 0; k < p.slots; ++k) {
+            const Window& gw = *in.suspended[k];
+            const float* __restrict gr = gw.row(y);
+            const float* __restrict gUp = gw.row(y - 1);
+            const float* __restrict gDn = gw.row(y + 1);
+            const float* __restrict dep = in.deposited[k] + i0;
+            float* __restrict oG = out.suspended[k] + i0;
+            float* __restrict oD = out.deposited[k] + i0;
+            // Granulating pigment drifts downhill: flux from the higher cell.
+            const float drift = p.granulationDrift * p.granulation[k];
+            const float gam = p.granulation[k];
+            const float kDep = p.depositRate * p.density[k] * p.dt;
+            const float kLift = p.liftRate * p.density[k] / p.staining[k] * p.dt;
+            // Between two wet cells only; same float on both sides of a face.
+            auto face = [=](float ga, float gb, float ma) {
+                const float f = pd * (ga - gb);
+                return ma > 0.0f ? f : 0.0f;
+            };
+            auto down = [=](float ga, float ha, float gb, float hb, float ma) {
+                const float dh = ha - hb;
+                const float fa = std::min(0.125f, drift * dh) * ga;
+                const float fb = -std::min(0.125f, -drift * dh) * gb;
+                const float f = dh > 0.0f ? fa : fb;
+                return ma <= 0.0f ? 0.0f : f;
+            };
+            for (int x = 0; x < kT; ++x) {
+                const float g0 = gr[x];
+                gR[x] = g0 + (face(gr[x - 1], g0, m[x - 1]) + face(gr[x + 1], g0, m[x + 1]) + face(gUp[x], g0, mUp[x]) +
+                              face(gDn[x], g0, mDn[x]));
             }
-            // Capillary diffusion from the old paper water.
-            const float cl = capOf(h[x - 1]), cr = capOf(h[x + 1]), cu = capOf(hUp[x]), cd = capOf(hDn[x]);
-            const float sc = s[x];
-            const float in4 = capFlux(s[x - 1], cl, o[x - 1], sc, c, 1.0f) + capFlux(s[x + 1], cr, o[x + 1], sc, c, 1.0f) +
-                              capFlux(sUp[x], cu, oUp[x], sc, c, 1.0f) + capFlux(sDn[x], cd, oDn[x], sc, c, 1.0f);
-            const float out4 = capFlux(sc, c, 1.0f, s[x - 1], cl, o[x - 1]) + capFlux(sc, c, 1.0f, s[x + 1], cr, o[x + 1]) +
-                               capFlux(sc, c, 1.0f, sUp[x], cu, oUp[x]) + capFlux(sc, c, 1.0f, sDn[x], cd, oDn[x]);
-            float sn = std::max(0.0f, sc + a + in4 - out4);
-            float ce = 0.0f;
-            if (wn <= 0.0f) {
-                ce = std::min(sn, p.capEvaporation * p.speed * p.dt);
-                sn -= ce;
+            if (drift > 0.0f)
+                for (int x = 0; x < kT; ++x) {
+                    const float g0 = gr[x], hc = h[x];
+                    gR[x] += down(gr[x - 1], h[x - 1], g0, hc, m[x - 1]) + down(gr[x + 1], h[x + 1], g0, hc, m[x + 1]) +
+                             down(gUp[x], hUp[x], g0, hc, mUp[x]) + down(gDn[x], hDn[x], g0, hc, mDn[x]);
+                }
+            for (int x = 0; x < kT; ++x) {
+                const float g0 = gr[x];
+                const float hc = h[x];
+                const bool diffused = (m[x] > 0.0f) & diffuse;
+                float g = diffused ? gR[x] : g0;
+                float d = dep[x];
+                const float wf = wfR[x];
+                const float dn = g * clampSelect(kDep * (1.0f - wf) * (1.0f - hc * gam), 0.0f, 1.0f);
+                const float up = d * clampSelect(kLift * wf * (1.0f - (1.0f - hc) * gam), 0.0f, 1.0f);
+                const float gW = g - dn + up, dW = d + dn - up;
+                const bool wet = wetR[x] != 0.0f;
+                g = wet ? gW : g;
+                d = wet ? dW : d;
+                const bool settles = dryR[x] != 0.0f;
+                const float dS = d + g;
+                d = settles ? dS : d;
+                g = settles ? 0.0f : g;
+                const bool open = openR[x] != 0.0f;
+                const float gOut = std::max(0.0f, g), dOut = std::max(0.0f, d);
+                oG[x] = open ? gOut : g0;
+                oD[x] = open ? dOut : dep[x];
             }
-            // Pigment: deposition and lifting where wet, settling when the water is gone.
-            const float wf = std::clamp(wn / p.fullWater, 0.0f, 1.0f);
-            const bool wet = m[x] > 0.0f || wn > 0.0f;
-            for (int k = 0; k < p.slots; ++k) {
-                const Window& gw = *in.suspended[k];
-                float g = gw.at(x, y);
-                if (m[x] > 0.0f && p.pigmentDiffusion > 0.0f) {
-                    // Between two wet cells only; same float on both sides of a face.
-                    auto face = [&](float ga, float gb, float ma, float mb) {
-                        return (ma > 0.0f && mb > 0.0f) ? p.pigmentDiffusion * (ga - gb) : 0.0f;
-                    };
-                    // Granulating pigment drifts downhill: flux from the higher cell.
-                    const float drift = p.granulationDrift * p.granulation[k];
-                    auto down = [&](float ga, float ha, float gb, float hb, float ma, float mb) {
-                        if (ma <= 0.0f || mb <= 0.0f)
-                            return 0.0f;
-                        const float dh = ha - hb;
-                        return dh > 0.0f ? std::min(0.125f, drift * dh) * ga : -std::min(0.125f, -drift * dh) * gb;
-                    };
-                    const float g0 = g;
-                    const float hc = h[x];
-                    g += face(gw.at(x - 1, y), g0, m[x - 1], 1.0f) + face(gw.at(x + 1, y), g0, m[x + 1], 1.0f) +
-                         face(gw.at(x, y - 1), g0, in.wetMask->at(x, y - 1), 1.0f) +
-                         face(gw.at(x, y + 1), g0, in.wetMask->at(x, y + 1), 1.0f);
-                    if (drift > 0.0f)
-                        g += down(gw.at(x - 1, y), h[x - 1], g0, hc, m[x - 1], 1.0f) +
-                             down(gw.at(x + 1, y), h[x + 1], g0, hc, m[x + 1], 1.0f) +
-                             down(gw.at(x, y - 1), hUp[x], g0, hc, in.wetMask->at(x, y - 1), 1.0f) +
-                             down(gw.at(x, y + 1), hDn[x], g0, hc, in.wetMask->at(x, y + 1), 1.0f);
-                }
-                float d = in.deposited[k][i];
-                if (wet) {
-                    const float gam = p.granulation[k];
-                    const float down = g * std::clamp(p.depositRate * p.density[k] * p.dt * (1.0f - wf) *
-                                                          (1.0f - h[x] * gam),
-                                                      0.0f, 1.0f);
-                    const float up = d * std::clamp(p.liftRate * p.density[k] / p.staining[k] * p.dt * wf *
-                                                        (1.0f - (1.0f - h[x]) * gam),
-                                                    0.0f, 1.0f);
-                    g = g - down + up;
-                    d = d + down - up;
-                }
-                if (wn <= 0.0f && p.settleWhenDry) {
-                    d += g;
-                    g = 0.0f;
-                }
-                out.suspended[k][i] = std::max(0.0f, g);
-                out.deposited[k][i] = std::max(0.0f, d);
-            }
-            out.water[i] = wn;
-            out.paperWater[i] = sn;
-            out.wetness[i] = std::min(1.0f, (wn + 0.5f * sn) / p.fullWater);
-            evap += e;
-            capEvap += ce;
-            absorbed += a;
+        }
+        double evap = 0.0, capEvap = 0.0, absorbed = 0.0;
+        for (int x = 0; x < kT; ++x) {
+            evap += eR[x];
+            capEvap += ceR[x];
+            absorbed += aR[x];
         }
         sums.evaporated += evap;
         sums.capillaryEvaporated += capEvap;

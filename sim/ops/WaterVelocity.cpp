@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace ug::sim::ops {
 
@@ -15,81 +16,112 @@ void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, 
     const int E = R + 1;           // M is needed on [-E, kT + E)
     const int ms = kT + 2 * E;     // stride of the local M arrays
     thread_local std::vector<float> mBuf, hBuf;
-    mBuf.assign(std::size_t(ms) * ms, 0.0f);
-    hBuf.assign(std::size_t(ms) * (kT + 2), 0.0f);
-    auto M = [&](int x, int y) -> float& { return mBuf[std::size_t(y + E) * ms + (x + E)]; };
+    // Every element of both buffers is written below before it is read.
+    mBuf.resize(std::size_t(ms) * ms);
+    hBuf.resize(std::size_t(ms) * (kT + 2));
+    auto Mrow = [&](int y) { return mBuf.data() + std::size_t(y + E) * ms + E; };
 
+    // Loops are branch-free (selects), so they vectorise; each cell evaluates the same float
+    // expressions in the same order as the scalar definition above.
+    const float wetThreshold = p.wetThreshold, join = p.join;
+    const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
     for (int y = -E; y < kT + E; ++y) {
-        const float* w = in.water->row(y);
-        const float* s = in.paperWater->row(y);
-        const float* h = in.height->row(y);
-        const float* o = in.open->row(y);
+        const float* __restrict w = in.water->row(y);
+        const float* __restrict s = in.paperWater->row(y);
+        const float* __restrict h = in.height->row(y);
+        const float* __restrict o = in.open->row(y);
+        float* __restrict mr = Mrow(y);
         for (int x = -E; x < kT + E; ++x) {
-            const float cap = p.capScale * (p.capMin + h[x] * (p.capMax - p.capMin));
-            const bool wet = w[x] > p.wetThreshold || (cap > 0.0f && s[x] > p.join * cap);
-            M(x, y) = (o[x] > 0.5f && wet) ? 1.0f : 0.0f;
+            const float cap = capScale * (capMin + h[x] * capRange);
+            const bool wetW = w[x] > wetThreshold;
+            const bool wetS = (cap > 0.0f) & (s[x] > join * cap);
+            const bool wet = wetW | wetS;
+            mr[x] = ((o[x] > 0.5f) & wet) ? 1.0f : 0.0f;
         }
     }
     // M' on the ring [-1, kT + 1): horizontal then vertical Gaussian.
     const int rs = kT + 2;
-    auto Hb = [&](int x, int y) -> float& { return hBuf[std::size_t(y + E) * rs + (x + 1)]; };
-    for (int y = -E; y < kT + E; ++y)
-        for (int x = -1; x < kT + 1; ++x) {
-            float acc = p.blurWeights[0] * M(x, y);
-            for (int k = 1; k <= R; ++k)
-                acc += p.blurWeights[k] * (M(x - k, y) + M(x + k, y));
-            Hb(x, y) = acc;
-        }
-    float phi[(kT + 2) * (kT + 2)];
-    float mBlur[kT * kT];
-    auto Phi = [&](int x, int y) -> float& { return phi[(y + 1) * rs + (x + 1)]; };
+    auto Hrow = [&](int y) { return hBuf.data() + std::size_t(y + E) * rs + 1; };
+    float bw[kMaxHalo] = {};
+    for (int k = 0; k <= R && k < kMaxHalo; ++k)
+        bw[k] = p.blurWeights[k];
+    for (int y = -E; y < kT + E; ++y) {
+        const float* __restrict mr = Mrow(y);
+        float* __restrict hr = Hrow(y);
+        for (int x = -1; x < kT + 1; ++x)
+            hr[x] = bw[0] * mr[x];
+        for (int k = 1; k <= R; ++k)
+            for (int x = -1; x < kT + 1; ++x)
+                hr[x] += bw[k] * (mr[x - k] + mr[x + k]);
+    }
+    alignas(64) float phi[(kT + 2) * (kT + 2)];
+    alignas(64) float mBlur[kT * kT];
+    alignas(64) float blurred[kT + 2];
+    const float gravity = p.gravity, slope = p.slope, edge = p.edge;
     for (int y = -1; y < kT + 1; ++y) {
-        const float* w = in.water->row(y);
-        const float* h = in.height->row(y);
+        const float* __restrict w = in.water->row(y);
+        const float* __restrict h = in.height->row(y);
+        const float* __restrict mr = Mrow(y);
+        float* __restrict b = blurred + 1;
+        {
+            const float* __restrict h0 = Hrow(y);
+            for (int x = -1; x < kT + 1; ++x)
+                b[x] = bw[0] * h0[x];
+        }
+        for (int k = 1; k <= R; ++k) {
+            const float* __restrict ha = Hrow(y - k);
+            const float* __restrict hb = Hrow(y + k);
+            for (int x = -1; x < kT + 1; ++x)
+                b[x] += bw[k] * (ha[x] + hb[x]);
+        }
+        float* __restrict ph = phi + (y + 1) * rs + 1;
         for (int x = -1; x < kT + 1; ++x) {
-            float blurred = p.blurWeights[0] * Hb(x, y);
-            for (int k = 1; k <= R; ++k)
-                blurred += p.blurWeights[k] * (Hb(x, y - k) + Hb(x, y + k));
-            const float m = M(x, y);
-            Phi(x, y) = m > 0.0f ? p.gravity * (w[x] + p.slope * h[x]) - p.edge * (1.0f - blurred) : 0.0f;
-            if (x >= 0 && y >= 0 && x < kT && y < kT)
-                mBlur[y * kT + x] = m > 0.0f ? std::max(blurred, 1e-3f) : 0.0f;
+            const float v = gravity * (w[x] + slope * h[x]) - edge * (1.0f - b[x]);
+            ph[x] = mr[x] > 0.0f ? v : 0.0f;
+        }
+        if (y >= 0 && y < kT) {
+            float* __restrict mb = mBlur + y * kT;
+            for (int x = 0; x < kT; ++x) {
+                const float v = std::max(b[x], 1e-3f);
+                mb[x] = mr[x] > 0.0f ? v : 0.0f;
+            }
         }
     }
     const float invDx = 1.0f / p.dx;
     const float visc = 1.0f / (1.0f + 4.0f * p.viscA);
     const float damp = 1.0f / (1.0f + p.drag * p.dt);
+    const float viscA = p.viscA, dt = p.dt, tiltX = p.tiltX, tiltY = p.tiltY, maxSpeed = p.maxSpeed;
     for (int y = 0; y < kT; ++y) {
-        const float* u = in.u->row(y);
-        const float* uUp = in.u->row(y - 1);
-        const float* uDn = in.u->row(y + 1);
-        const float* v = in.v->row(y);
-        const float* vUp = in.v->row(y - 1);
-        const float* vDn = in.v->row(y + 1);
-        float* ou = out.u + y * kT;
-        float* ov = out.v + y * kT;
-        float* op = out.pressure + y * kT;
-        float* om = out.wetMask + y * kT;
+        const float* __restrict u = in.u->row(y);
+        const float* __restrict uUp = in.u->row(y - 1);
+        const float* __restrict uDn = in.u->row(y + 1);
+        const float* __restrict v = in.v->row(y);
+        const float* __restrict vUp = in.v->row(y - 1);
+        const float* __restrict vDn = in.v->row(y + 1);
+        const float* __restrict mr = Mrow(y);
+        const float* __restrict mUp = Mrow(y - 1);
+        const float* __restrict ph = phi + (y + 1) * rs + 1;
+        const float* __restrict phUp = phi + y * rs + 1;
+        float* __restrict ou = out.u + y * kT;
+        float* __restrict ov = out.v + y * kT;
+        float* __restrict op = out.pressure + y * kT;
+        float* __restrict om = out.wetMask + y * kT;
+        const float* __restrict mb = mBlur + y * kT;
+        std::memcpy(om, mb, sizeof(float) * kT);
+        std::memcpy(op, ph, sizeof(float) * kT);
+        // Face between x-1 and x.
         for (int x = 0; x < kT; ++x) {
-            const float m = M(x, y);
-            om[x] = mBlur[y * kT + x];
-            op[x] = Phi(x, y);
-            // Face between x-1 and x.
-            if (m > 0.0f && M(x - 1, y) > 0.0f) {
-                const float uv = (u[x] + p.viscA * (u[x - 1] + u[x + 1] + uUp[x] + uDn[x])) * visc;
-                const float force = -(Phi(x, y) - Phi(x - 1, y)) * invDx + p.tiltX;
-                ou[x] = std::clamp((uv + p.dt * force) * damp, -p.maxSpeed, p.maxSpeed);
-            } else {
-                ou[x] = 0.0f;
-            }
-            // Face between rows y-1 and y.
-            if (m > 0.0f && M(x, y - 1) > 0.0f) {
-                const float vv = (v[x] + p.viscA * (v[x - 1] + v[x + 1] + vUp[x] + vDn[x])) * visc;
-                const float force = -(Phi(x, y) - Phi(x, y - 1)) * invDx + p.tiltY;
-                ov[x] = std::clamp((vv + p.dt * force) * damp, -p.maxSpeed, p.maxSpeed);
-            } else {
-                ov[x] = 0.0f;
-            }
+            const float uv = (u[x] + viscA * (u[x - 1] + u[x + 1] + uUp[x] + uDn[x])) * visc;
+            const float fu = -(ph[x] - ph[x - 1]) * invDx + tiltX;
+            const float nu = clampSelect((uv + dt * fu) * damp, -maxSpeed, maxSpeed);
+            ou[x] = std::min(mr[x], mr[x - 1]) > 0.0f ? nu : 0.0f; // M holds 0 or 1
+        }
+        // Face between rows y-1 and y.
+        for (int x = 0; x < kT; ++x) {
+            const float vv = (v[x] + viscA * (v[x - 1] + v[x + 1] + vUp[x] + vDn[x])) * visc;
+            const float fv = -(ph[x] - phUp[x]) * invDx + tiltY;
+            const float nv = clampSelect((vv + dt * fv) * damp, -maxSpeed, maxSpeed);
+            ov[x] = std::min(mr[x], mUp[x]) > 0.0f ? nv : 0.0f;
         }
     }
 }

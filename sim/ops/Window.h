@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace ug::sim::ops {
@@ -48,6 +49,28 @@ struct TileInfo
     int w = 0, h = 0;   // cells inside the grid
 };
 TileInfo tileInfo(const TiledGrid& g, int tile);
+
+// std::clamp(v, lo, hi) written as two selects, so loops that use it vectorise; the same
+// result for every input, NaN and lo > hi included.
+inline float clampSelect(float v, float lo, float hi)
+{
+    const float t = hi < v ? hi : v;
+    return v < lo ? lo : t;
+}
+
+// c ? a : b with both operands read, as a bit blend: the compiler vectorises it where a
+// select between two loads would become a branch.
+inline float blend(bool c, float a, float b)
+{
+    std::uint32_t ua, ub;
+    std::memcpy(&ua, &a, sizeof ua);
+    std::memcpy(&ub, &b, sizeof ub);
+    const std::uint32_t m = 0u - std::uint32_t(c);
+    const std::uint32_t r = (ua & m) | (ub & ~m);
+    float out;
+    std::memcpy(&out, &r, sizeof out);
+    return out;
+}
 
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
 // 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
