@@ -431,16 +431,21 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
             gather(vw, g, chV, tile);
             waterVelocityTile(vp, {&w, &sw, &hw, &ow, &uw, &vw}, {o[0], o[1], o[2], o[3]});
         });
-        for (int it = 0; it < sp.relaxIterations; ++it)
+        // Up to kMaxFused relaxation iterations per pass (bit-identical to one pass each).
+        for (int done = 0; done < sp.relaxIterations;) {
+            const int n = std::min(RelaxParams::kMaxFused, sp.relaxIterations - done);
             runPass(tiles, {chU, chV}, 3, [&](int tile, float* const* o) {
                 const TiledGrid& g = m_state.grid();
                 WindowArena& A = WindowArena::local();
-                Window uw = A.alloc(2), vw = A.alloc(2), mw = A.alloc(2);
+                const int halo = std::max(n, RelaxParams::kHalo);
+                Window uw = A.alloc(halo), vw = A.alloc(halo), mw = A.alloc(halo);
                 gather(uw, g, chU, tile);
                 gather(vw, g, chV, tile);
                 gather(mw, g, chM, tile);
-                relaxDivergenceTile(rp, {&uw, &vw, &mw}, o[0], o[1]);
+                relaxDivergenceTiles(rp, {&uw, &vw, &mw}, n, o[0], o[1]);
             });
+            done += n;
+        }
         runPass(tiles, transportOuts, 3 + slots, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             WindowArena& A = WindowArena::local();

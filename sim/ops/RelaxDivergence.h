@@ -17,6 +17,8 @@ struct RelaxParams
     float xi = 0.1f;
     float maxSpeed = 0.0f;
     static constexpr int kHalo = 2;
+    // Most iterations relaxDivergenceTiles runs in one pass (its windows need that halo).
+    static constexpr int kMaxFused = 4;
 };
 
 struct RelaxIn
@@ -27,5 +29,10 @@ struct RelaxIn
 };
 
 void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, float* outV);
+
+// `iterations` (<= kMaxFused) iterations in one pass, bit-identical to as many passes of
+// relaxDivergenceTile over the stepped tiles: the tile's halo is relaxed along with it, one
+// cell less per iteration. Windows need halo >= iterations (and >= 1).
+void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV);
 
 } // namespace ug::sim::ops
