@@ -33,11 +33,21 @@ constexpr int chWet = int(Channel::Wetness);
 constexpr int chM = int(Channel::WetMask);
 constexpr int chDV = int(Channel::DryVolume);
 
+// p[i] == 0.0f for every cell (either sign of zero): ORs the bits below the sign a block at
+// a time, which vectorises, instead of a compare-and-exit per cell.
 bool allZero(const float* p)
 {
-    for (int i = 0; i < kTileCells; ++i)
-        if (p[i] != 0.0f)
+    constexpr int kBlock = 256;
+    for (int b = 0; b < kTileCells; b += kBlock) {
+        std::uint32_t acc = 0;
+        for (int i = 0; i < kBlock; ++i) {
+            std::uint32_t bits;
+            std::memcpy(&bits, p + b + i, sizeof bits);
+            acc |= bits & 0x7fffffffu;
+        }
+        if (acc != 0)
             return false;
+    }
     return true;
 }
 

@@ -1,6 +1,8 @@
 #include "FluxTransport.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 namespace ug::sim::ops {
 
@@ -47,8 +49,52 @@ void transport(const FaceFractions& f, const Window& q, const Window* mobility, 
 }
 } // namespace
 
+namespace {
+// Every cell of the window, halo included, is +0 or -0.
+bool windowIsZero(const Window& w)
+{
+    for (int y = -w.halo; y < kT + w.halo; ++y) {
+        const float* r = w.row(y);
+        std::uint32_t acc = 0;
+        for (int x = -w.halo; x < kT + w.halo; ++x) {
+            std::uint32_t bits;
+            std::memcpy(&bits, r + x, sizeof bits);
+            acc |= bits & 0x7fffffffu;
+        }
+        if (acc != 0)
+            return false;
+    }
+    return true;
+}
+
+// No infinity or NaN among the cells whose amounts can cross the tile's faces.
+bool fluxInputsFinite(const Window& q)
+{
+    for (int y = -1; y < kT + 1; ++y) {
+        const float* r = q.row(y);
+        std::uint32_t bad = 0;
+        for (int x = -1; x < kT + 1; ++x) {
+            std::uint32_t bits;
+            std::memcpy(&bits, r + x, sizeof bits);
+            bad |= (bits & 0x7f800000u) == 0x7f800000u ? 1u : 0u;
+        }
+        if (bad)
+            return false;
+    }
+    return true;
+}
+} // namespace
+
 void faceFractionsFromVelocity(const Window& u, const Window& v, const Window& open, float dtOverDx, FaceFractions& f)
 {
+    // Still water (a dry tile, or one at rest): every fraction is c = (+-0) dtOverDx times a
+    // finite limiter, a zero, and transport leaves max(0, q) (see transportByFractions).
+    f.still = windowIsZero(u) && windowIsZero(v);
+    if (f.still) {
+        std::memset(f.fu, 0, sizeof f.fu);
+        std::memset(f.fv, 0, sizeof f.fv);
+        return;
+    }
     // Limiter of each cell on [-1, kT]: sum of its outgoing face fractions.
     const int rs = kT + 2;
     alignas(64) float lim[(kT + 2) * (kT + 2)];
@@ -96,6 +142,17 @@ void faceFractionsFromVelocity(const Window& u, const Window& v, const Window& o
 
 void transportByFractions(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
 {
+    // With zero fractions every flux is c q = +-0 for finite q, and r + (+-0) - (+-0) ... is
+    // r, or a zero when r is one: the result is max(0, r), bit for bit.
+    if (f.still && !mobility && fluxInputsFinite(q)) {
+        for (int y = 0; y < kT; ++y) {
+            const float* __restrict r = q.row(y);
+            float* __restrict o = out + y * kT;
+            for (int x = 0; x < kT; ++x)
+                o[x] = std::max(0.0f, r[x]);
+        }
+        return;
+    }
     if (mobility)
         transport<true>(f, q, mobility, out);
     else

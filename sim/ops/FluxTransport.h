@@ -19,6 +19,8 @@ struct FaceFractions
 {
     float fu[kTileSize * kFaceStride];
     float fv[kFaceStride * kTileSize]; // fv[y * kTileSize + x], y in [0, kTileSize]
+    // Every velocity in reach was zero, so every fraction is zero (fu, fv then hold +0).
+    bool still = false;
 };
 
 // From staggered face velocities (windows of halo 2) and an open window (halo 2): faces

@@ -1,6 +1,7 @@
 #include "RelaxDivergence.h"
 
 #include <algorithm>
+#include <cstring>
 #include <vector>
 
 namespace ug::sim::ops {
@@ -58,6 +59,26 @@ void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, f
 
 void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV)
 {
+    // No wet cell in the window: every face is closed, so every iteration writes +0.0f.
+    {
+        const Window& mw = *in.wetMask;
+        const int H = std::max(1, iterations);
+        bool any = false;
+        for (int y = -H; y < kT + H && !any; ++y) {
+            const float* __restrict m = mw.row(y);
+            float acc = 0.0f;
+            for (int x = -H; x < kT + H; ++x)
+                acc = std::max(acc, m[x]);
+            any = acc > 0.0f;
+        }
+        if (!any) {
+            if (iterations >= 1) {
+                std::memset(outU, 0, kPlaneBytes);
+                std::memset(outV, 0, kPlaneBytes);
+            }
+            return;
+        }
+    }
     if (iterations <= 1) {
         if (iterations == 1)
             relaxDivergenceTile(p, in, outU, outV);

@@ -39,6 +39,25 @@ void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, 
             mr[x] = ((o[x] > 0.5f) & wet) ? 1.0f : 0.0f;
         }
     }
+    // No wet cell within reach: every face is closed and M' and phi are 0 (what the selects
+    // below give, +0.0f), so a dry tile costs only its mask.
+    {
+        bool any = false;
+        for (int y = -E; y < kT + E && !any; ++y) {
+            const float* __restrict mr = Mrow(y);
+            float acc = 0.0f;
+            for (int x = -E; x < kT + E; ++x)
+                acc = std::max(acc, mr[x]);
+            any = acc > 0.0f;
+        }
+        if (!any) {
+            std::memset(out.u, 0, kPlaneBytes);
+            std::memset(out.v, 0, kPlaneBytes);
+            std::memset(out.pressure, 0, kPlaneBytes);
+            std::memset(out.wetMask, 0, kPlaneBytes);
+            return;
+        }
+    }
     // M' on the ring [-1, kT + 1): horizontal then vertical Gaussian.
     const int rs = kT + 2;
     auto Hrow = [&](int y) { return hBuf.data() + std::size_t(y + E) * rs + 1; };
