@@ -131,6 +131,7 @@ int main(int argc, char** argv)
                         s.set(Channel::Water, x, y, 0.2f);
                     }
                 }
+            st.setState(s); // (was missing: the pushes ran on an empty canvas)
             const double dt = 1.0 / 60, speed = 60.0, r = 5.0;
             auto finger = [&](int i) {
                 const double a = i * speed * dt / r;
