@@ -112,6 +112,12 @@ void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* s
             }
             const int nw = g.tileWidth(nt), nh = g.tileHeight(nt);
             const float* m = (mask && !mask->isEmpty(nt, 0)) ? mask->plane(nt, 0) : nullptr;
+            if (!m && nw == kTileSize && nh == kTileSize) {
+                // A whole, unmasked tile: every cell is open.
+                for (int y = sy.lo; y < sy.hi; ++y)
+                    std::fill(win.row(y) + sx.lo, win.row(y) + sx.hi, 1.0f);
+                continue;
+            }
             for (int y = sy.lo; y < sy.hi; ++y) {
                 const int ly = y - dy * kTileSize;
                 float* dst = win.row(y);
