@@ -13,9 +13,15 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <map>
+#include <mutex>
+#include <thread>
 
 namespace ug::core {
 
@@ -62,6 +68,202 @@ int defaultBits(ExportOptions::Format f)
     case ExportOptions::Format::Dpx: return 10;
     }
     return 8;
+}
+
+// One drawing made ready to write: interleaved float pixels, colour then AOVs.
+struct PreparedFrame
+{
+    int width = 0;
+    int height = 0;
+    std::vector<float> pixels;
+};
+
+// What the worker hands the writer: a frame for a timeline number (shared while a drawing
+// is held), or why it could not be made.
+struct FrameItem
+{
+    int number = 0;
+    std::shared_ptr<const PreparedFrame> frame;
+    QString error;
+    std::exception_ptr exception;
+};
+
+// Frame buffers handed back once written, for the next composite: a sequence then allocates
+// (and the system zeroes) its few frames once, not every frame anew.
+class FramePool
+{
+public:
+    std::shared_ptr<PreparedFrame> make()
+    {
+        std::unique_ptr<PreparedFrame> f;
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_free.empty()) {
+                f = std::move(m_free.back());
+                m_free.pop_back();
+            }
+        }
+        if (!f)
+            f = std::make_unique<PreparedFrame>();
+        return {f.release(), [this](PreparedFrame* p) {
+                    std::lock_guard lock(m_mutex);
+                    m_free.emplace_back(p);
+                }};
+    }
+
+private:
+    std::mutex m_mutex;
+    std::vector<std::unique_ptr<PreparedFrame>> m_free;
+};
+
+// A bounded first-in first-out queue between one producer and one consumer; close() wakes
+// both and ends the stream once drained.
+class FrameQueue
+{
+public:
+    explicit FrameQueue(std::size_t capacity) : m_capacity(capacity) {}
+    // Blocks while full; drops the item once closed.
+    void push(FrameItem item)
+    {
+        std::unique_lock lock(m_mutex);
+        m_changed.wait(lock, [&] { return m_closed || m_items.size() < m_capacity; });
+        if (m_closed)
+            return;
+        m_items.push_back(std::move(item));
+        m_changed.notify_all();
+    }
+    // Blocks while empty and open; false once closed and drained.
+    bool pop(FrameItem& item)
+    {
+        std::unique_lock lock(m_mutex);
+        m_changed.wait(lock, [&] { return m_closed || !m_items.empty(); });
+        if (m_items.empty())
+            return false;
+        item = std::move(m_items.front());
+        m_items.pop_front();
+        m_changed.notify_all();
+        return true;
+    }
+    void close()
+    {
+        std::lock_guard lock(m_mutex);
+        m_closed = true;
+        m_changed.notify_all();
+    }
+
+private:
+    std::size_t m_capacity;
+    std::deque<FrameItem> m_items;
+    std::mutex m_mutex;
+    std::condition_variable m_changed;
+    bool m_closed = false;
+};
+
+// Composites one drawing of the shot, converts it to the output colour space, adds the AOVs
+// and resamples: everything but the file. False with `error` set when it cannot.
+bool prepareFrame(const Project& project, const Shot& shot, int number, int drawing, const ExportOptions& options,
+                  const ColorConfig& config, const QString& outSpace, bool useDisplay, const sim::Paper& paper,
+                  const sim::Compositor& compositor, const std::map<int, int>& pigmentIndex,
+                  const std::vector<std::string>& names, sim::Image& image, PreparedFrame& out, QString& error)
+{
+    const Frame& frame = shot.frames[std::size_t(drawing)];
+    std::vector<sim::CompositeLayer> stack(shot.layers.size());
+    for (std::size_t l = 0; l < shot.layers.size(); ++l) {
+        stack[l].state = &frame.canvases[l];
+        stack[l].pigments = FrameSimulation::slotPigments(project.settings(), shot.layers[l]);
+        stack[l].medium = shot.layers[l].medium;
+        stack[l].opacity = shot.layers[l].opacity;
+        stack[l].visible = shot.layers[l].visible;
+    }
+    sim::CompositeSettings cs;
+    cs.withAlpha = options.alpha;
+    const int nch = int(names.size());
+    const int nAov = nch - (options.alpha ? 4 : 3);
+    if (nAov == 0)
+        image.pixels.swap(out.pixels); // composite straight into the frame's own buffer
+    compositor.composite(stack, paper, cs, image);
+    const int ch = image.channels;
+    const std::size_t cells = std::size_t(image.width) * std::size_t(image.height);
+    bool ok = true;
+    if (useDisplay) {
+        if (ch == 4) {
+            ok = config.applyDisplay(image.pixels.data(), image.width, image.height, options.display, options.view, &error);
+        } else {
+            std::vector<float> rgba(cells * 4, 1.0f);
+            for (std::size_t i = 0; i < cells; ++i)
+                for (int c = 0; c < 3; ++c)
+                    rgba[i * 4 + std::size_t(c)] = image.pixels[i * 3 + std::size_t(c)];
+            ok = config.applyDisplay(rgba.data(), image.width, image.height, options.display, options.view, &error);
+            for (std::size_t i = 0; i < cells; ++i)
+                for (int c = 0; c < 3; ++c)
+                    image.pixels[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
+        }
+    } else if (outSpace != config.workingSpace()) {
+        ok = config.convert(image.pixels.data(), image.width, image.height, ch, config.workingSpace(), outSpace, &error);
+    }
+    if (!ok)
+        return false;
+
+    if (nAov == 0) {
+        out.pixels.swap(image.pixels);
+    } else {
+        // Data channels, never colour managed: sums over the visible layers.
+        std::vector<float> aovPixels(cells * std::size_t(nAov), 0.0f);
+        std::vector<float> plane(cells);
+        const std::size_t n = std::size_t(nAov);
+        auto accumulate = [&](const sim::CanvasState& s, int channel, std::size_t aov, bool max) {
+            s.grid().readChannel(channel, plane.data());
+            for (std::size_t i = 0; i < cells; ++i) {
+                float& dst = aovPixels[i * n + aov];
+                dst = max ? std::max(dst, plane[i]) : dst + plane[i];
+            }
+        };
+        for (std::size_t l = 0; l < shot.layers.size(); ++l) {
+            if (!shot.layers[l].visible)
+                continue;
+            const sim::CanvasState& s = frame.canvases[l];
+            accumulate(s, int(sim::Channel::Water), 0, false);
+            accumulate(s, int(sim::Channel::PaintVolume), 1, false);
+            accumulate(s, int(sim::Channel::Wetness), 2, true);
+            const auto& slots = shot.layers[l].pigmentSlots;
+            for (std::size_t k = 0; k < slots.size(); ++k)
+                if (slots[k] >= 0) {
+                    const std::size_t aov = std::size_t(pigmentIndex.at(slots[k]));
+                    accumulate(s, sim::CanvasState::suspendedChannel(int(k)), aov, false);
+                    accumulate(s, sim::CanvasState::depositedChannel(int(k)), aov, false);
+                }
+        }
+        out.pixels.resize(cells * std::size_t(nch));
+        for (std::size_t i = 0; i < cells; ++i) {
+            for (int c = 0; c < ch; ++c)
+                out.pixels[i * std::size_t(nch) + std::size_t(c)] = image.pixels[i * std::size_t(ch) + std::size_t(c)];
+            for (int a = 0; a < nAov; ++a)
+                out.pixels[i * std::size_t(nch) + std::size_t(ch + a)] = aovPixels[i * n + std::size_t(a)];
+        }
+    }
+    out.width = image.width;
+    out.height = image.height;
+
+    if (options.scale != 1.0) {
+        OIIO::ImageSpec spec(out.width, out.height, nch, OIIO::TypeDesc::FLOAT);
+        spec.channelnames = names;
+        if (ch == 4)
+            spec.alpha_channel = 3;
+        OIIO::ImageBuf buf(spec);
+        buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
+        const int w = std::max(1, int(std::lround(out.width * options.scale)));
+        const int h = std::max(1, int(std::lround(out.height * options.scale)));
+        OIIO::ImageBuf resized = OIIO::ImageBufAlgo::resize(buf, "", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, nch));
+        if (resized.has_error()) {
+            error = tr("cannot resample frame %1: %2").arg(number).arg(QString::fromStdString(resized.geterror()));
+            return false;
+        }
+        out.width = resized.spec().width;
+        out.height = resized.spec().height;
+        out.pixels.assign(std::size_t(out.width) * std::size_t(out.height) * std::size_t(nch), 0.0f);
+        resized.get_pixels(resized.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
+    }
+    return true;
 }
 } // namespace
 
@@ -245,130 +447,94 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         for (int h = 0; h < shot->frames[std::size_t(i)].hold; ++h)
             drawingOf.push_back(i);
 
-    // Compositing needs no simulation: the stored canvases, their pigments, the paper.
-    const sim::Paper paper(project.settings().substrate, project.settings().paperSeed, project.settings().geometry);
-    const sim::Compositor compositor;
-    int simFrame = -1;
-    sim::Image image;
-    std::vector<float> aovPixels;
+    // The channels: colour, then the AOVs (data channels, never colour managed).
+    const int colourCh = options.alpha ? 4 : 3;
     QStringList aovNames;
-    const int total = last - first + 1;
-    for (int number = first; number <= last; ++number) {
-        const int drawing = drawingOf[std::size_t(number - 1)];
-        if (drawing != simFrame) {
-            simFrame = drawing;
-            const Frame& frame = shot->frames[std::size_t(drawing)];
-            std::vector<sim::CompositeLayer> stack(shot->layers.size());
-            for (std::size_t l = 0; l < shot->layers.size(); ++l) {
-                stack[l].state = &frame.canvases[l];
-                stack[l].pigments = FrameSimulation::slotPigments(project.settings(), shot->layers[l]);
-                stack[l].medium = shot->layers[l].medium;
-                stack[l].opacity = shot->layers[l].opacity;
-                stack[l].visible = shot->layers[l].visible;
-            }
-            sim::CompositeSettings cs;
-            cs.withAlpha = options.alpha;
-            image = compositor.composite(stack, paper, cs);
-            QString err;
-            const int ch = image.channels;
-            bool ok = true;
-            if (useDisplay) {
-                if (ch == 4) {
-                    ok = config->applyDisplay(image.pixels.data(), image.width, image.height, options.display, options.view, &err);
-                } else {
-                    std::vector<float> rgba(std::size_t(image.width) * std::size_t(image.height) * 4, 1.0f);
-                    for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i)
-                        for (int c = 0; c < 3; ++c)
-                            rgba[i * 4 + std::size_t(c)] = image.pixels[i * 3 + std::size_t(c)];
-                    ok = config->applyDisplay(rgba.data(), image.width, image.height, options.display, options.view, &err);
-                    for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i)
-                        for (int c = 0; c < 3; ++c)
-                            image.pixels[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
+    std::map<int, int> pigmentIndex;
+    if (options.aovs) {
+        aovNames = {QStringLiteral("water"), QStringLiteral("height"), QStringLiteral("wetness")};
+        for (const Layer& layer : shot->layers)
+            for (int p : layer.pigmentSlots)
+                if (p >= 0 && !pigmentIndex.count(p)) {
+                    pigmentIndex[p] = int(aovNames.size());
+                    aovNames << QStringLiteral("density.") +
+                                    QString::fromStdString(project.settings().palette[std::size_t(p)].name)
+                                        .replace(QLatin1Char(' '), QLatin1Char('_'));
                 }
-            } else if (outSpace != config->workingSpace()) {
-                ok = config->convert(image.pixels.data(), image.width, image.height, ch, config->workingSpace(), outSpace, &err);
-            }
-            if (!ok) {
-                r.error = err;
-                return r;
-            }
-            if (options.aovs) {
-                // Data channels, never colour managed: sums over the visible layers.
-                const auto& g = project.settings().geometry;
-                const std::size_t cells = std::size_t(g.width) * std::size_t(g.height);
-                aovNames = {QStringLiteral("water"), QStringLiteral("height"), QStringLiteral("wetness")};
-                std::map<int, int> pigmentIndex;
-                for (const Layer& layer : shot->layers)
-                    for (int p : layer.pigmentSlots)
-                        if (p >= 0 && !pigmentIndex.count(p)) {
-                            pigmentIndex[p] = int(aovNames.size());
-                            aovNames << QStringLiteral("density.") +
-                                            QString::fromStdString(project.settings().palette[std::size_t(p)].name)
-                                                .replace(QLatin1Char(' '), QLatin1Char('_'));
-                        }
-                const std::size_t n = std::size_t(aovNames.size());
-                aovPixels.assign(cells * n, 0.0f);
-                std::vector<float> plane(cells);
-                auto accumulate = [&](const sim::CanvasState& s, int channel, std::size_t aov, bool max) {
-                    s.grid().readChannel(channel, plane.data());
-                    for (std::size_t i = 0; i < cells; ++i) {
-                        float& dst = aovPixels[i * n + aov];
-                        dst = max ? std::max(dst, plane[i]) : dst + plane[i];
-                    }
-                };
-                for (std::size_t l = 0; l < shot->layers.size(); ++l) {
-                    if (!shot->layers[l].visible)
-                        continue;
-                    const sim::CanvasState& s = frame.canvases[l];
-                    accumulate(s, int(sim::Channel::Water), 0, false);
-                    accumulate(s, int(sim::Channel::PaintVolume), 1, false);
-                    accumulate(s, int(sim::Channel::Wetness), 2, true);
-                    const auto& slots = shot->layers[l].pigmentSlots;
-                    for (std::size_t k = 0; k < slots.size(); ++k)
-                        if (slots[k] >= 0) {
-                            accumulate(s, sim::CanvasState::suspendedChannel(int(k)), std::size_t(pigmentIndex[slots[k]]), false);
-                            accumulate(s, sim::CanvasState::depositedChannel(int(k)), std::size_t(pigmentIndex[slots[k]]), false);
-                        }
-                }
-            }
-        }
+    }
+    const int nAov = int(aovNames.size());
+    const int nch = colourCh + nAov;
+    std::vector<std::string> names = {"R", "G", "B"};
+    if (colourCh == 4)
+        names.push_back("A");
+    for (const QString& a : aovNames)
+        names.push_back(a.toStdString());
 
-        // Assemble the channels, then resample.
-        const int colourCh = image.channels;
-        const int nAov = options.aovs ? int(aovNames.size()) : 0;
-        const int nch = colourCh + nAov;
-        OIIO::ImageSpec spec(image.width, image.height, nch, OIIO::TypeDesc::FLOAT);
-        std::vector<std::string> names = {"R", "G", "B"};
-        if (colourCh == 4) {
-            names.push_back("A");
-            spec.alpha_channel = 3;
+    // Frames are made (composite, colour conversion, AOVs, resampling) on a worker thread
+    // while the caller writes the previous one: the two overlap, the files and their order
+    // do not change. The caller alone touches files and reports progress.
+    FramePool pool; // outlives every frame below
+    FrameQueue queue(1);
+    std::atomic<bool> stop{false};
+    auto produce = [&] {
+        try {
+            // Compositing needs no simulation: the stored canvases, their pigments, the paper.
+            const sim::Paper paper(project.settings().substrate, project.settings().paperSeed, project.settings().geometry);
+            const sim::Compositor compositor;
+            int simFrame = -1;
+            sim::Image scratch;
+            std::shared_ptr<const PreparedFrame> made;
+            for (int number = first; number <= last && !stop.load(); ++number) {
+                const int drawing = drawingOf[std::size_t(number - 1)];
+                if (drawing == simFrame) {
+                    queue.push({number, made, {}, {}});
+                    continue;
+                }
+                simFrame = drawing;
+                made.reset(); // its buffer may serve this frame once written
+                std::shared_ptr<PreparedFrame> prepared = pool.make();
+                QString err;
+                if (!prepareFrame(project, *shot, number, drawing, options, *config, outSpace, useDisplay, paper,
+                                  compositor, pigmentIndex, names, scratch, *prepared, err)) {
+                    queue.push({number, {}, err, {}});
+                    return;
+                }
+                made = std::move(prepared);
+                queue.push({number, made, {}, {}});
+            }
+        } catch (...) {
+            queue.push({0, {}, {}, std::current_exception()});
+            return;
         }
-        for (const QString& a : aovNames.mid(0, nAov))
-            names.push_back(a.toStdString());
-        spec.channelnames = names;
-        OIIO::ImageBuf buf(spec);
+        queue.close();
+    };
+    std::thread producer(produce);
+    struct Join
+    {
+        std::thread& thread;
+        std::atomic<bool>& stop;
+        FrameQueue& queue;
+        ~Join()
         {
-            std::vector<float> all(std::size_t(image.width) * std::size_t(image.height) * std::size_t(nch));
-            for (std::size_t i = 0; i < std::size_t(image.width) * std::size_t(image.height); ++i) {
-                for (int c = 0; c < colourCh; ++c)
-                    all[i * std::size_t(nch) + std::size_t(c)] = image.pixels[i * std::size_t(colourCh) + std::size_t(c)];
-                for (int a = 0; a < nAov; ++a)
-                    all[i * std::size_t(nch) + std::size_t(colourCh + a)] = aovPixels[i * std::size_t(nAov) + std::size_t(a)];
-            }
-            buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, all.data());
+            stop.store(true);
+            queue.close();
+            thread.join();
         }
-        if (options.scale != 1.0) {
-            const int w = std::max(1, int(std::lround(image.width * options.scale)));
-            const int h = std::max(1, int(std::lround(image.height * options.scale)));
-            OIIO::ImageBuf resized = OIIO::ImageBufAlgo::resize(buf, "", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, nch));
-            if (resized.has_error()) {
-                r.error = tr("cannot resample frame %1: %2").arg(number).arg(QString::fromStdString(resized.geterror()));
-                return r;
-            }
-            buf = std::move(resized);
-        }
+    } join{producer, stop, queue};
 
-        OIIO::ImageSpec outSpec(buf.spec().width, buf.spec().height, nch, type);
+    const int total = last - first + 1;
+    FrameItem item;
+    while (queue.pop(item)) {
+        if (item.exception)
+            std::rethrow_exception(item.exception);
+        if (!item.frame) {
+            r.error = item.error;
+            return r;
+        }
+        const int number = item.number;
+        const PreparedFrame& frame = *item.frame;
+
+        OIIO::ImageSpec outSpec(frame.width, frame.height, nch, type);
         outSpec.channelnames = names;
         outSpec.alpha_channel = colourCh == 4 ? 3 : -1;
         const QString colourName = useDisplay ? options.display + QStringLiteral(" / ") + options.view : outSpace;
@@ -421,10 +587,8 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));
             return r;
         }
-        std::vector<float> pixels(std::size_t(outSpec.width) * std::size_t(outSpec.height) * std::size_t(nch));
-        buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
         const bool written = out->open(temp.toStdString(), outSpec) &&
-                             out->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) && out->close();
+                             out->write_image(OIIO::TypeDesc::FLOAT, frame.pixels.data()) && out->close();
         if (!written) {
             r.error = tr("%1: cannot write: %2").arg(target, QString::fromStdString(out->geterror()));
             QFile::remove(temp);

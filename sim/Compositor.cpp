@@ -5,39 +5,141 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace ug::sim {
 
 namespace {
 
-// Float mirror of KubelkaMunk::layer (same formula, same special cases).
-inline void kmLayerF(float K, float S, float x, float& R, float& T)
+// Four cells at a time in plain float arithmetic (GCC/Clang vector extensions; SSE2 on
+// x86-64, NEON on ARM). Nothing here calls libm, so a cell's value is the same bits on every
+// machine and does not depend on which lane or thread computed it.
+using F4 = float __attribute__((vector_size(16)));
+using I4 = std::int32_t __attribute__((vector_size(16)));
+
+inline F4 splat(float v)
 {
-    if (!(x > 0.0f) || !(K + S > 0.0f)) {
-        R = 0.0f;
-        T = 1.0f;
-        return;
+    return F4{v, v, v, v};
+}
+inline F4 load4(const float* p)
+{
+    F4 v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+inline void store4(float* p, F4 v)
+{
+    std::memcpy(p, &v, sizeof v);
+}
+inline F4 select(I4 mask, F4 a, F4 b)
+{
+    return F4(((I4)a & mask) | ((I4)b & ~mask));
+}
+inline bool any(I4 mask)
+{
+    return (mask[0] | mask[1] | mask[2] | mask[3]) != 0;
+}
+inline F4 sqrt4(F4 v)
+{
+#if defined(__SSE2__)
+    return F4(_mm_sqrt_ps(__m128(v)));
+#else
+    F4 r{};
+    for (int i = 0; i < 4; ++i)
+        r[i] = std::sqrt(v[i]);
+    return r;
+#endif
+}
+
+// e^z and e^z - 1 for z <= 0, both to about an ulp: Cody-Waite reduction z = n ln2 + r with
+// |r| <= ln2/2, a Taylor polynomial for e^r - 1, then e = 2^n (1 + p) and e - 1 = (2^n - 1) + 2^n p,
+// so neither loses precision for small or large |z|. Below -87 (e^z < 2^-125) e is 0, em -1.
+// NaN stays NaN.
+inline void expAndExpm1(F4 z, F4& e, F4& em)
+{
+    const I4 under = z < splat(-87.0f);
+    const F4 zc = select(under, splat(-87.0f), z);
+    const F4 magic = splat(12582912.0f); // 1.5 * 2^23: adding it rounds to an integer
+    const F4 t = zc * splat(1.44269504088896341f) + magic;
+    const F4 n = t - magic;
+    const F4 r = (zc - n * splat(0.693359375f)) - n * splat(-2.12194440e-4f);
+    F4 q = splat(1.0f / 40320.0f);
+    q = q * r + splat(1.0f / 5040.0f);
+    q = q * r + splat(1.0f / 720.0f);
+    q = q * r + splat(1.0f / 120.0f);
+    q = q * r + splat(1.0f / 24.0f);
+    q = q * r + splat(1.0f / 6.0f);
+    q = q * r + splat(0.5f);
+    const F4 p = r + r * r * q;
+    const I4 ni = (I4)t - (I4)magic; // n, in [-126, 0]
+    const F4 scale = (F4)((ni + 127) << 23);
+    e = select(under, splat(0.0f), scale + scale * p);
+    em = select(under, splat(-1.0f), (scale - splat(1.0f)) + scale * p);
+}
+
+// x^p for x in [0, 1] and p > 0, to a few ulps: e^{p ln x}, ln x from the exponent and an
+// atanh series of the mantissa (normalised to [sqrt(1/2), sqrt(2))). x below the smallest
+// normal float gives 0.
+inline F4 powUnit4(F4 x, float p)
+{
+    const F4 one = splat(1.0f);
+    const I4 tiny = x < splat(1.17549435e-38f);
+    const F4 xs = select(tiny, one, x);
+    const I4 bits = (I4)xs;
+    I4 k = ((bits >> 23) & 0xff) - 127;
+    F4 m = (F4)((bits & 0x007fffff) | 0x3f800000); // [1, 2)
+    const I4 high = m > splat(1.41421356f);
+    m = select(high, m * splat(0.5f), m);
+    k -= high; // high is -1 where set
+    const F4 f = (m - one) / (m + one);
+    const F4 s = f * f;
+    F4 q = splat(1.0f / 9.0f);
+    q = q * s + splat(1.0f / 7.0f);
+    q = q * s + splat(1.0f / 5.0f);
+    q = q * s + splat(1.0f / 3.0f);
+    const F4 lnm = splat(2.0f) * f + splat(2.0f) * f * s * q;
+    const F4 kf = __builtin_convertvector(k, F4);
+    const F4 lnx = kf * splat(0.693359375f) + (kf * splat(-2.12194440e-4f) + lnm);
+    F4 e, em;
+    expAndExpm1(splat(p) * lnx, e, em);
+    return select(tiny, splat(0.0f), e);
+}
+
+// Kubelka-Munk R and T of four cells of one channel: the float mirror of KubelkaMunk::layer
+// (same formula, same special cases), with 1 - e^{-2y} taken as -(e^{-y} - 1)(e^{-y} + 1) and
+// divisions by a shared denominator as one reciprocal: within a few float ulps of it.
+inline void kmLayer4(F4 K, F4 S, F4 x, F4& R, F4& T)
+{
+    const F4 zero = splat(0.0f), one = splat(1.0f);
+    const I4 valid = (x > zero) & (K + S > zero);
+    const I4 scatters = S > zero;
+    const I4 absorbs = K > zero;
+    const F4 Ssafe = select(scatters, S, one);
+    const F4 q = K / Ssafe;
+    const F4 a = one + q;
+    const F4 b = sqrt4(select(scatters & absorbs, q * (splat(2.0f) + q), one));
+    const F4 y = select(scatters, b * S * x, K * x);
+    F4 e, em;
+    expAndExpm1(-y, e, em);
+    const F4 oneMinus = -(em * (splat(2.0f) + em));
+    const F4 inv = one / (a * oneMinus + b * (one + e * e));
+    const F4 Rg = oneMinus * inv;
+    const F4 Tg = splat(2.0f) * b * e * inv;
+    // The limits (no scattering, no absorption) need no work unless a lane takes them.
+    F4 Rk = zero, Tk = zero;
+    if (any(valid & scatters & ~absorbs)) {
+        const F4 sx = S * x;
+        Tk = one / (one + sx);
+        Rk = sx * Tk;
     }
-    if (S <= 0.0f) {
-        R = 0.0f;
-        T = std::exp(-K * x);
-        return;
-    }
-    if (K <= 0.0f) {
-        R = S * x / (1.0f + S * x);
-        T = 1.0f / (1.0f + S * x);
-        return;
-    }
-    const float q = K / S;
-    const float a = 1.0f + q;
-    const float b = std::sqrt(q * (2.0f + q));
-    const float y = b * S * x;
-    const float e = std::exp(-y);
-    const float oneMinus = -std::expm1(-2.0f * y);
-    const float denom = a * oneMinus + b * (1.0f + e * e);
-    R = oneMinus / denom;
-    T = 2.0f * b * e / denom;
+    R = select(valid & scatters, select(absorbs, Rg, Rk), zero);
+    T = select(valid, select(scatters, select(absorbs, Tg, Tk), e), one);
 }
 
 struct Filler
@@ -78,6 +180,14 @@ KmLayer Compositor::cellLayer(const CompositeLayer& layer, int x, int y)
 Image Compositor::composite(const std::vector<CompositeLayer>& layers, const Paper& paper,
                             const CompositeSettings& st) const
 {
+    Image img;
+    composite(layers, paper, st, img);
+    return img;
+}
+
+void Compositor::composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& st,
+                           Image& img) const
+{
     const CanvasGeometry& geo = paper.geometry();
     const int W = geo.width, H = geo.height;
     for (std::size_t i = 0; i < layers.size(); ++i) {
@@ -91,11 +201,11 @@ Image Compositor::composite(const std::vector<CompositeLayer>& layers, const Pap
         if (!std::isfinite(l.opacity) || l.opacity < 0.0f || l.opacity > 1.0f)
             throw std::invalid_argument("composite layer " + std::to_string(i) + " opacity must be in [0, 1]");
     }
-    Image img;
     img.width = W;
     img.height = H;
     img.channels = st.withAlpha ? 4 : 3;
-    img.pixels.assign(std::size_t(W) * std::size_t(H) * std::size_t(img.channels), 0.0f);
+    // Every pixel is written below, so the buffer needs no clearing first.
+    img.pixels.resize(std::size_t(W) * std::size_t(H) * std::size_t(img.channels));
 
     std::vector<const CompositeLayer*> vis;
     for (const CompositeLayer& l : layers)
@@ -118,127 +228,195 @@ Image Compositor::composite(const std::vector<CompositeLayer>& layers, const Pap
     const float amb = float(st.ambient);
     const float flatShade = amb + (1.0f - amb) * float(std::max(0.0, L[2]));
     const float dxMm = float(geo.cellSizeMm());
+    const float backlight = float(st.backlight), frontLight = float(st.frontLight);
+    const float bump = float(st.bump), specular = float(st.specular), shininess = float(st.shininess);
     const int volCh = int(Channel::PaintVolume), dryCh = int(Channel::DryVolume), wetCh = int(Channel::Wetness);
 
-    // One tile row of cells at a time: read planes directly.
+    // One 64x64 tile per work item: the layers' planes are read where they lie and empty
+    // planes and tiles are skipped. Each cell's arithmetic is the same whichever tile or
+    // thread computes it, so the image does not depend on the thread count.
     const TiledGrid& pg = paper.grid();
     const int tilesX = pg.tilesX();
-    const int rows = pg.tilesY() * kTileSize;
-    m_pool->parallelFor(std::min(rows, H), [&](int y) {
-        const int ty = y / kTileSize, ly = y % kTileSize;
-        std::vector<float> R(3 * std::size_t(W)), T(3 * std::size_t(W)), shade(std::size_t(W), 1.0f),
-            spec(std::size_t(W), 0.0f);
-        for (int x = 0; x < W; ++x) {
-            const int tile = ty * tilesX + x / kTileSize;
-            const float h = pg.plane(tile, Paper::Height)[ly * kTileSize + x % kTileSize];
-            for (int c = 0; c < 3; ++c) {
-                R[3 * std::size_t(x) + std::size_t(c)] = glass ? 0.0f : white * (0.9f + 0.1f * h);
-                T[3 * std::size_t(x) + std::size_t(c)] = 1.0f;
+    constexpr int kPatch = kTileSize + 2; // paint height with a one-cell border
+    m_pool->parallelFor(pg.tileCount(), [&](int tile) {
+        thread_local std::vector<float> scratch;
+        scratch.resize(std::size_t(kTileCells) * 11 + std::size_t(kPatch) * kPatch);
+        float* R = scratch.data();             // [c * kTileCells + i]: reflectance with the substrate
+        float* T = R + 3 * kTileCells;         // transmission of the stack
+        float* Rs = T + 3 * kTileCells;        // reflectance of the stack alone (alpha output)
+        float* shade = Rs + 3 * kTileCells;
+        float* spec = shade + kTileCells;
+        float* hp = spec + kTileCells;         // [(ly + 1) * kPatch + lx + 1]
+
+        const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+        const int tw = std::min(kTileSize, W - x0), th = std::min(kTileSize, H - y0);
+        const float* paperH = pg.plane(tile, Paper::Height);
+        {
+            const F4 zero = splat(0.0f), one = splat(1.0f), wv = splat(white);
+            for (int i = 0; i < th * kTileSize; i += 4) { // padding too: it is read four cells at a time
+                const F4 rb = glass ? zero : wv * (splat(0.9f) + splat(0.1f) * load4(paperH + i));
+                for (int c = 0; c < 3; ++c) {
+                    store4(R + c * kTileCells + i, rb);
+                    store4(T + c * kTileCells + i, one);
+                    store4(Rs + c * kTileCells + i, zero);
+                }
+                store4(shade + i, one);
+                store4(spec + i, zero);
             }
         }
-        // Stack reflectance without substrate (for alpha output) and with it.
-        std::vector<float> Rs(3 * std::size_t(W), 0.0f);
+
         for (std::size_t li = 0; li < vis.size(); ++li) {
             const CompositeLayer& l = *vis[li];
             const TiledGrid& g = l.state->grid();
             const int slots = l.state->pigmentSlots();
             const float op = l.opacity;
-            for (int tx = 0; tx < tilesX; ++tx) {
-                const int tile = ty * tilesX + tx;
-                const float* gp[kMaxPigmentSlots];
-                const float* dp[kMaxPigmentSlots];
-                int used = 0;
-                int idx[kMaxPigmentSlots];
-                for (int k = 0; k < slots; ++k) {
-                    const bool eg = g.isEmpty(tile, CanvasState::suspendedChannel(k));
-                    const bool ed = g.isEmpty(tile, CanvasState::depositedChannel(k));
-                    if (eg && ed)
-                        continue;
-                    gp[used] = g.plane(tile, CanvasState::suspendedChannel(k));
-                    dp[used] = g.plane(tile, CanvasState::depositedChannel(k));
-                    idx[used++] = k;
-                }
-                const bool lit = st.impastoLighting && (!g.isEmpty(tile, volCh) || !g.isEmpty(tile, dryCh));
-                if (used == 0 && !lit)
+            const float* gp[kMaxPigmentSlots];
+            const float* dp[kMaxPigmentSlots];
+            const Pigment* pig[kMaxPigmentSlots];
+            int used = 0;
+            for (int k = 0; k < slots; ++k) {
+                const bool eg = g.isEmpty(tile, CanvasState::suspendedChannel(k));
+                const bool ed = g.isEmpty(tile, CanvasState::depositedChannel(k));
+                if (eg && ed)
                     continue;
-                const int x0 = tx * kTileSize, x1 = std::min(W, x0 + kTileSize);
-                for (int x = x0; x < x1; ++x) {
-                    const int i = ly * kTileSize + (x - x0);
-                    float X = 0.0f, K[3] = {0, 0, 0}, S[3] = {0, 0, 0};
-                    for (int u = 0; u < used; ++u) {
-                        const float xk = gp[u][i] + dp[u][i];
-                        if (!(xk > 0.0f))
+                gp[used] = g.plane(tile, CanvasState::suspendedChannel(k));
+                dp[used] = g.plane(tile, CanvasState::depositedChannel(k));
+                pig[used++] = &l.pigments[std::size_t(k)];
+            }
+            const bool lit = st.impastoLighting && (!g.isEmpty(tile, volCh) || !g.isEmpty(tile, dryCh));
+
+            if (used > 0) {
+                const Filler f = fill[li];
+                const F4 zero = splat(0.0f), one = splat(1.0f), opv = splat(op);
+                const F4 fK = splat(f.K), fS = splat(f.S);
+                for (int ly = 0; ly < th; ++ly)
+                    for (int lx = 0; lx < tw; lx += 4) { // padding cells hold no paint
+                        const int i = ly * kTileSize + lx;
+                        F4 X = zero, K[3] = {zero, zero, zero}, S[3] = {zero, zero, zero};
+                        for (int u = 0; u < used; ++u) {
+                            const F4 xk = load4(gp[u] + i) + load4(dp[u] + i);
+                            const F4 xm = select(xk > zero, xk, zero);
+                            X += xm;
+                            for (int c = 0; c < 3; ++c) {
+                                K[c] += xm * splat(pig[u]->K[std::size_t(c)]);
+                                S[c] += xm * splat(pig[u]->S[std::size_t(c)]);
+                            }
+                        }
+                        const I4 painted = X > zero;
+                        if (!any(painted))
                             continue;
-                        const Pigment& pig = l.pigments[std::size_t(idx[u])];
-                        X += xk;
+                        const F4 invX = one / select(painted, X, one);
                         for (int c = 0; c < 3; ++c) {
-                            K[c] += xk * pig.K[std::size_t(c)];
-                            S[c] += xk * pig.S[std::size_t(c)];
-                        }
-                    }
-                    if (X > 0.0f) {
-                        for (int c = 0; c < 3; ++c) {
-                            float r, t;
-                            kmLayerF(K[c] / X + fill[li].K, S[c] / X + fill[li].S, X, r, t);
-                            r *= op;
-                            t = 1.0f - op * (1.0f - t);
-                            const std::size_t j = 3 * std::size_t(x) + std::size_t(c);
-                            const float Rb = R[j];
-                            R[j] = r + t * t * Rb / (1.0f - r * Rb);
+                            F4 r, t;
+                            kmLayer4(K[c] * invX + fK, S[c] * invX + fS, X, r, t);
+                            r *= opv;
+                            t = one - opv * (one - t);
+                            const int j = c * kTileCells + i;
+                            const F4 Rb = load4(R + j);
+                            store4(R + j, select(painted, r + t * t * Rb / (one - r * Rb), Rb));
                             // Transmission of the stack alone (nothing below but glass).
-                            const float Rsb = Rs[j];
-                            const float ds = 1.0f - r * Rsb;
-                            T[j] = t * T[j] / ds;
-                            Rs[j] = r + t * t * Rsb / ds;
+                            const F4 Rsb = load4(Rs + j);
+                            const F4 invDs = one / (one - r * Rsb);
+                            const F4 Tb = load4(T + j);
+                            store4(T + j, select(painted, t * Tb * invDs, Tb));
+                            store4(Rs + j, select(painted, r + t * t * Rsb * invDs, Rsb));
                         }
                     }
-                    if (lit) {
-                        auto height = [&](int gx, int gy) {
-                            gx = std::clamp(gx, 0, W - 1);
-                            gy = std::clamp(gy, 0, H - 1);
-                            return g.at(volCh, gx, gy) + g.at(dryCh, gx, gy);
-                        };
-                        const float hc = height(x, y);
-                        const float hx = (height(x + 1, y) - height(x - 1, y)) / (2.0f * dxMm);
-                        const float hy = (height(x, y + 1) - height(x, y - 1)) / (2.0f * dxMm);
-                        const float cover = std::clamp(hc / 0.02f, 0.0f, 1.0f) * op;
-                        if (cover > 0.0f) {
-                            float n[3] = {-float(st.bump) * hx, -float(st.bump) * hy, 1.0f};
-                            const float nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-                            for (float& c : n)
-                                c /= nn;
-                            const float ndl = std::max(0.0f, float(n[0] * L[0] + n[1] * L[1] + n[2] * L[2]));
-                            const float ndh = std::max(0.0f, float(n[0] * Hv[0] + n[1] * Hv[1] + n[2] * Hv[2]));
-                            const float s = (amb + (1.0f - amb) * ndl) / flatShade;
-                            const float wet = g.at(wetCh, x, y);
-                            shade[std::size_t(x)] *= 1.0f + cover * (s - 1.0f);
-                            spec[std::size_t(x)] += cover * float(st.specular) * (0.3f + 0.7f * wet) *
-                                                    std::pow(ndh, float(st.shininess));
-                        }
+            }
+
+            if (lit) {
+                // Paint height of the tile and the cells around it (clamped at the canvas edge).
+                const float* vp = g.plane(tile, volCh);
+                const float* yp = g.plane(tile, dryCh);
+                auto heightAt = [&](int gx, int gy) {
+                    gx = std::clamp(gx, 0, W - 1);
+                    gy = std::clamp(gy, 0, H - 1);
+                    return g.at(volCh, gx, gy) + g.at(dryCh, gx, gy);
+                };
+                for (int py = -1; py <= th; ++py) {
+                    float* row = hp + (py + 1) * kPatch + 1;
+                    if (py < 0 || py >= th) {
+                        for (int px = -1; px <= tw; ++px)
+                            row[px] = heightAt(x0 + px, y0 + py);
+                    } else {
+                        row[-1] = heightAt(x0 - 1, y0 + py);
+                        for (int px = 0; px < tw; ++px)
+                            row[px] = vp[py * kTileSize + px] + yp[py * kTileSize + px];
+                        row[tw] = heightAt(x0 + tw, y0 + py);
                     }
+                    for (int px = tw + 1; px <= kTileSize; ++px)
+                        row[px] = 0.0f; // read by the last four cells of a narrow edge tile
                 }
+                const float* wp = g.plane(tile, wetCh);
+                const F4 zero = splat(0.0f), one = splat(1.0f), opv = splat(op);
+                const F4 invStep = splat(1.0f / (2.0f * dxMm)), nb = splat(-bump);
+                const F4 Lx = splat(float(L[0])), Ly = splat(float(L[1])), Lz = splat(float(L[2]));
+                const F4 Hx = splat(float(Hv[0])), Hy = splat(float(Hv[1])), Hz = splat(float(Hv[2]));
+                const F4 ambv = splat(amb), diff = splat(1.0f - amb), invFlat = splat(1.0f / flatShade);
+                const F4 specv = splat(specular);
+                const bool fastPow = shininess > 0.0f && std::isfinite(shininess);
+                for (int ly = 0; ly < th; ++ly)
+                    for (int lx = 0; lx < tw; lx += 4) {
+                        const float* c = hp + (ly + 1) * kPatch + lx + 1;
+                        const F4 hc = load4(c);
+                        // No paint, no cover: the lighting would change nothing.
+                        F4 cover = hc * splat(1.0f / 0.02f);
+                        cover = select(cover > one, one, cover) * opv;
+                        const I4 covered = (hc > zero) & (cover > zero);
+                        if (!any(covered))
+                            continue;
+                        const F4 hx = (load4(c + 1) - load4(c - 1)) * invStep;
+                        const F4 hy = (load4(c + kPatch) - load4(c - kPatch)) * invStep;
+                        const F4 n0 = nb * hx, n1 = nb * hy;
+                        const F4 inn = one / sqrt4(n0 * n0 + n1 * n1 + one);
+                        const F4 nx = n0 * inn, ny = n1 * inn, nz = inn;
+                        F4 ndl = nx * Lx + ny * Ly + nz * Lz;
+                        ndl = select(ndl > zero, ndl, zero);
+                        F4 ndh = nx * Hx + ny * Hy + nz * Hz;
+                        ndh = select(ndh > zero, ndh, zero);
+                        const F4 sh = (ambv + diff * ndl) * invFlat;
+                        F4 pw;
+                        if (fastPow) {
+                            pw = powUnit4(select(ndh > one, one, ndh), shininess);
+                        } else {
+                            for (int k = 0; k < 4; ++k)
+                                pw[k] = std::pow(ndh[k], shininess);
+                        }
+                        const int i = ly * kTileSize + lx;
+                        const F4 sb = load4(shade + i), pb = load4(spec + i);
+                        store4(shade + i, select(covered, sb * (one + cover * (sh - one)), sb));
+                        store4(spec + i, select(covered, pb + cover * specv * (splat(0.3f) + splat(0.7f) * load4(wp + i)) * pw, pb));
+                    }
             }
         }
-        float* out = img.pixels.data() + std::size_t(y) * std::size_t(W) * std::size_t(img.channels);
-        for (int x = 0; x < W; ++x) {
-            float* px = out + std::size_t(x) * std::size_t(img.channels);
-            const std::size_t j = 3 * std::size_t(x);
+
+        const std::size_t nc = std::size_t(img.channels);
+        for (int ly = 0; ly < th; ++ly) {
+            float* out = img.pixels.data() + (std::size_t(y0 + ly) * std::size_t(W) + std::size_t(x0)) * nc;
+            const float* r0 = R + ly * kTileSize;
+            const float* t0 = T + ly * kTileSize;
+            const float* s0 = Rs + ly * kTileSize;
+            const float* sh = shade + ly * kTileSize;
+            const float* sp = spec + ly * kTileSize;
             if (st.withAlpha) {
-                const float a = 1.0f - (T[j] + T[j + 1] + T[j + 2]) / 3.0f;
-                for (int c = 0; c < 3; ++c)
-                    px[c] = Rs[j + std::size_t(c)] * shade[std::size_t(x)] + spec[std::size_t(x)];
-                px[3] = std::clamp(a, 0.0f, 1.0f);
-                continue;
-            }
-            for (int c = 0; c < 3; ++c) {
-                const float base = glass ? float(st.backlight) * T[j + std::size_t(c)] +
-                                               float(st.frontLight) * R[j + std::size_t(c)]
-                                         : R[j + std::size_t(c)];
-                px[c] = base * shade[std::size_t(x)] + spec[std::size_t(x)];
+                for (int lx = 0; lx < tw; ++lx, out += 4) {
+                    const float a = 1.0f - (t0[lx] + t0[kTileCells + lx] + t0[2 * kTileCells + lx]) / 3.0f;
+                    for (int c = 0; c < 3; ++c)
+                        out[c] = s0[c * kTileCells + lx] * sh[lx] + sp[lx];
+                    out[3] = std::clamp(a, 0.0f, 1.0f);
+                }
+            } else if (glass) {
+                for (int lx = 0; lx < tw; ++lx, out += 3)
+                    for (int c = 0; c < 3; ++c)
+                        out[c] = (backlight * t0[c * kTileCells + lx] + frontLight * r0[c * kTileCells + lx]) * sh[lx] +
+                                 sp[lx];
+            } else {
+                for (int lx = 0; lx < tw; ++lx, out += 3)
+                    for (int c = 0; c < 3; ++c)
+                        out[c] = r0[c * kTileCells + lx] * sh[lx] + sp[lx];
             }
         }
     });
-    return img;
 }
 
 } // namespace ug::sim

@@ -65,6 +65,9 @@ public:
     // names more slots than pigments.
     Image composite(const std::vector<CompositeLayer>& layers, const Paper& paper,
                     const CompositeSettings& settings = {}) const;
+    // The same into `out`, reusing its storage (a sequence of frames then allocates once).
+    void composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& settings,
+                   Image& out) const;
 
     // The reference (double) KM layer of one cell of a layer, before opacity.
     static KmLayer cellLayer(const CompositeLayer& layer, int x, int y);

@@ -14,6 +14,8 @@
 #include <QtCore/QJsonObject>
 #include <QtTest/QtTest>
 
+#include <cstring>
+
 using namespace ug::sim;
 using namespace ug::sim::test;
 
@@ -28,6 +30,7 @@ private Q_SLOTS:
     void curtisJsonMatchesCode();
     void compositorMatchesReference();
     void compositorGlassAndAlpha();
+    void compositorIgnoresThreadCount();
 };
 
 // R and T per channel computed by hand (Python, double, direct sinh/cosh form of Curtis
@@ -244,6 +247,45 @@ void TestSimKubelkaMunk::compositorGlassAndAlpha()
     QVERIFY(rgba.at(40, 4, 3) > 0.3f);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              Compositor(1).composite({{&s, {}, Medium::Watercolour, 1.0f, true}}, glass));
+}
+
+// The tiled, four-cells-at-a-time compositor gives the same bits on 1, 2 or 3 threads, at a
+// size whose edge tiles are partial and not a multiple of four wide, with impasto lighting
+// (heights read across tile borders), partial opacity, paper and glass, with and without
+// alpha; compositing into a reused image changes nothing either.
+void TestSimKubelkaMunk::compositorIgnoresThreadCount()
+{
+    const CanvasGeometry g{333, 201, 66.6, 40.2};
+    const std::vector<Pigment> pig = {curtis("Cadmium Yellow"), curtis("Phthalo Green"), curtis("Indian Red")};
+    CanvasState a(333, 201, 3), b(333, 201, 3);
+    fillDemoPaint(a, g, 7);
+    fillDemoPaint(b, g, 8);
+    for (int y = 0; y < 201; ++y)
+        for (int x = 0; x < 333; ++x)
+            if ((x / 20 + y / 15) % 3 == 0)
+                b.grid().set(int(Channel::PaintVolume), x, y, 0.01f * float((x * 7 + y * 3) % 11));
+    const std::vector<CompositeLayer> layers = {{&a, pig, Medium::Watercolour, 1.0f, true},
+                                                {&b, pig, Medium::Impasto, 0.7f, true}};
+    for (Substrate sub : {Substrate::ColdPress, Substrate::Glass})
+        for (bool alpha : {false, true}) {
+            const Paper paper(sub, 4, g);
+            CompositeSettings st;
+            st.withAlpha = alpha;
+            const Image ref = Compositor(1).composite(layers, paper, st);
+            QVERIFY(std::all_of(ref.pixels.begin(), ref.pixels.end(), [](float v) { return std::isfinite(v); }));
+            for (int threads : {2, 3}) {
+                const Image img = Compositor(threads).composite(layers, paper, st);
+                QCOMPARE(img.pixels.size(), ref.pixels.size());
+                QVERIFY(std::memcmp(img.pixels.data(), ref.pixels.data(), ref.pixels.size() * sizeof(float)) == 0);
+            }
+            CanvasState small(64, 64, 3);
+            fillDemoPaint(small, {64, 64, 12.8, 12.8}, 9);
+            Image reused = Compositor(2).composite({{&small, pig, Medium::Gouache, 1.0f, true}},
+                                                   Paper(sub, 4, {64, 64, 12.8, 12.8}), st);
+            Compositor(2).composite(layers, paper, st, reused);
+            QCOMPARE(reused.width, 333);
+            QVERIFY(std::memcmp(reused.pixels.data(), ref.pixels.data(), ref.pixels.size() * sizeof(float)) == 0);
+        }
 }
 
 QTEST_GUILESS_MAIN(TestSimKubelkaMunk)
