@@ -45,7 +45,8 @@ sim::TiledGrid resampleMask(const sim::TiledGrid& mask, int width, int height)
 } // namespace
 
 bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer>& layers,
-                              std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error)
+                              std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error,
+                              sim::Backend backend)
 {
     if (recording.isEmpty()) {
         *error = tr("it has no recorded input");
@@ -74,7 +75,7 @@ bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer
     for (const Layer& l : layers)
         next = std::max(next, l.id + 1);
     scratch.resetDocument(settings, std::move(scenes), next);
-    SessionReplayer replayer(scratch, 2, 0);
+    SessionReplayer replayer(scratch, 2, 0, backend);
     replayer.setRecordFrames(false);
     for (const input::SessionEvent& e : events) {
         if (e.kind == input::SessionEvent::Kind::Command) {
@@ -179,7 +180,7 @@ Resimulator::Result Resimulator::rippleForward(Project& project, Id shotId, int 
 }
 
 std::unique_ptr<Project> Resimulator::resimulatedShot(const Project& project, Id shotId, double scale, Result* result,
-                                                      const Progress& progress)
+                                                      const Progress& progress, sim::Backend backend)
 {
     Result local;
     Result& r = result ? *result : local;
@@ -208,7 +209,7 @@ std::unique_ptr<Project> Resimulator::resimulatedShot(const Project& project, Id
     for (int k = 0; k < total; ++k) {
         const Frame& src = shot->frames[std::size_t(k)];
         QString err;
-        if (!replayFrame(settings, layers, states, src.recordedInput, &err)) {
+        if (!replayFrame(settings, layers, states, src.recordedInput, &err, backend)) {
             r.error = tr("frame %1: %2").arg(k + 1).arg(err);
             return nullptr;
         }

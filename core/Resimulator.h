@@ -7,6 +7,8 @@
 // is in millimetres), for `underglass-cli export --resimulate`.
 #include "Document.h"
 
+#include <sim/Stepper.h>
+
 #include <QString>
 
 #include <functional>
@@ -32,7 +34,8 @@ public:
     // Replays one frame's recording onto `states` (one per layer, changed in place) with the
     // shot's `layers` (changed in place: pigment slots, masks, layer settings).
     static bool replayFrame(const ProjectSettings& settings, std::vector<Layer>& layers,
-                            std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error);
+                            std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error,
+                            sim::Backend backend = sim::Backend::Cpu);
 
     // What a ripple produced, not yet in any document: the shot's layers after the replay
     // and, for each frame after the edited one, its new canvases (one per layer).
@@ -56,8 +59,9 @@ public:
 
     // The shot re-simulated from blank at `scale` times its resolution, in a new project
     // holding that shot alone. Null on failure or cancel (see *result).
+    // `backend`: the simulation it runs on (the GL one needs a QGuiApplication, on its thread).
     static std::unique_ptr<Project> resimulatedShot(const Project& project, Id shotId, double scale, Result* result,
-                                                   const Progress& progress = {});
+                                                   const Progress& progress = {}, sim::Backend backend = sim::Backend::Cpu);
 };
 
 } // namespace ug::core

@@ -43,6 +43,11 @@ ug_expose_headers(ugUi ui)
 target_link_libraries(ugUi
     PUBLIC ug::core ug::input ugInputMousePlugin ugInputTabletPlugin ugInputTouchPlugin Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
     PRIVATE Qt6::Concurrent)
+# The GL simulation backend for interaction (chosen at run time, CPU fallback).
+if(TARGET ug::sim_gl)
+    target_link_libraries(ugUi PRIVATE ug::sim_gl)
+    target_compile_definitions(ugUi PRIVATE UG_HAVE_SIM_GL)
+endif()
 ug_compile_options(ugUi)
 ug_strict_qt(ugUi)
 # The pointer plugins are imported by MainWindow.cpp (Q_IMPORT_PLUGIN), which every GUI

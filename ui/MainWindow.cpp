@@ -128,6 +128,7 @@ MainWindow::MainWindow(QWidget* parent)
             m_canvas->setImage(m_sim->latestImage());
     });
     connect(m_sim, &SimulationController::rateChanged, this, &MainWindow::updateStatus);
+    connect(m_sim, &SimulationController::backendChanged, this, &MainWindow::showBackend);
     connect(m_sim, &SimulationController::warning, this,
             [this](const QString& w) { statusBar()->showMessage(w, 4000); });
     connect(m_sim, &SimulationController::sessionRecordingStopped, this, [this](const QString& path, const QString& why) {
@@ -234,6 +235,9 @@ MainWindow::MainWindow(QWidget* parent)
     m_budget->setBudgetBytes(std::size_t(settings.value(QStringLiteral("undo/budgetMB"), 1024).toLongLong()) << 20);
     m_autosaver->setIntervalSeconds(settings.value(QStringLiteral("autosave/seconds"), 120).toInt());
     m_tools->restoreSettings();
+    SimulationController::BackendChoice choice = SimulationController::BackendChoice::Auto;
+    SimulationController::choiceFromKey(settings.value(QStringLiteral("simulation/backend"), QStringLiteral("auto")).toString(), choice);
+    setBackendChoice(choice);
     m_sim->setActiveTool(m_tools->activeTool());
     m_sim->setActiveBrush(m_tools->activeBrush());
     m_sim->setKeepBrushLoad(m_tools->keepBrushLoad());
@@ -595,6 +599,25 @@ void MainWindow::createMenus()
     QMenu* canvas = menuBar()->addMenu(tr("&Canvas"));
     for (const char* a : {"actionPauseSimulation", "actionDryNow", "actionPauseDrying"})
         add(canvas, a);
+    QMenu* backend = canvas->addMenu(tr("Simulation &Backend"));
+    backend->setObjectName(QStringLiteral("menuBackend"));
+    auto* group = new QActionGroup(this);
+    using Choice = SimulationController::BackendChoice;
+    for (auto [choice, text, tip] :
+         {std::tuple{Choice::Auto, tr("&Automatic"), tr("The GPU when it is a real one, else the CPU")},
+          std::tuple{Choice::Cpu, tr("&CPU (reference)"), tr("The reference simulator on the processor's cores")},
+          std::tuple{Choice::Gl, tr("&GPU (OpenGL compute)"), tr("OpenGL 4.3 compute shaders, even on a software renderer")}}) {
+        QAction* a = backend->addAction(text);
+        a->setObjectName(QStringLiteral("actionBackend-%1").arg(SimulationController::choiceKey(choice)));
+        a->setToolTip(tip);
+        a->setCheckable(true);
+        a->setChecked(choice == m_sim->backendChoice());
+        group->addAction(a);
+        connect(a, &QAction::triggered, this, [this, choice = choice] {
+            QSettings().setValue(QStringLiteral("simulation/backend"), SimulationController::choiceKey(choice));
+            setBackendChoice(choice);
+        });
+    }
     canvas->addSeparator();
     add(canvas, "actionBiggerTool");
     add(canvas, "actionSmallerTool");
@@ -680,6 +703,24 @@ void MainWindow::createStatusBar()
     m_recordLabel = label(QStringLiteral("statusRecording"));
     m_recordLabel->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
     m_recordLabel->hide();
+}
+
+// --- simulation backend -------------------------------------------------------------------
+
+void MainWindow::setBackendChoice(SimulationController::BackendChoice choice)
+{
+    if (QAction* a = action(QStringLiteral("actionBackend-%1").arg(SimulationController::choiceKey(choice))))
+        a->setChecked(true);
+    m_sim->setBackendChoice(choice);
+}
+
+void MainWindow::showBackend(const QString& backend, const QString& reason)
+{
+    m_backendLabel->setText(tr("Backend: %1").arg(backend));
+    m_backendLabel->setToolTip(reason.isEmpty() ? tr("The simulation runs on %1").arg(backend)
+                                                : tr("The simulation runs on %1: %2").arg(backend, reason));
+    if (!reason.isEmpty())
+        statusBar()->showMessage(tr("Simulation on the CPU: %1").arg(reason), 8000);
 }
 
 // --- brushes ------------------------------------------------------------------------------
@@ -883,8 +924,7 @@ void MainWindow::updateStatus()
     m_rateLabel->setText(!m_sim->isRunning() ? tr("Sim paused")
                          : rate < 0.5        ? tr("Sim at rest")
                                              : tr("Sim %1 steps/s").arg(rate, 0, 'f', 0));
-    const QString backend = m_sim->backendName();
-    m_backendLabel->setText(tr("Backend: %1").arg(backend.isEmpty() ? tr("cpu") : backend));
+
     m_dryingLabel->setText(m_drying->statusText());
 }
 

@@ -4,6 +4,8 @@
 // and the status bar (canvas size, zoom, simulation rate and backend, frame, drying).
 // It wires the pieces together and owns the file workflow: new, open, save, save as,
 // recent files, autosave and crash recovery, the unsaved-changes prompt.
+#include "SimulationController.h"
+
 #include <core/Document.h>
 
 #include <QMainWindow>
@@ -69,6 +71,8 @@ public:
     // File > Record Session without the file dialog (tests, scripts); false with a message shown.
     bool startSessionRecording(const QString& path);
     bool stopSessionRecording();
+    // The simulation backend for this run (the Canvas menu's choice, `--backend`).
+    void setBackendChoice(SimulationController::BackendChoice choice);
     // The project's brushes replaced as one undo step (the brush dialog's OK); false when unchanged.
     bool applyBrushPresets(const std::vector<sim::brush::BrushPreset>& presets);
 
@@ -127,6 +131,7 @@ private:
     void toggleSessionRecording(bool on);
     void updateRecordingUi();
     void refreshBrushes();
+    void showBackend(const QString& backend, const QString& reason);
     void editBrushes();
     void notify(const QString& title, const QString& text);
     void setReferenceOpacity();

@@ -12,9 +12,13 @@
 #include <input/Contact.h>
 #include <input/SessionHeader.h>
 #include <input/SessionWriter.h>
+#ifdef UG_HAVE_SIM_GL
+#include <sim/gl/GlBackend.h>
+#endif
 
 #include <QBuffer>
 #include <QJsonObject>
+#include <QOffscreenSurface>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -173,24 +177,32 @@ void SimulationController::reload()
     m_paperSeed = settings.paperSeed;
     core::Shot one = oneFrameShot(*shot, frame);
     const core::ToolId tool = m_tool;
+    const BackendChoice choice = m_choice;
+    const bool recreate = std::exchange(m_recreateSim, false);
     const int brush = m_brushIndex;
     const bool keep = m_keepLoad;
     auto frames = m_sessionRecording ? frameInfos() : std::vector<core::LiveSessionRecorder::FrameInfo>{};
-    post([this, settings = std::move(settings), one = std::move(one), active, tool, brush, keep,
+    post([this, settings = std::move(settings), one = std::move(one), active, tool, brush, keep, choice, recreate,
           frames = std::move(frames)](std::unique_ptr<core::FrameSimulation>& sim) {
         std::array<core::ToolSettings, core::kToolCount> tools;
         bool haveTools = false;
         core::LiveSessionRecorder::Snapshot before;
-        if (sim) {
+        if (sim && recreate) {
+            // Another backend: the same frame and tools on a new simulation.
+            before = m_fileRec.capture(*sim);
+            core::ToolEngine keepTools = sim->tools();
+            sim.reset();
+            sim = makeSimulation(settings, one, choice);
+            sim->tools() = keepTools;
+            sim->tools().reset();
+        } else if (sim) {
             before = m_fileRec.capture(*sim);
             for (int t = 0; t < core::kToolCount; ++t)
                 tools[std::size_t(t)] = sim->tools().settings(core::ToolId(t));
             haveTools = true;
             sim->load(settings, one, 0);
         } else {
-            // One core stays with the GUI thread.
-            const int threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
-            sim = std::make_unique<core::FrameSimulation>(settings, one, 0, sim::Backend::Cpu, threads);
+            sim = makeSimulation(settings, one, choice);
         }
         if (haveTools)
             for (int t = 0; t < core::kToolCount; ++t)
@@ -203,9 +215,108 @@ void SimulationController::reload()
             m_holdSteps = false;
         fileSynchronise(before, *sim, frames);
         std::lock_guard lock(m_mutex);
-        m_backend = QString::fromLatin1(sim->backendName());
         m_needComposite = true;
     });
+}
+
+std::unique_ptr<core::FrameSimulation> SimulationController::makeSimulation(const core::ProjectSettings& settings,
+                                                                            const core::Shot& one, BackendChoice choice)
+{
+    // One core stays with the GUI thread.
+    const int threads = std::max(1, int(std::thread::hardware_concurrency()) - 1);
+    sim::Backend backend = sim::Backend::Cpu;
+    QString reason, device;
+    if (choice != BackendChoice::Cpu) {
+#ifdef UG_HAVE_SIM_GL
+        std::string why;
+        if (!m_glSurface) {
+            reason = tr("OpenGL is not available: %1").arg(m_glSurfaceError);
+        } else {
+            sim::gl::useWorkerSurface(m_glSurface.get());
+            if (!sim::gl::registerGlBackend(&why)) {
+                reason = tr("OpenGL 4.3 compute is not available: %1").arg(QString::fromStdString(why));
+            } else {
+                device = QString::fromStdString(sim::gl::glRenderer());
+                if (choice == BackendChoice::Auto && sim::gl::isSoftwareRenderer(device.toStdString()))
+                    reason = tr("%1 is a software renderer, slower than the CPU backend (choose GPU to use it anyway)").arg(device);
+                else
+                    backend = sim::Backend::Gl;
+            }
+        }
+#else
+        reason = tr("this build has no OpenGL backend");
+#endif
+    }
+    std::unique_ptr<core::FrameSimulation> made;
+    if (backend == sim::Backend::Gl) {
+        try {
+            made = std::make_unique<core::FrameSimulation>(settings, one, 0, backend, threads);
+        } catch (const std::exception& e) {
+            reason = tr("the OpenGL backend failed: %1").arg(QString::fromUtf8(e.what()));
+            backend = sim::Backend::Cpu;
+        }
+    }
+    if (!made)
+        made = std::make_unique<core::FrameSimulation>(settings, one, 0, sim::Backend::Cpu, threads);
+    QString name = QString::fromLatin1(made->backendName());
+    if (backend == sim::Backend::Gl && !device.isEmpty())
+        name += QStringLiteral(" (%1)").arg(device);
+    {
+        std::lock_guard lock(m_mutex);
+        m_backend = name;
+        m_backendReason = reason;
+    }
+    if (reason.isEmpty())
+        qInfo("simulation backend: %s", qPrintable(name));
+    else
+        qInfo("simulation backend: %s; %s", qPrintable(name), qPrintable(reason));
+    QMetaObject::invokeMethod(this, [this, name, reason] { Q_EMIT backendChanged(name, reason); }, Qt::QueuedConnection);
+    return made;
+}
+
+void SimulationController::setBackendChoice(BackendChoice choice)
+{
+    if (choice == m_choice && m_loadedFrameId != 0)
+        return;
+    m_choice = choice;
+#ifdef UG_HAVE_SIM_GL
+    if (choice != BackendChoice::Cpu && !m_glSurface) {
+        std::string why;
+        m_glSurface = sim::gl::makeWorkerSurface(&why); // the GUI thread's part
+        m_glSurfaceError = QString::fromStdString(why);
+    }
+#endif
+    // The live paint goes into the document, then the simulation is made anew on the backend.
+    if (!m_rehearsing)
+        commitLive();
+    m_recreateSim = true;
+    reload();
+}
+
+QString SimulationController::backendReason() const
+{
+    std::lock_guard lock(m_mutex);
+    return m_backendReason;
+}
+
+QString SimulationController::choiceKey(BackendChoice c)
+{
+    switch (c) {
+    case BackendChoice::Auto: return QStringLiteral("auto");
+    case BackendChoice::Gl: return QStringLiteral("gl");
+    case BackendChoice::Cpu: break;
+    }
+    return QStringLiteral("cpu");
+}
+
+bool SimulationController::choiceFromKey(const QString& key, BackendChoice& out)
+{
+    for (BackendChoice c : {BackendChoice::Auto, BackendChoice::Cpu, BackendChoice::Gl})
+        if (key == choiceKey(c)) {
+            out = c;
+            return true;
+        }
+    return false;
 }
 
 void SimulationController::reloadLayers()

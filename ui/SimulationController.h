@@ -30,6 +30,7 @@
 #include <vector>
 
 class QBuffer;
+class QOffscreenSurface;
 
 namespace ug::input {
 class SessionWriter;
@@ -75,6 +76,17 @@ public:
     void setStepDt(double seconds);
     double stepDt() const { return m_stepDt.load(); }
     void setColorConfig(std::shared_ptr<const core::ColorConfig> config, const QString& display, const QString& view);
+
+    // Which simulation backend interaction uses. Auto: the GL one on a hardware GPU, the
+    // CPU one on a software renderer (llvmpipe) or when GL 4.3 compute is not there; Gl:
+    // the GL one wherever it works (else the CPU one, with the reason). The live frame
+    // carries over. backendReason() says why the CPU one runs when another was asked for.
+    enum class BackendChoice { Auto, Cpu, Gl };
+    void setBackendChoice(BackendChoice choice);
+    BackendChoice backendChoice() const { return m_choice; }
+    QString backendReason() const;
+    static QString choiceKey(BackendChoice c);                  // "auto", "cpu", "gl"
+    static bool choiceFromKey(const QString& key, BackendChoice& out);
 
     // The newest finished display image (RGBA8, one pixel per canvas cell); null before the first.
     std::shared_ptr<const QImage> latestImage() const;
@@ -145,6 +157,8 @@ Q_SIGNALS:
     void strokeCommitted();
     void warning(const QString& message);
     void rateChanged(double stepsPerSecond);
+    // The live simulation now runs on `backend`; `reason` is why it is not the one asked for.
+    void backendChanged(const QString& backend, const QString& reason);
     void rehearsalChanged(bool rehearsing);
     // The session recording ended by itself (a change a session cannot hold); the file
     // holds everything up to there.
@@ -214,6 +228,14 @@ private:
     std::shared_ptr<const core::ColorConfig> m_config;
     QString m_display, m_view;
     QString m_backend;
+    QString m_backendReason;                 // under m_mutex
+    BackendChoice m_choice = BackendChoice::Cpu;
+    bool m_recreateSim = false; // the next reload makes the simulation anew (another backend)
+    std::shared_ptr<QOffscreenSurface> m_glSurface; // made on the GUI thread, lent to the worker
+    QString m_glSurfaceError;
+    // Worker: a FrameSimulation on the chosen backend (falls back to the CPU one).
+    std::unique_ptr<core::FrameSimulation> makeSimulation(const core::ProjectSettings& settings, const core::Shot& one,
+                                                          BackendChoice choice);
 
     std::atomic<bool> m_running{true};
     std::atomic<double> m_stepDt{1.0 / 60.0};

@@ -1,5 +1,5 @@
 // underglass-cli export FILE.ugproj [--scene S] [--shot SH | --all-shots] [--frames A-B]
-//     --format exr|tiff|png|dpx [--colorspace NAME] [--scale K] --out PATTERN [--resimulate] ...
+//     --format exr|tiff|png|dpx [--colorspace NAME] [--scale K] --out PATTERN [--resimulate [--backend cpu|gl]] ...
 #include "CliCommand.h"
 #include "CliUtil.h"
 
@@ -61,6 +61,8 @@ int runExport(const QStringList& arguments)
     p.addOption({QStringLiteral("compression"), tr("EXR compression (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab)."), QStringLiteral("NAME"), QStringLiteral("zip")});
     p.addOption({QStringLiteral("bits"), tr("Bits per channel: PNG 8|16, TIFF 8|16|32, DPX 10|16."), QStringLiteral("N"), QStringLiteral("0")});
     p.addOption({QStringLiteral("resimulate"), tr("Re-run the shot from its recorded input instead of exporting the stored paint.")});
+    p.addOption({QStringLiteral("backend"), tr("With --resimulate: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display)."),
+                 QStringLiteral("NAME"), QStringLiteral("cpu")});
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
@@ -79,6 +81,16 @@ int runExport(const QStringList& arguments)
         return usageError(cmd, tr("--display and --view go together"));
     if (p.isSet(QStringLiteral("display")) && p.isSet(QStringLiteral("colorspace")))
         return usageError(cmd, tr("--display/--view and --colorspace exclude each other"));
+    sim::Backend backend = sim::Backend::Cpu;
+    if (!sim::parseBackend(p.value(QStringLiteral("backend")).toStdString(), backend))
+        return usageError(cmd, QCoreApplication::translate("cli", "unknown backend '%1' (cpu, gl)").arg(p.value(QStringLiteral("backend"))));
+    if (backend == sim::Backend::Gl && !p.isSet(QStringLiteral("resimulate")))
+        return usageError(cmd, tr("--backend chooses the simulation of --resimulate; stored paint is exported as it is"));
+    if (backend == sim::Backend::Gl) {
+        QString why;
+        if (!enableGlBackend(&why))
+            return fail(QCoreApplication::translate("cli", "the GL backend is not available: %1").arg(why));
+    }
 
     core::ExportOptions o;
     if (!core::ExportOptions::formatFromName(p.value(QStringLiteral("format")), o.format))
@@ -159,7 +171,7 @@ int runExport(const QStringList& arguments)
             auto cb = progress.callback();
             core::Resimulator::Result rr;
             resim = core::Resimulator::resimulatedShot(*project, shot.id, so.scale, &rr,
-                                                       [&](int done, int total) { return cb(done, total); });
+                                                       [&](int done, int total) { return cb(done, total); }, backend);
             progress.finish();
             if (!resim)
                 return fail(QStringLiteral("%1: %2").arg(file, rr.error));

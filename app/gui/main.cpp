@@ -2,12 +2,15 @@
 // live in ug::ui.
 #include <ui/LanguageSetting.h>
 #include <ui/MainWindow.h>
+#include <ui/SimulationController.h>
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QSurfaceFormat>
 #include <QTimer>
+
+#include <cstdio>
 
 int main(int argc, char** argv)
 {
@@ -24,9 +27,24 @@ int main(int argc, char** argv)
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("FILE"), QApplication::translate("main", "A project to open (.ugproj)"),
                                  QStringLiteral("[FILE]"));
+    const QCommandLineOption backend(
+        QStringLiteral("backend"),
+        QApplication::translate("main", "Simulation backend for this run: auto (the GPU unless it is a software "
+                                        "renderer), cpu (the reference) or gl (OpenGL 4.3 compute). Default: the "
+                                        "Canvas > Simulation Backend choice."),
+        QStringLiteral("NAME"));
+    parser.addOption(backend);
     parser.process(app);
+    ug::ui::SimulationController::BackendChoice choice{};
+    if (parser.isSet(backend) && !ug::ui::SimulationController::choiceFromKey(parser.value(backend), choice)) {
+        std::fprintf(stderr, "%s\n",
+                     qPrintable(QApplication::translate("main", "unknown backend '%1' (auto, cpu, gl)").arg(parser.value(backend))));
+        return 2;
+    }
 
     ug::ui::MainWindow window;
+    if (parser.isSet(backend))
+        window.setBackendChoice(choice);
     ug::ui::LanguageSetting::addMenuTo(&window);
     window.show();
     const QStringList files = parser.positionalArguments();

@@ -27,4 +27,22 @@ std::string glVersion()
     return GlContext::available(&why) ? GlContext::current()->version() : std::string();
 }
 
+bool isSoftwareRenderer(const std::string& renderer)
+{
+    for (const char* soft : {"llvmpipe", "softpipe", "swrast", "Software Rasterizer", "lavapipe"})
+        if (renderer.find(soft) != std::string::npos)
+            return true;
+    return false;
+}
+
+std::shared_ptr<QOffscreenSurface> makeWorkerSurface(std::string* why)
+{
+    return GlContext::makeSurface(why);
+}
+
+void useWorkerSurface(QOffscreenSurface* surface)
+{
+    GlContext::useSurface(surface);
+}
+
 } // namespace ug::sim::gl

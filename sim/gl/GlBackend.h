@@ -1,7 +1,10 @@
 #pragma once
 // Selection of the GL backend: availability with the reason, and registration with
 // sim::createStepper (ug::sim itself knows nothing of Qt or GL).
+#include <memory>
 #include <string>
+
+class QOffscreenSurface;
 
 namespace ug::sim::gl {
 
@@ -14,5 +17,14 @@ bool registerGlBackend(std::string* why = nullptr);
 // GL_RENDERER and GL_VERSION of the context ("" when unavailable).
 std::string glRenderer();
 std::string glVersion();
+// Mesa's llvmpipe, softpipe, swrast and the like: correct, but no faster than the CPU backend.
+bool isSoftwareRenderer(const std::string& renderer);
+
+// The backend on a worker thread (the application simulates off its GUI thread): the GUI
+// thread makes the surface (null and *why when it cannot), the worker calls
+// useWorkerSurface() before its first stepper or availability check. Keep the surface until
+// the worker's steppers are gone.
+std::shared_ptr<QOffscreenSurface> makeWorkerSurface(std::string* why = nullptr);
+void useWorkerSurface(QOffscreenSurface* surface);
 
 } // namespace ug::sim::gl

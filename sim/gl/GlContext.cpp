@@ -49,18 +49,49 @@ GLint GlProgram::location(const char* name)
 
 namespace {
 thread_local std::weak_ptr<GlContext> t_context;
+thread_local QOffscreenSurface* t_surface = nullptr; // lent by the GUI thread (useSurface)
+
+QSurfaceFormat computeFormat()
+{
+    QSurfaceFormat fmt;
+    fmt.setRenderableType(QSurfaceFormat::OpenGL);
+    fmt.setVersion(4, 3);
+    fmt.setProfile(QSurfaceFormat::CoreProfile);
+    return fmt;
+}
+}
+
+std::shared_ptr<QOffscreenSurface> GlContext::makeSurface(std::string* why)
+{
+    if (!QGuiApplication::instance() || QThread::currentThread() != QGuiApplication::instance()->thread()) {
+        if (why)
+            *why = "GL surfaces are made on the GUI thread";
+        return nullptr;
+    }
+    auto surface = std::make_shared<QOffscreenSurface>();
+    surface->setFormat(computeFormat());
+    surface->create();
+    if (!surface->isValid()) {
+        if (why)
+            *why = "GL backend: cannot create an offscreen surface";
+        return nullptr;
+    }
+    return surface;
+}
+
+void GlContext::useSurface(QOffscreenSurface* surface)
+{
+    t_surface = surface;
 }
 
 GlContext::GlContext()
 {
     if (!QGuiApplication::instance())
         throw std::runtime_error("GL backend needs a QGuiApplication (none exists)");
-    if (QThread::currentThread() != QGuiApplication::instance()->thread())
-        throw std::runtime_error("GL backend must be created on the GUI thread (QOffscreenSurface)");
-    QSurfaceFormat fmt;
-    fmt.setRenderableType(QSurfaceFormat::OpenGL);
-    fmt.setVersion(4, 3);
-    fmt.setProfile(QSurfaceFormat::CoreProfile);
+    const bool guiThread = QThread::currentThread() == QGuiApplication::instance()->thread();
+    if (!guiThread && !t_surface)
+        throw std::runtime_error("GL backend on a worker thread needs a surface made on the GUI thread (GlContext::useSurface)");
+    const QSurfaceFormat fmt = computeFormat();
     m_context = new QOpenGLContext;
     m_context->setFormat(fmt);
     if (!m_context->create()) {
@@ -75,11 +106,17 @@ GlContext::GlContext()
         m_context = nullptr;
         throw std::runtime_error("GL backend needs OpenGL 4.3 (compute shaders); the context is " + v);
     }
-    m_surface = new QOffscreenSurface;
-    m_surface->setFormat(got);
-    m_surface->create();
+    if (guiThread) {
+        m_surface = new QOffscreenSurface;
+        m_surface->setFormat(got);
+        m_surface->create();
+    } else {
+        m_surface = t_surface;
+        m_ownSurface = false;
+    }
     if (!m_surface->isValid() || !m_context->makeCurrent(m_surface)) {
-        delete m_surface;
+        if (m_ownSurface)
+            delete m_surface;
         delete m_context;
         m_surface = nullptr;
         m_context = nullptr;
@@ -88,7 +125,8 @@ GlContext::GlContext()
     m_f = QOpenGLVersionFunctionsFactory::get<QOpenGLFunctions_4_3_Core>(m_context);
     if (!m_f || !m_f->initializeOpenGLFunctions()) {
         m_context->doneCurrent();
-        delete m_surface;
+        if (m_ownSurface)
+            delete m_surface;
         delete m_context;
         m_surface = nullptr;
         m_context = nullptr;
@@ -104,7 +142,8 @@ GlContext::GlContext()
     m_f->glGetIntegerv(0x90DB /*GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS*/, &blocks);
     if (blocks < 14) {
         m_context->doneCurrent();
-        delete m_surface;
+        if (m_ownSurface)
+            delete m_surface;
         delete m_context;
         m_surface = nullptr;
         m_context = nullptr;
@@ -122,7 +161,8 @@ GlContext::~GlContext()
         m_context->doneCurrent();
     }
     delete m_context;
-    delete m_surface;
+    if (m_ownSurface)
+        delete m_surface;
 }
 
 std::shared_ptr<GlContext> GlContext::current()

@@ -3,7 +3,8 @@
 // QOffscreenSurface, compute programs built from the sim/gl/ops GLSL (cached by name), and
 // small helpers for storage buffers and dispatches.
 //
-// Needs a QGuiApplication (the surface is created on its thread). A context is used by the
+// Needs a QGuiApplication. On its thread the context makes its own surface; a worker thread
+// uses one the GUI thread made for it (makeSurface, useSurface). A context is used by the
 // thread that made it; steppers and compositors made on one thread share it.
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +53,11 @@ public:
     static std::shared_ptr<GlContext> current();
     // Whether current() would succeed; *why says why not.
     static bool available(std::string* why);
+    // A worker thread computes on a surface the GUI thread made for it: makeSurface() there
+    // (null and *why when it cannot), useSurface() on the worker before its first current().
+    // The caller keeps the surface until the worker's steppers are gone.
+    static std::shared_ptr<QOffscreenSurface> makeSurface(std::string* why);
+    static void useSurface(QOffscreenSurface* surface);
 
     void makeCurrent();
     QOpenGLFunctions_4_3_Core* f() const { return m_f; }
@@ -75,6 +81,7 @@ public:
 private:
     GlContext();
     QOffscreenSurface* m_surface = nullptr;
+    bool m_ownSurface = true;
     QOpenGLContext* m_context = nullptr;
     QOpenGLFunctions_4_3_Core* m_f = nullptr;
     std::string m_renderer, m_version;

@@ -7,3 +7,7 @@ ug_add_test(NAME tst_timelinedock SOURCES tst_timelinedock.cpp LIBS ug::ui LABEL
 ug_add_test(NAME tst_exportdialog SOURCES tst_exportdialog.cpp LIBS ug::ui LABELS ui export XVFB TIMEOUT 120)
 # File > Record Session: a whole sitting in the window replays headless to the same shot.
 ug_add_test(NAME tst_sessionrecording SOURCES tst_sessionrecording.cpp LIBS ug::ui LABELS ui input XVFB TIMEOUT 150)
+# The window's simulation backend: GL on the worker thread, its fallback and its reason.
+if(TARGET ug::sim_gl)
+    ug_add_test(NAME tst_backend SOURCES tst_backend.cpp LIBS ug::ui ug::sim_gl LABELS ui gl XVFB TIMEOUT 120)
+endif()
