@@ -7,6 +7,7 @@ add_library(ugUi STATIC
     CanvasView.h CanvasView.cpp
     CanvasWindow.h CanvasWindow.cpp
     ToolsDock.h ToolsDock.cpp
+    CameraTableDialog.h CameraTableDialog.cpp
     BrushPresetDialog.h BrushPresetDialog.cpp
     FootprintPreview.h FootprintPreview.cpp
     PaletteDock.h PaletteDock.cpp
@@ -41,7 +42,7 @@ add_library(ug::ui ALIAS ugUi)
 set_target_properties(ugUi PROPERTIES AUTOMOC ON)
 ug_expose_headers(ugUi ui)
 target_link_libraries(ugUi
-    PUBLIC ug::core ug::input ugInputMousePlugin ugInputTabletPlugin ugInputTouchPlugin Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
+    PUBLIC ug::core ug::input ugInputMousePlugin ugInputTabletPlugin ugInputTouchPlugin ugInputFtirPlugin Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
     PRIVATE Qt6::Concurrent)
 # The GL simulation backend for interaction (chosen at run time, CPU fallback).
 if(TARGET ug::sim_gl)

@@ -3,6 +3,7 @@
 #include "ExportDialog.h"
 
 #include "BrushPresetDialog.h"
+#include "CameraTableDialog.h"
 #include "CanvasView.h"
 #include "DryingDock.h"
 #include "FlipbookCache.h"
@@ -31,6 +32,8 @@
 #include <core/commands/FrameCommands.h>
 #include <core/commands/StructureCommands.h>
 #include <input/InputRegistry.h>
+#include <input/UsbDiscovery.h>
+#include <ftir/FtirSource.h>
 #include <input/InputRouter.h>
 #include <input/InputSource.h>
 
@@ -63,6 +66,7 @@
 Q_IMPORT_PLUGIN(MousePlugin)
 Q_IMPORT_PLUGIN(TabletPlugin)
 Q_IMPORT_PLUGIN(TouchPlugin)
+Q_IMPORT_PLUGIN(FtirPlugin)
 
 namespace ug::ui {
 
@@ -122,6 +126,34 @@ MainWindow::MainWindow(QWidget* parent)
             m_sources.append(s);
         }
     }
+
+    // The camera table: made now, started from Input > Camera Table; its contacts take the
+    // router's path like the pointers'. USB discovery offers and drops cameras as they come.
+    if (m_registry->contains(QStringLiteral("ftir")))
+        m_ftir = qobject_cast<input::FtirSource*>(m_registry->create(QStringLiteral("ftir"), this));
+    if (m_ftir) {
+        CameraTableDialog::restoreSettings(m_ftir);
+        m_router->addSource(m_ftir);
+        m_sources.append(m_ftir);
+    }
+    m_usb = new input::UsbDiscovery(this);
+    connect(m_usb, &input::UsbDiscovery::deviceArrived, this, [this](const input::UsbDeviceInfo& d) {
+        if (d.category == input::UsbDeviceInfo::Category::Camera && m_usbStarted)
+            statusBar()->showMessage(tr("Camera '%1' connected: Input > Camera Table uses it").arg(d.displayName()), 6000);
+    });
+    connect(m_usb, &input::UsbDiscovery::deviceLeft, this, [this](const input::UsbDeviceInfo& d) {
+        if (d.category != input::UsbDeviceInfo::Category::Camera)
+            return;
+        statusBar()->showMessage(tr("Camera '%1' disconnected").arg(d.displayName()), 6000);
+        // A live table whose camera is gone stops now, rather than when its reads fail.
+        if (m_ftir && m_ftir->isRunning() && m_ftir->videoFile().isEmpty() &&
+            m_usb->devices(input::UsbDeviceInfo::Category::Camera).isEmpty())
+            m_ftir->stop();
+    });
+    QTimer::singleShot(0, this, [this] {
+        m_usb->start();
+        m_usbStarted = true;
+    });
 
     connect(m_sim, &SimulationController::imageReady, this, [this] {
         if (!m_player->isPlaying()) // the flipbook owns the view while it plays
@@ -352,6 +384,8 @@ void MainWindow::createActions()
             &QAction::triggered, this, &MainWindow::exportSequence);
     connect(makeAction(QStringLiteral("actionImportReference"), tr("Import &Reference Image\u2026")),
             &QAction::triggered, this, &MainWindow::importReference);
+    connect(makeAction(QStringLiteral("actionCameraTable"), tr("Camera &Table…")), &QAction::triggered, this,
+            &MainWindow::showCameraTable);
     QAction* rec = makeAction(QStringLiteral("actionRecordSession"), tr("Record &Session…"));
     rec->setCheckable(true);
     rec->setToolTip(tr("Record everything you do from this frame on into a session file that "
@@ -655,6 +689,9 @@ void MainWindow::createMenus()
     m_timeline->setFlipAction(action(QStringLiteral("actionFlip")));
     connect(m_timeline, &TimelineDock::labelRequested, action(QStringLiteral("actionKeyLabel")), &QAction::trigger);
 
+    QMenu* inputMenu = menuBar()->addMenu(tr("&Input"));
+    inputMenu->setObjectName(QStringLiteral("menuInput"));
+    add(inputMenu, "actionCameraTable");
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     add(help, "actionShortcuts");
     add(help, "actionAbout");
@@ -703,6 +740,32 @@ void MainWindow::createStatusBar()
     m_recordLabel = label(QStringLiteral("statusRecording"));
     m_recordLabel->setStyleSheet(QStringLiteral("color: #c0392b; font-weight: bold;"));
     m_recordLabel->hide();
+}
+
+// --- camera table -------------------------------------------------------------------------
+
+CameraTableDialog* MainWindow::cameraTable()
+{
+    if (!m_ftir)
+        return nullptr;
+    if (!m_cameraDialog) {
+        m_cameraDialog = new CameraTableDialog(m_ftir, m_usb, this);
+        if (const core::Project* p = m_session->project())
+            m_cameraDialog->setCanvasSizeMm(QSizeF(p->settings().geometry.widthMm, p->settings().geometry.heightMm));
+    }
+    return m_cameraDialog;
+}
+
+void MainWindow::showCameraTable()
+{
+    CameraTableDialog* d = cameraTable();
+    if (!d) {
+        statusBar()->showMessage(tr("This build has no camera table input"), 4000);
+        return;
+    }
+    d->show();
+    d->raise();
+    d->activateWindow();
 }
 
 // --- simulation backend -------------------------------------------------------------------
@@ -883,6 +946,8 @@ void MainWindow::connectProject(core::Project* p)
         refreshBrushes();
         const auto& g = p->settings().geometry;
         m_canvas->setCanvasSize(QSizeF(g.widthMm, g.heightMm), QSize(g.width, g.height));
+        if (m_cameraDialog)
+            m_cameraDialog->setCanvasSizeMm(QSizeF(g.widthMm, g.heightMm));
         m_canvas->setImage(nullptr);
         action(QStringLiteral("actionPauseDrying"))->setChecked(p->settings().dryingPaused);
     }

@@ -28,10 +28,13 @@ namespace ug::input {
 class InputRegistry;
 class InputRouter;
 class InputSource;
+class FtirSource;
+class UsbDiscovery;
 }
 
 namespace ug::ui {
 
+class CameraTableDialog;
 class CanvasView;
 class DryingDock;
 class FlipbookCache;
@@ -71,6 +74,9 @@ public:
     // File > Record Session without the file dialog (tests, scripts); false with a message shown.
     bool startSessionRecording(const QString& path);
     bool stopSessionRecording();
+    // Input > Camera Table (null in a build without the FTIR source); made on first use.
+    CameraTableDialog* cameraTable();
+    input::FtirSource* ftirSource() const { return m_ftir; }
     // The simulation backend for this run (the Canvas menu's choice, `--backend`).
     void setBackendChoice(SimulationController::BackendChoice choice);
     // The project's brushes replaced as one undo step (the brush dialog's OK); false when unchanged.
@@ -131,6 +137,7 @@ private:
     void toggleSessionRecording(bool on);
     void updateRecordingUi();
     void refreshBrushes();
+    void showCameraTable();
     void showBackend(const QString& backend, const QString& reason);
     void editBrushes();
     void notify(const QString& title, const QString& text);
@@ -165,6 +172,10 @@ private:
     std::unique_ptr<input::InputRegistry> m_registry;
     input::InputRouter* m_router = nullptr;
     QList<QPointer<input::InputSource>> m_sources;
+    input::FtirSource* m_ftir = nullptr;
+    input::UsbDiscovery* m_usb = nullptr;
+    bool m_usbStarted = false;
+    CameraTableDialog* m_cameraDialog = nullptr;
     std::shared_ptr<const core::ColorConfig> m_color;
     QString m_display, m_view;
     TimelineDock* m_timeline = nullptr;

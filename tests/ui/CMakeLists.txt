@@ -11,3 +11,8 @@ ug_add_test(NAME tst_sessionrecording SOURCES tst_sessionrecording.cpp LIBS ug::
 if(TARGET ug::sim_gl)
     ug_add_test(NAME tst_backend SOURCES tst_backend.cpp LIBS ug::ui ug::sim_gl LABELS ui gl XVFB TIMEOUT 120)
 endif()
+# Input > Camera Table: a recorded infrared video as the table's camera, and its calibration.
+if(TARGET ugFtirSynth)
+    ug_add_test(NAME tst_cameratable SOURCES tst_cameratable.cpp LIBS ug::ui ugFtirSynth opencv_imgproc opencv_videoio
+                LABELS ui input XVFB TIMEOUT 120)
+endif()

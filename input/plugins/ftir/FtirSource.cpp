@@ -113,14 +113,23 @@ void FtirSource::run()
     qint64 t = 0;
     QElapsedTimer wall;
     wall.start();
+    QSize size;
     while (!m_stop && capture.read(&frame, &t)) {
+        const QSize now(frame.cols, frame.rows);
         {
             QMutexLocker lock(&m_mutex);
-            if (m_changed) {
+            if (m_changed || now != size) {
                 tracker.setSettings(m_settings);
-                tracker.setCalibration(m_calibration);
+                // Without a fit the whole camera frame maps onto the canvas, whatever its size.
+                tracker.setCalibration(m_calibration.isFitted()
+                                           ? m_calibration
+                                           : FtirCalibration(QSizeF(now), m_calibration.canvasSizeMm()));
                 m_changed = false;
             }
+        }
+        if (now != size) {
+            size = now;
+            QMetaObject::invokeMethod(this, [this, now] { Q_EMIT cameraSizeKnown(now); }, Qt::QueuedConnection);
         }
         if (capture.isFile() && m_realTime) {
             const qint64 ahead = t / 1000 - wall.elapsed();

@@ -7,6 +7,7 @@
 #include <input/InputSource.h>
 
 #include <QMutex>
+#include <QSize>
 #include <atomic>
 
 class QThread;
@@ -44,6 +45,9 @@ public:
 Q_SIGNALS:
     // Camera positions of the blobs in each frame, for FtirCornerCalibrator.
     void cameraPointsReady(const QList<QPointF>& cameraPoints);
+    // The capture's frame size, once its first frame is in (an unfitted calibration maps
+    // that whole frame onto the canvas).
+    void cameraSizeKnown(const QSize& size);
     void finished();
 
 private:
