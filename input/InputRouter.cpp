@@ -73,7 +73,21 @@ void InputRouter::dispatchContact(const Contact& in)
     if (!ContactJson::isFinite(in))
         return;
     Contact c = in;
-    c.timeUs = stamp();
+    const qint64 arrived = now();
+    if (in.timeUs > 0) {
+        auto it = m_timelines.find(in.source);
+        qint64 mapped = it != m_timelines.end() ? in.timeUs + it->offsetUs : 0;
+        if (it == m_timelines.end() || in.timeUs < it->lastDeviceUs || arrived - mapped > kBehindUs ||
+            mapped - arrived > kAheadUs) {
+            it = m_timelines.insert(in.source, Timeline{arrived - in.timeUs, in.timeUs});
+            mapped = arrived;
+        }
+        it->lastDeviceUs = in.timeUs;
+        m_lastUs = std::max(m_lastUs, mapped);
+        c.timeUs = m_lastUs;
+    } else {
+        c.timeUs = stamp();
+    }
     c.positionMm = QPointF(canonical(c.positionMm.x()), canonical(c.positionMm.y()));
     c.velocityMmPerS = QPointF(canonical(c.velocityMmPerS.x()), canonical(c.velocityMmPerS.y()));
     c.angularVelocity = canonical(c.angularVelocity);

@@ -2,10 +2,19 @@
 // The live path from sources to the application: numbers the sources, puts every contact
 // and command on one monotonic clock, records them when a SessionWriter is set, and hands
 // them to the SessionSink, the same sink a SessionPlayer feeds on replay.
+//
+// A contact's own timestamp (the device's: a pointer event's, a video frame's) keeps its
+// spacing on the session clock: each source's timeline is mapped by an offset taken when
+// the source first speaks, and taken again when the device falls behind the arrivals by
+// more than kBehindUs (a stalled device clock) or runs ahead by more than kAheadUs (events
+// stamped faster than they come: synthesized ones). So events the window system delivers
+// in a burst keep the intervals the hand made, and velocities stay those of the hand.
+// Contacts without a timestamp (0) get the arrival time.
 #include "Contact.h"
 #include "SessionCommand.h"
 
 #include <QList>
+#include <QHash>
 #include <QObject>
 #include <QPointer>
 
@@ -61,6 +70,14 @@ private:
     SessionClock* m_ownClock = nullptr;
     qint64 m_lastUs = 0;
     quint32 m_nextNumber = 1;
+    static constexpr qint64 kBehindUs = 100'000;
+    static constexpr qint64 kAheadUs = 2'000'000;
+    struct Timeline
+    {
+        qint64 offsetUs = 0;
+        qint64 lastDeviceUs = 0;
+    };
+    QHash<quint32, Timeline> m_timelines; // by source number
 };
 
 } // namespace ug::input

@@ -242,6 +242,14 @@
         <source>A project to open (.ugproj)</source>
         <translation>Un projet à ouvrir (.ugproj)</translation>
     </message>
+    <message>
+        <source>Simulation backend for this run: auto (the GPU unless it is a software renderer), cpu (the reference) or gl (OpenGL 4.3 compute). Default: the Canvas &gt; Simulation Backend choice.</source>
+        <translation>Moteur de simulation pour cette exécution : auto (le GPU, sauf s&apos;il s&apos;agit d&apos;un moteur de rendu logiciel), cpu (la référence) ou gl (calcul OpenGL 4.3). Par défaut : le choix de Support &gt; Moteur de simulation.</translation>
+    </message>
+    <message>
+        <source>unknown backend &apos;%1&apos; (auto, cpu, gl)</source>
+        <translation>moteur inconnu « %1 » (auto, cpu, gl)</translation>
+    </message>
 </context>
 <context>
     <name>ug::cli</name>
@@ -477,6 +485,14 @@
         <source>this build has no OpenGL backend</source>
         <translation>cette version compilée n&apos;a pas de moteur OpenGL</translation>
     </message>
+    <message>
+        <source>With --resimulate: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display).</source>
+        <translation>Avec --resimulate : cpu (la référence, par défaut) ou gl (calcul OpenGL 4.3 ; exige un affichage).</translation>
+    </message>
+    <message>
+        <source>--backend chooses the simulation of --resimulate; stored paint is exported as it is</source>
+        <translation>--backend choisit la simulation de --resimulate ; la peinture stockée est exportée telle quelle</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -592,6 +608,61 @@
         <source>the project has %1 brush presets; at most %2 can be saved</source>
         <translation>le projet a %1 préréglages de pinceau ; au plus %2 peuvent être enregistrés</translation>
     </message>
+    <message>
+        <source>the canvas data is not a zstd frame</source>
+        <translation>les données du support ne sont pas une trame zstd</translation>
+    </message>
+    <message>
+        <source>the canvas data declares %1 bytes</source>
+        <translation>les données du support déclarent %1 octets</translation>
+    </message>
+    <message>
+        <source>the canvas data is damaged (%1)</source>
+        <translation>les données du support sont endommagées (%1)</translation>
+    </message>
+    <message>
+        <source>the canvas data has an unknown format</source>
+        <translation>les données du support ont un format inconnu</translation>
+    </message>
+    <message>
+        <source>the canvas data has a size of %1x%2 cells</source>
+        <translation>les données du support ont une taille de %1x%2 cellules</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 channels</source>
+        <translation>les données du support ont %1 canaux</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 pigment slots and %2 channels</source>
+        <translation>les données du support ont %1 emplacements de pigment et %2 canaux</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 tiles where %2x%3 cells need %4</source>
+        <translation>les données du support ont %1 tuiles alors que %2x%3 cellules en demandent %4</translation>
+    </message>
+    <message>
+        <source>the canvas data is truncated</source>
+        <translation>les données du support sont tronquées</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 bytes too many</source>
+        <translation>les données du support ont %1 octets de trop</translation>
+    </message>
+    <message>
+        <source>cannot resample frame %1: %2</source>
+        <translation>impossible de rééchantillonner l&apos;image %1 : %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::CanvasCodec</name>
+    <message>
+        <source>the data holds a canvas, not a mask</source>
+        <translation>les données contiennent un support, pas un masque</translation>
+    </message>
+    <message>
+        <source>the data holds a mask, not a canvas</source>
+        <translation>les données contiennent un masque, pas un support</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::ColorConfig</name>
@@ -703,10 +774,6 @@
     <message>
         <source>frame range %1-%2 is outside the shot&apos;s frames %3-%4</source>
         <translation>la plage d&apos;images %1-%2 est hors des images %3-%4 du plan</translation>
-    </message>
-    <message>
-        <source>cannot resample frame %1: %2</source>
-        <translation>impossible de rééchantillonner l&apos;image %1 : %2</translation>
     </message>
     <message>
         <source>cannot write %1 files: %2</source>
@@ -824,6 +891,41 @@
     <message>
         <source>Invert mask</source>
         <translation>Inverser le masque</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::LiveSessionRecorder</name>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>impossible d&apos;écrire « %1 » : %2</translation>
+    </message>
+    <message>
+        <source>the recording ended where another shot was opened: a session records one shot</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté à l&apos;ouverture d&apos;un autre plan : une session enregistre un seul plan</translation>
+    </message>
+    <message>
+        <source>the recording ended where its last frame was deleted</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté à la suppression de sa dernière image</translation>
+    </message>
+    <message>
+        <source>the recording ended at frame %1, which was made before the recording began</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté à l&apos;image %1, créée avant le début de l&apos;enregistrement</translation>
+    </message>
+    <message>
+        <source>the recording ended where every layer was replaced</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté au remplacement de tous les calques</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>impossible d&apos;écrire « %1 »</translation>
+    </message>
+    <message>
+        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;; the recording is in the first</source>
+        <translation>impossible de renommer « %1 » en « %2 » ; l&apos;enregistrement est dans le premier</translation>
+    </message>
+    <message>
+        <source>(the recording is in &apos;%1&apos;)</source>
+        <translation>(l&apos;enregistrement est dans « %1 »)</translation>
     </message>
 </context>
 <context>
@@ -1257,6 +1359,114 @@
         <source>unknown command</source>
         <translation>commande inconnue</translation>
     </message>
+    <message>
+        <source>the data is not text</source>
+        <translation>les données ne sont pas du texte</translation>
+    </message>
+    <message>
+        <source>&apos;@parts&apos; with no data.part before it</source>
+        <translation>« @parts » sans data.part avant</translation>
+    </message>
+    <message>
+        <source>the data is not base64</source>
+        <translation>les données ne sont pas du base64</translation>
+    </message>
+    <message>
+        <source>the session&apos;s palette is not valid: %1</source>
+        <translation>la palette de la session n&apos;est pas valide : %1</translation>
+    </message>
+    <message>
+        <source>not an array</source>
+        <translation>pas un tableau</translation>
+    </message>
+    <message>
+        <source>the session&apos;s brush presets are not valid: %1</source>
+        <translation>les préréglages de pinceau de la session ne sont pas valides : %1</translation>
+    </message>
+    <message>
+        <source>the session&apos;s drying speed %1 is outside 0..100</source>
+        <translation>la vitesse de séchage %1 de la session est hors de 0..100</translation>
+    </message>
+    <message>
+        <source>tool.state selects brush %1 of %2</source>
+        <translation>tool.state choisit le pinceau %1 sur %2</translation>
+    </message>
+    <message>
+        <source>tool.state: the brush&apos;s carried load is not valid</source>
+        <translation>tool.state : la charge portée par le pinceau n&apos;est pas valide</translation>
+    </message>
+    <message>
+        <source>layer index %1 is outside 0..%2</source>
+        <translation>l&apos;indice de calque %1 est hors de 0..%2</translation>
+    </message>
+    <message>
+        <source>layer %1 cannot be removed (the shot has %2)</source>
+        <translation>le calque %1 ne peut pas être supprimé (le plan en a %2)</translation>
+    </message>
+    <message>
+        <source>layer move %1 -&gt; %2 is outside 0..%3</source>
+        <translation>le déplacement de calque %1 -&gt; %2 est hors de 0..%3</translation>
+    </message>
+    <message>
+        <source>%1 pigment slots, at most %2</source>
+        <translation>%1 emplacements de pigment, au plus %2</translation>
+    </message>
+    <message>
+        <source>pigment slot names palette entry %1, which does not exist</source>
+        <translation>un emplacement de pigment nomme l&apos;entrée de palette %1, qui n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>mask: %1</source>
+        <translation>masque : %1</translation>
+    </message>
+    <message>
+        <source>the mask is %1x%2 cells with %3 channels; the canvas is %4x%5</source>
+        <translation>le masque fait %1x%2 cellules avec %3 canaux ; le support fait %4x%5</translation>
+    </message>
+    <message>
+        <source>frame index %1 is outside 0..%2</source>
+        <translation>l&apos;indice d&apos;image %1 est hors de 0..%2</translation>
+    </message>
+    <message>
+        <source>frame %1 cannot be deleted (the shot has %2)</source>
+        <translation>l&apos;image %1 ne peut pas être supprimée (le plan en a %2)</translation>
+    </message>
+    <message>
+        <source>frame move %1 -&gt; %2 is outside 0..%3</source>
+        <translation>le déplacement d&apos;image %1 -&gt; %2 est hors de 0..%3</translation>
+    </message>
+    <message>
+        <source>no &apos;data&apos; text</source>
+        <translation>pas de texte « data »</translation>
+    </message>
+    <message>
+        <source>data parts exceed %1 bytes</source>
+        <translation>les parties de données dépassent %1 octets</translation>
+    </message>
+    <message>
+        <source>the canvas is %1x%2 cells with %3 pigment slots; the layer&apos;s is %4x%5 with %6</source>
+        <translation>le support fait %1x%2 cellules avec %3 emplacements de pigment ; celui du calque fait %4x%5 avec %6</translation>
+    </message>
+    <message>
+        <source>no &apos;palette&apos; array</source>
+        <translation>pas de tableau « palette »</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos;</source>
+        <translation>support inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>brush %1 does not exist (there are %2)</source>
+        <translation>le pinceau %1 n&apos;existe pas (il y en a %2)</translation>
+    </message>
+    <message>
+        <source>no &apos;presets&apos; array</source>
+        <translation>pas de tableau « presets »</translation>
+    </message>
+    <message>
+        <source>no brush presets</source>
+        <translation>aucun préréglage de pinceau</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Tools</name>
@@ -1315,6 +1525,358 @@
     <message>
         <source>tool %1 %2 is outside %3</source>
         <translation>outil %1 : %2 est hors de %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::BrushPresetDialog</name>
+    <message>
+        <source>Brushes</source>
+        <translation>Pinceaux</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>Nouveau</translation>
+    </message>
+    <message>
+        <source>A new brush, copied from the selected one</source>
+        <translation>Un nouveau pinceau, copié du pinceau choisi</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Valeurs par défaut</translation>
+    </message>
+    <message>
+        <source>Round, flat, filbert, fan, rigger, mop and palette knife as shipped</source>
+        <translation>Rond, plat, langue de chat, éventail, traceur, mouilleur et couteau à peindre tels que livrés</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Nom</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Longueur</translation>
+    </message>
+    <message>
+        <source>Ferrule to tip, at rest, at the default 4 mm size</source>
+        <translation>De la virole à la pointe, au repos, à la taille par défaut de 4 mm</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Largeur</translation>
+    </message>
+    <message>
+        <source>Across the wide side at the ferrule</source>
+        <translation>En travers du côté large, à la virole</translation>
+    </message>
+    <message>
+        <source>Thickness</source>
+        <translation>Épaisseur</translation>
+    </message>
+    <message>
+        <source>Across the thin side (the width, for a round brush)</source>
+        <translation>En travers du côté mince (la largeur, pour un pinceau rond)</translation>
+    </message>
+    <message>
+        <source>Taper</source>
+        <translation>Effilement</translation>
+    </message>
+    <message>
+        <source>1 comes to a point, 0 stays as wide as the root, below 0 flares like a fan</source>
+        <translation>1 se termine en pointe, 0 reste aussi large que la base, en dessous de 0 s&apos;évase en éventail</translation>
+    </message>
+    <message>
+        <source>Tip shape</source>
+        <translation>Forme de la pointe</translation>
+    </message>
+    <message>
+        <source>Larger keeps the width further towards the tip</source>
+        <translation>Plus grand garde la largeur plus loin vers la pointe</translation>
+    </message>
+    <message>
+        <source>Chisel</source>
+        <translation>Biseau</translation>
+    </message>
+    <message>
+        <source>How much thinner the tuft gets towards the tip (a flat&apos;s edge)</source>
+        <translation>De combien la touffe s&apos;amincit vers la pointe (le tranchant d&apos;un pinceau plat)</translation>
+    </message>
+    <message>
+        <source>Stiffness</source>
+        <translation>Raideur</translation>
+    </message>
+    <message>
+        <source>Bending stiffness; friction is relative to it</source>
+        <translation>Raideur en flexion ; le frottement lui est relatif</translation>
+    </message>
+    <message>
+        <source>Flat stiffness</source>
+        <translation>Raideur à plat</translation>
+    </message>
+    <message>
+        <source>How many times harder it bends towards its wide side</source>
+        <translation>Combien de fois plus difficilement il plie vers son côté large</translation>
+    </message>
+    <message>
+        <source>Rest curve</source>
+        <translation>Courbure au repos</translation>
+    </message>
+    <message>
+        <source>The tuft&apos;s set over its length, in radians</source>
+        <translation>La courbure acquise de la touffe sur sa longueur, en radians</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>Frottement</translation>
+    </message>
+    <message>
+        <source>Along the bristles: how much the tuft drags</source>
+        <translation>Le long des poils : à quel point la touffe traîne</translation>
+    </message>
+    <message>
+        <source>Friction across</source>
+        <translation>Frottement transversal</translation>
+    </message>
+    <message>
+        <source>Friction across the bristles, times the friction along them</source>
+        <translation>Frottement en travers des poils, en multiple du frottement dans leur longueur</translation>
+    </message>
+    <message>
+        <source>Splay</source>
+        <translation>Écartement</translation>
+    </message>
+    <message>
+        <source>How much wider the bundle gets when pressed flat</source>
+        <translation>De combien la touffe s&apos;élargit quand elle est écrasée à plat</translation>
+    </message>
+    <message>
+        <source>Press depth</source>
+        <translation>Profondeur d&apos;appui</translation>
+    </message>
+    <message>
+        <source>The part of the length the ferrule sinks at full pressure</source>
+        <translation>La part de la longueur dont la virole s&apos;enfonce à pleine pression</translation>
+    </message>
+    <message>
+        <source>Capacity</source>
+        <translation>Capacité</translation>
+    </message>
+    <message>
+        <source>Water held per volume of tuft</source>
+        <translation>Eau retenue par volume de touffe</translation>
+    </message>
+    <message>
+        <source>Streaks</source>
+        <translation>Stries</translation>
+    </message>
+    <message>
+        <source>How strongly single bristles show in the stroke</source>
+        <translation>À quel point les poils isolés se voient dans le trait</translation>
+    </message>
+    <message>
+        <source>Streaks across the bundle (0: none)</source>
+        <translation>Stries sur la largeur de la touffe (0 : aucune)</translation>
+    </message>
+    <message>
+        <source>Bristle streaks</source>
+        <translation>Stries de poils</translation>
+    </message>
+    <message>
+        <source>Spine segments of the simulated tuft: more bend more smoothly and cost more</source>
+        <translation>Segments de l&apos;axe de la touffe simulée : plus il y en a, plus elle plie en douceur et plus le calcul coûte</translation>
+    </message>
+    <message>
+        <source>Segments</source>
+        <translation>Segments</translation>
+    </message>
+    <message>
+        <source>Rigid (a palette knife&apos;s blade)</source>
+        <translation>Rigide (la lame d&apos;un couteau à peindre)</translation>
+    </message>
+    <message>
+        <source>Brush %1 has no name.</source>
+        <translation>Le pinceau %1 n&apos;a pas de nom.</translation>
+    </message>
+    <message>
+        <source>Two brushes are called &apos;%1&apos;.</source>
+        <translation>Deux pinceaux s&apos;appellent « %1 ».</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::CameraTableDialog</name>
+    <message>
+        <source>Camera Table</source>
+        <translation>Table caméra</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Caméra</translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation>Caméra en direct</translation>
+    </message>
+    <message>
+        <source>Recorded video</source>
+        <translation>Vidéo enregistrée</translation>
+    </message>
+    <message>
+        <source>an infrared recording of the table (.mkv, .avi, .mp4)</source>
+        <translation>un enregistrement infrarouge de la table (.mkv, .avi, .mp4)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Parcourir…</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Calibration</translation>
+    </message>
+    <message>
+        <source>Calibrate…</source>
+        <translation>Calibrer…</translation>
+    </message>
+    <message>
+        <source>Touch the canvas&apos;s corners on the glass in turn: top left, top right, bottom right, bottom left, holding each still for half a second</source>
+        <translation>Toucher tour à tour les coins du support sur le verre : en haut à gauche, en haut à droite, en bas à droite, en bas à gauche, en restant immobile une demi-seconde sur chacun</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>Charger…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>Enregistrer…</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Réinitialiser</translation>
+    </message>
+    <message>
+        <source>Forget the fit: the whole camera frame maps onto the whole canvas</source>
+        <translation>Oublier l&apos;ajustement : toute l&apos;image de la caméra correspond à tout le support</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Démarrer</translation>
+    </message>
+    <message>
+        <source>Infrared Recording</source>
+        <translation>Enregistrement infrarouge</translation>
+    </message>
+    <message>
+        <source>Videos (*.mkv *.avi *.mp4 *.mov);;All files (*)</source>
+        <translation>Vidéos (*.mkv *.avi *.mp4 *.mov);;Tous les fichiers (*)</translation>
+    </message>
+    <message>
+        <source>The camera table stopped: %1</source>
+        <translation>La table caméra s&apos;est arrêtée : %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>The recording ended after %n touch(es).</source>
+        <translation>
+            <numerusform>L&apos;enregistrement s&apos;est terminé après %n contact.</numerusform>
+            <numerusform>L&apos;enregistrement s&apos;est terminé après %n contacts.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no camera found (/dev/video0)</source>
+        <translation>aucune caméra trouvée (/dev/video0)</translation>
+    </message>
+    <message>
+        <source>USB cameras: %1</source>
+        <translation>Caméras USB : %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a video file</source>
+        <translation>« %1 » n&apos;est pas un fichier vidéo</translation>
+    </message>
+    <message>
+        <source>The camera table did not start: %1</source>
+        <translation>La table caméra n&apos;a pas démarré : %1</translation>
+    </message>
+    <message>
+        <source>Playing %1 as the table&apos;s camera</source>
+        <translation>Lecture de %1 comme caméra de la table</translation>
+    </message>
+    <message>
+        <source>Watching %1</source>
+        <translation>Observation via %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped after %n touch(es).</source>
+        <translation>
+            <numerusform>Arrêté après %n contact.</numerusform>
+            <numerusform>Arrêté après %n contacts.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Calibrating: touch the top left corner of the canvas on the glass and hold still.</source>
+        <translation>Calibration : touchez le coin supérieur gauche du support sur le verre et restez immobile.</translation>
+    </message>
+    <message>
+        <source>Now the top right corner.</source>
+        <translation>Maintenant le coin supérieur droit.</translation>
+    </message>
+    <message>
+        <source>Now the bottom right corner.</source>
+        <translation>Maintenant le coin inférieur droit.</translation>
+    </message>
+    <message>
+        <source>Now the bottom left corner.</source>
+        <translation>Maintenant le coin inférieur gauche.</translation>
+    </message>
+    <message>
+        <source>Corner %1 of 4 taken. %2</source>
+        <translation>Coin %1 sur 4 relevé. %2</translation>
+    </message>
+    <message>
+        <source>The corners do not make a canvas (%1); calibrate again.</source>
+        <translation>Les coins ne forment pas un support (%1) ; calibrez de nouveau.</translation>
+    </message>
+    <message>
+        <source>Calibrated: the four corners fit within %1 mm.</source>
+        <translation>Calibré : les quatre coins concordent à %1 mm près.</translation>
+    </message>
+    <message>
+        <source>Load Calibration</source>
+        <translation>Charger une calibration</translation>
+    </message>
+    <message>
+        <source>Calibrations (*.json)</source>
+        <translation>Calibrations (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>Calibration loaded from %1</source>
+        <translation>Calibration chargée depuis %1</translation>
+    </message>
+    <message>
+        <source>Save Calibration</source>
+        <translation>Enregistrer la calibration</translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1</source>
+        <translation>Calibration enregistrée dans %1</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Arrêter</translation>
+    </message>
+    <message>
+        <source>Calibrated from four corners (mean error %1 mm).</source>
+        <translation>Calibré à partir de quatre coins (erreur moyenne %1 mm).</translation>
+    </message>
+    <message>
+        <source>Not calibrated: the whole camera frame is mapped onto the whole canvas. Calibrate for a table whose camera sees more than the canvas or sees it at an angle.</source>
+        <translation>Non calibré : toute l&apos;image de la caméra est appliquée à tout le support. Calibrez pour une table dont la caméra voit plus que le support ou le voit de biais.</translation>
     </message>
 </context>
 <context>
@@ -2129,10 +2691,6 @@
         <translation>Moteur : %1</translation>
     </message>
     <message>
-        <source>cpu</source>
-        <translation>cpu</translation>
-    </message>
-    <message>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -2319,6 +2877,120 @@
     <message>
         <source>&amp;Onion Skin</source>
         <translation>Pelure d&apos;&amp;oignon</translation>
+    </message>
+    <message>
+        <source>Camera &apos;%1&apos; connected: Input &gt; Camera Table uses it</source>
+        <translation>Caméra « %1 » connectée : Entrée &gt; Table caméra l&apos;utilise</translation>
+    </message>
+    <message>
+        <source>Camera &apos;%1&apos; disconnected</source>
+        <translation>Caméra « %1 » déconnectée</translation>
+    </message>
+    <message>
+        <source>Record Session</source>
+        <translation>Enregistrer une session</translation>
+    </message>
+    <message>
+        <source>The session recording stopped: %1.
+Everything up to there is in %2.</source>
+        <translation>L&apos;enregistrement de la session s&apos;est arrêté : %1.
+Tout ce qui précède se trouve dans %2.</translation>
+    </message>
+    <message>
+        <source>The brush is loaded again from the palette</source>
+        <translation>Le pinceau est rechargé depuis la palette</translation>
+    </message>
+    <message>
+        <source>The brush is clean: the next stroke carries water only</source>
+        <translation>Le pinceau est propre : le prochain trait ne porte que de l&apos;eau</translation>
+    </message>
+    <message>
+        <source>Camera &amp;Table…</source>
+        <translation>&amp;Table caméra…</translation>
+    </message>
+    <message>
+        <source>Record &amp;Session…</source>
+        <translation>Enregistrer une sess&amp;ion…</translation>
+    </message>
+    <message>
+        <source>Record everything you do from this frame on into a session file that underglass-cli replay turns back into the same project</source>
+        <translation>Enregistrer tout ce que vous faites à partir de cette image dans un fichier de session dont underglass-cli replay reconstruit le même projet</translation>
+    </message>
+    <message>
+        <source>Simulation &amp;Backend</source>
+        <translation>M&amp;oteur de simulation</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic</source>
+        <translation>&amp;Automatique</translation>
+    </message>
+    <message>
+        <source>The GPU when it is a real one, else the CPU</source>
+        <translation>Le GPU s&apos;il s&apos;agit d&apos;un vrai, sinon le CPU</translation>
+    </message>
+    <message>
+        <source>&amp;CPU (reference)</source>
+        <translation>&amp;CPU (référence)</translation>
+    </message>
+    <message>
+        <source>The reference simulator on the processor&apos;s cores</source>
+        <translation>Le simulateur de référence sur les cœurs du processeur</translation>
+    </message>
+    <message>
+        <source>&amp;GPU (OpenGL compute)</source>
+        <translation>&amp;GPU (calcul OpenGL)</translation>
+    </message>
+    <message>
+        <source>OpenGL 4.3 compute shaders, even on a software renderer</source>
+        <translation>Shaders de calcul OpenGL 4.3, même sur un moteur de rendu logiciel</translation>
+    </message>
+    <message>
+        <source>&amp;Input</source>
+        <translation>&amp;Entrée</translation>
+    </message>
+    <message>
+        <source>This build has no camera table input</source>
+        <translation>Cette version compilée n&apos;a pas d&apos;entrée par table caméra</translation>
+    </message>
+    <message>
+        <source>The simulation runs on %1</source>
+        <translation>La simulation tourne sur %1</translation>
+    </message>
+    <message>
+        <source>The simulation runs on %1: %2</source>
+        <translation>La simulation tourne sur %1 : %2</translation>
+    </message>
+    <message>
+        <source>Simulation on the CPU: %1</source>
+        <translation>Simulation sur le CPU : %1</translation>
+    </message>
+    <message>
+        <source>Edit brushes</source>
+        <translation>Modifier les pinceaux</translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation>Impossible d&apos;enregistrer la session : %1</translation>
+    </message>
+    <message>
+        <source>Recording the session to %1</source>
+        <translation>Enregistrement de la session dans %1</translation>
+    </message>
+    <message>
+        <source>Session recorded to %1</source>
+        <translation>Session enregistrée dans %1</translation>
+    </message>
+    <message>
+        <source>The session recording could not be finished: %1</source>
+        <translation>L&apos;enregistrement de la session n&apos;a pas pu être terminé : %1</translation>
+    </message>
+    <message>
+        <source>Underglass sessions (*.ugsession)</source>
+        <translation>Sessions Underglass (*.ugsession)</translation>
+    </message>
+    <message>
+        <source>● REC %1</source>
+        <translation>● REC %1</translation>
     </message>
 </context>
 <context>
@@ -2757,6 +3429,42 @@
         <source>Rehearsal</source>
         <translation>Essai</translation>
     </message>
+    <message>
+        <source>the recording ended where another document was opened</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté à l&apos;ouverture d&apos;un autre document</translation>
+    </message>
+    <message>
+        <source>OpenGL is not available: %1</source>
+        <translation>OpenGL n&apos;est pas disponible : %1</translation>
+    </message>
+    <message>
+        <source>OpenGL 4.3 compute is not available: %1</source>
+        <translation>le calcul OpenGL 4.3 n&apos;est pas disponible : %1</translation>
+    </message>
+    <message>
+        <source>%1 is a software renderer, slower than the CPU backend (choose GPU to use it anyway)</source>
+        <translation>%1 est un moteur de rendu logiciel, plus lent que le moteur CPU (choisissez GPU pour l&apos;utiliser quand même)</translation>
+    </message>
+    <message>
+        <source>this build has no OpenGL backend</source>
+        <translation>cette version compilée n&apos;a pas de moteur OpenGL</translation>
+    </message>
+    <message>
+        <source>the OpenGL backend failed: %1</source>
+        <translation>le moteur OpenGL a échoué : %1</translation>
+    </message>
+    <message>
+        <source>a session is already being recorded to &apos;%1&apos;</source>
+        <translation>une session est déjà en cours d&apos;enregistrement dans « %1 »</translation>
+    </message>
+    <message>
+        <source>there is no frame to record on</source>
+        <translation>il n&apos;y a aucune image sur laquelle enregistrer</translation>
+    </message>
+    <message>
+        <source>the frame is not loaded yet; try again</source>
+        <translation>l&apos;image n&apos;est pas encore chargée ; réessayez</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::TimelineDelegate</name>
@@ -2861,6 +3569,74 @@
     <message>
         <source>Strength</source>
         <translation>Force</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Pinceau</translation>
+    </message>
+    <message>
+        <source>The virtual brush: its tuft&apos;s shape, stiffness and friction</source>
+        <translation>Le pinceau virtuel : forme, raideur et frottement de sa touffe</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Modifier…</translation>
+    </message>
+    <message>
+        <source>Edit the project&apos;s brushes</source>
+        <translation>Modifier les pinceaux du projet</translation>
+    </message>
+    <message>
+        <source>Keep paint between strokes</source>
+        <translation>Garder la peinture entre les traits</translation>
+    </message>
+    <message>
+        <source>On: the brush carries what is left on it, and what it picked up, into the next stroke until you reload or clean it. Off: every stroke starts freshly loaded.</source>
+        <translation>Activé : le pinceau emporte ce qui lui reste, et ce qu&apos;il a ramassé, dans le trait suivant, jusqu&apos;à ce que vous le rechargiez ou le nettoyiez. Désactivé : chaque trait commence fraîchement chargé.</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Recharger</translation>
+    </message>
+    <message>
+        <source>Dip the brush in the palette: the next stroke starts with the tool&apos;s load and water</source>
+        <translation>Tremper le pinceau dans la palette : le prochain trait commence avec la charge et l&apos;eau de l&apos;outil</translation>
+    </message>
+    <message>
+        <source>Clean</source>
+        <translation>Nettoyer</translation>
+    </message>
+    <message>
+        <source>Rinse the brush: the next stroke starts with water only, and picks pigment up from the canvas</source>
+        <translation>Rincer le pinceau : le prochain trait commence avec de l&apos;eau seulement et reprend du pigment sur le support</translation>
+    </message>
+    <message>
+        <source>Round</source>
+        <translation>Rond</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Plat</translation>
+    </message>
+    <message>
+        <source>Filbert</source>
+        <translation>Langue de chat</translation>
+    </message>
+    <message>
+        <source>Fan</source>
+        <translation>Éventail</translation>
+    </message>
+    <message>
+        <source>Rigger</source>
+        <translation>Traceur</translation>
+    </message>
+    <message>
+        <source>Mop</source>
+        <translation>Mouilleur</translation>
+    </message>
+    <message>
+        <source>Palette knife</source>
+        <translation>Couteau à peindre</translation>
     </message>
 </context>
 </TS>

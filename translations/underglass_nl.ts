@@ -242,6 +242,14 @@
         <source>A project to open (.ugproj)</source>
         <translation>Een project om te openen (.ugproj)</translation>
     </message>
+    <message>
+        <source>Simulation backend for this run: auto (the GPU unless it is a software renderer), cpu (the reference) or gl (OpenGL 4.3 compute). Default: the Canvas &gt; Simulation Backend choice.</source>
+        <translation>Simulatiebackend voor deze run: auto (de GPU, tenzij het een softwarerenderer is), cpu (de referentie) of gl (OpenGL 4.3-compute). Standaard: de keuze bij Doek &gt; Simulatiebackend.</translation>
+    </message>
+    <message>
+        <source>unknown backend &apos;%1&apos; (auto, cpu, gl)</source>
+        <translation>onbekende backend &apos;%1&apos; (auto, cpu, gl)</translation>
+    </message>
 </context>
 <context>
     <name>ug::cli</name>
@@ -477,6 +485,14 @@
         <source>this build has no OpenGL backend</source>
         <translation>deze build heeft geen OpenGL-backend</translation>
     </message>
+    <message>
+        <source>With --resimulate: cpu (the reference, default) or gl (OpenGL 4.3 compute; needs a display).</source>
+        <translation>Met --resimulate: cpu (de referentie, standaard) of gl (OpenGL 4.3-compute; vereist een display).</translation>
+    </message>
+    <message>
+        <source>--backend chooses the simulation of --resimulate; stored paint is exported as it is</source>
+        <translation>--backend kiest de simulatie van --resimulate; opgeslagen verf wordt geëxporteerd zoals ze is</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -592,6 +608,61 @@
         <source>the project has %1 brush presets; at most %2 can be saved</source>
         <translation>het project heeft %1 penseelvoorinstellingen; hoogstens %2 kunnen worden opgeslagen</translation>
     </message>
+    <message>
+        <source>the canvas data is not a zstd frame</source>
+        <translation>de doekgegevens zijn geen zstd-frame</translation>
+    </message>
+    <message>
+        <source>the canvas data declares %1 bytes</source>
+        <translation>de doekgegevens geven %1 bytes op</translation>
+    </message>
+    <message>
+        <source>the canvas data is damaged (%1)</source>
+        <translation>de doekgegevens zijn beschadigd (%1)</translation>
+    </message>
+    <message>
+        <source>the canvas data has an unknown format</source>
+        <translation>de doekgegevens hebben een onbekend formaat</translation>
+    </message>
+    <message>
+        <source>the canvas data has a size of %1x%2 cells</source>
+        <translation>de doekgegevens hebben een grootte van %1x%2 cellen</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 channels</source>
+        <translation>de doekgegevens hebben %1 kanalen</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 pigment slots and %2 channels</source>
+        <translation>de doekgegevens hebben %1 pigmentplaatsen en %2 kanalen</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 tiles where %2x%3 cells need %4</source>
+        <translation>de doekgegevens hebben %1 tegels, terwijl %2x%3 cellen er %4 nodig hebben</translation>
+    </message>
+    <message>
+        <source>the canvas data is truncated</source>
+        <translation>de doekgegevens zijn afgekapt</translation>
+    </message>
+    <message>
+        <source>the canvas data has %1 bytes too many</source>
+        <translation>de doekgegevens hebben %1 bytes te veel</translation>
+    </message>
+    <message>
+        <source>cannot resample frame %1: %2</source>
+        <translation>kan beeld %1 niet herbemonsteren: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::CanvasCodec</name>
+    <message>
+        <source>the data holds a canvas, not a mask</source>
+        <translation>de gegevens bevatten een doek, geen masker</translation>
+    </message>
+    <message>
+        <source>the data holds a mask, not a canvas</source>
+        <translation>de gegevens bevatten een masker, geen doek</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::ColorConfig</name>
@@ -703,10 +774,6 @@
     <message>
         <source>frame range %1-%2 is outside the shot&apos;s frames %3-%4</source>
         <translation>beeldbereik %1-%2 ligt buiten de beelden %3-%4 van het shot</translation>
-    </message>
-    <message>
-        <source>cannot resample frame %1: %2</source>
-        <translation>kan beeld %1 niet herbemonsteren: %2</translation>
     </message>
     <message>
         <source>cannot write %1 files: %2</source>
@@ -824,6 +891,41 @@
     <message>
         <source>Invert mask</source>
         <translation>Masker omkeren</translation>
+    </message>
+</context>
+<context>
+    <name>ug::core::LiveSessionRecorder</name>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation>kan &apos;%1&apos; niet schrijven: %2</translation>
+    </message>
+    <message>
+        <source>the recording ended where another shot was opened: a session records one shot</source>
+        <translation>de opname is gestopt waar een ander shot werd geopend: een sessie neemt één shot op</translation>
+    </message>
+    <message>
+        <source>the recording ended where its last frame was deleted</source>
+        <translation>de opname is gestopt waar het laatste beeld ervan werd verwijderd</translation>
+    </message>
+    <message>
+        <source>the recording ended at frame %1, which was made before the recording began</source>
+        <translation>de opname is gestopt bij beeld %1, dat gemaakt is voordat de opname begon</translation>
+    </message>
+    <message>
+        <source>the recording ended where every layer was replaced</source>
+        <translation>de opname is gestopt waar alle lagen werden vervangen</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;</source>
+        <translation>kan &apos;%1&apos; niet schrijven</translation>
+    </message>
+    <message>
+        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;; the recording is in the first</source>
+        <translation>kan &apos;%1&apos; niet hernoemen naar &apos;%2&apos;; de opname staat in het eerste</translation>
+    </message>
+    <message>
+        <source>(the recording is in &apos;%1&apos;)</source>
+        <translation>(de opname staat in &apos;%1&apos;)</translation>
     </message>
 </context>
 <context>
@@ -1257,6 +1359,114 @@
         <source>unknown command</source>
         <translation>onbekende opdracht</translation>
     </message>
+    <message>
+        <source>the data is not text</source>
+        <translation>de gegevens zijn geen tekst</translation>
+    </message>
+    <message>
+        <source>&apos;@parts&apos; with no data.part before it</source>
+        <translation>&apos;@parts&apos; zonder data.part ervoor</translation>
+    </message>
+    <message>
+        <source>the data is not base64</source>
+        <translation>de gegevens zijn geen base64</translation>
+    </message>
+    <message>
+        <source>the session&apos;s palette is not valid: %1</source>
+        <translation>het palet van de sessie is ongeldig: %1</translation>
+    </message>
+    <message>
+        <source>not an array</source>
+        <translation>geen array</translation>
+    </message>
+    <message>
+        <source>the session&apos;s brush presets are not valid: %1</source>
+        <translation>de penseelvoorinstellingen van de sessie zijn ongeldig: %1</translation>
+    </message>
+    <message>
+        <source>the session&apos;s drying speed %1 is outside 0..100</source>
+        <translation>de droogsnelheid %1 van de sessie ligt buiten 0..100</translation>
+    </message>
+    <message>
+        <source>tool.state selects brush %1 of %2</source>
+        <translation>tool.state kiest penseel %1 van %2</translation>
+    </message>
+    <message>
+        <source>tool.state: the brush&apos;s carried load is not valid</source>
+        <translation>tool.state: de meegedragen lading van het penseel is ongeldig</translation>
+    </message>
+    <message>
+        <source>layer index %1 is outside 0..%2</source>
+        <translation>laagindex %1 ligt buiten 0..%2</translation>
+    </message>
+    <message>
+        <source>layer %1 cannot be removed (the shot has %2)</source>
+        <translation>laag %1 kan niet worden verwijderd (het shot heeft er %2)</translation>
+    </message>
+    <message>
+        <source>layer move %1 -&gt; %2 is outside 0..%3</source>
+        <translation>laagverplaatsing %1 -&gt; %2 ligt buiten 0..%3</translation>
+    </message>
+    <message>
+        <source>%1 pigment slots, at most %2</source>
+        <translation>%1 pigmentplaatsen, hoogstens %2</translation>
+    </message>
+    <message>
+        <source>pigment slot names palette entry %1, which does not exist</source>
+        <translation>een pigmentplaats noemt paletitem %1, dat niet bestaat</translation>
+    </message>
+    <message>
+        <source>mask: %1</source>
+        <translation>masker: %1</translation>
+    </message>
+    <message>
+        <source>the mask is %1x%2 cells with %3 channels; the canvas is %4x%5</source>
+        <translation>het masker is %1x%2 cellen met %3 kanalen; het doek is %4x%5</translation>
+    </message>
+    <message>
+        <source>frame index %1 is outside 0..%2</source>
+        <translation>beeldindex %1 ligt buiten 0..%2</translation>
+    </message>
+    <message>
+        <source>frame %1 cannot be deleted (the shot has %2)</source>
+        <translation>beeld %1 kan niet worden verwijderd (het shot heeft er %2)</translation>
+    </message>
+    <message>
+        <source>frame move %1 -&gt; %2 is outside 0..%3</source>
+        <translation>beeldverplaatsing %1 -&gt; %2 ligt buiten 0..%3</translation>
+    </message>
+    <message>
+        <source>no &apos;data&apos; text</source>
+        <translation>geen &apos;data&apos;-tekst</translation>
+    </message>
+    <message>
+        <source>data parts exceed %1 bytes</source>
+        <translation>de gegevensdelen zijn groter dan %1 bytes</translation>
+    </message>
+    <message>
+        <source>the canvas is %1x%2 cells with %3 pigment slots; the layer&apos;s is %4x%5 with %6</source>
+        <translation>het doek is %1x%2 cellen met %3 pigmentplaatsen; dat van de laag is %4x%5 met %6</translation>
+    </message>
+    <message>
+        <source>no &apos;palette&apos; array</source>
+        <translation>geen &apos;palette&apos;-array</translation>
+    </message>
+    <message>
+        <source>unknown substrate &apos;%1&apos;</source>
+        <translation>onbekende ondergrond &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>brush %1 does not exist (there are %2)</source>
+        <translation>penseel %1 bestaat niet (er zijn er %2)</translation>
+    </message>
+    <message>
+        <source>no &apos;presets&apos; array</source>
+        <translation>geen &apos;presets&apos;-array</translation>
+    </message>
+    <message>
+        <source>no brush presets</source>
+        <translation>geen penseelvoorinstellingen</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Tools</name>
@@ -1315,6 +1525,358 @@
     <message>
         <source>tool %1 %2 is outside %3</source>
         <translation>gereedschap %1 %2 ligt buiten %3</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::BrushPresetDialog</name>
+    <message>
+        <source>Brushes</source>
+        <translation>Penselen</translation>
+    </message>
+    <message>
+        <source>New</source>
+        <translation>Nieuw</translation>
+    </message>
+    <message>
+        <source>A new brush, copied from the selected one</source>
+        <translation>Een nieuw penseel, gekopieerd van het gekozen penseel</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Verwijderen</translation>
+    </message>
+    <message>
+        <source>Defaults</source>
+        <translation>Standaardwaarden</translation>
+    </message>
+    <message>
+        <source>Round, flat, filbert, fan, rigger, mop and palette knife as shipped</source>
+        <translation>Rond, plat, kattentong, waaier, rigger, mop en paletmes zoals meegeleverd</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Naam</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Lengte</translation>
+    </message>
+    <message>
+        <source>Ferrule to tip, at rest, at the default 4 mm size</source>
+        <translation>Van huls tot punt, in rust, bij de standaardgrootte van 4 mm</translation>
+    </message>
+    <message>
+        <source>Width</source>
+        <translation>Breedte</translation>
+    </message>
+    <message>
+        <source>Across the wide side at the ferrule</source>
+        <translation>Over de brede kant, bij de huls</translation>
+    </message>
+    <message>
+        <source>Thickness</source>
+        <translation>Dikte</translation>
+    </message>
+    <message>
+        <source>Across the thin side (the width, for a round brush)</source>
+        <translation>Over de smalle kant (de breedte, bij een rond penseel)</translation>
+    </message>
+    <message>
+        <source>Taper</source>
+        <translation>Versmalling</translation>
+    </message>
+    <message>
+        <source>1 comes to a point, 0 stays as wide as the root, below 0 flares like a fan</source>
+        <translation>1 loopt uit in een punt, 0 blijft zo breed als de voet, onder 0 waaiert het uit</translation>
+    </message>
+    <message>
+        <source>Tip shape</source>
+        <translation>Puntvorm</translation>
+    </message>
+    <message>
+        <source>Larger keeps the width further towards the tip</source>
+        <translation>Groter houdt de breedte verder richting de punt aan</translation>
+    </message>
+    <message>
+        <source>Chisel</source>
+        <translation>Beitelvorm</translation>
+    </message>
+    <message>
+        <source>How much thinner the tuft gets towards the tip (a flat&apos;s edge)</source>
+        <translation>Hoeveel dunner de haarbundel naar de punt toe wordt (de rand van een plat penseel)</translation>
+    </message>
+    <message>
+        <source>Stiffness</source>
+        <translation>Stijfheid</translation>
+    </message>
+    <message>
+        <source>Bending stiffness; friction is relative to it</source>
+        <translation>Buigstijfheid; de wrijving is daaraan relatief</translation>
+    </message>
+    <message>
+        <source>Flat stiffness</source>
+        <translation>Stijfheid plat</translation>
+    </message>
+    <message>
+        <source>How many times harder it bends towards its wide side</source>
+        <translation>Hoeveel keer moeilijker het naar zijn brede kant buigt</translation>
+    </message>
+    <message>
+        <source>Rest curve</source>
+        <translation>Rustkromming</translation>
+    </message>
+    <message>
+        <source>The tuft&apos;s set over its length, in radians</source>
+        <translation>De blijvende kromming van de haarbundel over zijn lengte, in radialen</translation>
+    </message>
+    <message>
+        <source>Friction</source>
+        <translation>Wrijving</translation>
+    </message>
+    <message>
+        <source>Along the bristles: how much the tuft drags</source>
+        <translation>Langs de haren: hoeveel de haarbundel sleept</translation>
+    </message>
+    <message>
+        <source>Friction across</source>
+        <translation>Wrijving dwars</translation>
+    </message>
+    <message>
+        <source>Friction across the bristles, times the friction along them</source>
+        <translation>Wrijving dwars op de haren, als veelvoud van de wrijving erlangs</translation>
+    </message>
+    <message>
+        <source>Splay</source>
+        <translation>Spreiding</translation>
+    </message>
+    <message>
+        <source>How much wider the bundle gets when pressed flat</source>
+        <translation>Hoeveel breder de bundel wordt als hij plat wordt gedrukt</translation>
+    </message>
+    <message>
+        <source>Press depth</source>
+        <translation>Indrukdiepte</translation>
+    </message>
+    <message>
+        <source>The part of the length the ferrule sinks at full pressure</source>
+        <translation>Het deel van de lengte dat de huls zakt bij volle druk</translation>
+    </message>
+    <message>
+        <source>Capacity</source>
+        <translation>Capaciteit</translation>
+    </message>
+    <message>
+        <source>Water held per volume of tuft</source>
+        <translation>Vastgehouden water per volume haarbundel</translation>
+    </message>
+    <message>
+        <source>Streaks</source>
+        <translation>Strepen</translation>
+    </message>
+    <message>
+        <source>How strongly single bristles show in the stroke</source>
+        <translation>Hoe sterk afzonderlijke haren in de streek zichtbaar zijn</translation>
+    </message>
+    <message>
+        <source>Streaks across the bundle (0: none)</source>
+        <translation>Strepen over de breedte van de bundel (0: geen)</translation>
+    </message>
+    <message>
+        <source>Bristle streaks</source>
+        <translation>Haarstrepen</translation>
+    </message>
+    <message>
+        <source>Spine segments of the simulated tuft: more bend more smoothly and cost more</source>
+        <translation>Segmenten van de as van de gesimuleerde haarbundel: meer segmenten buigen vloeiender en kosten meer</translation>
+    </message>
+    <message>
+        <source>Segments</source>
+        <translation>Segmenten</translation>
+    </message>
+    <message>
+        <source>Rigid (a palette knife&apos;s blade)</source>
+        <translation>Star (het blad van een paletmes)</translation>
+    </message>
+    <message>
+        <source>Brush %1 has no name.</source>
+        <translation>Penseel %1 heeft geen naam.</translation>
+    </message>
+    <message>
+        <source>Two brushes are called &apos;%1&apos;.</source>
+        <translation>Twee penselen heten &apos;%1&apos;.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::CameraTableDialog</name>
+    <message>
+        <source>Camera Table</source>
+        <translation>Cameratafel</translation>
+    </message>
+    <message>
+        <source>Camera</source>
+        <translation>Camera</translation>
+    </message>
+    <message>
+        <source>Live camera</source>
+        <translation>Livecamera</translation>
+    </message>
+    <message>
+        <source>Recorded video</source>
+        <translation>Opgenomen video</translation>
+    </message>
+    <message>
+        <source>an infrared recording of the table (.mkv, .avi, .mp4)</source>
+        <translation>een infraroodopname van de tafel (.mkv, .avi, .mp4)</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Bladeren…</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibratie</translation>
+    </message>
+    <message>
+        <source>Calibrate…</source>
+        <translation>Kalibreren…</translation>
+    </message>
+    <message>
+        <source>Touch the canvas&apos;s corners on the glass in turn: top left, top right, bottom right, bottom left, holding each still for half a second</source>
+        <translation>Raak de hoeken van het doek op het glas een voor een aan: linksboven, rechtsboven, rechtsonder, linksonder, en houd elke hoek een halve seconde stil</translation>
+    </message>
+    <message>
+        <source>Load…</source>
+        <translation>Laden…</translation>
+    </message>
+    <message>
+        <source>Save…</source>
+        <translation>Opslaan…</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>Herstellen</translation>
+    </message>
+    <message>
+        <source>Forget the fit: the whole camera frame maps onto the whole canvas</source>
+        <translation>Vergeet de kalibratie: het hele camerabeeld valt op het hele doek</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Starten</translation>
+    </message>
+    <message>
+        <source>Infrared Recording</source>
+        <translation>Infraroodopname</translation>
+    </message>
+    <message>
+        <source>Videos (*.mkv *.avi *.mp4 *.mov);;All files (*)</source>
+        <translation>Video&apos;s (*.mkv *.avi *.mp4 *.mov);;Alle bestanden (*)</translation>
+    </message>
+    <message>
+        <source>The camera table stopped: %1</source>
+        <translation>De cameratafel is gestopt: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>The recording ended after %n touch(es).</source>
+        <translation>
+            <numerusform>De opname is geëindigd na %n aanraking.</numerusform>
+            <numerusform>De opname is geëindigd na %n aanrakingen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no camera found (/dev/video0)</source>
+        <translation>geen camera gevonden (/dev/video0)</translation>
+    </message>
+    <message>
+        <source>USB cameras: %1</source>
+        <translation>USB-camera&apos;s: %1</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a video file</source>
+        <translation>&apos;%1&apos; is geen videobestand</translation>
+    </message>
+    <message>
+        <source>The camera table did not start: %1</source>
+        <translation>De cameratafel is niet gestart: %1</translation>
+    </message>
+    <message>
+        <source>Playing %1 as the table&apos;s camera</source>
+        <translation>%1 wordt afgespeeld als camera van de tafel</translation>
+    </message>
+    <message>
+        <source>Watching %1</source>
+        <translation>Kijken via %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped after %n touch(es).</source>
+        <translation>
+            <numerusform>Gestopt na %n aanraking.</numerusform>
+            <numerusform>Gestopt na %n aanrakingen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Calibrating: touch the top left corner of the canvas on the glass and hold still.</source>
+        <translation>Kalibreren: raak de linkerbovenhoek van het doek op het glas aan en houd stil.</translation>
+    </message>
+    <message>
+        <source>Now the top right corner.</source>
+        <translation>Nu de rechterbovenhoek.</translation>
+    </message>
+    <message>
+        <source>Now the bottom right corner.</source>
+        <translation>Nu de rechteronderhoek.</translation>
+    </message>
+    <message>
+        <source>Now the bottom left corner.</source>
+        <translation>Nu de linkeronderhoek.</translation>
+    </message>
+    <message>
+        <source>Corner %1 of 4 taken. %2</source>
+        <translation>Hoek %1 van 4 vastgelegd. %2</translation>
+    </message>
+    <message>
+        <source>The corners do not make a canvas (%1); calibrate again.</source>
+        <translation>De hoeken vormen geen doek (%1); kalibreer opnieuw.</translation>
+    </message>
+    <message>
+        <source>Calibrated: the four corners fit within %1 mm.</source>
+        <translation>Gekalibreerd: de vier hoeken passen binnen %1 mm.</translation>
+    </message>
+    <message>
+        <source>Load Calibration</source>
+        <translation>Kalibratie laden</translation>
+    </message>
+    <message>
+        <source>Calibrations (*.json)</source>
+        <translation>Kalibraties (*.json)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Calibration loaded from %1</source>
+        <translation>Kalibratie geladen uit %1</translation>
+    </message>
+    <message>
+        <source>Save Calibration</source>
+        <translation>Kalibratie opslaan</translation>
+    </message>
+    <message>
+        <source>Calibration saved to %1</source>
+        <translation>Kalibratie opgeslagen in %1</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stoppen</translation>
+    </message>
+    <message>
+        <source>Calibrated from four corners (mean error %1 mm).</source>
+        <translation>Gekalibreerd met vier hoeken (gemiddelde fout %1 mm).</translation>
+    </message>
+    <message>
+        <source>Not calibrated: the whole camera frame is mapped onto the whole canvas. Calibrate for a table whose camera sees more than the canvas or sees it at an angle.</source>
+        <translation>Niet gekalibreerd: het hele camerabeeld wordt op het hele doek afgebeeld. Kalibreer voor een tafel waarvan de camera meer ziet dan het doek, of het onder een hoek ziet.</translation>
     </message>
 </context>
 <context>
@@ -2129,10 +2691,6 @@
         <translation>Backend: %1</translation>
     </message>
     <message>
-        <source>cpu</source>
-        <translation>cpu</translation>
-    </message>
-    <message>
         <source>&amp;%1 %2</source>
         <translation>&amp;%1 %2</translation>
     </message>
@@ -2319,6 +2877,120 @@
     <message>
         <source>&amp;Onion Skin</source>
         <translation>Uiens&amp;chil</translation>
+    </message>
+    <message>
+        <source>Camera &apos;%1&apos; connected: Input &gt; Camera Table uses it</source>
+        <translation>Camera &apos;%1&apos; aangesloten: Invoer &gt; Cameratafel gebruikt hem</translation>
+    </message>
+    <message>
+        <source>Camera &apos;%1&apos; disconnected</source>
+        <translation>Camera &apos;%1&apos; losgekoppeld</translation>
+    </message>
+    <message>
+        <source>Record Session</source>
+        <translation>Sessie opnemen</translation>
+    </message>
+    <message>
+        <source>The session recording stopped: %1.
+Everything up to there is in %2.</source>
+        <translation>De sessieopname is gestopt: %1.
+Alles tot dat moment staat in %2.</translation>
+    </message>
+    <message>
+        <source>The brush is loaded again from the palette</source>
+        <translation>Het penseel is opnieuw geladen uit het palet</translation>
+    </message>
+    <message>
+        <source>The brush is clean: the next stroke carries water only</source>
+        <translation>Het penseel is schoon: de volgende streek draagt alleen water</translation>
+    </message>
+    <message>
+        <source>Camera &amp;Table…</source>
+        <translation>Camera&amp;tafel…</translation>
+    </message>
+    <message>
+        <source>Record &amp;Session…</source>
+        <translation>Sessie o&amp;pnemen…</translation>
+    </message>
+    <message>
+        <source>Record everything you do from this frame on into a session file that underglass-cli replay turns back into the same project</source>
+        <translation>Neem alles wat vanaf dit beeld gebeurt op in een sessiebestand dat underglass-cli replay weer tot hetzelfde project maakt</translation>
+    </message>
+    <message>
+        <source>Simulation &amp;Backend</source>
+        <translation>Simulatie&amp;backend</translation>
+    </message>
+    <message>
+        <source>&amp;Automatic</source>
+        <translation>&amp;Automatisch</translation>
+    </message>
+    <message>
+        <source>The GPU when it is a real one, else the CPU</source>
+        <translation>De GPU als het een echte is, anders de CPU</translation>
+    </message>
+    <message>
+        <source>&amp;CPU (reference)</source>
+        <translation>&amp;CPU (referentie)</translation>
+    </message>
+    <message>
+        <source>The reference simulator on the processor&apos;s cores</source>
+        <translation>De referentiesimulator op de kernen van de processor</translation>
+    </message>
+    <message>
+        <source>&amp;GPU (OpenGL compute)</source>
+        <translation>&amp;GPU (OpenGL-compute)</translation>
+    </message>
+    <message>
+        <source>OpenGL 4.3 compute shaders, even on a software renderer</source>
+        <translation>OpenGL 4.3-compute-shaders, ook op een softwarerenderer</translation>
+    </message>
+    <message>
+        <source>&amp;Input</source>
+        <translation>&amp;Invoer</translation>
+    </message>
+    <message>
+        <source>This build has no camera table input</source>
+        <translation>Deze build heeft geen invoer via een cameratafel</translation>
+    </message>
+    <message>
+        <source>The simulation runs on %1</source>
+        <translation>De simulatie draait op %1</translation>
+    </message>
+    <message>
+        <source>The simulation runs on %1: %2</source>
+        <translation>De simulatie draait op %1: %2</translation>
+    </message>
+    <message>
+        <source>Simulation on the CPU: %1</source>
+        <translation>Simulatie op de CPU: %1</translation>
+    </message>
+    <message>
+        <source>Edit brushes</source>
+        <translation>Penselen bewerken</translation>
+    </message>
+    <message>
+        <source>Cannot record the session: %1</source>
+        <translation>Kan de sessie niet opnemen: %1</translation>
+    </message>
+    <message>
+        <source>Recording the session to %1</source>
+        <translation>Sessie wordt opgenomen naar %1</translation>
+    </message>
+    <message>
+        <source>Session recorded to %1</source>
+        <translation>Sessie opgenomen in %1</translation>
+    </message>
+    <message>
+        <source>The session recording could not be finished: %1</source>
+        <translation>De sessieopname kon niet worden afgerond: %1</translation>
+    </message>
+    <message>
+        <source>Underglass sessions (*.ugsession)</source>
+        <translation>Underglass-sessies (*.ugsession)</translation>
+    </message>
+    <message>
+        <source>● REC %1</source>
+        <translation>● REC %1</translation>
     </message>
 </context>
 <context>
@@ -2757,6 +3429,42 @@
         <source>Rehearsal</source>
         <translation>Oefening</translation>
     </message>
+    <message>
+        <source>the recording ended where another document was opened</source>
+        <translation>de opname is gestopt waar een ander document werd geopend</translation>
+    </message>
+    <message>
+        <source>OpenGL is not available: %1</source>
+        <translation>OpenGL is niet beschikbaar: %1</translation>
+    </message>
+    <message>
+        <source>OpenGL 4.3 compute is not available: %1</source>
+        <translation>OpenGL 4.3-compute is niet beschikbaar: %1</translation>
+    </message>
+    <message>
+        <source>%1 is a software renderer, slower than the CPU backend (choose GPU to use it anyway)</source>
+        <translation>%1 is een softwarerenderer, trager dan de CPU-backend (kies GPU om hem toch te gebruiken)</translation>
+    </message>
+    <message>
+        <source>this build has no OpenGL backend</source>
+        <translation>deze build heeft geen OpenGL-backend</translation>
+    </message>
+    <message>
+        <source>the OpenGL backend failed: %1</source>
+        <translation>de OpenGL-backend is mislukt: %1</translation>
+    </message>
+    <message>
+        <source>a session is already being recorded to &apos;%1&apos;</source>
+        <translation>er wordt al een sessie opgenomen naar &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>there is no frame to record on</source>
+        <translation>er is geen beeld waarop opgenomen kan worden</translation>
+    </message>
+    <message>
+        <source>the frame is not loaded yet; try again</source>
+        <translation>het beeld is nog niet geladen; probeer het opnieuw</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::TimelineDelegate</name>
@@ -2861,6 +3569,74 @@
     <message>
         <source>Strength</source>
         <translation>Kracht</translation>
+    </message>
+    <message>
+        <source>Brush</source>
+        <translation>Penseel</translation>
+    </message>
+    <message>
+        <source>The virtual brush: its tuft&apos;s shape, stiffness and friction</source>
+        <translation>Het virtuele penseel: vorm, stijfheid en wrijving van de haarbundel</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Bewerken…</translation>
+    </message>
+    <message>
+        <source>Edit the project&apos;s brushes</source>
+        <translation>Bewerk de penselen van het project</translation>
+    </message>
+    <message>
+        <source>Keep paint between strokes</source>
+        <translation>Verf tussen streken behouden</translation>
+    </message>
+    <message>
+        <source>On: the brush carries what is left on it, and what it picked up, into the next stroke until you reload or clean it. Off: every stroke starts freshly loaded.</source>
+        <translation>Aan: het penseel neemt wat erop achterbleef, en wat het heeft opgepakt, mee naar de volgende streek, tot het opnieuw geladen of schoongemaakt wordt. Uit: elke streek begint vers geladen.</translation>
+    </message>
+    <message>
+        <source>Reload</source>
+        <translation>Opnieuw laden</translation>
+    </message>
+    <message>
+        <source>Dip the brush in the palette: the next stroke starts with the tool&apos;s load and water</source>
+        <translation>Doop het penseel in het palet: de volgende streek begint met de lading en het water van het gereedschap</translation>
+    </message>
+    <message>
+        <source>Clean</source>
+        <translation>Schoonmaken</translation>
+    </message>
+    <message>
+        <source>Rinse the brush: the next stroke starts with water only, and picks pigment up from the canvas</source>
+        <translation>Spoel het penseel uit: de volgende streek begint met alleen water en neemt pigment op van het doek</translation>
+    </message>
+    <message>
+        <source>Round</source>
+        <translation>Rond</translation>
+    </message>
+    <message>
+        <source>Flat</source>
+        <translation>Plat</translation>
+    </message>
+    <message>
+        <source>Filbert</source>
+        <translation>Kattentong</translation>
+    </message>
+    <message>
+        <source>Fan</source>
+        <translation>Waaier</translation>
+    </message>
+    <message>
+        <source>Rigger</source>
+        <translation>Rigger</translation>
+    </message>
+    <message>
+        <source>Mop</source>
+        <translation>Mop</translation>
+    </message>
+    <message>
+        <source>Palette knife</source>
+        <translation>Paletmes</translation>
     </message>
 </context>
 </TS>

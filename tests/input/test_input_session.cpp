@@ -259,6 +259,49 @@ private Q_SLOTS:
         QVERIFY(t.elapsed() >= 39);
     }
 
+    // Contacts keep their own timestamps' spacing on the session clock: a burst delivered at
+    // once keeps the hand's 8 ms intervals; a stalled device clock, one running far ahead,
+    // or one going backwards is taken up again from the arrivals; timestamp 0 is arrival time.
+    void routerKeepsTheDeviceSpacing()
+    {
+        FakeClock clock;
+        clock.set(5'000'000);
+        RecordingSink sink;
+        InputRouter router;
+        router.setClock(&clock);
+        router.setSink(&sink);
+        auto send = [&](quint32 source, qint64 deviceUs, ContactPhase phase) {
+            Contact c;
+            c.source = source;
+            c.id = 1;
+            c.phase = phase;
+            c.timeUs = deviceUs;
+            c.positionMm = {1.0, 1.0};
+            router.dispatchContact(c);
+            return sink.contacts.last().timeUs;
+        };
+        // Ten moves stamped 8 ms apart arrive within the same microsecond.
+        const qint64 t0 = send(1, 700'000, ContactPhase::Down);
+        QCOMPARE(t0, 5'000'000);
+        for (int i = 1; i <= 10; ++i)
+            QCOMPARE(send(1, 700'000 + i * 8000, ContactPhase::Move), t0 + i * 8000);
+        // The device clock stalls while the arrivals go on: 150 ms later it is taken up again.
+        clock.advance(230'000);
+        QCOMPARE(send(1, 780'000, ContactPhase::Move), 5'230'000);
+        // Backwards (a device restarted its clock): taken up from the arrival, never earlier.
+        clock.advance(1000);
+        QCOMPARE(send(1, 10, ContactPhase::Move), 5'231'000);
+        // Far ahead of the arrivals (more than 2 s): taken up again too.
+        QCOMPARE(send(1, 10 + 3'000'000, ContactPhase::Move), 5'231'000);
+        // Another source has its own timeline; no timestamp means the arrival.
+        clock.advance(500);
+        QCOMPARE(send(2, 42, ContactPhase::Down), 5'231'500);
+        clock.advance(500);
+        QCOMPARE(send(3, 0, ContactPhase::Down), 5'232'000);
+        for (qsizetype i = 1; i < sink.contacts.size(); ++i)
+            QVERIFY(sink.contacts[i].timeUs >= sink.contacts[i - 1].timeUs);
+    }
+
     void replayIsBitIdenticalToLive()
     {
         const QString path = m_dir.filePath(QStringLiteral("live.ugsession"));

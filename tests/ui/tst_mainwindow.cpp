@@ -338,13 +338,10 @@ private Q_SLOTS:
             return v;
         };
         QCOMPARE(band(10, 100), 0.0); // under the mask: nothing
-        // From the mask's edge on, the brush lays paint. (At a flick of ~440 mm/s the virtual
-        // brush barely touches the glass, so this stroke is drawn at a brush's pace.)
-        // Known bug, open in issue 6's note: through the window, a brush stroke made after
-        // the mask is enabled lays (almost) no paint beyond the mask, while the same steps in
-        // core do (tst_simulation: brushAfterMaskInTheSameSimulation), and the same stroke
-        // without the mask paints. An XPASS here means it was fixed: drop the line below.
-        QEXPECT_FAIL("", "brush after mask enable lays no paint beyond the mask in the GUI", Continue);
+        // From the mask's edge on, the brush lays paint. (This once failed: the router
+        // stamped the burst of synthesized moves with their arrival times, microseconds
+        // apart, so the stroke reached the brush as a 50 m/s flick that barely touched the
+        // glass; contacts now keep their own timestamps' spacing.)
         QVERIFY(band(100, c.width() - 1) > 0.0);
 
         QTest::mouseClick(inverted, Qt::LeftButton);
