@@ -139,6 +139,8 @@ private Q_SLOTS:
                                                            m_window->session()->activeLayerId());
         QVERIFY(!(after == before));
         QVERIFY(dialog->statusText().contains(QStringLiteral("touch")));
+        if (qEnvironmentVariableIsSet("UG_SHOT_DIR")) // for the user guide
+            dialog->grab().save(qEnvironmentVariable("UG_SHOT_DIR") + QStringLiteral("/camera-table.png"));
     }
 
     void cornersCalibrateTheTable()

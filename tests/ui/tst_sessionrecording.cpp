@@ -333,6 +333,13 @@ private Q_SLOTS:
         Q_EMIT name->textEdited(name->text());
         dialog.findChild<QDoubleSpinBox*>(QStringLiteral("brushLength"))->setValue(25.0);
         QVERIFY2(dialog.problem().isEmpty(), qPrintable(dialog.problem()));
+        if (qEnvironmentVariableIsSet("UG_SHOT_DIR")) { // for the user guide
+            dialog.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+            dialog.grab().save(qEnvironmentVariable("UG_SHOT_DIR") + QStringLiteral("/brushes.png"));
+            tools->grab().save(qEnvironmentVariable("UG_SHOT_DIR") + QStringLiteral("/tools-dock.png"));
+            dialog.hide();
+        }
         QVERIFY(m_window->applyBrushPresets(dialog.presets()));
         QVERIFY(settle(4));
         QCOMPARE(presets->count(), 8);
