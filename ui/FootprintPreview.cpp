@@ -1,5 +1,7 @@
 #include "FootprintPreview.h"
 
+#include <QFontMetricsF>
+
 #include <QPainter>
 #include <QPainterPath>
 #include <QRadialGradient>
@@ -55,11 +57,10 @@ void FootprintPreview::paintEvent(QPaintEvent*)
     p.setBrush(g);
     p.drawEllipse(c, r, r);
     p.setPen(QColor(90, 90, 90));
-    p.drawText(QRectF(0, h - 16, h, 16), Qt::AlignCenter,
-               tr("%1 mm in %2 mm").arg(m_settings.sizeMm, 0, 'f', 1).arg(mmScale, 0, 'f', 0));
+    drawCaption(p, QRectF(0, h - 16, h, 16), tr("%1 mm in %2 mm").arg(m_settings.sizeMm, 0, 'f', 1).arg(mmScale, 0, 'f', 0));
 
     // Pressure response: strength = pressure ^ response.
-    const QRectF curve(h + 8, 8, std::max(10.0, width() - h - 16.0), h - 28.0);
+    const QRectF curve(h + 8, 8, std::max(10.0, width() - h - 16.0), h - 38.0);
     p.setPen(QColor(170, 170, 165));
     p.setBrush(Qt::NoBrush);
     p.drawRect(curve);
@@ -76,7 +77,22 @@ void FootprintPreview::paintEvent(QPaintEvent*)
     p.setPen(QPen(ink, 2.0));
     p.drawPath(path);
     p.setPen(QColor(90, 90, 90));
-    p.drawText(QRectF(curve.left(), h - 18, curve.width(), 16), Qt::AlignCenter, tr("pressure \u2192 strength"));
+    drawCaption(p, QRectF(curve.left() - 6, h - 29, curve.width() + 12, 28), tr("pressure \u2192 strength"));
+}
+
+void FootprintPreview::drawCaption(QPainter& p, const QRectF& box, const QString& text)
+{
+    // Smaller type, then a second line, where a narrow dock or a longer translation would
+    // cut it.
+    QFont f = p.font();
+    const double pt = f.pointSizeF() > 0 ? f.pointSizeF() : 9.0;
+    const double need = QFontMetricsF(f).horizontalAdvance(text);
+    if (need > box.width())
+        f.setPointSizeF(std::max(7.0, pt * box.width() / need));
+    p.save();
+    p.setFont(f);
+    p.drawText(box, Qt::AlignHCenter | Qt::AlignBottom | Qt::TextWordWrap, text);
+    p.restore();
 }
 
 } // namespace ug::ui

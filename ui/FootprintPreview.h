@@ -6,6 +6,8 @@
 
 #include <QWidget>
 
+class QPainter;
+
 namespace ug::ui {
 
 class FootprintPreview : public QWidget
@@ -20,6 +22,7 @@ protected:
     void paintEvent(QPaintEvent* e) override;
 
 private:
+    static void drawCaption(QPainter& p, const QRectF& box, const QString& text);
     core::ToolId m_tool = core::ToolId::Brush;
     core::ToolSettings m_settings;
 };
