@@ -3,6 +3,9 @@
 #include "FrameSimulation.h"
 #include "Project.h"
 
+#include <sim/HugePages.h>
+#include <sim/ThreadPool.h>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
@@ -70,12 +73,18 @@ int defaultBits(ExportOptions::Format f)
     return 8;
 }
 
-// One drawing made ready to write: interleaved float pixels, colour then AOVs.
+// One drawing made ready to write: interleaved float pixels, colour then AOVs, and the same
+// pixels already in the file's type (empty when the file is float). Converting them here, on
+// the worker, into a buffer that is reused from frame to frame spares the writer OIIO's own
+// conversion, which allocates (and the system zeroes) a frame-sized scratch buffer per file.
+// It is OIIO's conversion all the same, so the bytes written do not change.
 struct PreparedFrame
 {
     int width = 0;
     int height = 0;
     std::vector<float> pixels;
+    OIIO::TypeDesc nativeType = OIIO::TypeDesc::FLOAT;
+    std::vector<unsigned char> native;
 };
 
 // What the worker hands the writer: a frame for a timeline number (shared while a drawing
@@ -122,6 +131,12 @@ class FrameQueue
 {
 public:
     explicit FrameQueue(std::size_t capacity) : m_capacity(capacity) {}
+    // Blocks while the queue holds an item, until the consumer takes it or the queue closes.
+    void waitEmpty()
+    {
+        std::unique_lock lock(m_mutex);
+        m_changed.wait(lock, [&] { return m_closed || m_items.empty(); });
+    }
     // Blocks while full; drops the item once closed.
     void push(FrameItem item)
     {
@@ -159,12 +174,31 @@ private:
     bool m_closed = false;
 };
 
+// Runs fn(first row, row count) over stripes of `height` rows on the pool and returns the
+// error of the first stripe that failed (stripes are independent: each writes its own rows).
+QString inStripes(sim::ThreadPool& workers, int height, const std::function<QString(int, int)>& fn)
+{
+    constexpr int kRows = 64;
+    const int stripes = (height + kRows - 1) / kRows;
+    std::vector<QString> errors(static_cast<std::size_t>(stripes));
+    workers.parallelFor(stripes, [&](int i) {
+        const int y0 = i * kRows;
+        errors[std::size_t(i)] = fn(y0, std::min(kRows, height - y0));
+    });
+    for (const QString& e : errors)
+        if (!e.isEmpty())
+            return e;
+    return {};
+}
+
 // Composites one drawing of the shot, converts it to the output colour space, adds the AOVs
 // and resamples: everything but the file. False with `error` set when it cannot.
 bool prepareFrame(const Project& project, const Shot& shot, int number, int drawing, const ExportOptions& options,
                   const ColorConfig& config, const QString& outSpace, bool useDisplay, const sim::Paper& paper,
-                  const sim::Compositor& compositor, const std::map<int, int>& pigmentIndex,
-                  const std::vector<std::string>& names, sim::Image& image, PreparedFrame& out, QString& error)
+                  sim::ThreadPool& workers,
+                  const sim::Compositor& compositor, sim::CompositeCache& cache, const std::map<int, int>& pigmentIndex,
+                  const std::vector<std::string>& names, OIIO::TypeDesc fileType, sim::Image& image, PreparedFrame& out,
+                  QString& error)
 {
     const Frame& frame = shot.frames[std::size_t(drawing)];
     std::vector<sim::CompositeLayer> stack(shot.layers.size());
@@ -181,27 +215,41 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     const int nAov = nch - (options.alpha ? 4 : 3);
     if (nAov == 0)
         image.pixels.swap(out.pixels); // composite straight into the frame's own buffer
-    compositor.composite(stack, paper, cs, image);
+    compositor.composite(stack, paper, cs, image, cache);
     const int ch = image.channels;
     const std::size_t cells = std::size_t(image.width) * std::size_t(image.height);
-    bool ok = true;
+    // Colour conversion in stripes of rows on the pool: OCIO's CPU processors are safe to
+    // share between threads and work pixel by pixel, so the stripes change no value.
+    const int width = image.width;
+    const std::size_t row = std::size_t(width);
     if (useDisplay) {
-        if (ch == 4) {
-            ok = config.applyDisplay(image.pixels.data(), image.width, image.height, options.display, options.view, &error);
-        } else {
-            std::vector<float> rgba(cells * 4, 1.0f);
-            for (std::size_t i = 0; i < cells; ++i)
-                for (int c = 0; c < 3; ++c)
-                    rgba[i * 4 + std::size_t(c)] = image.pixels[i * 3 + std::size_t(c)];
-            ok = config.applyDisplay(rgba.data(), image.width, image.height, options.display, options.view, &error);
-            for (std::size_t i = 0; i < cells; ++i)
-                for (int c = 0; c < 3; ++c)
-                    image.pixels[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
-        }
+        error = inStripes(workers, image.height, [&](int y0, int rows) {
+            QString e;
+            float* px = image.pixels.data() + std::size_t(y0) * row * std::size_t(ch);
+            if (ch == 4) {
+                config.applyDisplay(px, width, rows, options.display, options.view, &e);
+            } else {
+                const std::size_t n = row * std::size_t(rows);
+                std::vector<float> rgba(n * 4, 1.0f);
+                for (std::size_t i = 0; i < n; ++i)
+                    for (int c = 0; c < 3; ++c)
+                        rgba[i * 4 + std::size_t(c)] = px[i * 3 + std::size_t(c)];
+                if (config.applyDisplay(rgba.data(), width, rows, options.display, options.view, &e))
+                    for (std::size_t i = 0; i < n; ++i)
+                        for (int c = 0; c < 3; ++c)
+                            px[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
+            }
+            return e;
+        });
     } else if (outSpace != config.workingSpace()) {
-        ok = config.convert(image.pixels.data(), image.width, image.height, ch, config.workingSpace(), outSpace, &error);
+        const QString from = config.workingSpace();
+        error = inStripes(workers, image.height, [&](int y0, int rows) {
+            QString e;
+            config.convert(image.pixels.data() + std::size_t(y0) * row * std::size_t(ch), width, rows, ch, from, outSpace, &e);
+            return e;
+        });
     }
-    if (!ok)
+    if (!error.isEmpty())
         return false;
 
     if (nAov == 0) {
@@ -233,7 +281,7 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
                     accumulate(s, sim::CanvasState::depositedChannel(int(k)), aov, false);
                 }
         }
-        out.pixels.resize(cells * std::size_t(nch));
+        sim::resizeLarge(out.pixels, cells * std::size_t(nch));
         for (std::size_t i = 0; i < cells; ++i) {
             for (int c = 0; c < ch; ++c)
                 out.pixels[i * std::size_t(nch) + std::size_t(c)] = image.pixels[i * std::size_t(ch) + std::size_t(c)];
@@ -262,6 +310,25 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
         out.height = resized.spec().height;
         out.pixels.assign(std::size_t(out.width) * std::size_t(out.height) * std::size_t(nch), 0.0f);
         resized.get_pixels(resized.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
+    }
+
+    out.nativeType = fileType;
+    if (fileType == OIIO::TypeDesc::FLOAT) {
+        out.native.clear();
+    } else {
+        // Row by row, so that a count never overflows OIIO's int.
+        const std::size_t values = std::size_t(out.width) * std::size_t(nch);
+        sim::resizeLarge(out.native, values * std::size_t(out.height) * fileType.size());
+        const QString failed = inStripes(workers, out.height, [&](int y0, int rows) {
+            for (int y = y0; y < y0 + rows; ++y)
+                if (!OIIO::convert_pixel_values(OIIO::TypeDesc::FLOAT, out.pixels.data() + std::size_t(y) * values,
+                                                fileType, out.native.data() + std::size_t(y) * values * fileType.size(),
+                                                int(values)))
+                    return QStringLiteral("no conversion");
+            return QString();
+        });
+        if (!failed.isEmpty())
+            out.native.clear(); // the writer converts the float pixels itself
     }
     return true;
 }
@@ -481,6 +548,8 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             // Compositing needs no simulation: the stored canvases, their pigments, the paper.
             const sim::Paper paper(project.settings().substrate, project.settings().paperSeed, project.settings().geometry);
             const sim::Compositor compositor;
+            sim::CompositeCache cache; // a drawing made from the one before shares most of its tiles
+            sim::ThreadPool workers;    // colour conversion and the file's type, in stripes
             int simFrame = -1;
             sim::Image scratch;
             std::shared_ptr<const PreparedFrame> made;
@@ -491,11 +560,17 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                     continue;
                 }
                 simFrame = drawing;
-                made.reset(); // its buffer may serve this frame once written
+                made.reset();
+                // One frame ahead, no more: once the writer has taken the last one made, the
+                // one it wrote before is back in the pool, so two frame buffers serve the
+                // whole sequence.
+                queue.waitEmpty();
+                if (stop.load())
+                    break;
                 std::shared_ptr<PreparedFrame> prepared = pool.make();
                 QString err;
-                if (!prepareFrame(project, *shot, number, drawing, options, *config, outSpace, useDisplay, paper,
-                                  compositor, pigmentIndex, names, scratch, *prepared, err)) {
+                if (!prepareFrame(project, *shot, number, drawing, options, *config, outSpace, useDisplay, paper, workers,
+                                  compositor, cache, pigmentIndex, names, type, scratch, *prepared, err)) {
                     queue.push({number, {}, err, {}});
                     return;
                 }
@@ -587,8 +662,16 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));
             return r;
         }
-        const bool written = out->open(temp.toStdString(), outSpec) &&
-                             out->write_image(OIIO::TypeDesc::FLOAT, frame.pixels.data()) && out->close();
+        bool written = out->open(temp.toStdString(), outSpec);
+        if (written) {
+            // The pixels already in the type the writer settled on go as they are.
+            const OIIO::ImageSpec& fileSpec = out->spec();
+            const bool asNative = !frame.native.empty() && fileSpec.format == frame.nativeType &&
+                                  fileSpec.channelformats.empty() && fileSpec.nchannels == nch;
+            written = (asNative ? out->write_image(frame.nativeType, frame.native.data())
+                                : out->write_image(OIIO::TypeDesc::FLOAT, frame.pixels.data())) &&
+                      out->close();
+        }
         if (!written) {
             r.error = tr("%1: cannot write: %2").arg(target, QString::fromStdString(out->geterror()));
             QFile::remove(temp);

@@ -11,6 +11,7 @@ add_library(ugSim STATIC
     Paper.h Paper.cpp
     LayerSetup.h LayerSetup.cpp
     ThreadPool.h ThreadPool.cpp
+    HugePages.h HugePages.cpp
     Stepper.h
     CpuStepper.h CpuStepper.cpp
     Compositor.h Compositor.cpp

@@ -1,9 +1,11 @@
 #include "Compositor.h"
 
+#include "HugePages.h"
 #include "SimParams.h"
 #include "ThreadPool.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -154,6 +156,32 @@ Filler fillerOf(Medium m)
 
 } // namespace
 
+struct CompositeCache::Private
+{
+    bool valid = false;
+    std::vector<double> params;   // every input but the planes: sizes, settings, layers, pigments
+    std::vector<TiledGrid> grids; // the visible layers' grids, holding their planes
+    TiledGrid paper;
+    std::vector<float> pixels;    // the last result, laid out as the image
+    std::atomic<int> reused{0};
+};
+
+CompositeCache::CompositeCache() : d(std::make_unique<Private>()) {}
+CompositeCache::~CompositeCache() = default;
+
+int CompositeCache::reusedTiles() const
+{
+    return d->reused.load();
+}
+
+void CompositeCache::clear()
+{
+    d->valid = false;
+    d->grids.clear();
+    d->paper = TiledGrid();
+    d->reused = 0;
+}
+
 Compositor::Compositor(int threads) : m_pool(std::make_unique<ThreadPool>(threads)) {}
 Compositor::~Compositor() = default;
 
@@ -188,6 +216,18 @@ Image Compositor::composite(const std::vector<CompositeLayer>& layers, const Pap
 void Compositor::composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& st,
                            Image& img) const
 {
+    compositeImpl(layers, paper, st, img, nullptr);
+}
+
+void Compositor::composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& st,
+                           Image& img, CompositeCache& cache) const
+{
+    compositeImpl(layers, paper, st, img, cache.d.get());
+}
+
+void Compositor::compositeImpl(const std::vector<CompositeLayer>& layers, const Paper& paper,
+                               const CompositeSettings& st, Image& img, CompositeCache::Private* cache) const
+{
     const CanvasGeometry& geo = paper.geometry();
     const int W = geo.width, H = geo.height;
     for (std::size_t i = 0; i < layers.size(); ++i) {
@@ -205,7 +245,7 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const Pape
     img.height = H;
     img.channels = st.withAlpha ? 4 : 3;
     // Every pixel is written below, so the buffer needs no clearing first.
-    img.pixels.resize(std::size_t(W) * std::size_t(H) * std::size_t(img.channels));
+    resizeLarge(img.pixels, std::size_t(W) * std::size_t(H) * std::size_t(img.channels));
 
     std::vector<const CompositeLayer*> vis;
     for (const CompositeLayer& l : layers)
@@ -232,13 +272,81 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const Pape
     const float bump = float(st.bump), specular = float(st.specular), shininess = float(st.shininess);
     const int volCh = int(Channel::PaintVolume), dryCh = int(Channel::DryVolume), wetCh = int(Channel::Wetness);
 
+    const TiledGrid& pg = paper.grid();
+    const int tilesX = pg.tilesX();
+    const std::size_t nc = std::size_t(img.channels);
+
+    // The cache serves only if everything but the planes is as it was.
+    bool cached = false;
+    if (cache) {
+        std::vector<double> params = {double(W), double(H), double(nc), double(glass), double(white),
+                                      double(dxMm), double(st.withAlpha), st.backlight, st.frontLight,
+                                      st.lightDir[0], st.lightDir[1], st.lightDir[2], st.ambient, st.specular,
+                                      st.shininess, st.bump, double(st.impastoLighting), double(vis.size())};
+        for (std::size_t li = 0; li < vis.size(); ++li) {
+            const CompositeLayer& l = *vis[li];
+            params.insert(params.end(), {double(l.opacity), double(fill[li].K), double(fill[li].S),
+                                         double(l.state->grid().channels()), double(l.state->pigmentSlots())});
+            for (int k = 0; k < l.state->pigmentSlots(); ++k)
+                for (int c = 0; c < 3; ++c)
+                    params.insert(params.end(), {double(l.pigments[std::size_t(k)].K[std::size_t(c)]),
+                                                 double(l.pigments[std::size_t(k)].S[std::size_t(c)])});
+        }
+        // Bit for bit, so that NaN settings compare equal to themselves.
+        cached = cache->valid && cache->params.size() == params.size() &&
+                 std::memcmp(cache->params.data(), params.data(), params.size() * sizeof(double)) == 0 &&
+                 cache->pixels.size() == img.pixels.size();
+        cache->valid = false; // until this composite is done
+        cache->params = std::move(params);
+        resizeLarge(cache->pixels, img.pixels.size());
+        cache->reused = 0;
+    }
+    // Whether a tile's inputs are the planes of last time: its own planes of every channel
+    // read, and the paint height of its neighbours, which the lighting reads at its border.
+    auto unchanged = [&](int tile) {
+        const TiledGrid& ppg = cache->paper;
+        if (pg.planePtr(tile, Paper::Height).get() != ppg.planePtr(tile, Paper::Height).get())
+            return false;
+        const int tx = tile % tilesX, ty = tile / tilesX;
+        for (std::size_t li = 0; li < vis.size(); ++li) {
+            const TiledGrid& g = vis[li]->state->grid();
+            const TiledGrid& h = cache->grids[li];
+            auto same = [&](int t, int ch) { return g.planePtr(t, ch).get() == h.planePtr(t, ch).get(); };
+            for (int k = 0; k < vis[li]->state->pigmentSlots(); ++k)
+                if (!same(tile, CanvasState::suspendedChannel(k)) || !same(tile, CanvasState::depositedChannel(k)))
+                    return false;
+            if (!same(tile, volCh) || !same(tile, dryCh) || !same(tile, wetCh))
+                return false;
+            if (st.impastoLighting)
+                for (int ny = std::max(0, ty - 1); ny <= std::min(pg.tilesY() - 1, ty + 1); ++ny)
+                    for (int nx = std::max(0, tx - 1); nx <= std::min(tilesX - 1, tx + 1); ++nx) {
+                        const int n = pg.tileIndex(nx, ny);
+                        if (!same(n, volCh) || !same(n, dryCh))
+                            return false;
+                    }
+        }
+        return true;
+    };
+    // Copies a tile's rows between the image and the cache.
+    auto copyTile = [&](int tile, const float* from, float* to) {
+        const int x0 = (tile % tilesX) * kTileSize, y0 = (tile / tilesX) * kTileSize;
+        const int tw = std::min(kTileSize, W - x0), th = std::min(kTileSize, H - y0);
+        for (int ly = 0; ly < th; ++ly) {
+            const std::size_t at = (std::size_t(y0 + ly) * std::size_t(W) + std::size_t(x0)) * nc;
+            std::memcpy(to + at, from + at, std::size_t(tw) * nc * sizeof(float));
+        }
+    };
+
     // One 64x64 tile per work item: the layers' planes are read where they lie and empty
     // planes and tiles are skipped. Each cell's arithmetic is the same whichever tile or
     // thread computes it, so the image does not depend on the thread count.
-    const TiledGrid& pg = paper.grid();
-    const int tilesX = pg.tilesX();
     constexpr int kPatch = kTileSize + 2; // paint height with a one-cell border
     m_pool->parallelFor(pg.tileCount(), [&](int tile) {
+        if (cached && unchanged(tile)) {
+            copyTile(tile, cache->pixels.data(), img.pixels.data());
+            cache->reused.fetch_add(1, std::memory_order_relaxed);
+            return;
+        }
         thread_local std::vector<float> scratch;
         scratch.resize(std::size_t(kTileCells) * 11 + std::size_t(kPatch) * kPatch);
         float* R = scratch.data();             // [c * kTileCells + i]: reflectance with the substrate
@@ -390,7 +498,6 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const Pape
             }
         }
 
-        const std::size_t nc = std::size_t(img.channels);
         for (int ly = 0; ly < th; ++ly) {
             float* out = img.pixels.data() + (std::size_t(y0 + ly) * std::size_t(W) + std::size_t(x0)) * nc;
             const float* r0 = R + ly * kTileSize;
@@ -416,7 +523,17 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const Pape
                         out[c] = r0[c * kTileCells + lx] * sh[lx] + sp[lx];
             }
         }
+        if (cache)
+            copyTile(tile, img.pixels.data(), cache->pixels.data());
     });
+
+    if (cache) {
+        cache->grids.clear();
+        for (const CompositeLayer* l : vis)
+            cache->grids.push_back(l->state->grid());
+        cache->paper = pg;
+        cache->valid = true;
+    }
 }
 
 } // namespace ug::sim

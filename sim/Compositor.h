@@ -55,6 +55,31 @@ struct Image
     }
 };
 
+// What the last composite of a sequence was made from, and its result, tile by tile: the
+// next composite recomputes only the tiles whose inputs changed. Frames made from their
+// predecessor share the planes they did not touch (TiledGrid is copy-on-write), and a
+// tile's result depends on nothing but its inputs, so a result taken from here is the one
+// that would be computed, bit for bit. It holds the planes it compares against, so a plane
+// is never mistaken for a later one at the same address. One per sequence, one composite
+// at a time.
+class CompositeCache
+{
+public:
+    CompositeCache();
+    ~CompositeCache();
+    CompositeCache(const CompositeCache&) = delete;
+    CompositeCache& operator=(const CompositeCache&) = delete;
+
+    // Tiles of the last composite that were taken from the cache.
+    int reusedTiles() const;
+    void clear();
+
+private:
+    friend class Compositor;
+    struct Private;
+    std::unique_ptr<Private> d;
+};
+
 class Compositor
 {
 public:
@@ -68,11 +93,17 @@ public:
     // The same into `out`, reusing its storage (a sequence of frames then allocates once).
     void composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& settings,
                    Image& out) const;
+    // The same, reusing the tiles of the previous composite whose inputs are unchanged.
+    void composite(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& settings,
+                   Image& out, CompositeCache& cache) const;
 
     // The reference (double) KM layer of one cell of a layer, before opacity.
     static KmLayer cellLayer(const CompositeLayer& layer, int x, int y);
 
 private:
+    void compositeImpl(const std::vector<CompositeLayer>& layers, const Paper& paper, const CompositeSettings& settings,
+                       Image& out, CompositeCache::Private* cache) const;
+
     std::unique_ptr<ThreadPool> m_pool;
 };
 

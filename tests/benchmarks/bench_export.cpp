@@ -1,6 +1,9 @@
 // Export speed at 1920x1080: frames per second of core::Exporter (composite, OCIO, OIIO
 // write) for EXR and PNG, next to writing the same pixels with OIIO alone in the same run,
-// as `oiiotool` would (the ratio is the figure; goal >= 0.8).
+// as `oiiotool` would (the ratio is the figure; goal >= 0.8). The OIIO column is handed float
+// pixels, as our compositor makes them; `oiio_native_fps` is OIIO handed pixels already in the
+// file's type (half, 8-bit), for reference. Both columns must write the same bytes: the first
+// OIIO file is checked against our first frame.
 #include <core/ColorConfig.h>
 #include <core/Exporter.h>
 #include <core/Palette.h>
@@ -11,6 +14,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QTemporaryDir>
 
 #include <cstdio>
@@ -58,8 +62,28 @@ int main(int argc, char** argv)
             out->close();
         }
         const double plain = t.nsecsElapsed() * 1e-9;
+        std::vector<unsigned char> native(pixels.size() * spec.format.size());
+        OIIO::convert_pixel_values(OIIO::TypeDesc::FLOAT, pixels.data(), spec.format, native.data(), int(pixels.size()));
+        t.restart();
+        for (int f = 0; f < frames; ++f) {
+            auto out = OIIO::ImageOutput::create(ext);
+            const std::string file = dir.filePath(QStringLiteral("native_%1_%2.").arg(QLatin1String(name)).arg(f) + QLatin1String(ext)).toStdString();
+            out->open(file, spec);
+            out->write_image(spec.format, native.data());
+            out->close();
+        }
+        const double nativeTime = t.nsecsElapsed() * 1e-9;
+        auto bytes = [](const QString& path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        if (bytes(r.written.first()) != bytes(dir.filePath(QStringLiteral("oiio_%1_0.").arg(QLatin1String(name)) + QLatin1String(ext)))) {
+            std::fprintf(stderr, "%s: the OIIO column does not write the same file as the export\n", name);
+            return 1;
+        }
         std::printf("BENCH export.%s.1080p.fps %.2f 1/s\n", name, frames / ours);
         std::printf("BENCH export.%s.1080p.oiio_fps %.2f 1/s\n", name, frames / plain);
+        std::printf("BENCH export.%s.1080p.oiio_native_fps %.2f 1/s\n", name, frames / nativeTime);
         std::printf("BENCH export.%s.1080p.ratio %.2f 1\n", name, plain / ours);
     }
     return 0;

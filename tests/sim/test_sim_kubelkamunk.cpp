@@ -31,6 +31,7 @@ private Q_SLOTS:
     void compositorMatchesReference();
     void compositorGlassAndAlpha();
     void compositorIgnoresThreadCount();
+    void compositorCacheMatchesFresh();
 };
 
 // R and T per channel computed by hand (Python, double, direct sinh/cosh form of Curtis
@@ -286,6 +287,67 @@ void TestSimKubelkaMunk::compositorIgnoresThreadCount()
             QCOMPARE(reused.width, 333);
             QVERIFY(std::memcmp(reused.pixels.data(), ref.pixels.data(), ref.pixels.size() * sizeof(float)) == 0);
         }
+}
+
+// A composite that reuses the unchanged tiles of the previous one gives the same bits as a
+// fresh one through a sequence: a pigment changed in one tile, paint height changed at a tile
+// border (its neighbours' lighting reads it), a channel the compositor does not read, then
+// opacity, visibility, alpha and the paper changed, which reuse nothing.
+void TestSimKubelkaMunk::compositorCacheMatchesFresh()
+{
+    const CanvasGeometry g{333, 201, 66.6, 40.2};
+    const std::vector<Pigment> pig = {curtis("Cadmium Yellow"), curtis("Phthalo Green"), curtis("Indian Red")};
+    CanvasState a(333, 201, 3), b(333, 201, 3);
+    fillDemoPaint(a, g, 7);
+    fillDemoPaint(b, g, 8);
+    for (int y = 0; y < 201; ++y)
+        for (int x = 0; x < 333; ++x)
+            if ((x / 20 + y / 15) % 3 == 0)
+                b.grid().set(int(Channel::PaintVolume), x, y, 0.01f * float((x * 7 + y * 3) % 11));
+    const Paper cold(Substrate::ColdPress, 4, g), glass(Substrate::Glass, 4, g);
+    const int tiles = cold.grid().tileCount();
+
+    Compositor cachedComp(2);
+    CompositeCache cache;
+    Image cached;
+    auto check = [&](const CanvasState& sa, const CanvasState& sb, float opacityB, bool visibleB, const Paper& paper,
+                     bool alpha) {
+        const std::vector<CompositeLayer> layers = {{&sa, pig, Medium::Watercolour, 1.0f, true},
+                                                    {&sb, pig, Medium::Impasto, opacityB, visibleB}};
+        CompositeSettings st;
+        st.withAlpha = alpha;
+        cachedComp.composite(layers, paper, st, cached, cache);
+        const Image fresh = Compositor(1).composite(layers, paper, st);
+        return cached.pixels.size() == fresh.pixels.size() &&
+               std::memcmp(cached.pixels.data(), fresh.pixels.data(), fresh.pixels.size() * sizeof(float)) == 0;
+    };
+
+    QVERIFY(check(a, b, 0.7f, true, cold, false));
+    QCOMPARE(cache.reusedTiles(), 0);
+    QVERIFY(check(a, b, 0.7f, true, cold, false));
+    QCOMPARE(cache.reusedTiles(), tiles);
+
+    CanvasState a1 = a, b1 = b; // shares every plane
+    a1.grid().set(CanvasState::suspendedChannel(1), 100, 100, 0.3f);
+    b1.grid().set(int(Channel::PaintVolume), 64, 130, 0.2f); // left edge of a tile: lights its left neighbour too
+    b1.grid().set(int(Channel::Water), 300, 10, 0.5f);        // not read by the compositor
+    QVERIFY(check(a1, b1, 0.7f, true, cold, false));
+    QVERIFY(cache.reusedTiles() > 0);
+    QVERIFY(cache.reusedTiles() < tiles - 1);
+
+    QVERIFY(check(a1, b1, 0.5f, true, cold, false));
+    QCOMPARE(cache.reusedTiles(), 0);
+    QVERIFY(check(a1, b1, 0.5f, false, cold, false));
+    QVERIFY(check(a1, b1, 0.5f, true, cold, true));
+    QVERIFY(check(a1, b1, 0.5f, true, glass, true));
+    QCOMPARE(cache.reusedTiles(), 0);
+    QVERIFY(check(a1, b1, 0.5f, true, glass, true));
+    QCOMPARE(cache.reusedTiles(), tiles);
+    QVERIFY(check(a, b, 0.5f, true, glass, true));
+
+    cache.clear();
+    QVERIFY(check(a, b, 0.5f, true, glass, true));
+    QCOMPARE(cache.reusedTiles(), 0);
 }
 
 QTEST_GUILESS_MAIN(TestSimKubelkaMunk)
