@@ -1,4 +1,4 @@
-// Export speed at 1920x1080: frames per second of core::Exporter (composite, OCIO, OIIO
+// Export speed at 1920x1080 (each frame moves the paint in 5 % of its tiles): frames per second of core::Exporter (composite, OCIO, OIIO
 // write) for EXR and PNG, next to writing the same pixels with OIIO alone in the same run,
 // as `oiiotool` would (the ratio is the figure; goal >= 0.8). The OIIO column is handed float
 // pixels, as our compositor makes them; `oiio_native_fps` is OIIO handed pixels already in the
@@ -14,6 +14,8 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QProcess>
+#include <QStandardPaths>
 #include <QFile>
 #include <QTemporaryDir>
 
@@ -31,6 +33,32 @@ int main(int argc, char** argv)
     s.palette = core::Palette::defaultPalette();
     auto p = core::Project::create(s, 1, 1, frames, 2);
     core::fillProject(*p, 3, 0.05);
+    // fillProject changes only water and velocity in each frame's 5 % of tiles, which the
+    // composite does not read. A push moves the paint too: scale the pigment planes of the
+    // tiles whose water changed, so every frame has 5 % of its tiles to composite anew (the
+    // rest are reused, as in a real shot made frame from frame).
+    {
+        const core::Shot& sh = p->scenes()[0].shots[0];
+        for (std::size_t f = 1; f < sh.frames.size(); ++f)
+            for (std::size_t l = 0; l < sh.layers.size(); ++l) {
+                const sim::CanvasState& prev = p->shot(sh.id)->frames[f - 1].canvases[l];
+                sim::CanvasState next = p->shot(sh.id)->frames[f].canvases[l];
+                const int water = sim::CanvasState::channelOf(sim::Channel::Water);
+                for (int t = 0; t < next.grid().tileCount(); ++t) {
+                    if (next.grid().sharesPlane(prev.grid(), t, water))
+                        continue;
+                    for (int k = 0; k < next.pigmentSlots(); ++k)
+                        for (int ch : {sim::CanvasState::suspendedChannel(k), sim::CanvasState::depositedChannel(k)}) {
+                            if (next.grid().isEmpty(t, ch))
+                                continue;
+                            float* v = next.grid().mutablePlane(t, ch);
+                            for (int i = 0; i < sim::kTileCells; ++i)
+                                v[i] *= 0.97f + 0.0001f * float((i * 31 + int(f) * 7) % 300);
+                        }
+                }
+                p->setCanvas(sh.id, sh.frames[f].id, sh.layers[l].id, std::move(next));
+            }
+    }
     const auto config = core::ColorConfig::builtin();
     const core::Id shot = p->scenes()[0].shots[0].id;
 
@@ -85,6 +113,23 @@ int main(int argc, char** argv)
         std::printf("BENCH export.%s.1080p.oiio_fps %.2f 1/s\n", name, frames / plain);
         std::printf("BENCH export.%s.1080p.oiio_native_fps %.2f 1/s\n", name, frames / nativeTime);
         std::printf("BENCH export.%s.1080p.ratio %.2f 1\n", name, plain / ours);
+        // And the `oiiotool` program itself copying our first frame N times (start-up and
+        // read included: what a pipeline script running it per frame pays).
+        const QString tool = QStandardPaths::findExecutable(QStringLiteral("oiiotool"));
+        if (!tool.isEmpty()) {
+            t.restart();
+            bool ok = true;
+            for (int f = 0; f < frames && ok; ++f) {
+                const QString out = dir.filePath(QStringLiteral("tool_%1_%2.").arg(QLatin1String(name)).arg(f) + QLatin1String(ext));
+                ok = QProcess::execute(tool, {r.written.first(), QStringLiteral("-o"), out}) == 0;
+            }
+            const double toolTime = t.nsecsElapsed() * 1e-9;
+            if (ok) {
+                std::printf("BENCH export.%s.1080p.oiiotool_fps %.2f 1/s\n", name, frames / toolTime);
+                std::printf("BENCH export.%s.1080p.ratio_oiiotool %.2f 1\n", name, toolTime / ours);
+            }
+        }
+        std::printf("BENCH export.%s.1080p.ratio_native %.2f 1\n", name, nativeTime / ours);
     }
     return 0;
 }
