@@ -2,6 +2,8 @@
 // (on a surface the GUI thread lends it), strokes paint through it, and a session recorded
 // on it replays to the same paint on the GL backend headless; Automatic keeps a software
 // renderer off it and says why, in the status bar; the CPU one is always there.
+#include "UiTestUtil.h"
+
 #include <ui/CanvasView.h>
 #include <ui/MainWindow.h>
 #include <ui/ProjectSession.h>
@@ -36,35 +38,17 @@ private:
 
     core::Project* project() const { return m_window->session()->project(); }
     ui::SimulationController* sim() const { return m_window->simulation(); }
-    QPoint at(double xMm, double yMm) const { return m_window->canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint(); }
-    void mouseStroke(QPointF a, QPointF b, int steps = 8)
-    {
-        QWindow* w = m_window->canvas()->inputWindow();
-        QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at(a.x(), a.y()), 8);
-        for (int i = 1; i <= steps; ++i) {
-            const QPointF p = a + (b - a) * (double(i) / steps);
-            QTest::mouseMove(w, at(p.x(), p.y()), 8);
-        }
-        QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, at(b.x(), b.y()), 8);
-    }
-    bool settle(int index)
-    {
-        if (!sim()->waitForIdle())
-            return false;
-        QElapsedTimer t;
-        t.start();
-        while (project()->undoStack()->index() != index && t.elapsed() < 8000)
-            QTest::qWait(10);
-        return project()->undoStack()->index() == index && sim()->waitForIdle();
-    }
+    void mouseStroke(QPointF a, QPointF b, int steps = 8) { test::mouseStroke(m_window->canvas(), a, b, steps); }
+    // GL on a software renderer shares the cores with everything else: allow it time.
+    bool settle(int index) { return test::settleTo(sim(), project()->undoStack(), index, 60000); }
     QString backendLabel() const { return m_window->findChild<QLabel*>(QStringLiteral("statusBackend"))->text(); }
     bool waitForBackend(const QString& prefix)
     {
         QElapsedTimer t;
         t.start();
-        while (!sim()->backendName().startsWith(prefix) && t.elapsed() < 10000)
+        while (!sim()->backendName().startsWith(prefix) && t.elapsed() < 60000)
             QTest::qWait(20);
-        return sim()->waitForIdle() && sim()->backendName().startsWith(prefix);
+        return sim()->waitForIdle(60000) && sim()->backendName().startsWith(prefix);
     }
 
 private Q_SLOTS:
@@ -85,7 +69,7 @@ private Q_SLOTS:
         s.geometry = sim::CanvasGeometry{192, 128, 60.0, 40.0};
         s.palette = core::Palette::defaultPalette();
         m_window->setProject(core::Project::create(s, 1, 1, 1, 1));
-        QVERIFY(sim()->waitForIdle());
+        QVERIFY(sim()->waitForIdle(60000));
         m_window->toolsDock()->setActiveTool(core::ToolId::Brush);
     }
 
@@ -111,7 +95,7 @@ private Q_SLOTS:
         QVERIFY(settle(1));
         QTest::qWait(200); // the paint flows on the GPU
         sim()->setRunning(false);
-        QVERIFY(sim()->waitForIdle());
+        QVERIFY(sim()->waitForIdle(60000));
         QVERIFY(m_window->stopSessionRecording());
         QVERIFY(sim()->commitLive());
         const core::Shot& gui = *m_window->session()->shot();
@@ -147,7 +131,7 @@ private Q_SLOTS:
         QSignalSpy changed(sim(), &ui::SimulationController::backendChanged);
         m_window->setBackendChoice(ui::SimulationController::BackendChoice::Auto);
         QTRY_VERIFY(changed.count() >= 1);
-        QVERIFY(sim()->waitForIdle());
+        QVERIFY(sim()->waitForIdle(60000));
         if (sim::gl::isSoftwareRenderer(renderer.toStdString())) {
             QVERIFY(sim()->backendName().startsWith(QStringLiteral("cpu")));
             QVERIFY2(sim()->backendReason().contains(renderer), qPrintable(sim()->backendReason()));
@@ -164,17 +148,6 @@ private Q_SLOTS:
     }
 };
 
-int main(int argc, char** argv)
-{
-    QTemporaryDir home;
-    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
-    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_backend"));
-    TestBackend t;
-    return QTest::qExec(&t, argc, argv);
-}
+UG_UI_TEST_MAIN(TestBackend, "tst_backend")
 
 #include "tst_backend.moc"

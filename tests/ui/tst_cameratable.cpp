@@ -3,6 +3,7 @@
 // per touch), and the four-corner calibration done on the glass fits the homography the
 // source then uses; a missing video is refused with its name.
 #include "../input/SyntheticFtirScene.h"
+#include "UiTestUtil.h"
 
 #include <ui/CameraTableDialog.h>
 #include <ui/CanvasView.h>
@@ -38,7 +39,6 @@ private:
 
     core::Project* project() const { return m_window->session()->project(); }
     ui::SimulationController* sim() const { return m_window->simulation(); }
-    QPoint at(double xMm, double yMm) const { return m_window->canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint(); }
 
     // Four held touches at the canvas corners as the camera sees them (a 320x240 frame, the
     // canvas seen from 40,30 to 280,210), each held 25 frames, with gaps between.
@@ -102,14 +102,8 @@ private Q_SLOTS:
         b.sizeMm = 12.0;
         b.load = 1.0;
         m_window->toolsDock()->setSettings(core::ToolId::Brush, b);
-        QWindow* w = m_window->canvas()->inputWindow();
-        for (int row = 0; row < 5; ++row) {
-            const double y = 8.0 + row * 8.0;
-            QTest::mousePress(w, Qt::LeftButton, Qt::NoModifier, at(4, y), 8);
-            for (int i = 1; i <= 10; ++i)
-                QTest::mouseMove(w, at(4 + 5.6 * i, y), 8);
-            QTest::mouseRelease(w, Qt::LeftButton, Qt::NoModifier, at(60, y), 8);
-        }
+        for (int row = 0; row < 5; ++row)
+            test::mouseStroke(m_window->canvas(), {4.0, 8.0 + row * 8.0}, {60.0, 8.0 + row * 8.0}, 10);
         QVERIFY(sim()->waitForIdle());
         QTRY_COMPARE(project()->undoStack()->index(), 5);
         m_window->toolsDock()->setActiveTool(core::ToolId::Finger);
@@ -177,17 +171,6 @@ private Q_SLOTS:
     }
 };
 
-int main(int argc, char** argv)
-{
-    QTemporaryDir home;
-    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
-    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_cameratable"));
-    TestCameraTable t;
-    return QTest::qExec(&t, argc, argv);
-}
+UG_UI_TEST_MAIN(TestCameraTable, "tst_cameratable")
 
 #include "tst_cameratable.moc"

@@ -4,6 +4,8 @@
 // SessionReplayer) turns into the same shot, bit for bit. Changes a session cannot hold end
 // the recording with the reason, and the file still replays.
 #include <ui/BrushPresetDialog.h>
+#include "UiTestUtil.h"
+
 #include <ui/CanvasView.h>
 #include <ui/FrameOperations.h>
 #include <ui/LayersDock.h>
@@ -51,29 +53,9 @@ private:
     QUndoStack* stack() const { return project()->undoStack(); }
     ui::CanvasView* canvas() const { return m_window->canvas(); }
     ui::SimulationController* sim() const { return m_window->simulation(); }
-    QPoint at(double xMm, double yMm) const { return canvas()->canvasToWidget().map(QPointF(xMm, yMm)).toPoint(); }
 
-    void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 8)
-    {
-        QTest::mousePress(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
-        for (int i = 1; i <= steps; ++i) {
-            const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
-            QTest::mouseMove(canvas()->inputWindow(), at(p.x(), p.y()), 8);
-        }
-        QTest::mouseRelease(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
-    }
-    bool settle(int count)
-    {
-        if (!sim()->waitForIdle())
-            return false;
-        QElapsedTimer t;
-        t.start();
-        while (stack()->index() != count && t.elapsed() < 5000)
-            QTest::qWait(10);
-        if (stack()->index() != count)
-            qWarning("undo steps: %d, expected %d", int(stack()->index()), count);
-        return stack()->index() == count && sim()->waitForIdle();
-    }
+    void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 8) { test::mouseStroke(canvas(), fromMm, toMm, steps); }
+    bool settle(int index) { return test::settleTo(sim(), stack(), index); }
     QAbstractButton* button(QWidget* in, const QString& name) const { return in->findChild<QAbstractButton*>(name); }
 
     // Replays `path` headless as the CLI does; empty string or the error.
@@ -372,17 +354,6 @@ private Q_SLOTS:
     }
 };
 
-int main(int argc, char** argv)
-{
-    QTemporaryDir home;
-    qputenv("XDG_CONFIG_HOME", home.filePath(QStringLiteral("config")).toLocal8Bit());
-    qputenv("XDG_DATA_HOME", home.filePath(QStringLiteral("data")).toLocal8Bit());
-    QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
-    QApplication app(argc, argv);
-    QApplication::setOrganizationName(QStringLiteral("UnderglassTest"));
-    QApplication::setApplicationName(QStringLiteral("tst_sessionrecording"));
-    TestSessionRecording t;
-    return QTest::qExec(&t, argc, argv);
-}
+UG_UI_TEST_MAIN(TestSessionRecording, "tst_sessionrecording")
 
 #include "tst_sessionrecording.moc"
