@@ -61,8 +61,31 @@ QByteArray compress(const QByteArray& raw)
     return out;
 }
 
+// The header of the data, decompressed alone (a few bytes, whatever the frame declares).
+bool peekHeader(const QByteArray& bytes, std::int32_t (&head)[kHeaderInts], bool& magicOk)
+{
+    char buf[sizeof kMagic + sizeof head];
+    ZSTD_DStream* ds = ZSTD_createDStream();
+    if (!ds)
+        return false;
+    ZSTD_initDStream(ds);
+    ZSTD_inBuffer in{bytes.constData(), std::size_t(bytes.size()), 0};
+    ZSTD_outBuffer out{buf, sizeof buf, 0};
+    while (out.pos < out.size && in.pos < in.size) {
+        const std::size_t r = ZSTD_decompressStream(ds, &out, &in);
+        if (ZSTD_isError(r) || r == 0)
+            break;
+    }
+    ZSTD_freeDStream(ds);
+    if (out.pos < out.size)
+        return false;
+    magicOk = std::memcmp(buf, kMagic, sizeof kMagic) == 0;
+    std::memcpy(head, buf + sizeof kMagic, sizeof head);
+    return true;
+}
+
 // The grid and the slot count (-1 for a bare grid) from `bytes`.
-bool decodeRaw(const QByteArray& bytes, sim::TiledGrid& out, int& slots, QString* error)
+bool decodeRaw(const QByteArray& bytes, sim::TiledGrid& out, int& slots, QString* error, int wantW, int wantH)
 {
     auto fail = [&](const QString& why) {
         if (error)
@@ -74,6 +97,26 @@ bool decodeRaw(const QByteArray& bytes, sim::TiledGrid& out, int& slots, QString
         return fail(tr("the canvas data is not a zstd frame"));
     if (size > std::uint64_t(kMaxRawBytes) || size < sizeof kMagic + kHeaderInts * sizeof(std::int32_t))
         return fail(tr("the canvas data declares %1 bytes").arg(size));
+    {
+        // Before allocating: the size it says it is, against the size it must be.
+        std::int32_t head[kHeaderInts];
+        bool magicOk = false;
+        if (!peekHeader(bytes, head, magicOk))
+            return fail(tr("the canvas data is damaged (its header cannot be read)"));
+        if (!magicOk)
+            return fail(tr("the canvas data has an unknown format"));
+        const auto [w, h, channels, slotCount, tiles] = head;
+        if (wantW > 0 && (w != wantW || h != wantH))
+            return fail(tr("the canvas data is %1x%2 cells; the canvas is %3x%4").arg(w).arg(h).arg(wantW).arg(wantH));
+        if (w < 1 || h < 1 || w > 65536 || h > 65536 || channels < 1 || channels > 1024 || tiles < 1)
+            return fail(tr("the canvas data has a size of %1x%2 cells and %3 channels").arg(w).arg(h).arg(channels));
+        const std::uint64_t tilesNeeded = std::uint64_t((w + sim::kTileSize - 1) / sim::kTileSize) *
+                                          std::uint64_t((h + sim::kTileSize - 1) / sim::kTileSize);
+        const std::uint64_t planes = tilesNeeded * std::uint64_t(channels);
+        const std::uint64_t most = sizeof kMagic + kHeaderInts * sizeof(std::int32_t) + planes * (1 + sim::kPlaneBytes);
+        if (std::uint64_t(tiles) != tilesNeeded || size > most || size < planes)
+            return fail(tr("the canvas data declares %1 bytes for %2x%3 cells with %4 channels").arg(size).arg(w).arg(h).arg(channels));
+    }
     QByteArray raw;
     raw.resize(qsizetype(size));
     const std::size_t n = ZSTD_decompress(raw.data(), std::size_t(size), bytes.constData(), std::size_t(bytes.size()));
@@ -132,11 +175,11 @@ QByteArray CanvasCodec::encode(const sim::CanvasState& state)
     return compress(encodeRaw(state.grid(), state.pigmentSlots()));
 }
 
-bool CanvasCodec::decode(const QByteArray& bytes, sim::TiledGrid& out, QString* error)
+bool CanvasCodec::decode(const QByteArray& bytes, sim::TiledGrid& out, QString* error, int width, int height)
 {
     int slots = -1;
     sim::TiledGrid g;
-    if (!decodeRaw(bytes, g, slots, error))
+    if (!decodeRaw(bytes, g, slots, error, width, height))
         return false;
     if (slots >= 0) {
         if (error)
@@ -147,11 +190,11 @@ bool CanvasCodec::decode(const QByteArray& bytes, sim::TiledGrid& out, QString* 
     return true;
 }
 
-bool CanvasCodec::decode(const QByteArray& bytes, sim::CanvasState& out, QString* error)
+bool CanvasCodec::decode(const QByteArray& bytes, sim::CanvasState& out, QString* error, int width, int height)
 {
     int slots = -1;
     sim::TiledGrid g;
-    if (!decodeRaw(bytes, g, slots, error))
+    if (!decodeRaw(bytes, g, slots, error, width, height))
         return false;
     if (slots < 0) {
         if (error)

@@ -17,9 +17,11 @@ class CanvasCodec
 public:
     static QByteArray encode(const sim::TiledGrid& grid);
     static QByteArray encode(const sim::CanvasState& state);
-    // False with *error naming what is wrong (size, channel count, damaged data).
-    static bool decode(const QByteArray& bytes, sim::TiledGrid& out, QString* error);
-    static bool decode(const QByteArray& bytes, sim::CanvasState& out, QString* error);
+    // False with *error naming what is wrong (size, channel count, damaged data). With
+    // `width` and `height` (cells) the data must be of that size, checked before anything
+    // is allocated: data from a file cannot ask for more memory than such a canvas needs.
+    static bool decode(const QByteArray& bytes, sim::TiledGrid& out, QString* error, int width = 0, int height = 0);
+    static bool decode(const QByteArray& bytes, sim::CanvasState& out, QString* error, int width = 0, int height = 0);
 };
 
 } // namespace ug::core

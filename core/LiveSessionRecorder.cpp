@@ -108,6 +108,7 @@ bool LiveSessionRecorder::start(const QString& path, const FrameSimulation& sim,
     m_current = 0;
     m_known.clear();
     m_meta.clear();
+    m_dropped.clear();
     m_meta[frame.id] = FrameInfo{frame.id, 1, false, {}};
 
     // The starting state: what the header cannot say about the layers, then the paint.
@@ -287,6 +288,7 @@ bool LiveSessionRecorder::synchronise(const Snapshot& before, const FrameSimulat
         if (m_frames.size() < 2)
             return stop(tr("the recording ended where its last frame was deleted"));
         write(QStringLiteral("frame.delete"), {{QStringLiteral("index"), i}});
+        m_dropped.push_back(id);
         m_frames.erase(m_frames.begin() + i);
         m_known.erase(id);
         if (i < m_current)
@@ -312,6 +314,8 @@ bool LiveSessionRecorder::synchronise(const Snapshot& before, const FrameSimulat
         for (std::size_t i = 0; i < frames.size(); ++i)
             if (frames[i].id == sim.frameId())
                 docIndex = int(i);
+        if (std::find(m_dropped.begin(), m_dropped.end(), sim.frameId()) != m_dropped.end())
+            return stop(tr("the recording ended at frame %1, a frame it had deleted that came back (undo or redo)").arg(docIndex + 1));
         return stop(tr("the recording ended at frame %1, which was made before the recording began").arg(docIndex + 1));
     }
     if (idx != m_current) {

@@ -87,6 +87,8 @@ public:
                 const std::map<Id, std::vector<sim::CanvasState>>& canvases, QString* error);
     // Closes without renaming (the document went away); the .part stays.
     void abandon();
+    // Ends the recording here, for `reason`: the file keeps what came before (renamed).
+    void end(const QString& reason) { stop(reason); }
 
 private:
     void write(const QString& type, const QJsonObject& args);
@@ -112,6 +114,7 @@ private:
     int m_current = 0;
     std::map<Id, std::map<Id, sim::CanvasState>> m_known;
     std::map<Id, FrameInfo> m_meta;
+    std::vector<Id> m_dropped; // recorded frames deleted since (an undo may bring them back)
 };
 
 } // namespace ug::core

@@ -225,7 +225,8 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
     sim.tools().setActiveTool(active);
     if (args.contains(QStringLiteral("brush"))) {
         const int brush = args.value(QStringLiteral("brush")).toInt(-1);
-        if (brush < 0 || brush >= int(sim.tools().brushPresets().size())) {
+        // No presets: the built-in round, index 0.
+        if (brush < 0 || brush >= std::max(1, int(sim.tools().brushPresets().size()))) {
             *error = tr("tool.state selects brush %1 of %2").arg(brush + 1).arg(sim.tools().brushPresets().size());
             return false;
         }
@@ -441,7 +442,9 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             if (a.contains(QStringLiteral("mask"))) {
                 QByteArray bytes;
                 QString why;
-                if (!takeData(a.value(QStringLiteral("mask")), bytes, &why) || !CanvasCodec::decode(bytes, l.mask, &why))
+                const auto& geo = m_project.settings().geometry;
+                if (!takeData(a.value(QStringLiteral("mask")), bytes, &why) ||
+                    !CanvasCodec::decode(bytes, l.mask, &why, geo.width, geo.height))
                     return bad(tr("mask: %1").arg(why));
                 const auto& g = m_project.settings().geometry;
                 if (l.mask.width() != g.width || l.mask.height() != g.height || l.mask.channels() != 1)
@@ -515,7 +518,9 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             QByteArray bytes;
             QString why;
             sim::CanvasState state;
-            if (!takeData(a.value(QStringLiteral("data")), bytes, &why) || !CanvasCodec::decode(bytes, state, &why))
+            const auto& geo = m_project.settings().geometry;
+            if (!takeData(a.value(QStringLiteral("data")), bytes, &why) ||
+                !CanvasCodec::decode(bytes, state, &why, geo.width, geo.height))
                 return bad(why);
             const sim::CanvasState current = m_sim->state(i);
             if (state.width() != current.width() || state.height() != current.height() ||

@@ -85,8 +85,7 @@ void ToolEngine::feedBack(const input::Contact& contact, const sim::ToolResult& 
     if (it != m_contacts.end() && it->second.load)
         it->second.load->apply(result, m_cellMm * m_cellMm);
     else if (it == m_contacts.end() && m_carried && m_carriedFrom == contact.key())
-        m_carried->apply(result, m_cellMm * m_cellMm); // the lift's transfer, after process() let go
-    m_carriedFrom = 0;
+        m_carried->apply(result, m_cellMm * m_cellMm); // the lift's transfer (all its pieces), after process() let go
 }
 
 void ToolEngine::refill(const input::Contact& contact, sim::ToolOp& op) const
@@ -241,6 +240,7 @@ void ToolEngine::fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, c
 ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::function<int(int)>& slotFor)
 {
     Output out;
+    m_carriedFrom = 0; // a lift's pieces have all been booked by now
     const quint64 key = c.key();
     auto footprintCentre = [&](double& x, double& y) {
         if (c.has(input::Contact::HasFootprint) && !c.footprint.isEmpty()) {

@@ -652,6 +652,22 @@
         <source>cannot resample frame %1: %2</source>
         <translation>impossible de rééchantillonner l&apos;image %1 : %2</translation>
     </message>
+    <message>
+        <source>the canvas data is damaged (its header cannot be read)</source>
+        <translation>les données du support sont endommagées (leur en-tête est illisible)</translation>
+    </message>
+    <message>
+        <source>the canvas data is %1x%2 cells; the canvas is %3x%4</source>
+        <translation>les données du support font %1x%2 cellules ; le support fait %3x%4</translation>
+    </message>
+    <message>
+        <source>the canvas data has a size of %1x%2 cells and %3 channels</source>
+        <translation>les données du support ont une taille de %1x%2 cellules et %3 canaux</translation>
+    </message>
+    <message>
+        <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
+        <translation>les données du support déclarent %1 octets pour %2x%3 cellules et %4 canaux</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -926,6 +942,10 @@
     <message>
         <source>(the recording is in &apos;%1&apos;)</source>
         <translation>(l&apos;enregistrement est dans « %1 »)</translation>
+    </message>
+    <message>
+        <source>the recording ended at frame %1, a frame it had deleted that came back (undo or redo)</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté à l&apos;image %1, une image qu&apos;il avait supprimée et qui est revenue (annuler ou rétablir)</translation>
     </message>
 </context>
 <context>
@@ -2129,6 +2149,10 @@
     <message>
         <source>No keyframe before this one</source>
         <translation>Aucune image clé avant celle-ci</translation>
+    </message>
+    <message>
+        <source>No new frame: %1</source>
+        <translation>Pas de nouvelle image : %1</translation>
     </message>
 </context>
 <context>
@@ -3464,6 +3488,18 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>the frame is not loaded yet; try again</source>
         <translation>l&apos;image n&apos;est pas encore chargée ; réessayez</translation>
+    </message>
+    <message>
+        <source>the recording ended where no frame or layer was left to paint on</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté là où il ne restait plus d&apos;image ni de calque où peindre</translation>
+    </message>
+    <message>
+        <source>Keep or discard the rehearsal before changing the simulation backend</source>
+        <translation>Gardez ou abandonnez l&apos;essai avant de changer de moteur de simulation</translation>
+    </message>
+    <message>
+        <source>Finish the stroke before changing the simulation backend</source>
+        <translation>Terminez le trait avant de changer de moteur de simulation</translation>
     </message>
 </context>
 <context>

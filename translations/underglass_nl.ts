@@ -652,6 +652,22 @@
         <source>cannot resample frame %1: %2</source>
         <translation>kan beeld %1 niet herbemonsteren: %2</translation>
     </message>
+    <message>
+        <source>the canvas data is damaged (its header cannot be read)</source>
+        <translation>de doekgegevens zijn beschadigd (de kop is onleesbaar)</translation>
+    </message>
+    <message>
+        <source>the canvas data is %1x%2 cells; the canvas is %3x%4</source>
+        <translation>de doekgegevens zijn %1x%2 cellen; het doek is %3x%4</translation>
+    </message>
+    <message>
+        <source>the canvas data has a size of %1x%2 cells and %3 channels</source>
+        <translation>de doekgegevens hebben een grootte van %1x%2 cellen en %3 kanalen</translation>
+    </message>
+    <message>
+        <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
+        <translation>de doekgegevens geven %1 bytes op voor %2x%3 cellen met %4 kanalen</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -926,6 +942,10 @@
     <message>
         <source>(the recording is in &apos;%1&apos;)</source>
         <translation>(de opname staat in &apos;%1&apos;)</translation>
+    </message>
+    <message>
+        <source>the recording ended at frame %1, a frame it had deleted that came back (undo or redo)</source>
+        <translation>de opname is gestopt bij beeld %1, een beeld dat de opname had verwijderd en dat terugkwam (ongedaan maken of opnieuw)</translation>
     </message>
 </context>
 <context>
@@ -2129,6 +2149,10 @@
     <message>
         <source>No keyframe before this one</source>
         <translation>Geen sleutelbeeld vóór dit beeld</translation>
+    </message>
+    <message>
+        <source>No new frame: %1</source>
+        <translation>Geen nieuw beeld: %1</translation>
     </message>
 </context>
 <context>
@@ -3464,6 +3488,18 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>the frame is not loaded yet; try again</source>
         <translation>het beeld is nog niet geladen; probeer het opnieuw</translation>
+    </message>
+    <message>
+        <source>the recording ended where no frame or layer was left to paint on</source>
+        <translation>de opname is gestopt waar geen beeld of laag meer over was om op te schilderen</translation>
+    </message>
+    <message>
+        <source>Keep or discard the rehearsal before changing the simulation backend</source>
+        <translation>Behoud of verwerp de oefening voordat de simulatiebackend verandert</translation>
+    </message>
+    <message>
+        <source>Finish the stroke before changing the simulation backend</source>
+        <translation>Maak de streek af voordat de simulatiebackend verandert</translation>
     </message>
 </context>
 <context>

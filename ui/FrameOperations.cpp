@@ -8,6 +8,8 @@
 
 #include <QUndoStack>
 
+#include <stdexcept>
+
 namespace ug::ui {
 
 FrameOperations::FrameOperations(ProjectSession* session, SimulationController* sim, QObject* parent)
@@ -35,9 +37,10 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         cmd->setText(copy ? (record ? tr("New frame from this one") : tr("Duplicate frame")) : tr("New blank frame"));
         p->undoStack()->push(cmd);
         id = cmd->frameId();
-    } catch (...) {
-        m_sim->frameInserted(0, before, !copy, go, false);
-        throw;
+    } catch (const std::exception& e) {
+        m_sim->frameInserted(0, before, !copy, go, false); // lets the steps go on
+        Q_EMIT message(tr("No new frame: %1").arg(QString::fromUtf8(e.what())));
+        return;
     }
     m_sim->frameInserted(id, before, !copy, go, go && record);
     if (go) {

@@ -648,8 +648,9 @@ void MainWindow::createMenus()
         a->setChecked(choice == m_sim->backendChoice());
         group->addAction(a);
         connect(a, &QAction::triggered, this, [this, choice = choice] {
-            QSettings().setValue(QStringLiteral("simulation/backend"), SimulationController::choiceKey(choice));
             setBackendChoice(choice);
+            if (m_sim->backendChoice() == choice)
+                QSettings().setValue(QStringLiteral("simulation/backend"), SimulationController::choiceKey(choice));
         });
     }
     canvas->addSeparator();
@@ -772,9 +773,10 @@ void MainWindow::showCameraTable()
 
 void MainWindow::setBackendChoice(SimulationController::BackendChoice choice)
 {
+    if (!m_sim->setBackendChoice(choice))
+        choice = m_sim->backendChoice(); // refused (mid-stroke, rehearsing): the menu shows what runs
     if (QAction* a = action(QStringLiteral("actionBackend-%1").arg(SimulationController::choiceKey(choice))))
         a->setChecked(true);
-    m_sim->setBackendChoice(choice);
 }
 
 void MainWindow::showBackend(const QString& backend, const QString& reason)

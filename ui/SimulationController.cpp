@@ -17,6 +17,7 @@
 #endif
 
 #include <QBuffer>
+#include <QFile>
 #include <QJsonObject>
 #include <QOffscreenSurface>
 
@@ -102,6 +103,7 @@ void SimulationController::onProjectChanged(core::Project* project)
         post([this](std::unique_ptr<core::FrameSimulation>&) {
             m_recWriter.reset();
             m_recBuffer.reset();
+            releaseHold();
         });
         if (m_sessionRecording) {
             post([this](std::unique_ptr<core::FrameSimulation>&) {
@@ -165,7 +167,14 @@ void SimulationController::reload()
     if (!p || !shot || frame < 0 || shot->layers.empty()) {
         m_layerIds.clear();
         m_loadedFrameId = 0;
-        post([](std::unique_ptr<core::FrameSimulation>& sim) { sim.reset(); });
+        post([this](std::unique_ptr<core::FrameSimulation>& sim) {
+            if (m_fileRec.isOpen()) {
+                // Nothing to mirror any more: what a replay holds is unknown from here on.
+                m_fileRec.end(tr("the recording ended where no frame or layer was left to paint on"));
+                fileStopped();
+            }
+            sim.reset();
+        });
         return;
     }
     m_layerIds.clear();
@@ -207,12 +216,12 @@ void SimulationController::reload()
         if (haveTools)
             for (int t = 0; t < core::kToolCount; ++t)
                 sim->tools().setSettings(core::ToolId(t), tools[std::size_t(t)]);
-        sim->tools().setActiveBrush(std::clamp(brush, 0, int(sim->tools().brushPresets().size()) - 1));
+        sim->tools().setActiveBrush(std::clamp(brush, 0, std::max(0, int(sim->tools().brushPresets().size()) - 1)));
         sim->tools().setKeepBrushLoad(keep);
         sim->tools().setActiveTool(tool);
         sim->setActiveLayer(std::min(active, sim->layerCount() - 1));
-        if (!m_holdForRecording)
-            m_holdSteps = false;
+        if (m_hold == Hold::UntilLoad && sim->frameId() == m_holdFrame)
+            releaseHold();
         fileSynchronise(before, *sim, frames);
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
@@ -274,10 +283,15 @@ std::unique_ptr<core::FrameSimulation> SimulationController::makeSimulation(cons
     return made;
 }
 
-void SimulationController::setBackendChoice(BackendChoice choice)
+bool SimulationController::setBackendChoice(BackendChoice choice)
 {
     if (choice == m_choice && m_loadedFrameId != 0)
-        return;
+        return true;
+    if (m_rehearsing || m_strokeActive.load()) {
+        Q_EMIT warning(m_rehearsing ? tr("Keep or discard the rehearsal before changing the simulation backend")
+                                    : tr("Finish the stroke before changing the simulation backend"));
+        return false;
+    }
     m_choice = choice;
 #ifdef UG_HAVE_SIM_GL
     if (choice != BackendChoice::Cpu && !m_glSurface) {
@@ -287,10 +301,10 @@ void SimulationController::setBackendChoice(BackendChoice choice)
     }
 #endif
     // The live paint goes into the document, then the simulation is made anew on the backend.
-    if (!m_rehearsing)
-        commitLive();
+    commitLive();
     m_recreateSim = true;
     reload();
+    return true;
 }
 
 QString SimulationController::backendReason() const
@@ -844,8 +858,7 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
 {
     const core::Project* p = m_session->project();
     if (!p) {
-        m_holdForRecording = false;
-        m_holdSteps = false;
+        post([this](std::unique_ptr<core::FrameSimulation>&) { releaseHold(); });
         return;
     }
     if (m_recordFrameId != 0 && m_recordFrameId != frameId)
@@ -863,8 +876,7 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
     m_recDryingSpeed = p->settings().dryingSpeed;
     m_recDryingPaused = p->settings().dryingPaused;
     post([this, header, frameId](std::unique_ptr<core::FrameSimulation>& sim) {
-        m_holdForRecording = false;
-        m_holdSteps = false;
+        releaseHold();
         m_recWriter.reset();
         m_recBuffer.reset();
         if (!sim || sim->frameId() != frameId)
@@ -1027,7 +1039,14 @@ bool SimulationController::startSessionRecording(const QString& path, QString* e
             why = tr("the frame is not loaded yet; try again");
             return;
         }
-        ok = m_fileRec.start(path, *sim, info, m_recLastUs, &why);
+        try {
+            ok = m_fileRec.start(path, *sim, info, m_recLastUs, &why);
+        } catch (const std::exception& e) {
+            m_fileRec.abandon();
+            QFile::remove(path + QStringLiteral(".part"));
+            why = QString::fromUtf8(e.what());
+            ok = false;
+        }
     });
     if (!ok) {
         *error = why;
@@ -1060,7 +1079,10 @@ bool SimulationController::stopSessionRecording(QString* error)
 
 bool SimulationController::commitForNewFrame()
 {
-    runSync([this](std::unique_ptr<core::FrameSimulation>&) { m_holdSteps = true; });
+    runSync([this](std::unique_ptr<core::FrameSimulation>&) {
+        m_holdSteps = true;
+        m_hold = Hold::Pending; // a reload of this same frame (the insert's) does not end it
+    });
     return commitLive();
 }
 
@@ -1069,11 +1091,14 @@ void SimulationController::frameInserted(core::Id frameId, bool beforeCurrent, b
     post([this, frameId, beforeCurrent, blank, go, record](std::unique_ptr<core::FrameSimulation>& sim) {
         if (sim && frameId != 0)
             m_fileRec.frameInserted(*sim, frameId, beforeCurrent, blank, go);
-        // Otherwise the new frame's load lets the steps go on, or the start of its recording:
-        // no step may fall between a frame's first state and its recording.
-        m_holdForRecording = go && record && frameId != 0;
-        if (!go || frameId == 0)
-            m_holdSteps = false;
+        if (!go || frameId == 0) {
+            releaseHold(); // we stay: the live frame steps on
+        } else if (record) {
+            m_hold = Hold::UntilRecording;
+        } else {
+            m_hold = Hold::UntilLoad;
+            m_holdFrame = frameId;
+        }
     });
 }
 

@@ -79,10 +79,12 @@ public:
 
     // Which simulation backend interaction uses. Auto: the GL one on a hardware GPU, the
     // CPU one on a software renderer (llvmpipe) or when GL 4.3 compute is not there; Gl:
-    // the GL one wherever it works (else the CPU one, with the reason). The live frame
-    // carries over. backendReason() says why the CPU one runs when another was asked for.
+    // the GL one wherever it works (else the CPU one, with the reason). The live paint is
+    // committed and the frame reloaded on the new backend, so a switch is refused (false,
+    // with a warning) during a stroke or a rehearsal. backendReason() says why the CPU one
+    // runs when another was asked for.
     enum class BackendChoice { Auto, Cpu, Gl };
-    void setBackendChoice(BackendChoice choice);
+    bool setBackendChoice(BackendChoice choice);
     BackendChoice backendChoice() const { return m_choice; }
     QString backendReason() const;
     static QString choiceKey(BackendChoice c);                  // "auto", "cpu", "gl"
@@ -250,8 +252,13 @@ private:
     core::LiveSessionRecorder m_fileRec; // worker-owned
     bool m_sessionRecording = false;     // GUI's view
     QString m_sessionPath;
+    // Steps wait from a new frame's copy until its first state is loaded (and its recording
+    // started): no step may fall between what was copied and what a recording says was.
+    enum class Hold { None, Pending, UntilLoad, UntilRecording };
     std::atomic<bool> m_holdSteps{false};
-    std::atomic<bool> m_holdForRecording{false}; // worker: release the hold at startRecording, not at the load
+    Hold m_hold = Hold::None;   // worker
+    core::Id m_holdFrame = 0;   // worker: the frame whose load ends Hold::UntilLoad
+    void releaseHold() { m_hold = Hold::None; m_holdSteps = false; }
     std::unique_ptr<QBuffer> m_recBuffer;
     std::unique_ptr<input::SessionWriter> m_recWriter;
     qint64 m_recLastUs = 0;

@@ -7,5 +7,5 @@ ug_add_test(NAME tst_crash SOURCES tst_crash.cpp CrashRevision.h LIBS ug::core L
 target_compile_definitions(tst_crash PRIVATE CRASH_SAVER="$<TARGET_FILE:crash_saver>")
 add_dependencies(tst_crash crash_saver)
 ug_add_test(NAME tst_simulation SOURCES tst_simulation.cpp TestUtil.h LIBS ug::core LABELS core)
-ug_add_test(NAME tst_replay SOURCES tst_replay.cpp TestUtil.h LIBS ug::core LABELS core)
+ug_add_test(NAME tst_replay SOURCES tst_replay.cpp TestUtil.h LIBS ug::core PkgConfig::ZSTD LABELS core)
 ug_add_test(NAME tst_timeline SOURCES tst_timeline.cpp TestUtil.h LIBS ug::core LABELS core)

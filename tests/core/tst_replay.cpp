@@ -3,6 +3,9 @@
 #include "TestUtil.h"
 
 #include <core/CanvasCodec.h>
+#include <zstd.h>
+
+#include <cstring>
 #include <core/FrameSimulation.h>
 #include <core/Resimulator.h>
 #include <core/SessionReplayer.h>
@@ -272,6 +275,20 @@ private Q_SLOTS:
         QCOMPARE(err, QStringLiteral("the data holds a canvas, not a mask"));
         QVERIFY(!CanvasCodec::decode(bytes.left(bytes.size() - 3), back, &err));
         QVERIFY(err.startsWith(QStringLiteral("the canvas data is damaged")));
+        // A header that asks for a huge canvas is refused before anything is allocated.
+        {
+            QByteArray raw(4 + 20, '\0');
+            std::memcpy(raw.data(), "UGC1", 4);
+            const std::int32_t head[5] = {65536, 65536, 1024, -1, 1048576};
+            std::memcpy(raw.data() + 4, head, sizeof head);
+            QByteArray packed(int(ZSTD_compressBound(std::size_t(raw.size()))), '\0');
+            packed.resize(int(ZSTD_compress(packed.data(), std::size_t(packed.size()), raw.constData(), std::size_t(raw.size()), 1)));
+            sim::TiledGrid g;
+            QVERIFY(!CanvasCodec::decode(packed, g, &err, 100, 70));
+            QCOMPARE(err, QStringLiteral("the canvas data is 65536x65536 cells; the canvas is 100x70"));
+            QVERIFY(!CanvasCodec::decode(packed, g, &err));
+            QVERIFY2(err.contains(QStringLiteral("declares")), qPrintable(err));
+        }
     }
 
     // A long payload arrives in data.part pieces; a canvas.load sets the frame's paint exactly.
@@ -355,7 +372,7 @@ private Q_SLOTS:
             << QStringLiteral("canvas.load")
             << QJsonObject{{QStringLiteral("layer"), 1},
                            {QStringLiteral("data"), QString::fromLatin1(CanvasCodec::encode(sim::CanvasState(32, 48, 4)).toBase64())}}
-            << QStringLiteral("command 'canvas.load' at 0.001 s: the canvas is 32x48 cells with 4 pigment slots; the layer's is 64x48 with 4");
+            << QStringLiteral("command 'canvas.load' at 0.001 s: the canvas data is 32x48 cells; the canvas is 64x48");
         QTest::newRow("parts") << QStringLiteral("canvas.load") << QJsonObject{{QStringLiteral("layer"), 0}, {QStringLiteral("data"), QStringLiteral("@parts")}}
                                << QStringLiteral("command 'canvas.load' at 0.001 s: '@parts' with no data.part before it");
         QTest::newRow("frame delete") << QStringLiteral("frame.delete") << QJsonObject{{QStringLiteral("index"), 0}}
