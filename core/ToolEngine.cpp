@@ -307,26 +307,19 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
             return out;
         out.tool = it->second.tool;
         Track& t = it->second;
-        if (t.tool == ToolId::Brush && t.tuft) {
-            // The brush leaves the glass: one last sample lifts the tuft, tip last.
-            const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, kTapSeconds, kMaxIntervalSeconds);
+        // A brush's tuft leaves the glass with one last sample, tip last; any other contact
+        // applies the motion since its last op (samples too close together to be one).
+        const bool lift = t.tool == ToolId::Brush && t.tuft;
+        if (lift || x != t.x || y != t.y) {
+            const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, lift ? kTapSeconds : kMinIntervalSeconds,
+                                         kMaxIntervalSeconds);
             fillOp(out.op, t.tool, c, slotFor);
             out.op.x = t.x;
             out.op.y = t.y;
             out.op.dt = dt;
             out.op.vx = (x - t.x) / dt;
             out.op.vy = (y - t.y) / dt;
-            out.hasOp = brushOp(out.op, t, c, dt, false, true);
-        } else if (x != t.x || y != t.y) {
-            // The motion since the last op (samples that came too close together to be one).
-            const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, kMinIntervalSeconds, kMaxIntervalSeconds);
-            fillOp(out.op, t.tool, c, slotFor);
-            out.op.x = t.x;
-            out.op.y = t.y;
-            out.op.dt = dt;
-            out.op.vx = (x - t.x) / dt;
-            out.op.vy = (y - t.y) / dt;
-            out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, false) : true;
+            out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, lift) : true;
         }
         if (t.tool == ToolId::Brush && t.load && m_keepLoad) {
             m_carried = t.load; // the lift's own transfer is booked by feedBack()
