@@ -11,12 +11,14 @@ add_library(ugSim STATIC
     Paper.h Paper.cpp
     LayerSetup.h LayerSetup.cpp
     ThreadPool.h ThreadPool.cpp
+    KernelIsa.h KernelIsa.cpp
     HugePages.h HugePages.cpp
     Stepper.h
     CpuStepper.h CpuStepper.cpp
     Compositor.h Compositor.cpp
     Fill.h Fill.cpp
     ops/Window.h ops/Window.cpp
+    ops/KernelDispatch.h
     ops/FootprintSampler.h ops/FootprintSampler.cpp
     ops/WaterVelocity.h ops/WaterVelocity.cpp
     ops/RelaxDivergence.h ops/RelaxDivergence.cpp
@@ -40,10 +42,11 @@ ug_compile_options(ugSim)
 # The stage kernels are branch-free row loops (selects, not branches). Without trapping math
 # the compiler may evaluate both sides of a select and vectorise; without contraction it never
 # fuses a multiply and an add. Neither changes a value, so results stay bit-identical to the
-# scalar definitions (and to every build of them).
+# scalar definitions, to every build of them and to each instruction-set variant that
+# ops/KernelDispatch.h compiles (AVX2 and AVX-512 have fused multiply-adds).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(ops/WaterVelocity.cpp ops/RelaxDivergence.cpp ops/FluxTransport.cpp
-        ops/PaperTransfer.cpp ops/PushTransport.cpp
+        ops/PaperTransfer.cpp ops/PushTransport.cpp ops/PaintDrying.cpp
         PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
 endif()
 

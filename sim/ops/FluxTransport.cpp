@@ -1,4 +1,5 @@
 #include "FluxTransport.h"
+#include "KernelDispatch.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -85,7 +86,8 @@ bool fluxInputsFinite(const Window& q)
 }
 } // namespace
 
-void faceFractionsFromVelocity(const Window& u, const Window& v, const Window& open, float dtOverDx, FaceFractions& f)
+static void faceFractionsFromVelocityImpl(const Window& u, const Window& v, const Window& open,
+                                          float dtOverDx, FaceFractions& f)
 {
     // Still water (a dry tile, or one at rest): every fraction is c = (+-0) dtOverDx times a
     // finite limiter, a zero, and transport leaves max(0, q) (see transportByFractions).
@@ -139,8 +141,12 @@ void faceFractionsFromVelocity(const Window& u, const Window& v, const Window& o
         }
     }
 }
+UG_SIM_KERNEL(void, faceFractionsFromVelocity,
+              (const Window& u, const Window& v, const Window& open, float dtOverDx, FaceFractions& f),
+              faceFractionsFromVelocityImpl, (u, v, open, dtOverDx, f))
 
-void transportByFractions(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
+static void transportByFractionsImpl(const FaceFractions& f, const Window& q, const Window* mobility,
+                                     float* out)
 {
     // With zero fractions every flux is c q = +-0 for finite q, and r + (+-0) - (+-0) ... is
     // r, or a zero when r is one: the result is max(0, r), bit for bit.
@@ -158,5 +164,8 @@ void transportByFractions(const FaceFractions& f, const Window& q, const Window*
     else
         transport<false>(f, q, mobility, out);
 }
+UG_SIM_KERNEL(void, transportByFractions,
+              (const FaceFractions& f, const Window& q, const Window* mobility, float* out),
+              transportByFractionsImpl, (f, q, mobility, out))
 
 } // namespace ug::sim::ops

@@ -1,12 +1,13 @@
 #include "PaintDrying.h"
 
+#include "KernelDispatch.h"
 #include "TiledGrid.h"
 
 #include <algorithm>
 
 namespace ug::sim::ops {
 
-void paintDryingTile(const PaintDryingParams& p, const PaintDryingTile& t)
+static void paintDryingTileImpl(const PaintDryingParams& p, const PaintDryingTile& t)
 {
     for (int i = 0; i < kTileCells; ++i) {
         const float w = t.wetness[i];
@@ -24,5 +25,7 @@ void paintDryingTile(const PaintDryingParams& p, const PaintDryingTile& t)
         }
     }
 }
+UG_SIM_KERNEL(void, paintDryingTile, (const PaintDryingParams& p, const PaintDryingTile& t),
+              paintDryingTileImpl, (p, t))
 
 } // namespace ug::sim::ops

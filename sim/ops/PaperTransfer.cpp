@@ -1,4 +1,5 @@
 #include "PaperTransfer.h"
+#include "KernelDispatch.h"
 
 #include <algorithm>
 
@@ -16,7 +17,8 @@ constexpr int kT = kTileSize;
 //   where dry. The loops below evaluate exactly these float expressions in the same order,
 //   as branch-free selects over rows so that they vectorise; per-row sums are accumulated in
 //   double in cell order, as before.
-PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out)
+static PaperTransferSums paperTransferTileImpl(const PaperTransferParams& p, const PaperTransferIn& in,
+                                               const PaperTransferOut& out)
 {
     PaperTransferSums sums;
     const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
@@ -41,7 +43,8 @@ PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTra
         return oa <= 0.0f ? 0.0f : f;
     };
     // Per-row scratch: the cell's new water, water fraction and conditions (0 or 1).
-    alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT], ceR[kT], aR[kT];
+    alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT],
+        ceR[kT], aR[kT];
     alignas(64) float capC[kT + 2];
     for (int y = 0; y < kT; ++y) {
         const float* __restrict w = in.water->row(y);
@@ -82,8 +85,10 @@ PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTra
         // Capillary diffusion from the old paper water: what flows in, then what flows out.
         for (int x = 0; x < kT; ++x) {
             const float c = cap[x], sc = s[x];
-            inR[x] = capFlux(s[x - 1], cap[x - 1], o[x - 1], sc, c, 1.0f) + capFlux(s[x + 1], cap[x + 1], o[x + 1], sc, c, 1.0f) +
-                     capFlux(sUp[x], capOf(hUp[x]), oUp[x], sc, c, 1.0f) + capFlux(sDn[x], capOf(hDn[x]), oDn[x], sc, c, 1.0f);
+            inR[x] = capFlux(s[x - 1], cap[x - 1], o[x - 1], sc, c, 1.0f) +
+                     capFlux(s[x + 1], cap[x + 1], o[x + 1], sc, c, 1.0f) +
+                     capFlux(sUp[x], capOf(hUp[x]), oUp[x], sc, c, 1.0f) +
+                     capFlux(sDn[x], capOf(hDn[x]), oDn[x], sc, c, 1.0f);
         }
         // Outflow: the source conditions of the centre cell are shared by its four faces (a
         // cell that is no source gives 0 + 0 + 0 + 0 = 0).
@@ -94,8 +99,9 @@ PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTra
         };
         for (int x = 0; x < kT; ++x) {
             const float c = cap[x], sc = s[x];
-            const float sum = outFlux(sc, s[x - 1], cap[x - 1], o[x - 1]) + outFlux(sc, s[x + 1], cap[x + 1], o[x + 1]) +
-                              outFlux(sc, sUp[x], capOf(hUp[x]), oUp[x]) + outFlux(sc, sDn[x], capOf(hDn[x]), oDn[x]);
+            const float sum =
+                outFlux(sc, s[x - 1], cap[x - 1], o[x - 1]) + outFlux(sc, s[x + 1], cap[x + 1], o[x + 1]) +
+                outFlux(sc, sUp[x], capOf(hUp[x]), oUp[x]) + outFlux(sc, sDn[x], capOf(hDn[x]), oDn[x]);
             const bool source = !(c <= 0.0f) & !(sc <= capSource * c);
             const float out4 = source ? sum : 0.0f;
             snR[x] = std::max(0.0f, sc + aR[x] + inR[x] - out4);
@@ -160,13 +166,14 @@ PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTra
             };
             for (int x = 0; x < kT; ++x) {
                 const float g0 = gr[x];
-                gR[x] = g0 + (face(gr[x - 1], g0, m[x - 1]) + face(gr[x + 1], g0, m[x + 1]) + face(gUp[x], g0, mUp[x]) +
-                              face(gDn[x], g0, mDn[x]));
+                gR[x] = g0 + (face(gr[x - 1], g0, m[x - 1]) + face(gr[x + 1], g0, m[x + 1]) +
+                              face(gUp[x], g0, mUp[x]) + face(gDn[x], g0, mDn[x]));
             }
             if (drift > 0.0f)
                 for (int x = 0; x < kT; ++x) {
                     const float g0 = gr[x], hc = h[x];
-                    gR[x] += down(gr[x - 1], h[x - 1], g0, hc, m[x - 1]) + down(gr[x + 1], h[x + 1], g0, hc, m[x + 1]) +
+                    gR[x] += down(gr[x - 1], h[x - 1], g0, hc, m[x - 1]) +
+                             down(gr[x + 1], h[x + 1], g0, hc, m[x + 1]) +
                              down(gUp[x], hUp[x], g0, hc, mUp[x]) + down(gDn[x], hDn[x], g0, hc, mDn[x]);
                 }
             for (int x = 0; x < kT; ++x) {
@@ -204,5 +211,8 @@ PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTra
     }
     return sums;
 }
+UG_SIM_KERNEL(PaperTransferSums, paperTransferTile,
+              (const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out),
+              paperTransferTileImpl, (p, in, out))
 
 } // namespace ug::sim::ops

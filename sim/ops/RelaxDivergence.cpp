@@ -1,4 +1,5 @@
 #include "RelaxDivergence.h"
+#include "KernelDispatch.h"
 
 #include <algorithm>
 #include <cstring>
@@ -13,8 +14,8 @@ constexpr int kT = kTileSize;
 // wet mask on [-r - 1, kT + r), writes the new faces through (ou, ov) (cell (0, 0), stride).
 // Written as branch-free row loops (selects, not branches) so the compiler vectorises them;
 // every cell evaluates the same float expression in the same order.
-void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw, const Window& mw, int r, float* outU,
-                 float* outV, int stride)
+void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw, const Window& mw, int r,
+                 float* outU, float* outV, int stride)
 {
     const int lo = -r - 1, hi = kT + r; // delta is needed on [lo, hi)
     const int rs = hi - lo;
@@ -52,12 +53,15 @@ void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw, const
 }
 } // namespace
 
-void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, float* outV)
+static void relaxDivergenceTileImpl(const RelaxParams& p, const RelaxIn& in, float* outU, float* outV)
 {
     relaxRegion(p, *in.u, *in.v, *in.wetMask, 0, outU, outV, kT);
 }
+UG_SIM_KERNEL(void, relaxDivergenceTile, (const RelaxParams& p, const RelaxIn& in, float* outU, float* outV),
+              relaxDivergenceTileImpl, (p, in, outU, outV))
 
-void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV)
+static void relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU,
+                                     float* outV)
 {
     // No wet cell in the window: every face is closed, so every iteration writes +0.0f.
     {
@@ -81,7 +85,7 @@ void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iteration
     }
     if (iterations <= 1) {
         if (iterations == 1)
-            relaxDivergenceTile(p, in, outU, outV);
+            relaxDivergenceTileImpl(p, in, outU, outV);
         return;
     }
     // Iteration k (1-based) updates the cells within n - k of the tile: what the neighbouring
@@ -118,5 +122,8 @@ void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iteration
         v = &ov;
     }
 }
+UG_SIM_KERNEL(void, relaxDivergenceTiles,
+              (const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV),
+              relaxDivergenceTilesImpl, (p, in, iterations, outU, outV))
 
 } // namespace ug::sim::ops

@@ -1,4 +1,5 @@
 #include "WaterVelocity.h"
+#include "KernelDispatch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,11 +11,12 @@ namespace {
 constexpr int kT = kTileSize;
 }
 
-void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out)
+static void waterVelocityTileImpl(const WaterVelocityParams& p, const WaterVelocityIn& in,
+                                  const WaterVelocityOut& out)
 {
     const int R = p.blurRadius;
-    const int E = R + 1;           // M is needed on [-E, kT + E)
-    const int ms = kT + 2 * E;     // stride of the local M arrays
+    const int E = R + 1;       // M is needed on [-E, kT + E)
+    const int ms = kT + 2 * E; // stride of the local M arrays
     thread_local std::vector<float> mBuf, hBuf;
     // Every element of both buffers is written below before it is read.
     mBuf.resize(std::size_t(ms) * ms);
@@ -144,5 +146,8 @@ void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, 
         }
     }
 }
+UG_SIM_KERNEL(void, waterVelocityTile,
+              (const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out),
+              waterVelocityTileImpl, (p, in, out))
 
 } // namespace ug::sim::ops

@@ -1,8 +1,13 @@
 // CPU simulator benchmark: steps per second of a fully wet watercolour canvas and of a
 // single-finger push on an otherwise dry canvas, bytes moved per step, and the machine's
 // memory bandwidth measured here with a copy kernel. Prints `BENCH <name> <value> <unit>`.
+//
+//   bench_sim [THREADS [ONLY [KERNELS]]]
+// THREADS 0 = one per core; ONLY runs just the cases whose name contains it ("wet1024",
+// "pushwc512"), four times as many steps; KERNELS picks the variant (baseline, avx2, avx512).
 #include <sim/CpuStepper.h>
 #include <sim/CurtisPalette.h>
+#include <sim/KernelIsa.h>
 #include <sim/LayerSetup.h>
 #include <sim/ThreadPool.h>
 
@@ -11,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 using namespace ug::sim;
@@ -18,9 +24,15 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+    return std::chrono::duration<double>(b - a).count();
+}
 
-void bench(const char* name, double value, const char* unit) { std::printf("BENCH %s %.4g %s\n", name, value, unit); }
+void bench(const char* name, double value, const char* unit)
+{
+    std::printf("BENCH %s %.4g %s\n", name, value, unit);
+}
 
 // Bytes read + written per second by a multi-threaded memcpy of 256 MiB.
 double copyBandwidth(ThreadPool& pool)
@@ -32,7 +44,8 @@ double copyBandwidth(ThreadPool& pool)
     for (int rep = 0; rep < 5; ++rep) {
         const auto t0 = Clock::now();
         pool.parallelFor(parts, [&](int i) {
-            const std::size_t lo = n * std::size_t(i) / std::size_t(parts), hi = n * std::size_t(i + 1) / std::size_t(parts);
+            const std::size_t lo = n * std::size_t(i) / std::size_t(parts),
+                              hi = n * std::size_t(i + 1) / std::size_t(parts);
             std::memcpy(b.data() + lo, a.data() + lo, (hi - lo) * sizeof(float));
         });
         const double s = seconds(t0, Clock::now());
@@ -46,7 +59,8 @@ LayerSetup makeSetup(int n, Medium m, Substrate s)
 {
     const double cell = 0.2; // mm: a 2048^2 canvas is 41 cm across
     const CanvasGeometry g{n, n, n * cell, n * cell};
-    LayerSetup l = LayerSetup::make(g, m, s, 1, {*CurtisPalette::find("Indian Red"), *CurtisPalette::find("Cerulean Blue")});
+    LayerSetup l = LayerSetup::make(
+        g, m, s, 1, {*CurtisPalette::find("Indian Red"), *CurtisPalette::find("Cerulean Blue")});
     return l;
 }
 
@@ -55,8 +69,24 @@ LayerSetup makeSetup(int n, Medium m, Substrate s)
 int main(int argc, char** argv)
 {
     const int threads = argc > 1 ? std::atoi(argv[1]) : 0;
+    // Optional second argument: run only the cases whose name contains it ("wet1024").
+    const std::string only = argc > 2 ? argv[2] : "";
+    auto wanted = [&](const char* tag, int n) {
+        return only.empty() || (tag + std::to_string(n)).find(only) != std::string::npos;
+    };
     ThreadPool pool(threads);
     std::printf("# threads %d\n", pool.threadCount());
+    // Optional third argument: the kernel variant (baseline, avx2, avx512; default the widest
+    // this CPU runs).
+    if (argc > 3) {
+        KernelIsa isa;
+        if (!parseKernelIsa(argv[3], isa) || !kernelIsaSupported(isa)) {
+            std::fprintf(stderr, "bench_sim: kernel variant '%s' is unknown or not supported here\n", argv[3]);
+            return 2;
+        }
+        setKernelIsa(isa);
+    }
+    std::printf("# kernels %s\n", kernelIsaName(kernelIsa()));
     const double bw = copyBandwidth(pool);
     bench("sim.cpu.memory.copy_bandwidth", bw / 1e9, "GB/s");
 
@@ -65,21 +95,23 @@ int main(int argc, char** argv)
     for (int si = 0; si < 4; ++si) {
         const int n = sizes[si];
         // Fully wet watercolour wash on cold-press paper, with gently varying water and pigment.
-        {
+        if (wanted("wet", n)) {
             LayerSetup l = makeSetup(n, Medium::Watercolour, Substrate::ColdPress);
             l.drying.paused = true; // keep it fully wet for the whole run
             CpuStepper st(l, threads);
             CanvasState s(n, n, 2);
             for (int y = 0; y < n; ++y)
                 for (int x = 0; x < n; ++x) {
-                    s.set(Channel::Water, x, y, 0.2f + 0.02f * float(std::sin(x * 0.05) * std::cos(y * 0.07)));
-                    s.grid().set(CanvasState::suspendedChannel(0), x, y, 0.3f + 0.1f * float(std::sin(y * 0.03)));
+                    s.set(Channel::Water, x, y,
+                          0.2f + 0.02f * float(std::sin(x * 0.05) * std::cos(y * 0.07)));
+                    s.grid().set(CanvasState::suspendedChannel(0), x, y,
+                                 0.3f + 0.1f * float(std::sin(y * 0.03)));
                     s.grid().set(CanvasState::suspendedChannel(1), x, y, 0.2f);
                 }
             st.setState(s);
             const double dt = 1.0 / 30;
             st.step(dt);
-            const int steps = n <= 512 ? 20 : n == 1024 ? 8 : 3;
+            const int steps = (n <= 512 ? 20 : n == 1024 ? 8 : 3) * (only.empty() ? 1 : 4);
             double bytes = 0.0;
             int substeps = 0;
             const auto t0 = Clock::now();
@@ -109,6 +141,8 @@ int main(int argc, char** argv)
         // wet watercolour patch (finger push plus the wet patch's shallow-water step).
         for (int variant = 0; variant < 2; ++variant) {
             const bool oil = variant == 0;
+            if (!wanted(oil ? "push" : "pushwc", n))
+                continue;
             LayerSetup l = makeSetup(n, oil ? Medium::Impasto : Medium::Watercolour, Substrate::Glass);
             CpuStepper st(l, threads);
             CanvasState s(n, n, 2);
@@ -172,10 +206,10 @@ int main(int argc, char** argv)
             bench(name, perCell, "ns");
         }
     }
-    auto flatness = [](const double* v) {
-        return *std::max_element(v, v + 4) / *std::min_element(v, v + 4);
-    };
-    bench("sim.cpu.wet.cost_per_cell_max_over_min", flatness(perCellWet), "1");
-    bench("sim.cpu.push.cost_per_cell_max_over_min", flatness(perCellPush), "1");
+    auto flatness = [](const double* v) { return *std::max_element(v, v + 4) / *std::min_element(v, v + 4); };
+    if (only.empty()) {
+        bench("sim.cpu.wet.cost_per_cell_max_over_min", flatness(perCellWet), "1");
+        bench("sim.cpu.push.cost_per_cell_max_over_min", flatness(perCellPush), "1");
+    }
     return 0;
 }

@@ -4,6 +4,7 @@
 
 #include <sim/CpuStepper.h>
 #include <sim/Fill.h>
+#include <sim/KernelIsa.h>
 
 #include <QtTest/QtTest>
 
@@ -22,6 +23,8 @@ private Q_SLOTS:
     void badInputsRejected();
     void masksBlockTransport();
     void deterministicAcrossThreads();
+    void identicalAcrossKernelVariants_data();
+    void identicalAcrossKernelVariants();
     void resolutionIndependence();
     void paintFollowsFinger();
     void dryTilesCostNothing();
@@ -280,6 +283,82 @@ void TestSimTransport::deterministicAcrossThreads()
     QVERIFY(a == b);
     QVERIFY(a == c);
     QVERIFY(a.total(Channel::Water) > 0.0);
+}
+
+void TestSimTransport::identicalAcrossKernelVariants_data()
+{
+    QTest::addColumn<int>("medium");
+    QTest::addColumn<bool>("masked");
+    QTest::newRow("watercolour") << int(Medium::Watercolour) << false;
+    QTest::newRow("watercolour-masked") << int(Medium::Watercolour) << true;
+    QTest::newRow("gouache") << int(Medium::Gouache) << false;
+    QTest::newRow("impasto-masked") << int(Medium::Impasto) << true;
+    QTest::newRow("pastel") << int(Medium::Pastel) << false;
+}
+
+// Every kernel variant this machine can run (baseline SSE2, AVX2, AVX-512) gives the same
+// canvas, bit for bit: pushing, a spatula, deposits, the shallow-water step, transfer and
+// drying, with and without a mask.
+void TestSimTransport::identicalAcrossKernelVariants()
+{
+    QFETCH(int, medium);
+    QFETCH(bool, masked);
+    std::vector<KernelIsa> variants;
+    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512})
+        if (kernelIsaSupported(isa))
+            variants.push_back(isa);
+    if (variants.size() < 2)
+        QSKIP("this machine runs only the baseline kernels");
+    struct Restore
+    {
+        KernelIsa isa = kernelIsa();
+        ~Restore() { setKernelIsa(isa); }
+    } restore;
+    const double mm = 40.0, c = mm / 2;
+    auto run = [&](KernelIsa isa) {
+        setKernelIsa(isa);
+        LayerSetup s = setup(160, mm, Medium(medium), Substrate::ColdPress,
+                             {curtis("Indian Red"), curtis("French Ultramarine")});
+        if (masked) {
+            auto mask = std::make_shared<TiledGrid>(160, 160, 1);
+            for (int y = 40; y < 120; ++y)
+                for (int x = 100; x < 130; ++x)
+                    mask->set(0, x, y, 1.0f);
+            s.mask = mask;
+        }
+        CpuStepper st(s, 2);
+        CanvasState s0(160, 160, 2);
+        fillDemoPaint(s0, s.geometry, 11);
+        st.setState(s0);
+        for (int i = 0; i < 30; ++i) {
+            ToolOp op = circlingFinger(i, c, 7.0, 40.0, 1.0 / 30);
+            if (i % 5 == 4)
+                op.kind = ToolKind::Spatula;
+            st.apply(op);
+            if (i % 6 == 0)
+                st.apply(deposit(8 + i * 0.7, 14, 3.0, 0.25, i % 2, 0.5f));
+            st.step(1.0 / 30);
+        }
+        return st.state();
+    };
+    const CanvasState reference = run(variants.front());
+    QVERIFY(reference.total(Channel::Water) + reference.totalDeposited(0) > 0.0);
+    for (std::size_t i = 1; i < variants.size(); ++i) {
+        const CanvasState other = run(variants[i]);
+        for (int ch = 0; ch < reference.channelCount(); ++ch) {
+            double diff = 0.0;
+            for (int y = 0; y < 160; ++y)
+                for (int x = 0; x < 160; ++x)
+                    diff += std::abs(double(reference.grid().at(ch, x, y)) - double(other.grid().at(ch, x, y)));
+            if (diff != 0.0)
+                qWarning("%s differs from %s in channel %d (sum |difference| %.3g)", kernelIsaName(variants[i]),
+                         kernelIsaName(variants.front()), ch, diff);
+        }
+        QVERIFY2(reference == other, kernelIsaName(variants[i]));
+    }
+    for (KernelIsa isa : {KernelIsa::Avx2, KernelIsa::Avx512})
+        if (!kernelIsaSupported(isa))
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, setKernelIsa(isa));
 }
 
 // The same strokes on the same physical canvas at 512^2 and 1024^2: after averaging both

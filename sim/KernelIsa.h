@@ -1,0 +1,30 @@
+#pragma once
+// Which instruction set the CPU stage kernels run with.
+//
+// On x86-64 with GCC the hot kernels (water velocity, divergence relaxation, flux transport,
+// paper transfer, pushing, tools, drying) are compiled three times: for baseline x86-64
+// (SSE2), for x86-64-v3 (AVX2) and for x86-64-v4 (AVX-512), and each call runs the widest
+// one this CPU has. Every variant evaluates the same IEEE single-precision operations in the
+// same order (no contraction into fused multiply-adds, no reassociation), so the simulation
+// is bit-identical whichever runs; tst_sim_transport checks it on every variant the machine
+// can run. Elsewhere only the baseline exists.
+#include <string>
+
+namespace ug::sim {
+
+enum class KernelIsa { Baseline, Avx2, Avx512 };
+
+const char* kernelIsaName(KernelIsa isa);                     // "baseline", "avx2", "avx512"
+bool parseKernelIsa(const std::string& name, KernelIsa& out); // the names above
+// Built into this program and runnable on this CPU (Baseline always is).
+bool kernelIsaSupported(KernelIsa isa);
+// The widest supported variant: what kernelIsa() starts as.
+KernelIsa bestKernelIsa();
+// The variant every kernel call uses now (thread-safe).
+KernelIsa kernelIsa();
+// Chooses the variant for every later kernel call, in every thread; for tests and
+// benchmarks comparing variants. Throws std::invalid_argument naming the variant when it
+// is not supported here.
+void setKernelIsa(KernelIsa isa);
+
+} // namespace ug::sim
