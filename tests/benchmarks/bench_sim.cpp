@@ -111,7 +111,7 @@ int main(int argc, char** argv)
             st.setState(s);
             const double dt = 1.0 / 30;
             st.step(dt);
-            const int steps = (n <= 512 ? 20 : n == 1024 ? 8 : 3) * (only.empty() ? 1 : 4);
+            const int steps = (n <= 512 ? 40 : n == 1024 ? 12 : 6) * (only.empty() ? 1 : 4);
             double bytes = 0.0;
             int substeps = 0;
             const auto t0 = Clock::now();
