@@ -13,6 +13,7 @@
 #include <input/SessionHeader.h>
 #include <input/SessionWriter.h>
 #ifdef UG_HAVE_SIM_GL
+#include <sim/KernelIsa.h>
 #include <sim/gl/GlBackend.h>
 #endif
 
@@ -270,6 +271,8 @@ std::unique_ptr<core::FrameSimulation> SimulationController::makeSimulation(cons
     QString name = QString::fromLatin1(made->backendName());
     if (backend == sim::Backend::Gl && !device.isEmpty())
         name += QStringLiteral(" (%1)").arg(device);
+    else if (backend == sim::Backend::Cpu) // which instruction set its kernels run with
+        name += QStringLiteral(" (%1)").arg(QString::fromLatin1(sim::kernelIsaName(sim::kernelIsa())));
     {
         std::lock_guard lock(m_mutex);
         m_backend = name;

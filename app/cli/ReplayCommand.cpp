@@ -9,6 +9,7 @@
 #include <input/SessionPlayer.h>
 #include <input/SessionReader.h>
 
+#include <sim/KernelIsa.h>
 #include <sim/Stepper.h>
 
 #include <QCommandLineParser>
@@ -135,7 +136,10 @@ int runReplay(const QStringList& arguments)
     saving.finish();
     if (!r.ok)
         return fail(r.error);
-    QTextStream(stderr) << QCoreApplication::translate("cli", "backend: %1").arg(QString::fromLatin1(replayer.simulation().backendName())) << "\n";
+    QString backendText = QString::fromLatin1(replayer.simulation().backendName());
+    if (backendText == QLatin1String("cpu")) // which instruction set its kernels run with
+        backendText += QStringLiteral(" (%1)").arg(QString::fromLatin1(sim::kernelIsaName(sim::kernelIsa())));
+    QTextStream(stderr) << QCoreApplication::translate("cli", "backend: %1").arg(backendText) << "\n";
     QTextStream(stderr) << QCoreApplication::translate("cli", "replayed %1 events into %2: %3 frame(s), %4x%5 cells")
                                .arg(events.size())
                                .arg(out)

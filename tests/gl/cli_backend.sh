@@ -10,6 +10,7 @@ trap 'rm -rf "$tmp"' EXIT
 "$cli" replay "$session" --out "$tmp/cpu.ugproj" 2>"$tmp/cpu.log"
 "$cli" replay "$session" --out "$tmp/gl.ugproj" --backend gl 2>"$tmp/gl.log"
 grep -q "backend: gl" "$tmp/gl.log" || { echo "the GL replay did not run on GL:"; cat "$tmp/gl.log"; exit 1; }
+grep -Eq "backend: cpu \((baseline|avx2|avx512)\)" "$tmp/cpu.log" || { echo "the CPU replay did not name its kernel variant:"; cat "$tmp/cpu.log"; exit 1; }
 mkdir "$tmp/c" "$tmp/g"
 "$cli" export "$tmp/cpu.ugproj" --format exr --float --aovs --out "$tmp/c/f_####.exr" 2>/dev/null
 "$cli" export "$tmp/gl.ugproj" --format exr --float --aovs --out "$tmp/g/f_####.exr" 2>/dev/null
