@@ -39,15 +39,20 @@ target_include_directories(ugSim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ugSim PUBLIC Threads::Threads)
 set_target_properties(ugSim PROPERTIES POSITION_INDEPENDENT_CODE ON)
 ug_compile_options(ugSim)
+# No contraction anywhere in ug::sim: a multiply and an add are never fused, so each
+# instruction-set variant of the stage kernels (ops/KernelDispatch.h; AVX2 and AVX-512 have
+# fused multiply-adds) rounds exactly as the baseline does. GCC's default for C++ is to fuse
+# where the target can. Baseline x86-64 has no FMA, so this changes no baseline result.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(ugSim PRIVATE -ffp-contract=off)
+endif()
 # The stage kernels are branch-free row loops (selects, not branches). Without trapping math
-# the compiler may evaluate both sides of a select and vectorise; without contraction it never
-# fuses a multiply and an add. Neither changes a value, so results stay bit-identical to the
-# scalar definitions, to every build of them and to each instruction-set variant that
-# ops/KernelDispatch.h compiles (AVX2 and AVX-512 have fused multiply-adds).
+# the compiler may evaluate both sides of a select and vectorise. That changes no value, so
+# results stay bit-identical to the scalar definitions and to every build of them.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     set_source_files_properties(ops/WaterVelocity.cpp ops/RelaxDivergence.cpp ops/FluxTransport.cpp
-        ops/PaperTransfer.cpp ops/PushTransport.cpp ops/PaintDrying.cpp
-        PROPERTIES COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+        ops/PaperTransfer.cpp ops/PushTransport.cpp
+        PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 endif()
 
 # The GL compute backend (QtGui's OpenGL); plain ug::sim does not depend on it.

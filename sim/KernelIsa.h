@@ -1,13 +1,14 @@
 #pragma once
 // Which instruction set the CPU stage kernels run with.
 //
-// On x86-64 with GCC the hot kernels (water velocity, divergence relaxation, flux transport,
-// paper transfer, pushing, tools, drying) are compiled three times: for baseline x86-64
-// (SSE2), for x86-64-v3 (AVX2) and for x86-64-v4 (AVX-512), and each call runs the widest
-// one this CPU has. Every variant evaluates the same IEEE single-precision operations in the
-// same order (no contraction into fused multiply-adds, no reassociation), so the simulation
-// is bit-identical whichever runs; tst_sim_transport checks it on every variant the machine
-// can run. Elsewhere only the baseline exists.
+// Built with GCC 12 or later for baseline x86-64, the shallow-water kernels (water velocity,
+// divergence relaxation, face fractions and flux transport, paper transfer) are compiled
+// three times: for baseline x86-64 (SSE2), for x86-64-v3 (AVX2) and for x86-64-v4 (AVX-512),
+// and each call runs the variant kernelIsa() names, by default the widest this CPU has. Every
+// variant evaluates the same IEEE single-precision operations in the same order (no
+// contraction into fused multiply-adds, no reassociation), so the simulation is bit-identical
+// whichever runs; test_sim_transport checks it on every variant the machine can run. Other
+// compilers, other CPUs and builds with -march=... have the baseline (their build's) only.
 #include <string>
 
 namespace ug::sim {

@@ -86,8 +86,8 @@ bool fluxInputsFinite(const Window& q)
 }
 } // namespace
 
-static void faceFractionsFromVelocityImpl(const Window& u, const Window& v, const Window& open,
-                                          float dtOverDx, FaceFractions& f)
+UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Window& v, const Window& open,
+                                                      float dtOverDx, FaceFractions& f)
 {
     // Still water (a dry tile, or one at rest): every fraction is c = (+-0) dtOverDx times a
     // finite limiter, a zero, and transport leaves max(0, q) (see transportByFractions).
@@ -145,8 +145,8 @@ UG_SIM_KERNEL(void, faceFractionsFromVelocity,
               (const Window& u, const Window& v, const Window& open, float dtOverDx, FaceFractions& f),
               faceFractionsFromVelocityImpl, (u, v, open, dtOverDx, f))
 
-static void transportByFractionsImpl(const FaceFractions& f, const Window& q, const Window* mobility,
-                                     float* out)
+UG_SIM_KERNEL_BODY void transportByFractionsImpl(const FaceFractions& f, const Window& q,
+                                                 const Window* mobility, float* out)
 {
     // With zero fractions every flux is c q = +-0 for finite q, and r + (+-0) - (+-0) ... is
     // r, or a zero when r is one: the result is max(0, r), bit for bit.

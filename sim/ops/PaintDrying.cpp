@@ -1,13 +1,12 @@
 #include "PaintDrying.h"
 
-#include "KernelDispatch.h"
 #include "TiledGrid.h"
 
 #include <algorithm>
 
 namespace ug::sim::ops {
 
-static void paintDryingTileImpl(const PaintDryingParams& p, const PaintDryingTile& t)
+void paintDryingTile(const PaintDryingParams& p, const PaintDryingTile& t)
 {
     for (int i = 0; i < kTileCells; ++i) {
         const float w = t.wetness[i];
@@ -25,7 +24,5 @@ static void paintDryingTileImpl(const PaintDryingParams& p, const PaintDryingTil
         }
     }
 }
-UG_SIM_KERNEL(void, paintDryingTile, (const PaintDryingParams& p, const PaintDryingTile& t),
-              paintDryingTileImpl, (p, t))
 
 } // namespace ug::sim::ops

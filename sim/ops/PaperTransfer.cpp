@@ -17,8 +17,9 @@ constexpr int kT = kTileSize;
 //   where dry. The loops below evaluate exactly these float expressions in the same order,
 //   as branch-free selects over rows so that they vectorise; per-row sums are accumulated in
 //   double in cell order, as before.
-static PaperTransferSums paperTransferTileImpl(const PaperTransferParams& p, const PaperTransferIn& in,
-                                               const PaperTransferOut& out)
+UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferParams& p,
+                                                           const PaperTransferIn& in,
+                                                           const PaperTransferOut& out)
 {
     PaperTransferSums sums;
     const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;

@@ -1,5 +1,4 @@
 #include "PushTransport.h"
-#include "KernelDispatch.h"
 
 #include <algorithm>
 
@@ -24,7 +23,7 @@ namespace {
 constexpr int kT = kTileSize;
 }
 
-static void pushVelocityWindowsImpl(const PushParams& p, const Window& open, Window& u, Window& v)
+void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Window& v)
 {
     constexpr int C = kT + 6; // cells [-3, kT + 3)
     thread_local std::vector<float> wBuf;
@@ -43,12 +42,9 @@ static void pushVelocityWindowsImpl(const PushParams& p, const Window& open, Win
             v.row(y)[x] = ov ? p.vy * 0.5f * (W(x, y - 1) + W(x, y)) : 0.0f;
         }
 }
-UG_SIM_KERNEL(void, pushVelocityWindows, (const PushParams& p, const Window& open, Window& u, Window& v),
-              pushVelocityWindowsImpl, (p, open, u, v))
 
-static void flattenTileImpl(const FlattenParams& p, const Window& open, const Window& volume,
-                            const Window& mobility, const Window* const* pigments, int count,
-                            float* outVolume, float* const* outPigments)
+void flattenTile(const FlattenParams& p, const Window& open, const Window& volume, const Window& mobility,
+                 const Window* const* pigments, int count, float* outVolume, float* const* outPigments)
 {
     constexpr int C = kT + 2;
     float wgt[C * C];
@@ -94,9 +90,5 @@ static void flattenTileImpl(const FlattenParams& p, const Window& open, const Wi
                 outPigments[k][i] = std::max(0.0f, pigments[k]->at(x, y) + dg[k]);
         }
 }
-UG_SIM_KERNEL(void, flattenTile,
-              (const FlattenParams& p, const Window& open, const Window& volume, const Window& mobility,
-               const Window* const* pigments, int count, float* outVolume, float* const* outPigments),
-              flattenTileImpl, (p, open, volume, mobility, pigments, count, outVolume, outPigments))
 
 } // namespace ug::sim::ops

@@ -53,15 +53,16 @@ void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw, const
 }
 } // namespace
 
-static void relaxDivergenceTileImpl(const RelaxParams& p, const RelaxIn& in, float* outU, float* outV)
+UG_SIM_KERNEL_BODY void relaxDivergenceTileImpl(const RelaxParams& p, const RelaxIn& in, float* outU,
+                                                float* outV)
 {
     relaxRegion(p, *in.u, *in.v, *in.wetMask, 0, outU, outV, kT);
 }
 UG_SIM_KERNEL(void, relaxDivergenceTile, (const RelaxParams& p, const RelaxIn& in, float* outU, float* outV),
               relaxDivergenceTileImpl, (p, in, outU, outV))
 
-static void relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU,
-                                     float* outV)
+UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations,
+                                                 float* outU, float* outV)
 {
     // No wet cell in the window: every face is closed, so every iteration writes +0.0f.
     {

@@ -11,8 +11,8 @@ namespace {
 constexpr int kT = kTileSize;
 }
 
-static void waterVelocityTileImpl(const WaterVelocityParams& p, const WaterVelocityIn& in,
-                                  const WaterVelocityOut& out)
+UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, const WaterVelocityIn& in,
+                                              const WaterVelocityOut& out)
 {
     const int R = p.blurRadius;
     const int E = R + 1;       // M is needed on [-E, kT + E)

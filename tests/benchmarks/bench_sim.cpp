@@ -4,7 +4,8 @@
 //
 //   bench_sim [THREADS [ONLY [KERNELS]]]
 // THREADS 0 = one per core; ONLY runs just the cases whose name contains it ("wet1024",
-// "pushwc512"), four times as many steps; KERNELS picks the variant (baseline, avx2, avx512).
+// "pushwc512"; the wet cases then run four times as many steps); KERNELS picks the variant
+// (baseline, avx2, avx512).
 #include <sim/CpuStepper.h>
 #include <sim/CurtisPalette.h>
 #include <sim/KernelIsa.h>
@@ -81,7 +82,8 @@ int main(int argc, char** argv)
     if (argc > 3) {
         KernelIsa isa;
         if (!parseKernelIsa(argv[3], isa) || !kernelIsaSupported(isa)) {
-            std::fprintf(stderr, "bench_sim: kernel variant '%s' is unknown or not supported here\n", argv[3]);
+            std::fprintf(stderr, "bench_sim: kernel variant '%s' is unknown or not supported here\n",
+                         argv[3]);
             return 2;
         }
         setKernelIsa(isa);

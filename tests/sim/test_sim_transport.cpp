@@ -308,7 +308,7 @@ void TestSimTransport::identicalAcrossKernelVariants()
         if (kernelIsaSupported(isa))
             variants.push_back(isa);
     if (variants.size() < 2)
-        QSKIP("this machine runs only the baseline kernels");
+        QSKIP("one kernel variant only in this build or on this CPU");
     struct Restore
     {
         KernelIsa isa = kernelIsa();
