@@ -8,6 +8,8 @@
 #include <QtTest/QtTest>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 
 using namespace ug::sim;
 using namespace ug::sim::test;
@@ -20,6 +22,7 @@ private Q_SLOTS:
     void everyFieldIsChecked();
     void channelNamesRoundTrip();
     void factoryAndSetup();
+    void threadPoolRunsEveryIndexOnce_data();
     void threadPoolRunsEveryIndexOnce();
 };
 
@@ -32,9 +35,9 @@ void TestSimParams::presetsAreValidAndDistinct()
     }
     const SimParams w = SimParams::forMedium(Medium::Watercolour), g = SimParams::forMedium(Medium::Gouache);
     QVERIFY(w.fluid && g.fluid);
-    QVERIFY(g.fillerScattering > w.fillerScattering);           // opaque
-    QVERIFY(g.gravity / g.drag < w.gravity / w.drag);           // little flow
-    QVERIFY(!SimParams::forMedium(Medium::Impasto).fluid);      // moves only when pushed
+    QVERIFY(g.fillerScattering > w.fillerScattering);                    // opaque
+    QVERIFY(g.gravity / g.drag < w.gravity / w.drag);                    // little flow
+    QVERIFY(!SimParams::forMedium(Medium::Impasto).fluid);               // moves only when pushed
     QVERIFY(SimParams::forMedium(Medium::Impasto).paintDryTime > 600.0); // slow drying
     QVERIFY(SimParams::forMedium(Medium::Pastel).dryMedium && SimParams::forMedium(Medium::Pencil).dryMedium);
 }
@@ -49,17 +52,30 @@ void TestSimParams::everyFieldIsChecked()
         double SimParams::*ptr;
     };
     const Field fields[] = {
-        {"gravity", &SimParams::gravity}, {"drag", &SimParams::drag}, {"viscosity", &SimParams::viscosity},
-        {"slopeFactor", &SimParams::slopeFactor}, {"maxSpeed", &SimParams::maxSpeed}, {"relaxXi", &SimParams::relaxXi},
-        {"edgeDarkening", &SimParams::edgeDarkening}, {"edgeBlurMm", &SimParams::edgeBlurMm},
-        {"depositRate", &SimParams::depositRate}, {"liftRate", &SimParams::liftRate},
-        {"fullWater", &SimParams::fullWater}, {"pigmentDiffusion", &SimParams::pigmentDiffusion},
-        {"granulationDrift", &SimParams::granulationDrift}, {"absorption", &SimParams::absorption},
-        {"capillaryDiffusion", &SimParams::capillaryDiffusion}, {"evaporation", &SimParams::evaporation},
-        {"edgeEvaporation", &SimParams::edgeEvaporation}, {"capillaryEvaporation", &SimParams::capillaryEvaporation},
-        {"paintDryTime", &SimParams::paintDryTime}, {"depositMobility", &SimParams::depositMobility},
-        {"momentumTransfer", &SimParams::momentumTransfer}, {"dryAmount", &SimParams::dryAmount},
-        {"grainSoftness", &SimParams::grainSoftness}, {"toothCapacity", &SimParams::toothCapacity},
+        {"gravity", &SimParams::gravity},
+        {"drag", &SimParams::drag},
+        {"viscosity", &SimParams::viscosity},
+        {"slopeFactor", &SimParams::slopeFactor},
+        {"maxSpeed", &SimParams::maxSpeed},
+        {"relaxXi", &SimParams::relaxXi},
+        {"edgeDarkening", &SimParams::edgeDarkening},
+        {"edgeBlurMm", &SimParams::edgeBlurMm},
+        {"depositRate", &SimParams::depositRate},
+        {"liftRate", &SimParams::liftRate},
+        {"fullWater", &SimParams::fullWater},
+        {"pigmentDiffusion", &SimParams::pigmentDiffusion},
+        {"granulationDrift", &SimParams::granulationDrift},
+        {"absorption", &SimParams::absorption},
+        {"capillaryDiffusion", &SimParams::capillaryDiffusion},
+        {"evaporation", &SimParams::evaporation},
+        {"edgeEvaporation", &SimParams::edgeEvaporation},
+        {"capillaryEvaporation", &SimParams::capillaryEvaporation},
+        {"paintDryTime", &SimParams::paintDryTime},
+        {"depositMobility", &SimParams::depositMobility},
+        {"momentumTransfer", &SimParams::momentumTransfer},
+        {"dryAmount", &SimParams::dryAmount},
+        {"grainSoftness", &SimParams::grainSoftness},
+        {"toothCapacity", &SimParams::toothCapacity},
         {"courant", &SimParams::courant},
     };
     for (const Field& f : fields) {
@@ -105,13 +121,44 @@ void TestSimParams::factoryAndSetup()
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, st->setSetup(bad));
 }
 
+void TestSimParams::threadPoolRunsEveryIndexOnce_data()
+{
+    QTest::addColumn<int>("threads");
+    QTest::newRow("1") << 1;
+    QTest::newRow("2") << 2;
+    QTest::newRow("3") << 3;
+    QTest::newRow("8 (more than the cores)") << 8;
+}
+
+// Every index exactly once, for loops shorter than, as long as and longer than the thread
+// count, back to back (workers still spinning) and after a pause (workers asleep), with
+// uneven items so that threads finish their bands at different times and help each other.
 void TestSimParams::threadPoolRunsEveryIndexOnce()
 {
-    ThreadPool pool(4);
-    std::vector<int> hits(1000, 0);
-    for (int round = 0; round < 20; ++round)
-        pool.parallelFor(1000, [&](int i) { ++hits[std::size_t(i)]; });
-    QVERIFY(std::all_of(hits.begin(), hits.end(), [](int h) { return h == 20; }));
+    QFETCH(int, threads);
+    ThreadPool pool(threads);
+    QCOMPARE(pool.threadCount(), threads);
+    for (int count : {0, 1, 2, 3, 7, 64, 1000}) {
+        std::vector<std::atomic<int>> hits(std::size_t(std::max(count, 1)));
+        for (int round = 0; round < 40; ++round) {
+            if (round == 20)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            pool.parallelFor(count, [&](int i) {
+                if (i % 5 == 0) {
+                    volatile float x = 1.0f;
+                    for (int k = 0; k < 2000; ++k)
+                        x = x * 1.0001f;
+                }
+                hits[std::size_t(i)].fetch_add(1, std::memory_order_relaxed);
+            });
+        }
+        for (int i = 0; i < count; ++i)
+            QVERIFY2(hits[std::size_t(i)].load() == 40,
+                     qPrintable(QStringLiteral("count %1: index %2 ran %3 times")
+                                    .arg(count)
+                                    .arg(i)
+                                    .arg(hits[std::size_t(i)].load())));
+    }
 }
 
 QTEST_GUILESS_MAIN(TestSimParams)
