@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -12,12 +11,10 @@ namespace ug::sim {
 
 namespace {
 
-// How long a thread keeps checking for the next loop (or for the workers) before it sleeps;
-// not at all when there are more threads than the hardware runs at once (a spinning thread
-// would then keep the one it waits for off the CPU).
+// How long a thread keeps looking for the next loop (or for the workers) before it sleeps.
 constexpr auto kSpin = std::chrono::microseconds(50);
 
-void relax()
+void pause()
 {
 #if defined(__x86_64__) || defined(__i386__)
     _mm_pause();
@@ -26,19 +23,27 @@ void relax()
 #endif
 }
 
-// Spins until pred() or kSpin has passed; returns pred().
-template <class Pred> bool spinFor(bool spin, Pred pred)
+// Spins until pred() or kSpin has passed; returns pred(). A few pauses, then yields: where
+// other threads wait for a core (another process, more pools than cores), a spinning thread
+// must not hold one.
+template <class Pred> bool spinFor(Pred pred)
 {
-    if (!spin)
-        return pred();
     const auto until = std::chrono::steady_clock::now() + kSpin;
     for (int i = 0;; ++i) {
         if (pred())
             return true;
         if ((i & 63) == 63 && std::chrono::steady_clock::now() >= until)
             return pred();
-        relax();
+        if (i < 256)
+            pause();
+        else
+            std::this_thread::yield();
     }
+}
+
+constexpr std::uint32_t inside(std::uint64_t loop)
+{
+    return std::uint32_t(loop);
 }
 
 } // namespace
@@ -52,7 +57,6 @@ ThreadPool::ThreadPool(int threads)
 {
     const int n = threads <= 0 ? defaultThreadCount() : std::min(threads, 256);
     m_bands = std::vector<Band>(std::size_t(n));
-    m_spin = n <= int(std::thread::hardware_concurrency());
     for (int i = 1; i < n; ++i)
         m_workers.emplace_back([this, i] { workerLoop(i); });
 }
@@ -74,24 +78,24 @@ void ThreadPool::runItems(int self)
     const int T = int(m_bands.size());
     for (int k = 0; k < T; ++k) {
         Band& b = m_bands[std::size_t((self + k) % T)];
-        for (;;) {
-            const int i = b.next.fetch_add(1, std::memory_order_relaxed);
+        while (b.next.load(std::memory_order_relaxed) < b.end) {
+            const std::int64_t i = b.next.fetch_add(1, std::memory_order_relaxed);
             if (i >= b.end)
                 break;
-            (*m_fn)(i);
+            (*m_fn)(int(i));
         }
     }
 }
 
 void ThreadPool::workerLoop(int self)
 {
-    unsigned seen = 0;
+    std::uint64_t seen = m_loop.load(std::memory_order_acquire) >> kNumberShift;
     for (;;) {
         auto changed = [&] {
             return m_stop.load(std::memory_order_acquire) ||
-                   m_generation.load(std::memory_order_acquire) != seen;
+                   (m_loop.load(std::memory_order_acquire) >> kNumberShift) != seen;
         };
-        if (!spinFor(m_spin, changed)) {
+        if (!spinFor(changed)) {
             std::unique_lock lock(m_mutex);
             m_sleepers.fetch_add(1, std::memory_order_relaxed);
             m_wake.wait(lock, changed);
@@ -99,10 +103,25 @@ void ThreadPool::workerLoop(int self)
         }
         if (m_stop.load(std::memory_order_acquire))
             return;
-        seen = m_generation.load(std::memory_order_acquire);
+        // Join the loop unless the caller has closed it already (then sit it out).
+        std::uint64_t loop = m_loop.load(std::memory_order_acquire);
+        bool joined = false;
+        for (;;) {
+            seen = loop >> kNumberShift;
+            if (loop & kClosed)
+                break;
+            if (m_loop.compare_exchange_weak(loop, loop + 1, std::memory_order_acquire,
+                                             std::memory_order_acquire)) {
+                joined = true;
+                break;
+            }
+        }
+        if (!joined)
+            continue;
         runItems(self);
-        if (m_pending.fetch_sub(1, std::memory_order_acq_rel) == 1) {
-            // The last worker out: wake the caller if it went to sleep waiting.
+        const std::uint64_t before = m_loop.fetch_sub(1, std::memory_order_acq_rel);
+        if ((before & kClosed) && inside(before) == 1) {
+            // The last worker out of a closed loop: wake the caller if it went to sleep.
             {
                 std::lock_guard lock(m_mutex);
             }
@@ -120,26 +139,33 @@ void ThreadPool::parallelFor(int count, const std::function<void(int)>& fn)
             fn(i);
         return;
     }
-    // Every worker takes part in every loop (if only to find no item left), so none can
-    // still be reading m_fn or a band when they change for the next one.
+    // The previous loop is closed and empty, so no worker reads m_fn or a band now.
     m_fn = &fn;
     const int T = int(m_bands.size());
     for (int k = 0; k < T; ++k) {
-        m_bands[std::size_t(k)].next.store(int(std::int64_t(count) * k / T), std::memory_order_relaxed);
-        m_bands[std::size_t(k)].end = int(std::int64_t(count) * (k + 1) / T);
+        Band& b = m_bands[std::size_t(k)];
+        b.begin = std::int64_t(count) * k / T;
+        b.end = std::int64_t(count) * (k + 1) / T;
+        b.next.store(b.begin, std::memory_order_relaxed);
     }
-    m_pending.store(int(m_workers.size()), std::memory_order_relaxed);
     {
+        // A new loop number, open, nobody inside; under the mutex so that a worker about to
+        // sleep either sees it or is counted in m_sleepers.
         std::lock_guard lock(m_mutex);
-        m_generation.fetch_add(1, std::memory_order_release);
+        const std::uint64_t number = (m_loop.load(std::memory_order_relaxed) >> kNumberShift) + 1;
+        m_loop.store(number << kNumberShift, std::memory_order_release);
     }
     if (m_sleepers.load(std::memory_order_relaxed) > 0)
         m_wake.notify_all();
     runItems(0);
-    auto finished = [&] { return m_pending.load(std::memory_order_acquire) == 0; };
-    if (!spinFor(m_spin, finished)) {
-        std::unique_lock lock(m_mutex);
-        m_done.wait(lock, finished);
+    // Every index is claimed: close the loop and wait for the workers inside to finish theirs.
+    const std::uint64_t at = m_loop.fetch_or(kClosed, std::memory_order_acq_rel);
+    if (inside(at) != 0) {
+        auto finished = [&] { return inside(m_loop.load(std::memory_order_acquire)) == 0; };
+        if (!spinFor(finished)) {
+            std::unique_lock lock(m_mutex);
+            m_done.wait(lock, finished);
+        }
     }
     m_fn = nullptr;
 }

@@ -139,7 +139,7 @@ void TestSimParams::threadPoolRunsEveryIndexOnce()
     ThreadPool pool(threads);
     QCOMPARE(pool.threadCount(), threads);
     for (int count : {0, 1, 2, 3, 7, 64, 1000}) {
-        std::vector<std::atomic<int>> hits(std::size_t(std::max(count, 1)));
+        std::vector<int> hits(std::size_t(std::max(count, 1)), 0); // plain: each index has its own
         for (int round = 0; round < 40; ++round) {
             if (round == 20)
                 std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -149,15 +149,15 @@ void TestSimParams::threadPoolRunsEveryIndexOnce()
                     for (int k = 0; k < 2000; ++k)
                         x = x * 1.0001f;
                 }
-                hits[std::size_t(i)].fetch_add(1, std::memory_order_relaxed);
+                ++hits[std::size_t(i)];
             });
         }
         for (int i = 0; i < count; ++i)
-            QVERIFY2(hits[std::size_t(i)].load() == 40,
+            QVERIFY2(hits[std::size_t(i)] == 40,
                      qPrintable(QStringLiteral("count %1: index %2 ran %3 times")
                                     .arg(count)
                                     .arg(i)
-                                    .arg(hits[std::size_t(i)].load())));
+                                    .arg(hits[std::size_t(i)])));
     }
 }
 
