@@ -13,7 +13,7 @@ constexpr int kT = kTileSize;
 // Flux of face fractions `fr` between donor rows a (fraction > 0) and b (< 0), times the
 // donors' mobility when there is one. A select, not a branch, so the row loop vectorises.
 template <bool Mobile>
-inline void faceFlux(const float* __restrict fr, const float* __restrict a, const float* __restrict b,
+UG_SIM_KERNEL_HELPER void faceFlux(const float* __restrict fr, const float* __restrict a, const float* __restrict b,
                      const float* __restrict ma, const float* __restrict mb, float* __restrict dst, int n)
 {
     for (int x = 0; x < n; ++x) {
@@ -26,7 +26,7 @@ inline void faceFlux(const float* __restrict fr, const float* __restrict a, cons
 }
 
 template <bool Mobile>
-void transport(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
+UG_SIM_KERNEL_HELPER void transport(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
 {
     alignas(64) float fluxU[kFaceStride + 3];
     alignas(64) float fluxV[2][kT];
@@ -52,7 +52,7 @@ void transport(const FaceFractions& f, const Window& q, const Window* mobility, 
 
 namespace {
 // Every cell of the window, halo included, is +0 or -0.
-bool windowIsZero(const Window& w)
+UG_SIM_KERNEL_HELPER bool windowIsZero(const Window& w)
 {
     for (int y = -w.halo; y < kT + w.halo; ++y) {
         const float* r = w.row(y);
@@ -69,7 +69,7 @@ bool windowIsZero(const Window& w)
 }
 
 // No infinity or NaN among the cells whose amounts can cross the tile's faces.
-bool fluxInputsFinite(const Window& q)
+UG_SIM_KERNEL_HELPER bool fluxInputsFinite(const Window& q)
 {
     for (int y = -1; y < kT + 1; ++y) {
         const float* r = q.row(y);

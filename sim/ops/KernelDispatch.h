@@ -1,8 +1,9 @@
 #pragma once
 // UG_SIM_KERNEL defines a stage kernel `name` whose body is `impl`, compiled once per
 // KernelIsa variant and dispatched on kernelIsa() at each call (see KernelIsa.h). Each
-// variant is flattened: `impl` and everything it calls in its own file are inlined into it,
-// so the loops are vectorised for that variant's instruction set (a call into another file
+// variant is flattened: `impl` and the functions of its own file it calls (each marked
+// UG_SIM_KERNEL_HELPER) are inlined into it, so the loops are vectorised for that variant's
+// instruction set (a call into another file
 // stays a call to baseline code: kernels that make one per cell gain nothing and are not
 // made variants).
 //
@@ -28,6 +29,15 @@
 #define UG_SIM_KERNEL_BODY [[gnu::always_inline]] static inline
 #else
 #define UG_SIM_KERNEL_BODY static
+#endif
+
+// A function of the kernel's own file that a body calls. GCC inlines a function into a
+// variant only when it is always_inline (flatten alone stops at a function compiled for
+// another -march), so without this the helper stays baseline code that every variant calls.
+#if UG_SIM_KERNEL_VARIANTS
+#define UG_SIM_KERNEL_HELPER [[gnu::always_inline]] inline
+#else
+#define UG_SIM_KERNEL_HELPER inline
 #endif
 
 #if UG_SIM_KERNEL_VARIANTS
