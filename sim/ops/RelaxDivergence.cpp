@@ -69,13 +69,8 @@ UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const Rel
         const Window& mw = *in.wetMask;
         const int H = std::max(1, iterations);
         bool any = false;
-        for (int y = -H; y < kT + H && !any; ++y) {
-            const float* __restrict m = mw.row(y);
-            float acc = 0.0f;
-            for (int x = -H; x < kT + H; ++x)
-                acc = std::max(acc, m[x]);
-            any = acc > 0.0f;
-        }
+        for (int y = -H; y < kT + H && !any; ++y)
+            any = anyPositive(mw.row(y), -H, kT + H);
         if (!any) {
             if (iterations >= 1) {
                 std::memset(outU, 0, kPlaneBytes);

@@ -45,13 +45,8 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     // below give, +0.0f), so a dry tile costs only its mask.
     {
         bool any = false;
-        for (int y = -E; y < kT + E && !any; ++y) {
-            const float* __restrict mr = Mrow(y);
-            float acc = 0.0f;
-            for (int x = -E; x < kT + E; ++x)
-                acc = std::max(acc, mr[x]);
-            any = acc > 0.0f;
-        }
+        for (int y = -E; y < kT + E && !any; ++y)
+            any = anyPositive(Mrow(y), -E, kT + E);
         if (!any) {
             std::memset(out.u, 0, kPlaneBytes);
             std::memset(out.v, 0, kPlaneBytes);

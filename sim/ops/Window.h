@@ -72,6 +72,16 @@ inline float blend(bool c, float a, float b)
     return out;
 }
 
+// Whether any of row[lo, hi) is > 0, as a count of comparisons, so it vectorises (a max
+// reduction of floats does not: its order matters for NaN).
+[[gnu::always_inline]] inline bool anyPositive(const float* __restrict row, int lo, int hi)
+{
+    int n = 0;
+    for (int x = lo; x < hi; ++x)
+        n += row[x] > 0.0f ? 1 : 0;
+    return n > 0;
+}
+
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
 // 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
 // `mask`, may be null) is below 0.5; else 0.
