@@ -45,7 +45,7 @@ UG_SIM_KERNEL_HELPER void transport(const FaceFractions& f, const Window& q, con
         faceV(y + 1, below);
         float* __restrict o = out + y * kT;
         for (int x = 0; x < kT; ++x)
-            o[x] = std::max(0.0f, r[x] + fluxU[x] - fluxU[x + 1] + above[x] - below[x]);
+            o[x] = maxSelect(0.0f, r[x] + fluxU[x] - fluxU[x + 1] + above[x] - below[x]);
     }
 }
 } // namespace
@@ -106,8 +106,8 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
         const float* __restrict vd = v.row(y + 1);
         float* __restrict L = lim + (y + 1) * rs + 1;
         for (int x = -1; x < kT + 1; ++x) {
-            const float out = (std::max(0.0f, -ur[x]) + std::max(0.0f, ur[x + 1]) + std::max(0.0f, -vr[x]) +
-                               std::max(0.0f, vd[x])) *
+            const float out = (maxSelect(0.0f, -ur[x]) + maxSelect(0.0f, ur[x + 1]) + maxSelect(0.0f, -vr[x]) +
+                               maxSelect(0.0f, vd[x])) *
                               dtOverDx;
             const float inv = 1.0f / out;
             L[x] = out > 1.0f ? inv : 1.0f;
@@ -123,7 +123,7 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
             // A closed face carries +0 (what c = 0 times the finite limiter gives).
             const float fp = cv * L[x - 1], fn = cv * L[x];
             const float fr = cv > 0.0f ? fp : fn;
-            fu[x] = std::min(o[x], o[x - 1]) > 0.0f ? fr : 0.0f; // open holds 0 or 1
+            fu[x] = minSelect(o[x], o[x - 1]) > 0.0f ? fr : 0.0f; // open holds 0 or 1
         }
     }
     for (int y = 0; y <= kT; ++y) {
@@ -137,7 +137,7 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
             const float cv = vr[x] * dtOverDx;
             const float fp = cv * LUp[x], fn = cv * L[x];
             const float fr = cv > 0.0f ? fp : fn;
-            fv[x] = std::min(o[x], oUp[x]) > 0.0f ? fr : 0.0f;
+            fv[x] = minSelect(o[x], oUp[x]) > 0.0f ? fr : 0.0f;
         }
     }
 }
@@ -155,7 +155,7 @@ UG_SIM_KERNEL_BODY void transportByFractionsImpl(const FaceFractions& f, const W
             const float* __restrict r = q.row(y);
             float* __restrict o = out + y * kT;
             for (int x = 0; x < kT; ++x)
-                o[x] = std::max(0.0f, r[x]);
+                o[x] = maxSelect(0.0f, r[x]);
         }
         return;
     }

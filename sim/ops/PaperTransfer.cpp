@@ -36,7 +36,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     auto capOf = [=](float h) { return capScale * (capMin + h * capRange); };
     // Capillary flux a -> b by Curtis's rule, the same float on both sides of a face.
     auto capFlux = [=](float sa, float ca, float oa, float sb, float cb, float ob) -> float {
-        float f = capRate * std::max(0.0f, std::min(sa - sb, cb - sb)) * 0.25f;
+        float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb)) * 0.25f;
         f = sa <= sb ? 0.0f : f;
         f = sa <= capSource * ca ? 0.0f : f;
         f = ca <= 0.0f ? 0.0f : f;
@@ -71,11 +71,11 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
         for (int x = 0; x < kT; ++x) {
             const float c = cap[x];
             // Absorption into the paper.
-            const float a = clampSelect(std::min(absorption * ab[x] * speed * dt, c - s[x]), 0.0f, w[x]);
+            const float a = clampSelect(minSelect(absorption * ab[x] * speed * dt, c - s[x]), 0.0f, w[x]);
             float wn = w[x] - a;
             // Evaporation, stronger towards the edge of the wet area (1 - M', WetMask).
             const float edge = m[x] > 0.0f ? 1.0f - m[x] : 0.0f;
-            const float e0 = std::min(wn, evapStep * (1.0f + edgeEvaporation * edge));
+            const float e0 = minSelect(wn, evapStep * (1.0f + edgeEvaporation * edge));
             wn -= e0;
             const bool gone = (wn < wetThreshold) & speedOn;
             const float eAll = e0 + wn;
@@ -94,7 +94,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
         // Outflow: the source conditions of the centre cell are shared by its four faces (a
         // cell that is no source gives 0 + 0 + 0 + 0 = 0).
         auto outFlux = [=](float sa, float sb, float cb, float ob) -> float {
-            const float f = capRate * std::max(0.0f, std::min(sa - sb, cb - sb)) * 0.25f;
+            const float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb)) * 0.25f;
             const float g = sa <= sb ? 0.0f : f;
             return ob <= 0.0f ? 0.0f : g;
         };
@@ -105,13 +105,13 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 outFlux(sc, sUp[x], capOf(hUp[x]), oUp[x]) + outFlux(sc, sDn[x], capOf(hDn[x]), oDn[x]);
             const bool source = !(c <= 0.0f) & !(sc <= capSource * c);
             const float out4 = source ? sum : 0.0f;
-            snR[x] = std::max(0.0f, sc + aR[x] + inR[x] - out4);
+            snR[x] = maxSelect(0.0f, sc + aR[x] + inR[x] - out4);
         }
         for (int x = 0; x < kT; ++x) {
             const float wn = wnR[x];
             const float sn = snR[x];
             const bool noWater = wn <= 0.0f;
-            const float ce0 = std::min(sn, capEvapStep);
+            const float ce0 = minSelect(sn, capEvapStep);
             const float snE = sn - ce0;
             ceR[x] = noWater ? ce0 : 0.0f;
             snR[x] = noWater ? snE : sn;
@@ -120,7 +120,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
         }
         // A closed cell (masked, or padding): nothing arrives, nothing settles, nothing counted.
         for (int x = 0; x < kT; ++x) {
-            const float wetness = std::min(1.0f, (wnR[x] + 0.5f * snR[x]) / fullWater);
+            const float wetness = minSelect(1.0f, (wnR[x] + 0.5f * snR[x]) / fullWater);
             outWet[x] = o[x] <= 0.0f ? 0.0f : wetness;
         }
         for (int x = 0; x < kT; ++x)
@@ -160,8 +160,8 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             };
             auto down = [=](float ga, float ha, float gb, float hb, float ma) {
                 const float dh = ha - hb;
-                const float fa = std::min(0.125f, drift * dh) * ga;
-                const float fb = -std::min(0.125f, -drift * dh) * gb;
+                const float fa = minSelect(0.125f, drift * dh) * ga;
+                const float fb = -minSelect(0.125f, -drift * dh) * gb;
                 const float f = dh > 0.0f ? fa : fb;
                 return ma <= 0.0f ? 0.0f : f;
             };
@@ -195,7 +195,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 d = settles ? dS : d;
                 g = settles ? 0.0f : g;
                 const bool open = openR[x] != 0.0f;
-                const float gOut = std::max(0.0f, g), dOut = std::max(0.0f, d);
+                const float gOut = maxSelect(0.0f, g), dOut = maxSelect(0.0f, d);
                 oG[x] = open ? gOut : g0;
                 oD[x] = open ? dOut : dep[x];
             }

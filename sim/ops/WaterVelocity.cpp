@@ -95,12 +95,17 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
             const float v = gravity * (w[x] + slope * h[x]) - edge * (1.0f - b[x]);
             ph[x] = mr[x] > 0.0f ? v : 0.0f;
         }
-        if (y >= 0 && y < kT) {
-            float* __restrict mb = mBlur + y * kT;
-            for (int x = 0; x < kT; ++x) {
-                const float v = std::max(b[x], 1e-3f);
-                mb[x] = mr[x] > 0.0f ? v : 0.0f;
-            }
+        if (y >= 0 && y < kT)
+            std::memcpy(mBlur + y * kT, b, sizeof(float) * kT);
+    }
+    // M' = max(blur, 1e-3) on wet cells (a loop of its own: inside the one above GCC keeps it
+    // scalar).
+    for (int y = 0; y < kT; ++y) {
+        const float* __restrict mr = Mrow(y);
+        float* __restrict mb = mBlur + y * kT;
+        for (int x = 0; x < kT; ++x) {
+            const float v = maxSelect(mb[x], 1e-3f);
+            mb[x] = mr[x] > 0.0f ? v : 0.0f;
         }
     }
     const float invDx = 1.0f / p.dx;
@@ -130,14 +135,14 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
             const float uv = (u[x] + viscA * (u[x - 1] + u[x + 1] + uUp[x] + uDn[x])) * visc;
             const float fu = -(ph[x] - ph[x - 1]) * invDx + tiltX;
             const float nu = clampSelect((uv + dt * fu) * damp, -maxSpeed, maxSpeed);
-            ou[x] = std::min(mr[x], mr[x - 1]) > 0.0f ? nu : 0.0f; // M holds 0 or 1
+            ou[x] = minSelect(mr[x], mr[x - 1]) > 0.0f ? nu : 0.0f; // M holds 0 or 1
         }
         // Face between rows y-1 and y.
         for (int x = 0; x < kT; ++x) {
             const float vv = (v[x] + viscA * (v[x - 1] + v[x + 1] + vUp[x] + vDn[x])) * visc;
             const float fv = -(ph[x] - phUp[x]) * invDx + tiltY;
             const float nv = clampSelect((vv + dt * fv) * damp, -maxSpeed, maxSpeed);
-            ov[x] = std::min(mr[x], mUp[x]) > 0.0f ? nv : 0.0f;
+            ov[x] = minSelect(mr[x], mUp[x]) > 0.0f ? nv : 0.0f;
         }
     }
 }

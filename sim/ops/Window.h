@@ -50,6 +50,19 @@ struct TileInfo
 };
 TileInfo tileInfo(const TiledGrid& g, int tile);
 
+// std::max and std::min on values, the same result for every input (NaN and signed zeros
+// included): std::max(a, b) is (a < b) ? b : a, std::min(a, b) is (b < a) ? b : a. They take
+// references, and GCC sometimes keeps that as a select between two addresses, one of them a
+// constant spilled to the stack, which does not vectorise.
+inline float maxSelect(float a, float b)
+{
+    return a < b ? b : a;
+}
+inline float minSelect(float a, float b)
+{
+    return b < a ? b : a;
+}
+
 // std::clamp(v, lo, hi) written as two selects, so loops that use it vectorise; the same
 // result for every input, NaN and lo > hi included.
 inline float clampSelect(float v, float lo, float hi)
