@@ -54,6 +54,11 @@ if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
         ops/PaperTransfer.cpp ops/PushTransport.cpp
         PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 endif()
+# The window gathers copy halo strips of a few floats per row with fixed-size loops; GCC would
+# turn each back into a library call per row (loop distribution into memcpy/memset).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    set_source_files_properties(ops/Window.cpp PROPERTIES COMPILE_OPTIONS "-fno-tree-loop-distribute-patterns")
+endif()
 
 # The GL compute backend (QtGui's OpenGL); plain ug::sim does not depend on it.
 if(TARGET Qt6::Gui AND TARGET Qt6::OpenGL)

@@ -63,12 +63,10 @@ Span span(int d, int halo)
 }
 // Copies `rows` rows of `n` floats (source stride kTileSize), or zeroes them (src null). The
 // halo strips are a few floats wide, and a library call per row of one to eight floats costs
-// more than the copy: the widths the stages use are fixed-size loops the compiler unrolls.
+// more than the copy: the widths the stages use are fixed-size loops the compiler unrolls
+// (sim/CMakeLists.txt keeps GCC from turning them back into a call per row).
 template <int N>
-__attribute__((optimize("no-tree-loop-distribute-patterns"))) void copyRowsFixed(float* __restrict dst,
-                                                                                std::ptrdiff_t dstStride,
-                                                                                const float* __restrict src,
-                                                                                int rows)
+void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride, const float* __restrict src, int rows)
 {
     for (int y = 0; y < rows; ++y) {
         float* __restrict d = dst + std::ptrdiff_t(y) * dstStride;

@@ -7,5 +7,5 @@ endforeach()
 # The kernel variants are whole: no helper left out of line as baseline code (objdump of a
 # binary that links every stage kernel).
 add_test(NAME sim_kernels_inlined COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/kernels_inlined.sh
-         $<TARGET_FILE:test_sim_transport>)
+         $<TARGET_FILE:test_sim_transport> ${CMAKE_SOURCE_DIR})
 set_tests_properties(sim_kernels_inlined PROPERTIES LABELS sim SKIP_RETURN_CODE 77 TIMEOUT 120)
