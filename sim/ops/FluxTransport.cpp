@@ -13,8 +13,9 @@ constexpr int kT = kTileSize;
 // Flux of face fractions `fr` between donor rows a (fraction > 0) and b (< 0), times the
 // donors' mobility when there is one. A select, not a branch, so the row loop vectorises.
 template <bool Mobile>
-UG_SIM_KERNEL_HELPER void faceFlux(const float* __restrict fr, const float* __restrict a, const float* __restrict b,
-                     const float* __restrict ma, const float* __restrict mb, float* __restrict dst, int n)
+UG_SIM_KERNEL_HELPER void faceFlux(const float* __restrict fr, const float* __restrict a,
+                                   const float* __restrict b, const float* __restrict ma,
+                                   const float* __restrict mb, float* __restrict dst, int n)
 {
     for (int x = 0; x < n; ++x) {
         const float c = fr[x];
@@ -26,7 +27,8 @@ UG_SIM_KERNEL_HELPER void faceFlux(const float* __restrict fr, const float* __re
 }
 
 template <bool Mobile>
-UG_SIM_KERNEL_HELPER void transport(const FaceFractions& f, const Window& q, const Window* mobility, float* out)
+UG_SIM_KERNEL_HELPER void transport(const FaceFractions& f, const Window& q, const Window* mobility,
+                                    float* out)
 {
     alignas(64) float fluxU[kFaceStride + 3];
     alignas(64) float fluxV[2][kT];
@@ -106,8 +108,8 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
         const float* __restrict vd = v.row(y + 1);
         float* __restrict L = lim + (y + 1) * rs + 1;
         for (int x = -1; x < kT + 1; ++x) {
-            const float out = (maxSelect(0.0f, -ur[x]) + maxSelect(0.0f, ur[x + 1]) + maxSelect(0.0f, -vr[x]) +
-                               maxSelect(0.0f, vd[x])) *
+            const float out = (maxSelect(0.0f, -ur[x]) + maxSelect(0.0f, ur[x + 1]) +
+                               maxSelect(0.0f, -vr[x]) + maxSelect(0.0f, vd[x])) *
                               dtOverDx;
             const float inv = 1.0f / out;
             L[x] = out > 1.0f ? inv : 1.0f;

@@ -14,8 +14,8 @@ constexpr int kT = kTileSize;
 // wet mask on [-r - 1, kT + r), writes the new faces through (ou, ov) (cell (0, 0), stride).
 // Written as branch-free row loops (selects, not branches) so the compiler vectorises them;
 // every cell evaluates the same float expression in the same order.
-UG_SIM_KERNEL_HELPER void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw, const Window& mw, int r,
-                 float* outU, float* outV, int stride)
+UG_SIM_KERNEL_HELPER void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw,
+                                      const Window& mw, int r, float* outU, float* outV, int stride)
 {
     const int lo = -r - 1, hi = kT + r; // delta is needed on [lo, hi)
     const int rs = hi - lo;

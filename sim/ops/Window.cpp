@@ -61,6 +61,7 @@ Span span(int d, int halo)
         return {0, kTileSize};
     return {kTileSize, kTileSize + halo};
 }
+
 // Copies `rows` rows of `n` floats (source stride kTileSize), or zeroes them (src null). The
 // halo strips are a few floats wide, and a library call per row of one to eight floats costs
 // more than the copy: the widths the stages use are fixed-size loops the compiler unrolls
@@ -84,16 +85,26 @@ void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride, const float*
 void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, int n)
 {
     switch (n) {
-    case 1: return copyRowsFixed<1>(dst, dstStride, src, rows);
-    case 2: return copyRowsFixed<2>(dst, dstStride, src, rows);
-    case 3: return copyRowsFixed<3>(dst, dstStride, src, rows);
-    case 4: return copyRowsFixed<4>(dst, dstStride, src, rows);
-    case 5: return copyRowsFixed<5>(dst, dstStride, src, rows);
-    case 6: return copyRowsFixed<6>(dst, dstStride, src, rows);
-    case 7: return copyRowsFixed<7>(dst, dstStride, src, rows);
-    case 8: return copyRowsFixed<8>(dst, dstStride, src, rows);
-    case kTileSize: return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
-    default: break;
+    case 1:
+        return copyRowsFixed<1>(dst, dstStride, src, rows);
+    case 2:
+        return copyRowsFixed<2>(dst, dstStride, src, rows);
+    case 3:
+        return copyRowsFixed<3>(dst, dstStride, src, rows);
+    case 4:
+        return copyRowsFixed<4>(dst, dstStride, src, rows);
+    case 5:
+        return copyRowsFixed<5>(dst, dstStride, src, rows);
+    case 6:
+        return copyRowsFixed<6>(dst, dstStride, src, rows);
+    case 7:
+        return copyRowsFixed<7>(dst, dstStride, src, rows);
+    case 8:
+        return copyRowsFixed<8>(dst, dstStride, src, rows);
+    case kTileSize:
+        return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
+    default:
+        break;
     }
     const std::size_t bytes = std::size_t(n) * sizeof(float);
     for (int y = 0; y < rows; ++y) {
@@ -121,10 +132,9 @@ void gather(Window& win, const TiledGrid& g, int channel, int tile)
             const int ntx = tx + dx, nty = ty + dy;
             const bool zero = ntx < 0 || nty < 0 || ntx >= g.tilesX() || nty >= g.tilesY() ||
                               g.isEmpty(g.tileIndex(ntx, nty), channel);
-            const float* src =
-                zero ? nullptr
-                     : g.plane(g.tileIndex(ntx, nty), channel) + (sy.lo - dy * kTileSize) * kTileSize +
-                           (sx.lo - dx * kTileSize);
+            const float* src = zero ? nullptr
+                                    : g.plane(g.tileIndex(ntx, nty), channel) +
+                                          (sy.lo - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize);
             copyRows(win.row(sy.lo) + sx.lo, win.stride, src, sy.hi - sy.lo, sx.hi - sx.lo);
         }
     }

@@ -98,6 +98,7 @@ inline float blend(bool c, float a, float b)
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
 // 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
 // `mask`, may be null) is below 0.5; else 0.
-void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask);
+void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
+                const TiledGrid* mask);
 
 } // namespace ug::sim::ops
