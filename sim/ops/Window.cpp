@@ -1,7 +1,9 @@
 #include "Window.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
+#include <utility>
 
 namespace ug::sim::ops {
 
@@ -82,30 +84,21 @@ void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride, const float*
     }
 }
 
+using CopyRows = void (*)(float*, std::ptrdiff_t, const float*, int);
+template <std::size_t... I>
+constexpr std::array<CopyRows, sizeof...(I)> narrowCopies(std::index_sequence<I...>)
+{
+    return {&copyRowsFixed<int(I) + 1>...};
+}
+constexpr int kNarrowMax = 8; // strips up to this width, and whole tile rows, get a fixed-size loop
+constexpr auto kNarrowCopies = narrowCopies(std::make_index_sequence<kNarrowMax>());
+
 void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, int n)
 {
-    switch (n) {
-    case 1:
-        return copyRowsFixed<1>(dst, dstStride, src, rows);
-    case 2:
-        return copyRowsFixed<2>(dst, dstStride, src, rows);
-    case 3:
-        return copyRowsFixed<3>(dst, dstStride, src, rows);
-    case 4:
-        return copyRowsFixed<4>(dst, dstStride, src, rows);
-    case 5:
-        return copyRowsFixed<5>(dst, dstStride, src, rows);
-    case 6:
-        return copyRowsFixed<6>(dst, dstStride, src, rows);
-    case 7:
-        return copyRowsFixed<7>(dst, dstStride, src, rows);
-    case 8:
-        return copyRowsFixed<8>(dst, dstStride, src, rows);
-    case kTileSize:
+    if (n >= 1 && n <= kNarrowMax)
+        return kNarrowCopies[std::size_t(n - 1)](dst, dstStride, src, rows);
+    if (n == kTileSize)
         return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
-    default:
-        break;
-    }
     const std::size_t bytes = std::size_t(n) * sizeof(float);
     for (int y = 0; y < rows; ++y) {
         float* d = dst + std::ptrdiff_t(y) * dstStride;
