@@ -1,9 +1,7 @@
 #include "Window.h"
+#include "KernelDispatch.h"
 
-#include <algorithm>
-#include <array>
 #include <cstring>
-#include <utility>
 
 namespace ug::sim::ops {
 
@@ -55,7 +53,7 @@ struct Span
 {
     int lo, hi; // window coordinates [lo, hi)
 };
-Span span(int d, int halo)
+UG_SIM_KERNEL_HELPER Span span(int d, int halo)
 {
     if (d < 0)
         return {-halo, 0};
@@ -67,9 +65,11 @@ Span span(int d, int halo)
 // Copies `rows` rows of `n` floats (source stride kTileSize), or zeroes them (src null). The
 // halo strips are a few floats wide, and a library call per row of one to eight floats costs
 // more than the copy: the widths the stages use are fixed-size loops the compiler unrolls
-// (sim/CMakeLists.txt keeps GCC from turning them back into a call per row).
+// (sim/CMakeLists.txt keeps GCC from turning them back into a call per row). A switch, not a
+// table of function pointers: each case is inlined into the gather's kernel variants.
 template <int N>
-void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride, const float* __restrict src, int rows)
+UG_SIM_KERNEL_HELPER void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride,
+                                        const float* __restrict src, int rows)
 {
     for (int y = 0; y < rows; ++y) {
         float* __restrict d = dst + std::ptrdiff_t(y) * dstStride;
@@ -84,21 +84,20 @@ void copyRowsFixed(float* __restrict dst, std::ptrdiff_t dstStride, const float*
     }
 }
 
-using CopyRows = void (*)(float*, std::ptrdiff_t, const float*, int);
-template <std::size_t... I>
-constexpr std::array<CopyRows, sizeof...(I)> narrowCopies(std::index_sequence<I...>)
+UG_SIM_KERNEL_HELPER void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, int n)
 {
-    return {&copyRowsFixed<int(I) + 1>...};
-}
-constexpr int kNarrowMax = 8; // strips up to this width, and whole tile rows, get a fixed-size loop
-constexpr auto kNarrowCopies = narrowCopies(std::make_index_sequence<kNarrowMax>());
-
-void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, int n)
-{
-    if (n >= 1 && n <= kNarrowMax)
-        return kNarrowCopies[std::size_t(n - 1)](dst, dstStride, src, rows);
-    if (n == kTileSize)
-        return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
+    switch (n) {
+    case 1: return copyRowsFixed<1>(dst, dstStride, src, rows);
+    case 2: return copyRowsFixed<2>(dst, dstStride, src, rows);
+    case 3: return copyRowsFixed<3>(dst, dstStride, src, rows);
+    case 4: return copyRowsFixed<4>(dst, dstStride, src, rows);
+    case 5: return copyRowsFixed<5>(dst, dstStride, src, rows);
+    case 6: return copyRowsFixed<6>(dst, dstStride, src, rows);
+    case 7: return copyRowsFixed<7>(dst, dstStride, src, rows);
+    case 8: return copyRowsFixed<8>(dst, dstStride, src, rows);
+    case kTileSize: return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
+    default: break;
+    }
     const std::size_t bytes = std::size_t(n) * sizeof(float);
     for (int y = 0; y < rows; ++y) {
         float* d = dst + std::ptrdiff_t(y) * dstStride;
@@ -108,9 +107,19 @@ void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, 
             std::memset(d, 0, bytes);
     }
 }
+
+// Sets `rows` rows of window cells [lo, hi) to `value`.
+UG_SIM_KERNEL_HELPER void fillRows(Window& win, int y0, int y1, int lo, int hi, float value)
+{
+    for (int y = y0; y < y1; ++y) {
+        float* __restrict d = win.row(y);
+        for (int x = lo; x < hi; ++x)
+            d[x] = value;
+    }
+}
 } // namespace
 
-void gather(Window& win, const TiledGrid& g, int channel, int tile)
+UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel, int tile)
 {
     const int H = win.halo;
     const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
@@ -133,7 +142,11 @@ void gather(Window& win, const TiledGrid& g, int channel, int tile)
     }
 }
 
-void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask)
+UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int tile), gatherImpl,
+              (win, g, channel, tile))
+
+UG_SIM_KERNEL_BODY void gatherOpenImpl(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
+                                       const TiledGrid* mask)
 {
     const int H = win.halo;
     const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
@@ -149,16 +162,14 @@ void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* s
             const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
             const int nt = inside ? g.tileIndex(ntx, nty) : -1;
             if (!inside || !stepped[nt]) {
-                for (int y = sy.lo; y < sy.hi; ++y)
-                    std::fill(win.row(y) + sx.lo, win.row(y) + sx.hi, 0.0f);
+                fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 0.0f);
                 continue;
             }
             const int nw = g.tileWidth(nt), nh = g.tileHeight(nt);
             const float* m = (mask && !mask->isEmpty(nt, 0)) ? mask->plane(nt, 0) : nullptr;
             if (!m && nw == kTileSize && nh == kTileSize) {
                 // A whole, unmasked tile: every cell is open.
-                for (int y = sy.lo; y < sy.hi; ++y)
-                    std::fill(win.row(y) + sx.lo, win.row(y) + sx.hi, 1.0f);
+                fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 1.0f);
                 continue;
             }
             for (int y = sy.lo; y < sy.hi; ++y) {
@@ -174,5 +185,9 @@ void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* s
         }
     }
 }
+
+UG_SIM_KERNEL(void, gatherOpen,
+              (Window & win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask),
+              gatherOpenImpl, (win, g, tile, stepped, mask))
 
 } // namespace ug::sim::ops
