@@ -23,7 +23,7 @@ struct RelaxParams
 
 struct RelaxIn
 {
-    const Window* u; // halo 2
+    const Window* u; // halo >= 1; u, v and wetMask all have the same halo
     const Window* v;
     const Window* wetMask;
 };
@@ -32,7 +32,7 @@ void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, f
 
 // `iterations` (<= kMaxFused) iterations in one pass, bit-identical to as many passes of
 // relaxDivergenceTile over the stepped tiles: the tile's halo is relaxed along with it, one
-// cell less per iteration. Windows need halo >= iterations (and >= 1).
+// cell less per iteration. Windows need halo >= iterations (and >= 1), the same for all three.
 void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV);
 
 } // namespace ug::sim::ops

@@ -87,16 +87,26 @@ UG_SIM_KERNEL_HELPER void copyRowsFixed(float* __restrict dst, std::ptrdiff_t ds
 UG_SIM_KERNEL_HELPER void copyRows(float* dst, std::ptrdiff_t dstStride, const float* src, int rows, int n)
 {
     switch (n) {
-    case 1: return copyRowsFixed<1>(dst, dstStride, src, rows);
-    case 2: return copyRowsFixed<2>(dst, dstStride, src, rows);
-    case 3: return copyRowsFixed<3>(dst, dstStride, src, rows);
-    case 4: return copyRowsFixed<4>(dst, dstStride, src, rows);
-    case 5: return copyRowsFixed<5>(dst, dstStride, src, rows);
-    case 6: return copyRowsFixed<6>(dst, dstStride, src, rows);
-    case 7: return copyRowsFixed<7>(dst, dstStride, src, rows);
-    case 8: return copyRowsFixed<8>(dst, dstStride, src, rows);
-    case kTileSize: return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
-    default: break;
+    case 1:
+        return copyRowsFixed<1>(dst, dstStride, src, rows);
+    case 2:
+        return copyRowsFixed<2>(dst, dstStride, src, rows);
+    case 3:
+        return copyRowsFixed<3>(dst, dstStride, src, rows);
+    case 4:
+        return copyRowsFixed<4>(dst, dstStride, src, rows);
+    case 5:
+        return copyRowsFixed<5>(dst, dstStride, src, rows);
+    case 6:
+        return copyRowsFixed<6>(dst, dstStride, src, rows);
+    case 7:
+        return copyRowsFixed<7>(dst, dstStride, src, rows);
+    case 8:
+        return copyRowsFixed<8>(dst, dstStride, src, rows);
+    case kTileSize:
+        return copyRowsFixed<kTileSize>(dst, dstStride, src, rows);
+    default:
+        break;
     }
     const std::size_t bytes = std::size_t(n) * sizeof(float);
     for (int y = 0; y < rows; ++y) {
@@ -187,7 +197,8 @@ UG_SIM_KERNEL_BODY void gatherOpenImpl(Window& win, const TiledGrid& g, int tile
 }
 
 UG_SIM_KERNEL(void, gatherOpen,
-              (Window & win, const TiledGrid& g, int tile, const std::uint8_t* stepped, const TiledGrid* mask),
+              (Window & win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
+               const TiledGrid* mask),
               gatherOpenImpl, (win, g, tile, stepped, mask))
 
 } // namespace ug::sim::ops
