@@ -25,7 +25,7 @@ struct WaterVelocityParams
     float wetThreshold = 1e-4f, join = 0.6f;
     float capMin = 0.0f, capMax = 0.0f, capScale = 0.0f;
     // Window halos this stage needs.
-    int haloScalar() const { return blurRadius + 2; }
+    int haloScalar() const { return blurRadius + 1; } // M is needed on [-(R + 1), kT + R + 1)
     static constexpr int kHaloVelocity = 1;
 };
 
