@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 namespace ug::sim::ops {
@@ -10,14 +11,15 @@ namespace ug::sim::ops {
 namespace {
 constexpr int kT = kTileSize;
 
-// One iteration on the square [-r, kT + r) of cells: reads u, v on [-r - 1, kT + r] and the
-// wet mask on [-r - 1, kT + r), writes the new faces through (ou, ov) (cell (0, 0), stride).
-// The three windows and `delta` (scratch laid out like them) share one stride S, so each loop
-// is a single sweep over the memory from the region's first cell to its last (the cells of the
-// halo columns in between are computed too, and nothing reads them): one vector loop with one
-// remainder per region instead of one per row of 66 to 72 cells. Outputs of another stride
-// (the tile's plane) are written row by row. The selects (not branches) vectorise; every cell
-// evaluates the same float expression in the same order.
+// One iteration on the square [-r, kT + r) of cells: its new faces, written through (ou, ov)
+// (cell (0, 0), stride), depend on u, v on [-r - 1, kT + r] and the wet mask on [-r - 1, kT + r)
+// only. The three windows and `delta` (scratch laid out like them) share one stride S, so each
+// loop is a single sweep over the memory from the region's first cell to its last: the cells of
+// the halo columns in between are computed too, from whatever those columns hold, and no cell of
+// any square depends on them. One vector loop with one remainder per region, instead of one per
+// row of 66 to 72 cells. Outputs of another stride (the tile's plane) are written row by row. The
+// selects (not branches) vectorise; every cell evaluates the same float expression in the same
+// order.
 UG_SIM_KERNEL_HELPER void relaxRegion(const RelaxParams& p, const Window& uw, const Window& vw,
                                       const Window& mw, float* __restrict delta, int r, float* outU,
                                       float* outV, int stride)
@@ -56,6 +58,16 @@ UG_SIM_KERNEL_HELPER void relaxRegion(const RelaxParams& p, const Window& uw, co
                outV + std::ptrdiff_t(y) * stride, -r, kT + r);
 }
 
+// The sweeps index all three windows with u's stride and reach r + 1 <= halo cells out (a
+// caller's mistake, not a data error: the one caller allocates them so).
+UG_SIM_KERNEL_HELPER void checkWindows(const RelaxIn& in, int iterations)
+{
+    if (in.v->stride != in.u->stride || in.wetMask->stride != in.u->stride ||
+        in.u->halo < std::max(1, iterations) || iterations > RelaxParams::kMaxFused)
+        throw std::logic_error("relaxDivergenceTiles: the u, v and wet-mask windows need one halo of at "
+                               "least the iteration count (and at most kMaxFused iterations)");
+}
+
 // Scratch laid out like window `like`: `count` planes, the first `count - 1` as windows.
 struct RelaxScratch
 {
@@ -78,6 +90,7 @@ UG_SIM_KERNEL_HELPER RelaxScratch& relaxScratch(const Window& like, int count)
 UG_SIM_KERNEL_BODY void relaxDivergenceTileImpl(const RelaxParams& p, const RelaxIn& in, float* outU,
                                                 float* outV)
 {
+    checkWindows(in, 1);
     RelaxScratch& s = relaxScratch(*in.u, 1);
     relaxRegion(p, *in.u, *in.v, *in.wetMask, s.base(*in.u, 0), 0, outU, outV, kT);
 }
@@ -87,6 +100,7 @@ UG_SIM_KERNEL(void, relaxDivergenceTile, (const RelaxParams& p, const RelaxIn& i
 UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations,
                                                  float* outU, float* outV)
 {
+    checkWindows(in, iterations);
     // No wet cell in the window: every face is closed, so every iteration writes +0.0f.
     {
         const Window& mw = *in.wetMask;
