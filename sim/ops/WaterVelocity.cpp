@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <vector>
 
 namespace ug::sim::ops {
 
@@ -15,30 +17,41 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
                                               const WaterVelocityOut& out)
 {
     const int R = p.blurRadius;
-    const int E = R + 1;       // M is needed on [-E, kT + E)
-    const int ms = kT + 2 * E; // stride of the local M arrays
+    const int E = R + 1; // M is needed on [-E, kT + E)
+    // M is laid out like the scalar windows (which share one stride S), so its loop is a single
+    // sweep over their memory from the region's first cell to its last: one vector loop with
+    // one remainder instead of one per row of 66 to 76 cells. With the windows' halo E (what
+    // the step gathers) the region is the whole window; with a wider halo the cells of the halo
+    // columns in between are computed too, and nothing reads them.
+    const std::ptrdiff_t S = in.water->stride;
+    if (in.paperWater->stride != S || in.height->stride != S || in.open->stride != S || in.water->halo < E)
+        throw std::logic_error("waterVelocityTile: the water, paper-water, height and open windows need one "
+                               "halo of at least the blur radius + 1");
+    const int rs = kT + 2; // stride of the blur rows
     thread_local std::vector<float> mBuf, hBuf;
-    // Every element of both buffers is written below before it is read.
-    mBuf.resize(std::size_t(ms) * ms);
-    hBuf.resize(std::size_t(ms) * (kT + 2));
-    auto Mrow = [&](int y) { return mBuf.data() + std::size_t(y + E) * ms + E; };
+    // Every element of both buffers that is read below is written before.
+    mBuf.resize(std::size_t(S) * std::size_t(S));
+    hBuf.resize(std::size_t(rs) * std::size_t(kT + 2 * E));
+    float* const M = mBuf.data() + std::ptrdiff_t(in.water->halo) * S + in.water->halo;
+    auto Mrow = [&](int y) { return M + std::ptrdiff_t(y) * S; };
 
     // Loops are branch-free (selects), so they vectorise; each cell evaluates the same float
     // expressions in the same order as the scalar definition above.
     const float wetThreshold = p.wetThreshold, join = p.join;
     const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
-    for (int y = -E; y < kT + E; ++y) {
-        const float* __restrict w = in.water->row(y);
-        const float* __restrict s = in.paperWater->row(y);
-        const float* __restrict h = in.height->row(y);
-        const float* __restrict o = in.open->row(y);
-        float* __restrict mr = Mrow(y);
-        for (int x = -E; x < kT + E; ++x) {
-            const float cap = capScale * (capMin + h[x] * capRange);
-            const bool wetW = w[x] > wetThreshold;
-            const bool wetS = (cap > 0.0f) & (s[x] > join * cap);
+    {
+        const float* __restrict w = in.water->base;
+        const float* __restrict s = in.paperWater->base;
+        const float* __restrict h = in.height->base;
+        const float* __restrict o = in.open->base;
+        float* __restrict mr = M;
+        const std::ptrdiff_t first = -E * S - E, end = (kT + E - 1) * S + kT + E;
+        for (std::ptrdiff_t i = first; i < end; ++i) {
+            const float cap = capScale * (capMin + h[i] * capRange);
+            const bool wetW = w[i] > wetThreshold;
+            const bool wetS = (cap > 0.0f) & (s[i] > join * cap);
             const bool wet = wetW | wetS;
-            mr[x] = ((o[x] > 0.5f) & wet) ? 1.0f : 0.0f;
+            mr[i] = ((o[i] > 0.5f) & wet) ? 1.0f : 0.0f;
         }
     }
     // No wet cell within reach: every face is closed and M' and phi are 0 (what the selects
@@ -56,7 +69,6 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
         }
     }
     // M' on the ring [-1, kT + 1): horizontal then vertical Gaussian.
-    const int rs = kT + 2;
     auto Hrow = [&](int y) { return hBuf.data() + std::size_t(y + E) * rs + 1; };
     float bw[kMaxHalo] = {};
     for (int k = 0; k <= R && k < kMaxHalo; ++k)
