@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <stdexcept>
+#include <vector>
 
 namespace ug::sim::ops {
 
@@ -53,15 +55,20 @@ UG_SIM_KERNEL_HELPER void transport(const FaceFractions& f, const Window& q, con
 } // namespace
 
 namespace {
-// Every cell of the window, halo included, is +0 or -0.
+// Every cell of the window, halo included, is +0 or -0: one sweep over the window's memory (a
+// window is (kT + 2 halo)^2 contiguous floats), a block at a time.
 UG_SIM_KERNEL_HELPER bool windowIsZero(const Window& w)
 {
-    for (int y = -w.halo; y < kT + w.halo; ++y) {
-        const float* r = w.row(y);
+    const std::ptrdiff_t S = w.stride;
+    const float* p = w.base - w.halo * S - w.halo;
+    const std::ptrdiff_t n = S * (kT + 2 * w.halo);
+    constexpr std::ptrdiff_t kBlock = 256;
+    for (std::ptrdiff_t b = 0; b < n; b += kBlock) {
+        const std::ptrdiff_t e = std::min(n, b + kBlock);
         std::uint32_t acc = 0;
-        for (int x = -w.halo; x < kT + w.halo; ++x) {
+        for (std::ptrdiff_t i = b; i < e; ++i) {
             std::uint32_t bits;
-            std::memcpy(&bits, r + x, sizeof bits);
+            std::memcpy(&bits, p + i, sizeof bits);
             acc |= bits & 0x7fffffffu;
         }
         if (acc != 0)
@@ -99,17 +106,24 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
         std::memset(f.fv, 0, sizeof f.fv);
         return;
     }
-    // Limiter of each cell on [-1, kT]: sum of its outgoing face fractions.
-    const int rs = kT + 2;
-    alignas(64) float lim[(kT + 2) * (kT + 2)];
-    for (int y = -1; y < kT + 1; ++y) {
-        const float* __restrict ur = u.row(y);
-        const float* __restrict vr = v.row(y);
-        const float* __restrict vd = v.row(y + 1);
-        float* __restrict L = lim + (y + 1) * rs + 1;
-        for (int x = -1; x < kT + 1; ++x) {
+    // Limiter of each cell on [-1, kT]: sum of its outgoing face fractions. lim is laid out like
+    // the velocity windows (which share one stride S), so its loop is one sweep over their
+    // memory from (-1, -1) to (kT, kT): the cells of the halo columns in between are computed
+    // too, and nothing reads them.
+    const std::ptrdiff_t S = u.stride;
+    if (v.stride != S || u.halo < 2)
+        throw std::logic_error("faceFractionsFromVelocity: the u and v windows need one halo of at least 2");
+    thread_local std::vector<float> limBuf;
+    limBuf.resize(std::size_t(S) * std::size_t(S));
+    float* const lim = limBuf.data() + std::ptrdiff_t(u.halo) * S + u.halo;
+    {
+        const float* __restrict ur = u.base;
+        const float* __restrict vr = v.base;
+        float* __restrict L = lim;
+        const std::ptrdiff_t first = -S - 1, end = kT * S + kT + 1;
+        for (std::ptrdiff_t x = first; x < end; ++x) {
             const float out = (maxSelect(0.0f, -ur[x]) + maxSelect(0.0f, ur[x + 1]) +
-                               maxSelect(0.0f, -vr[x]) + maxSelect(0.0f, vd[x])) *
+                               maxSelect(0.0f, -vr[x]) + maxSelect(0.0f, vr[x + S])) *
                               dtOverDx;
             const float inv = 1.0f / out;
             L[x] = out > 1.0f ? inv : 1.0f;
@@ -118,7 +132,7 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
     for (int y = 0; y < kT; ++y) {
         const float* __restrict ur = u.row(y);
         const float* __restrict o = open.row(y);
-        const float* __restrict L = lim + (y + 1) * rs + 1;
+        const float* __restrict L = lim + y * S;
         float* __restrict fu = f.fu + y * kFaceStride;
         for (int x = 0; x <= kT; ++x) {
             const float cv = ur[x] * dtOverDx;
@@ -132,8 +146,8 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
         const float* __restrict vr = v.row(y);
         const float* __restrict o = open.row(y);
         const float* __restrict oUp = open.row(y - 1);
-        const float* __restrict L = lim + (y + 1) * rs + 1;
-        const float* __restrict LUp = lim + y * rs + 1;
+        const float* __restrict L = lim + y * S;
+        const float* __restrict LUp = lim + (y - 1) * S;
         float* __restrict fv = f.fv + y * kT;
         for (int x = 0; x < kT; ++x) {
             const float cv = vr[x] * dtOverDx;
