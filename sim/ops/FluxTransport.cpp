@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
-#include <vector>
 
 namespace ug::sim::ops {
 
@@ -98,6 +97,9 @@ UG_SIM_KERNEL_HELPER bool fluxInputsFinite(const Window& q)
 UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Window& v, const Window& open,
                                                       float dtOverDx, FaceFractions& f)
 {
+    constexpr int kHalo = 2, kS = kT + 2 * kHalo;
+    if (u.halo != kHalo || v.halo != kHalo)
+        throw std::logic_error("faceFractionsFromVelocity: the u and v windows need a halo of 2");
     // Still water (a dry tile, or one at rest): every fraction is c = (+-0) dtOverDx times a
     // finite limiter, a zero, and transport leaves max(0, q) (see transportByFractions).
     f.still = windowIsZero(u) && windowIsZero(v);
@@ -109,13 +111,10 @@ UG_SIM_KERNEL_BODY void faceFractionsFromVelocityImpl(const Window& u, const Win
     // Limiter of each cell on [-1, kT]: sum of its outgoing face fractions. lim is laid out like
     // the velocity windows (which share one stride S), so its loop is one sweep over their
     // memory from (-1, -1) to (kT, kT): the cells of the halo columns in between are computed
-    // too, and nothing reads them.
-    const std::ptrdiff_t S = u.stride;
-    if (v.stride != S || u.halo < 2)
-        throw std::logic_error("faceFractionsFromVelocity: the u and v windows need one halo of at least 2");
-    thread_local std::vector<float> limBuf;
-    limBuf.resize(std::size_t(S) * std::size_t(S));
-    float* const lim = limBuf.data() + std::ptrdiff_t(u.halo) * S + u.halo;
+    // too, and nothing reads them. (A fixed stride: the loop's offsets are constants.)
+    constexpr std::ptrdiff_t S = kS;
+    alignas(64) float limBuf[kS * kS];
+    float* const lim = limBuf + kHalo * S + kHalo;
     {
         const float* __restrict ur = u.base;
         const float* __restrict vr = v.base;
