@@ -357,10 +357,34 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
 
     // Substeps from the state at the start of the step (no hidden history): the fastest
     // face, the gravity wave speed and the film's diffusion number over the stepped tiles.
+    WaterVelocityParams vp;
+    vp.wetThreshold = float(sp.wetThreshold);
+    vp.join = float(sp.capillaryJoin);
+    vp.capMin = float(sp.capacityMin);
+    vp.capMax = float(sp.capacityMax);
+    vp.capScale = paper.capacityScale();
+    const TiledGrid& pg = paper.grid();
+    // The step's wet classes (see waterWetClassTile) in the same pass: zero, so empty, outside
+    // the stepped tiles, where the velocity pass gathers them as closed.
+    if (m_wetClass.width() != m_state.width() || m_wetClass.height() != m_state.height())
+        m_wetClass = TiledGrid(m_state.width(), m_state.height(), 1);
+    for (int t = 0; t < m_wetClass.tileCount(); ++t)
+        if (!m_stepped[std::size_t(t)])
+            m_wetClass.clearPlane(t, 0);
+    std::vector<float*> wetClass(tiles.size());
+    for (std::size_t i = 0; i < tiles.size(); ++i)
+        wetClass[i] = m_wetClass.mutablePlane(tiles[i], 0);
     std::vector<float> maxW(tiles.size(), 0.0f), maxUV(tiles.size(), 0.0f);
     m_pool->parallelFor(int(tiles.size()), [&](int i) {
         const TiledGrid& g = m_state.grid();
         const int t = tiles[std::size_t(i)];
+        {
+            WindowArena& A = WindowArena::local();
+            Window ow = A.alloc(0);
+            gatherOpen(ow, g, t, m_stepped.data(), mask);
+            waterWetClassTile(vp, g.plane(t, chS), pg.plane(t, Paper::Height), ow.base,
+                              wetClass[std::size_t(i)]);
+        }
         const float* w = g.plane(t, chW);
         const float* u = g.plane(t, chU);
         const float* v = g.plane(t, chV);
@@ -374,7 +398,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     });
     const double wMax = tiles.empty() ? 0.0 : *std::max_element(maxW.begin(), maxW.end());
     const double uvMax = tiles.empty() ? 0.0 : *std::max_element(maxUV.begin(), maxUV.end());
-    m_last.bytesMoved += double(tiles.size()) * 3.0 * double(kPlaneBytes);
+    m_last.bytesMoved += double(tiles.size()) * 6.0 * double(kPlaneBytes);
     // Symplectic Euler of the damped film is stable for 8 c^2 h^2 / dx^2 <= 4 + 2 drag h
     // (c^2 = G w): solve for the largest h, keep 70% of it.
     const double c2 = sp.gravity * wMax;
@@ -388,7 +412,6 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     const double h = dt / substeps;
     m_last.substeps = substeps;
 
-    WaterVelocityParams vp;
     vp.dt = float(h);
     vp.dx = float(dx);
     vp.gravity = float(sp.gravity);
@@ -411,35 +434,27 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         for (int k = 0; k <= vp.blurRadius; ++k)
             vp.blurWeights[k] = float(vp.blurWeights[k] / sum);
     }
-    vp.wetThreshold = float(sp.wetThreshold);
-    vp.join = float(sp.capillaryJoin);
-    vp.capMin = float(sp.capacityMin);
-    vp.capMax = float(sp.capacityMax);
-    vp.capScale = paper.capacityScale();
 
     RelaxParams rp;
     rp.xi = float(sp.relaxXi);
     rp.maxSpeed = float(sp.maxSpeed);
 
-    const TiledGrid& pg = paper.grid();
     std::vector<int> transportOuts = {chW};
     for (int k = 0; k < slots; ++k)
         transportOuts.push_back(CanvasState::suspendedChannel(k));
 
     for (int s = 0; s < substeps; ++s) {
-        runPass(tiles, {chU, chV, chP, chM}, 6, [&](int tile, float* const* o) {
+        runPass(tiles, {chU, chV, chP, chM}, 5, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             WindowArena& A = WindowArena::local();
             const int hs = vp.haloScalar();
-            Window w = A.alloc(hs), sw = A.alloc(hs), hw = A.alloc(hs), ow = A.alloc(hs);
-            Window uw = A.alloc(1), vw = A.alloc(1);
+            Window w = A.alloc(hs), qw = A.alloc(hs), hw = A.alloc(1), uw = A.alloc(1), vw = A.alloc(1);
             gather(w, g, chW, tile);
-            gather(sw, g, chS, tile);
+            gather(qw, m_wetClass, 0, tile);
             gather(hw, pg, Paper::Height, tile);
-            gatherOpen(ow, g, tile, m_stepped.data(), mask);
             gather(uw, g, chU, tile);
             gather(vw, g, chV, tile);
-            waterVelocityTile(vp, {&w, &sw, &hw, &ow, &uw, &vw}, {o[0], o[1], o[2], o[3]});
+            waterVelocityTile(vp, {&w, &qw, &hw, &uw, &vw}, {o[0], o[1], o[2], o[3]});
         });
         // Up to kMaxFused relaxation iterations per pass (bit-identical to one pass each).
         for (int done = 0; done < sp.relaxIterations;) {

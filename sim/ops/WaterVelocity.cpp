@@ -24,9 +24,10 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     // the step gathers) the region is the whole window; with a wider halo the cells of the halo
     // columns in between are computed too, and nothing reads them.
     const std::ptrdiff_t S = in.water->stride;
-    if (in.paperWater->stride != S || in.height->stride != S || in.open->stride != S || in.water->halo < E)
-        throw std::logic_error("waterVelocityTile: the water, paper-water, height and open windows need one "
-                               "halo of at least the blur radius + 1");
+    if (in.wetClass->stride != S || in.water->halo < E || in.height->halo < 1 || in.u->halo < 1 ||
+        in.v->halo < 1)
+        throw std::logic_error("waterVelocityTile: the water and wet-class windows need one halo of at least "
+                               "the blur radius + 1, the height and velocity windows a halo of at least 1");
     const int rs = kT + 2; // stride of the blur rows
     thread_local std::vector<float> mBuf, hBuf;
     // Every element of both buffers that is read below is written before.
@@ -37,21 +38,15 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
 
     // Loops are branch-free (selects), so they vectorise; each cell evaluates the same float
     // expressions in the same order as the scalar definition above.
-    const float wetThreshold = p.wetThreshold, join = p.join;
-    const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
+    const float wetThreshold = p.wetThreshold;
     {
         const float* __restrict w = in.water->base;
-        const float* __restrict s = in.paperWater->base;
-        const float* __restrict h = in.height->base;
-        const float* __restrict o = in.open->base;
+        const float* __restrict q = in.wetClass->base;
         float* __restrict mr = M;
         const std::ptrdiff_t first = -E * S - E, end = (kT + E - 1) * S + kT + E;
         for (std::ptrdiff_t i = first; i < end; ++i) {
-            const float cap = capScale * (capMin + h[i] * capRange);
             const bool wetW = w[i] > wetThreshold;
-            const bool wetS = (cap > 0.0f) & (s[i] > join * cap);
-            const bool wet = wetW | wetS;
-            mr[i] = ((o[i] > 0.5f) & wet) ? 1.0f : 0.0f;
+            mr[i] = ((q[i] > 1.5f) | ((q[i] > 0.5f) & wetW)) ? 1.0f : 0.0f;
         }
     }
     // No wet cell within reach: every face is closed and M' and phi are 0 (what the selects
@@ -161,5 +156,23 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
 UG_SIM_KERNEL(void, waterVelocityTile,
               (const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out),
               waterVelocityTileImpl, (p, in, out))
+
+UG_SIM_KERNEL_BODY void waterWetClassTileImpl(const WaterVelocityParams& p, const float* __restrict s,
+                                              const float* __restrict h, const float* __restrict o,
+                                              float* __restrict q)
+{
+    const float join = p.join;
+    const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
+    for (int i = 0; i < kTileCells; ++i) {
+        const float cap = capScale * (capMin + h[i] * capRange);
+        const bool wetS = (cap > 0.0f) & (s[i] > join * cap);
+        const float openClass = wetS ? 2.0f : 1.0f;
+        q[i] = o[i] > 0.5f ? openClass : 0.0f;
+    }
+}
+UG_SIM_KERNEL(void, waterWetClassTile,
+              (const WaterVelocityParams& p, const float* paperWater, const float* height, const float* open,
+               float* out),
+              waterWetClassTileImpl, (p, paperWater, height, open, out))
 
 } // namespace ug::sim::ops
