@@ -719,16 +719,27 @@ ToolResult CpuStepper::push(const ToolOp& op)
         const double cx = op.x + op.vx * h * (s + 0.5), cy = op.y + op.vy * h * (s + 0.5);
         const FootprintSampler fp(op, cx, cy);
         const double reach = fp.extentMm() + 4.0 * dx;
-        runPass(tiles, outs, int(outs.size()) + 1, [&](int tile, float* const* o) {
+        // A tile the footprint does not reach (with the halo) keeps its content, so the pass
+        // runs on the others only; of a tile left out, an all-zero plane becomes empty, as the
+        // pass would have made it.
+        std::vector<int> reached;
+        for (int tile : tiles) {
+            const TileInfo ti = tileInfo(m_state.grid(), tile);
+            const double tx0 = ti.x0 * dx, ty0 = ti.y0 * dx, tx1 = tx0 + kTileSize * dx, ty1 = ty0 + kTileSize * dx;
+            if (!(cx + reach < tx0 || cx - reach > tx1 || cy + reach < ty0 || cy - reach > ty1)) {
+                reached.push_back(tile);
+                continue;
+            }
+            TiledGrid& g = m_state.grid();
+            for (int ch : outs)
+                if (!g.isEmpty(tile, ch) && g.planePtr(tile, ch)->isZero())
+                    g.clearPlane(tile, ch);
+        }
+        if (reached.empty())
+            continue;
+        runPass(reached, outs, int(outs.size()) + 1, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             const TileInfo ti = tileInfo(g, tile);
-            // A tile the footprint does not reach (with the halo) keeps its content.
-            const double tx0 = ti.x0 * dx, ty0 = ti.y0 * dx, tx1 = tx0 + kTileSize * dx, ty1 = ty0 + kTileSize * dx;
-            if (cx + reach < tx0 || cx - reach > tx1 || cy + reach < ty0 || cy - reach > ty1) {
-                for (std::size_t j = 0; j < outs.size(); ++j)
-                    std::memcpy(o[j], g.plane(tile, outs[j]), kPlaneBytes);
-                return;
-            }
             WindowArena& A = WindowArena::local();
             Window ow = A.alloc(PushParams::kHaloOpen), uw = A.alloc(2), vw = A.alloc(2);
             Window qw = A.alloc(1), wet = A.alloc(1), mobD = A.alloc(1), mobV = A.alloc(1);

@@ -12,6 +12,9 @@ FootprintSampler::FootprintSampler(const ToolOp& op, double centreX, double cent
         const double hw = 0.5 * op.footprint.width * op.footprint.cellMm;
         const double hh = 0.5 * op.footprint.height * op.footprint.cellMm;
         m_extent = std::sqrt(hw * hw + hh * hh);
+        // Bilinear samples reach half a footprint cell past the mask's edge.
+        m_support = std::sqrt((hw + op.footprint.cellMm) * (hw + op.footprint.cellMm) +
+                              (hh + op.footprint.cellMm) * (hh + op.footprint.cellMm));
         return;
     }
     const double tilt = std::sqrt(op.tiltX * op.tiltX + op.tiltY * op.tiltY);
@@ -21,6 +24,8 @@ FootprintSampler::FootprintSampler(const ToolOp& op, double centreX, double cent
         m_stretch = 1.0 / std::cos(std::min(tilt, 1.3));
     }
     m_extent = op.radius * m_stretch;
+    // The disc's weight is 0 from r >= 1, |(dx, dy)| >= radius * stretch; 1% for rounding.
+    m_support = 1.01 * m_extent;
 }
 
 float FootprintSampler::weight(double xMm, double yMm) const

@@ -13,6 +13,10 @@ public:
     float weight(double xMm, double yMm) const;
     // Extent from the centre (mm) beyond which the weight is zero.
     double extentMm() const { return m_extent; }
+    // A distance from the centre (mm) beyond which weight() returns exactly +0, with room for
+    // rounding and for a footprint's bilinear edge: along either axis, points farther than this
+    // need not be evaluated.
+    double supportMm() const { return m_support; }
     // The disc's frame, for backends that evaluate weight() themselves (sim/gl).
     double centreX() const { return m_cx; }
     double centreY() const { return m_cy; }
@@ -24,6 +28,7 @@ private:
     const ToolOp& m_op;
     double m_cx, m_cy;
     double m_extent;
+    double m_support;
     double m_tiltCos = 1.0, m_tiltSin = 0.0, m_stretch = 1.0;
 };
 

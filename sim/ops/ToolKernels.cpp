@@ -47,12 +47,18 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
     const float strength = float(op.strength);
     const float wsum = weightSum(op.pigment, t.slots);
     const bool impasto = !params.fluid && !params.dryMedium;
-    for (int y = 0; y < t.h; ++y)
+    // Rows and columns beyond the footprint's support weigh 0, so they are skipped unevaluated.
+    const double support = fp.supportMm();
+    for (int y = 0; y < t.h; ++y) {
+        if (std::abs(t.y0Mm + y * t.dx - fp.centreY()) > support)
+            continue;
         for (int x = 0; x < t.w; ++x) {
             const int i = y * kTileSize + x;
             if (t.mask && t.mask[i] >= 0.5f)
                 continue;
             const double mx = t.x0Mm + x * t.dx, my = t.y0Mm + y * t.dx;
+            if (std::abs(mx - fp.centreX()) > support)
+                continue;
             const float f0 = fp.weight(mx, my);
             if (f0 <= 0.0f)
                 continue;
@@ -236,6 +242,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 break; // transport, not pointwise: see PushTransport
             }
         }
+    }
 }
 
 } // namespace ug::sim::ops

@@ -3,6 +3,9 @@ foreach(suite kubelkamunk params transport watercolour media brush)
     ug_add_test(NAME test_sim_${suite} SOURCES test_sim_${suite}.cpp SimTestUtil.h
                 LIBS ug::sim LABELS sim TIMEOUT 240)
 endforeach()
+# The transport suite also checks a stage helper directly (the footprint's support), and the
+# stage headers include their siblings by file name.
+target_include_directories(test_sim_transport PRIVATE ${CMAKE_SOURCE_DIR}/sim)
 
 # The kernel variants are whole: no helper left out of line as baseline code (objdump of a
 # binary that links every stage kernel).

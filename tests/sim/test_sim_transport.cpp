@@ -5,6 +5,7 @@
 #include <sim/CpuStepper.h>
 #include <sim/Fill.h>
 #include <sim/KernelIsa.h>
+#include <ops/FootprintSampler.h>
 
 #include <QtTest/QtTest>
 
@@ -28,6 +29,8 @@ private Q_SLOTS:
     void resolutionIndependence();
     void paintFollowsFinger();
     void dryTilesCostNothing();
+    void footprintZeroBeyondSupport_data();
+    void footprintZeroBeyondSupport();
 };
 
 namespace {
@@ -468,6 +471,75 @@ void TestSimTransport::dryTilesCostNothing()
     // Once dry, the layer goes idle again.
     st.dryNow();
     QVERIFY(st.activeTiles().empty());
+}
+
+// The push and the pointwise tools evaluate the footprint only inside its support box
+// (FootprintSampler::supportMm): everything outside must weigh exactly +0, or skipping it would
+// change results. Checked on a fine grid over a box three times the support, for soft, hard and
+// tilted discs and for sampled footprints.
+void TestSimTransport::footprintZeroBeyondSupport_data()
+{
+    QTest::addColumn<double>("radius");
+    QTest::addColumn<double>("hardness");
+    QTest::addColumn<double>("tiltX");
+    QTest::addColumn<double>("tiltY");
+    QTest::addColumn<int>("maskW");
+    QTest::addColumn<int>("maskH");
+    QTest::newRow("soft disc") << 2.0 << 0.0 << 0.0 << 0.0 << 0 << 0;
+    QTest::newRow("hard disc") << 0.7 << 1.0 << 0.0 << 0.0 << 0 << 0;
+    QTest::newRow("tilted disc") << 3.1 << 0.4 << 0.9 << -0.6 << 0 << 0;
+    QTest::newRow("steep tilt") << 1.3 << 0.5 << 0.0 << 1.5 << 0 << 0;
+    QTest::newRow("footprint 9x7") << 1.0 << 0.5 << 0.0 << 0.0 << 9 << 7;
+    QTest::newRow("footprint 1x12") << 1.0 << 0.5 << 0.0 << 0.0 << 1 << 12;
+}
+
+void TestSimTransport::footprintZeroBeyondSupport()
+{
+    QFETCH(double, radius);
+    QFETCH(double, hardness);
+    QFETCH(double, tiltX);
+    QFETCH(double, tiltY);
+    QFETCH(int, maskW);
+    QFETCH(int, maskH);
+    ToolOp op = pushOp(10.3, 7.9, 0.0, 0.0, radius, 1.0 / 60);
+    op.hardness = hardness;
+    op.tiltX = tiltX;
+    op.tiltY = tiltY;
+    if (maskW > 0) {
+        op.footprint.width = maskW;
+        op.footprint.height = maskH;
+        op.footprint.cellMm = 0.37;
+        op.footprint.values.assign(std::size_t(maskW) * std::size_t(maskH), 1.0f); // full at the edge
+    }
+    const ops::FootprintSampler fp(op, op.x, op.y);
+    const double s = fp.supportMm();
+    QVERIFY(s >= fp.extentMm());
+    int inside = 0, outside = 0;
+    const int n = 600;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const double dx = (i * 6.0 / n - 3.0) * s, dy = (j * 6.0 / n - 3.0) * s;
+            const float w = fp.weight(op.x + dx, op.y + dy);
+            if (std::abs(dx) > s || std::abs(dy) > s) {
+                ++outside;
+                if (w != 0.0f || std::signbit(w))
+                    QFAIL(qPrintable(QStringLiteral("weight %1 at (%2, %3) mm, beyond the support %4 mm")
+                                         .arg(double(w))
+                                         .arg(dx)
+                                         .arg(dy)
+                                         .arg(s)));
+            } else if (w > 0.0f) {
+                ++inside;
+            }
+        }
+    QVERIFY(inside > 0 && outside > 0);
+    // The support is tight enough to matter: the footprint reaches at least half of it.
+    bool far = false;
+    for (int k = 0; k < 720 && !far; ++k) {
+        const double a = k * M_PI / 360.0;
+        far = fp.weight(op.x + 0.5 * s * std::cos(a), op.y + 0.5 * s * std::sin(a)) > 0.0f;
+    }
+    QVERIFY(far);
 }
 
 QTEST_GUILESS_MAIN(TestSimTransport)
