@@ -33,24 +33,6 @@ constexpr int chWet = int(Channel::Wetness);
 constexpr int chM = int(Channel::WetMask);
 constexpr int chDV = int(Channel::DryVolume);
 
-// p[i] == 0.0f for every cell (either sign of zero): ORs the bits below the sign a block at
-// a time, which vectorises, instead of a compare-and-exit per cell.
-bool allZero(const float* p)
-{
-    constexpr int kBlock = 256;
-    for (int b = 0; b < kTileCells; b += kBlock) {
-        std::uint32_t acc = 0;
-        for (int i = 0; i < kBlock; ++i) {
-            std::uint32_t bits;
-            std::memcpy(&bits, p + b + i, sizeof bits);
-            acc |= bits & 0x7fffffffu;
-        }
-        if (acc != 0)
-            return false;
-    }
-    return true;
-}
-
 bool isImpasto(const SimParams& p) { return !p.fluid && !p.dryMedium; }
 
 } // namespace
@@ -220,7 +202,7 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
         }
         kernel(tile, ptrs);
         for (std::size_t j = 0; j < n; ++j)
-            zero[std::size_t(i) * n + j] = allZero(ptrs[j]) ? 1 : 0;
+            zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
     });
     TiledGrid& g = m_state.grid();
     for (std::size_t i = 0; i < tiles.size(); ++i)

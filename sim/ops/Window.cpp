@@ -155,6 +155,24 @@ UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel,
 UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int tile), gatherImpl,
               (win, g, channel, tile))
 
+UG_SIM_KERNEL_BODY bool planeIsZeroImpl(const float* __restrict p)
+{
+    constexpr int kBlock = 256;
+    for (int b = 0; b < kTileCells; b += kBlock) {
+        std::uint32_t acc = 0;
+        for (int i = 0; i < kBlock; ++i) {
+            std::uint32_t bits;
+            std::memcpy(&bits, p + b + i, sizeof bits);
+            acc |= bits & 0x7fffffffu;
+        }
+        if (acc != 0)
+            return false;
+    }
+    return true;
+}
+
+UG_SIM_KERNEL(bool, planeIsZero, (const float* plane), planeIsZeroImpl, (plane))
+
 UG_SIM_KERNEL_BODY void gatherOpenImpl(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
                                        const TiledGrid* mask)
 {

@@ -96,6 +96,10 @@ inline float blend(bool c, float a, float b)
 }
 
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
+// Whether every cell of a tile plane is zero (either sign of zero; NaN is not): ORs the bits
+// below the sign a block at a time, which vectorises, instead of a compare-and-exit per cell.
+// A kernel variant: the stepper asks it of every plane a pass writes.
+bool planeIsZero(const float* plane);
 // 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
 // `mask`, may be null) is below 0.5; else 0.
 void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
