@@ -346,16 +346,9 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     vp.capMax = float(sp.capacityMax);
     vp.capScale = paper.capacityScale();
     const TiledGrid& pg = paper.grid();
-    // The step's wet classes (see waterWetClassTile) in the same pass: zero, so empty, outside
-    // the stepped tiles, where the velocity pass gathers them as closed.
-    if (m_wetClass.width() != m_state.width() || m_wetClass.height() != m_state.height())
-        m_wetClass = TiledGrid(m_state.width(), m_state.height(), 1);
-    for (int t = 0; t < m_wetClass.tileCount(); ++t)
-        if (!m_stepped[std::size_t(t)])
-            m_wetClass.clearPlane(t, 0);
-    std::vector<float*> wetClass(tiles.size());
-    for (std::size_t i = 0; i < tiles.size(); ++i)
-        wetClass[i] = m_wetClass.mutablePlane(tiles[i], 0);
+    // The step's wet classes (see waterWetClassTile) in the same pass, for the stepped tiles
+    // (the velocity pass's gather reads the others as closed).
+    m_wetClass.resize(std::size_t(m_state.grid().tileCount()) * kTileCells);
     std::vector<float> maxW(tiles.size(), 0.0f), maxUV(tiles.size(), 0.0f);
     m_pool->parallelFor(int(tiles.size()), [&](int i) {
         const TiledGrid& g = m_state.grid();
@@ -365,7 +358,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
             Window ow = A.alloc(0);
             gatherOpen(ow, g, t, m_stepped.data(), mask);
             waterWetClassTile(vp, g.plane(t, chS), pg.plane(t, Paper::Height), ow.base,
-                              wetClass[std::size_t(i)]);
+                              m_wetClass.data() + std::size_t(t) * kTileCells);
         }
         const float* w = g.plane(t, chW);
         const float* u = g.plane(t, chU);
@@ -380,7 +373,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     });
     const double wMax = tiles.empty() ? 0.0 : *std::max_element(maxW.begin(), maxW.end());
     const double uvMax = tiles.empty() ? 0.0 : *std::max_element(maxUV.begin(), maxUV.end());
-    m_last.bytesMoved += double(tiles.size()) * 6.0 * double(kPlaneBytes);
+    m_last.bytesMoved += double(tiles.size()) * (5.0 * double(kPlaneBytes) + double(kTileCells)); // + wet classes
     // Symplectic Euler of the damped film is stable for 8 c^2 h^2 / dx^2 <= 4 + 2 drag h
     // (c^2 = G w): solve for the largest h, keep 70% of it.
     const double c2 = sp.gravity * wMax;
@@ -426,13 +419,17 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         transportOuts.push_back(CanvasState::suspendedChannel(k));
 
     for (int s = 0; s < substeps; ++s) {
-        runPass(tiles, {chU, chV, chP, chM}, 5, [&](int tile, float* const* o) {
+        m_last.bytesMoved += double(tiles.size()) * double(kTileCells); // the wet-class bytes it reads
+        runPass(tiles, {chU, chV, chP, chM}, 4, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             WindowArena& A = WindowArena::local();
             const int hs = vp.haloScalar();
-            Window w = A.alloc(hs), qw = A.alloc(hs), hw = A.alloc(1), uw = A.alloc(1), vw = A.alloc(1);
+            Window w = A.alloc(hs), hw = A.alloc(1), uw = A.alloc(1), vw = A.alloc(1);
+            thread_local std::vector<std::uint8_t> qBuf;
+            qBuf.resize(std::size_t(w.stride) * std::size_t(w.stride));
+            ByteWindow qw{hs, w.stride, qBuf.data() + std::ptrdiff_t(hs) * w.stride + hs};
             gather(w, g, chW, tile);
-            gather(qw, m_wetClass, 0, tile);
+            gatherBytes(qw, g, m_wetClass.data(), m_stepped.data(), tile);
             gather(hw, pg, Paper::Height, tile);
             gather(uw, g, chU, tile);
             gather(vw, g, chV, tile);

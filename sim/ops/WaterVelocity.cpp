@@ -24,7 +24,7 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     // the step gathers) the region is the whole window; with a wider halo the cells of the halo
     // columns in between are computed too, and nothing reads them.
     const std::ptrdiff_t S = in.water->stride;
-    if (in.wetClass->stride != S || in.water->halo < E || in.height->halo < 1 || in.u->halo < 1 ||
+    if (in.wetClass->stride != S || in.wetClass->halo != in.water->halo || in.water->halo < E || in.height->halo < 1 || in.u->halo < 1 ||
         in.v->halo < 1)
         throw std::logic_error("waterVelocityTile: the water and wet-class windows need one halo of at least "
                                "the blur radius + 1, the height and velocity windows a halo of at least 1");
@@ -41,12 +41,12 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     const float wetThreshold = p.wetThreshold;
     {
         const float* __restrict w = in.water->base;
-        const float* __restrict q = in.wetClass->base;
+        const std::uint8_t* __restrict q = in.wetClass->base;
         float* __restrict mr = M;
         const std::ptrdiff_t first = -E * S - E, end = (kT + E - 1) * S + kT + E;
         for (std::ptrdiff_t i = first; i < end; ++i) {
             const bool wetW = w[i] > wetThreshold;
-            mr[i] = ((q[i] > 1.5f) | ((q[i] > 0.5f) & wetW)) ? 1.0f : 0.0f;
+            mr[i] = ((q[i] > 1) | ((q[i] != 0) & wetW)) ? 1.0f : 0.0f;
         }
     }
     // No wet cell within reach: every face is closed and M' and phi are 0 (what the selects
@@ -159,20 +159,20 @@ UG_SIM_KERNEL(void, waterVelocityTile,
 
 UG_SIM_KERNEL_BODY void waterWetClassTileImpl(const WaterVelocityParams& p, const float* __restrict s,
                                               const float* __restrict h, const float* __restrict o,
-                                              float* __restrict q)
+                                              std::uint8_t* __restrict q)
 {
     const float join = p.join;
     const float capScale = p.capScale, capMin = p.capMin, capRange = p.capMax - p.capMin;
     for (int i = 0; i < kTileCells; ++i) {
         const float cap = capScale * (capMin + h[i] * capRange);
         const bool wetS = (cap > 0.0f) & (s[i] > join * cap);
-        const float openClass = wetS ? 2.0f : 1.0f;
-        q[i] = o[i] > 0.5f ? openClass : 0.0f;
+        const std::uint8_t openClass = wetS ? 2 : 1;
+        q[i] = o[i] > 0.5f ? openClass : std::uint8_t(0);
     }
 }
 UG_SIM_KERNEL(void, waterWetClassTile,
               (const WaterVelocityParams& p, const float* paperWater, const float* height, const float* open,
-               float* out),
+               std::uint8_t* out),
               waterWetClassTileImpl, (p, paperWater, height, open, out))
 
 } // namespace ug::sim::ops

@@ -32,7 +32,7 @@ struct WaterVelocityParams
 struct WaterVelocityIn
 {
     const Window* water;    // halo >= haloScalar()
-    const Window* wetClass; // what waterWetClassTile gives for the step; same halo as water
+    const ByteWindow* wetClass; // what waterWetClassTile gives for the step; the water's halo and stride
     const Window* height;   // halo >= 1
     const Window* u;        // halo >= 1
     const Window* v;
@@ -51,12 +51,12 @@ void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, 
 // The part of the wet mask M that does not change within a step, per cell of one tile (no
 // halo): 0 where the cell is not open, 2 where it is open and its paper water is above the
 // join fraction of its capacity (wet whatever its free water), 1 where it is open and wet only
-// if its free water is above the threshold. M = Q > 1.5 or (Q > 0.5 and water > threshold),
+// if its free water is above the threshold. M = Q == 2 or (Q == 1 and water > threshold),
 // the same booleans as from the definition above. Paper water and height change only once per
 // step (in the paper transfer) and the open cells not at all, so the stepper computes Q once
-// per step instead of gathering three more wide windows in every substep.
-// `paperWater`, `height`, `open` and `out` are tile planes (kTileSize stride).
+// per step, one byte per cell, instead of gathering three more wide float windows in every
+// substep. `paperWater`, `height`, `open` and `out` are tile planes (kTileSize stride).
 void waterWetClassTile(const WaterVelocityParams& p, const float* paperWater, const float* height,
-                       const float* open, float* out);
+                       const float* open, std::uint8_t* out);
 
 } // namespace ug::sim::ops

@@ -155,6 +155,46 @@ UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel,
 UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int tile), gatherImpl,
               (win, g, channel, tile))
 
+UG_SIM_KERNEL_BODY void gatherBytesImpl(ByteWindow& win, const TiledGrid& g, const std::uint8_t* store,
+                                        const std::uint8_t* stepped, int tile)
+{
+    const int H = win.halo;
+    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
+    for (int dy = -1; dy <= 1; ++dy) {
+        const Span sy = span(dy, H);
+        if (sy.lo == sy.hi)
+            continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+            const Span sx = span(dx, H);
+            if (sx.lo == sx.hi)
+                continue;
+            const int ntx = tx + dx, nty = ty + dy;
+            const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
+            const int nt = inside ? g.tileIndex(ntx, nty) : -1;
+            const std::uint8_t* src =
+                (inside && stepped[nt]) ? store + std::size_t(nt) * kTileCells +
+                                              (sy.lo - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize)
+                                        : nullptr;
+            const int n = sx.hi - sx.lo;
+            for (int y = 0; y < sy.hi - sy.lo; ++y) {
+                std::uint8_t* __restrict d = win.base + std::ptrdiff_t(sy.lo + y) * win.stride + sx.lo;
+                if (src) {
+                    const std::uint8_t* __restrict r = src + std::ptrdiff_t(y) * kTileSize;
+                    for (int x = 0; x < n; ++x)
+                        d[x] = r[x];
+                } else {
+                    for (int x = 0; x < n; ++x)
+                        d[x] = 0;
+                }
+            }
+        }
+    }
+}
+
+UG_SIM_KERNEL(void, gatherBytes,
+              (ByteWindow & win, const TiledGrid& g, const std::uint8_t* store, const std::uint8_t* stepped, int tile),
+              gatherBytesImpl, (win, g, store, stepped, tile))
+
 UG_SIM_KERNEL_BODY bool planeIsZeroImpl(const float* __restrict p)
 {
     constexpr int kBlock = 256;

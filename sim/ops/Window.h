@@ -96,6 +96,19 @@ inline float blend(bool c, float a, float b)
 }
 
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
+// A window of one byte per cell, cut from the same layout as Window (same halo, same stride).
+struct ByteWindow
+{
+    int halo = 0;
+    int stride = 0;
+    std::uint8_t* base = nullptr; // cell (0, 0) of the tile
+};
+// A per-tile byte store: tile t's cells at store[t * kTileCells + y * kTileSize + x].
+// Copies tile `tile` and its halo into `win`; cells of tiles outside the grid or not stepped
+// (stepped[t] == 0) read 0, whatever the store holds there.
+void gatherBytes(ByteWindow& win, const TiledGrid& g, const std::uint8_t* store, const std::uint8_t* stepped,
+                 int tile);
+
 // Whether every cell of a tile plane is zero (either sign of zero; NaN is not): ORs the bits
 // below the sign a block at a time, which vectorises, instead of a compare-and-exit per cell.
 // A kernel variant: the stepper asks it of every plane a pass writes.
