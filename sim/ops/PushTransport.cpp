@@ -30,20 +30,22 @@ void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Win
     thread_local std::vector<float> wBuf;
     wBuf.assign(std::size_t(C) * C, 0.0f);
     auto W = [&](int x, int y) -> float& { return wBuf[std::size_t(y + 3) * C + (x + 3)]; };
-    // Cells whose row or column lies beyond the footprint's support weigh exactly 0 (as does
-    // pressure * 0, pressure >= 0): the weight is evaluated only inside that box.
+    // Cells whose row or column lies beyond the footprint's support weigh exactly +0: their W
+    // is pressure * +0 (which is -0 for a pressure of -0), without evaluating the weight.
     const double support = p.footprint->supportMm();
     auto within = [&](float mm, double centre) { return std::abs(double(mm) - centre) <= support; };
+    const float beyond = p.pressure * 0.0f;
     bool colIn[C];
     for (int x = -3; x < kT + 3; ++x)
         colIn[x + 3] = within(p.x0Mm + x * p.dx, p.footprint->centreX());
     for (int y = -3; y < kT + 3; ++y) {
-        if (!within(p.y0Mm + y * p.dx, p.footprint->centreY()))
-            continue; // wBuf is zero
-        for (int x = -3; x < kT + 3; ++x)
-            W(x, y) = open.at(x, y) > 0.0f && colIn[x + 3]
-                          ? p.pressure * p.footprint->weight(p.x0Mm + x * p.dx, p.y0Mm + y * p.dx)
+        const bool rowIn = within(p.y0Mm + y * p.dx, p.footprint->centreY());
+        for (int x = -3; x < kT + 3; ++x) {
+            const bool in = rowIn && colIn[x + 3];
+            W(x, y) = open.at(x, y) > 0.0f
+                          ? (in ? p.pressure * p.footprint->weight(p.x0Mm + x * p.dx, p.y0Mm + y * p.dx) : beyond)
                           : 0.0f;
+        }
     }
     for (int y = -2; y < kT + 2; ++y)
         for (int x = -2; x < kT + 2; ++x) {

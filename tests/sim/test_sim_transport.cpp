@@ -9,6 +9,8 @@
 
 #include <QtTest/QtTest>
 
+#include <numbers>
+
 using namespace ug::sim;
 using namespace ug::sim::test;
 
@@ -536,7 +538,7 @@ void TestSimTransport::footprintZeroBeyondSupport()
     // The support is tight enough to matter: the footprint reaches at least half of it.
     bool far = false;
     for (int k = 0; k < 720 && !far; ++k) {
-        const double a = k * M_PI / 360.0;
+        const double a = k * std::numbers::pi / 360.0;
         far = fp.weight(op.x + 0.5 * s * std::cos(a), op.y + 0.5 * s * std::sin(a)) > 0.0f;
     }
     QVERIFY(far);
