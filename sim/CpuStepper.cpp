@@ -200,6 +200,13 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
                 sp = std::make_shared<Plane>();
             ptrs[j] = sp->data();
         }
+        // The kernel writes every cell of these recycled planes, which have been out of cache
+        // since they last held a state: asking for them before its gathers overlaps those misses
+        // with the gathers instead of stalling its stores (interleaved runs, two threads: wet
+        // 1024² 36.3 -> 35.3 ns per cell and step, 256² 27.2 -> 24.6).
+        for (std::size_t j = 0; j < n; ++j)
+            for (int c = 0; c < kTileCells; c += 64 / int(sizeof(float)))
+                __builtin_prefetch(ptrs[j] + c, 1, 3);
         kernel(tile, ptrs);
         for (std::size_t j = 0; j < n; ++j)
             zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
