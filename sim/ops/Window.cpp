@@ -127,29 +127,42 @@ UG_SIM_KERNEL_HELPER void fillRows(Window& win, int y0, int y1, int lo, int hi, 
             d[x] = value;
     }
 }
+// The non-empty regions of a window of halo `halo` around `tile`, one per neighbouring tile:
+// fn(dx, dy, sy, sx, nt) with the neighbour's offset, the region's window rows and columns and
+// the neighbour's tile index (-1 outside the grid).
+template <class Fn>
+UG_SIM_KERNEL_HELPER void forEachRegion(const TiledGrid& g, int tile, int halo, Fn&& fn)
+{
+    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
+    for (int dy = -1; dy <= 1; ++dy) {
+        const Span sy = span(dy, halo);
+        if (sy.lo == sy.hi)
+            continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+            const Span sx = span(dx, halo);
+            if (sx.lo == sx.hi)
+                continue;
+            const int ntx = tx + dx, nty = ty + dy;
+            const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
+            fn(dx, dy, sy, sx, inside ? g.tileIndex(ntx, nty) : -1);
+        }
+    }
+}
+
+// Offset of a region's first cell in neighbour (dx, dy)'s plane.
+UG_SIM_KERNEL_HELPER int regionOffset(int dx, int dy, Span sy, Span sx)
+{
+    return (sy.lo - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize);
+}
 } // namespace
 
 UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel, int tile)
 {
-    const int H = win.halo;
-    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
-    for (int dy = -1; dy <= 1; ++dy) {
-        const Span sy = span(dy, H);
-        if (sy.lo == sy.hi)
-            continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-            const Span sx = span(dx, H);
-            if (sx.lo == sx.hi)
-                continue;
-            const int ntx = tx + dx, nty = ty + dy;
-            const bool zero = ntx < 0 || nty < 0 || ntx >= g.tilesX() || nty >= g.tilesY() ||
-                              g.isEmpty(g.tileIndex(ntx, nty), channel);
-            const float* src = zero ? nullptr
-                                    : g.plane(g.tileIndex(ntx, nty), channel) +
-                                          (sy.lo - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize);
-            copyRows(win.row(sy.lo) + sx.lo, win.stride, src, sy.hi - sy.lo, sx.hi - sx.lo);
-        }
-    }
+    forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
+        const float* src = (nt < 0 || g.isEmpty(nt, channel)) ? nullptr
+                                                              : g.plane(nt, channel) + regionOffset(dx, dy, sy, sx);
+        copyRows(win.row(sy.lo) + sx.lo, win.stride, src, sy.hi - sy.lo, sx.hi - sx.lo);
+    });
 }
 
 UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int tile), gatherImpl,
@@ -158,37 +171,22 @@ UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int 
 UG_SIM_KERNEL_BODY void gatherBytesImpl(ByteWindow& win, const TiledGrid& g, const std::uint8_t* store,
                                         const std::uint8_t* stepped, int tile)
 {
-    const int H = win.halo;
-    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
-    for (int dy = -1; dy <= 1; ++dy) {
-        const Span sy = span(dy, H);
-        if (sy.lo == sy.hi)
-            continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-            const Span sx = span(dx, H);
-            if (sx.lo == sx.hi)
-                continue;
-            const int ntx = tx + dx, nty = ty + dy;
-            const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
-            const int nt = inside ? g.tileIndex(ntx, nty) : -1;
-            const std::uint8_t* src =
-                (inside && stepped[nt]) ? store + std::size_t(nt) * kTileCells +
-                                              (sy.lo - dy * kTileSize) * kTileSize + (sx.lo - dx * kTileSize)
-                                        : nullptr;
-            const int n = sx.hi - sx.lo;
-            for (int y = 0; y < sy.hi - sy.lo; ++y) {
-                std::uint8_t* __restrict d = win.base + std::ptrdiff_t(sy.lo + y) * win.stride + sx.lo;
-                if (src) {
-                    const std::uint8_t* __restrict r = src + std::ptrdiff_t(y) * kTileSize;
-                    for (int x = 0; x < n; ++x)
-                        d[x] = r[x];
-                } else {
-                    for (int x = 0; x < n; ++x)
-                        d[x] = 0;
-                }
+    forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
+        const std::uint8_t* src =
+            (nt >= 0 && stepped[nt]) ? store + std::size_t(nt) * kTileCells + regionOffset(dx, dy, sy, sx) : nullptr;
+        const int n = sx.hi - sx.lo;
+        for (int y = 0; y < sy.hi - sy.lo; ++y) {
+            std::uint8_t* __restrict d = win.base + std::ptrdiff_t(sy.lo + y) * win.stride + sx.lo;
+            if (src) {
+                const std::uint8_t* __restrict r = src + std::ptrdiff_t(y) * kTileSize;
+                for (int x = 0; x < n; ++x)
+                    d[x] = r[x];
+            } else {
+                for (int x = 0; x < n; ++x)
+                    d[x] = 0;
             }
         }
-    }
+    });
 }
 
 UG_SIM_KERNEL(void, gatherBytes,
@@ -216,42 +214,29 @@ UG_SIM_KERNEL(bool, planeIsZero, (const float* plane), planeIsZeroImpl, (plane))
 UG_SIM_KERNEL_BODY void gatherOpenImpl(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,
                                        const TiledGrid* mask)
 {
-    const int H = win.halo;
-    const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
-    for (int dy = -1; dy <= 1; ++dy) {
-        const Span sy = span(dy, H);
-        if (sy.lo == sy.hi)
-            continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-            const Span sx = span(dx, H);
-            if (sx.lo == sx.hi)
-                continue;
-            const int ntx = tx + dx, nty = ty + dy;
-            const bool inside = ntx >= 0 && nty >= 0 && ntx < g.tilesX() && nty < g.tilesY();
-            const int nt = inside ? g.tileIndex(ntx, nty) : -1;
-            if (!inside || !stepped[nt]) {
-                fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 0.0f);
-                continue;
-            }
-            const int nw = g.tileWidth(nt), nh = g.tileHeight(nt);
-            const float* m = (mask && !mask->isEmpty(nt, 0)) ? mask->plane(nt, 0) : nullptr;
-            if (!m && nw == kTileSize && nh == kTileSize) {
-                // A whole, unmasked tile: every cell is open.
-                fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 1.0f);
-                continue;
-            }
-            for (int y = sy.lo; y < sy.hi; ++y) {
-                const int ly = y - dy * kTileSize;
-                float* dst = win.row(y);
-                for (int x = sx.lo; x < sx.hi; ++x) {
-                    const int lx = x - dx * kTileSize;
-                    const bool in = lx < nw && ly < nh;
-                    const bool blocked = m && m[ly * kTileSize + lx] >= 0.5f;
-                    dst[x] = (in && !blocked) ? 1.0f : 0.0f;
-                }
+    forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
+        if (nt < 0 || !stepped[nt]) {
+            fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 0.0f);
+            return;
+        }
+        const int nw = g.tileWidth(nt), nh = g.tileHeight(nt);
+        const float* m = (mask && !mask->isEmpty(nt, 0)) ? mask->plane(nt, 0) : nullptr;
+        if (!m && nw == kTileSize && nh == kTileSize) {
+            // A whole, unmasked tile: every cell is open.
+            fillRows(win, sy.lo, sy.hi, sx.lo, sx.hi, 1.0f);
+            return;
+        }
+        for (int y = sy.lo; y < sy.hi; ++y) {
+            const int ly = y - dy * kTileSize;
+            float* dst = win.row(y);
+            for (int x = sx.lo; x < sx.hi; ++x) {
+                const int lx = x - dx * kTileSize;
+                const bool in = lx < nw && ly < nh;
+                const bool blocked = m && m[ly * kTileSize + lx] >= 0.5f;
+                dst[x] = (in && !blocked) ? 1.0f : 0.0f;
             }
         }
-    }
+    });
 }
 
 UG_SIM_KERNEL(void, gatherOpen,
