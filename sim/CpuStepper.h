@@ -62,7 +62,7 @@ private:
     std::vector<std::uint8_t> m_touched;
     std::vector<std::uint8_t> m_stepped;
     std::vector<std::shared_ptr<Plane>> m_spare; // [tile * channels + channel]
-    std::vector<std::uint8_t> m_wetClass; // the step's wet classes, [tile * kTileCells + cell] (waterWetClassTile)
+    std::vector<std::uint8_t> m_wetClass;        // the step's wet classes (waterWetClassTile), [tile][cell]
     StepStats m_last;
     StepStats m_totals;
 };

@@ -42,9 +42,10 @@ void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Win
         const bool rowIn = within(p.y0Mm + y * p.dx, p.footprint->centreY());
         for (int x = -3; x < kT + 3; ++x) {
             const bool in = rowIn && colIn[x + 3];
-            W(x, y) = open.at(x, y) > 0.0f
-                          ? (in ? p.pressure * p.footprint->weight(p.x0Mm + x * p.dx, p.y0Mm + y * p.dx) : beyond)
-                          : 0.0f;
+            W(x, y) =
+                open.at(x, y) > 0.0f
+                    ? (in ? p.pressure * p.footprint->weight(p.x0Mm + x * p.dx, p.y0Mm + y * p.dx) : beyond)
+                    : 0.0f;
         }
     }
     for (int y = -2; y < kT + 2; ++y)

@@ -18,14 +18,14 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
 {
     const int R = p.blurRadius;
     const int E = R + 1; // M is needed on [-E, kT + E)
-    // M is laid out like the scalar windows (which share one stride S), so its loop is a single
+    // M is laid out like the water and wet-class windows (one stride S), so its loop is a single
     // sweep over their memory from the region's first cell to its last: one vector loop with
     // one remainder instead of one per row of 66 to 76 cells. With the windows' halo E (what
     // the step gathers) the region is the whole window; with a wider halo the cells of the halo
     // columns in between are computed too, and nothing reads them.
     const std::ptrdiff_t S = in.water->stride;
-    if (in.wetClass->stride != S || in.wetClass->halo != in.water->halo || in.water->halo < E || in.height->halo < 1 || in.u->halo < 1 ||
-        in.v->halo < 1)
+    if (in.wetClass->stride != S || in.wetClass->halo != in.water->halo || in.water->halo < E ||
+        in.height->halo < 1 || in.u->halo < 1 || in.v->halo < 1)
         throw std::logic_error("waterVelocityTile: the water and wet-class windows need one halo of at least "
                                "the blur radius + 1, the height and velocity windows a halo of at least 1");
     const int rs = kT + 2; // stride of the blur rows

@@ -130,8 +130,7 @@ UG_SIM_KERNEL_HELPER void fillRows(Window& win, int y0, int y1, int lo, int hi, 
 // The non-empty regions of a window of halo `halo` around `tile`, one per neighbouring tile:
 // fn(dx, dy, sy, sx, nt) with the neighbour's offset, the region's window rows and columns and
 // the neighbour's tile index (-1 outside the grid).
-template <class Fn>
-UG_SIM_KERNEL_HELPER void forEachRegion(const TiledGrid& g, int tile, int halo, Fn&& fn)
+template <class Fn> UG_SIM_KERNEL_HELPER void forEachRegion(const TiledGrid& g, int tile, int halo, Fn&& fn)
 {
     const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
     for (int dy = -1; dy <= 1; ++dy) {
@@ -159,8 +158,9 @@ UG_SIM_KERNEL_HELPER int regionOffset(int dx, int dy, Span sy, Span sx)
 UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel, int tile)
 {
     forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
-        const float* src = (nt < 0 || g.isEmpty(nt, channel)) ? nullptr
-                                                              : g.plane(nt, channel) + regionOffset(dx, dy, sy, sx);
+        const float* src = (nt < 0 || g.isEmpty(nt, channel))
+                               ? nullptr
+                               : g.plane(nt, channel) + regionOffset(dx, dy, sy, sx);
         copyRows(win.row(sy.lo) + sx.lo, win.stride, src, sy.hi - sy.lo, sx.hi - sx.lo);
     });
 }
@@ -172,8 +172,9 @@ UG_SIM_KERNEL_BODY void gatherBytesImpl(ByteWindow& win, const TiledGrid& g, con
                                         const std::uint8_t* stepped, int tile)
 {
     forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
-        const std::uint8_t* src =
-            (nt >= 0 && stepped[nt]) ? store + std::size_t(nt) * kTileCells + regionOffset(dx, dy, sy, sx) : nullptr;
+        const std::uint8_t* src = (nt >= 0 && stepped[nt])
+                                      ? store + std::size_t(nt) * kTileCells + regionOffset(dx, dy, sy, sx)
+                                      : nullptr;
         const int n = sx.hi - sx.lo;
         for (int y = 0; y < sy.hi - sy.lo; ++y) {
             std::uint8_t* __restrict d = win.base + std::ptrdiff_t(sy.lo + y) * win.stride + sx.lo;
@@ -190,7 +191,8 @@ UG_SIM_KERNEL_BODY void gatherBytesImpl(ByteWindow& win, const TiledGrid& g, con
 }
 
 UG_SIM_KERNEL(void, gatherBytes,
-              (ByteWindow & win, const TiledGrid& g, const std::uint8_t* store, const std::uint8_t* stepped, int tile),
+              (ByteWindow & win, const TiledGrid& g, const std::uint8_t* store, const std::uint8_t* stepped,
+               int tile),
               gatherBytesImpl, (win, g, store, stepped, tile))
 
 UG_SIM_KERNEL_BODY bool planeIsZeroImpl(const float* __restrict p)
