@@ -39,6 +39,7 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     // Loops are branch-free (selects), so they vectorise; each cell evaluates the same float
     // expressions in the same order as the scalar definition above.
     const float wetThreshold = p.wetThreshold;
+    int wetCells = 0, sweptCells = 0;
     {
         const float* __restrict w = in.water->base;
         const std::uint8_t* __restrict q = in.wetClass->base;
@@ -46,56 +47,74 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
         const std::ptrdiff_t first = -E * S - E, end = (kT + E - 1) * S + kT + E;
         for (std::ptrdiff_t i = first; i < end; ++i) {
             const bool wetW = w[i] > wetThreshold;
-            mr[i] = ((q[i] > 1) | ((q[i] != 0) & wetW)) ? 1.0f : 0.0f;
+            const bool wet = (q[i] > 1) | ((q[i] != 0) & wetW);
+            mr[i] = wet ? 1.0f : 0.0f;
+            wetCells += wet ? 1 : 0;
         }
+        sweptCells = int(end - first);
     }
     // No wet cell within reach: every face is closed and M' and phi are 0 (what the selects
-    // below give, +0.0f), so a dry tile costs only its mask.
-    {
-        bool any = false;
-        for (int y = -E; y < kT + E && !any; ++y)
-            any = anyPositive(Mrow(y), -E, kT + E);
-        if (!any) {
-            std::memset(out.u, 0, kPlaneBytes);
-            std::memset(out.v, 0, kPlaneBytes);
-            std::memset(out.pressure, 0, kPlaneBytes);
-            std::memset(out.wetMask, 0, kPlaneBytes);
-            return;
-        }
+    // below give, +0.0f), so a dry tile costs only its mask. (The sweep covers the region
+    // [-E, kT + E)^2 and, with a wider halo, cells of the halo columns nothing reads: a wet one
+    // of those only sends the tile down the general path, which gives the same zeros.)
+    if (wetCells == 0) {
+        std::memset(out.u, 0, kPlaneBytes);
+        std::memset(out.v, 0, kPlaneBytes);
+        std::memset(out.pressure, 0, kPlaneBytes);
+        std::memset(out.wetMask, 0, kPlaneBytes);
+        return;
     }
-    // M' on the ring [-1, kT + 1): horizontal then vertical Gaussian.
-    auto Hrow = [&](int y) { return hBuf.data() + std::size_t(y + E) * rs + 1; };
     float bw[kMaxHalo] = {};
     for (int k = 0; k <= R && k < kMaxHalo; ++k)
         bw[k] = p.blurWeights[k];
-    for (int y = -E; y < kT + E; ++y) {
-        const float* __restrict mr = Mrow(y);
-        float* __restrict hr = Hrow(y);
-        for (int x = -1; x < kT + 1; ++x)
-            hr[x] = bw[0] * mr[x];
+    alignas(64) float blurred[kT + 2];
+    // Every cell within reach wet (the inside of a wash): the blur of M is the same number on
+    // every cell, the two sums below evaluated on ones, in the same order (ug::sim is built
+    // with -ffp-contract=off and without -ffast-math, so the vector loops round each operation
+    // as this does). The tile skips both blurs.
+    const bool allWet = wetCells == sweptCells;
+    if (allWet) {
+        float hOne = bw[0] * 1.0f;
         for (int k = 1; k <= R; ++k)
-            for (int x = -1; x < kT + 1; ++x)
-                hr[x] += bw[k] * (mr[x - k] + mr[x + k]);
+            hOne += bw[k] * (1.0f + 1.0f);
+        float bOne = bw[0] * hOne;
+        for (int k = 1; k <= R; ++k)
+            bOne += bw[k] * (hOne + hOne);
+        for (int x = 0; x < kT + 2; ++x)
+            blurred[x] = bOne;
     }
+    // M' on the ring [-1, kT + 1): horizontal then vertical Gaussian.
+    auto Hrow = [&](int y) { return hBuf.data() + std::size_t(y + E) * rs + 1; };
+    if (!allWet)
+        for (int y = -E; y < kT + E; ++y) {
+            const float* __restrict mr = Mrow(y);
+            float* __restrict hr = Hrow(y);
+            for (int x = -1; x < kT + 1; ++x)
+                hr[x] = bw[0] * mr[x];
+            for (int k = 1; k <= R; ++k)
+                for (int x = -1; x < kT + 1; ++x)
+                    hr[x] += bw[k] * (mr[x - k] + mr[x + k]);
+        }
     alignas(64) float phi[(kT + 2) * (kT + 2)];
     alignas(64) float mBlur[kT * kT];
-    alignas(64) float blurred[kT + 2];
     const float gravity = p.gravity, slope = p.slope, edge = p.edge;
     for (int y = -1; y < kT + 1; ++y) {
         const float* __restrict w = in.water->row(y);
         const float* __restrict h = in.height->row(y);
         const float* __restrict mr = Mrow(y);
         float* __restrict b = blurred + 1;
-        {
-            const float* __restrict h0 = Hrow(y);
-            for (int x = -1; x < kT + 1; ++x)
-                b[x] = bw[0] * h0[x];
-        }
-        for (int k = 1; k <= R; ++k) {
-            const float* __restrict ha = Hrow(y - k);
-            const float* __restrict hb = Hrow(y + k);
-            for (int x = -1; x < kT + 1; ++x)
-                b[x] += bw[k] * (ha[x] + hb[x]);
+        if (!allWet) {
+            {
+                const float* __restrict h0 = Hrow(y);
+                for (int x = -1; x < kT + 1; ++x)
+                    b[x] = bw[0] * h0[x];
+            }
+            for (int k = 1; k <= R; ++k) {
+                const float* __restrict ha = Hrow(y - k);
+                const float* __restrict hb = Hrow(y + k);
+                for (int x = -1; x < kT + 1; ++x)
+                    b[x] += bw[k] * (ha[x] + hb[x]);
+            }
         }
         float* __restrict ph = phi + (y + 1) * rs + 1;
         for (int x = -1; x < kT + 1; ++x) {

@@ -6,6 +6,7 @@
 #include <sim/Fill.h>
 #include <sim/KernelIsa.h>
 #include <ops/FootprintSampler.h>
+#include <ops/WaterVelocity.h>
 
 #include <QtTest/QtTest>
 
@@ -33,6 +34,8 @@ private Q_SLOTS:
     void dryTilesCostNothing();
     void footprintZeroBeyondSupport_data();
     void footprintZeroBeyondSupport();
+    void wetInteriorBlurExact_data();
+    void wetInteriorBlurExact();
 };
 
 namespace {
@@ -546,3 +549,91 @@ void TestSimTransport::footprintZeroBeyondSupport()
 
 QTEST_GUILESS_MAIN(TestSimTransport)
 #include "test_sim_transport.moc"
+
+void TestSimTransport::wetInteriorBlurExact_data()
+{
+    QTest::addColumn<int>("radius");
+    QTest::addColumn<double>("edge");
+    QTest::newRow("no blur") << 0 << 10.0;
+    QTest::newRow("radius 1") << 1 << 10.0;
+    QTest::newRow("radius 5 (1 mm at 0.2 mm)") << 5 << 10.0;
+    QTest::newRow("radius 5, strong edge") << 5 << 400.0;
+    QTest::newRow("radius 17 (the cap)") << 17 << 10.0;
+}
+
+// A tile whose cells within the blur's reach are all wet takes the velocity stage's shortcut
+// (its blurred mask is one number, computed once); the same tile with dry cells in the halo
+// columns beyond that reach (cells no output depends on) takes the general path, both blurs.
+// Both must give the same bits: velocities, potential and M'.
+void TestSimTransport::wetInteriorBlurExact()
+{
+    using namespace ug::sim::ops;
+    QFETCH(int, radius);
+    QFETCH(double, edge);
+    WaterVelocityParams p;
+    p.dt = 0.004f;
+    p.dx = 0.2f;
+    p.gravity = 9810.0f;
+    p.slope = 0.3f;
+    p.tiltX = 3.0f;
+    p.tiltY = -2.0f;
+    p.drag = 40.0f;
+    p.viscA = 0.15f;
+    p.maxSpeed = 200.0f;
+    p.edge = float(edge);
+    p.blurRadius = radius;
+    {
+        const double sigma = std::max(0.5, radius / 2.0);
+        double sum = 0.0;
+        for (int k = 0; k <= radius; ++k) {
+            p.blurWeights[k] = float(std::exp(-0.5 * k * k / (sigma * sigma)));
+            sum += (k == 0 ? 1.0 : 2.0) * p.blurWeights[k];
+        }
+        for (int k = 0; k <= radius; ++k)
+            p.blurWeights[k] = float(p.blurWeights[k] / sum);
+    }
+    const int E = p.haloScalar();
+    struct Out
+    {
+        std::vector<float> u, v, pressure, wetMask;
+    };
+    // extra: halo columns beyond E, dry.
+    auto run = [&](int extra) {
+        const int hs = E + extra, S = kTileSize + 2 * hs;
+        std::vector<float> wBuf(std::size_t(S) * S, 0.0f);
+        std::vector<std::uint8_t> qBuf(std::size_t(S) * S, 0);
+        Window w{hs, S, wBuf.data() + std::ptrdiff_t(hs) * S + hs};
+        ByteWindow q{hs, S, qBuf.data() + std::ptrdiff_t(hs) * S + hs};
+        for (int y = -hs; y < kTileSize + hs; ++y)
+            for (int x = -hs; x < kTileSize + hs; ++x) {
+                const bool inReach = x >= -E && x < kTileSize + E && y >= -E && y < kTileSize + E;
+                const std::ptrdiff_t i = std::ptrdiff_t(y) * S + x;
+                w.base[i] = 0.05f + 0.04f * float(std::sin(0.31 * x) * std::cos(0.17 * y));
+                // Wet by its water (1) or by its paper water (2); beyond the reach closed.
+                q.base[i] = inReach ? std::uint8_t((x * 7 + y * 3) % 5 == 0 ? 2 : 1) : std::uint8_t(0);
+            }
+        const int S1 = kTileSize + 2;
+        std::vector<float> hBuf(std::size_t(S1) * S1), uBuf(hBuf.size()), vBuf(hBuf.size());
+        for (std::size_t i = 0; i < hBuf.size(); ++i) {
+            hBuf[i] = 0.5f + 0.5f * float(std::sin(0.013 * double(i)));
+            uBuf[i] = 2.0f * float(std::cos(0.007 * double(i)));
+            vBuf[i] = -1.5f * float(std::sin(0.011 * double(i)));
+        }
+        Window h{1, S1, hBuf.data() + S1 + 1}, u{1, S1, uBuf.data() + S1 + 1}, v{1, S1, vBuf.data() + S1 + 1};
+        Out o{std::vector<float>(kTileCells), std::vector<float>(kTileCells), std::vector<float>(kTileCells),
+              std::vector<float>(kTileCells)};
+        waterVelocityTile(p, {&w, &q, &h, &u, &v}, {o.u.data(), o.v.data(), o.pressure.data(), o.wetMask.data()});
+        return o;
+    };
+    const Out a = run(0), b = run(2);
+    auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
+        return std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
+    };
+    QVERIFY(same(a.u, b.u));
+    QVERIFY(same(a.v, b.v));
+    QVERIFY(same(a.pressure, b.pressure));
+    QVERIFY(same(a.wetMask, b.wetMask));
+    // The case is not trivial: the edge term moved the potential, and the faces are open.
+    QVERIFY(*std::max_element(a.wetMask.begin(), a.wetMask.end()) > 0.5f);
+    QVERIFY(std::any_of(a.u.begin(), a.u.end(), [](float x) { return x != 0.0f; }));
+}
