@@ -2,11 +2,11 @@
 // calibration of pushing (paint follows the finger at the finger's speed).
 #include "SimTestUtil.h"
 
+#include <ops/FootprintSampler.h>
+#include <ops/WaterVelocity.h>
 #include <sim/CpuStepper.h>
 #include <sim/Fill.h>
 #include <sim/KernelIsa.h>
-#include <ops/FootprintSampler.h>
-#include <ops/WaterVelocity.h>
 
 #include <QtTest/QtTest>
 
@@ -622,7 +622,8 @@ void TestSimTransport::wetInteriorBlurExact()
         Window h{1, S1, hBuf.data() + S1 + 1}, u{1, S1, uBuf.data() + S1 + 1}, v{1, S1, vBuf.data() + S1 + 1};
         Out o{std::vector<float>(kTileCells), std::vector<float>(kTileCells), std::vector<float>(kTileCells),
               std::vector<float>(kTileCells)};
-        waterVelocityTile(p, {&w, &q, &h, &u, &v}, {o.u.data(), o.v.data(), o.pressure.data(), o.wetMask.data()});
+        waterVelocityTile(p, {&w, &q, &h, &u, &v},
+                          {o.u.data(), o.v.data(), o.pressure.data(), o.wetMask.data()});
         return o;
     };
     const Out a = run(0), b = run(2);
