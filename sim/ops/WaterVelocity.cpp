@@ -68,10 +68,10 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     for (int k = 0; k <= R && k < kMaxHalo; ++k)
         bw[k] = p.blurWeights[k];
     alignas(64) float blurred[kT + 2];
-    // Every cell within reach wet (the inside of a wash): the blur of M is the same number on
-    // every cell, the two sums below evaluated on ones, in the same order (ug::sim is built
-    // with -ffp-contract=off and without -ffast-math, so the vector loops round each operation
-    // as this does). The tile skips both blurs.
+    // Every swept cell wet (with the step's halo E, every cell within reach: the inside of a
+    // wash): the blur of M is the same number on every cell, the two sums below evaluated on
+    // ones, in the same order (ug::sim is built with -ffp-contract=off and without -ffast-math,
+    // so the vector loops round each operation as this does). The tile skips both blurs.
     const bool allWet = wetCells == sweptCells;
     if (allWet) {
         float hOne = bw[0] * 1.0f;

@@ -10,6 +10,8 @@
 
 #include <QtTest/QtTest>
 
+#include <algorithm>
+#include <cstring>
 #include <numbers>
 
 using namespace ug::sim;
@@ -547,29 +549,31 @@ void TestSimTransport::footprintZeroBeyondSupport()
     QVERIFY(far);
 }
 
-QTEST_GUILESS_MAIN(TestSimTransport)
-#include "test_sim_transport.moc"
-
 void TestSimTransport::wetInteriorBlurExact_data()
 {
     QTest::addColumn<int>("radius");
     QTest::addColumn<double>("edge");
-    QTest::newRow("no blur") << 0 << 10.0;
-    QTest::newRow("radius 1") << 1 << 10.0;
-    QTest::newRow("radius 5 (1 mm at 0.2 mm)") << 5 << 10.0;
-    QTest::newRow("radius 5, strong edge") << 5 << 400.0;
-    QTest::newRow("radius 17 (the cap)") << 17 << 10.0;
+    QTest::addColumn<bool>("normalised");
+    QTest::newRow("no blur") << 0 << 10.0 << true;
+    QTest::newRow("radius 1") << 1 << 10.0 << true;
+    QTest::newRow("radius 5 (1 mm at 0.2 mm)") << 5 << 10.0 << true;
+    QTest::newRow("radius 17 (the cap)") << 17 << 10.0 << true;
+    // Weights that do not sum to one: the blur of ones is far from 1, so the edge term moves
+    // the potential and the velocities too, not only M'.
+    QTest::newRow("radius 5, weights not normalised, strong edge") << 5 << 400.0 << false;
+    QTest::newRow("radius 17, weights not normalised") << 17 << 40.0 << false;
 }
 
 // A tile whose cells within the blur's reach are all wet takes the velocity stage's shortcut
 // (its blurred mask is one number, computed once); the same tile with dry cells in the halo
 // columns beyond that reach (cells no output depends on) takes the general path, both blurs.
-// Both must give the same bits: velocities, potential and M'.
+// Both must give the same bits, velocities, potential and M', in every kernel variant.
 void TestSimTransport::wetInteriorBlurExact()
 {
     using namespace ug::sim::ops;
     QFETCH(int, radius);
     QFETCH(double, edge);
+    QFETCH(bool, normalised);
     WaterVelocityParams p;
     p.dt = 0.004f;
     p.dx = 0.2f;
@@ -582,7 +586,7 @@ void TestSimTransport::wetInteriorBlurExact()
     p.maxSpeed = 200.0f;
     p.edge = float(edge);
     p.blurRadius = radius;
-    {
+    if (normalised) { // as the stepper sets them
         const double sigma = std::max(0.5, radius / 2.0);
         double sum = 0.0;
         for (int k = 0; k <= radius; ++k) {
@@ -591,6 +595,9 @@ void TestSimTransport::wetInteriorBlurExact()
         }
         for (int k = 0; k <= radius; ++k)
             p.blurWeights[k] = float(p.blurWeights[k] / sum);
+    } else {
+        for (int k = 0; k <= radius; ++k)
+            p.blurWeights[k] = 0.37f / float(k + 1);
     }
     const int E = p.haloScalar();
     struct Out
@@ -626,15 +633,33 @@ void TestSimTransport::wetInteriorBlurExact()
                           {o.u.data(), o.v.data(), o.pressure.data(), o.wetMask.data()});
         return o;
     };
-    const Out a = run(0), b = run(2);
     auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
         return std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
     };
-    QVERIFY(same(a.u, b.u));
-    QVERIFY(same(a.v, b.v));
-    QVERIFY(same(a.pressure, b.pressure));
-    QVERIFY(same(a.wetMask, b.wetMask));
-    // The case is not trivial: the edge term moved the potential, and the faces are open.
-    QVERIFY(*std::max_element(a.wetMask.begin(), a.wetMask.end()) > 0.5f);
-    QVERIFY(std::any_of(a.u.begin(), a.u.end(), [](float x) { return x != 0.0f; }));
+    struct Restore
+    {
+        KernelIsa isa = kernelIsa();
+        ~Restore() { setKernelIsa(isa); }
+    } restore;
+    int variants = 0;
+    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
+        if (!kernelIsaSupported(isa))
+            continue;
+        setKernelIsa(isa);
+        ++variants;
+        const Out a = run(0), b = run(2);
+        QVERIFY(same(a.u, b.u));
+        QVERIFY(same(a.v, b.v));
+        QVERIFY(same(a.pressure, b.pressure));
+        QVERIFY(same(a.wetMask, b.wetMask));
+        // Not a trivial case: the faces are open and M' is set on every cell.
+        QVERIFY(std::all_of(a.wetMask.begin(), a.wetMask.end(), [](float x) { return x > 0.0f; }));
+        QVERIFY(std::any_of(a.u.begin(), a.u.end(), [](float x) { return x != 0.0f; }));
+        if (!normalised) // the blur of ones is far from 1 here
+            QVERIFY(std::abs(a.wetMask[0] - 1.0f) > 0.1f);
+    }
+    QVERIFY(variants >= 1);
 }
+
+QTEST_GUILESS_MAIN(TestSimTransport)
+#include "test_sim_transport.moc"
