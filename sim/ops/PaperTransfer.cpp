@@ -15,8 +15,8 @@ constexpr int kT = kTileSize;
 //   water below the threshold evaporates at once; capillary in/out fluxes by Curtis's rule;
 //   pigment diffusion and drift between wet cells, deposition / lifting where wet, settling
 //   where dry. The loops below evaluate exactly these float expressions in the same order,
-//   as branch-free selects over rows so that they vectorise; per-row sums are accumulated in
-//   double in cell order, as before.
+//   as branch-free selects over rows so that they vectorise; the sums are accumulated in
+//   double (see the end).
 UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferParams& p,
                                                            const PaperTransferIn& in,
                                                            const PaperTransferOut& out)
@@ -47,6 +47,9 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT],
         ceR[kT], aR[kT];
     alignas(64) float capC[kT + 2];
+    constexpr int kLanes = 8;
+    static_assert(kT % kLanes == 0);
+    alignas(64) double evapLanes[kLanes] = {}, capEvapLanes[kLanes] = {}, absorbedLanes[kLanes] = {};
     for (int y = 0; y < kT; ++y) {
         const float* __restrict w = in.water->row(y);
         const float* __restrict s = in.paperWater->row(y);
@@ -200,15 +203,20 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 oD[x] = open ? dOut : dep[x];
             }
         }
-        double evap = 0.0, capEvap = 0.0, absorbed = 0.0;
-        for (int x = 0; x < kT; ++x) {
-            evap += eR[x];
-            capEvap += ceR[x];
-            absorbed += aR[x];
-        }
-        sums.evaporated += evap;
-        sums.capillaryEvaporated += capEvap;
-        sums.absorbed += absorbed;
+        // The sums in kLanes running double sums (cell x into lane x % kLanes, rows in order),
+        // added up in lane order at the end: the same numbers every run and for any thread
+        // count, and vector adds instead of one chain of dependent adds per sum.
+        for (int x0 = 0; x0 < kT; x0 += kLanes)
+            for (int l = 0; l < kLanes; ++l) {
+                evapLanes[l] += double(eR[x0 + l]);
+                capEvapLanes[l] += double(ceR[x0 + l]);
+                absorbedLanes[l] += double(aR[x0 + l]);
+            }
+    }
+    for (int l = 0; l < kLanes; ++l) {
+        sums.evaporated += evapLanes[l];
+        sums.capillaryEvaporated += capEvapLanes[l];
+        sums.absorbed += absorbedLanes[l];
     }
     return sums;
 }
