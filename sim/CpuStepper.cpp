@@ -370,10 +370,24 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         const float* w = g.plane(t, chW);
         const float* u = g.plane(t, chU);
         const float* v = g.plane(t, chV);
+        // Running maxima in 16 lanes (cell c into lane c % 16), then over the lanes: the same
+        // number as one running std::max from +0, in vector selects instead of one chain of
+        // dependent ones. The order does not matter here: every lane starts at +0 as the
+        // running max does (so a -0 never wins), NaN is never picked, and equal values other
+        // than the two zeros have the same bits.
+        constexpr int kLanes = 16;
+        static_assert(kTileCells % kLanes == 0);
+        float mwL[kLanes] = {}, muvL[kLanes] = {};
+        for (int c0 = 0; c0 < kTileCells; c0 += kLanes)
+            for (int l = 0; l < kLanes; ++l) {
+                const int c = c0 + l;
+                mwL[l] = maxSelect(mwL[l], w[c]);
+                muvL[l] = maxSelect(muvL[l], std::abs(u[c]) + std::abs(v[c]));
+            }
         float mw = 0.0f, muv = 0.0f;
-        for (int c = 0; c < kTileCells; ++c) {
-            mw = std::max(mw, w[c]);
-            muv = std::max(muv, std::abs(u[c]) + std::abs(v[c]));
+        for (int l = 0; l < kLanes; ++l) {
+            mw = std::max(mw, mwL[l]);
+            muv = std::max(muv, muvL[l]);
         }
         maxW[std::size_t(i)] = mw;
         maxUV[std::size_t(i)] = muv;
