@@ -3,7 +3,7 @@
 // slot are independent given the new water: kPaperWater (absorption, evaporation, capillary
 // flow; per-cell amounts for the drying accounts) then kPaperPigment per slot (diffusion,
 // granulation drift, deposition and lifting, settling). kPaperSums adds the per-cell amounts
-// per tile in the CPU's order (rows of doubles), so the accounts are deterministic.
+// per tile in the CPU's order (eight lanes of doubles), so the accounts are deterministic.
 namespace ug::sim::gl::glsl {
 
 inline constexpr const char* kPaperWater = R"GLSL(
@@ -203,16 +203,19 @@ void main()
         return;
     int li = gid / 3, q = gid % 3;
     int base = tileList[li] * 4096;
-    precise double total = 0.0LF;
-    for (int y = 0; y < 64; ++y) {
-        precise double row = 0.0LF;
+    // Eight running sums, cell x into lane x % 8, rows in order, then the lanes in order.
+    precise double lane[8];
+    for (int l = 0; l < 8; ++l)
+        lane[l] = 0.0LF;
+    for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) {
             int i = base + y * 64 + x;
             float v = q == 0 ? E[i] : (q == 1 ? CE[i] : A[i]);
-            row = row + double(v);
+            lane[x & 7] = lane[x & 7] + double(v);
         }
-        total = total + row;
-    }
+    precise double total = 0.0LF;
+    for (int l = 0; l < 8; ++l)
+        total = total + lane[l];
     outSum[gid] = total;
 }
 )GLSL";
