@@ -418,18 +418,8 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     vp.viscA = float(sp.viscosity * h / (dx * dx));
     vp.maxSpeed = float(sp.maxSpeed);
     vp.edge = float(sp.edgeDarkening);
-    vp.blurRadius = std::clamp(int(std::lround(sp.edgeBlurMm / dx)), 0, kMaxHalo - 3);
-    {
-        const double sigma = std::max(0.5, vp.blurRadius / 2.0);
-        double sum = 0.0;
-        for (int k = 0; k <= vp.blurRadius; ++k) {
-            const double w = std::exp(-0.5 * k * k / (sigma * sigma));
-            vp.blurWeights[k] = float(w);
-            sum += k == 0 ? w : 2.0 * w;
-        }
-        for (int k = 0; k <= vp.blurRadius; ++k)
-            vp.blurWeights[k] = float(vp.blurWeights[k] / sum);
-    }
+    vp.blurRadius = edgeBlurRadius(sp.edgeBlurMm, dx);
+    edgeBlurWeights(vp.blurRadius, vp.blurWeights);
 
     RelaxParams rp;
     rp.xi = float(sp.relaxXi);

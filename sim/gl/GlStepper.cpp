@@ -9,6 +9,7 @@
 #include "ops/PushTransport.glsl.h"
 #include "ops/RelaxDivergence.glsl.h"
 #include "ops/ToolKernels.glsl.h"
+#include "ops/WaterVelocity.h"
 #include "ops/WaterVelocity.glsl.h"
 
 #include "ops/FootprintSampler.h"
@@ -510,19 +511,9 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
 
     const float vDt = float(h), vDx = float(dx);
     const float viscA = float(sp.viscosity * h / (dx * dx));
-    const int R = std::clamp(int(std::lround(sp.edgeBlurMm / dx)), 0, ops::kMaxHalo - 3);
+    const int R = ops::edgeBlurRadius(sp.edgeBlurMm, dx);
     float blurW[ops::kMaxHalo] = {};
-    {
-        const double sigma = std::max(0.5, R / 2.0);
-        double sum = 0.0;
-        for (int k = 0; k <= R; ++k) {
-            const double w = std::exp(-0.5 * k * k / (sigma * sigma));
-            blurW[k] = float(w);
-            sum += k == 0 ? w : 2.0 * w;
-        }
-        for (int k = 0; k <= R; ++k)
-            blurW[k] = float(blurW[k] / sum);
-    }
+    ops::edgeBlurWeights(R, blurW);
     const float thr = float(sp.wetThreshold), capMin = float(sp.capacityMin), capMax = float(sp.capacityMax);
     const float capScale = paper.capacityScale();
     const float maxSpeed = float(sp.maxSpeed);

@@ -176,6 +176,24 @@ UG_SIM_KERNEL(void, waterVelocityTile,
               (const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out),
               waterVelocityTileImpl, (p, in, out))
 
+int edgeBlurRadius(double edgeBlurMm, double dx)
+{
+    return std::clamp(int(std::lround(edgeBlurMm / dx)), 0, kMaxHalo - 3);
+}
+
+void edgeBlurWeights(int radius, float* weights)
+{
+    const double sigma = std::max(0.5, radius / 2.0);
+    double sum = 0.0;
+    for (int k = 0; k <= radius; ++k) {
+        const double w = std::exp(-0.5 * k * k / (sigma * sigma));
+        weights[k] = float(w);
+        sum += k == 0 ? w : 2.0 * w;
+    }
+    for (int k = 0; k <= radius; ++k)
+        weights[k] = float(weights[k] / sum);
+}
+
 UG_SIM_KERNEL_BODY void waterWetClassTileImpl(const WaterVelocityParams& p, const float* __restrict s,
                                               const float* __restrict h, const float* __restrict o,
                                               std::uint8_t* __restrict q)

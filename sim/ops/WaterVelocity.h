@@ -29,6 +29,12 @@ struct WaterVelocityParams
     static constexpr int kHaloVelocity = 1;
 };
 
+// The edge blur of M (Curtis K): its radius in cells for edgeBlurMm on cells of dx mm, capped
+// at kMaxHalo - 3, and its normalised Gaussian weights (sigma = radius / 2, at least 0.5) in
+// weights[0..radius]. Every backend takes them from here.
+int edgeBlurRadius(double edgeBlurMm, double dx);
+void edgeBlurWeights(int radius, float* weights);
+
 struct WaterVelocityIn
 {
     const Window* water;    // halo >= haloScalar()

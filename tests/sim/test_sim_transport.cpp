@@ -586,15 +586,8 @@ void TestSimTransport::wetInteriorBlurExact()
     p.maxSpeed = 200.0f;
     p.edge = float(edge);
     p.blurRadius = radius;
-    if (normalised) { // as the stepper sets them
-        const double sigma = std::max(0.5, radius / 2.0);
-        double sum = 0.0;
-        for (int k = 0; k <= radius; ++k) {
-            p.blurWeights[k] = float(std::exp(-0.5 * k * k / (sigma * sigma)));
-            sum += (k == 0 ? 1.0 : 2.0) * p.blurWeights[k];
-        }
-        for (int k = 0; k <= radius; ++k)
-            p.blurWeights[k] = float(p.blurWeights[k] / sum);
+    if (normalised) { // as the steppers set them
+        edgeBlurWeights(radius, p.blurWeights);
     } else {
         for (int k = 0; k <= radius; ++k)
             p.blurWeights[k] = 0.37f / float(k + 1);
