@@ -9,8 +9,8 @@
 #include "ops/PushTransport.glsl.h"
 #include "ops/RelaxDivergence.glsl.h"
 #include "ops/ToolKernels.glsl.h"
-#include "ops/WaterVelocity.h"
 #include "ops/WaterVelocity.glsl.h"
+#include "ops/WaterVelocity.h"
 
 #include "ops/FootprintSampler.h"
 #include "ops/PushTransport.h"
