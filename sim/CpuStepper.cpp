@@ -333,6 +333,9 @@ void CpuStepper::step(double dt)
     m_totals += m_last;
 }
 
+// The transfer pass gathers five windows and one per pigment slot in one set.
+static_assert(5 + kMaxPigmentSlots <= kMaxGatherSet);
+
 void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
 {
     const SimParams& sp = m_setup.params;
@@ -439,11 +442,9 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
             thread_local std::vector<std::uint8_t> qBuf;
             qBuf.resize(std::size_t(w.stride) * std::size_t(w.stride));
             ByteWindow qw{hs, w.stride, qBuf.data() + std::ptrdiff_t(hs) * w.stride + hs};
-            gather(w, g, chW, tile);
+            const GatherSource src[] = {{&w, &g, chW}, {&hw, &pg, Paper::Height}, {&uw, &g, chU}, {&vw, &g, chV}};
+            gatherSet(src, 4, tile);
             gatherBytes(qw, g, m_wetClass.data(), m_stepped.data(), tile);
-            gather(hw, pg, Paper::Height, tile);
-            gather(uw, g, chU, tile);
-            gather(vw, g, chV, tile);
             waterVelocityTile(vp, {&w, &qw, &hw, &uw, &vw}, {o[0], o[1], o[2], o[3]});
         });
         // Up to kMaxFused relaxation iterations per pass (bit-identical to one pass each).
@@ -454,9 +455,8 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
                 WindowArena& A = WindowArena::local();
                 const int halo = std::max(n, RelaxParams::kHalo);
                 Window uw = A.alloc(halo), vw = A.alloc(halo), mw = A.alloc(halo);
-                gather(uw, g, chU, tile);
-                gather(vw, g, chV, tile);
-                gather(mw, g, chM, tile);
+                const GatherSource src[] = {{&uw, &g, chU}, {&vw, &g, chV}, {&mw, &g, chM}};
+                gatherSet(src, 3, tile);
                 relaxDivergenceTiles(rp, {&uw, &vw, &mw}, n, o[0], o[1]);
             });
             done += n;
@@ -464,13 +464,16 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         runPass(tiles, transportOuts, 3 + slots, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             WindowArena& A = WindowArena::local();
-            Window uw = A.alloc(2), vw = A.alloc(2), ow = A.alloc(2), qw = A.alloc(1);
-            gather(uw, g, chU, tile);
-            gather(vw, g, chV, tile);
+            // The water's window in the velocities' set; each pigment's in turn into one more
+            // window, which stays in the nearest cache however many pigments there are.
+            Window uw = A.alloc(2), vw = A.alloc(2), ow = A.alloc(2), ww = A.alloc(1), qw = A.alloc(1);
+            const GatherSource src[] = {{&uw, &g, chU}, {&vw, &g, chV}, {&ww, &g, transportOuts[0]}};
+            gatherSet(src, 3, tile);
             gatherOpen(ow, g, tile, m_stepped.data(), mask);
             thread_local FaceFractions f;
             faceFractionsFromVelocity(uw, vw, ow, float(h / dx), f);
-            for (std::size_t j = 0; j < transportOuts.size(); ++j) {
+            transportByFractions(f, ww, nullptr, o[0]);
+            for (std::size_t j = 1; j < transportOuts.size(); ++j) {
                 gather(qw, g, transportOuts[j], tile);
                 transportByFractions(f, qw, nullptr, o[j]);
             }
@@ -518,17 +521,17 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         WindowArena& A = WindowArena::local();
         Window w = A.alloc(0), sw = A.alloc(1), hw = A.alloc(1), aw = A.alloc(0), mw = A.alloc(1), ow = A.alloc(1);
         Window gw[kMaxPigmentSlots];
-        gather(w, g, chW, tile);
-        gather(sw, g, chS, tile);
-        gather(hw, pg, Paper::Height, tile);
-        gather(aw, pg, Paper::Absorbency, tile);
-        gather(mw, g, chM, tile);
+        GatherSource src[5 + kMaxPigmentSlots] = {
+            {&w, &g, chW}, {&sw, &g, chS}, {&hw, &pg, Paper::Height}, {&aw, &pg, Paper::Absorbency}, {&mw, &g, chM}};
+        for (int k = 0; k < slots; ++k) {
+            gw[k] = A.alloc(1);
+            src[5 + k] = {&gw[k], &g, CanvasState::suspendedChannel(k)};
+        }
+        gatherSet(src, 5 + slots, tile);
         gatherOpen(ow, g, tile, m_stepped.data(), mask);
         PaperTransferIn in{&w, &sw, &hw, &aw, &mw, &ow, {}, {}};
         PaperTransferOut out{o[0], o[1], o[2], {}, {}};
         for (int k = 0; k < slots; ++k) {
-            gw[k] = A.alloc(1);
-            gather(gw[k], g, CanvasState::suspendedChannel(k), tile);
             in.suspended[k] = &gw[k];
             in.deposited[k] = g.plane(tile, CanvasState::depositedChannel(k));
             out.suspended[k] = o[3 + k];

@@ -2,6 +2,8 @@
 #include "KernelDispatch.h"
 
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 namespace ug::sim::ops {
 
@@ -155,14 +157,52 @@ UG_SIM_KERNEL_HELPER int regionOffset(int dx, int dy, Span sy, Span sx)
 }
 } // namespace
 
+UG_SIM_KERNEL_BODY void gatherSetImpl(const GatherSource* sources, int count, int tile)
+{
+    if (count < 0 || count > kMaxGatherSet)
+        throw std::logic_error("gatherSet: " + std::to_string(count) + " windows, at most " +
+                               std::to_string(kMaxGatherSet) + " in one set");
+    const float* src[kMaxGatherSet];
+    float* dst[kMaxGatherSet];
+    std::ptrdiff_t stride[kMaxGatherSet];
+    for (int k = 0; k < count; ++k) {
+        const GatherSource& s = sources[k];
+        const TiledGrid& g = *s.grid;
+        forEachRegion(g, tile, s.win->halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
+            if (dx == 0 && dy == 0)
+                return;
+            const float* from = (nt < 0 || g.isEmpty(nt, s.channel))
+                                    ? nullptr
+                                    : g.plane(nt, s.channel) + regionOffset(dx, dy, sy, sx);
+            copyRows(s.win->row(sy.lo) + sx.lo, s.win->stride, from, sy.hi - sy.lo, sx.hi - sx.lo);
+        });
+        src[k] = g.isEmpty(tile, s.channel) ? nullptr : g.plane(tile, s.channel); // null: zeros
+        dst[k] = s.win->row(0);
+        stride[k] = s.win->stride;
+    }
+    // The tile's own rows, row by row over the windows. (Copying the halos after these instead
+    // of before measured the same; copying each row's halo columns along with it, slower.)
+    for (int y = 0; y < kTileSize; ++y)
+        for (int k = 0; k < count; ++k) {
+            float* __restrict d = dst[k] + std::ptrdiff_t(y) * stride[k];
+            if (const float* __restrict r = src[k]) {
+                r += std::ptrdiff_t(y) * kTileSize;
+                for (int x = 0; x < kTileSize; ++x)
+                    d[x] = r[x];
+            } else {
+                for (int x = 0; x < kTileSize; ++x)
+                    d[x] = 0.0f;
+            }
+        }
+}
+
+UG_SIM_KERNEL(void, gatherSet, (const GatherSource* sources, int count, int tile), gatherSetImpl,
+              (sources, count, tile))
+
 UG_SIM_KERNEL_BODY void gatherImpl(Window& win, const TiledGrid& g, int channel, int tile)
 {
-    forEachRegion(g, tile, win.halo, [&](int dx, int dy, Span sy, Span sx, int nt) {
-        const float* src = (nt < 0 || g.isEmpty(nt, channel))
-                               ? nullptr
-                               : g.plane(nt, channel) + regionOffset(dx, dy, sy, sx);
-        copyRows(win.row(sy.lo) + sx.lo, win.stride, src, sy.hi - sy.lo, sx.hi - sx.lo);
-    });
+    const GatherSource s{&win, &g, channel};
+    gatherSetImpl(&s, 1, tile);
 }
 
 UG_SIM_KERNEL(void, gather, (Window & win, const TiledGrid& g, int channel, int tile), gatherImpl,

@@ -96,6 +96,20 @@ inline float blend(bool c, float a, float b)
 }
 
 void gather(Window& win, const TiledGrid& g, int channel, int tile);
+// Several windows of one tile, the same result as a gather of each: the tile's own rows of
+// all of them are copied row by row in turn, so that their planes stream from memory at once
+// instead of one after another (a core keeps more reads in flight over several streams:
+// copying 16 KB planes from memory one at a time ran at 1.5 us each, five at a time row by row
+// at 1.0 us, on this project's VM; the wet step at 1024² 2-3% faster). The halos, mostly in
+// cache, are copied window by window. Throws std::logic_error for more than kMaxGatherSet.
+struct GatherSource
+{
+    Window* win;
+    const TiledGrid* grid;
+    int channel;
+};
+inline constexpr int kMaxGatherSet = 24;
+void gatherSet(const GatherSource* sources, int count, int tile);
 // A window of one byte per cell, cut from the same layout as Window (same halo, same stride).
 struct ByteWindow
 {

@@ -4,6 +4,7 @@
 
 #include <ops/FootprintSampler.h>
 #include <ops/WaterVelocity.h>
+#include <ops/Window.h>
 #include <sim/CpuStepper.h>
 #include <sim/Fill.h>
 #include <sim/KernelIsa.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <cstring>
 #include <numbers>
+#include <stdexcept>
 
 using namespace ug::sim;
 using namespace ug::sim::test;
@@ -38,6 +40,8 @@ private Q_SLOTS:
     void footprintZeroBeyondSupport();
     void wetInteriorBlurExact_data();
     void wetInteriorBlurExact();
+    void gatherSetMatchesCells_data();
+    void gatherSetMatchesCells();
 };
 
 namespace {
@@ -652,6 +656,98 @@ void TestSimTransport::wetInteriorBlurExact()
             QVERIFY(std::abs(a.wetMask[0] - 1.0f) > 0.1f);
     }
     QVERIFY(variants >= 1);
+}
+
+void TestSimTransport::gatherSetMatchesCells_data()
+{
+    QTest::addColumn<int>("tileX");
+    QTest::addColumn<int>("tileY");
+    // A 200 x 150 grid: 4 x 3 tiles, the last column and row of them partly padding.
+    QTest::newRow("top-left corner") << 0 << 0;
+    QTest::newRow("top edge") << 1 << 0;
+    QTest::newRow("interior") << 1 << 1;
+    QTest::newRow("right edge, partly padding") << 3 << 1;
+    QTest::newRow("bottom-right corner, partly padding") << 3 << 2;
+}
+
+// gatherSet (several windows of one tile at once, their rows copied in turn) and gather (one)
+// give every window cell the grid's value there, zero outside the grid, whatever the halo,
+// the grid each window comes from and whether a plane is empty; in every kernel variant.
+void TestSimTransport::gatherSetMatchesCells()
+{
+    using namespace ug::sim::ops;
+    QFETCH(int, tileX);
+    QFETCH(int, tileY);
+    const int W = 200, H = 150;
+    TiledGrid a(W, H, 3), b(W, H, 1);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            a.set(0, x, y, 1.0f + float(x) + 1000.0f * float(y));
+            a.set(1, x, y, -0.5f - 0.25f * float(x * y % 97));
+            b.set(0, x, y, 3.0f + float((x * 31 + y * 17) % 101));
+        }
+    // Channel 2 of `a` is empty but for tile (1, 1), so most of its planes read as zero.
+    for (int y = 64; y < 128; ++y)
+        for (int x = 64; x < 128; ++x)
+            a.set(2, x, y, 7.0f + float(x - y));
+    const int tile = a.tileIndex(tileX, tileY);
+    const int x0 = tileX * kTileSize, y0 = tileY * kTileSize;
+    struct Src
+    {
+        const TiledGrid* grid;
+        int channel, halo;
+    };
+    const Src srcs[] = {{&a, 0, 6}, {&b, 0, 1}, {&a, 1, 2}, {&a, 2, 1}, {&a, 0, 0}, {&a, 1, 8}};
+    constexpr int n = int(std::size(srcs));
+    struct Restore
+    {
+        KernelIsa isa = kernelIsa();
+        ~Restore() { setKernelIsa(isa); }
+    } restore;
+    int variants = 0;
+    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
+        if (!kernelIsaSupported(isa))
+            continue;
+        setKernelIsa(isa);
+        ++variants;
+        for (bool together : {true, false}) {
+            std::vector<std::vector<float>> bufs(n);
+            Window wins[n];
+            GatherSource gs[n];
+            for (int k = 0; k < n; ++k) {
+                const int S = kTileSize + 2 * srcs[k].halo;
+                bufs[std::size_t(k)].assign(std::size_t(S) * std::size_t(S), -99.0f); // every cell is written
+                wins[k] = Window{srcs[k].halo, S,
+                                 bufs[std::size_t(k)].data() + std::ptrdiff_t(srcs[k].halo) * S + srcs[k].halo};
+                gs[k] = {&wins[k], srcs[k].grid, srcs[k].channel};
+            }
+            if (together) {
+                gatherSet(gs, n, tile);
+            } else {
+                for (int k = 0; k < n; ++k)
+                    gather(wins[k], *srcs[k].grid, srcs[k].channel, tile);
+            }
+            for (int k = 0; k < n; ++k) {
+                const int h = srcs[k].halo;
+                int wrong = 0;
+                for (int y = -h; y < kTileSize + h; ++y)
+                    for (int x = -h; x < kTileSize + h; ++x) {
+                        const int gx = x0 + x, gy = y0 + y;
+                        const bool in = gx >= 0 && gy >= 0 && gx < W && gy < H;
+                        const float want = in ? srcs[k].grid->at(srcs[k].channel, gx, gy) : 0.0f;
+                        wrong += wins[k].at(x, y) == want ? 0 : 1;
+                    }
+                if (wrong)
+                    qWarning("%s, window %d (halo %d), %s: %d cells wrong", kernelIsaName(isa), k, h,
+                             together ? "gatherSet" : "gather", wrong);
+                QCOMPARE(wrong, 0);
+            }
+        }
+    }
+    QVERIFY(variants >= 1);
+    // Too many windows for one set: a caller's mistake, reported.
+    GatherSource many[kMaxGatherSet + 1] = {};
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, gatherSet(many, kMaxGatherSet + 1, tile));
 }
 
 QTEST_GUILESS_MAIN(TestSimTransport)
