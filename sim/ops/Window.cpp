@@ -162,9 +162,63 @@ UG_SIM_KERNEL_BODY void gatherSetImpl(const GatherSource* sources, int count, in
     if (count < 0 || count > kMaxGatherSet)
         throw std::logic_error("gatherSet: " + std::to_string(count) + " windows, at most " +
                                std::to_string(kMaxGatherSet) + " in one set");
-    const float* src[kMaxGatherSet];
+    // Per window: the tile's plane, and the planes of the neighbours to the right and below
+    // (null where empty, outside the grid or not needed), whose halo cells come from memory too.
+    const float* own[kMaxGatherSet];
+    const float* right[kMaxGatherSet];
+    const float* below[kMaxGatherSet];
+    int halo[kMaxGatherSet];
     float* dst[kMaxGatherSet];
     std::ptrdiff_t stride[kMaxGatherSet];
+    for (int k = 0; k < count; ++k) {
+        const GatherSource& s = sources[k];
+        const TiledGrid& g = *s.grid;
+        const int tx = tile % g.tilesX(), ty = tile / g.tilesX();
+        auto planeOrNull = [&](bool exists, int t) {
+            return exists && !g.isEmpty(t, s.channel) ? g.plane(t, s.channel) : nullptr;
+        };
+        halo[k] = s.win->halo;
+        own[k] = planeOrNull(true, tile);
+        right[k] = planeOrNull(halo[k] > 0 && tx + 1 < g.tilesX(), tile + 1);
+        below[k] = planeOrNull(halo[k] > 0 && ty + 1 < g.tilesY(), tile + g.tilesX());
+        dst[k] = s.win->row(0);
+        stride[k] = s.win->stride;
+    }
+    // Asks for row y of the set's stream: the tile's row y and the first line of the right
+    // neighbour's (its halo columns), and past the tile's last row the rows of the neighbour
+    // below that the halo takes.
+    auto prefetchRow = [&](int k, int y) {
+        constexpr int kLineFloats = 64 / int(sizeof(float));
+        if (y < kTileSize) {
+            if (own[k])
+                for (int c = 0; c < kTileSize; c += kLineFloats)
+                    __builtin_prefetch(own[k] + y * kTileSize + c, 0, 3);
+            if (right[k])
+                __builtin_prefetch(right[k] + y * kTileSize, 0, 3);
+        } else if (below[k] && y - kTileSize < halo[k]) {
+            for (int c = 0; c < kTileSize; c += kLineFloats)
+                __builtin_prefetch(below[k] + (y - kTileSize) * kTileSize + c, 0, 3);
+        }
+    };
+    // The tile's own rows, row by row over the windows, each kPrefetchRows rows behind its
+    // prefetch; then the halos (copying them first measured the same without the prefetch).
+    constexpr int kPrefetchRows = 8;
+    for (int y = 0; y < kPrefetchRows; ++y)
+        for (int k = 0; k < count; ++k)
+            prefetchRow(k, y);
+    for (int y = 0; y < kTileSize; ++y)
+        for (int k = 0; k < count; ++k) {
+            prefetchRow(k, y + kPrefetchRows);
+            float* __restrict d = dst[k] + std::ptrdiff_t(y) * stride[k];
+            if (const float* __restrict r = own[k]) {
+                r += std::ptrdiff_t(y) * kTileSize;
+                for (int x = 0; x < kTileSize; ++x)
+                    d[x] = r[x];
+            } else {
+                for (int x = 0; x < kTileSize; ++x)
+                    d[x] = 0.0f;
+            }
+        }
     for (int k = 0; k < count; ++k) {
         const GatherSource& s = sources[k];
         const TiledGrid& g = *s.grid;
@@ -176,24 +230,7 @@ UG_SIM_KERNEL_BODY void gatherSetImpl(const GatherSource* sources, int count, in
                                     : g.plane(nt, s.channel) + regionOffset(dx, dy, sy, sx);
             copyRows(s.win->row(sy.lo) + sx.lo, s.win->stride, from, sy.hi - sy.lo, sx.hi - sx.lo);
         });
-        src[k] = g.isEmpty(tile, s.channel) ? nullptr : g.plane(tile, s.channel); // null: zeros
-        dst[k] = s.win->row(0);
-        stride[k] = s.win->stride;
     }
-    // The tile's own rows, row by row over the windows. (Copying the halos after these instead
-    // of before measured the same; copying each row's halo columns along with it, slower.)
-    for (int y = 0; y < kTileSize; ++y)
-        for (int k = 0; k < count; ++k) {
-            float* __restrict d = dst[k] + std::ptrdiff_t(y) * stride[k];
-            if (const float* __restrict r = src[k]) {
-                r += std::ptrdiff_t(y) * kTileSize;
-                for (int x = 0; x < kTileSize; ++x)
-                    d[x] = r[x];
-            } else {
-                for (int x = 0; x < kTileSize; ++x)
-                    d[x] = 0.0f;
-            }
-        }
 }
 
 UG_SIM_KERNEL(void, gatherSet, (const GatherSource* sources, int count, int tile), gatherSetImpl,
