@@ -212,7 +212,7 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
             zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
     });
     TiledGrid& g = m_state.grid();
-    for (std::size_t i = 0; i < tiles.size(); ++i)
+    auto swapTile = [&](std::size_t i) {
         for (std::size_t j = 0; j < n; ++j) {
             const int tile = tiles[i], ch = outs[j];
             auto& sp = m_spare[std::size_t(tile) * C + std::size_t(ch)];
@@ -227,6 +227,12 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
             if (!sp && old && old.use_count() == 1)
                 sp = std::const_pointer_cast<Plane>(old);
         }
+    };
+    // After every kernel has read the old planes: each tile's swap touches only its own slots
+    // and spares (and the planes' counts, atomic), so the threads share it. Done by one thread
+    // it took 4-7% of the passes' time, its misses on the planes' control blocks in series (the
+    // step 5-6% faster at 256², 1024² and 2048² with two threads, timed in one process).
+    m_pool->parallelFor(int(tiles.size()), [&](int i) { swapTile(std::size_t(i)); });
     m_last.bytesMoved += double(tiles.size()) * double(inputPlanes + int(n)) * double(kPlaneBytes);
 }
 
