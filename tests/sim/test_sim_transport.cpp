@@ -47,6 +47,25 @@ private Q_SLOTS:
 namespace {
 double pigmentTotal(const CanvasState& s, int k) { return s.totalSuspended(k) + s.totalDeposited(k); }
 
+// Runs fn(isa) with each kernel variant this CPU runs selected in turn, stopping after one
+// whose checks fail, and selects the variant of before again. Returns how many ran.
+template <class Fn> int forEachKernelVariant(Fn&& fn)
+{
+    const KernelIsa saved = kernelIsa();
+    int ran = 0;
+    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
+        if (!kernelIsaSupported(isa))
+            continue;
+        setKernelIsa(isa);
+        ++ran;
+        fn(isa);
+        if (QTest::currentTestFailed())
+            break;
+    }
+    setKernelIsa(saved);
+    return ran;
+}
+
 // A finger circling over the middle of the canvas: op i of a 1000-step loop.
 ToolOp circlingFinger(int i, double c, double r, double speed, double dt)
 {
@@ -633,17 +652,7 @@ void TestSimTransport::wetInteriorBlurExact()
     auto same = [](const std::vector<float>& x, const std::vector<float>& y) {
         return std::memcmp(x.data(), y.data(), x.size() * sizeof(float)) == 0;
     };
-    struct Restore
-    {
-        KernelIsa isa = kernelIsa();
-        ~Restore() { setKernelIsa(isa); }
-    } restore;
-    int variants = 0;
-    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
-        if (!kernelIsaSupported(isa))
-            continue;
-        setKernelIsa(isa);
-        ++variants;
+    const int variants = forEachKernelVariant([&](KernelIsa) {
         const Out a = run(0), b = run(2);
         QVERIFY(same(a.u, b.u));
         QVERIFY(same(a.v, b.v));
@@ -654,7 +663,7 @@ void TestSimTransport::wetInteriorBlurExact()
         QVERIFY(std::any_of(a.u.begin(), a.u.end(), [](float x) { return x != 0.0f; }));
         if (!normalised) // the blur of ones is far from 1 here
             QVERIFY(std::abs(a.wetMask[0] - 1.0f) > 0.1f);
-    }
+    });
     QVERIFY(variants >= 1);
 }
 
@@ -699,17 +708,7 @@ void TestSimTransport::gatherSetMatchesCells()
     };
     const Src srcs[] = {{&a, 0, 6}, {&b, 0, 1}, {&a, 1, 2}, {&a, 2, 1}, {&a, 0, 0}, {&a, 1, 8}};
     constexpr int n = int(std::size(srcs));
-    struct Restore
-    {
-        KernelIsa isa = kernelIsa();
-        ~Restore() { setKernelIsa(isa); }
-    } restore;
-    int variants = 0;
-    for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
-        if (!kernelIsaSupported(isa))
-            continue;
-        setKernelIsa(isa);
-        ++variants;
+    const int variants = forEachKernelVariant([&](KernelIsa isa) {
         for (bool together : {true, false}) {
             std::vector<std::vector<float>> bufs(n);
             Window wins[n];
@@ -743,7 +742,7 @@ void TestSimTransport::gatherSetMatchesCells()
                 QCOMPARE(wrong, 0);
             }
         }
-    }
+    });
     QVERIFY(variants >= 1);
     // Too many windows for one set: a caller's mistake, reported.
     GatherSource many[kMaxGatherSet + 1] = {};
