@@ -231,7 +231,10 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
     // After every kernel has read the old planes: each tile's swap touches only its own slots
     // and spares (and the planes' counts, atomic), so the threads share it. Done by one thread
     // it took 4-7% of the passes' time, its misses on the planes' control blocks in series (the
-    // step 5-6% faster at 256², 1024² and 2048² with two threads, timed in one process).
+    // step 5-6% faster at 256², 1024² and 2048² with two threads, timed in one process). A plane
+    // that several tiles hold (a loaded project shares equal planes) becomes the spare of
+    // whichever tile lets go of it last, or of none, depending on timing; no result depends on
+    // which, since every kernel writes every cell of its output planes.
     m_pool->parallelFor(int(tiles.size()), [&](int i) { swapTile(std::size_t(i)); });
     m_last.bytesMoved += double(tiles.size()) * double(inputPlanes + int(n)) * double(kPlaneBytes);
 }

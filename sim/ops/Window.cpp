@@ -185,8 +185,8 @@ UG_SIM_KERNEL_BODY void gatherSetImpl(const GatherSource* sources, int count, in
         stride[k] = s.win->stride;
     }
     // Asks for row y of the set's stream: the tile's row y and the first line of the right
-    // neighbour's (its halo columns), and past the tile's last row the rows of the neighbour
-    // below that the halo takes.
+    // neighbour's (its halo columns, up to 16), and past the tile's last row the rows of the
+    // neighbour below that the halo takes (the first kPrefetchRows of them).
     auto prefetchRow = [&](int k, int y) {
         constexpr int kLineFloats = 64 / int(sizeof(float));
         if (y < kTileSize) {

@@ -101,11 +101,12 @@ void gather(Window& win, const TiledGrid& g, int channel, int tile);
 // instead of one after another (a core keeps more reads in flight over several streams:
 // copying 16 KB planes from memory one at a time ran at 1.5 us each, five at a time row by row
 // at 1.0 us, on this project's VM; the wet step at 1024² 2-3% faster), and each row is asked
-// for (software prefetch) eight rows ahead of its copy, with the right neighbour's halo line of
-// the row and, past the last row, the halo rows of the neighbour below (another 9-11% at 1024²:
-// the hardware prefetcher alone keeps too few reads in flight). The other halos, in
-// cache, are copied window by window after the rows. gather() is a set of one. Throws
-// std::logic_error for more than kMaxGatherSet windows.
+// for (software prefetch) eight rows ahead of its copy, with the first line of the right
+// neighbour's row (its halo columns, up to 16) and, past the last row, up to eight halo rows of
+// the neighbour below (another 9-11% at 1024²: the hardware prefetcher alone keeps too few reads
+// in flight). The halos are copied window by window after the rows; those of the left and upper
+// neighbours, gathered a moment ago, are usually in cache. gather() is a set of one. Throws
+// std::logic_error for a count outside [0, kMaxGatherSet].
 struct GatherSource
 {
     Window* win;

@@ -51,7 +51,11 @@ double pigmentTotal(const CanvasState& s, int k) { return s.totalSuspended(k) + 
 // whose checks fail, and selects the variant of before again. Returns how many ran.
 template <class Fn> int forEachKernelVariant(Fn&& fn)
 {
-    const KernelIsa saved = kernelIsa();
+    struct Restore
+    {
+        KernelIsa isa = kernelIsa();
+        ~Restore() { setKernelIsa(isa); }
+    } restore;
     int ran = 0;
     for (KernelIsa isa : {KernelIsa::Baseline, KernelIsa::Avx2, KernelIsa::Avx512}) {
         if (!kernelIsaSupported(isa))
@@ -62,7 +66,6 @@ template <class Fn> int forEachKernelVariant(Fn&& fn)
         if (QTest::currentTestFailed())
             break;
     }
-    setKernelIsa(saved);
     return ran;
 }
 
@@ -680,8 +683,9 @@ void TestSimTransport::gatherSetMatchesCells_data()
 }
 
 // gatherSet (several windows of one tile at once, their rows copied in turn) and gather (one)
-// give every window cell the grid's value there, zero outside the grid, whatever the halo,
-// the grid each window comes from and whether a plane is empty; in every kernel variant.
+// give every window cell the grid's value there (bit for bit), zero outside the grid, for halos
+// from 0 to kMaxHalo, whatever grid each window comes from and whether a plane is empty; in
+// every kernel variant.
 void TestSimTransport::gatherSetMatchesCells()
 {
     using namespace ug::sim::ops;
@@ -695,6 +699,8 @@ void TestSimTransport::gatherSetMatchesCells()
             a.set(1, x, y, -0.5f - 0.25f * float(x * y % 97));
             b.set(0, x, y, 3.0f + float((x * 31 + y * 17) % 101));
         }
+    // A negative zero on a tile border, in tile (1, 0) and in the upper halo of tile (1, 1).
+    a.set(1, 64, 63, -0.0f);
     // Channel 2 of `a` is empty but for tile (1, 1), so most of its planes read as zero.
     for (int y = 64; y < 128; ++y)
         for (int x = 64; x < 128; ++x)
@@ -706,7 +712,9 @@ void TestSimTransport::gatherSetMatchesCells()
         const TiledGrid* grid;
         int channel, halo;
     };
-    const Src srcs[] = {{&a, 0, 6}, {&b, 0, 1}, {&a, 1, 2}, {&a, 2, 1}, {&a, 0, 0}, {&a, 1, 8}};
+    // Halos of the fixed-width copies (1 to 8) and of the general one (11, kMaxHalo).
+    const Src srcs[] = {{&a, 0, 6}, {&b, 0, 1}, {&a, 1, 2},  {&a, 2, 1},
+                        {&a, 0, 0}, {&a, 1, 8}, {&b, 0, 11}, {&a, 2, kMaxHalo}};
     constexpr int n = int(std::size(srcs));
     const int variants = forEachKernelVariant([&](KernelIsa isa) {
         for (bool together : {true, false}) {
@@ -734,7 +742,8 @@ void TestSimTransport::gatherSetMatchesCells()
                         const int gx = x0 + x, gy = y0 + y;
                         const bool in = gx >= 0 && gy >= 0 && gx < W && gy < H;
                         const float want = in ? srcs[k].grid->at(srcs[k].channel, gx, gy) : 0.0f;
-                        wrong += wins[k].at(x, y) == want ? 0 : 1;
+                        const float got = wins[k].at(x, y);
+                        wrong += std::memcmp(&got, &want, sizeof got) == 0 ? 0 : 1; // bits, so -0 != +0
                     }
                 if (wrong)
                     qWarning("%s, window %d (halo %d), %s: %d cells wrong", kernelIsaName(isa), k, h,
@@ -744,9 +753,10 @@ void TestSimTransport::gatherSetMatchesCells()
         }
     });
     QVERIFY(variants >= 1);
-    // Too many windows for one set: a caller's mistake, reported.
+    // Too many windows for one set, or a negative count: a caller's mistake, reported.
     GatherSource many[kMaxGatherSet + 1] = {};
     QVERIFY_THROWS_EXCEPTION(std::logic_error, gatherSet(many, kMaxGatherSet + 1, tile));
+    QVERIFY_THROWS_EXCEPTION(std::logic_error, gatherSet(many, -1, tile));
 }
 
 QTEST_GUILESS_MAIN(TestSimTransport)
