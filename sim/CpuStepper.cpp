@@ -11,6 +11,7 @@
 #include "ops/Window.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -123,6 +124,7 @@ std::unique_ptr<Stepper> createStepper(Backend backend, const LayerSetup& setup,
 
 CpuStepper::CpuStepper(const LayerSetup& setup, int threads) : m_pool(std::make_unique<ThreadPool>(threads))
 {
+    resetFreePlanes();
     setSetup(setup);
 }
 
@@ -177,66 +179,131 @@ void CpuStepper::setState(const CanvasState& state)
     const int tiles = m_state.grid().tileCount();
     m_touched.assign(std::size_t(tiles), 0);
     m_stepped.assign(std::size_t(tiles), 0);
-    m_spare.assign(std::size_t(tiles) * std::size_t(m_state.channelCount()), nullptr);
+    resetFreePlanes();
 }
 
 void CpuStepper::setThreadCount(int threads)
 {
     m_pool = std::make_unique<ThreadPool>(threads);
+    resetFreePlanes();
+}
+
+void CpuStepper::resetFreePlanes()
+{
+    m_free.assign(std::size_t(m_pool->threadCount()), {});
+    m_freeCap = 0;
+}
+
+std::shared_ptr<Plane> CpuStepper::takeFreePlane()
+{
+    std::vector<std::shared_ptr<Plane>>& list = m_free[std::size_t(ThreadPool::threadIndex())];
+    if (list.empty())
+        return std::make_shared<Plane>();
+    std::shared_ptr<Plane> p = std::move(list.back());
+    list.pop_back();
+    return p;
+}
+
+void CpuStepper::giveFreePlane(std::shared_ptr<Plane> plane)
+{
+    m_free[std::size_t(ThreadPool::threadIndex())].push_back(std::move(plane));
 }
 
 void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& outs, int inputPlanes,
                          const TileKernel& kernel)
 {
-    const std::size_t C = std::size_t(m_state.channelCount());
     const std::size_t n = outs.size();
-    std::vector<std::uint8_t> zero(tiles.size() * n, 0);
-    m_pool->parallelFor(int(tiles.size()), [&](int i) {
+    const std::size_t T = tiles.size();
+    const TiledGrid& grid = m_state.grid();
+    // The pass's tiles by grid index, and for each the number of kernels that read its planes:
+    // its own and those of its neighbours in the pass (a window's halo reaches at most into the
+    // eight neighbouring tiles; kMaxHalo < kTileSize).
+    m_passIndex.resize(std::size_t(grid.tileCount()), -1);
+    for (std::size_t i = 0; i < T; ++i)
+        m_passIndex[std::size_t(tiles[i])] = int(i);
+    auto forNeighbours = [&](int tile, auto&& fn) {
+        const int tx = tile % grid.tilesX(), ty = tile / grid.tilesX();
+        for (int y = std::max(0, ty - 1); y <= std::min(grid.tilesY() - 1, ty + 1); ++y)
+            for (int x = std::max(0, tx - 1); x <= std::min(grid.tilesX() - 1, tx + 1); ++x)
+                if (const int k = m_passIndex[std::size_t(grid.tileIndex(x, y))]; k >= 0)
+                    fn(std::size_t(k));
+    };
+    std::unique_ptr<std::atomic<int>[]> readers(new std::atomic<int>[T]);
+    for (std::size_t i = 0; i < T; ++i) {
+        int count = 0;
+        forNeighbours(tiles[i], [&](std::size_t) { ++count; });
+        readers[i].store(count, std::memory_order_relaxed);
+    }
+    std::vector<std::uint8_t> zero(T * n, 0);
+    std::vector<std::shared_ptr<Plane>> fresh(T * n);
+    m_pool->parallelFor(int(T), [&](int i) {
         const int tile = tiles[std::size_t(i)];
         float* ptrs[2 * kMaxPigmentSlots + kFixedChannels];
         for (std::size_t j = 0; j < n; ++j) {
-            auto& sp = m_spare[std::size_t(tile) * C + std::size_t(outs[j])];
-            if (!sp)
-                sp = std::make_shared<Plane>();
-            ptrs[j] = sp->data();
+            std::shared_ptr<Plane>& p = fresh[std::size_t(i) * n + j];
+            p = takeFreePlane();
+            p->invalidateKey();
+            ptrs[j] = p->data();
         }
-        // The kernel writes every cell of these recycled planes, which have been out of cache
-        // since they last held a state: asking for them before its gathers overlaps those misses
-        // with the gathers instead of stalling its stores (interleaved runs, two threads: wet
-        // 1024² 36.3 -> 35.3 ns per cell and step, 256² 27.2 -> 24.6).
-        for (std::size_t j = 0; j < n; ++j)
-            for (int c = 0; c < kTileCells; c += 64 / int(sizeof(float)))
-                __builtin_prefetch(ptrs[j] + c, 1, 3);
         kernel(tile, ptrs);
         for (std::size_t j = 0; j < n; ++j)
             zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
+        // The last reader of a tile's old output planes hands them to its thread's free list,
+        // where the kernels of tiles a row further on take them while they are still in cache
+        // (their contents are dead: every kernel that reads them has finished, and every kernel
+        // writes every cell of its outputs). The grid still holds them until the swap below
+        // replaces them, so a plane someone else also holds (use_count > 1: a snapshot for undo
+        // or the frame cache, a loaded project's shared planes) is left alone. Before, each
+        // output slot kept a spare plane of its own, which doubled the memory of the stepped
+        // channels and came back cold; a burst of prefetches asked for it before the gathers.
+        // With the warm planes of the free list that burst cost 1-5% (2-core Xeon, 12-17).
+        forNeighbours(tile, [&](std::size_t k) {
+            if (readers[k].fetch_sub(1, std::memory_order_acq_rel) != 1)
+                return;
+            for (std::size_t j = 0; j < n; ++j)
+                if (const PlanePtr& old = grid.planePtr(tiles[k], outs[j]); old && old.use_count() == 1)
+                    giveFreePlane(std::const_pointer_cast<Plane>(old));
+        });
     });
+    // Each tile's swap touches only its own slots (and the planes' counts, atomic), so the
+    // threads share it. Done by one thread it took 4-7% of the passes' time, its misses on the
+    // planes' control blocks in series (the step 5-6% faster at 256², 1024² and 2048² with two
+    // threads, timed in one process).
     TiledGrid& g = m_state.grid();
-    auto swapTile = [&](std::size_t i) {
+    m_pool->parallelFor(int(T), [&](int i) {
         for (std::size_t j = 0; j < n; ++j) {
-            const int tile = tiles[i], ch = outs[j];
-            auto& sp = m_spare[std::size_t(tile) * C + std::size_t(ch)];
-            PlanePtr old = g.planePtr(tile, ch);
-            if (zero[i * n + j]) {
-                g.clearPlane(tile, ch);
+            std::shared_ptr<Plane>& p = fresh[std::size_t(i) * n + j];
+            if (zero[std::size_t(i) * n + j]) {
+                g.clearPlane(tiles[std::size_t(i)], outs[j]);
+                giveFreePlane(std::move(p));
             } else {
-                sp->invalidateKey();
-                g.setPlane(tile, ch, sp);
-                sp.reset();
+                g.setPlane(tiles[std::size_t(i)], outs[j], std::move(p));
             }
-            if (!sp && old && old.use_count() == 1)
-                sp = std::const_pointer_cast<Plane>(old);
         }
-    };
-    // After every kernel has read the old planes: each tile's swap touches only its own slots
-    // and spares (and the planes' counts, atomic), so the threads share it. Done by one thread
-    // it took 4-7% of the passes' time, its misses on the planes' control blocks in series (the
-    // step 5-6% faster at 256², 1024² and 2048² with two threads, timed in one process). A plane
-    // that several tiles hold (a loaded project shares equal planes) becomes the spare of
-    // whichever tile lets go of it last, or of none, depending on timing; no result depends on
-    // which, since every kernel writes every cell of its output planes.
-    m_pool->parallelFor(int(tiles.size()), [&](int i) { swapTile(std::size_t(i)); });
-    m_last.bytesMoved += double(tiles.size()) * double(inputPlanes + int(n)) * double(kPlaneBytes);
+    });
+    for (int t : tiles)
+        m_passIndex[std::size_t(t)] = -1;
+    // Enough free planes for the next pass to start on (each thread's first tiles give nothing
+    // back until their neighbours are done: about one row of tiles for the first thread's band,
+    // two for the others'), for the widest pass so far, shared out evenly over the threads;
+    // the rest is memory.
+    m_freeCap = std::max(m_freeCap, std::size_t(2 * grid.tilesX() + 4) * n);
+    std::size_t total = 0;
+    for (const auto& list : m_free)
+        total += list.size();
+    const std::size_t each = std::min(m_freeCap, (total + m_free.size() - 1) / m_free.size());
+    std::vector<std::shared_ptr<Plane>> surplus;
+    for (auto& list : m_free)
+        while (list.size() > each) {
+            surplus.push_back(std::move(list.back()));
+            list.pop_back();
+        }
+    for (auto& list : m_free)
+        while (list.size() < each && !surplus.empty()) {
+            list.push_back(std::move(surplus.back()));
+            surplus.pop_back();
+        }
+    m_last.bytesMoved += double(T) * double(inputPlanes + int(n)) * double(kPlaneBytes);
 }
 
 bool CpuStepper::isActive(int tile) const

@@ -45,6 +45,9 @@ private:
     // the kernel reads per tile, for the bytes-moved figure.
     void runPass(const std::vector<int>& tiles, const std::vector<int>& outChannels, int inputPlanes,
                  const TileKernel& kernel);
+    void resetFreePlanes();
+    std::shared_ptr<Plane> takeFreePlane();
+    void giveFreePlane(std::shared_ptr<Plane> plane);
     bool isActive(int tile) const;
     std::vector<int> dilate(const std::vector<int>& tiles) const;
     void setStepped(const std::vector<int>& tiles);
@@ -61,8 +64,11 @@ private:
     std::unique_ptr<ThreadPool> m_pool;
     std::vector<std::uint8_t> m_touched;
     std::vector<std::uint8_t> m_stepped;
-    std::vector<std::shared_ptr<Plane>> m_spare; // [tile * channels + channel]
-    std::vector<std::uint8_t> m_wetClass;        // the step's wet classes (waterWetClassTile), [tile][cell]
+    // Planes whose contents are dead, for the next kernels' outputs (runPass).
+    std::vector<std::vector<std::shared_ptr<Plane>>> m_free; // [thread]
+    std::size_t m_freeCap = 0;
+    std::vector<int> m_passIndex;         // the pass's index of each tile, -1 outside it (runPass)
+    std::vector<std::uint8_t> m_wetClass; // the step's wet classes (waterWetClassTile), [tile][cell]
     StepStats m_last;
     StepStats m_totals;
 };

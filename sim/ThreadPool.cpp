@@ -72,8 +72,29 @@ ThreadPool::~ThreadPool()
         t.join();
 }
 
+namespace {
+thread_local int tlThreadIndex = 0;
+
+// Sets this thread's index for one loop and restores the one before (a loop of one pool run
+// from inside another's).
+struct ThreadIndexScope
+{
+    int saved;
+    explicit ThreadIndexScope(int self) : saved(tlThreadIndex) { tlThreadIndex = self; }
+    ~ThreadIndexScope() { tlThreadIndex = saved; }
+    ThreadIndexScope(const ThreadIndexScope&) = delete;
+    ThreadIndexScope& operator=(const ThreadIndexScope&) = delete;
+};
+} // namespace
+
+int ThreadPool::threadIndex()
+{
+    return tlThreadIndex;
+}
+
 void ThreadPool::runItems(int self)
 {
+    const ThreadIndexScope scope(self);
     // Its own band first, then what is left of the others'.
     const int T = int(m_bands.size());
     for (int k = 0; k < T; ++k) {
@@ -135,6 +156,7 @@ void ThreadPool::parallelFor(int count, const std::function<void(int)>& fn)
     if (count <= 0)
         return;
     if (m_workers.empty() || count == 1) {
+        const ThreadIndexScope scope(0);
         for (int i = 0; i < count; ++i)
             fn(i);
         return;

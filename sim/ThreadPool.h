@@ -39,6 +39,9 @@ public:
     void parallelFor(int count, const std::function<void(int)>& fn);
 
     static int defaultThreadCount();
+    // Inside fn of parallelFor: which of the loop's threads runs this index, in
+    // [0, threadCount()) (0 is the caller). Which thread runs which index depends on timing.
+    static int threadIndex();
 
 private:
     void workerLoop(int self);

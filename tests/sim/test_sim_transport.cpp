@@ -31,6 +31,8 @@ private Q_SLOTS:
     void badInputsRejected();
     void masksBlockTransport();
     void deterministicAcrossThreads();
+    void heldStatesKeepTheirContents_data();
+    void heldStatesKeepTheirContents();
     void identicalAcrossKernelVariants_data();
     void identicalAcrossKernelVariants();
     void resolutionIndependence();
@@ -319,6 +321,69 @@ void TestSimTransport::deterministicAcrossThreads()
     QVERIFY(a == b);
     QVERIFY(a == c);
     QVERIFY(a.total(Channel::Water) > 0.0);
+}
+
+void TestSimTransport::heldStatesKeepTheirContents_data()
+{
+    QTest::addColumn<int>("medium");
+    QTest::addColumn<int>("threads");
+    QTest::newRow("watercolour, 1 thread") << int(Medium::Watercolour) << 1;
+    QTest::newRow("watercolour, 2 threads") << int(Medium::Watercolour) << 2;
+    QTest::newRow("impasto, 2 threads") << int(Medium::Impasto) << 2;
+    QTest::newRow("pastel, 2 threads") << int(Medium::Pastel) << 2;
+}
+
+// Undo, the flipbook and the frame cache hold copies of a layer's state, which share its
+// planes. The stepper recycles the planes its passes replace (CpuStepper::runPass): a copy held
+// before a step keeps its contents bit for bit, whatever the step and the tools do afterwards,
+// and holding copies does not change the result.
+void TestSimTransport::heldStatesKeepTheirContents()
+{
+    QFETCH(int, medium);
+    QFETCH(int, threads);
+    const int n = 192;
+    const double mm = 48.0, c = mm / 2;
+    auto deepCopy = [](const CanvasState& s) {
+        CanvasState d(s.width(), s.height(), s.pigmentSlots());
+        const TiledGrid& g = s.grid();
+        for (int t = 0; t < g.tileCount(); ++t)
+            for (int ch = 0; ch < g.channels(); ++ch)
+                if (!g.isEmpty(t, ch))
+                    std::memcpy(d.grid().mutablePlane(t, ch), g.plane(t, ch), kPlaneBytes);
+        return d;
+    };
+    auto run = [&](bool hold, std::vector<CanvasState>& held, std::vector<CanvasState>& copies) {
+        LayerSetup s = setup(n, mm, Medium(medium), Substrate::ColdPress,
+                             {curtis("Indian Red"), curtis("French Ultramarine")});
+        CpuStepper st(s, threads);
+        CanvasState s0(n, n, 2);
+        fillDemoPaint(s0, s.geometry, 11);
+        st.setState(s0);
+        for (int i = 0; i < 24; ++i) {
+            if (hold && i % 3 == 0) {
+                held.push_back(st.state());
+                copies.push_back(deepCopy(held.back()));
+            }
+            ToolOp op = circlingFinger(i, c, 8.0, 30.0, 1.0 / 30);
+            if (i % 4 == 1)
+                op.kind = ToolKind::Spatula;
+            st.apply(op);
+            if (i % 5 == 2)
+                st.apply(deposit(c - 6 + i * 0.5, c, 3.0, 0.2, i % 2, 0.4f));
+            st.step(1.0 / 30);
+        }
+        return st.state();
+    };
+    std::vector<CanvasState> held, copies, none;
+    const CanvasState withHeld = run(true, held, copies);
+    const CanvasState without = run(false, none, none);
+    QCOMPARE(held.size(), std::size_t(8));
+    for (std::size_t i = 0; i < held.size(); ++i) {
+        if (!(held[i] == copies[i]))
+            QFAIL(qPrintable(QStringLiteral("the state held before step %1 changed").arg(3 * i)));
+    }
+    QVERIFY(!(held.front() == withHeld)); // the paint did move
+    QVERIFY(withHeld == without);
 }
 
 void TestSimTransport::identicalAcrossKernelVariants_data()
