@@ -32,6 +32,7 @@
 #include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
+#include <QMouseEvent>
 #include <QDir>
 #include <QDockWidget>
 #include <QLabel>
@@ -44,6 +45,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QUndoStack>
+#include <QWindow>
 
 using namespace ug;
 
@@ -57,6 +59,7 @@ class TestMainWindow : public QObject
 
 private:
     std::unique_ptr<ui::MainWindow> m_window;
+    QElapsedTimer m_eventClock; // the synthesized mouse's clock (sendMouse)
 
     core::Project* project() const { return m_window->session()->project(); }
     QUndoStack* stack() const { return project()->undoStack(); }
@@ -80,16 +83,30 @@ private:
         m_window->setProject(core::Project::create(s, 1, 1, 1, layers));
         QVERIFY(m_window->simulation()->waitForIdle());
     }
+    // A mouse event stamped with the real time, as a device stamps its events. (QTest's own
+    // events advance their timestamps by the delay asked for, not by the time that passed: on a
+    // loaded machine they fell behind the router's clock by more than InputRouter::kBehindUs
+    // within a stroke, the router took the mouse's clock for stalled and re-anchored it, and the
+    // stroke reached the brush as a flick that laid no paint.)
+    void sendMouse(QEvent::Type type, QPoint pos, Qt::MouseButton button, Qt::MouseButtons buttons)
+    {
+        QWindow* w = canvas()->inputWindow();
+        QMouseEvent e(type, QPointF(pos), QPointF(pos), QPointF(w->mapToGlobal(pos)), button, buttons,
+                      Qt::NoModifier);
+        e.setTimestamp(quint64(m_eventClock.elapsed()) + 1); // 0 would mean "no timestamp"
+        QCoreApplication::sendEvent(w, &e);
+    }
     void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 12)
     {
-        // The delay argument advances QTest's event timestamps with the real wait, so the
-        // source's velocities agree with the router's clock.
-        QTest::mousePress(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(fromMm.x(), fromMm.y()), 8);
+        QTest::qWait(8);
+        sendMouse(QEvent::MouseButtonPress, at(fromMm.x(), fromMm.y()), Qt::LeftButton, Qt::LeftButton);
         for (int i = 1; i <= steps; ++i) {
             const QPointF p = fromMm + (toMm - fromMm) * (double(i) / steps);
-            QTest::mouseMove(canvas()->inputWindow(), at(p.x(), p.y()), 8);
+            QTest::qWait(8);
+            sendMouse(QEvent::MouseMove, at(p.x(), p.y()), Qt::NoButton, Qt::LeftButton);
         }
-        QTest::mouseRelease(canvas()->inputWindow(), Qt::LeftButton, Qt::NoModifier, at(toMm.x(), toMm.y()), 8);
+        QTest::qWait(8);
+        sendMouse(QEvent::MouseButtonRelease, at(toMm.x(), toMm.y()), Qt::LeftButton, Qt::NoButton);
     }
     bool waitForSteps(int count)
     {
@@ -131,6 +148,8 @@ private:
 private Q_SLOTS:
     void init()
     {
+        if (!m_eventClock.isValid())
+            m_eventClock.start();
         m_window = std::make_unique<ui::MainWindow>();
         m_window->resize(1400, 900);
         m_window->show();
