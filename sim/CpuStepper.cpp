@@ -209,6 +209,9 @@ void CpuStepper::giveFreePlane(std::shared_ptr<Plane> plane)
     m_free[std::size_t(ThreadPool::threadIndex())].push_back(std::move(plane));
 }
 
+// A window's halo reaches into the eight neighbouring tiles at most (runPass relies on it).
+static_assert(kMaxHalo < kTileSize);
+
 void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& outs, int inputPlanes,
                          const TileKernel& kernel)
 {
@@ -216,8 +219,7 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
     const std::size_t T = tiles.size();
     const TiledGrid& grid = m_state.grid();
     // The pass's tiles by grid index, and for each the number of kernels that read its planes:
-    // its own and those of its neighbours in the pass (a window's halo reaches at most into the
-    // eight neighbouring tiles; kMaxHalo < kTileSize).
+    // its own and those of its neighbours in the pass.
     m_passIndex.resize(std::size_t(grid.tileCount()), -1);
     for (std::size_t i = 0; i < T; ++i)
         m_passIndex[std::size_t(tiles[i])] = int(i);
@@ -248,38 +250,35 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
         kernel(tile, ptrs);
         for (std::size_t j = 0; j < n; ++j)
             zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
-        // The last reader of a tile's old output planes hands them to its thread's free list,
-        // where the kernels of tiles a row further on take them while they are still in cache
-        // (their contents are dead: every kernel that reads them has finished, and every kernel
-        // writes every cell of its outputs). The grid still holds them until the swap below
-        // replaces them, so a plane someone else also holds (use_count > 1: a snapshot for undo
-        // or the frame cache, a loaded project's shared planes) is left alone. Before, each
-        // output slot kept a spare plane of its own, which doubled the memory of the stepped
-        // channels and came back cold; a burst of prefetches asked for it before the gathers.
-        // With the warm planes of the free list that burst cost 1-5% (2-core Xeon, 12-17).
+        // Once the last kernel that reads a tile's planes (its own or a neighbour's) is done, the
+        // tile's new planes replace the old in the state, and the old go to this thread's free
+        // list, where the kernels of tiles a row further on take them while they are still in
+        // cache: their contents are dead, and every kernel writes every cell of its outputs. A
+        // plane someone else also holds (use_count > 1: a snapshot for undo or the frame cache,
+        // a loaded project's shared planes) is left to them. Only this tile's neighbourhood reads
+        // its slots during the pass, so replacing them here races with nothing, and no barrier is
+        // needed after the kernels. (Before, each output slot kept a spare plane of its own,
+        // which doubled the memory of the stepped channels and came back cold, and a burst of
+        // prefetches asked for it before the gathers: with the free list's warm planes that
+        // burst cost 1-5%, 2-core Xeon 12-17. The swap ran as a loop of its own after the
+        // kernels: 1-2% slower for the watercolour push.)
         forNeighbours(tile, [&](std::size_t k) {
             if (readers[k].fetch_sub(1, std::memory_order_acq_rel) != 1)
                 return;
-            for (std::size_t j = 0; j < n; ++j)
-                if (const PlanePtr& old = grid.planePtr(tiles[k], outs[j]); old && old.use_count() == 1)
-                    giveFreePlane(std::const_pointer_cast<Plane>(old));
-        });
-    });
-    // Each tile's swap touches only its own slots (and the planes' counts, atomic), so the
-    // threads share it. Done by one thread it took 4-7% of the passes' time, its misses on the
-    // planes' control blocks in series (the step 5-6% faster at 256², 1024² and 2048² with two
-    // threads, timed in one process).
-    TiledGrid& g = m_state.grid();
-    m_pool->parallelFor(int(T), [&](int i) {
-        for (std::size_t j = 0; j < n; ++j) {
-            std::shared_ptr<Plane>& p = fresh[std::size_t(i) * n + j];
-            if (zero[std::size_t(i) * n + j]) {
-                g.clearPlane(tiles[std::size_t(i)], outs[j]);
-                giveFreePlane(std::move(p));
-            } else {
-                g.setPlane(tiles[std::size_t(i)], outs[j], std::move(p));
+            TiledGrid& g = m_state.grid();
+            for (std::size_t j = 0; j < n; ++j) {
+                std::shared_ptr<Plane>& p = fresh[k * n + j];
+                PlanePtr old = g.planePtr(tiles[k], outs[j]);
+                if (zero[k * n + j]) {
+                    g.clearPlane(tiles[k], outs[j]);
+                    giveFreePlane(std::move(p));
+                } else {
+                    g.setPlane(tiles[k], outs[j], std::move(p));
+                }
+                if (old && old.use_count() == 1)
+                    giveFreePlane(std::const_pointer_cast<Plane>(std::move(old)));
             }
-        }
+        });
     });
     for (int t : tiles)
         m_passIndex[std::size_t(t)] = -1;
