@@ -247,9 +247,10 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
             p->invalidateKey();
             ptrs[j] = p->data();
         }
-        kernel(tile, ptrs);
+        // A kernel that finds every output +0 (a dry tile) may leave them unwritten and say so.
+        const bool allZero = kernel(tile, ptrs);
         for (std::size_t j = 0; j < n; ++j)
-            zero[std::size_t(i) * n + j] = planeIsZero(ptrs[j]) ? 1 : 0;
+            zero[std::size_t(i) * n + j] = allZero || planeIsZero(ptrs[j]) ? 1 : 0;
         // Once the last kernel that reads a tile's planes (its own or a neighbour's) is done, the
         // tile's new planes replace the old in the state, and the old go to this thread's free
         // list, where the kernels of tiles a row further on take them while they are still in
@@ -520,7 +521,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
             const GatherSource src[] = {{&w, &g, chW}, {&hw, &pg, Paper::Height}, {&uw, &g, chU}, {&vw, &g, chV}};
             gatherSet(src, 4, tile);
             gatherBytes(qw, g, m_wetClass.data(), m_stepped.data(), tile);
-            waterVelocityTile(vp, {&w, &qw, &hw, &uw, &vw}, {o[0], o[1], o[2], o[3]});
+            return waterVelocityTile(vp, {&w, &qw, &hw, &uw, &vw}, {o[0], o[1], o[2], o[3]}, LeaveZeros::Yes);
         });
         // Up to kMaxFused relaxation iterations per pass (bit-identical to one pass each).
         for (int done = 0; done < sp.relaxIterations;) {
@@ -532,7 +533,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
                 Window uw = A.alloc(halo), vw = A.alloc(halo), mw = A.alloc(halo);
                 const GatherSource src[] = {{&uw, &g, chU}, {&vw, &g, chV}, {&mw, &g, chM}};
                 gatherSet(src, 3, tile);
-                relaxDivergenceTiles(rp, {&uw, &vw, &mw}, n, o[0], o[1]);
+                return relaxDivergenceTiles(rp, {&uw, &vw, &mw}, n, o[0], o[1], LeaveZeros::Yes);
             });
             done += n;
         }
@@ -552,6 +553,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
                 gather(qw, g, transportOuts[j], tile);
                 transportByFractions(f, qw, nullptr, o[j]);
             }
+            return false;
         });
     }
 
@@ -613,6 +615,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
             out.deposited[k] = o[3 + slots + k];
         }
         sums[std::size_t(index[std::size_t(tile)])] = paperTransferTile(tp, in, out);
+        return false;
     });
     for (const PaperTransferSums& s : sums) {
         m_last.evaporated += s.evaporated;
@@ -843,6 +846,7 @@ ToolResult CpuStepper::push(const ToolOp& op)
                 for (int i = 0; i < kTileCells; ++i)
                     clock[i] = o[0][i] > 0.0f ? std::clamp(clock[i] / o[0][i], 0.0f, 1.0f) : 0.0f;
             }
+            return false;
         });
     }
     // A fraction of the push's velocity stays in the water film (wet media).
@@ -877,6 +881,7 @@ ToolResult CpuStepper::push(const ToolOp& op)
                     o[0][y * kTileSize + x] = wu ? std::clamp(u + mt * uw.at(x, y), -vmax, vmax) : u;
                     o[1][y * kTileSize + x] = wv ? std::clamp(v + mt * vw.at(x, y), -vmax, vmax) : v;
                 }
+            return false;
         });
     }
     if (op.kind == ToolKind::Spatula && impasto) {
@@ -907,6 +912,7 @@ ToolResult CpuStepper::push(const ToolOp& op)
             fpar.y0Mm = float((ti.y0 + 0.5) * dx);
             fpar.footprint = &fp;
             flattenTile(fpar, ow, vol, mob, pp, slots, o[0], o + 1);
+            return false;
         });
     }
     for (int t : touched)

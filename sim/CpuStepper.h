@@ -39,7 +39,9 @@ public:
     std::vector<int> activeTiles() const override;
 
 private:
-    using TileKernel = std::function<void(int tile, float* const* outs)>;
+    // Writes every cell of the tile's output planes and returns false, or finds every output
+    // all +0, may leave them unwritten and returns true.
+    using TileKernel = std::function<bool(int tile, float* const* outs)>;
     // Runs `kernel` on `tiles`, each writing fresh planes for `outChannels`, then swaps
     // them into the state (all-zero planes become empty). `inputPlanes` counts the planes
     // the kernel reads per tile, for the bytes-moved figure.

@@ -97,8 +97,8 @@ UG_SIM_KERNEL_BODY void relaxDivergenceTileImpl(const RelaxParams& p, const Rela
 UG_SIM_KERNEL(void, relaxDivergenceTile, (const RelaxParams& p, const RelaxIn& in, float* outU, float* outV),
               relaxDivergenceTileImpl, (p, in, outU, outV))
 
-UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations,
-                                                 float* outU, float* outV)
+UG_SIM_KERNEL_BODY bool relaxDivergenceTilesImpl(const RelaxParams& p, const RelaxIn& in, int iterations,
+                                                 float* outU, float* outV, LeaveZeros leave)
 {
     checkWindows(in, iterations);
     // No wet cell in the window: every face is closed, so every iteration writes +0.0f.
@@ -109,17 +109,17 @@ UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const Rel
         for (int y = -H; y < kT + H && !any; ++y)
             any = anyPositive(mw.row(y), -H, kT + H);
         if (!any) {
-            if (iterations >= 1) {
+            if (iterations >= 1 && leave == LeaveZeros::No) {
                 std::memset(outU, 0, kPlaneBytes);
                 std::memset(outV, 0, kPlaneBytes);
             }
-            return;
+            return iterations >= 1;
         }
     }
     if (iterations <= 1) {
         if (iterations == 1)
             relaxDivergenceTileImpl(p, in, outU, outV);
-        return;
+        return false;
     }
     // Iteration k (1-based) updates the cells within n - k of the tile: what the neighbouring
     // tiles' own passes would have produced there, from the same inputs by the same
@@ -154,9 +154,11 @@ UG_SIM_KERNEL_BODY void relaxDivergenceTilesImpl(const RelaxParams& p, const Rel
         u = &ou;
         v = &ov;
     }
+    return false;
 }
-UG_SIM_KERNEL(void, relaxDivergenceTiles,
-              (const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV),
-              relaxDivergenceTilesImpl, (p, in, iterations, outU, outV))
+UG_SIM_KERNEL(bool, relaxDivergenceTiles,
+              (const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV,
+               LeaveZeros leave),
+              relaxDivergenceTilesImpl, (p, in, iterations, outU, outV, leave))
 
 } // namespace ug::sim::ops

@@ -33,6 +33,10 @@ void relaxDivergenceTile(const RelaxParams& p, const RelaxIn& in, float* outU, f
 // `iterations` (<= kMaxFused) iterations in one pass, bit-identical to as many passes of
 // relaxDivergenceTile over the stepped tiles: the tile's halo is relaxed along with it, one
 // cell less per iteration. Windows need halo >= iterations (and >= 1), the same for all three.
-void relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV);
+// Returns true when it iterates (iterations >= 1) and the window holds no wet cell: every output
+// is then +0, and left unwritten with LeaveZeros::Yes, written with LeaveZeros::No. (0
+// iterations write nothing and return false.)
+bool relaxDivergenceTiles(const RelaxParams& p, const RelaxIn& in, int iterations, float* outU, float* outV,
+                          LeaveZeros leave = LeaveZeros::No);
 
 } // namespace ug::sim::ops

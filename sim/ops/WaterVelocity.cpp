@@ -13,8 +13,8 @@ namespace {
 constexpr int kT = kTileSize;
 }
 
-UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, const WaterVelocityIn& in,
-                                              const WaterVelocityOut& out)
+UG_SIM_KERNEL_BODY bool waterVelocityTileImpl(const WaterVelocityParams& p, const WaterVelocityIn& in,
+                                              const WaterVelocityOut& out, LeaveZeros leave)
 {
     const int R = p.blurRadius;
     const int E = R + 1; // M is needed on [-E, kT + E)
@@ -58,11 +58,13 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
     // [-E, kT + E)^2 and, with a wider halo, cells of the halo columns nothing reads: a wet one
     // of those only sends the tile down the general path, which gives the same zeros.)
     if (wetCells == 0) {
-        std::memset(out.u, 0, kPlaneBytes);
-        std::memset(out.v, 0, kPlaneBytes);
-        std::memset(out.pressure, 0, kPlaneBytes);
-        std::memset(out.wetMask, 0, kPlaneBytes);
-        return;
+        if (leave == LeaveZeros::No) {
+            std::memset(out.u, 0, kPlaneBytes);
+            std::memset(out.v, 0, kPlaneBytes);
+            std::memset(out.pressure, 0, kPlaneBytes);
+            std::memset(out.wetMask, 0, kPlaneBytes);
+        }
+        return true;
     }
     float bw[kMaxHalo] = {};
     for (int k = 0; k <= R && k < kMaxHalo; ++k)
@@ -171,10 +173,12 @@ UG_SIM_KERNEL_BODY void waterVelocityTileImpl(const WaterVelocityParams& p, cons
             ov[x] = minSelect(mr[x], mUp[x]) > 0.0f ? nv : 0.0f;
         }
     }
+    return false;
 }
-UG_SIM_KERNEL(void, waterVelocityTile,
-              (const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out),
-              waterVelocityTileImpl, (p, in, out))
+UG_SIM_KERNEL(bool, waterVelocityTile,
+              (const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out,
+               LeaveZeros leave),
+              waterVelocityTileImpl, (p, in, out, leave))
 
 int edgeBlurRadius(double edgeBlurMm, double dx)
 {

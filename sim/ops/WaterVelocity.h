@@ -52,7 +52,10 @@ struct WaterVelocityOut
     float* wetMask;
 };
 
-void waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out);
+// Returns true when no cell within reach is wet: every output is then +0, and left unwritten
+// with LeaveZeros::Yes (the caller knows them zero), written with LeaveZeros::No.
+bool waterVelocityTile(const WaterVelocityParams& p, const WaterVelocityIn& in, const WaterVelocityOut& out,
+                       LeaveZeros leave = LeaveZeros::No);
 
 // The part of the wet mask M that does not change within a step, per cell of one tile (no
 // halo): 0 where the cell is not open, 2 where it is open and its paper water is above the

@@ -132,6 +132,10 @@ void gatherBytes(ByteWindow& win, const TiledGrid& g, const std::uint8_t* store,
 // below the sign a block at a time, which vectorises, instead of a compare-and-exit per cell.
 // A kernel variant: the stepper asks it of every plane a pass writes.
 bool planeIsZero(const float* plane);
+
+// Whether a kernel that finds all its outputs +0 may leave them unwritten (its caller, told so,
+// treats them as zero planes) or writes the zeros.
+enum class LeaveZeros : bool { No, Yes };
 // 1 where the cell is inside the grid, its tile is stepped and the mask (channel 0 of
 // `mask`, may be null) is below 0.5; else 0.
 void gatherOpen(Window& win, const TiledGrid& g, int tile, const std::uint8_t* stepped,

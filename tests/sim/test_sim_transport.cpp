@@ -3,6 +3,7 @@
 #include "SimTestUtil.h"
 
 #include <ops/FootprintSampler.h>
+#include <ops/RelaxDivergence.h>
 #include <ops/WaterVelocity.h>
 #include <ops/Window.h>
 #include <sim/CpuStepper.h>
@@ -13,6 +14,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -42,6 +44,8 @@ private Q_SLOTS:
     void footprintZeroBeyondSupport();
     void wetInteriorBlurExact_data();
     void wetInteriorBlurExact();
+    void dryKernelsMayLeaveZeros_data();
+    void dryKernelsMayLeaveZeros();
     void gatherSetMatchesCells_data();
     void gatherSetMatchesCells();
 };
@@ -731,6 +735,101 @@ void TestSimTransport::wetInteriorBlurExact()
         QVERIFY(std::any_of(a.u.begin(), a.u.end(), [](float x) { return x != 0.0f; }));
         if (!normalised) // the blur of ones is far from 1 here
             QVERIFY(std::abs(a.wetMask[0] - 1.0f) > 0.1f);
+    });
+    QVERIFY(variants >= 1);
+}
+
+void TestSimTransport::dryKernelsMayLeaveZeros_data()
+{
+    QTest::addColumn<bool>("relax");
+    QTest::addColumn<int>("wetCell"); // -1: none; else the index of the one wet cell's column
+    QTest::newRow("velocity, dry") << false << -1;
+    QTest::newRow("velocity, one wet cell in the tile") << false << 30;
+    QTest::newRow("velocity, one wet cell in the left halo") << false << -2;
+    QTest::newRow("relaxation, dry") << true << -1;
+    QTest::newRow("relaxation, one wet cell in the tile") << true << 30;
+    QTest::newRow("relaxation, one wet cell in the right halo") << true << kTileSize + 1;
+}
+
+// The velocity and relaxation kernels tell a dry tile (no wet cell within reach) from its
+// inputs: they return true exactly then. With LeaveZeros::No they write its outputs, all +0
+// (what the stepper's planes held before it let them leave zeros); with LeaveZeros::Yes they
+// leave them as they were and return the same. A tile with one wet cell is not dry, and both
+// modes write the same outputs.
+void TestSimTransport::dryKernelsMayLeaveZeros()
+{
+    using namespace ug::sim::ops;
+    QFETCH(bool, relax);
+    QFETCH(int, wetCell);
+    const float sentinel = std::numeric_limits<float>::quiet_NaN();
+    auto bits = [](float x) {
+        std::uint32_t b;
+        std::memcpy(&b, &x, sizeof b);
+        return b;
+    };
+    const int variants = forEachKernelVariant([&](KernelIsa) {
+        std::vector<std::vector<float>> outs[2];
+        bool dry[2] = {};
+        for (int mode = 0; mode < 2; ++mode) {
+            const LeaveZeros leave = mode == 0 ? LeaveZeros::No : LeaveZeros::Yes;
+            std::vector<std::vector<float>>& o = outs[mode];
+            o.assign(relax ? 2 : 4, std::vector<float>(kTileCells, sentinel));
+            if (relax) {
+                const int halo = RelaxParams::kMaxFused, S = kTileSize + 2 * halo;
+                std::vector<float> uBuf(std::size_t(S) * S), vBuf(uBuf.size()), mBuf(uBuf.size(), 0.0f);
+                for (std::size_t i = 0; i < uBuf.size(); ++i) {
+                    uBuf[i] = 3.0f * float(std::sin(0.01 * double(i)));
+                    vBuf[i] = -2.0f * float(std::cos(0.013 * double(i)));
+                }
+                const std::ptrdiff_t base = std::ptrdiff_t(halo) * S + halo;
+                if (wetCell != -1)
+                    mBuf[std::size_t(base + 20 * S + wetCell)] = 1.0f;
+                const Window u{halo, S, uBuf.data() + base}, v{halo, S, vBuf.data() + base},
+                    m{halo, S, mBuf.data() + base};
+                RelaxParams rp;
+                rp.xi = 0.1f;
+                rp.maxSpeed = 100.0f;
+                dry[mode] = relaxDivergenceTiles(rp, {&u, &v, &m}, RelaxParams::kMaxFused, o[0].data(),
+                                                 o[1].data(), leave);
+            } else {
+                WaterVelocityParams p;
+                p.dt = 0.004f;
+                p.dx = 0.2f;
+                p.gravity = 500.0f;
+                p.drag = 25.0f;
+                p.viscA = 0.1f;
+                p.maxSpeed = 30.0f;
+                p.edge = 0.05f;
+                p.blurRadius = 5;
+                edgeBlurWeights(p.blurRadius, p.blurWeights);
+                const int hs = p.haloScalar(), S = kTileSize + 2 * hs, S1 = kTileSize + 2;
+                std::vector<float> wBuf(std::size_t(S) * S, 0.0f);
+                std::vector<std::uint8_t> qBuf(std::size_t(S) * S, 1); // open, wet if its water says so
+                const std::ptrdiff_t base = std::ptrdiff_t(hs) * S + hs;
+                if (wetCell != -1)
+                    wBuf[std::size_t(base + 20 * S + wetCell)] = 0.2f;
+                std::vector<float> hBuf(std::size_t(S1) * S1, 0.5f), uBuf(hBuf.size(), 0.0f),
+                    vBuf(hBuf.size(), 0.0f);
+                const Window w{hs, S, wBuf.data() + base}, h{1, S1, hBuf.data() + S1 + 1},
+                    u{1, S1, uBuf.data() + S1 + 1}, v{1, S1, vBuf.data() + S1 + 1};
+                const ByteWindow q{hs, S, qBuf.data() + base};
+                dry[mode] = waterVelocityTile(p, {&w, &q, &h, &u, &v},
+                                              {o[0].data(), o[1].data(), o[2].data(), o[3].data()}, leave);
+            }
+        }
+        QCOMPARE(dry[0], wetCell == -1);
+        QCOMPARE(dry[1], dry[0]);
+        for (std::size_t j = 0; j < outs[0].size(); ++j)
+            for (int c = 0; c < kTileCells; ++c) {
+                const float no = outs[0][j][std::size_t(c)], yes = outs[1][j][std::size_t(c)];
+                if (dry[0]) {
+                    QCOMPARE(bits(no), 0u);              // written: +0
+                    QCOMPARE(bits(yes), bits(sentinel)); // left as it was
+                } else {
+                    QCOMPARE(bits(yes), bits(no));
+                    QVERIFY(!std::isnan(no));
+                }
+            }
     });
     QVERIFY(variants >= 1);
 }
