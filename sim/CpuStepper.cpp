@@ -196,7 +196,7 @@ void CpuStepper::resetFreePlanes()
 
 std::shared_ptr<Plane> CpuStepper::takeFreePlane()
 {
-    std::vector<std::shared_ptr<Plane>>& list = m_free[std::size_t(ThreadPool::threadIndex())];
+    std::vector<std::shared_ptr<Plane>>& list = m_free[std::size_t(ThreadPool::threadIndex())].planes;
     if (list.empty())
         return std::make_shared<Plane>();
     std::shared_ptr<Plane> p = std::move(list.back());
@@ -206,7 +206,7 @@ std::shared_ptr<Plane> CpuStepper::takeFreePlane()
 
 void CpuStepper::giveFreePlane(std::shared_ptr<Plane> plane)
 {
-    m_free[std::size_t(ThreadPool::threadIndex())].push_back(std::move(plane));
+    m_free[std::size_t(ThreadPool::threadIndex())].planes.push_back(std::move(plane));
 }
 
 // A window's halo reaches into the eight neighbouring tiles at most (runPass relies on it).
@@ -254,7 +254,8 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
         // Once the last kernel that reads a tile's planes (its own or a neighbour's) is done, the
         // tile's new planes replace the old in the state, and the old go to this thread's free
         // list, where the kernels of tiles a row further on take them while they are still in
-        // cache: their contents are dead, and every kernel writes every cell of its outputs. A
+        // cache: their contents are dead, and a kernel writes every cell of the planes it is
+        // given or reports them all +0 (then they go back unused, never into the state). A
         // plane someone else also holds (use_count > 1: a snapshot for undo or the frame cache,
         // a loaded project's shared planes) is left to them. Only this tile's neighbourhood reads
         // its slots during the pass, so replacing them here races with nothing, and no barrier is
@@ -283,24 +284,26 @@ void CpuStepper::runPass(const std::vector<int>& tiles, const std::vector<int>& 
     });
     for (int t : tiles)
         m_passIndex[std::size_t(t)] = -1;
-    // Enough free planes for the next pass to start on (each thread's first tiles give nothing
-    // back until their neighbours are done: about one row of tiles for the first thread's band,
-    // two for the others'), for the widest pass so far, shared out evenly over the threads;
-    // the rest is memory.
+    // Each thread keeps enough free planes for the next pass to start on (its first tiles give
+    // nothing back until their neighbours are done: about one row of tiles for the first
+    // thread's band, two for the others'), for the widest pass so far; what one thread has too
+    // many goes to another that has too few, and the rest is memory. (So the planes kept grow
+    // with the thread count: with bands shorter than two rows of tiles, a pass recycles little
+    // and they approach one pass's outputs.)
     m_freeCap = std::max(m_freeCap, std::size_t(2 * grid.tilesX() + 4) * n);
     std::size_t total = 0;
-    for (const auto& list : m_free)
-        total += list.size();
+    for (const FreeList& list : m_free)
+        total += list.planes.size();
     const std::size_t each = std::min(m_freeCap, (total + m_free.size() - 1) / m_free.size());
     std::vector<std::shared_ptr<Plane>> surplus;
-    for (auto& list : m_free)
-        while (list.size() > each) {
-            surplus.push_back(std::move(list.back()));
-            list.pop_back();
+    for (FreeList& list : m_free)
+        while (list.planes.size() > each) {
+            surplus.push_back(std::move(list.planes.back()));
+            list.planes.pop_back();
         }
-    for (auto& list : m_free)
-        while (list.size() < each && !surplus.empty()) {
-            list.push_back(std::move(surplus.back()));
+    for (FreeList& list : m_free)
+        while (list.planes.size() < each && !surplus.empty()) {
+            list.planes.push_back(std::move(surplus.back()));
             surplus.pop_back();
         }
     m_last.bytesMoved += double(T) * double(inputPlanes + int(n)) * double(kPlaneBytes);

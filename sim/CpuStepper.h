@@ -42,9 +42,11 @@ private:
     // Writes every cell of the tile's output planes and returns false, or finds every output
     // all +0, may leave them unwritten and returns true.
     using TileKernel = std::function<bool(int tile, float* const* outs)>;
-    // Runs `kernel` on `tiles`, each writing fresh planes for `outChannels`, then swaps
-    // them into the state (all-zero planes become empty). `inputPlanes` counts the planes
-    // the kernel reads per tile, for the bytes-moved figure.
+    // Runs `kernel` on `tiles`, each writing fresh planes for `outChannels`; a tile's new
+    // planes replace its old in the state as soon as every kernel that reads them (its own and
+    // its neighbours') is done (all-zero planes become empty). Kernels read the grid only within
+    // their tile's 3 x 3 neighbourhood. `inputPlanes` counts the planes the kernel reads per
+    // tile, for the bytes-moved figure.
     void runPass(const std::vector<int>& tiles, const std::vector<int>& outChannels, int inputPlanes,
                  const TileKernel& kernel);
     void resetFreePlanes();
@@ -67,7 +69,12 @@ private:
     std::vector<std::uint8_t> m_touched;
     std::vector<std::uint8_t> m_stepped;
     // Planes whose contents are dead, for the next kernels' outputs (runPass).
-    std::vector<std::vector<std::shared_ptr<Plane>>> m_free; // [thread]
+    // One per thread, each on its own cache lines (both threads take and give all the time).
+    struct alignas(64) FreeList
+    {
+        std::vector<std::shared_ptr<Plane>> planes;
+    };
+    std::vector<FreeList> m_free; // [ThreadPool::threadIndex()]
     std::size_t m_freeCap = 0;
     std::vector<int> m_passIndex;         // the pass's index of each tile, -1 outside it (runPass)
     std::vector<std::uint8_t> m_wetClass; // the step's wet classes (waterWetClassTile), [tile][cell]

@@ -41,6 +41,8 @@ public:
     static int defaultThreadCount();
     // Inside fn of parallelFor: which of the loop's threads runs this index, in
     // [0, threadCount()) (0 is the caller). Which thread runs which index depends on timing.
+    // Outside a loop it is 0, or the enclosing loop's index when a loop of one pool runs inside
+    // another's: per-thread data indexed by it belongs to one pool's loop only.
     static int threadIndex();
 
 private:

@@ -9,6 +9,10 @@ namespace ug::sim::ops {
 
 Window WindowArena::alloc(int halo)
 {
+    // A halo reaches into the eight neighbouring tiles at most (the stepper's passes rely on it).
+    if (halo < 0 || halo > kMaxHalo)
+        throw std::logic_error("WindowArena::alloc: halo " + std::to_string(halo) + " is outside [0, " +
+                               std::to_string(kMaxHalo) + "]");
     const int stride = kTileSize + 2 * halo;
     const std::size_t need = std::size_t(stride) * std::size_t(stride);
     if (m_buffer.empty())
