@@ -332,6 +332,40 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     }
     return true;
 }
+
+// Whether `file` opens as an image of the size and channels written and every pixel of it reads
+// (in stripes of rows, so a large frame needs no second frame of memory); `why` says what did not.
+bool readsBackWhole(const QString& file, int width, int height, int channels, QString& why)
+{
+    auto in = OIIO::ImageInput::open(file.toStdString());
+    if (!in) {
+        why = QString::fromStdString(OIIO::geterror())
+                  .trimmed()
+                  .replace(QLatin1Char('\n'), QStringLiteral("; "));
+        return false;
+    }
+    const OIIO::ImageSpec& spec = in->spec();
+    if (spec.width != width || spec.height != height || spec.nchannels != channels) {
+        why = QStringLiteral("%1x%2, %3 channels").arg(spec.width).arg(spec.height).arg(spec.nchannels);
+        return false;
+    }
+    bool ok = true;
+    if (spec.tile_width > 0) {
+        std::vector<float> all(std::size_t(width) * std::size_t(height) * std::size_t(channels));
+        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data());
+    } else {
+        constexpr int kRows = 64;
+        std::vector<float> rows(std::size_t(width) * std::size_t(channels) * kRows);
+        for (int y = 0; y < height && ok; y += kRows)
+            ok = in->read_scanlines(0, 0, spec.y + y, spec.y + std::min(height, y + kRows), 0, 0, channels,
+                                    OIIO::TypeDesc::FLOAT, rows.data());
+    }
+    if (!ok)
+        why = QString::fromStdString(in->geterror()).trimmed();
+    in->close();
+    why.replace(QLatin1Char('\n'), QStringLiteral("; "));
+    return ok;
+}
 } // namespace
 
 bool ExportOptions::formatFromName(const QString& name, Format& out)
@@ -367,8 +401,7 @@ QString ExportOptions::effectiveColorSpace(const ColorConfig& config) const
         return config.canonicalName(colorSpace);
     if (format == Format::Exr)
         return config.workingSpace();
-    return config.hasColorSpace(QStringLiteral("sRGB Encoded Rec.709")) ? QStringLiteral("sRGB Encoded Rec.709")
-                                                                        : config.workingSpace();
+    return QStringLiteral("sRGB Encoded Rec.709"); // validate() refuses a config without it
 }
 
 QString ExportOptions::fileName(int frame) const
@@ -406,6 +439,13 @@ QString ExportOptions::validate(const ColorConfig& config) const
                 .arg(view, display, config.views(display).join(QStringLiteral(", ")));
     } else if (!colorSpace.isEmpty() && !config.hasColorSpace(colorSpace)) {
         return tr("unknown colour space '%1' (the config has: %2)").arg(colorSpace, config.colorSpaces().join(QStringLiteral(", ")));
+    } else if (colorSpace.isEmpty() && format != Format::Exr &&
+               !config.hasColorSpace(QStringLiteral("sRGB Encoded Rec.709"))) {
+        // The default of the display-referred formats; not silently the config's working space.
+        return tr("the colour configuration has no colour space 'sRGB Encoded Rec.709', the default for %1 "
+                  "files: "
+                  "name one with --colorspace (the config has: %2)")
+            .arg(extension(format).toUpper(), config.colorSpaces().join(QStringLiteral(", ")));
     }
     if (!(scale > 0.0 && scale <= 8.0) || !std::isfinite(scale))
         return tr("--scale %1 is outside 0..8").arg(scale);
@@ -674,6 +714,16 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         }
         if (!written) {
             r.error = tr("%1: cannot write: %2").arg(target, QString::fromStdString(out->geterror()));
+            QFile::remove(temp);
+            return r;
+        }
+        out.reset();
+        // The writers do not all report a write that failed when the file is closed (a full
+        // disk leaves a PNG cut short, or empty, behind a successful close): the frame is read
+        // back whole before it takes its place.
+        if (QString why; !readsBackWhole(temp, frame.width, frame.height, nch, why)) {
+            r.error = tr("%1: cannot write: the file written does not read back (%2); is the disk full?")
+                          .arg(target, why);
             QFile::remove(temp);
             return r;
         }

@@ -4,6 +4,8 @@
 
 #include "Project.h"
 
+#include <input/SessionReader.h>
+
 #include <QCoreApplication>
 #include <QCryptographicHash>
 #include <QFile>
@@ -18,9 +20,10 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <numeric>
@@ -193,6 +196,7 @@ public:
         sqlite3_clear_bindings(m_stmt);
     }
     int type(int c) const { return sqlite3_column_type(m_stmt, c); }
+    QString columnName(int c) const { return QString::fromUtf8(sqlite3_column_name(m_stmt, c)); }
     std::int64_t integer(int c) const { return sqlite3_column_int64(m_stmt, c); }
     double real(int c) const { return sqlite3_column_double(m_stmt, c); }
     QString text(int c) const
@@ -333,6 +337,11 @@ private:
     QVariant metaValue(const char* key);
     double metaReal(const char* key, double lo, double hi);
     std::int64_t metaInt(const char* key, std::int64_t lo, std::int64_t hi);
+    QString metaText(const char* key);
+    // Refuses a row whose columns do not hold their types: per column of the query, I an
+    // integer, R a number, T text, B a blob; lower case also takes NULL, ? anything. Values of
+    // another type would otherwise be read as 0, an empty text or a rounded number.
+    void checkRow(const Stmt& s, const char* table, const char* types);
 
     Db& m_db;
     const ProjectStore::Progress& m_progress;
@@ -348,6 +357,76 @@ QVariant Loader::metaValue(const char* key)
     if (it == m_meta.end())
         bad(tr("project setting '%1' is missing").arg(QString::fromLatin1(key)));
     return it->second;
+}
+
+void Loader::checkRow(const Stmt& s, const char* table, const char* types)
+{
+    for (int c = 0; types[c]; ++c) {
+        const char want = types[c];
+        const int t = s.type(c);
+        if (want == '?' || (t == SQLITE_NULL && std::islower(static_cast<unsigned char>(want))))
+            continue;
+        bool ok = false;
+        switch (std::toupper(static_cast<unsigned char>(want))) {
+        case 'I':
+            ok = t == SQLITE_INTEGER;
+            break;
+        case 'R':
+            ok = t == SQLITE_INTEGER || t == SQLITE_FLOAT;
+            break;
+        case 'T':
+            ok = t == SQLITE_TEXT;
+            break;
+        case 'B':
+            ok = t == SQLITE_BLOB;
+            break;
+        default:
+            break;
+        }
+        if (ok)
+            continue;
+        auto typeName = [](int type) {
+            switch (type) {
+            case SQLITE_INTEGER:
+                return tr("an integer");
+            case SQLITE_FLOAT:
+                return tr("a fractional number");
+            case SQLITE_TEXT:
+                return tr("text");
+            case SQLITE_BLOB:
+                return tr("binary data");
+            default:
+                return tr("nothing (NULL)");
+            }
+        };
+        QString expected;
+        switch (std::toupper(static_cast<unsigned char>(want))) {
+        case 'I':
+            expected = tr("an integer");
+            break;
+        case 'R':
+            expected = tr("a number");
+            break;
+        case 'T':
+            expected = tr("text");
+            break;
+        default:
+            expected = tr("binary data");
+            break;
+        }
+        const QString row =
+            s.type(0) == SQLITE_BLOB ? QString::fromLatin1(s.blob(0).toHex().left(12)) : s.text(0).left(40);
+        bad(tr("table '%1', row %2: column '%3' holds %4, expected %5")
+                .arg(QString::fromLatin1(table), row, s.columnName(c), typeName(t), expected));
+    }
+}
+
+QString Loader::metaText(const char* key)
+{
+    const QVariant v = metaValue(key);
+    if (v.typeId() != QMetaType::QString)
+        bad(tr("project setting '%1' is not text").arg(QString::fromLatin1(key)));
+    return v.toString();
 }
 
 double Loader::metaReal(const char* key, double lo, double hi)
@@ -368,6 +447,9 @@ std::int64_t Loader::metaInt(const char* key, std::int64_t lo, std::int64_t hi)
     const QVariant v = metaValue(key);
     bool ok = false;
     const qlonglong i = v.toLongLong(&ok);
+    // A fractional number is not rounded to the nearest integer (or text read as 0).
+    if (v.typeId() != QMetaType::LongLong)
+        ok = false;
     if (!ok || i < lo || i > hi)
         bad(tr("project setting '%1' is %2, expected %3 to %4").arg(QString::fromLatin1(key), v.toString()).arg(lo).arg(hi));
     return i;
@@ -381,18 +463,20 @@ void Loader::readMeta()
         switch (s.type(1)) {
         case SQLITE_INTEGER: v = QVariant(qlonglong(s.integer(1))); break;
         case SQLITE_FLOAT: v = QVariant(s.real(1)); break;
+        case SQLITE_NULL:
+            break;
         default: v = QVariant(s.text(1).left(10000)); break;
         }
         m_meta[s.text(0)] = v;
     }
     ProjectSettings& st = m_doc.settings;
-    st.name = metaValue("name").toString();
+    st.name = metaText("name");
     st.fps = metaReal("fps", 1e-3, 1000.0);
     st.geometry.width = int(metaInt("width", 1, 16384));
     st.geometry.height = int(metaInt("height", 1, 16384));
     st.geometry.widthMm = metaReal("width_mm", 1e-3, 1e6);
     st.geometry.heightMm = metaReal("height_mm", 1e-3, 1e6);
-    const QString substrate = metaValue("substrate").toString();
+    const QString substrate = metaText("substrate");
     const auto sub = sim::substrateFromId(substrate.toStdString());
     if (!sub)
         bad(tr("unknown substrate '%1'").arg(substrate));
@@ -404,6 +488,8 @@ void Loader::readMeta()
     m_doc.nextId = Id(metaInt("next_id", 1, std::int64_t(1) << 53));
     if (auto it = m_meta.find(QStringLiteral("brush_presets")); it != m_meta.end()) {
         QString why;
+        if (it->second.typeId() != QMetaType::QString)
+            bad(tr("project setting 'brush_presets' is not text"));
         if (!brushPresetsFromJson(it->second.toString(), st.brushPresets, &why))
             bad(tr("project setting 'brush_presets' %1").arg(why));
     }
@@ -414,6 +500,7 @@ void Loader::readPalette()
     Stmt s(m_db, "SELECT idx, name, k_r, k_g, k_b, s_r, s_g, s_b, density, staining, granulation FROM palette "
                  "ORDER BY idx LIMIT 257");
     while (s.step()) {
+        checkRow(s, "palette", "ITRRRRRRRRR");
         if (s.integer(0) != std::int64_t(m_doc.settings.palette.size()))
             bad(tr("palette entry %1 is out of sequence").arg(s.integer(0)));
         if (m_doc.settings.palette.size() >= 256)
@@ -439,6 +526,7 @@ void Loader::readGrids()
     Stmt s(m_db, "SELECT id, width, height, channels, planes FROM grids");
     std::int64_t count = 0;
     while (s.step()) {
+        checkRow(s, "grids", "IIITB");
         if (++count > 10'000'000)
             bad(tr("too many canvas grids"));
         const std::int64_t id = s.integer(0);
@@ -546,6 +634,7 @@ void Loader::readPlanes()
     };
     Stmt s(m_db, "SELECT hash, codec, data FROM planes");
     while (s.step()) {
+        checkRow(s, "planes", "BIB");
         if (s.bytes(0) != kKeyBytes)
             bad(tr("a plane has a %1-byte key, expected %2").arg(s.bytes(0)).arg(kKeyBytes));
         Key k;
@@ -608,6 +697,7 @@ DocumentSnapshot Loader::run()
     {
         Stmt s(m_db, "SELECT id, name FROM scenes ORDER BY ord, id");
         while (s.step()) {
+            checkRow(s, "scenes", "IT");
             if (m_doc.scenes.size() >= 10000)
                 bad(tr("more than 10000 scenes"));
             Scene sc;
@@ -624,6 +714,7 @@ DocumentSnapshot Loader::run()
         Stmt s(m_db, "SELECT id, scene_id, name, ref_data, ref_name, ref_opacity, ref_above, guides FROM shots ORDER BY ord, id");
         std::vector<std::pair<std::int64_t, Shot>> rows;
         while (s.step()) {
+            checkRow(s, "shots", "IITbtri?");
             if (rows.size() >= 100000)
                 bad(tr("more than 100000 shots"));
             Shot sh;
@@ -673,6 +764,7 @@ DocumentSnapshot Loader::run()
                      "slots, mask_grid, mask_enabled, mask_inverted FROM layers ORDER BY ord, id");
         std::int64_t count = 0;
         while (s.step()) {
+            checkRow(s, "layers", "IITTIIRRITiII");
             if (++count > 1000000)
                 bad(tr("too many layers"));
             const std::int64_t id = s.integer(0);
@@ -722,6 +814,7 @@ DocumentSnapshot Loader::run()
         Stmt s(m_db, "SELECT id, shot_id, hold, is_key, key_label, input FROM frames ORDER BY ord, id");
         std::int64_t count = 0;
         while (s.step()) {
+            checkRow(s, "frames", "IIIItb");
             if (++count > 10000000)
                 bad(tr("too many frames"));
             const std::int64_t id = s.integer(0);
@@ -763,6 +856,7 @@ DocumentSnapshot Loader::run()
     {
         Stmt s(m_db, "SELECT frame_id, layer_id, grid_id FROM canvases");
         while (s.step()) {
+            checkRow(s, "canvases", "III");
             ++canvasRows;
             auto f = frames.find(s.integer(0));
             if (f == frames.end())
@@ -1091,19 +1185,25 @@ DocumentSnapshot ProjectStore::snapshot(const Project& project)
     return {project.settings(), project.scenes(), project.nextId()};
 }
 
-ProjectStore::Result ProjectStore::save(const Project& project, const QString& path, const Progress& progress)
+ProjectStore::Result ProjectStore::save(const Project& project, const QString& path, const Progress& progress,
+                                        SaveMode mode)
 {
-    return save(snapshot(project), path, progress);
+    return save(snapshot(project), path, progress, mode);
 }
 
-ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QString& path, const Progress& progress)
+ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QString& path,
+                                        const Progress& progress, SaveMode mode)
 {
     return guarded([&](Result& r) {
-        const bool existing = QFileInfo::exists(path);
+        const bool replacing = mode == SaveMode::Replace && QFileInfo::exists(path);
+        if (replacing && QFileInfo(path).isDir())
+            fail(tr("%1: is a folder, not a project file").arg(path));
+        const bool existing = !replacing && QFileInfo::exists(path);
         if (existing)
             preflight(path);
-        // A first save goes to a temporary file renamed into place once committed, so the
-        // target never exists half-written; later saves are transactions in the file.
+        // A first save (or one that replaces a file) goes to a temporary file renamed into
+        // place once committed, so the target never exists half-written and what was there
+        // stays until then; later saves are transactions in the file.
         const QString target = existing ? path : path + QStringLiteral(".saving");
         if (!existing)
             QFile::remove(target);
@@ -1120,42 +1220,46 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
             }
         } guard{existing ? QString() : target};
         {
-        Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-        db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
-        if (!existing || db.pragmaInt("PRAGMA user_version") == 0) {
-            db.exec("PRAGMA page_size = 32768;");
-            db.exec("BEGIN IMMEDIATE");
-            db.exec(kSchemaCurrent);
-            db.exec(QStringLiteral("PRAGMA application_id = %1; PRAGMA user_version = %2;")
-                        .arg(kApplicationId)
-                        .arg(kSchemaVersion)
-                        .toUtf8()
-                        .constData());
-        } else {
-            const std::int64_t v = db.pragmaInt("PRAGMA user_version");
-            if (v > kSchemaVersion)
-                fail(tr("%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4")
-                         .arg(path)
-                         .arg(v)
-                         .arg(kOldestSchema)
-                         .arg(kSchemaVersion));
-            db.exec("BEGIN IMMEDIATE");
-            if (v < kSchemaVersion)
-                migrate(db, v);
-        }
-        try {
-            Saver saver(db, doc, progress, r);
-            saver.run();
-            // The last moment to cancel: nothing is committed yet.
-            if (progress && !progress(r.planesWritten, r.planesWritten))
-                throw Cancelled{};
-            db.exec("COMMIT");
-        } catch (...) {
-            sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
-            throw;
-        }
+            Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+            db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
+            if (!existing || db.pragmaInt("PRAGMA user_version") == 0) {
+                db.exec("PRAGMA page_size = 32768;");
+                db.exec("BEGIN IMMEDIATE");
+                db.exec(kSchemaCurrent);
+                db.exec(QStringLiteral("PRAGMA application_id = %1; PRAGMA user_version = %2;")
+                            .arg(kApplicationId)
+                            .arg(kSchemaVersion)
+                            .toUtf8()
+                            .constData());
+            } else {
+                const std::int64_t v = db.pragmaInt("PRAGMA user_version");
+                if (v > kSchemaVersion)
+                    fail(tr("%1: written by a newer Underglass (schema %2); this version reads schemas %3 to "
+                            "%4")
+                             .arg(path)
+                             .arg(v)
+                             .arg(kOldestSchema)
+                             .arg(kSchemaVersion));
+                db.exec("BEGIN IMMEDIATE");
+                if (v < kSchemaVersion)
+                    migrate(db, v);
+            }
+            try {
+                Saver saver(db, doc, progress, r);
+                saver.run();
+                // The last moment to cancel: nothing is committed yet.
+                if (progress && !progress(r.planesWritten, r.planesWritten))
+                    throw Cancelled{};
+                db.exec("COMMIT");
+            } catch (...) {
+                sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+                throw;
+            }
         }
         if (!existing) {
+            // A journal left beside the path (of the file being replaced, or of one removed
+            // since) belongs to other contents: SQLite would roll it back into the new file.
+            QFile::remove(path + QStringLiteral("-journal"));
             if (std::rename(QFile::encodeName(target).constData(), QFile::encodeName(path).constData()) != 0)
                 fail(tr("%1: cannot create: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno))));
             guard.keep = true;
@@ -1176,7 +1280,23 @@ ProjectStore::Result ProjectStore::load(const QString& path, std::unique_ptr<Pro
 
 ProjectStore::Result ProjectStore::validate(const QString& path)
 {
-    return guarded([&](Result&) { openAndRead(path, {}); });
+    return guarded([&](Result&) {
+        const DocumentSnapshot doc = openAndRead(path, {});
+        // The recorded input a re-simulation replays (export --resimulate, the render farm):
+        // damage there is found now, not frames into a job.
+        for (const Scene& sc : doc.scenes)
+            for (const Shot& sh : sc.shots)
+                for (std::size_t i = 0; i < sh.frames.size(); ++i) {
+                    const QByteArray& input = sh.frames[i].recordedInput;
+                    if (input.isEmpty())
+                        continue;
+                    input::SessionHeader header;
+                    QList<input::SessionEvent> events;
+                    QString why;
+                    if (!input::SessionReader::readAll(input, tr("recorded input"), &header, &events, &why))
+                        fail(tr("%1: shot '%2', frame %3: %4").arg(path, sh.name).arg(i + 1).arg(why));
+                }
+    });
 }
 
 } // namespace ug::core

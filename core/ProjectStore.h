@@ -52,8 +52,14 @@ public:
     };
 
     static DocumentSnapshot snapshot(const Project& project);
-    static Result save(const DocumentSnapshot& doc, const QString& path, const Progress& progress = {});
-    static Result save(const Project& project, const QString& path, const Progress& progress = {});
+    // Update: a save over an existing project is a transaction in that file. Replace: the
+    // document is written to a new file that takes the place of whatever is at `path` only once
+    // it is complete, so a failed or cancelled save leaves the old file as it was.
+    enum class SaveMode { Update, Replace };
+    static Result save(const DocumentSnapshot& doc, const QString& path, const Progress& progress = {},
+                       SaveMode mode = SaveMode::Update);
+    static Result save(const Project& project, const QString& path, const Progress& progress = {},
+                       SaveMode mode = SaveMode::Update);
 
     // On success `out` holds the project (its file path set, undo stack clean).
     static Result load(const QString& path, std::unique_ptr<Project>& out, const Progress& progress = {});

@@ -33,13 +33,17 @@ QJsonObject settingsToJson(const ToolSettings& s)
             {QStringLiteral("pigment"), s.pigment}};
 }
 
-// Unset fields keep their current values.
-ToolSettings settingsFromJson(const QJsonObject& o, ToolSettings s)
+// Unset fields keep their current values; a field of the wrong type is refused (`why` names it).
+ToolSettings settingsFromJson(const QJsonObject& o, ToolSettings s, QString& why)
 {
     auto num = [&](const char* key, double& dst) {
         const QJsonValue v = o.value(QLatin1String(key));
+        if (v.isUndefined())
+            return;
         if (v.isDouble())
             dst = v.toDouble();
+        else if (why.isEmpty())
+            why = tr("tool setting '%1' is not a number").arg(QLatin1String(key));
     };
     num("size", s.sizeMm);
     num("pressure_response", s.pressureResponse);
@@ -47,8 +51,14 @@ ToolSettings settingsFromJson(const QJsonObject& o, ToolSettings s)
     num("water", s.water);
     num("hardness", s.hardness);
     num("strength", s.strength);
-    if (o.value(QStringLiteral("pigment")).isDouble())
-        s.pigment = o.value(QStringLiteral("pigment")).toInt(-1);
+    if (const QJsonValue v = o.value(QStringLiteral("pigment")); !v.isUndefined()) {
+        if (v.isDouble() && v.toDouble() == std::floor(v.toDouble()) && std::abs(v.toDouble()) < 1e9)
+            s.pigment = v.toInt(-1);
+        else if (why.isEmpty())
+            why = tr("tool setting 'pigment' is not a whole number");
+    }
+    if (why.isEmpty())
+        why = s.validate();
     return s;
 }
 } // namespace
@@ -81,23 +91,71 @@ bool SessionReplayer::takeData(const QJsonValue& value, QByteArray& out, QString
 std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHeader& header, double scale, QString* error)
 {
     const QJsonObject st = header.settings;
+    // A setting that is present must have its type (and whole numbers be whole): a mistyped one
+    // is refused, not replaced by its default.
+    QString bad;
+    auto has = [&](const char* key) { return st.contains(QLatin1String(key)); };
+    auto text = [&](const char* key, const QString& fallback) {
+        const QJsonValue v = st.value(QLatin1String(key));
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isString() && bad.isEmpty())
+            bad = tr("the session's setting '%1' is not text").arg(QLatin1String(key));
+        return v.toString(fallback);
+    };
+    auto number = [&](const char* key, double fallback) {
+        const QJsonValue v = st.value(QLatin1String(key));
+        if (v.isUndefined())
+            return fallback;
+        if (!v.isDouble() && bad.isEmpty())
+            bad = tr("the session's setting '%1' is not a number").arg(QLatin1String(key));
+        return v.toDouble(fallback);
+    };
+    auto whole = [&](const char* key, double fallback, double lo, double hi) {
+        const double v = number(key, fallback);
+        if (bad.isEmpty() && !(v == std::floor(v) && v >= lo && v <= hi))
+            bad = tr("the session's setting '%1' is %2, not a whole number in %3..%4")
+                      .arg(QLatin1String(key))
+                      .arg(v)
+                      .arg(lo, 0, 'f', 0)
+                      .arg(hi, 0, 'f', 0);
+        return v;
+    };
     ProjectSettings s;
-    s.name = st.value(QStringLiteral("name")).toString(QStringLiteral("session"));
-    s.fps = st.value(QStringLiteral("fps")).toDouble(24.0);
+    s.name = text("name", QStringLiteral("session"));
+    s.fps = number("fps", 24.0);
+    if (bad.isEmpty() && !(s.fps >= 0.001 && s.fps <= 1000.0))
+        bad = tr("the session's frame rate %1 is outside 0.001..1000").arg(s.fps);
+    const QString substrateId = text("substrate", QStringLiteral("glass"));
+    s.paperSeed = std::uint32_t(whole("paper_seed", 1, 0, 4294967295.0));
+    s.pigmentSlotsPerLayer = int(whole("pigment_slots", 4, 0, sim::kMaxPigmentSlots));
+    const int layers = int(whole("layers", 1, 1, 256));
+    if (has("drying_paused") && !st.value(QStringLiteral("drying_paused")).isBool() && bad.isEmpty())
+        bad = tr("the session's setting 'drying_paused' is not true or false");
+    for (const char* key : {"media", "layer_names", "palette", "brush_presets"})
+        if (has(key) && !st.value(QLatin1String(key)).isArray() && bad.isEmpty())
+            bad = tr("the session's setting '%1' is not a list").arg(QLatin1String(key));
+    for (const char* key : {"media", "layer_names"})
+        for (const QJsonValue& v : st.value(QLatin1String(key)).toArray())
+            if (!v.isString() && bad.isEmpty())
+                bad =
+                    tr("the session's setting '%1' holds an entry that is not text").arg(QLatin1String(key));
+    if (!bad.isEmpty()) {
+        *error = bad;
+        return nullptr;
+    }
     if (!(scale > 0.0 && scale <= 16.0)) {
         *error = tr("scale %1 is outside 0..16").arg(scale);
         return nullptr;
     }
     s.geometry = {int(std::lround(header.canvasWidthCells * scale)), int(std::lround(header.canvasHeightCells * scale)),
                   header.canvasWidthMm, header.canvasHeightMm};
-    const auto substrate = sim::substrateFromId(st.value(QStringLiteral("substrate")).toString(QStringLiteral("glass")).toStdString());
+    const auto substrate = sim::substrateFromId(substrateId.toStdString());
     if (!substrate) {
-        *error = tr("the session's substrate '%1' is unknown").arg(st.value(QStringLiteral("substrate")).toString());
+        *error = tr("the session's substrate '%1' is unknown").arg(substrateId);
         return nullptr;
     }
     s.substrate = *substrate;
-    s.paperSeed = std::uint32_t(st.value(QStringLiteral("paper_seed")).toDouble(1));
-    s.pigmentSlotsPerLayer = st.value(QStringLiteral("pigment_slots")).toInt(4);
     s.palette = Palette::defaultPalette();
     if (st.contains(QStringLiteral("palette"))) {
         QString why;
@@ -116,6 +174,10 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
         }
     }
     if (st.contains(QStringLiteral("drying_speed"))) {
+        if (!st.value(QStringLiteral("drying_speed")).isDouble()) {
+            *error = tr("the session's setting '%1' is not a number").arg(QStringLiteral("drying_speed"));
+            return nullptr;
+        }
         s.dryingSpeed = float(st.value(QStringLiteral("drying_speed")).toDouble(-1));
         if (!(s.dryingSpeed >= 0.0f && s.dryingSpeed <= 100.0f)) {
             *error = tr("the session's drying speed %1 is outside 0..100").arg(s.dryingSpeed);
@@ -123,7 +185,6 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
         }
     }
     s.dryingPaused = st.value(QStringLiteral("drying_paused")).toBool(false);
-    const int layers = st.value(QStringLiteral("layers")).toInt(1);
     try {
         auto p = Project::create(s, 1, 1, 1, layers);
         const QJsonArray media = st.value(QStringLiteral("media")).toArray();
@@ -214,8 +275,12 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
             *error = tr("tool.state names unknown tool '%1'").arg(it.key());
             return false;
         }
-        const ToolSettings s = settingsFromJson(it.value().toObject(), sim.tools().settings(t));
-        const QString bad = s.validate();
+        if (!it.value().isObject()) {
+            *error = tr("tool.state: the settings of tool '%1' are not an object").arg(it.key());
+            return false;
+        }
+        QString bad;
+        const ToolSettings s = settingsFromJson(it.value().toObject(), sim.tools().settings(t), bad);
         if (!bad.isEmpty()) {
             *error = bad;
             return false;
@@ -362,8 +427,8 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             ToolId t;
             if (!toolFromKey(a.value(QStringLiteral("tool")).toString(), t))
                 return bad(tr("unknown tool '%1'").arg(a.value(QStringLiteral("tool")).toString()));
-            const ToolSettings s = settingsFromJson(a, m_sim->tools().settings(t));
-            const QString why = s.validate();
+            QString why;
+            const ToolSettings s = settingsFromJson(a, m_sim->tools().settings(t), why);
             if (!why.isEmpty())
                 return bad(why);
             if (s.pigment >= int(m_project.settings().palette.size()))

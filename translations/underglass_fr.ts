@@ -493,6 +493,26 @@
         <source>--backend chooses the simulation of --resimulate; stored paint is exported as it is</source>
         <translation>--backend choisit la simulation de --resimulate ; la peinture stockée est exportée telle quelle</translation>
     </message>
+    <message>
+        <source>--colorspace needs the name of a colour space</source>
+        <translation>--colorspace exige le nom d&apos;un espace colorimétrique</translation>
+    </message>
+    <message>
+        <source>--float and --bits exclude each other (--float is --bits 32)</source>
+        <translation>--float et --bits s&apos;excluent mutuellement (--float vaut --bits 32)</translation>
+    </message>
+    <message>
+        <source>--compression is for EXR (the other formats have one each)</source>
+        <translation>--compression est pour EXR (les autres formats en ont une chacun)</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos; ends in .%2, but --format %3 writes .%4 files</source>
+        <translation>--out « %1 » se termine par .%2, mais --format %3 écrit des fichiers .%4</translation>
+    </message>
+    <message>
+        <source>shots &apos;%1&apos; and &apos;%2&apos; would write the same files (%3): rename one of them</source>
+        <translation>les plans « %1 » et « %2 » écriraient les mêmes fichiers (%3) : renommez l&apos;un d&apos;eux</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -668,6 +688,14 @@
         <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
         <translation>les données du support déclarent %1 octets pour %2x%3 cellules et %4 canaux</translation>
     </message>
+    <message>
+        <source>tool setting &apos;%1&apos; is not a number</source>
+        <translation>le réglage d&apos;outil « %1 » n&apos;est pas un nombre</translation>
+    </message>
+    <message>
+        <source>tool setting &apos;pigment&apos; is not a whole number</source>
+        <translation>le réglage d&apos;outil « pigment » n&apos;est pas un nombre entier</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -780,6 +808,10 @@
         <source>the output folder %1 cannot be created</source>
         <translation>le dossier de sortie %1 ne peut pas être créé</translation>
     </message>
+    <message>
+        <source>the colour configuration has no colour space &apos;sRGB Encoded Rec.709&apos;, the default for %1 files: name one with --colorspace (the config has: %2)</source>
+        <translation>la configuration des couleurs n&apos;a pas d&apos;espace colorimétrique « sRGB Encoded Rec.709 », celui par défaut des fichiers %1 : nommez-en un avec --colorspace (la configuration a : %2)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Exporter</name>
@@ -810,6 +842,10 @@
     <message>
         <source>%1: cannot create a staging folder</source>
         <translation>%1 : impossible de créer un dossier temporaire</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: the file written does not read back (%2); is the disk full?</source>
+        <translation>%1 : écriture impossible : le fichier écrit ne se relit pas (%2) ; le disque est-il plein ?</translation>
     </message>
 </context>
 <context>
@@ -1174,6 +1210,42 @@
         <source>shot %1: %2</source>
         <translation>plan %1 : %2</translation>
     </message>
+    <message>
+        <source>an integer</source>
+        <translation>un entier</translation>
+    </message>
+    <message>
+        <source>a fractional number</source>
+        <translation>un nombre fractionnaire</translation>
+    </message>
+    <message>
+        <source>text</source>
+        <translation>du texte</translation>
+    </message>
+    <message>
+        <source>binary data</source>
+        <translation>des données binaires</translation>
+    </message>
+    <message>
+        <source>nothing (NULL)</source>
+        <translation>rien (NULL)</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>un nombre</translation>
+    </message>
+    <message>
+        <source>table &apos;%1&apos;, row %2: column &apos;%3&apos; holds %4, expected %5</source>
+        <translation>table « %1 », ligne %2 : la colonne « %3 » contient %4, %5 attendu</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is not text</source>
+        <translation>le réglage de projet « %1 » n&apos;est pas du texte</translation>
+    </message>
+    <message>
+        <source>project setting &apos;brush_presets&apos; is not text</source>
+        <translation>le réglage de projet « brush_presets » n&apos;est pas du texte</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1245,6 +1317,18 @@
     <message>
         <source>%1: cannot create: %2</source>
         <translation>%1 : création impossible : %2</translation>
+    </message>
+    <message>
+        <source>%1: is a folder, not a project file</source>
+        <translation>%1 : est un dossier, pas un fichier de projet</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>entrées enregistrées</translation>
+    </message>
+    <message>
+        <source>%1: shot &apos;%2&apos;, frame %3: %4</source>
+        <translation>%1 : plan « %2 », image %3 : %4</translation>
     </message>
 </context>
 <context>
@@ -1486,6 +1570,38 @@
     <message>
         <source>no brush presets</source>
         <translation>aucun préréglage de pinceau</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not text</source>
+        <translation>le réglage « %1 » de la session n&apos;est pas du texte</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not a number</source>
+        <translation>le réglage « %1 » de la session n&apos;est pas un nombre</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is %2, not a whole number in %3..%4</source>
+        <translation>le réglage « %1 » de la session vaut %2, pas un nombre entier de %3..%4</translation>
+    </message>
+    <message>
+        <source>the session&apos;s frame rate %1 is outside 0.001..1000</source>
+        <translation>la cadence %1 de la session est hors de 0.001..1000</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;drying_paused&apos; is not true or false</source>
+        <translation>le réglage « drying_paused » de la session n&apos;est ni true ni false</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not a list</source>
+        <translation>le réglage « %1 » de la session n&apos;est pas une liste</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; holds an entry that is not text</source>
+        <translation>le réglage « %1 » de la session contient une entrée qui n&apos;est pas du texte</translation>
+    </message>
+    <message>
+        <source>tool.state: the settings of tool &apos;%1&apos; are not an object</source>
+        <translation>tool.state : les réglages de l&apos;outil « %1 » ne sont pas un objet</translation>
     </message>
 </context>
 <context>

@@ -493,6 +493,26 @@
         <source>--backend chooses the simulation of --resimulate; stored paint is exported as it is</source>
         <translation>--backend kiest de simulatie van --resimulate; opgeslagen verf wordt geëxporteerd zoals ze is</translation>
     </message>
+    <message>
+        <source>--colorspace needs the name of a colour space</source>
+        <translation>--colorspace heeft de naam van een kleurruimte nodig</translation>
+    </message>
+    <message>
+        <source>--float and --bits exclude each other (--float is --bits 32)</source>
+        <translation>--float en --bits sluiten elkaar uit (--float is --bits 32)</translation>
+    </message>
+    <message>
+        <source>--compression is for EXR (the other formats have one each)</source>
+        <translation>--compression is voor EXR (de andere formaten hebben er elk één)</translation>
+    </message>
+    <message>
+        <source>--out &apos;%1&apos; ends in .%2, but --format %3 writes .%4 files</source>
+        <translation>--out &apos;%1&apos; eindigt op .%2, maar --format %3 schrijft .%4-bestanden</translation>
+    </message>
+    <message>
+        <source>shots &apos;%1&apos; and &apos;%2&apos; would write the same files (%3): rename one of them</source>
+        <translation>de shots &apos;%1&apos; en &apos;%2&apos; zouden dezelfde bestanden schrijven (%3): hernoem er een</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -668,6 +688,14 @@
         <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
         <translation>de doekgegevens geven %1 bytes op voor %2x%3 cellen met %4 kanalen</translation>
     </message>
+    <message>
+        <source>tool setting &apos;%1&apos; is not a number</source>
+        <translation>gereedschapsinstelling &apos;%1&apos; is geen getal</translation>
+    </message>
+    <message>
+        <source>tool setting &apos;pigment&apos; is not a whole number</source>
+        <translation>gereedschapsinstelling &apos;pigment&apos; is geen geheel getal</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -780,6 +808,10 @@
         <source>the output folder %1 cannot be created</source>
         <translation>de uitvoermap %1 kan niet worden gemaakt</translation>
     </message>
+    <message>
+        <source>the colour configuration has no colour space &apos;sRGB Encoded Rec.709&apos;, the default for %1 files: name one with --colorspace (the config has: %2)</source>
+        <translation>de kleurconfiguratie heeft geen kleurruimte &apos;sRGB Encoded Rec.709&apos;, de standaard voor %1-bestanden: noem er een met --colorspace (de configuratie heeft: %2)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Exporter</name>
@@ -810,6 +842,10 @@
     <message>
         <source>%1: cannot create a staging folder</source>
         <translation>%1: kan geen tijdelijke map maken</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: the file written does not read back (%2); is the disk full?</source>
+        <translation>%1: kan niet schrijven: het geschreven bestand leest niet terug (%2); is de schijf vol?</translation>
     </message>
 </context>
 <context>
@@ -1174,6 +1210,42 @@
         <source>shot %1: %2</source>
         <translation>shot %1: %2</translation>
     </message>
+    <message>
+        <source>an integer</source>
+        <translation>een geheel getal</translation>
+    </message>
+    <message>
+        <source>a fractional number</source>
+        <translation>een gebroken getal</translation>
+    </message>
+    <message>
+        <source>text</source>
+        <translation>tekst</translation>
+    </message>
+    <message>
+        <source>binary data</source>
+        <translation>binaire gegevens</translation>
+    </message>
+    <message>
+        <source>nothing (NULL)</source>
+        <translation>niets (NULL)</translation>
+    </message>
+    <message>
+        <source>a number</source>
+        <translation>een getal</translation>
+    </message>
+    <message>
+        <source>table &apos;%1&apos;, row %2: column &apos;%3&apos; holds %4, expected %5</source>
+        <translation>tabel &apos;%1&apos;, rij %2: kolom &apos;%3&apos; bevat %4, verwacht %5</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is not text</source>
+        <translation>projectinstelling &apos;%1&apos; is geen tekst</translation>
+    </message>
+    <message>
+        <source>project setting &apos;brush_presets&apos; is not text</source>
+        <translation>projectinstelling &apos;brush_presets&apos; is geen tekst</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1245,6 +1317,18 @@
     <message>
         <source>%1: cannot create: %2</source>
         <translation>%1: kan niet maken: %2</translation>
+    </message>
+    <message>
+        <source>%1: is a folder, not a project file</source>
+        <translation>%1: is een map, geen projectbestand</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>opgenomen invoer</translation>
+    </message>
+    <message>
+        <source>%1: shot &apos;%2&apos;, frame %3: %4</source>
+        <translation>%1: shot &apos;%2&apos;, beeld %3: %4</translation>
     </message>
 </context>
 <context>
@@ -1486,6 +1570,38 @@
     <message>
         <source>no brush presets</source>
         <translation>geen penseelvoorinstellingen</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not text</source>
+        <translation>de sessie-instelling &apos;%1&apos; is geen tekst</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not a number</source>
+        <translation>de sessie-instelling &apos;%1&apos; is geen getal</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is %2, not a whole number in %3..%4</source>
+        <translation>de sessie-instelling &apos;%1&apos; is %2, geen geheel getal in %3..%4</translation>
+    </message>
+    <message>
+        <source>the session&apos;s frame rate %1 is outside 0.001..1000</source>
+        <translation>de beeldsnelheid %1 van de sessie ligt buiten 0.001..1000</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;drying_paused&apos; is not true or false</source>
+        <translation>de sessie-instelling &apos;drying_paused&apos; is niet true of false</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not a list</source>
+        <translation>de sessie-instelling &apos;%1&apos; is geen lijst</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; holds an entry that is not text</source>
+        <translation>de sessie-instelling &apos;%1&apos; bevat een item dat geen tekst is</translation>
+    </message>
+    <message>
+        <source>tool.state: the settings of tool &apos;%1&apos; are not an object</source>
+        <translation>tool.state: de instellingen van gereedschap &apos;%1&apos; zijn geen object</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,8 @@
 #include <QRegularExpression>
 #include <QTextStream>
 
+#include <map>
+
 namespace ug::cli {
 
 namespace {
@@ -99,6 +101,8 @@ int runExport(const QStringList& arguments)
     if (!parseDouble(QStringLiteral("--scale"), p.value(QStringLiteral("scale")), 0.01, 8.0, o.scale, err) ||
         !parseInt(QStringLiteral("--bits"), p.value(QStringLiteral("bits")), 0, 32, o.bits, err))
         return usageError(cmd, err);
+    if (p.isSet(QStringLiteral("colorspace")) && p.value(QStringLiteral("colorspace")).trimmed().isEmpty())
+        return usageError(cmd, tr("--colorspace needs the name of a colour space"));
     o.colorSpace = p.value(QStringLiteral("colorspace"));
     o.display = p.value(QStringLiteral("display"));
     o.view = p.value(QStringLiteral("view"));
@@ -108,7 +112,23 @@ int runExport(const QStringList& arguments)
     if (p.isSet(QStringLiteral("float"))) {
         if (o.format != core::ExportOptions::Format::Exr)
             return usageError(cmd, tr("--float is for EXR; use --bits for other formats"));
+        if (p.isSet(QStringLiteral("bits")))
+            return usageError(cmd, tr("--float and --bits exclude each other (--float is --bits 32)"));
         o.bits = 32;
+    }
+    if (p.isSet(QStringLiteral("compression")) && o.format != core::ExportOptions::Format::Exr)
+        return usageError(cmd, tr("--compression is for EXR (the other formats have one each)"));
+    {
+        // The file name's extension says what the file is: PNG data in a .exr file would be
+        // misread by every tool downstream.
+        const QString ext = QFileInfo(p.value(QStringLiteral("out"))).suffix().toLower();
+        const QString want = core::ExportOptions::extension(o.format);
+        const bool matches =
+            ext == want || (o.format == core::ExportOptions::Format::Tiff && ext == QLatin1String("tiff"));
+        if (!ext.isEmpty() && !matches)
+            return usageError(
+                cmd, tr("--out '%1' ends in .%2, but --format %3 writes .%4 files")
+                         .arg(p.value(QStringLiteral("out")), ext, p.value(QStringLiteral("format")), want));
     }
     if (p.isSet(QStringLiteral("frames"))) {
         static const QRegularExpression re(QStringLiteral("^(\\d{1,7})(?:-(\\d{1,7}))?$"));
@@ -154,6 +174,20 @@ int runExport(const QStringList& arguments)
     if (which.size() > 1 && !pattern.contains(QLatin1String("{shot}")))
         return usageError(cmd, tr("--all-shots needs {shot} in --out so that shots do not overwrite each other"));
 
+    // Shots whose names give the same file names (two shots of one name, or names that only
+    // differ in what is replaced) would overwrite each other's frames.
+    {
+        std::map<QString, QString> seen;
+        for (int s : which) {
+            const QString name = shots[std::size_t(s)].name;
+            const QString target = QString(pattern).replace(
+                QLatin1String("{shot}"), QString(name).replace(QLatin1Char('/'), QLatin1Char('_')));
+            if (const auto it = seen.find(target); it != seen.end() && which.size() > 1)
+                return fail(tr("shots '%1' and '%2' would write the same files (%3): rename one of them")
+                                .arg(it->second, name, target));
+            seen.emplace(target, name);
+        }
+    }
     int frames = 0;
     for (int s : which) {
         const core::Shot& shot = shots[std::size_t(s)];

@@ -74,11 +74,12 @@ int runNew(const QStringList& arguments)
     }
     if (p.isSet(QStringLiteral("fill")))
         fillProject(*project, std::uint32_t(seed));
-    if (p.isSet(QStringLiteral("force")))
-        QFile::remove(pos[0]);
     ProgressPrinter progress(QCoreApplication::translate("cli", "saving"));
-    const auto r = core::ProjectStore::save(*project, pos[0], progress.callback());
+    const auto r = core::ProjectStore::save(*project, pos[0], progress.callback(),
+                                            core::ProjectStore::SaveMode::Replace);
     progress.finish();
+    if (r.cancelled)
+        return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(pos[0]));
     if (!r.ok)
         return fail(r.error);
     QTextStream(stderr) << QCoreApplication::translate("cli", "created %1: %2x%3 cells, %4 scene(s), %5 shot(s), %6 frame(s), %7 layer(s)")

@@ -129,11 +129,12 @@ int runReplay(const QStringList& arguments)
     if (sink.stopped())
         return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(out));
     replayer.finish();
-    if (p.isSet(QStringLiteral("force")))
-        QFile::remove(out);
     ProgressPrinter saving(QCoreApplication::translate("cli", "saving"));
-    const auto r = core::ProjectStore::save(*project, out, saving.callback());
+    const auto r =
+        core::ProjectStore::save(*project, out, saving.callback(), core::ProjectStore::SaveMode::Replace);
     saving.finish();
+    if (r.cancelled)
+        return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(out));
     if (!r.ok)
         return fail(r.error);
     QString backendText = QString::fromLatin1(replayer.simulation().backendName());

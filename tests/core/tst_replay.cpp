@@ -386,6 +386,101 @@ private Q_SLOTS:
         QTest::newRow("paper") << QStringLiteral("paper.set") << QJsonObject{{QStringLiteral("substrate"), QStringLiteral("vellum")}}
                                << QStringLiteral("command 'paper.set' at 0.001 s: unknown substrate 'vellum'");
     }
+    // A header setting that is present must have its type: a mistyped one is refused, not
+    // replaced by its default (or rounded, or wrapped around).
+    void mistypedHeaderSettingsAreRefused_data()
+    {
+        QTest::addColumn<QString>("key");
+        QTest::addColumn<QJsonValue>("value");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("fps text") << QStringLiteral("fps") << QJsonValue(QStringLiteral("twelve"))
+                                  << QStringLiteral("the session's setting 'fps' is not a number");
+        QTest::newRow("fps null") << QStringLiteral("fps") << QJsonValue(QJsonValue::Null)
+                                  << QStringLiteral("the session's setting 'fps' is not a number");
+        QTest::newRow("fps zero") << QStringLiteral("fps") << QJsonValue(0)
+                                  << QStringLiteral("the session's frame rate 0 is outside 0.001..1000");
+        QTest::newRow("seed negative")
+            << QStringLiteral("paper_seed") << QJsonValue(-7)
+            << QStringLiteral(
+                   "the session's setting 'paper_seed' is -7, not a whole number in 0..4294967295");
+        QTest::newRow("seed fractional")
+            << QStringLiteral("paper_seed") << QJsonValue(7.5)
+            << QStringLiteral(
+                   "the session's setting 'paper_seed' is 7.5, not a whole number in 0..4294967295");
+        QTest::newRow("substrate number") << QStringLiteral("substrate") << QJsonValue(5)
+                                          << QStringLiteral("the session's setting 'substrate' is not text");
+        QTest::newRow("name number") << QStringLiteral("name") << QJsonValue(42)
+                                     << QStringLiteral("the session's setting 'name' is not text");
+        QTest::newRow("layers text") << QStringLiteral("layers") << QJsonValue(QStringLiteral("two"))
+                                     << QStringLiteral("the session's setting 'layers' is not a number");
+        QTest::newRow("layers zero")
+            << QStringLiteral("layers") << QJsonValue(0)
+            << QStringLiteral("the session's setting 'layers' is 0, not a whole number in 1..256");
+        QTest::newRow("slots fractional")
+            << QStringLiteral("pigment_slots") << QJsonValue(2.5)
+            << QStringLiteral("the session's setting 'pigment_slots' is 2.5, not a whole number in 0..16");
+        QTest::newRow("paused text") << QStringLiteral("drying_paused") << QJsonValue(QStringLiteral("yes"))
+                                     << QStringLiteral(
+                                            "the session's setting 'drying_paused' is not true or false");
+        QTest::newRow("drying speed text")
+            << QStringLiteral("drying_speed") << QJsonValue(QStringLiteral("fast"))
+            << QStringLiteral("the session's setting 'drying_speed' is not a number");
+        QTest::newRow("media not a list")
+            << QStringLiteral("media") << QJsonValue(QStringLiteral("watercolour"))
+            << QStringLiteral("the session's setting 'media' is not a list");
+        QTest::newRow("media entry") << QStringLiteral("media") << QJsonValue(QJsonArray{1})
+                                     << QStringLiteral(
+                                            "the session's setting 'media' holds an entry that is not text");
+        QTest::newRow("names entry")
+            << QStringLiteral("layer_names") << QJsonValue(QJsonArray{QStringLiteral("Sky"), true})
+            << QStringLiteral("the session's setting 'layer_names' holds an entry that is not text");
+    }
+    void mistypedHeaderSettingsAreRefused()
+    {
+        QFETCH(QString, key);
+        QFETCH(QJsonValue, value);
+        QFETCH(QString, error);
+        SessionBuilder b;
+        input::SessionHeader h = b.header();
+        QString err;
+        QVERIFY(SessionReplayer::createProject(h, 1.0, &err)); // the builder's header is sound
+        h.settings.insert(key, value);
+        QVERIFY(!SessionReplayer::createProject(h, 1.0, &err));
+        QCOMPARE(err, error);
+    }
+
+    void mistypedToolSettingsAreRefused_data()
+    {
+        QTest::addColumn<QJsonObject>("args");
+        QTest::addColumn<QString>("error");
+        const QJsonObject brush{{QStringLiteral("tool"), QStringLiteral("brush")}};
+        auto with = [&](const char* key, const QJsonValue& v) {
+            QJsonObject o = brush;
+            o.insert(QLatin1String(key), v);
+            return o;
+        };
+        QTest::newRow("size text")
+            << with("size", QStringLiteral("big"))
+            << QStringLiteral("command 'tool.settings' at 0.001 s: tool setting 'size' is not a number");
+        QTest::newRow("load list")
+            << with("load", QJsonArray{1})
+            << QStringLiteral("command 'tool.settings' at 0.001 s: tool setting 'load' is not a number");
+        QTest::newRow("pigment fractional")
+            << with("pigment", 1.5)
+            << QStringLiteral(
+                   "command 'tool.settings' at 0.001 s: tool setting 'pigment' is not a whole number");
+    }
+    void mistypedToolSettingsAreRefused()
+    {
+        QFETCH(QJsonObject, args);
+        QFETCH(QString, error);
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.settings"), args);
+        QString err;
+        QVERIFY(!replay(b.header(), b.events(), &err));
+        QCOMPARE(err, error);
+    }
+
     void badCommandsNameTheProblem()
     {
         QFETCH(QString, type);

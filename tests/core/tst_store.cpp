@@ -71,7 +71,11 @@ private Q_SLOTS:
         g.setKey({3, {20, 12}, 45, 2, 0.5, GuideKey::Easing::Linear});
         p->undoStack()->push(new SetGuidesCommand(p.get(), s.id, {g}, QStringLiteral("guide")));
         p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[2].id, 2, true, QStringLiteral("key é")));
-        p->setRecordedInput(s.id, s.frames[1].id, QByteArray("{\"t\":1}\n"));
+        // A recording validate accepts: a session header and no events.
+        p->setRecordedInput(
+            s.id, s.frames[1].id,
+            QByteArray("{\"format\":\"underglass-session\",\"version\":1,\"canvas\":{\"widthMm\":37.5,"
+                       "\"heightMm\":22.5,\"widthCells\":150,\"heightCells\":90},\"settings\":{}}\n"));
         sim::CanvasState c = s.frames[0].canvases[0];
         c.set(sim::Channel::Pressure, 1, 1, -0.0f);
         c.set(sim::Channel::Capillary, 2, 2, 1e-38f);
@@ -187,6 +191,80 @@ private Q_SLOTS:
         QVERIFY(ProjectStore::save(*p, fresh, [](std::int64_t, std::int64_t) { return false; }).cancelled);
         QVERIFY(!QFileInfo::exists(fresh));
         QVERIFY(!QFileInfo::exists(fresh + QStringLiteral(".saving")));
+    }
+
+    // SaveMode::Replace (what `underglass-cli new/replay --force` use) writes a new file and puts
+    // it in the old one's place only once it is complete: a failed or cancelled save leaves the
+    // old file byte for byte, and a journal left beside the path is not rolled into the new one.
+    void replacingSaveKeepsTheOldFileUntilDone_data()
+    {
+        QTest::addColumn<bool>("cancel");
+        QTest::addColumn<bool>("staleJournal");
+        QTest::newRow("cancelled") << true << false;
+        QTest::newRow("completed") << false << false;
+        QTest::newRow("completed, stale journal beside the path") << false << true;
+    }
+    void replacingSaveKeepsTheOldFileUntilDone()
+    {
+        QFETCH(bool, cancel);
+        QFETCH(bool, staleJournal);
+        const QString file = path("replace.ugproj");
+        QFile::remove(file);
+        auto old = test::makeProject(256, 192, 3, 2);
+        fillProject(*old, 7, 0.5);
+        QVERIFY(ProjectStore::save(*old, file).ok);
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        if (staleJournal) {
+            QFile j(file + QStringLiteral("-journal"));
+            QVERIFY(j.open(QIODevice::WriteOnly));
+            j.write(QByteArray(4096, '\x5a'));
+        }
+        auto fresh = test::makeProject(128, 96, 2, 1);
+        fillProject(*fresh, 8, 0.5);
+        const auto r = ProjectStore::save(
+            *fresh, file, [&](std::int64_t, std::int64_t) { return !cancel; },
+            ProjectStore::SaveMode::Replace);
+        QCOMPARE(r.cancelled, cancel);
+        QCOMPARE(r.ok, !cancel);
+        QVERIFY(!QFileInfo::exists(file + QStringLiteral(".saving")));
+        std::unique_ptr<Project> q;
+        QVERIFY2(ProjectStore::load(file, q).ok, qPrintable(ProjectStore::load(file, q).error));
+        if (cancel) {
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            QCOMPARE(f.readAll(), before);
+            QVERIFY(test::sameDocument(*old, *q));
+        } else {
+            QVERIFY(test::sameDocument(*fresh, *q));
+            QVERIFY(!QFileInfo::exists(file + QStringLiteral("-journal")));
+            QVERIFY(ProjectStore::validate(file).ok);
+        }
+    }
+
+    // validate also reads every frame's recorded input (what a re-simulation replays); load
+    // leaves that to the replay.
+    void validateReadsTheRecordedInput()
+    {
+        auto p = test::makeProject(64, 64, 2, 1);
+        Shot shot = firstShot(*p);
+        Frame frame = shot.frames[1];
+        frame.recordedInput = QByteArrayLiteral("\x00\x11\x22\x33");
+        core::Project copy;
+        auto scenes = p->scenes();
+        scenes.front().shots.front().frames[1] = frame;
+        copy.resetDocument(p->settings(), scenes, p->nextId());
+        const QString file = path("input.ugproj");
+        QVERIFY(ProjectStore::save(copy, file).ok);
+        const auto v = ProjectStore::validate(file);
+        QVERIFY(!v.ok);
+        QCOMPARE(v.error,
+                 file + QStringLiteral(
+                            ": shot '%1', frame 2: recorded input:1: the session header is not a JSON object")
+                            .arg(shot.name));
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
     }
 
     void loadCanBeCancelled()

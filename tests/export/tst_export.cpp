@@ -13,6 +13,10 @@
 
 #include <QtTest>
 
+#include <csignal>
+
+#include <sys/resource.h>
+
 using namespace ug;
 using namespace ug::core;
 
@@ -304,6 +308,95 @@ private Q_SLOTS:
                  (QStringList{QStringLiteral("c_0001.exr"), QStringLiteral("c_0002.exr")}));
     }
 
+    // A write that fails part way (here the file size limit, as a full disk does) is an error
+    // naming the frame, and leaves neither a cut-off frame nor the staging folder behind: not
+    // every writer reports the failure when it closes the file (PNG did not).
+    void aWriteThatFailsIsAnError_data()
+    {
+        QTest::addColumn<int>("format");
+        QTest::newRow("png") << int(ExportOptions::Format::Png);
+        QTest::newRow("exr") << int(ExportOptions::Format::Exr);
+        QTest::newRow("tiff") << int(ExportOptions::Format::Tiff);
+        QTest::newRow("dpx") << int(ExportOptions::Format::Dpx);
+    }
+    void aWriteThatFailsIsAnError()
+    {
+        QFETCH(int, format);
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        const QString dir = path(QStringLiteral("limit%1").arg(format));
+        QDir().mkpath(dir);
+        ExportOptions o;
+        o.format = ExportOptions::Format(format);
+        o.pattern = dir + QStringLiteral("/l_####.") + ExportOptions::extension(o.format);
+        rlimit before{};
+        QCOMPARE(getrlimit(RLIMIT_FSIZE, &before), 0);
+        rlimit small = before;
+        small.rlim_cur = 4096; // every frame is larger
+        auto* const previous = std::signal(SIGXFSZ, SIG_IGN);
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        const auto r = Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin());
+        setrlimit(RLIMIT_FSIZE, &before);
+        std::signal(SIGXFSZ, previous);
+        QVERIFY(!r.ok);
+        QVERIFY2(r.error.startsWith(o.fileName(1) + QStringLiteral(": cannot write")), qPrintable(r.error));
+        QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Dirs | QDir::Hidden | QDir::NoDotAndDotDot),
+                 QStringList{});
+    }
+
+    // A config without the display-referred formats' default colour space is an error naming
+    // it, not a silent export in the config's working space.
+    void missingDefaultColourSpaceIsAnError()
+    {
+        const QString file = path(QStringLiteral("minimal.ocio"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("ocio_profile_version: 2\nroles:\n  default: raw\n  scene_linear: lin\ndisplays:\n  sRGB:\n"
+                "    - !<View> {name: Raw, colorspace: raw}\ncolorspaces:\n  - !<ColorSpace>\n    name: raw\n"
+                "    isdata: true\n  - !<ColorSpace>\n    name: lin\n");
+        f.close();
+        QString err;
+        const auto config = ColorConfig::fromFile(file, &err);
+        QVERIFY2(config, qPrintable(err));
+        ExportOptions o;
+        o.format = ExportOptions::Format::Png;
+        o.pattern = path(QStringLiteral("min/m_####.png"));
+        QCOMPARE(
+            o.validate(*config),
+            QStringLiteral("the colour configuration has no colour space 'sRGB Encoded Rec.709', the "
+                           "default for PNG files: name one with --colorspace (the config has: raw, lin)"));
+        o.colorSpace = QStringLiteral("lin");
+        QCOMPARE(o.validate(*config), QString());
+        o.colorSpace.clear();
+        o.format = ExportOptions::Format::Exr; // scene-referred: the working space
+        o.pattern = path(QStringLiteral("min/m_####.exr"));
+        QCOMPARE(o.validate(*config), QString());
+    }
+
+    // --all-shots refuses shots whose names give the same file names, before writing anything.
+    void allShotsRefusesSharedNames()
+    {
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        ProjectSettings s = p->settings();
+        auto two = Project::create(s, 1, 2, 1, 1);
+        const auto& shots = two->scenes()[0].shots;
+        two->setShotName(shots[0].id, QStringLiteral("a/b"));
+        two->setShotName(shots[1].id, QStringLiteral("a_b"));
+        const QString file = path(QStringLiteral("twoshots.ugproj"));
+        QVERIFY(ProjectStore::save(*two, file).ok);
+        int rc = 0;
+        QString err;
+        run(kCli,
+            {QStringLiteral("export"), file, QStringLiteral("--all-shots"), QStringLiteral("--format"),
+             QStringLiteral("png"), QStringLiteral("--out"), path(QStringLiteral("shots/{shot}/f_####.png"))},
+            &rc, &err);
+        QCOMPARE(rc, 1);
+        QVERIFY2(err.contains(QStringLiteral("shots 'a/b' and 'a_b' would write the same files")),
+                 qPrintable(err));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("shots"))));
+    }
+
     void badArgumentsGiveOneClearError_data()
     {
         QTest::addColumn<QStringList>("args");
@@ -320,6 +413,22 @@ private Q_SLOTS:
                                       << QStringLiteral("AOVs need EXR (they are extra channels of the same file)");
         QTest::newRow("no such shot") << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--shot"), QStringLiteral("7")} << 1
                                       << QStringLiteral("has no shot '7'");
+        QTest::newRow("float and bits")
+            << QStringList{QStringLiteral("--format"), QStringLiteral("exr"), QStringLiteral("--float"),
+                           QStringLiteral("--bits"), QStringLiteral("16")}
+            << 2 << QStringLiteral("--float and --bits exclude each other (--float is --bits 32)");
+        QTest::newRow("compression not exr")
+            << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--compression"),
+                           QStringLiteral("zip")}
+            << 2 << QStringLiteral("--compression is for EXR (the other formats have one each)");
+        QTest::newRow("empty colour space")
+            << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--colorspace"),
+                           QString()}
+            << 2 << QStringLiteral("--colorspace needs the name of a colour space");
+        QTest::newRow("extension of another format")
+            << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--out"),
+                           path(QStringLiteral("ext_####.exr"))}
+            << 2 << QStringLiteral("ends in .exr, but --format png writes .png files");
     }
     void badArgumentsGiveOneClearError()
     {
@@ -328,7 +437,16 @@ private Q_SLOTS:
         QFETCH(QString, message);
         int rc = 0;
         QString err;
-        run(kCli, QStringList{QStringLiteral("export"), m_project} + args + QStringList{QStringLiteral("--out"), path(QStringLiteral("bad_####.exr"))}, &rc, &err);
+        // An output named for the format, unless the row names its own.
+        const qsizetype f = args.indexOf(QStringLiteral("--format"));
+        QString ext = f >= 0 && f + 1 < args.size() ? args[f + 1] : QStringLiteral("exr");
+        if (ext == QLatin1String("tiff"))
+            ext = QStringLiteral("tif");
+        const QStringList out =
+            args.contains(QStringLiteral("--out"))
+                ? QStringList{}
+                : QStringList{QStringLiteral("--out"), path(QStringLiteral("bad_####.") + ext)};
+        run(kCli, QStringList{QStringLiteral("export"), m_project} + args + out, &rc, &err);
         QCOMPARE(rc, exitCode);
         QVERIFY2(err.contains(message), qPrintable(err));
         // One error line (progress lines aside), and for usage errors the --help hint.

@@ -149,4 +149,29 @@ key = some_plane(db)
 db.execute("UPDATE planes SET data=? WHERE hash=?", (zstd(bytes(64 * 1024 * 1024), False), key)); db.commit(); db.close()
 expect("bomb-unknown-size", f"FILE: plane {key.hex()[:12]} declares unknown bytes uncompressed, expected 16384")
 
+# 15-19. values of the wrong type (they used to be read as 0, an empty text or a rounded number)
+p = copy("null-pigment-value")
+db = sqlite3.connect(p); db.execute("UPDATE palette SET k_r=NULL WHERE idx=4"); db.commit(); db.close()
+expect("null-pigment-value", "FILE: table 'palette', row 4: column 'k_r' holds nothing (NULL), expected a number")
+
+p = copy("text-opacity")
+db = sqlite3.connect(p)
+(lid,) = db.execute("SELECT id FROM layers ORDER BY ord, id LIMIT 1").fetchone()
+db.execute("UPDATE layers SET opacity='x' WHERE id=?", (lid,)); db.commit(); db.close()
+expect("text-opacity", f"FILE: table 'layers', row {lid}: column 'opacity' holds text, expected a number")
+
+p = copy("fractional-hold")
+db = sqlite3.connect(p)
+(fid,) = db.execute("SELECT id FROM frames ORDER BY ord, id LIMIT 1").fetchone()
+db.execute("UPDATE frames SET hold=1.7 WHERE id=?", (fid,)); db.commit(); db.close()
+expect("fractional-hold", f"FILE: table 'frames', row {fid}: column 'hold' holds a fractional number, expected an integer")
+
+p = copy("fractional-width")
+db = sqlite3.connect(p); db.execute("UPDATE meta SET value=64.5 WHERE key='width'"); db.commit(); db.close()
+expect("fractional-width", "FILE: project setting 'width' is 64.5, expected 1 to 16384")
+
+p = copy("null-name")
+db = sqlite3.connect(p); db.execute("UPDATE meta SET value=NULL WHERE key='name'"); db.commit(); db.close()
+expect("null-name", "FILE: project setting 'name' is not text")
+
 shutil.rmtree(tmp)
