@@ -10,7 +10,7 @@
 
 namespace ug::core {
 
-inline constexpr int kMaxBrushPresets = 16; // keeps the JSON well inside a meta value's 10000 characters
+inline constexpr int kMaxBrushPresets = 16; // the most a project holds
 
 QString brushPresetsToJson(const std::vector<sim::brush::BrushPreset>& presets);
 // False with *why saying what is wrong (the caller names the file or line).

@@ -321,6 +321,12 @@ struct GridRow
     std::vector<Key> keys; // tiles * channels
 };
 
+// The longest texts a project holds, the same on saving and loading (a save refuses a longer
+// one; a load refuses one instead of cutting it short): names, labels and the slot list, and
+// the settings' texts (the brush presets' JSON grows with every preset).
+constexpr int kMaxNameChars = 65536;
+constexpr int kMaxSettingChars = 64 << 20;
+
 class Loader
 {
 public:
@@ -338,6 +344,8 @@ private:
     double metaReal(const char* key, double lo, double hi);
     std::int64_t metaInt(const char* key, std::int64_t lo, std::int64_t hi);
     QString metaText(const char* key);
+    // Column c's text, refused (naming `what`) beyond kMaxNameChars.
+    QString boundedText(const Stmt& s, int c, const QString& what);
     // Refuses a row whose columns do not hold their types: per column of the query, I an
     // integer, R a number, T text, B a blob; lower case also takes NULL, ? anything. Values of
     // another type would otherwise be read as 0, an empty text or a rounded number.
@@ -421,6 +429,14 @@ void Loader::checkRow(const Stmt& s, const char* table, const char* types)
     }
 }
 
+QString Loader::boundedText(const Stmt& s, int c, const QString& what)
+{
+    QString t = s.text(c);
+    if (t.size() > kMaxNameChars)
+        bad(tr("%1 is longer than %2 characters").arg(what).arg(kMaxNameChars));
+    return t;
+}
+
 QString Loader::metaText(const char* key)
 {
     const QVariant v = metaValue(key);
@@ -465,7 +481,13 @@ void Loader::readMeta()
         case SQLITE_FLOAT: v = QVariant(s.real(1)); break;
         case SQLITE_NULL:
             break;
-        default: v = QVariant(s.text(1).left(10000)); break;
+        default:
+            v = QVariant(s.text(1));
+            if (v.toString().size() > kMaxSettingChars)
+                bad(tr("project setting '%1' is longer than %2 characters")
+                        .arg(s.text(0).left(100))
+                        .arg(kMaxSettingChars));
+            break;
         }
         m_meta[s.text(0)] = v;
     }
@@ -506,7 +528,7 @@ void Loader::readPalette()
         if (m_doc.settings.palette.size() >= 256)
             bad(tr("the palette has more than 256 pigments"));
         sim::Pigment p;
-        p.name = s.text(1).left(200).toStdString();
+        p.name = boundedText(s, 1, tr("the name of pigment %1").arg(s.integer(0))).toStdString();
         for (int c = 0; c < 3; ++c) {
             p.K[std::size_t(c)] = float(s.real(2 + c));
             p.S[std::size_t(c)] = float(s.real(5 + c));
@@ -543,6 +565,11 @@ void Loader::readGrids()
         g.channels = s.text(3).left(4096).split(QLatin1Char(','), Qt::SkipEmptyParts);
         if (g.channels.isEmpty() || g.channels.size() > 64)
             bad(tr("grid %1 has %2 channels").arg(id).arg(g.channels.size()));
+        // Before its plane list is unpacked (a list of many channels of a large canvas is tens of
+        // megabytes): a channel named twice is damage whatever the grid is for.
+        for (int c = 1; c < int(g.channels.size()); ++c)
+            if (g.channels.indexOf(g.channels[c]) < c)
+                bad(tr("grid %1 lists channel '%2' twice").arg(id).arg(g.channels[c]));
         const std::size_t tiles = std::size_t((g.width + sim::kTileSize - 1) / sim::kTileSize) *
                                   std::size_t((g.height + sim::kTileSize - 1) / sim::kTileSize);
         const std::size_t expected = tiles * std::size_t(g.channels.size()) * kKeyBytes;
@@ -670,8 +697,19 @@ sim::TiledGrid Loader::buildGrid(std::int64_t gridId, int channelCount, bool can
         }
         if (ch < 0 || ch >= channelCount)
             bad(tr("grid %1 has unknown channel '%2'").arg(gridId).arg(name));
+        if (std::find(map.begin(), map.begin() + c, ch) != map.begin() + c)
+            bad(tr("grid %1 lists channel '%2' twice").arg(gridId).arg(name));
         map[std::size_t(c)] = ch;
     }
+    // Every save lists all the channels of a canvas (or the mask's one): a missing one is
+    // damage, not paint that was never there.
+    if (int(map.size()) != channelCount)
+        for (int ch = 0; ch < channelCount; ++ch)
+            if (std::find(map.begin(), map.end(), ch) == map.end())
+                bad(tr("grid %1 lacks channel '%2'")
+                        .arg(gridId)
+                        .arg(canvas ? QString::fromStdString(sim::CanvasState::channelName(ch))
+                                    : QStringLiteral("mask")));
     const int tiles = grid.tileCount();
     for (int t = 0; t < tiles; ++t)
         for (int c = 0; c < int(map.size()); ++c) {
@@ -702,7 +740,7 @@ DocumentSnapshot Loader::run()
                 bad(tr("more than 10000 scenes"));
             Scene sc;
             sc.id = Id(s.integer(0));
-            sc.name = s.text(1).left(1000);
+            sc.name = boundedText(s, 1, tr("the name of scene %1").arg(s.integer(0)));
             sceneIndex[s.integer(0)] = m_doc.scenes.size();
             m_doc.scenes.push_back(std::move(sc));
         }
@@ -719,13 +757,14 @@ DocumentSnapshot Loader::run()
                 bad(tr("more than 100000 shots"));
             Shot sh;
             sh.id = Id(s.integer(0));
-            sh.name = s.text(2).left(1000);
+            sh.name = boundedText(s, 2, tr("the name of shot %1").arg(s.integer(0)));
             if (s.type(3) == SQLITE_BLOB) {
                 if (s.bytes(3) > 512 * 1024 * 1024)
                     bad(tr("the reference image of shot %1 is larger than 512 MB").arg(s.integer(0)));
                 sh.reference.data = s.blob(3);
             }
-            sh.reference.sourceName = s.text(4).left(4096);
+            sh.reference.sourceName =
+                boundedText(s, 4, tr("the reference image name of shot %1").arg(s.integer(0)));
             sh.reference.opacity = s.type(5) == SQLITE_NULL ? 0.5f : float(s.real(5));
             if (!(sh.reference.opacity >= 0.0f && sh.reference.opacity <= 1.0f))
                 bad(tr("shot %1 has reference opacity %2, expected 0 to 1").arg(s.integer(0)).arg(sh.reference.opacity));
@@ -775,7 +814,7 @@ DocumentSnapshot Loader::run()
                 bad(tr("shot %1 has more than 256 layers").arg(s.integer(1)));
             Layer l;
             l.id = Id(id);
-            l.name = s.text(2).left(1000);
+            l.name = boundedText(s, 2, tr("the name of layer %1").arg(id));
             const auto medium = sim::mediumFromId(s.text(3).toStdString());
             if (!medium)
                 bad(tr("layer %1 has unknown medium '%2'").arg(id).arg(s.text(3)));
@@ -789,7 +828,8 @@ DocumentSnapshot Loader::run()
             if (!(l.dryingSpeed >= 0.0f && l.dryingSpeed <= 100.0f))
                 bad(tr("layer %1 has drying speed %2, expected 0 to 100").arg(id).arg(l.dryingSpeed));
             l.permanentlyWet = s.integer(8) != 0;
-            const QStringList slots = s.text(9).left(1000).split(QLatin1Char(','), Qt::SkipEmptyParts);
+            const QStringList slots = boundedText(s, 9, tr("the pigment slots of layer %1").arg(id))
+                                          .split(QLatin1Char(','), Qt::SkipEmptyParts);
             if (slots.size() != m_doc.settings.pigmentSlotsPerLayer)
                 bad(tr("layer %1 has %2 pigment slots, the project %3").arg(id).arg(slots.size()).arg(m_doc.settings.pigmentSlotsPerLayer));
             for (const QString& slot : slots) {
@@ -827,7 +867,7 @@ DocumentSnapshot Loader::run()
             if (f.hold < 1 || f.hold > 1000)
                 bad(tr("frame %1 has hold %2, expected 1 to 1000").arg(id).arg(s.integer(2)));
             f.isKey = s.integer(3) != 0;
-            f.keyLabel = s.text(4).left(1000);
+            f.keyLabel = boundedText(s, 4, tr("the key label of frame %1").arg(id));
             if (s.type(5) == SQLITE_BLOB) {
                 if (s.bytes(5) > 256 * 1024 * 1024)
                     bad(tr("the recorded input of frame %1 is larger than 256 MB").arg(id));
@@ -962,7 +1002,12 @@ void writeMeta(Db& db, const DocumentSnapshot& doc)
     put("next_id", std::int64_t(doc.nextId));
     if (st.brushPresets.size() > std::size_t(kMaxBrushPresets))
         fail(tr("the project has %1 brush presets; at most %2 can be saved").arg(st.brushPresets.size()).arg(kMaxBrushPresets));
-    put("brush_presets", brushPresetsToJson(st.brushPresets));
+    const QString presets = brushPresetsToJson(st.brushPresets);
+    if (presets.size() > kMaxSettingChars)
+        fail(tr("the brush presets are %1 characters long, more than the %2 a project holds")
+                 .arg(presets.size())
+                 .arg(kMaxSettingChars));
+    put("brush_presets", presets);
     put("app_version", QCoreApplication::applicationVersion());
 }
 
@@ -1050,8 +1095,36 @@ void Saver::writePlanes()
     m_result.planesWritten = total;
 }
 
+// Refuses a document with a text longer than a load accepts, before anything is written.
+void checkTextLengths(const DocumentSnapshot& doc)
+{
+    auto check = [](const QString& text, int limit, const QString& what) {
+        if (text.size() > limit)
+            fail(tr("%1 is %2 characters long, more than the %3 a project holds")
+                     .arg(what)
+                     .arg(text.size())
+                     .arg(limit));
+    };
+    check(doc.settings.name, kMaxSettingChars, tr("the project's name"));
+    for (const sim::Pigment& p : doc.settings.palette)
+        check(QString::fromStdString(p.name), kMaxNameChars, tr("a pigment's name"));
+    for (const Scene& sc : doc.scenes) {
+        check(sc.name, kMaxNameChars, tr("the name of scene '%1'").arg(sc.name.left(40)));
+        for (const Shot& sh : sc.shots) {
+            check(sh.name, kMaxNameChars, tr("the name of shot '%1'").arg(sh.name.left(40)));
+            check(sh.reference.sourceName, kMaxNameChars,
+                  tr("the reference image name of shot '%1'").arg(sh.name.left(40)));
+            for (const Layer& l : sh.layers)
+                check(l.name, kMaxNameChars, tr("the name of layer '%1'").arg(l.name.left(40)));
+            for (const Frame& f : sh.frames)
+                check(f.keyLabel, kMaxNameChars, tr("a key label of shot '%1'").arg(sh.name.left(40)));
+        }
+    }
+}
+
 void Saver::run()
 {
+    checkTextLengths(m_doc);
     {
         Stmt s(m_db, "SELECT hash FROM planes");
         while (s.step())
@@ -1159,7 +1232,7 @@ void Saver::run()
         }
 }
 
-template <typename F> ProjectStore::Result guarded(F&& body)
+template <typename F> ProjectStore::Result guarded(const QString& path, F&& body)
 {
     ProjectStore::Result r;
     try {
@@ -1171,7 +1244,7 @@ template <typename F> ProjectStore::Result guarded(F&& body)
         r.cancelled = true;
         r.error = tr("cancelled");
     } catch (const std::bad_alloc&) {
-        r.error = tr("out of memory");
+        r.error = tr("%1: not enough memory for this project").arg(path);
     } catch (const std::exception& e) {
         r.error = QString::fromUtf8(e.what());
     }
@@ -1194,7 +1267,7 @@ ProjectStore::Result ProjectStore::save(const Project& project, const QString& p
 ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QString& path,
                                         const Progress& progress, SaveMode mode)
 {
-    return guarded([&](Result& r) {
+    return guarded(path, [&](Result& r) {
         const bool replacing = mode == SaveMode::Replace && QFileInfo::exists(path);
         if (replacing && QFileInfo(path).isDir())
             fail(tr("%1: is a folder, not a project file").arg(path));
@@ -1269,7 +1342,7 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
 
 ProjectStore::Result ProjectStore::load(const QString& path, std::unique_ptr<Project>& out, const Progress& progress)
 {
-    return guarded([&](Result&) {
+    return guarded(path, [&](Result&) {
         DocumentSnapshot doc = openAndRead(path, progress);
         auto project = std::make_unique<Project>();
         project->resetDocument(std::move(doc.settings), std::move(doc.scenes), doc.nextId);
@@ -1280,7 +1353,7 @@ ProjectStore::Result ProjectStore::load(const QString& path, std::unique_ptr<Pro
 
 ProjectStore::Result ProjectStore::validate(const QString& path)
 {
-    return guarded([&](Result&) {
+    return guarded(path, [&](Result&) {
         const DocumentSnapshot doc = openAndRead(path, {});
         // The recorded input a re-simulation replays (export --resimulate, the render farm):
         // damage there is found now, not frames into a job.

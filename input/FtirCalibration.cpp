@@ -197,8 +197,12 @@ bool FtirCalibration::loadFile(const QString& path)
     }
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &pe);
-    if (pe.error != QJsonParseError::NoError || !doc.isObject()) {
+    if (pe.error != QJsonParseError::NoError) {
         m_error = tr("%1: not a JSON calibration: %2").arg(path, pe.errorString());
+        return false;
+    }
+    if (!doc.isObject()) {
+        m_error = tr("%1: not a JSON calibration: the file holds no JSON object").arg(path);
         return false;
     }
     QString error;

@@ -231,6 +231,18 @@
         <source>backend: %1</source>
         <translation>moteur : %1</translation>
     </message>
+    <message>
+        <source>%1 is a folder, not a project file</source>
+        <translation>%1 est un dossier, pas un fichier de projet</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1 : le dossier %2 n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 is not writable</source>
+        <translation>%1 : le dossier %2 n&apos;est pas accessible en écriture</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -695,6 +707,42 @@
     <message>
         <source>tool setting &apos;pigment&apos; is not a whole number</source>
         <translation>le réglage d&apos;outil « pigment » n&apos;est pas un nombre entier</translation>
+    </message>
+    <message>
+        <source>the brush presets are %1 characters long, more than the %2 a project holds</source>
+        <translation>les préréglages de pinceau font %1 caractères, plus que les %2 qu&apos;un projet contient</translation>
+    </message>
+    <message>
+        <source>%1 is %2 characters long, more than the %3 a project holds</source>
+        <translation>%1 fait %2 caractères, plus que les %3 qu&apos;un projet contient</translation>
+    </message>
+    <message>
+        <source>the project&apos;s name</source>
+        <translation>le nom du projet</translation>
+    </message>
+    <message>
+        <source>a pigment&apos;s name</source>
+        <translation>le nom d&apos;un pigment</translation>
+    </message>
+    <message>
+        <source>the name of scene &apos;%1&apos;</source>
+        <translation>le nom de la scène « %1 »</translation>
+    </message>
+    <message>
+        <source>the name of shot &apos;%1&apos;</source>
+        <translation>le nom du plan « %1 »</translation>
+    </message>
+    <message>
+        <source>the reference image name of shot &apos;%1&apos;</source>
+        <translation>le nom de l&apos;image de référence du plan « %1 »</translation>
+    </message>
+    <message>
+        <source>the name of layer &apos;%1&apos;</source>
+        <translation>le nom du calque « %1 »</translation>
+    </message>
+    <message>
+        <source>a key label of shot &apos;%1&apos;</source>
+        <translation>une étiquette de clé du plan « %1 »</translation>
     </message>
 </context>
 <context>
@@ -1246,6 +1294,50 @@
         <source>project setting &apos;brush_presets&apos; is not text</source>
         <translation>le réglage de projet « brush_presets » n&apos;est pas du texte</translation>
     </message>
+    <message>
+        <source>%1 is longer than %2 characters</source>
+        <translation>%1 dépasse %2 caractères</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is longer than %2 characters</source>
+        <translation>le réglage de projet « %1 » dépasse %2 caractères</translation>
+    </message>
+    <message>
+        <source>the name of pigment %1</source>
+        <translation>le nom du pigment %1</translation>
+    </message>
+    <message>
+        <source>grid %1 lists channel &apos;%2&apos; twice</source>
+        <translation>la grille %1 liste deux fois le canal « %2 »</translation>
+    </message>
+    <message>
+        <source>grid %1 lacks channel &apos;%2&apos;</source>
+        <translation>il manque à la grille %1 le canal « %2 »</translation>
+    </message>
+    <message>
+        <source>the name of scene %1</source>
+        <translation>le nom de la scène %1</translation>
+    </message>
+    <message>
+        <source>the name of shot %1</source>
+        <translation>le nom du plan %1</translation>
+    </message>
+    <message>
+        <source>the reference image name of shot %1</source>
+        <translation>le nom de l&apos;image de référence du plan %1</translation>
+    </message>
+    <message>
+        <source>the name of layer %1</source>
+        <translation>le nom du calque %1</translation>
+    </message>
+    <message>
+        <source>the pigment slots of layer %1</source>
+        <translation>les emplacements de pigment du calque %1</translation>
+    </message>
+    <message>
+        <source>the key label of frame %1</source>
+        <translation>l&apos;étiquette de clé de l&apos;image %1</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1307,10 +1399,6 @@
         <translation>annulé</translation>
     </message>
     <message>
-        <source>out of memory</source>
-        <translation>mémoire insuffisante</translation>
-    </message>
-    <message>
         <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
         <translation>%1 : écrit par un Underglass plus récent (schéma %2) ; cette version lit les schémas %3 à %4</translation>
     </message>
@@ -1329,6 +1417,10 @@
     <message>
         <source>%1: shot &apos;%2&apos;, frame %3: %4</source>
         <translation>%1 : plan « %2 », image %3 : %4</translation>
+    </message>
+    <message>
+        <source>%1: not enough memory for this project</source>
+        <translation>%1 : mémoire insuffisante pour ce projet</translation>
     </message>
 </context>
 <context>

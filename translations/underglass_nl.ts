@@ -231,6 +231,18 @@
         <source>backend: %1</source>
         <translation>backend: %1</translation>
     </message>
+    <message>
+        <source>%1 is a folder, not a project file</source>
+        <translation>%1 is een map, geen projectbestand</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: de map %2 bestaat niet</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 is not writable</source>
+        <translation>%1: de map %2 is niet schrijfbaar</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -695,6 +707,42 @@
     <message>
         <source>tool setting &apos;pigment&apos; is not a whole number</source>
         <translation>gereedschapsinstelling &apos;pigment&apos; is geen geheel getal</translation>
+    </message>
+    <message>
+        <source>the brush presets are %1 characters long, more than the %2 a project holds</source>
+        <translation>de penseelvoorinstellingen zijn %1 tekens lang, meer dan de %2 die een project bevat</translation>
+    </message>
+    <message>
+        <source>%1 is %2 characters long, more than the %3 a project holds</source>
+        <translation>%1 is %2 tekens lang, meer dan de %3 die een project bevat</translation>
+    </message>
+    <message>
+        <source>the project&apos;s name</source>
+        <translation>de naam van het project</translation>
+    </message>
+    <message>
+        <source>a pigment&apos;s name</source>
+        <translation>de naam van een pigment</translation>
+    </message>
+    <message>
+        <source>the name of scene &apos;%1&apos;</source>
+        <translation>de naam van scène &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the name of shot &apos;%1&apos;</source>
+        <translation>de naam van shot &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the reference image name of shot &apos;%1&apos;</source>
+        <translation>de naam van de referentieafbeelding van shot &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the name of layer &apos;%1&apos;</source>
+        <translation>de naam van laag &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>a key label of shot &apos;%1&apos;</source>
+        <translation>een sleutellabel van shot &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -1246,6 +1294,50 @@
         <source>project setting &apos;brush_presets&apos; is not text</source>
         <translation>projectinstelling &apos;brush_presets&apos; is geen tekst</translation>
     </message>
+    <message>
+        <source>%1 is longer than %2 characters</source>
+        <translation>%1 is langer dan %2 tekens</translation>
+    </message>
+    <message>
+        <source>project setting &apos;%1&apos; is longer than %2 characters</source>
+        <translation>projectinstelling &apos;%1&apos; is langer dan %2 tekens</translation>
+    </message>
+    <message>
+        <source>the name of pigment %1</source>
+        <translation>de naam van pigment %1</translation>
+    </message>
+    <message>
+        <source>grid %1 lists channel &apos;%2&apos; twice</source>
+        <translation>raster %1 noemt kanaal &apos;%2&apos; twee keer</translation>
+    </message>
+    <message>
+        <source>grid %1 lacks channel &apos;%2&apos;</source>
+        <translation>raster %1 mist kanaal &apos;%2&apos;</translation>
+    </message>
+    <message>
+        <source>the name of scene %1</source>
+        <translation>de naam van scène %1</translation>
+    </message>
+    <message>
+        <source>the name of shot %1</source>
+        <translation>de naam van shot %1</translation>
+    </message>
+    <message>
+        <source>the reference image name of shot %1</source>
+        <translation>de naam van de referentieafbeelding van shot %1</translation>
+    </message>
+    <message>
+        <source>the name of layer %1</source>
+        <translation>de naam van laag %1</translation>
+    </message>
+    <message>
+        <source>the pigment slots of layer %1</source>
+        <translation>de pigmentplaatsen van laag %1</translation>
+    </message>
+    <message>
+        <source>the key label of frame %1</source>
+        <translation>het sleutellabel van beeld %1</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1307,10 +1399,6 @@
         <translation>geannuleerd</translation>
     </message>
     <message>
-        <source>out of memory</source>
-        <translation>onvoldoende geheugen</translation>
-    </message>
-    <message>
         <source>%1: written by a newer Underglass (schema %2); this version reads schemas %3 to %4</source>
         <translation>%1: geschreven door een nieuwere Underglass (schema %2); deze versie leest schema&apos;s %3 tot %4</translation>
     </message>
@@ -1329,6 +1417,10 @@
     <message>
         <source>%1: shot &apos;%2&apos;, frame %3: %4</source>
         <translation>%1: shot &apos;%2&apos;, beeld %3: %4</translation>
+    </message>
+    <message>
+        <source>%1: not enough memory for this project</source>
+        <translation>%1: niet genoeg geheugen voor dit project</translation>
     </message>
 </context>
 <context>

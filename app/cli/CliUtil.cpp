@@ -124,6 +124,21 @@ bool enableGlBackend(QString* why)
 #endif
 }
 
+QString checkProjectOutput(const QString& path)
+{
+    const QFileInfo info(path);
+    if (info.isDir())
+        return QCoreApplication::translate("cli", "%1 is a folder, not a project file").arg(path);
+    const QFileInfo folder(info.absolutePath());
+    if (!folder.exists())
+        return QCoreApplication::translate("cli", "%1: the folder %2 does not exist")
+            .arg(path, folder.filePath());
+    if (!folder.isDir() || !folder.isWritable())
+        return QCoreApplication::translate("cli", "%1: the folder %2 is not writable")
+            .arg(path, folder.filePath());
+    return {};
+}
+
 std::vector<sim::Pigment> defaultPalette()
 {
     return core::Palette::defaultPalette();

@@ -95,6 +95,8 @@ int runReplay(const QStringList& arguments)
             return fail(QCoreApplication::translate("cli", "the GL backend is not available: %1").arg(why));
     }
     const QString out = p.value(QStringLiteral("out"));
+    if (const QString why = checkProjectOutput(out); !why.isEmpty())
+        return fail(why);
     if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
         return fail(QCoreApplication::translate("cli", "%1: the file exists (use --force to overwrite)").arg(out));
 

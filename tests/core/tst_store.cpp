@@ -267,6 +267,35 @@ private Q_SLOTS:
         QVERIFY(ProjectStore::load(file, q).ok);
     }
 
+    // Texts come back whole: a load cut names at 1000 characters (and settings at 10000) while a
+    // save wrote them at any length. Beyond what a project holds, the save refuses, before
+    // writing anything.
+    void longTextsComeBackWholeOrAreRefused()
+    {
+        auto p = test::makeProject(64, 64, 1, 1);
+        Shot shot = firstShot(*p);
+        Layer l = shot.layers[0];
+        l.name = QString(20000, QLatin1Char('n'));
+        p->setLayer(shot.id, l);
+        p->setShotName(shot.id, QString(5000, QChar(0x00e9)));
+        const QString file = path("long.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(test::sameDocument(*p, *q));
+        QCOMPARE(firstShot(*q).layers[0].name.size(), 20000);
+        l.name = QString(70000, QLatin1Char('n'));
+        p->setLayer(shot.id, l);
+        const auto r = ProjectStore::save(*p, file);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error,
+                 QStringLiteral(
+                     "the name of layer '%1' is 70000 characters long, more than the 65536 a project holds")
+                     .arg(QString(40, QLatin1Char('n'))));
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QCOMPARE(firstShot(*q).layers[0].name.size(), 20000);
+    }
+
     void loadCanBeCancelled()
     {
         auto p = test::makeProject(512, 512, 2, 2);

@@ -397,6 +397,38 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(path(QStringLiteral("shots"))));
     }
 
+    // new and replay say what is wrong with the output before they work (replay only found a
+    // missing folder after the whole simulation, naming its temporary file).
+    void newAndReplayCheckTheOutputFirst_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString missing = path(QStringLiteral("no-such-folder/p.ugproj"));
+        QTest::newRow("new, missing folder")
+            << QStringList{QStringLiteral("new"), missing, QStringLiteral("--size"), QStringLiteral("64x64")}
+            << QStringLiteral("%1: the folder %2 does not exist")
+                   .arg(missing, path(QStringLiteral("no-such-folder")));
+        QTest::newRow("replay, missing folder")
+            << QStringList{QStringLiteral("replay"), QStringLiteral(UG_TEST_SESSION), QStringLiteral("--out"),
+                           missing}
+            << QStringLiteral("%1: the folder %2 does not exist")
+                   .arg(missing, path(QStringLiteral("no-such-folder")));
+        QTest::newRow("replay, a folder")
+            << QStringList{QStringLiteral("replay"), QStringLiteral(UG_TEST_SESSION), QStringLiteral("--out"),
+                           m_dir.path()}
+            << QStringLiteral("%1 is a folder, not a project file").arg(m_dir.path());
+    }
+    void newAndReplayCheckTheOutputFirst()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        int rc = 0;
+        QString err;
+        run(kCli, args, &rc, &err);
+        QCOMPARE(rc, 1);
+        QCOMPARE(err.trimmed(), QStringLiteral("underglass-cli: ") + message);
+    }
+
     void badArgumentsGiveOneClearError_data()
     {
         QTest::addColumn<QStringList>("args");

@@ -408,6 +408,15 @@ private Q_SLOTS:
         broken.insert(QStringLiteral("homography"), QVariantList{1, 2, 3});
         QVERIFY(!FtirCalibration::fromVariantMap(broken, &back, &error));
         QCOMPARE(error, QStringLiteral("the calibration homography must have 9 numbers, not 3"));
+        // A JSON file that is not an object says so (it said "no error occurred").
+        const QString array = m_dir.filePath(QStringLiteral("array.json"));
+        QFile a(array);
+        QVERIFY(a.open(QIODevice::WriteOnly));
+        a.write("[1, 2]");
+        a.close();
+        QVERIFY(!loaded.loadFile(array));
+        QCOMPARE(loaded.errorString(),
+                 array + QStringLiteral(": not a JSON calibration: the file holds no JSON object"));
     }
 
     void cornerCalibratorFromHeldTouches()

@@ -174,4 +174,25 @@ p = copy("null-name")
 db = sqlite3.connect(p); db.execute("UPDATE meta SET value=NULL WHERE key='name'"); db.commit(); db.close()
 expect("null-name", "FILE: project setting 'name' is not text")
 
+# 20-21. a grid's channel list with a channel twice (its second list of planes overwrote the
+# first) or without one (its planes read as empty)
+p = copy("duplicate-channel")
+db = sqlite3.connect(p)
+(gid, channels) = db.execute("SELECT id, channels FROM grids ORDER BY id LIMIT 1").fetchone()
+db.execute("UPDATE grids SET channels=? WHERE id=?", (channels.replace("velocity.u", "water"), gid)); db.commit(); db.close()
+expect("duplicate-channel", f"FILE: grid {gid} lists channel 'water' twice")
+
+p = copy("missing-channel")
+db = sqlite3.connect(p)
+(gid, width, height, channels, planes) = db.execute(
+    "SELECT id, width, height, channels, planes FROM grids ORDER BY id LIMIT 1").fetchone()
+names = channels.split(",")
+drop = names.index("deposited.0")
+keys = unzstd(planes)
+row = 16 * len(names)
+kept = b"".join(keys[i:i + row][:16 * drop] + keys[i:i + row][16 * (drop + 1):] for i in range(0, len(keys), row))
+db.execute("UPDATE grids SET channels=?, planes=? WHERE id=?",
+           (",".join(n for n in names if n != "deposited.0"), zstd(kept), gid)); db.commit(); db.close()
+expect("missing-channel", f"FILE: grid {gid} lacks channel 'deposited.0'")
+
 shutil.rmtree(tmp)
