@@ -12,19 +12,25 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <exception>
 #include <map>
 #include <mutex>
 #include <thread>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 namespace ug::core {
 
@@ -333,38 +339,33 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     return true;
 }
 
-// Whether `file` opens as an image of the size and channels written and every pixel of it reads
-// (in stripes of rows, so a large frame needs no second frame of memory); `why` says what did not.
-bool readsBackWhole(const QString& file, int width, int height, int channels, QString& why)
+// Writes `bytes` to a new `file`, every write and the close checked; `why` is the system's
+// reason when one fails (a full disk, a quota, a lost network share).
+bool writeWholeFile(const QString& file, const std::vector<unsigned char>& bytes, QString& why)
 {
-    auto in = OIIO::ImageInput::open(file.toStdString());
-    if (!in) {
-        why = QString::fromStdString(OIIO::geterror())
-                  .trimmed()
-                  .replace(QLatin1Char('\n'), QStringLiteral("; "));
+    const int fd =
+        ::open(QFile::encodeName(file).constData(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        why = QString::fromLocal8Bit(std::strerror(errno));
         return false;
     }
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width != width || spec.height != height || spec.nchannels != channels) {
-        why = QStringLiteral("%1x%2, %3 channels").arg(spec.width).arg(spec.height).arg(spec.nchannels);
+    std::size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            why = QString::fromLocal8Bit(std::strerror(n < 0 ? errno : ENOSPC));
+            ::close(fd);
+            return false;
+        }
+        done += std::size_t(n);
+    }
+    if (::close(fd) != 0) {
+        why = QString::fromLocal8Bit(std::strerror(errno));
         return false;
     }
-    bool ok = true;
-    if (spec.tile_width > 0) {
-        std::vector<float> all(std::size_t(width) * std::size_t(height) * std::size_t(channels));
-        ok = in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, all.data());
-    } else {
-        constexpr int kRows = 64;
-        std::vector<float> rows(std::size_t(width) * std::size_t(channels) * kRows);
-        for (int y = 0; y < height && ok; y += kRows)
-            ok = in->read_scanlines(0, 0, spec.y + y, spec.y + std::min(height, y + kRows), 0, 0, channels,
-                                    OIIO::TypeDesc::FLOAT, rows.data());
-    }
-    if (!ok)
-        why = QString::fromStdString(in->geterror()).trimmed();
-    in->close();
-    why.replace(QLatin1Char('\n'), QStringLiteral("; "));
-    return ok;
+    return true;
 }
 } // namespace
 
@@ -702,7 +703,12 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));
             return r;
         }
-        bool written = out->open(temp.toStdString(), outSpec);
+        // The writer encodes into memory and the file is written here, every write checked: not
+        // every writer reports a write that failed (on a full disk the PNG writer closed with
+        // success behind a file cut short, or empty).
+        std::vector<unsigned char> encoded;
+        OIIO::Filesystem::IOVecOutput memory(encoded);
+        bool written = out->set_ioproxy(&memory) && out->open(temp.toStdString(), outSpec);
         if (written) {
             // The pixels already in the type the writer settled on go as they are.
             const OIIO::ImageSpec& fileSpec = out->spec();
@@ -714,31 +720,21 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         }
         if (!written) {
             r.error = tr("%1: cannot write: %2").arg(target, QString::fromStdString(out->geterror()));
-            QFile::remove(temp);
             return r;
         }
         out.reset();
-        // The writers do not all report a write that failed when the file is closed (a full
-        // disk leaves a PNG cut short, or empty, behind a successful close): the frame is read
-        // back whole before it takes its place.
-        if (QString why; !readsBackWhole(temp, frame.width, frame.height, nch, why)) {
-            r.error = tr("%1: cannot write: the file written does not read back (%2); is the disk full?")
-                          .arg(target, why);
-            QFile::remove(temp);
-            return r;
-        }
-        if (options.format == ExportOptions::Format::Dpx) {
+        if (options.format == ExportOptions::Format::Dpx && encoded.size() >= 136) {
             // DPX records the file name it was written under (offset 36, 100 bytes): make it
             // the final name, not the staging path, so a frame's bytes do not depend on where
             // or under which temporary name it was made.
-            QFile f(temp);
             QByteArray name = QFileInfo(target).fileName().toUtf8().left(99);
             name.resize(100, '\0');
-            if (!f.open(QIODevice::ReadWrite) || !f.seek(36) || f.write(name) != 100) {
-                r.error = tr("%1: cannot write: %2").arg(target, f.errorString());
-                QFile::remove(temp);
-                return r;
-            }
+            std::memcpy(encoded.data() + 36, name.constData(), 100);
+        }
+        if (QString why; !writeWholeFile(temp, encoded, why)) {
+            r.error = tr("%1: cannot write: %2").arg(target, why);
+            QFile::remove(temp);
+            return r;
         }
         if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(target).constData()) != 0) {
             r.error = tr("%1: cannot rename the finished frame into place").arg(target);

@@ -891,10 +891,6 @@
         <source>%1: cannot create a staging folder</source>
         <translation>%1 : impossible de créer un dossier temporaire</translation>
     </message>
-    <message>
-        <source>%1: cannot write: the file written does not read back (%2); is the disk full?</source>
-        <translation>%1 : écriture impossible : le fichier écrit ne se relit pas (%2) ; le disque est-il plein ?</translation>
-    </message>
 </context>
 <context>
     <name>ug::core::FrameSimulation</name>

@@ -891,10 +891,6 @@
         <source>%1: cannot create a staging folder</source>
         <translation>%1: kan geen tijdelijke map maken</translation>
     </message>
-    <message>
-        <source>%1: cannot write: the file written does not read back (%2); is the disk full?</source>
-        <translation>%1: kan niet schrijven: het geschreven bestand leest niet terug (%2); is de schijf vol?</translation>
-    </message>
 </context>
 <context>
     <name>ug::core::FrameSimulation</name>
