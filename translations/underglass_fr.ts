@@ -236,12 +236,12 @@
         <translation>%1 est un dossier, pas un fichier de projet</translation>
     </message>
     <message>
-        <source>%1: the folder %2 does not exist</source>
-        <translation>%1 : le dossier %2 n&apos;existe pas</translation>
-    </message>
-    <message>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1 : le dossier %2 n&apos;est pas accessible en écriture</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder %2</source>
+        <translation>%1 : impossible de créer le dossier %2</translation>
     </message>
 </context>
 <context>

@@ -236,12 +236,12 @@
         <translation>%1 is een map, geen projectbestand</translation>
     </message>
     <message>
-        <source>%1: the folder %2 does not exist</source>
-        <translation>%1: de map %2 bestaat niet</translation>
-    </message>
-    <message>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1: de map %2 is niet schrijfbaar</translation>
+    </message>
+    <message>
+        <source>%1: cannot create the folder %2</source>
+        <translation>%1: kan de map %2 niet maken</translation>
     </message>
 </context>
 <context>

@@ -130,10 +130,11 @@ QString checkProjectOutput(const QString& path)
     if (info.isDir())
         return QCoreApplication::translate("cli", "%1 is a folder, not a project file").arg(path);
     const QFileInfo folder(info.absolutePath());
-    if (!folder.exists())
-        return QCoreApplication::translate("cli", "%1: the folder %2 does not exist")
+    // A missing folder is made, as export makes its output folder.
+    if (!folder.exists() && !QDir().mkpath(folder.filePath()))
+        return QCoreApplication::translate("cli", "%1: cannot create the folder %2")
             .arg(path, folder.filePath());
-    if (!folder.isDir() || !folder.isWritable())
+    if (!QFileInfo(folder.filePath()).isDir() || !QFileInfo(folder.filePath()).isWritable())
         return QCoreApplication::translate("cli", "%1: the folder %2 is not writable")
             .arg(path, folder.filePath());
     return {};

@@ -26,8 +26,9 @@ bool parseDouble(const QString& option, const QString& text, double lo, double h
 // for /usr/bin/underglass-cli); empty when it is not there.
 QString installedDataPath(const QString& relative);
 
-// Empty when a project file can be written at `path` (its folder exists and is writable, and
-// the path is not a folder); else the reason, naming the path. Asked before the work starts.
+// Empty when a project file can be written at `path` (its folder exists, made if missing, and
+// is writable, and the path is not a folder); else the reason, naming the path. Asked before
+// the work starts.
 QString checkProjectOutput(const QString& path);
 
 std::vector<sim::Pigment> defaultPalette();

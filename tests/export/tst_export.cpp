@@ -398,21 +398,25 @@ private Q_SLOTS:
     }
 
     // new and replay say what is wrong with the output before they work (replay only found a
-    // missing folder after the whole simulation, naming its temporary file).
+    // missing folder after the whole simulation, naming its temporary file); a missing folder
+    // is made, as export makes its own.
     void newAndReplayCheckTheOutputFirst_data()
     {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<QString>("message");
-        const QString missing = path(QStringLiteral("no-such-folder/p.ugproj"));
-        QTest::newRow("new, missing folder")
-            << QStringList{QStringLiteral("new"), missing, QStringLiteral("--size"), QStringLiteral("64x64")}
-            << QStringLiteral("%1: the folder %2 does not exist")
-                   .arg(missing, path(QStringLiteral("no-such-folder")));
-        QTest::newRow("replay, missing folder")
+        // A file where the folder should be: unwritable for anyone, root included.
+        const QString notDir = path(QStringLiteral("a-file"));
+        QFile f(notDir);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.close();
+        const QString inFile = notDir + QStringLiteral("/sub/p.ugproj");
+        QTest::newRow("new, folder cannot be made")
+            << QStringList{QStringLiteral("new"), inFile, QStringLiteral("--size"), QStringLiteral("64x64")}
+            << QStringLiteral("%1: cannot create the folder %2").arg(inFile, notDir + QStringLiteral("/sub"));
+        QTest::newRow("replay, folder cannot be made")
             << QStringList{QStringLiteral("replay"), QStringLiteral(UG_TEST_SESSION), QStringLiteral("--out"),
-                           missing}
-            << QStringLiteral("%1: the folder %2 does not exist")
-                   .arg(missing, path(QStringLiteral("no-such-folder")));
+                           inFile}
+            << QStringLiteral("%1: cannot create the folder %2").arg(inFile, notDir + QStringLiteral("/sub"));
         QTest::newRow("replay, a folder")
             << QStringList{QStringLiteral("replay"), QStringLiteral(UG_TEST_SESSION), QStringLiteral("--out"),
                            m_dir.path()}
@@ -427,6 +431,16 @@ private Q_SLOTS:
         run(kCli, args, &rc, &err);
         QCOMPARE(rc, 1);
         QCOMPARE(err.trimmed(), QStringLiteral("underglass-cli: ") + message);
+    }
+    void newMakesAMissingFolder()
+    {
+        const QString file = path(QStringLiteral("made/for/it/p.ugproj"));
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("new"), file, QStringLiteral("--size"), QStringLiteral("64x64")}, &rc,
+            &err);
+        QCOMPARE(rc, 0);
+        QVERIFY(ProjectStore::validate(file).ok);
     }
 
     void badArgumentsGiveOneClearError_data()
