@@ -402,7 +402,8 @@ QString ExportOptions::effectiveColorSpace(const ColorConfig& config) const
         return config.canonicalName(colorSpace);
     if (format == Format::Exr)
         return config.workingSpace();
-    return QStringLiteral("sRGB Encoded Rec.709"); // validate() refuses a config without it
+    return config.canonicalName(
+        QStringLiteral("sRGB Encoded Rec.709")); // validate() refuses a config without it
 }
 
 QString ExportOptions::fileName(int frame) const
@@ -698,16 +699,17 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             return r;
         }
         const QString temp = stagingDir + QLatin1Char('/') + QFileInfo(target).fileName();
+        // The writer encodes into memory and the file is written here, every write checked: not
+        // every writer reports a write that failed (on a full disk the PNG writer closed with
+        // success behind a file cut short, or empty). The buffer and its proxy outlive the
+        // writer, which may still write through them as it is destroyed.
+        std::vector<unsigned char> encoded;
+        OIIO::Filesystem::IOVecOutput memory(encoded);
         auto out = OIIO::ImageOutput::create(oiioFormat(options.format).toStdString());
         if (!out) {
             r.error = tr("cannot write %1 files: %2").arg(ExportOptions::extension(options.format), QString::fromStdString(OIIO::geterror()));
             return r;
         }
-        // The writer encodes into memory and the file is written here, every write checked: not
-        // every writer reports a write that failed (on a full disk the PNG writer closed with
-        // success behind a file cut short, or empty).
-        std::vector<unsigned char> encoded;
-        OIIO::Filesystem::IOVecOutput memory(encoded);
         bool written = out->set_ioproxy(&memory) && out->open(temp.toStdString(), outSpec);
         if (written) {
             // The pixels already in the type the writer settled on go as they are.

@@ -326,6 +326,10 @@ struct GridRow
 // the settings' texts (the brush presets' JSON grows with every preset).
 constexpr int kMaxNameChars = 65536;
 constexpr int kMaxSettingChars = 64 << 20;
+// And the largest data: a shot's reference image and guides, a frame's recorded input.
+constexpr qsizetype kMaxReferenceBytes = qsizetype(512) << 20;
+constexpr qsizetype kMaxGuidesBytes = qsizetype(64) << 20;
+constexpr qsizetype kMaxInputBytes = qsizetype(256) << 20;
 
 class Loader
 {
@@ -702,10 +706,12 @@ sim::TiledGrid Loader::buildGrid(std::int64_t gridId, int channelCount, bool can
         map[std::size_t(c)] = ch;
     }
     // Every save lists all the channels of a canvas (or the mask's one): a missing one is
-    // damage, not paint that was never there.
+    // damage, not paint that was never there. Except the dried impasto volume, which came
+    // after the first release: its files have none, and none is right for them.
     if (int(map.size()) != channelCount)
         for (int ch = 0; ch < channelCount; ++ch)
-            if (std::find(map.begin(), map.end(), ch) == map.end())
+            if (std::find(map.begin(), map.end(), ch) == map.end() &&
+                !(canvas && ch == int(sim::Channel::DryVolume)))
                 bad(tr("grid %1 lacks channel '%2'")
                         .arg(gridId)
                         .arg(canvas ? QString::fromStdString(sim::CanvasState::channelName(ch))
@@ -759,7 +765,7 @@ DocumentSnapshot Loader::run()
             sh.id = Id(s.integer(0));
             sh.name = boundedText(s, 2, tr("the name of shot %1").arg(s.integer(0)));
             if (s.type(3) == SQLITE_BLOB) {
-                if (s.bytes(3) > 512 * 1024 * 1024)
+                if (s.bytes(3) > kMaxReferenceBytes)
                     bad(tr("the reference image of shot %1 is larger than 512 MB").arg(s.integer(0)));
                 sh.reference.data = s.blob(3);
             }
@@ -770,7 +776,7 @@ DocumentSnapshot Loader::run()
                 bad(tr("shot %1 has reference opacity %2, expected 0 to 1").arg(s.integer(0)).arg(sh.reference.opacity));
             sh.reference.above = s.integer(6) != 0;
             if (s.type(7) != SQLITE_NULL) {
-                if (s.bytes(7) > 64 * 1024 * 1024)
+                if (s.bytes(7) > kMaxGuidesBytes)
                     bad(tr("the guides of shot %1 are larger than 64 MB").arg(s.integer(0)));
                 QString why;
                 if (!guidesFromJson(s.blob(7), sh.guides, &why))
@@ -869,7 +875,7 @@ DocumentSnapshot Loader::run()
             f.isKey = s.integer(3) != 0;
             f.keyLabel = boundedText(s, 4, tr("the key label of frame %1").arg(id));
             if (s.type(5) == SQLITE_BLOB) {
-                if (s.bytes(5) > 256 * 1024 * 1024)
+                if (s.bytes(5) > kMaxInputBytes)
                     bad(tr("the recorded input of frame %1 is larger than 256 MB").arg(id));
                 f.recordedInput = s.blob(5);
             }
@@ -1095,16 +1101,34 @@ void Saver::writePlanes()
     m_result.planesWritten = total;
 }
 
-// Refuses a document with a text longer than a load accepts, before anything is written.
-void checkTextLengths(const DocumentSnapshot& doc)
+// Refuses a document with a text or data longer than a load accepts, before anything is written.
+void checkSizes(const DocumentSnapshot& doc, const QString& path)
 {
-    auto check = [](const QString& text, int limit, const QString& what) {
+    auto check = [&](const QString& text, int limit, const QString& what) {
         if (text.size() > limit)
-            fail(tr("%1 is %2 characters long, more than the %3 a project holds")
-                     .arg(what)
+            fail(tr("%1: %2 is %3 characters long, more than the %4 a project holds")
+                     .arg(path, what)
                      .arg(text.size())
                      .arg(limit));
     };
+    auto checkBytes = [&](qsizetype bytes, qsizetype limit, const QString& what) {
+        if (bytes > limit)
+            fail(tr("%1: %2 is %3 MB, more than the %4 MB a project holds")
+                     .arg(path, what)
+                     .arg(bytes >> 20)
+                     .arg(limit >> 20));
+    };
+    for (const Scene& sc : doc.scenes)
+        for (const Shot& sh : sc.shots) {
+            checkBytes(sh.reference.data.size(), kMaxReferenceBytes,
+                       tr("the reference image of shot '%1'").arg(sh.name.left(40)));
+            if (!sh.guides.empty())
+                checkBytes(guidesToJson(sh.guides).size(), kMaxGuidesBytes,
+                           tr("the guides of shot '%1'").arg(sh.name.left(40)));
+            for (const Frame& f : sh.frames)
+                checkBytes(f.recordedInput.size(), kMaxInputBytes,
+                           tr("the recorded input of a frame of shot '%1'").arg(sh.name.left(40)));
+        }
     check(doc.settings.name, kMaxSettingChars, tr("the project's name"));
     for (const sim::Pigment& p : doc.settings.palette)
         check(QString::fromStdString(p.name), kMaxNameChars, tr("a pigment's name"));
@@ -1124,7 +1148,6 @@ void checkTextLengths(const DocumentSnapshot& doc)
 
 void Saver::run()
 {
-    checkTextLengths(m_doc);
     {
         Stmt s(m_db, "SELECT hash FROM planes");
         while (s.step())
@@ -1268,6 +1291,7 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
                                         const Progress& progress, SaveMode mode)
 {
     return guarded(path, [&](Result& r) {
+        checkSizes(doc, path);
         const bool replacing = mode == SaveMode::Replace && QFileInfo::exists(path);
         if (replacing && QFileInfo(path).isDir())
             fail(tr("%1: is a folder, not a project file").arg(path));

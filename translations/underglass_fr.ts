@@ -713,10 +713,6 @@
         <translation>les préréglages de pinceau font %1 caractères, plus que les %2 qu&apos;un projet contient</translation>
     </message>
     <message>
-        <source>%1 is %2 characters long, more than the %3 a project holds</source>
-        <translation>%1 fait %2 caractères, plus que les %3 qu&apos;un projet contient</translation>
-    </message>
-    <message>
         <source>the project&apos;s name</source>
         <translation>le nom du projet</translation>
     </message>
@@ -743,6 +739,26 @@
     <message>
         <source>a key label of shot &apos;%1&apos;</source>
         <translation>une étiquette de clé du plan « %1 »</translation>
+    </message>
+    <message>
+        <source>%1: %2 is %3 characters long, more than the %4 a project holds</source>
+        <translation>%1 : %2 fait %3 caractères, plus que les %4 qu&apos;un projet contient</translation>
+    </message>
+    <message>
+        <source>%1: %2 is %3 MB, more than the %4 MB a project holds</source>
+        <translation>%1 : %2 fait %3 Mo, plus que les %4 Mo qu&apos;un projet contient</translation>
+    </message>
+    <message>
+        <source>the reference image of shot &apos;%1&apos;</source>
+        <translation>l&apos;image de référence du plan « %1 »</translation>
+    </message>
+    <message>
+        <source>the guides of shot &apos;%1&apos;</source>
+        <translation>les guides du plan « %1 »</translation>
+    </message>
+    <message>
+        <source>the recorded input of a frame of shot &apos;%1&apos;</source>
+        <translation>les entrées enregistrées d&apos;une image du plan « %1 »</translation>
     </message>
 </context>
 <context>

@@ -713,10 +713,6 @@
         <translation>de penseelvoorinstellingen zijn %1 tekens lang, meer dan de %2 die een project bevat</translation>
     </message>
     <message>
-        <source>%1 is %2 characters long, more than the %3 a project holds</source>
-        <translation>%1 is %2 tekens lang, meer dan de %3 die een project bevat</translation>
-    </message>
-    <message>
         <source>the project&apos;s name</source>
         <translation>de naam van het project</translation>
     </message>
@@ -743,6 +739,26 @@
     <message>
         <source>a key label of shot &apos;%1&apos;</source>
         <translation>een sleutellabel van shot &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>%1: %2 is %3 characters long, more than the %4 a project holds</source>
+        <translation>%1: %2 is %3 tekens lang, meer dan de %4 die een project bevat</translation>
+    </message>
+    <message>
+        <source>%1: %2 is %3 MB, more than the %4 MB a project holds</source>
+        <translation>%1: %2 is %3 MB, meer dan de %4 MB die een project bevat</translation>
+    </message>
+    <message>
+        <source>the reference image of shot &apos;%1&apos;</source>
+        <translation>de referentieafbeelding van shot &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the guides of shot &apos;%1&apos;</source>
+        <translation>de hulplijnen van shot &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the recorded input of a frame of shot &apos;%1&apos;</source>
+        <translation>de opgenomen invoer van een beeld van shot &apos;%1&apos;</translation>
     </message>
 </context>
 <context>

@@ -121,11 +121,18 @@ int runExport(const QStringList& arguments)
     {
         // The file name's extension says what the file is: PNG data in a .exr file would be
         // misread by every tool downstream.
-        const QString ext = QFileInfo(p.value(QStringLiteral("out"))).suffix().toLower();
+        // The frame number field and {shot} are not part of the extension ("shot.####" has
+        // none), and only an image format's extension says something else is in the file.
+        static const QRegularExpression fields(QStringLiteral("#+|%0?\\d*d|\\{shot\\}"));
+        const QString name = QFileInfo(p.value(QStringLiteral("out"))).fileName().remove(fields);
+        const QString ext = QFileInfo(name).suffix().toLower();
+        static const QStringList imageExtensions{
+            QStringLiteral("exr"), QStringLiteral("tif"), QStringLiteral("tiff"), QStringLiteral("png"),
+            QStringLiteral("dpx"), QStringLiteral("jpg"), QStringLiteral("jpeg")};
         const QString want = core::ExportOptions::extension(o.format);
         const bool matches =
             ext == want || (o.format == core::ExportOptions::Format::Tiff && ext == QLatin1String("tiff"));
-        if (!ext.isEmpty() && !matches)
+        if (imageExtensions.contains(ext) && !matches)
             return usageError(
                 cmd, tr("--out '%1' ends in .%2, but --format %3 writes .%4 files")
                          .arg(p.value(QStringLiteral("out")), ext, p.value(QStringLiteral("format")), want));

@@ -12,6 +12,9 @@
 
 #include <sqlite3.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 using namespace ug;
 using namespace ug::core;
 
@@ -218,9 +221,22 @@ private Q_SLOTS:
         const QByteArray before = f.readAll();
         f.close();
         if (staleJournal) {
-            QFile j(file + QStringLiteral("-journal"));
-            QVERIFY(j.open(QIODevice::WriteOnly));
-            j.write(QByteArray(4096, '\x5a'));
+            // A hot journal of the old file: a process that dies inside a write transaction
+            // leaves it, and SQLite rolls it back at the next open of the path.
+            const pid_t pid = fork();
+            if (pid == 0) {
+                sqlite3* db = nullptr;
+                sqlite3_open(QFile::encodeName(file).constData(), &db);
+                sqlite3_exec(db,
+                             "PRAGMA journal_mode = DELETE; BEGIN IMMEDIATE; UPDATE planes SET data = "
+                             "zeroblob(length(data));",
+                             nullptr, nullptr, nullptr);
+                _exit(0);
+            }
+            QVERIFY(pid > 0);
+            int status = 0;
+            QCOMPARE(waitpid(pid, &status, 0), pid);
+            QVERIFY(QFileInfo(file + QStringLiteral("-journal")).size() > 4096);
         }
         auto fresh = test::makeProject(128, 96, 2, 1);
         fillProject(*fresh, 8, 0.5);
@@ -288,12 +304,32 @@ private Q_SLOTS:
         p->setLayer(shot.id, l);
         const auto r = ProjectStore::save(*p, file);
         QVERIFY(!r.ok);
-        QCOMPARE(r.error,
-                 QStringLiteral(
-                     "the name of layer '%1' is 70000 characters long, more than the 65536 a project holds")
-                     .arg(QString(40, QLatin1Char('n'))));
+        QCOMPARE(
+            r.error,
+            file + QStringLiteral(": the name of layer '%1' is 70000 characters long, more than the 65536 a "
+                                  "project holds")
+                       .arg(QString(40, QLatin1Char('n'))));
         QVERIFY(ProjectStore::load(file, q).ok);
         QCOMPARE(firstShot(*q).layers[0].name.size(), 20000);
+    }
+
+    // Files of earlier releases keep opening: 0.1.0's grids had no dried impasto volume
+    // channel (tests/data/old/make_old_projects.py writes the file).
+    void oldFilesOpen()
+    {
+        const QString copy = path("old-copy.ugproj");
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(QStringLiteral(UG_TEST_DATA "/old/no-dry-volume.ugproj"), copy));
+        QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+        const auto v = ProjectStore::validate(copy);
+        QVERIFY2(v.ok, qPrintable(v.error));
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(copy, q).ok);
+        for (const Frame& f : firstShot(*q).frames) {
+            const sim::TiledGrid& g = f.canvases[0].grid();
+            for (int t = 0; t < g.tileCount(); ++t)
+                QVERIFY(g.isEmpty(t, int(sim::Channel::DryVolume)));
+        }
     }
 
     void loadCanBeCancelled()

@@ -443,6 +443,24 @@ private Q_SLOTS:
         QVERIFY(ProjectStore::validate(file).ok);
     }
 
+    // Only an image format's extension after the frame field is checked against --format: a
+    // pattern with none, or with a dot in its name, exports as before.
+    void patternsWithoutAnExtensionExport()
+    {
+        for (const QString& pattern :
+             {QStringLiteral("noext/shot.####"), QStringLiteral("noext/v1.2_####")}) {
+            int rc = 0;
+            QString err;
+            run(kCli,
+                {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"),
+                 QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"), path(pattern)},
+                &rc, &err);
+            QCOMPARE(rc, 0);
+            QVERIFY(QFileInfo::exists(
+                path(QString(pattern).replace(QStringLiteral("####"), QStringLiteral("0001")))));
+        }
+    }
+
     void badArgumentsGiveOneClearError_data()
     {
         QTest::addColumn<QStringList>("args");
