@@ -111,15 +111,18 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
             bad = tr("the session's setting '%1' is not a number").arg(QLatin1String(key));
         return v.toDouble(fallback);
     };
+    // (The fallback where the value is refused: a number out of range is never converted.)
     auto whole = [&](const char* key, double fallback, double lo, double hi) {
         const double v = number(key, fallback);
-        if (bad.isEmpty() && !(v == std::floor(v) && v >= lo && v <= hi))
+        if (v == std::floor(v) && v >= lo && v <= hi)
+            return v;
+        if (bad.isEmpty())
             bad = tr("the session's setting '%1' is %2, not a whole number in %3..%4")
                       .arg(QLatin1String(key))
                       .arg(v)
                       .arg(lo, 0, 'f', 0)
                       .arg(hi, 0, 'f', 0);
-        return v;
+        return fallback;
     };
     ProjectSettings s;
     s.name = text("name", QStringLiteral("session"));
