@@ -87,10 +87,19 @@ bool Palette::fromJson(const QByteArray& json, std::vector<sim::Pigment>& out, Q
             !number(o.value(QStringLiteral("staining")), QStringLiteral("staining"), p.staining) ||
             !number(o.value(QStringLiteral("granulation")), QStringLiteral("granulation"), p.granulation))
             return false;
-        if (p.staining <= 0.0f) {
-            error = tr("pigment '%1': staining must be above 0").arg(QString::fromStdString(p.name));
+        if (!(p.staining >= sim::Pigment::kMinStaining && p.staining <= sim::Pigment::kMaxStaining)) {
+            error = tr("pigment '%1': staining must be in [0.01, 100], got %2")
+                        .arg(QString::fromStdString(p.name))
+                        .arg(o.value(QStringLiteral("staining")).toDouble());
             return false;
         }
+        for (const char* field : {"density", "granulation"})
+            if (const double v = o.value(QLatin1String(field)).toDouble(); v > 1.0) {
+                error = tr("pigment '%1': %2 must be in [0, 1], got %3")
+                            .arg(QString::fromStdString(p.name), QLatin1String(field))
+                            .arg(v);
+                return false;
+            }
         result.push_back(std::move(p));
     }
     out = std::move(result);

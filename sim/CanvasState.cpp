@@ -14,8 +14,9 @@ constexpr const char* kFixedNames[kFixedChannels] = {"water",    "velocity.u",  
 
 bool CanvasGeometry::isValid() const
 {
-    return width > 0 && height > 0 && std::isfinite(widthMm) && std::isfinite(heightMm) && widthMm > 0.0 &&
-           heightMm > 0.0;
+    return width > 0 && height > 0 && width <= kMaxGridSide && height <= kMaxGridSide &&
+           std::isfinite(widthMm) && std::isfinite(heightMm) && widthMm > 0.0 && heightMm > 0.0 &&
+           widthMm <= kMaxMm && heightMm <= kMaxMm;
 }
 
 CanvasState::CanvasState(int width, int height, int pigmentSlots)

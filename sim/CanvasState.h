@@ -37,7 +37,9 @@ struct CanvasGeometry
     double widthMm = 0.0;
     double heightMm = 0.0;
     double cellSizeMm() const { return width > 0 ? widthMm / width : 0.0; }
+    // 1..kMaxGridSide cells and (0, kMaxMm] mm a side.
     bool isValid() const;
+    static constexpr double kMaxMm = 10000.0; // 10 m of glass
     bool operator==(const CanvasGeometry&) const = default;
 };
 

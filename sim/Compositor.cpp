@@ -124,9 +124,12 @@ inline void kmLayer4(F4 K, F4 S, F4 x, F4& R, F4& T)
     const I4 absorbs = K > zero;
     const F4 Ssafe = select(scatters, S, one);
     const F4 q = K / Ssafe;
+    // K/S beyond 1e18 would overflow q * (2 + q) (NaN from inf * 0 further on): such a lane is a
+    // pure absorber to float precision, R below 1e-36 and T = e^{-(K + S) x}.
+    const I4 huge = scatters & (q > splat(1.0e18f));
     const F4 a = one + q;
-    const F4 b = sqrt4(select(scatters & absorbs, q * (splat(2.0f) + q), one));
-    const F4 y = select(scatters, b * S * x, K * x);
+    const F4 b = sqrt4(select(scatters & absorbs & ~huge, q * (splat(2.0f) + q), one));
+    const F4 y = select(huge, (K + S) * x, select(scatters, b * S * x, K * x));
     F4 e, em;
     expAndExpm1(-y, e, em);
     const F4 oneMinus = -(em * (splat(2.0f) + em));
@@ -140,8 +143,8 @@ inline void kmLayer4(F4 K, F4 S, F4 x, F4& R, F4& T)
         Tk = one / (one + sx);
         Rk = sx * Tk;
     }
-    R = select(valid & scatters, select(absorbs, Rg, Rk), zero);
-    T = select(valid, select(scatters, select(absorbs, Tg, Tk), e), one);
+    R = select(valid & scatters & ~huge, select(absorbs, Rg, Rk), zero);
+    T = select(valid, select(scatters & ~huge, select(absorbs, Tg, Tk), e), one);
 }
 
 struct Filler

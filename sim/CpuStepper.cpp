@@ -370,7 +370,8 @@ std::vector<int> CpuStepper::tilesInRect(double x0, double y0, double x1, double
     const TiledGrid& g = m_state.grid();
     const double d = cellMm();
     auto tileOf = [&](double mm, int tiles) {
-        return std::clamp(int(std::floor(mm / d / kTileSize)), 0, tiles - 1);
+        // Clamped as a double: a footprint far past the canvas gives a tile index no int holds.
+        return int(std::clamp(std::floor(mm / d / kTileSize), 0.0, double(tiles - 1)));
     };
     std::vector<int> out;
     if (x1 < 0.0 || y1 < 0.0 || x0 > m_setup.geometry.widthMm || y0 > m_setup.geometry.heightMm)
@@ -679,7 +680,7 @@ ToolResult CpuStepper::pointwise(const ToolOp& op)
 {
     const double cx = op.x + 0.5 * op.vx * op.dt, cy = op.y + 0.5 * op.vy * op.dt;
     const FootprintSampler fp(op, cx, cy);
-    const double e = fp.extentMm();
+    const double e = fp.supportMm(); // the bilinear edge reaches past extentMm()
     const std::vector<int> tiles = tilesInRect(cx - e, cy - e, cx + e, cy + e);
     if (tiles.empty())
         return {};
@@ -759,7 +760,7 @@ ToolResult CpuStepper::push(const ToolOp& op)
     const TiledGrid* mask = m_setup.mask.get();
     const double travel = (std::abs(op.vx) + std::abs(op.vy)) * op.dt / dx;
     const int n = int(std::clamp(std::ceil(travel / sp.courant), 1.0, double(sp.maxPushSubsteps)));
-    const double ex = ops::FootprintSampler(op, op.x, op.y).extentMm();
+    const double ex = ops::FootprintSampler(op, op.x, op.y).supportMm();
     const double xEnd = op.x + op.vx * op.dt, yEnd = op.y + op.vy * op.dt;
     const std::vector<int> touched = tilesInRect(std::min(op.x, xEnd) - ex, std::min(op.y, yEnd) - ex,
                                                  std::max(op.x, xEnd) + ex, std::max(op.y, yEnd) + ex);
@@ -792,7 +793,7 @@ ToolResult CpuStepper::push(const ToolOp& op)
     for (int s = 0; s < n; ++s) {
         const double cx = op.x + op.vx * h * (s + 0.5), cy = op.y + op.vy * h * (s + 0.5);
         const FootprintSampler fp(op, cx, cy);
-        const double reach = fp.extentMm() + 4.0 * dx;
+        const double reach = fp.supportMm() + 4.0 * dx;
         // A tile the footprint does not reach (with the halo) keeps its content, so the pass
         // runs on the others only; of a tile left out, an all-zero plane becomes empty, as the
         // pass would have made it.

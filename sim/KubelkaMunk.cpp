@@ -23,6 +23,12 @@ void KubelkaMunk::layer(double K, double S, double x, double& R, double& T)
         return;
     }
     const double q = K / S;
+    // Beyond 1e150 q * (2 + q) would overflow: a pure absorber to double precision.
+    if (q > 1e150) {
+        R = 0.0;
+        T = std::exp(-(K + S) * x);
+        return;
+    }
     const double a = 1.0 + q;
     const double b = std::sqrt(q * (2.0 + q)); // sqrt(a^2 - 1) without cancellation
     const double y = b * S * x;
@@ -126,9 +132,20 @@ Pigment KubelkaMunk::pigmentFromSwatch(const std::string& name, const Rgb& Rw, c
         throw std::invalid_argument(err);
     Pigment p;
     p.name = name;
+    static const char* names[] = {"red", "green", "blue"};
     for (int c = 0; c < 3; ++c) {
-        p.K[c] = float(K[c] / thickness);
-        p.S[c] = float(S[c] / thickness);
+        const double k = K[c] / thickness, s = S[c] / thickness;
+        // In float, and not a scatterer or absorber that vanishes in the conversion.
+        const auto fits = [](double v, double from) {
+            return v >= 0.0 && v <= double(Pigment::kMaxKS) && !(from > 0.0 && !(float(v) > 0.0f));
+        };
+        if (!fits(k, K[c]) || !fits(s, S[c]))
+            throw std::invalid_argument(std::string("swatch ") + names[c] + " channel: thickness " +
+                                        std::to_string(thickness) + " gives K " + std::to_string(k) +
+                                        " and S " + std::to_string(s) +
+                                        " per unit thickness, outside [0, 1e6] or too small for a float");
+        p.K[c] = float(k);
+        p.S[c] = float(s);
     }
     p.density = density;
     p.staining = staining;

@@ -7,8 +7,9 @@ namespace ug::sim {
 std::string LayerSetup::validate() const
 {
     if (!geometry.isValid())
-        return "layer geometry is invalid: " + std::to_string(geometry.width) + "x" + std::to_string(geometry.height) +
-               " cells, " + std::to_string(geometry.widthMm) + "x" + std::to_string(geometry.heightMm) + " mm";
+        return "layer geometry is invalid: " + std::to_string(geometry.width) + "x" +
+               std::to_string(geometry.height) + " cells, " + std::to_string(geometry.widthMm) + "x" +
+               std::to_string(geometry.heightMm) + " mm (1..65536 cells and at most 10000 mm a side)";
     const double ax = geometry.widthMm / geometry.width, ay = geometry.heightMm / geometry.height;
     if (std::abs(ax - ay) > 1e-6 * std::max(ax, ay))
         return "layer cells must be square: " + std::to_string(ax) + " x " + std::to_string(ay) + " mm";
@@ -22,15 +23,18 @@ std::string LayerSetup::validate() const
     for (std::size_t k = 0; k < pigments.size(); ++k) {
         const Pigment& p = pigments[k];
         for (int c = 0; c < 3; ++c)
-            if (!std::isfinite(p.K[std::size_t(c)]) || p.K[std::size_t(c)] < 0.0f || !std::isfinite(p.S[std::size_t(c)]) ||
-                p.S[std::size_t(c)] < 0.0f)
-                return "pigment " + std::to_string(k) + " (" + p.name + ") has a negative or non-finite K or S";
+            for (float v : {p.K[std::size_t(c)], p.S[std::size_t(c)]})
+                if (!std::isfinite(v) || v < 0.0f || v > Pigment::kMaxKS)
+                    return "pigment " + std::to_string(k) + " (" + p.name +
+                           ") K and S must be in [0, 1e6], got " + std::to_string(v);
         if (!std::isfinite(p.density) || p.density < 0.0f || p.density > 1.0f)
             return "pigment " + std::to_string(k) + " (" + p.name + ") density must be in [0, 1], got " +
                    std::to_string(p.density);
-        if (!std::isfinite(p.staining) || p.staining <= 0.0f)
-            return "pigment " + std::to_string(k) + " (" + p.name + ") staining must be positive, got " +
-                   std::to_string(p.staining);
+        // Lifting divides by staining: below 0.01 the rate overflows float for long steps.
+        if (!std::isfinite(p.staining) || p.staining < Pigment::kMinStaining ||
+            p.staining > Pigment::kMaxStaining)
+            return "pigment " + std::to_string(k) + " (" + p.name +
+                   ") staining must be in [0.01, 100], got " + std::to_string(p.staining);
         if (!std::isfinite(p.granulation) || p.granulation < 0.0f || p.granulation > 1.0f)
             return "pigment " + std::to_string(k) + " (" + p.name + ") granulation must be in [0, 1], got " +
                    std::to_string(p.granulation);

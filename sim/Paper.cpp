@@ -115,10 +115,10 @@ Paper::Paper(Substrate substrate, std::uint32_t seed, const CanvasGeometry& geom
     : m_substrate(substrate), m_seed(seed), m_geometry(geometry)
 {
     if (!geometry.isValid())
-        throw std::invalid_argument("paper geometry is invalid: " + std::to_string(geometry.width) + "x" +
-                                    std::to_string(geometry.height) + " cells, " +
-                                    std::to_string(geometry.widthMm) + "x" + std::to_string(geometry.heightMm) +
-                                    " mm");
+        throw std::invalid_argument(
+            "paper geometry is invalid: " + std::to_string(geometry.width) + "x" +
+            std::to_string(geometry.height) + " cells, " + std::to_string(geometry.widthMm) + "x" +
+            std::to_string(geometry.heightMm) + " mm (1..65536 cells and at most 10000 mm a side)");
     if (int(substrate) < 0 || int(substrate) >= kSubstrateCount)
         throw std::invalid_argument("paper substrate is unknown: " + std::to_string(int(substrate)));
     m_grid = TiledGrid(geometry.width, geometry.height, ChannelCount);

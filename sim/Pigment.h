@@ -15,6 +15,10 @@ struct Pigment
     float staining = 1.0f;     // omega: resistance to being lifted
     float granulation = 0.5f;  // gamma: how much it gathers in paper valleys
     bool operator==(const Pigment&) const = default;
+
+    // What LayerSetup::validate accepts (the pigment dialog offers the same staining range).
+    static constexpr float kMaxKS = 1.0e6f; // K and S per unit thickness
+    static constexpr float kMinStaining = 0.01f, kMaxStaining = 100.0f;
 };
 
 } // namespace ug::sim

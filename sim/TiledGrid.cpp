@@ -47,8 +47,9 @@ void Plane::setCachedKey(const Key& key) const
 TiledGrid::TiledGrid(int width, int height, int channels)
     : m_width(width), m_height(height), m_channels(channels)
 {
-    if (width <= 0 || height <= 0)
-        throw std::invalid_argument("grid size must be positive, got " + std::to_string(width) + "x" +
+    if (width <= 0 || height <= 0 || width > kMaxGridSide || height > kMaxGridSide)
+        throw std::invalid_argument("grid size must be 1.." + std::to_string(kMaxGridSide) +
+                                    " cells a side, got " + std::to_string(width) + "x" +
                                     std::to_string(height));
     if (channels <= 0)
         throw std::invalid_argument("grid channel count must be positive, got " + std::to_string(channels));

@@ -18,6 +18,8 @@ namespace ug::sim {
 
 inline constexpr int kTileSize = 64;
 inline constexpr int kTileCells = kTileSize * kTileSize;
+// Most cells along either side of a grid (tile counts and cell indices then fit an int).
+inline constexpr int kMaxGridSide = 65536;
 inline constexpr std::size_t kPlaneBytes = kTileCells * sizeof(float);
 
 // One channel of one tile. Immutable once shared; it memoises its content key so that

@@ -41,8 +41,10 @@ void ToolOp::validate(int pigmentSlots) const
     range("pigment.amount", pigment.amount, 0.0, 1e4, "in [0, 1e4]");
     for (int k = 0; k < kMaxPigmentSlots; ++k) {
         const double w = pigment.weights[std::size_t(k)];
-        if (!std::isfinite(w) || w < 0.0)
-            fail("pigment.weights", w, "finite and non-negative");
+        // Relative weights: bounded so that their sum and amount * weight stay far from the
+        // float range (3e38 in one slot gave Inf pigment, two such slots NaN).
+        if (!std::isfinite(w) || w < 0.0 || w > 1e4)
+            fail("pigment.weights", w, "in [0, 1e4]");
         if (w > 0.0 && k >= pigmentSlots && pigment.amount > 0.0) {
             std::ostringstream s;
             s << "tool operation pigment.weights names slot " << k << " but the layer has " << pigmentSlots

@@ -8,9 +8,15 @@
 namespace ug::sim::brush {
 
 namespace {
-double clamp01(double v)
+// A share of a full load: refused outside [0, 1] (it used to be clamped, NaN to 0).
+double share(const char* what, double v)
 {
-    return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+    if (!(v >= 0.0 && v <= 1.0)) {
+        std::ostringstream s;
+        s << "brush " << what << " must be in [0, 1] of a full load, got " << v;
+        throw std::invalid_argument(s.str());
+    }
+    return v;
 }
 // One op may hand over at most this share of what the brush holds (the stepper's bilinear
 // resampling of the footprint can cover a little more area than the footprint's own sum).
@@ -50,22 +56,33 @@ double BrushLoad::totalPigment() const
 
 void BrushLoad::reload(int slot, double load, double water)
 {
+    share("water", water);
+    share("pigment load", load);
+    if (slot < -1 || slot >= kMaxPigmentSlots)
+        addPigment(slot, load); // throws, naming the slot
     m_pigment.fill(0.0);
-    m_water = clamp01(water) * m_capacity;
+    m_water = water * m_capacity;
     addPigment(slot, load);
 }
 
 void BrushLoad::addPigment(int slot, double load)
 {
-    if (slot < 0 || slot >= kMaxPigmentSlots)
+    if (slot < -1 || slot >= kMaxPigmentSlots) {
+        std::ostringstream s;
+        s << "brush pigment slot must be -1 (none) or 0.." << kMaxPigmentSlots - 1 << ", got " << slot;
+        throw std::invalid_argument(s.str());
+    }
+    share("pigment load", load);
+    if (slot == -1)
         return;
-    m_pigment[std::size_t(slot)] += clamp01(load) * pigmentCapacity();
+    m_pigment[std::size_t(slot)] += load * pigmentCapacity();
 }
 
 void BrushLoad::clean(double water)
 {
+    share("water", water);
     m_pigment.fill(0.0);
-    m_water = clamp01(water) * m_capacity;
+    m_water = water * m_capacity;
 }
 
 BrushLoad BrushLoad::scaled(double factor) const

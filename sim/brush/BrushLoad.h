@@ -35,7 +35,8 @@ public:
     double pigmentCapacity() const { return m_capacity / kFullWaterMm; }
 
     // Dips the brush in pigment `slot` (-1: none) to `load` (0..1 of a full load) and water to
-    // `water` (0..1); whatever it carried is gone.
+    // `water` (0..1); whatever it carried is gone. These three throw std::invalid_argument for
+    // a share outside [0, 1] or a slot outside -1..kMaxPigmentSlots - 1, and then change nothing.
     void reload(int slot, double load, double water);
     // Picks up a second pigment from the palette on top of what is there (0..1 of a full load).
     void addPigment(int slot, double load);

@@ -198,8 +198,32 @@ bool Tuft::inContact() const
     return false;
 }
 
+namespace {
+// Positions within 1e6 mm, heights within [0, 1e4] mm, angles within +-1e3 rad: anything else
+// is a caller's bad sample, refused before it reaches the solver (a NaN pose used to give a
+// contact with an empty footprint).
+void checkPose(const HandlePose& pose)
+{
+    const auto bad = [](const char* field, double v, const char* want) {
+        std::ostringstream s;
+        s << "brush pose " << field << " must be " << want << ", got " << v;
+        throw std::invalid_argument(s.str());
+    };
+    for (const auto& [field, v] : {std::pair{"x", pose.x}, std::pair{"y", pose.y}})
+        if (!(std::abs(v) <= 1e6))
+            bad(field, v, "finite, within 1e6 mm");
+    if (!(pose.height >= 0.0 && pose.height <= 1e4))
+        bad("height", pose.height, "in [0, 1e4] mm");
+    for (const auto& [field, v] : {std::pair{"tiltX", pose.tiltX}, std::pair{"tiltY", pose.tiltY},
+                                   std::pair{"rotation", pose.rotation}})
+        if (!(std::abs(v) <= 1e3))
+            bad(field, v, "finite, within 1e3 rad");
+}
+} // namespace
+
 void Tuft::reset(const HandlePose& pose)
 {
+    checkPose(pose);
     restShape(pose, m_nodes);
     if (!m_preset.rigid)
         for (Vec3& p : m_nodes)
@@ -256,6 +280,12 @@ void Tuft::prepare(const HandlePose& pose, double dt)
 
 void Tuft::update(const HandlePose& pose, double dt)
 {
+    checkPose(pose);
+    if (!(dt >= 0.0 && dt <= 1e4)) {
+        std::ostringstream s;
+        s << "brush update dt must be in [0, 1e4] s, got " << dt;
+        throw std::invalid_argument(s.str());
+    }
     if (!m_started) {
         reset(pose);
         return;
@@ -596,6 +626,12 @@ Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
     Footprint f;
     if (!(cellMm > 0.0) || !std::isfinite(cellMm))
         throw std::invalid_argument("brush footprint cell size must be positive and finite");
+    if (!(std::abs(centreX) <= 1e6 && std::abs(centreY) <= 1e6)) {
+        std::ostringstream s;
+        s << "brush footprint centre must be finite, within 1e6 mm, got (" << centreX << ", " << centreY
+          << ")";
+        throw std::invalid_argument(s.str());
+    }
     const std::vector<Piece> ps = pieces();
     if (ps.empty())
         return f;

@@ -106,6 +106,13 @@ void kmLayer(float K, float S, float x, out float R, out float T)
         return;
     }
     precise float q = K / S;
+    // K/S beyond 1e18 would overflow q * (2 + q): the layer is then a pure absorber to float
+    // precision (R below 1e-36, T = e^{-(K + S) x}).
+    if (q > 1.0e18) {
+        R = 0.0;
+        T = exp(-(K + S) * x);
+        return;
+    }
     precise float a = 1.0 + q;
     precise float b = sqrt(q * (2.0 + q));
     precise float y = b * S * x;

@@ -667,7 +667,7 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
 {
     const double cx = op.x + 0.5 * op.vx * op.dt, cy = op.y + 0.5 * op.vy * op.dt;
     const ops::FootprintSampler fps(op, cx, cy);
-    const double ex = fps.extentMm();
+    const double ex = fps.supportMm();
     const std::vector<int> list = tilesInRect(cx - ex, cy - ex, cx + ex, cy + ex);
     if (list.empty())
         return {};
@@ -764,7 +764,7 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
     const bool impasto = isImpasto(sp);
     const double travel = (std::abs(op.vx) + std::abs(op.vy)) * op.dt / dx;
     const int nsub = int(std::clamp(std::ceil(travel / sp.courant), 1.0, double(sp.maxPushSubsteps)));
-    const double ex = ops::FootprintSampler(op, op.x, op.y).extentMm();
+    const double ex = ops::FootprintSampler(op, op.x, op.y).supportMm();
     const double xEnd = op.x + op.vx * op.dt, yEnd = op.y + op.vy * op.dt;
     const std::vector<int> touchedList = tilesInRect(std::min(op.x, xEnd) - ex, std::min(op.y, yEnd) - ex,
                                                      std::max(op.x, xEnd) + ex, std::max(op.y, yEnd) + ex);
@@ -824,7 +824,7 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
     for (int s = 0; s < nsub; ++s) {
         const double cx = op.x + op.vx * hs * (s + 0.5), cy = op.y + op.vy * hs * (s + 0.5);
         const ops::FootprintSampler fps(op, cx, cy);
-        const double reach = fps.extentMm() + 4.0 * dx;
+        const double reach = fps.supportMm() + 4.0 * dx;
         std::vector<int> reached;
         for (int t : list) {
             const double tx0 = (t % tilesX) * kTileSize * dx, ty0 = (t / tilesX) * kTileSize * dx;

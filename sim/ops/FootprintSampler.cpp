@@ -36,6 +36,9 @@ float FootprintSampler::weight(double xMm, double yMm) const
         // Bilinear, sample (i, j) at centre offset ((i + 0.5) - width/2) * cellMm.
         const double u = dx / f.cellMm + 0.5 * f.width - 0.5;
         const double v = dy / f.cellMm + 0.5 * f.height - 0.5;
+        // Past the samples' bilinear reach the weight is 0 (and fu, fv might not fit an int).
+        if (!(u > -1.0 && v > -1.0 && u < double(f.width) && v < double(f.height)))
+            return 0.0f;
         const double fu = std::floor(u), fv = std::floor(v);
         const int i = int(fu), j = int(fv);
         const double tu = u - fu, tv = v - fv;

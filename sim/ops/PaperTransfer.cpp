@@ -31,7 +31,8 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     const float fullWater = p.fullWater;
     const bool speedOn = p.speed > 0.0f;
     const float pd = p.pigmentDiffusion;
-    const bool diffuse = p.pigmentDiffusion > 0.0f;
+    // The diffused plane carries the granulation drift too, so either one makes it count.
+    const bool diffuse = p.pigmentDiffusion > 0.0f || p.granulationDrift > 0.0f;
     const float settle = p.settleWhenDry ? 1.0f : 0.0f;
     auto capOf = [=](float h) { return capScale * (capMin + h * capRange); };
     // Capillary flux a -> b by Curtis's rule, the same float on both sides of a face.

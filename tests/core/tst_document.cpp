@@ -288,6 +288,22 @@ private Q_SLOTS:
                                  << QStringLiteral("pigment 'X': K must be an array of 3 numbers (r, g, b)");
         QTest::newRow("negative S") << QByteArray(R"([{"name":"X","K":[1,2,3],"S":[1,-1,1],"density":0.1,"staining":1,"granulation":0}])")
                                     << QStringLiteral("pigment 'X': S must be a number from 0 to 1e6");
+        QTest::newRow("staining 0.001")
+            << QByteArray(
+                   R"([{"name":"X","K":[1,2,3],"S":[1,1,1],"density":0.1,"staining":0.001,"granulation":0}])")
+            << QStringLiteral("pigment 'X': staining must be in [0.01, 100], got 0.001");
+        QTest::newRow("staining 200")
+            << QByteArray(
+                   R"([{"name":"X","K":[1,2,3],"S":[1,1,1],"density":0.1,"staining":200,"granulation":0}])")
+            << QStringLiteral("pigment 'X': staining must be in [0.01, 100], got 200");
+        QTest::newRow("density 2")
+            << QByteArray(
+                   R"([{"name":"X","K":[1,2,3],"S":[1,1,1],"density":2,"staining":1,"granulation":0}])")
+            << QStringLiteral("pigment 'X': density must be in [0, 1], got 2");
+        QTest::newRow("granulation 1.5")
+            << QByteArray(
+                   R"([{"name":"X","K":[1,2,3],"S":[1,1,1],"density":0.1,"staining":1,"granulation":1.5}])")
+            << QStringLiteral("pigment 'X': granulation must be in [0, 1], got 1.5");
     }
     void paletteJsonIsChecked()
     {

@@ -9,6 +9,7 @@
 #include <QtTest/QtTest>
 
 #include <cmath>
+#include <limits>
 
 using namespace ug::sim;
 using namespace ug::sim::brush;
@@ -126,6 +127,42 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Tuft{bad});
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Tuft(preset("round"), 0.0));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, BrushLoad(-1.0));
+        // Loads outside [0, 1] and slots that do not exist are refused, not clamped or ignored,
+        // and leave the reservoir as it was.
+        BrushLoad load(10.0);
+        load.reload(0, 0.5, 0.5);
+        const double water = load.water(), pigment = load.pigment(0);
+        for (double v : {1.5, -0.1, std::nan("")}) {
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.reload(0, v, 0.5));
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.reload(0, 0.5, v));
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.addPigment(1, v));
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.clean(v));
+        }
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.reload(kMaxPigmentSlots, 0.5, 0.5));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, load.addPigment(-2, 0.5));
+        QCOMPARE(load.water(), water);
+        QCOMPARE(load.pigment(0), pigment);
+        load.reload(-1, 0.5, 0.25); // no pigment: water only
+        QCOMPARE(load.totalPigment(), 0.0);
+        // A pose or centre that is not a number is refused before it reaches the solver (a NaN
+        // pose gave a contact with an empty footprint).
+        Tuft t(preset("round"));
+        HandlePose pose;
+        pose.height = 2.0;
+        t.reset(pose);
+        for (auto set : std::initializer_list<void (*)(HandlePose&)>{
+                 [](HandlePose& p) { p.x = std::nan(""); }, [](HandlePose& p) { p.y = 1e300; },
+                 [](HandlePose& p) { p.height = -1.0; }, [](HandlePose& p) { p.tiltX = std::nan(""); },
+                 [](HandlePose& p) { p.rotation = std::numeric_limits<double>::infinity(); }}) {
+            HandlePose bad = pose;
+            set(bad);
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.reset(bad));
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.update(bad, 0.01));
+        }
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.update(pose, std::nan("")));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.update(pose, -1.0));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.footprint(0.1, std::nan(""), 0.0));
+        t.update(pose, 0.0); // two samples at one instant are fine
     }
 
     void pressedRoundIsWiderThanLight()

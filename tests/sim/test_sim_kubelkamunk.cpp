@@ -32,6 +32,7 @@ private Q_SLOTS:
     void compositorGlassAndAlpha();
     void compositorIgnoresThreadCount();
     void compositorCacheMatchesFresh();
+    void pureAbsorberLimit();
 };
 
 // R and T per channel computed by hand (Python, double, direct sinh/cosh form of Curtis
@@ -150,6 +151,50 @@ void TestSimKubelkaMunk::swatchInversion()
     QVERIFY(err.find("red") != std::string::npos);
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                              KubelkaMunk::pigmentFromSwatch("bad", {1.2, 0.5, 0.5}, {0.1, 0.1, 0.1}));
+    // A thickness that puts K or S outside what a pigment may hold (Inf, or 0 from a real
+    // absorber) is refused, not turned into an infinite or invisible pigment.
+    const Rgb Rw = KubelkaMunk::over(l2, {1, 1, 1});
+    for (double t : {1e-300, 1e300}) {
+        std::string what;
+        try {
+            KubelkaMunk::pigmentFromSwatch("thin", Rw, l2.R, t);
+        } catch (const std::invalid_argument& e) {
+            what = e.what();
+        }
+        QVERIFY2(what.find("thickness") != std::string::npos, what.c_str());
+    }
+}
+
+// K/S beyond what q (2 + q) holds: the pure-absorber limit, finite, in the double reference
+// and in the float compositor (a K = 1, S = 1e-30 pigment gave NaN pixels).
+void TestSimKubelkaMunk::pureAbsorberLimit()
+{
+    double R = -1.0, T = -1.0;
+    KubelkaMunk::layer(1.0, 1e-300, 0.5, R, T);
+    QCOMPARE(R, 0.0);
+    QVERIFY(std::abs(T - std::exp(-0.5)) < 1e-12);
+    const CanvasGeometry g{64, 64, 16.0, 16.0};
+    const Paper glass(Substrate::Glass, 0, g);
+    CanvasState s(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x)
+            s.grid().set(CanvasState::depositedChannel(0), x, y, 0.5f);
+    Pigment p;
+    p.name = "absorber";
+    p.K = {1.0f, 1.0f, 1.0f};
+    p.S = {1e-30f, 1e-20f, 1e-10f};
+    CompositeSettings st;
+    st.backlight = 1.0;
+    st.frontLight = 0.0;
+    const Image img = Compositor(1).composite({{&s, {p}, Medium::Watercolour, 1.0f, true}}, glass, st);
+    const KmLayer l = Compositor::cellLayer({&s, {p}, Medium::Watercolour, 1.0f, true}, 10, 10);
+    for (int c = 0; c < 3; ++c) {
+        const float v = img.at(10, 10, c);
+        QVERIFY2(std::isfinite(v), qPrintable(QString::number(c)));
+        QVERIFY2(
+            std::abs(double(v) - l.T[std::size_t(c)]) < 1e-5,
+            qPrintable(QStringLiteral("channel %1: %2 against %3").arg(c).arg(v).arg(l.T[std::size_t(c)])));
+    }
 }
 
 void TestSimKubelkaMunk::curtisJsonMatchesCode()

@@ -31,6 +31,8 @@ private Q_SLOTS:
     void evaporationAndAbsorptionFormulas();
     void extremeInputsStayFiniteAndPositive();
     void badInputsRejected();
+    void footprintFarBeyondTheCanvasReachesEveryTile();
+    void sampledPushConservesAtTileBorders();
     void masksBlockTransport();
     void deterministicAcrossThreads();
     void heldStatesKeepTheirContents_data();
@@ -268,6 +270,87 @@ void TestSimTransport::badInputsRejected()
     QVERIFY(message([&] { CpuStepper x(bad); }).find("staining") != std::string::npos);
     QVERIFY(message([&] { st.setState(CanvasState(32, 32, 1)); }).find("size") != std::string::npos);
     QVERIFY(SimParams::forMedium(Medium::Pencil).validate().empty());
+    // Weights whose sum or product with the amount leaves the float range (Inf, NaN pigment).
+    op = deposit(8, 8, 1.0, 0.1, 0, 2.0f);
+    op.pigment.weights[0] = 3e38f;
+    QVERIFY(message([&] { st.apply(op); }).find("pigment.weights") != std::string::npos);
+    // Staining divides the lifting rate: at 1e-38 it overflowed and lost the pigment.
+    for (float stain : {1e-38f, 0.001f, 200.0f}) {
+        bad = s;
+        bad.pigments[0].staining = stain;
+        QVERIFY(message([&] { CpuStepper x(bad); }).find("staining must be in [0.01, 100]") !=
+                std::string::npos);
+    }
+    bad = s;
+    bad.pigments[0].K[1] = 1e7f;
+    QVERIFY(message([&] { CpuStepper x(bad); }).find("K and S") != std::string::npos);
+    // Canvases no int indexes, or 78 GB of paper, are refused before anything is allocated.
+    QVERIFY(!(CanvasGeometry{70000, 64, 100.0, 0.1}.isValid()));
+    QVERIFY(!(CanvasGeometry{64, 64, 1e12, 1e12}.isValid()));
+    QVERIFY(message([&] { TiledGrid t(std::numeric_limits<int>::max(), 64, 1); }).find("grid size") !=
+            std::string::npos);
+    bad = s;
+    bad.geometry = {100000, 100000, 1000.0, 1000.0};
+    QVERIFY(bad.validate().find("65536") != std::string::npos);
+    QVERIFY(message([&] {
+                Paper p(Substrate::ColdPress, 1, {64, 64, 1e12, 1e12});
+            }).find("paper geometry") != std::string::npos);
+}
+
+// A footprint reaching billions of tiles past the canvas: tile indices are clamped before
+// they become ints (an out-of-range cast had left only tile 0 painted).
+void TestSimTransport::footprintFarBeyondTheCanvasReachesEveryTile()
+{
+    LayerSetup s = setup(256, 25.6, Medium::Watercolour, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    ToolOp op = deposit(12.8, 12.8, 1.0, 0.5, -1, 0.0f);
+    op.footprint.width = 4000000;
+    op.footprint.height = 1;
+    op.footprint.cellMm = 1e4;
+    op.footprint.values.assign(4000000, 1.0f);
+    st.apply(op);
+    const CanvasState& c = st.state();
+    int dry = 0;
+    for (int y = 0; y < 256; ++y)
+        for (int x = 0; x < 256; ++x)
+            dry += c.grid().at(int(Channel::Water), x, y) > 0.0f ? 0 : 1;
+    QCOMPARE(dry, 0);
+}
+
+// A sampled footprint's bilinear edge reaches half a footprint cell past its extent: the push
+// must step every tile that edge touches, or flux across a face into a tile left out is lost.
+void TestSimTransport::sampledPushConservesAtTileBorders()
+{
+    for (Medium m : {Medium::Watercolour, Medium::Impasto}) {
+        CanvasGeometry g{128, 64, 32.0, 16.0};
+        LayerSetup s = LayerSetup::make(g, m, Substrate::Glass, 3, {curtis("French Ultramarine")});
+        s.drying.paused = true;
+        CpuStepper st(s, 2);
+        ToolOp d = deposit(16.0, 8.0, 7.0, 0.3, 0, 0.5f); // across the tile border at x = 16 mm
+        d.hardness = 1.0;
+        st.apply(d);
+        const CanvasState c0 = st.state();
+        const double w0 = c0.total(Channel::Water), g0 = pigmentTotal(c0, 0),
+                     v0 = c0.total(Channel::PaintVolume);
+        for (int i = 0; i < 10; ++i) {
+            ToolOp op = pushOp(10.2, 8.0, 0.5, i % 2 ? -3.0 : 3.0, 1.0, 0.1);
+            op.footprint.width = 2;
+            op.footprint.height = 1;
+            op.footprint.cellMm = 4.0;
+            op.footprint.values = {1.0f, 1.0f};
+            st.apply(op);
+        }
+        const CanvasState c = st.state();
+        QVERIFY(!(c.grid() == c0.grid())); // the paint moved
+        auto rel = [](double a, double b) { return std::abs(a - b) / std::max(1e-30, std::abs(b)); };
+        QVERIFY2(rel(c.total(Channel::Water), w0) < 1e-5,
+                 qPrintable(QString::number(rel(c.total(Channel::Water), w0))));
+        QVERIFY2(rel(pigmentTotal(c, 0), g0) < 1e-5,
+                 qPrintable(QString::number(rel(pigmentTotal(c, 0), g0))));
+        if (v0 > 0.0)
+            QVERIFY2(rel(c.total(Channel::PaintVolume), v0) < 1e-5,
+                     qPrintable(QString::number(rel(c.total(Channel::PaintVolume), v0))));
+    }
 }
 
 void TestSimTransport::masksBlockTransport()

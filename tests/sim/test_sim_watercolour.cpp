@@ -16,6 +16,7 @@ class TestSimWatercolour : public QObject
 private Q_SLOTS:
     void edgeDarkening();
     void granulation();
+    void granulationDriftWithoutDiffusion();
     void wetOnWet();
     void backrun();
     void glazing();
@@ -204,4 +205,35 @@ void TestSimWatercolour::glazing()
 }
 
 QTEST_GUILESS_MAIN(TestSimWatercolour)
+// Granulating pigment drifts downhill even where suspended pigment does not diffuse: the drift
+// used to ride on the diffusion's plane and vanished with pigmentDiffusion = 0.
+void TestSimWatercolour::granulationDriftWithoutDiffusion()
+{
+    auto run = [](double drift) {
+        LayerSetup s =
+            setup(64, 16.0, Medium::Watercolour, Substrate::Rough, {curtis("French Ultramarine")}, 5);
+        s.params.pigmentDiffusion = 0.0;
+        s.params.granulationDrift = drift;
+        s.drying.paused = true;
+        CpuStepper st(s, 1);
+        st.apply(deposit(8.0, 8.0, 6.0, 0.3, 0, 0.5f));
+        for (int i = 0; i < 20; ++i)
+            st.step(0.05);
+        const CanvasState out = st.state();
+        double total = 0.0, uphill = 0.0;
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const double g = pigmentAt(out, 0, x, y);
+                total += g;
+                uphill += g * s.paper->height(x, y);
+            }
+        return std::pair{total, uphill / total};
+    };
+    const auto [still, stillHeight] = run(0.0);
+    const auto [drifted, driftedHeight] = run(2.0);
+    qInfo("pigment-weighted paper height: no drift %.6f, drift %.6f", stillHeight, driftedHeight);
+    QVERIFY(std::abs(drifted - still) <= 1e-5 * still); // drift moves pigment, creates none
+    QVERIFY(driftedHeight < stillHeight - 1e-4);        // and moves it into the valleys
+}
+
 #include "test_sim_watercolour.moc"

@@ -157,7 +157,7 @@ void main()
     precise float wf = clamp(wn / uFullWater, 0.0, 1.0);
     bool wet = m > 0.0 || wn > 0.0;
     precise float g = g0;
-    if (m > 0.0 && uPigmentDiffusion > 0.0) {
+    if (m > 0.0 && (uPigmentDiffusion > 0.0 || uGranulationDrift > 0.0)) {
         float ml = RD(M, c - DX), mr = RD(M, c + DX), mu = RD(M, c - DY), md = RD(M, c + DY);
         float gl = RD(G, c - DX), gr = RD(G, c + DX), gu = RD(G, c - DY), gd = RD(G, c + DY);
         precise float fs = ((face(gl, g0, ml) + face(gr, g0, mr)) + face(gu, g0, mu)) + face(gd, g0, md);
