@@ -30,7 +30,8 @@ void Autosaver::setProject(Project* project)
     waitForFinished();
     discardRecovery();
     m_project = project;
-    m_savedIndex = project ? project->undoStack()->index() : -1;
+    m_hasSaved = project != nullptr;
+    m_savedRevision = project ? project->revision() : 0;
 }
 
 void Autosaver::setIntervalSeconds(int seconds)
@@ -67,10 +68,11 @@ void Autosaver::saveNow()
 {
     if (!m_project || m_watcher.isRunning())
         return;
-    const int index = m_project->undoStack()->index();
-    if (index == m_savedIndex && !m_project->filePath().isEmpty())
+    const quint64 revision = m_project->revision();
+    const bool unchanged = m_hasSaved && revision == m_savedRevision;
+    if (unchanged && !m_project->filePath().isEmpty())
         return;
-    if (index == m_savedIndex && m_project->undoStack()->isClean())
+    if (unchanged && m_project->undoStack()->isClean() && !m_dirtyWithoutEdits)
         return;
     QString path = m_project->filePath();
     if (path.isEmpty()) {
@@ -84,7 +86,7 @@ void Autosaver::saveNow()
         }
         path = m_recoveryPath;
     }
-    m_pendingIndex = index;
+    m_pendingRevision = revision;
     m_pendingPath = path;
     DocumentSnapshot snap = ProjectStore::snapshot(*m_project);
     m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path] { return ProjectStore::save(snap, path); }));
@@ -97,9 +99,16 @@ void Autosaver::onFinished()
         Q_EMIT failed(r.error);
         return;
     }
-    m_savedIndex = m_pendingIndex;
+    m_savedRevision = m_pendingRevision;
+    m_hasSaved = true;
+    if (m_pendingPath == m_recoveryPath) {
+        m_dirtyWithoutEdits = false;
+        if (!m_oldRecovery.isEmpty() && m_oldRecovery != m_recoveryPath)
+            QFile::remove(m_oldRecovery);
+        m_oldRecovery.clear();
+    }
     // Committed to the project's own file: the document on disk now equals this state.
-    if (m_project && m_pendingPath == m_project->filePath() && m_project->undoStack()->index() == m_pendingIndex)
+    if (m_project && m_pendingPath == m_project->filePath() && m_project->revision() == m_pendingRevision)
         m_project->undoStack()->setClean();
     Q_EMIT saved(m_pendingPath);
 }
@@ -110,9 +119,21 @@ void Autosaver::waitForFinished()
         m_watcher.waitForFinished();
 }
 
+void Autosaver::protectRecovered(const QString& oldCopy)
+{
+    m_oldRecovery = oldCopy;
+    m_dirtyWithoutEdits = true;
+    saveNow();
+}
+
 void Autosaver::discardRecovery()
 {
     waitForFinished();
+    if (!m_oldRecovery.isEmpty()) {
+        QFile::remove(m_oldRecovery);
+        m_oldRecovery.clear();
+        m_dirtyWithoutEdits = false;
+    }
     if (m_recoveryPath.isEmpty())
         return;
     QFile::remove(m_recoveryPath);

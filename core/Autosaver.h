@@ -36,8 +36,13 @@ public:
     void saveNow();
     // Waits for a save in flight (application shutdown).
     void waitForFinished();
-    // Deletes this session's recovery copy (after a normal save or close).
+    // Deletes this session's recovery copy (after a normal save or close), and the recovered
+    // copy protectRecovered() was given if it is still there.
     void discardRecovery();
+    // The project was recovered from `oldCopy` and has no file: it gets a recovery copy of
+    // this session now, without waiting for an edit, and `oldCopy` is deleted only once that
+    // copy is written (a second crash before then still finds the old one).
+    void protectRecovered(const QString& oldCopy);
 
     static QString recoveryDirectory();
     // Recovery copies left by sessions that did not end normally.
@@ -53,8 +58,11 @@ private:
     QPointer<Project> m_project;
     QTimer m_timer;
     int m_intervalSeconds = 120;
-    int m_savedIndex = -1;
-    int m_pendingIndex = -1;
+    quint64 m_savedRevision = 0; // Project::revision() of the last (auto)save
+    bool m_hasSaved = false;     // m_savedRevision means something
+    quint64 m_pendingRevision = 0;
+    bool m_dirtyWithoutEdits = false; // protectRecovered(): save even though nothing changed
+    QString m_oldRecovery;
     QString m_pendingPath;
     QString m_recoveryPath;
     std::unique_ptr<QLockFile> m_lock;

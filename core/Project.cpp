@@ -23,6 +23,8 @@ template <typename T> void moveElement(std::vector<T>& v, int from, int to)
 Project::Project(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this))
 {
     connect(m_undo, &QUndoStack::cleanChanged, this, [this] { Q_EMIT filePathChanged(m_filePath); });
+    // QUndoStack emits indexChanged for a merge too (the index then stays the same).
+    connect(m_undo, &QUndoStack::indexChanged, this, [this] { ++m_revision; });
 }
 
 Project::~Project() = default;
@@ -362,6 +364,7 @@ void Project::resetDocument(ProjectSettings settings, std::vector<Scene> scenes,
     m_scenes = std::move(scenes);
     m_nextId = nextId;
     m_undo->clear();
+    ++m_revision;
     Q_EMIT settingsChanged();
     Q_EMIT structureChanged();
 }

@@ -37,6 +37,10 @@ public:
 
     const ProjectSettings& settings() const { return m_settings; }
     QUndoStack* undoStack() const { return m_undo; }
+    // Counts every change through the undo stack: a push, an undo, a redo, and also a command
+    // merged into the one on top (a slider drag), which leaves the stack's index where it was.
+    // Savers compare it, not the index, to tell whether the document changed meanwhile.
+    quint64 revision() const { return m_revision; }
 
     const std::vector<Scene>& scenes() const { return m_scenes; }
     int sceneCount() const { return int(m_scenes.size()); }
@@ -105,6 +109,7 @@ private:
     std::vector<Scene> m_scenes;
     Id m_nextId = 1;
     QUndoStack* m_undo;
+    quint64 m_revision = 0;
     QString m_filePath;
 };
 

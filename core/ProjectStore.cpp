@@ -1298,6 +1298,15 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         const bool existing = !replacing && QFileInfo::exists(path);
         if (existing)
             preflight(path);
+        if (!existing) {
+            // Named here, with the path asked for (SQLite would name its temporary file, and
+            // say only "unable to open database file").
+            const QFileInfo folder(QFileInfo(path).absolutePath());
+            if (!folder.isDir())
+                fail(tr("%1: the folder %2 does not exist").arg(path, folder.filePath()));
+            if (!folder.isWritable())
+                fail(tr("%1: the folder %2 is not writable").arg(path, folder.filePath()));
+        }
         // A first save (or one that replaces a file) goes to a temporary file renamed into
         // place once committed, so the target never exists half-written and what was there
         // stays until then; later saves are transactions in the file.

@@ -37,7 +37,9 @@ const char* kFormats[] = {"exr", "tiff", "png", "dpx"};
 
 ExportDialog::ExportDialog(core::Project* project, core::Id shotId, int frameIndex,
                            std::shared_ptr<const core::ColorConfig> config, QWidget* parent)
-    : QDialog(parent), m_project(project), m_shotId(shotId), m_frameIndex(frameIndex), m_config(std::move(config))
+    : QDialog(parent), m_project(project), m_shotId(shotId), m_frameIndex(frameIndex),
+      m_config(config ? std::move(config)
+                      : core::ColorConfig::builtin()) // never null: the lists below read it
 {
     setWindowTitle(tr("Export Image Sequence"));
     setObjectName(QStringLiteral("exportDialog"));
@@ -156,7 +158,41 @@ ExportDialog::ExportDialog(core::Project* project, core::Id shotId, int frameInd
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     updateEnabled();
-    updatePreview();
+    // Compositing a big frame takes seconds: on a worker, from copies (the planes are shared),
+    // scaled down there by whole-pixel box averages to at most twice the preview's size.
+    m_preview->setText(tr("Rendering the preview\u2026"));
+    connect(&m_render, &QFutureWatcher<sim::Image>::finished, this, [this] {
+        m_frame = m_render.result();
+        updatePreview();
+    });
+    const int limit = 2 * std::max(m_preview->minimumWidth(), m_preview->minimumHeight());
+    m_render.setFuture(
+        QtConcurrent::run([settings = m_project->settings(), shot = *shot, index = m_frameIndex, limit] {
+            FrameRenderer renderer(1);
+            sim::Image full = renderer.composite(settings, shot, index);
+            const int f = std::max(1, (std::max(full.width, full.height) + limit - 1) / std::max(1, limit));
+            if (f == 1)
+                return full;
+            sim::Image small;
+            small.width = full.width / f;
+            small.height = full.height / f;
+            small.channels = full.channels;
+            small.pixels.assign(
+                std::size_t(small.width) * std::size_t(small.height) * std::size_t(small.channels), 0.0f);
+            const float norm = 1.0f / float(f * f);
+            for (int y = 0; y < small.height; ++y)
+                for (int x = 0; x < small.width; ++x)
+                    for (int c = 0; c < small.channels; ++c) {
+                        float sum = 0.0f;
+                        for (int j = 0; j < f; ++j)
+                            for (int i = 0; i < f; ++i)
+                                sum += full.at(x * f + i, y * f + j, c);
+                        small.pixels[(std::size_t(y) * std::size_t(small.width) + std::size_t(x)) *
+                                         std::size_t(small.channels) +
+                                     std::size_t(c)] = sum * norm;
+                    }
+            return small;
+        }));
 }
 
 ExportDialog::~ExportDialog() = default;
@@ -231,11 +267,9 @@ QImage ExportDialog::previewImage() const
 
 void ExportDialog::updatePreview()
 {
-    const core::Shot* shot = m_project->shot(m_shotId);
-    if (!shot)
-        return;
-    FrameRenderer renderer(1);
-    sim::Image img = renderer.composite(m_project->settings(), *shot, m_frameIndex);
+    if (!m_frame)
+        return; // comes with the render
+    sim::Image img = *m_frame;
     const core::ExportOptions o = options();
     // What the file will hold, shown on this monitor: display-referred outputs as they
     // are, scene-referred ones through the default view.

@@ -6,6 +6,11 @@
 #include <core/Exporter.h>
 
 #include <QDialog>
+#include <QFutureWatcher>
+
+#include <sim/Compositor.h>
+
+#include <optional>
 
 #include <memory>
 
@@ -39,7 +44,9 @@ public:
     bool runExport();
     QString lastError() const { return m_lastError; }
     QStringList written() const { return m_written; }
+    // Empty until the frame has been rendered (on a worker, so the dialog opens at once).
     QImage previewImage() const;
+    bool previewReady() const { return m_frame.has_value(); }
 
 private:
     void updateEnabled();
@@ -67,6 +74,10 @@ private:
     QLabel* m_status;
     QStringList m_written;
     QString m_lastError;
+    // The frame rendered once, in scene-linear light and scaled down to about the preview's
+    // size; an option change only converts it again.
+    std::optional<sim::Image> m_frame;
+    QFutureWatcher<sim::Image> m_render;
 };
 
 } // namespace ug::ui

@@ -90,6 +90,10 @@ MainWindow::MainWindow(QWidget* parent)
     m_budget = new UndoBudget(this);
     m_io = new ProjectIo(this, this);
     m_autosaver = new core::Autosaver(this);
+    connect(m_autosaver, &core::Autosaver::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 15000);
+        Q_EMIT ioFailed(message);
+    });
     m_frames = new FrameOperations(m_session, m_sim, this);
     m_onion = new OnionSkinCache(m_session, m_sim, this);
     m_flipCache = new FlipbookCache(this);
@@ -98,6 +102,11 @@ MainWindow::MainWindow(QWidget* parent)
 
     QString colorError;
     m_color = core::ColorConfig::load(&colorError);
+    if (!m_color) {
+        // Shown in the status bar below: the canvas and the export still need a config.
+        m_color = core::ColorConfig::builtin();
+        colorError = tr("%1; using the built-in configuration instead").arg(colorError);
+    }
     if (m_color) {
         m_display = m_color->defaultDisplay();
         m_view = m_color->defaultView(m_display);
@@ -244,11 +253,17 @@ MainWindow::MainWindow(QWidget* parent)
         updateTitle();
         statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
         Q_EMIT projectSaved(path);
-        if (m_closeAfterSave)
+        if (m_closeAfterSave) {
+            m_closeAfterSave = false;
             QTimer::singleShot(0, this, &QWidget::close);
+        }
     });
     connect(m_io, &ProjectIo::loaded, this,
             [this](const QString& path, core::Project* project, const core::ProjectStore::Result& r) {
+                if (m_closeAfterLoad) {
+                    m_closeAfterLoad = false;
+                    QTimer::singleShot(0, this, &QWidget::close);
+                }
                 if (!r.ok || !project) {
                     delete project;
                     if (!r.cancelled) {
@@ -287,7 +302,7 @@ MainWindow::MainWindow(QWidget* parent)
     updateRecentMenu();
     newDefaultProject();
     if (!colorError.isEmpty())
-        statusBar()->showMessage(tr("Colour configuration: %1").arg(colorError), 8000);
+        statusBar()->showMessage(tr("Colour configuration: %1").arg(colorError), 20000);
 }
 
 MainWindow::~MainWindow()
@@ -397,14 +412,22 @@ void MainWindow::createActions()
     // Edit
     QAction* undo = makeAction(QStringLiteral("actionUndo"), tr("&Undo"), QKeySequence::Undo);
     QAction* redo = makeAction(QStringLiteral("actionRedo"), tr("&Redo"), QKeySequence::Redo);
-    connect(undo, &QAction::triggered, this, [this] {
-        if (!m_session->project())
+    // Not during a stroke: the stroke in progress began from the canvas the undo would replace,
+    // and would bring the undone paint back when it ends.
+    auto strokeInProgress = [this] {
+        if (!m_sim->isStrokeActive())
+            return false;
+        statusBar()->showMessage(tr("Finish the stroke before undoing or redoing"), 4000);
+        return true;
+    };
+    connect(undo, &QAction::triggered, this, [this, strokeInProgress] {
+        if (!m_session->project() || strokeInProgress())
             return;
         m_sim->recordCommand(QStringLiteral("undo")); // the frame's recording replays it
         m_session->project()->undoStack()->undo();
     });
-    connect(redo, &QAction::triggered, this, [this] {
-        if (!m_session->project())
+    connect(redo, &QAction::triggered, this, [this, strokeInProgress] {
+        if (!m_session->project() || strokeInProgress())
             return;
         m_sim->recordCommand(QStringLiteral("redo"));
         m_session->project()->undoStack()->redo();
@@ -1138,7 +1161,11 @@ bool MainWindow::saveTo(const QString& path)
         return fileSave();
     m_autosaver->waitForFinished();
     commitForSave();
-    return m_io->save(p, path);
+    // Onto another file (Save As over an older project, or a file the dialog confirmed
+    // replacing): a new file replaces it once written, whatever it held.
+    const bool own = QFileInfo(path).absoluteFilePath() == QFileInfo(p->filePath()).absoluteFilePath();
+    return m_io->save(p, path,
+                      own ? core::ProjectStore::SaveMode::Update : core::ProjectStore::SaveMode::Replace);
 }
 
 void MainWindow::offerRecovery()
@@ -1168,7 +1195,8 @@ void MainWindow::offerRecovery()
         if (m_session->project())
             m_session->project()->setFilePath(QString());
         m_recoveredUnsaved = true;
-        QFile::remove(newest);
+        // The recovered copy goes once this session has written its own.
+        m_autosaver->protectRecovered(newest);
         updateTitle();
     });
     openFile(newest);
@@ -1176,12 +1204,19 @@ void MainWindow::offerRecovery()
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {
+    // Busy: the close comes back when the save or the (cancelled) load is done, and then asks
+    // about unsaved changes as any close does (edits made during a save are not in the file).
     if (m_io->isBusy()) {
-        m_closeAfterSave = true;
+        if (m_io->isSaving()) {
+            m_closeAfterSave = true;
+        } else {
+            m_closeAfterLoad = true;
+            m_io->cancel();
+        }
         e->ignore();
         return;
     }
-    if (!m_closeAfterSave && !maybeSave()) {
+    if (!maybeSave()) {
         const core::Project* p = m_session->project();
         // maybeSave() started a save: close when it is done.
         if (p && m_io->isBusy())

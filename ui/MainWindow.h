@@ -196,7 +196,8 @@ private:
     QLabel* m_recordLabel = nullptr;
     QLabel* m_frameLabel = nullptr;
     QLabel* m_dryingLabel = nullptr;
-    bool m_closeAfterSave = false;
+    bool m_closeAfterSave = false; // a close waits for the save in flight, then asks again
+    bool m_closeAfterLoad = false; // a close cancelled the load in flight and waits for it
     bool m_recoveredUnsaved = false;
 };
 

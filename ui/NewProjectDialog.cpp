@@ -4,6 +4,8 @@
 
 #include <core/Palette.h>
 
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -12,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -54,6 +57,8 @@ NewProjectDialog::NewProjectDialog(QWidget* parent) : QDialog(parent)
     form->addRow(tr("Glass"), pair(m_widthMm, m_heightMm));
     m_square = new QCheckBox(tr("Square cells (height in mm follows the pixels)"), this);
     m_square->setChecked(true);
+    m_square->setObjectName(QStringLiteral("newSquare"));
+    m_heightMm->setObjectName(QStringLiteral("newHeightMm"));
     form->addRow(QString(), m_square);
     m_fps = new QDoubleSpinBox(this);
     m_fps->setObjectName(QStringLiteral("newFps"));
@@ -74,6 +79,7 @@ NewProjectDialog::NewProjectDialog(QWidget* parent) : QDialog(parent)
     m_info = new QLabel(this);
     v->addWidget(m_info);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    m_ok = buttons->button(QDialogButtonBox::Ok);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     v->addWidget(buttons);
@@ -113,7 +119,20 @@ void NewProjectDialog::syncFromWidth()
 void NewProjectDialog::updateInfo()
 {
     const double cell = m_widthMm->value() / m_width->value();
-    m_info->setText(tr("One cell is %1 mm (%2 cells per mm).").arg(cell, 0, 'f', 3).arg(1.0 / cell, 0, 'f', 2));
+    const double squareMm = m_widthMm->value() * m_height->value() / m_width->value();
+    // Within the box's 0.1 mm: the height it shows for square cells is rounded too.
+    const bool square = m_square->isChecked() || std::abs(m_heightMm->value() - squareMm) <= 0.05 + 1e-9;
+    QString text = tr("One cell is %1 mm (%2 cells per mm).").arg(cell, 0, 'f', 3).arg(1.0 / cell, 0, 'f', 2);
+    if (!square)
+        text += QLatin1Char('\n') +
+                tr("Cells must be square: for %1 x %2 cells over %3 mm the glass is %4 mm high.")
+                    .arg(m_width->value())
+                    .arg(m_height->value())
+                    .arg(m_widthMm->value(), 0, 'f', 1)
+                    .arg(squareMm, 0, 'f', 2);
+    m_info->setText(text);
+    if (m_ok)
+        m_ok->setEnabled(square);
 }
 
 core::ProjectSettings NewProjectDialog::settings() const
@@ -121,7 +140,8 @@ core::ProjectSettings NewProjectDialog::settings() const
     core::ProjectSettings s;
     s.name = m_name->text().trimmed();
     s.fps = m_fps->value();
-    s.geometry = sim::CanvasGeometry{m_width->value(), m_height->value(), m_widthMm->value(), m_heightMm->value()};
+    s.geometry = sim::CanvasGeometry{m_width->value(), m_height->value(), m_widthMm->value(),
+                                     m_widthMm->value() * m_height->value() / m_width->value()};
     s.substrate = sim::Substrate(m_substrate->currentData().toInt());
     s.palette = core::Palette::defaultPalette();
     return s;

@@ -10,6 +10,7 @@ class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QPushButton;
 class QSpinBox;
 
 namespace ug::ui {
@@ -20,6 +21,9 @@ class NewProjectDialog : public QDialog
 public:
     explicit NewProjectDialog(QWidget* parent = nullptr);
 
+    // Cells are square: the height in mm is the width's times the cell ratio, exactly (the
+    // height box shows it to 0.1 mm; with "Square cells" off, OK waits for a height that
+    // matches to that precision).
     core::ProjectSettings settings() const;
     int layers() const;
     void setCanvas(int widthCells, int heightCells, double widthMm, double heightMm);
@@ -38,6 +42,7 @@ private:
     QComboBox* m_substrate;
     QSpinBox* m_layers;
     QLabel* m_info;
+    QPushButton* m_ok = nullptr;
     bool m_syncing = false;
 };
 

@@ -44,26 +44,29 @@ void ProjectIo::start(const QString& label)
     m_poll.start();
 }
 
-bool ProjectIo::save(core::Project* project, const QString& path)
+bool ProjectIo::save(core::Project* project, const QString& path, core::ProjectStore::SaveMode mode)
 {
     if (isBusy() || !project)
         return false;
     m_saving = true;
     m_path = path;
     m_saveProject = project;
-    m_saveIndex = project->undoStack()->index();
+    m_saveRevision = project->revision();
     start(tr("Saving %1\u2026").arg(QFileInfo(path).fileName()));
     core::DocumentSnapshot snap = core::ProjectStore::snapshot(*project);
     auto cancel = m_cancel;
     auto done = m_done;
     auto total = m_total;
-    m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path, cancel, done, total] {
+    m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path, cancel, done, total, mode] {
         Outcome o;
-        o.result = core::ProjectStore::save(snap, path, [=](qint64 d, qint64 t) {
-            done->store(d);
-            total->store(t);
-            return !cancel->load();
-        });
+        o.result = core::ProjectStore::save(
+            snap, path,
+            [=](qint64 d, qint64 t) {
+                done->store(d);
+                total->store(t);
+                return !cancel->load();
+            },
+            mode);
         return o;
     }));
     return true;
@@ -129,8 +132,8 @@ void ProjectIo::onFinished()
     if (m_saving) {
         if (o.result.ok && m_saveProject) {
             m_saveProject->setFilePath(m_path);
-            // Clean only if nothing was edited while the save ran.
-            if (m_saveProject->undoStack()->index() == m_saveIndex)
+            // Clean only if nothing was edited while the save ran (a merged edit included).
+            if (m_saveProject->revision() == m_saveRevision)
                 m_saveProject->undoStack()->setClean();
         }
         Q_EMIT saved(m_path, o.result);

@@ -32,8 +32,13 @@ public:
     ~ProjectIo() override;
 
     bool isBusy() const { return m_watcher.isRunning(); }
-    // False when busy. The result comes with saved().
-    bool save(core::Project* project, const QString& path);
+    // Busy with a save (not a load).
+    bool isSaving() const { return isBusy() && m_saving; }
+    // False when busy. The result comes with saved(). Replace mode writes a new file beside
+    // `path` and renames it over whatever is there (Save As onto another file); Update mode
+    // saves into the project's own file as a transaction.
+    bool save(core::Project* project, const QString& path,
+              core::ProjectStore::SaveMode mode = core::ProjectStore::SaveMode::Update);
     // False when busy. The result comes with loaded().
     bool load(const QString& path);
     void cancel();
@@ -64,7 +69,7 @@ private:
     bool m_saving = false;
     QString m_path;
     QPointer<core::Project> m_saveProject;
-    int m_saveIndex = -1;
+    quint64 m_saveRevision = 0;
 };
 
 } // namespace ug::ui

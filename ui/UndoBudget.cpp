@@ -81,6 +81,11 @@ void UndoBudget::enforce()
     }
     if (keepFrom == 0)
         return; // everything is a clonable stroke and fits: nothing to drop
+    // The newest step is no plain stroke (a key toggle, a layer edit): the rebuild could keep
+    // nothing, and clearing would lose the whole history, the newest step included. Over
+    // budget until the next stroke lands on top; that stroke's enforce() trims then.
+    if (keepFrom == count)
+        return;
 
     std::vector<StrokeCommand*> kept;
     for (int i = keepFrom; i < count; ++i)

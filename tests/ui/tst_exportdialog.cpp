@@ -35,6 +35,8 @@ private Q_SLOTS:
         ui::ExportDialog d(m_project.get(), m_project->scenes()[0].shots[0].id, 2, core::ColorConfig::builtin());
         d.findChild<QComboBox*>(QStringLiteral("format"))->setCurrentIndex(2); // PNG
         d.setPattern(m_dir.filePath(QStringLiteral("gui/f_####.png")));
+        QVERIFY(d.previewImage().isNull() || d.previewReady()); // rendered on a worker
+        QTRY_VERIFY(d.previewReady());
         const QImage preview = d.previewImage();
         QVERIFY(!preview.isNull());
         QVERIFY(preview.pixelColor(preview.width() / 2, preview.height() / 2) != preview.pixelColor(0, 0) ||
@@ -50,6 +52,16 @@ private Q_SLOTS:
             QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
             QCOMPARE(a.readAll(), b.readAll());
         }
+    }
+
+    // Without a colour configuration (OCIO pointing at a broken file, say) the dialog opens on
+    // the built-in one instead of crashing.
+    void opensWithoutAColourConfig()
+    {
+        ui::ExportDialog d(m_project.get(), m_project->scenes()[0].shots[0].id, 0, nullptr);
+        QVERIFY(d.findChild<QComboBox*>(QStringLiteral("colorSpace"))->count() > 1);
+        QTRY_VERIFY(d.previewReady());
+        QVERIFY(!d.previewImage().isNull());
     }
 
     void badSettingsAreRefusedWithAReason()

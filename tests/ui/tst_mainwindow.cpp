@@ -17,10 +17,11 @@
 
 #include <core/Autosaver.h>
 #include <core/LayerModel.h>
-#include <core/ProjectStore.h>
-#include <core/commands/StructureCommands.h>
 #include <core/Palette.h>
 #include <core/Project.h>
+#include <core/ProjectStore.h>
+#include <core/commands/LayerCommands.h>
+#include <core/commands/StructureCommands.h>
 
 #include <QAbstractButton>
 #include <QAction>
@@ -28,16 +29,20 @@
 #include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
-#include <QElapsedTimer>
-#include <QLineEdit>
-#include <QListView>
-#include <QMessageBox>
-#include <QMouseEvent>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QFile>
 #include <QLabel>
+#include <QLineEdit>
+#include <QListView>
 #include <QListWidget>
+#include <QMessageBox>
+#include <QMouseEvent>
 #include <QPointingDevice>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -518,6 +523,116 @@ private Q_SLOTS:
         QVERIFY(*back->canvas(s->shotId(), s->frameId(), s->activeLayerId()) == first);
     }
 
+    // A close while a project opens cancels the open and comes back: it still asks about
+    // unsaved changes afterwards (the flag it set used to switch the prompt off for good).
+    void closeDuringOpenStillAsksLater()
+    {
+        mouseStroke({10, 10}, {30, 30}, 4);
+        QVERIFY(waitForSteps(1));
+        const QString path = g_home->filePath(QStringLiteral("opening.ugproj"));
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        QVERIFY(m_window->saveTo(path));
+        QVERIFY(saved.wait(10000));
+        QSignalSpy loaded(m_window->io(), &ui::ProjectIo::loaded);
+        QVERIFY(m_window->openFile(path));
+        QVERIFY(!m_window->close()); // busy: waits
+        QVERIFY(loaded.count() == 1 || loaded.wait(10000));
+        QTRY_VERIFY(!m_window->io()->isBusy());
+        QTest::qWait(50); // the close it queued has run by now
+        // Whatever the open ended with, a later edit is asked about again.
+        if (m_window->isVisible()) {
+            mouseStroke({40, 40}, {60, 50}, 4);
+            QTRY_VERIFY(m_window->isWindowModified());
+            answerNextMessageBox(QMessageBox::Cancel);
+            QVERIFY(!m_window->close());
+            QVERIFY(m_window->isVisible());
+        }
+    }
+
+    // An edit that merges into the top undo step while a save runs (an opacity drag) keeps
+    // the project modified: the file holds the value from before it.
+    void mergedEditDuringSaveStaysUnsaved()
+    {
+        const QString path = g_home->filePath(QStringLiteral("merged.ugproj"));
+        const core::Id shot = m_window->session()->shotId(), layer = m_window->session()->activeLayerId();
+        core::Layer l = *project()->layer(shot, layer);
+        l.opacity = 0.5f;
+        stack()->push(new core::SetLayerCommand(project(), shot, l, QStringLiteral("opacity"), 7));
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        QVERIFY(m_window->saveTo(path));
+        l.opacity = 0.2f;
+        const int index = stack()->index();
+        stack()->push(new core::SetLayerCommand(project(), shot, l, QStringLiteral("opacity"), 7));
+        QCOMPARE(stack()->index(), index); // merged into the step being saved
+        QVERIFY(saved.wait(10000));
+        QVERIFY(saved.last().at(1).value<core::ProjectStore::Result>().ok);
+        QVERIFY(project()->isModified());
+        std::unique_ptr<core::Project> back;
+        QVERIFY(core::ProjectStore::load(path, back).ok);
+        QCOMPARE(back->layer(shot, layer)->opacity, 0.5f);
+    }
+
+    // Save As onto another file replaces it, whatever it held (the user confirmed that in the
+    // file dialog); an unwritable folder is named as such, with the path asked for.
+    void saveAsReplacesAnotherFile()
+    {
+        const QString path = g_home->filePath(QStringLiteral("not-a-project.ugproj"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("some other program's file");
+        }
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        QVERIFY(m_window->saveTo(path));
+        QVERIFY(saved.wait(10000));
+        const auto r = saved.last().at(1).value<core::ProjectStore::Result>();
+        QVERIFY2(r.ok, qPrintable(r.error));
+        std::unique_ptr<core::Project> back;
+        QVERIFY(core::ProjectStore::load(path, back).ok);
+        const QString locked = g_home->filePath(QStringLiteral("locked"));
+        QVERIFY(QDir().mkpath(locked));
+        QFile::setPermissions(locked, QFile::ReadOwner | QFile::ExeOwner);
+        const QString inside = locked + QStringLiteral("/x.ugproj");
+        if (!QFileInfo(locked).isWritable()) { // root may write anywhere
+            const auto denied = core::ProjectStore::save(*project(), inside);
+            QVERIFY(!denied.ok);
+            QVERIFY2(denied.error.startsWith(inside + QStringLiteral(": the folder ")) &&
+                         denied.error.endsWith(QStringLiteral("is not writable")),
+                     qPrintable(denied.error));
+        }
+        QFile::setPermissions(locked, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
+        const auto missing =
+            core::ProjectStore::save(*project(), g_home->filePath(QStringLiteral("no/such/x.ugproj")));
+        QVERIFY(!missing.ok);
+        QVERIFY2(missing.error.contains(QStringLiteral("does not exist")), qPrintable(missing.error));
+    }
+
+    // Undo waits for the stroke in progress: it began from the canvas an undo would replace and
+    // brought the undone paint back when it ended.
+    void undoDuringAStrokeWaits()
+    {
+        mouseStroke({10, 10}, {40, 20}, 6);
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState first = activeCanvas();
+        QTest::qWait(8);
+        sendMouse(QEvent::MouseButtonPress, at(50, 40), Qt::LeftButton, Qt::LeftButton);
+        QTRY_VERIFY(m_window->simulation()->isStrokeActive());
+        m_window->findChild<QAction*>(QStringLiteral("actionUndo"))->trigger();
+        QCOMPARE(stack()->count(), 1);
+        QCOMPARE(stack()->index(), 1); // not undone
+        for (int i = 1; i <= 4; ++i) {
+            QTest::qWait(8);
+            sendMouse(QEvent::MouseMove, at(50 + 3 * i, 40), Qt::NoButton, Qt::LeftButton);
+        }
+        QTest::qWait(8);
+        sendMouse(QEvent::MouseButtonRelease, at(62, 40), Qt::LeftButton, Qt::NoButton);
+        QVERIFY(waitForSteps(2));
+        QVERIFY(pigmentTotal(activeCanvas()) > pigmentTotal(first) * 1.01);
+        stack()->undo(); // the second stroke only (paint keeps flowing in between: compare pigment)
+        QVERIFY(m_window->simulation()->waitForIdle());
+        QVERIFY(std::abs(pigmentTotal(activeCanvas()) - pigmentTotal(first)) <= 1e-4 * pigmentTotal(first));
+    }
+
     void crashRecoveryOnStart()
     {
         // A recovery copy with no live lock: what a crashed session leaves.
@@ -537,7 +652,20 @@ private Q_SLOTS:
         QTRY_VERIFY(project()->filePath().isEmpty());
         QVERIFY(activeCanvas() == painted);
         QVERIFY(m_window->isWindowModified()); // recovered work is unsaved work
-        QVERIFY(!QFile::exists(orphan));
+        // The old copy goes once this session has written its own, without waiting for an
+        // edit (a second crash before any edit used to lose the recovered work).
+        QTRY_VERIFY(!QFile::exists(orphan));
+        const QStringList copies =
+            QDir(core::Autosaver::recoveryDirectory()).entryList({QStringLiteral("*.ugproj")});
+        QCOMPARE(copies.size(), 1);
+        std::unique_ptr<core::Project> again;
+        QVERIFY(core::ProjectStore::load(
+                    core::Autosaver::recoveryDirectory() + QLatin1Char('/') + copies.first(), again)
+                    .ok);
+        const ui::ProjectSession* session = m_window->session();
+        const sim::CanvasState* copied =
+            again->canvas(session->shotId(), session->frameId(), session->activeLayerId());
+        QVERIFY(copied && *copied == painted);
         answerNextMessageBox(QMessageBox::Discard);
     }
 
@@ -567,6 +695,23 @@ private Q_SLOTS:
         QCOMPARE(s.geometry.heightMm, 150.0); // square cells: height follows
         QCOMPARE(s.fps, 24.0);
         QVERIFY(!s.palette.empty());
+        // A height the 0.1 mm box cannot show exactly (117.1875 mm) still makes a project: the
+        // box's rounded 117.2 mm used to be refused as "cells must be square".
+        dialog.setCanvas(1024, 600, 200.0, 0.0);
+        QCOMPARE(dialog.settings().geometry.heightMm, 117.1875);
+        QVERIFY(core::Project::create(dialog.settings(), 1, 1, 1, 1) != nullptr);
+        auto* ok = dialog.findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+        QVERIFY(ok->isEnabled());
+        // Without "Square cells", a height that does not match waits with OK off and says why.
+        dialog.findChild<QCheckBox*>(QStringLiteral("newSquare"))->setChecked(false);
+        dialog.findChild<QDoubleSpinBox*>(QStringLiteral("newHeightMm"))->setValue(150.0);
+        QVERIFY(!ok->isEnabled());
+        bool said = false;
+        for (const QLabel* l : dialog.findChildren<QLabel*>())
+            said = said || l->text().contains(QStringLiteral("117.19 mm high"));
+        QVERIFY(said);
+        dialog.findChild<QDoubleSpinBox*>(QStringLiteral("newHeightMm"))->setValue(117.2);
+        QVERIFY(ok->isEnabled());
     }
 
     void pigmentDialogSwatch()

@@ -126,6 +126,31 @@ private Q_SLOTS:
         QCOMPARE(m_project->undoStack()->count(), 1);
         QCOMPARE(m_project->layer(m_shot, m_layer)->opacity, 0.5f);
     }
+
+    // A newest step that is no plain stroke cannot be rebuilt: the history stays (over budget
+    // until the next stroke) instead of being wiped, the newest step with it.
+    void newestOtherCommandKeepsTheHistory()
+    {
+        ui::UndoBudget budget;
+        budget.setStack(m_project->undoStack());
+        paintTile(0, 1.0f);
+        paintTile(1, 1.0f);
+        const std::size_t perStep =
+            static_cast<const ui::StrokeCommand*>(m_project->undoStack()->command(0))->cachedCostBytes();
+        core::Layer l = *m_project->layer(m_shot, m_layer);
+        l.opacity = 0.5f;
+        m_project->undoStack()->push(
+            new core::SetLayerCommand(m_project.get(), m_shot, l, QStringLiteral("opacity")));
+        budget.setBudgetBytes(perStep / 2); // lowered below the history's cost, a key edit on top
+        QCOMPARE(m_project->undoStack()->count(), 3);
+        QVERIFY(m_project->undoStack()->canUndo());
+        m_project->undoStack()->undo();
+        QCOMPARE(m_project->layer(m_shot, m_layer)->opacity, 1.0f);
+        m_project->undoStack()->redo();
+        paintTile(2, 1.0f); // a stroke on top: now the trim runs, keeping the newest step
+        QCOMPARE(m_project->undoStack()->count(), 1);
+        QCOMPARE(m_project->layer(m_shot, m_layer)->opacity, 0.5f);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestUndoBudget)
