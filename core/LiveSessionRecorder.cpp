@@ -17,6 +17,8 @@
 #include <QJsonDocument>
 
 #include <algorithm>
+#include <filesystem>
+#include <system_error>
 
 namespace ug::core {
 
@@ -127,6 +129,8 @@ bool LiveSessionRecorder::start(const QString& path, const FrameSimulation& sim,
     syncMeta(frame);
     const input::SessionCommand tools = SessionReplayer::toolState(sim, m_lastUs);
     write(tools.type, tools.args);
+    if (!isOpen())
+        *error = m_stopReason;
     return isOpen();
 }
 
@@ -160,8 +164,13 @@ void LiveSessionRecorder::contact(const input::Contact& contact)
     input::Contact c = contact;
     c.timeUs = std::max(c.timeUs, m_lastUs);
     m_lastUs = c.timeUs;
-    if (!m_writer->writeContact(c))
+    if (m_writer->writeContact(c))
+        return;
+    if (m_file->error() != QFileDevice::NoError)
         stop(tr("cannot write '%1': %2").arg(m_file->fileName(), m_writer->errorString()), false);
+    else // refused, nothing written: the file is whole up to here
+        stop(tr("the recording ended where a contact could not be recorded: %1").arg(m_writer->errorString()),
+             false);
 }
 
 void LiveSessionRecorder::command(const QString& type, const QJsonObject& args)
@@ -474,21 +483,50 @@ bool LiveSessionRecorder::finish(const FrameSimulation* sim, const std::vector<F
             write(QStringLiteral("frame.select"), {{QStringLiteral("index"), live}});
     }
     flushSteps();
-    m_writer->close();
-    m_writer.reset();
-    const bool ok = m_file->error() == QFileDevice::NoError;
-    m_file->close();
-    const QString part = m_file->fileName();
-    m_file.reset();
-    if (!ok) {
+    QString why;
+    if (!closeFile(&why)) {
         if (error)
-            *error = tr("cannot write '%1'").arg(part);
+            *error = why;
         return false;
     }
-    QFile::remove(m_path);
-    if (!QFile::rename(part, m_path)) {
-        if (error)
-            *error = tr("cannot rename '%1' to '%2'; the recording is in the first").arg(part, m_path);
+    return true;
+}
+
+void LiveSessionRecorder::endContacts()
+{
+    // A contact still down gets its up where it was last recorded: the reader refuses a file
+    // that ends with a contact down, and a replay ends the stroke where the recording does.
+    for (input::Contact c : m_writer->downContacts()) {
+        c.phase = input::ContactPhase::Up;
+        c.timeUs = m_lastUs;
+        if (!m_writer->writeContact(c))
+            return; // a write error: closeFile() keeps the .part
+    }
+}
+
+bool LiveSessionRecorder::closeFile(QString* error)
+{
+    endContacts();
+    m_writer->close();
+    m_writer.reset();
+    m_file->flush();
+    m_file->close();
+    const bool written = m_file->error() == QFileDevice::NoError;
+    const QString part = m_file->fileName();
+    m_file.reset();
+    if (!written) {
+        *error =
+            tr("the recording could not be written: it is cut short in '%1', and '%2' was left as it was")
+                .arg(part, m_path);
+        return false;
+    }
+    // Over the old file in one step: PATH is the old recording or the new one, never neither.
+    std::error_code ec;
+    std::filesystem::rename(std::filesystem::path(part.toStdU16String()),
+                            std::filesystem::path(m_path.toStdU16String()), ec);
+    if (ec) {
+        *error = tr("cannot rename '%1' to '%2' (%3); the recording is in the first")
+                     .arg(part, m_path, QString::fromLocal8Bit(ec.message()));
         return false;
     }
     return true;
@@ -504,14 +542,9 @@ bool LiveSessionRecorder::stop(const QString& reason, bool flush)
         return false;
     m_stopReason = reason;
     m_stepCount = 0;
-    m_writer->close();
-    m_writer.reset();
-    m_file->close();
-    const QString part = m_file->fileName();
-    m_file.reset();
-    QFile::remove(m_path);
-    if (!QFile::rename(part, m_path))
-        m_stopReason += QLatin1Char(' ') + tr("(the recording is in '%1')").arg(part);
+    QString why;
+    if (!closeFile(&why))
+        m_stopReason = tr("%1 (%2)").arg(reason, why);
     return false;
 }
 
@@ -520,6 +553,7 @@ void LiveSessionRecorder::abandon()
     if (!m_writer)
         return;
     flushSteps();
+    endContacts();
     m_writer->close();
     m_writer.reset();
     m_file->close();

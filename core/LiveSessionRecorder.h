@@ -13,8 +13,13 @@
 // selecting one ends the recording (stopReason() says so).
 //
 // Every function runs on the thread that owns the FrameSimulation. The file is written as
-// PATH.part and renamed to PATH by finish(): a crash leaves the .part, which replays up to
-// its last line.
+// PATH.part and renamed over PATH in one step when the recording ends whole (finish(), or a
+// stop for a change it cannot record), after an up for every contact still down (at its last
+// sample: the reader refuses a file that ends with a contact down). A recording that could
+// not be written keeps its .part and leaves PATH as it was. A crash leaves the .part too, with
+// every line written before it; the reader refuses it when its last line was cut short
+// (naming the last complete line) or a contact was down at the crash, so it is a record to
+// salvage by hand, not a session that replays as it is.
 #include "Document.h"
 
 #include <QJsonObject>
@@ -85,9 +90,10 @@ public:
     // `canvases` by frame id in layer order), flushes, closes and renames PATH.part to PATH.
     bool finish(const FrameSimulation* sim, const std::vector<FrameInfo>& frames,
                 const std::map<Id, std::vector<sim::CanvasState>>& canvases, QString* error);
-    // Closes without renaming (the document went away); the .part stays.
+    // Closes without renaming (the document went away); the .part stays, its contacts ended.
     void abandon();
-    // Ends the recording here, for `reason`: the file keeps what came before (renamed).
+    // Ends the recording here, for `reason`: the file keeps what came before (renamed). A
+    // contact the writer refuses (ContactJson::check()) ends it the same way.
     void end(const QString& reason) { stop(reason); }
 
 private:
@@ -98,6 +104,9 @@ private:
     void writeCanvases(const FrameSimulation& sim, const std::map<Id, sim::CanvasState>& known);
     void syncMeta(const FrameInfo& frame);
     bool stop(const QString& reason, bool flush = true);
+    void endContacts();
+    // Closes the file and renames it over m_path; false with why when it keeps the .part.
+    bool closeFile(QString* error);
     int indexOf(Id frame) const;
 
     QString m_path;

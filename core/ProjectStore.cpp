@@ -1399,7 +1399,8 @@ ProjectStore::Result ProjectStore::validate(const QString& path)
                     input::SessionHeader header;
                     QList<input::SessionEvent> events;
                     QString why;
-                    if (!input::SessionReader::readAll(input, tr("recorded input"), &header, &events, &why))
+                    if (!input::SessionReader::readAll(input, tr("recorded input"), &header, &events, &why,
+                                                       input::SessionReader::OpenAtEnd::Allow))
                         fail(tr("%1: shot '%2', frame %3: %4").arg(path, sh.name).arg(i + 1).arg(why));
                 }
     });

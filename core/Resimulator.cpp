@@ -54,7 +54,8 @@ bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer
     }
     input::SessionHeader header;
     QList<input::SessionEvent> events;
-    if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, error))
+    if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, error,
+                                       input::SessionReader::OpenAtEnd::Allow))
         return false;
     // A scratch document holding just this frame: the replay runs through the same code as
     // a live session, and the real document is not touched.

@@ -13,6 +13,7 @@
 #include <QUndoStack>
 
 #include <cmath>
+#include <limits>
 
 namespace ug::core {
 
@@ -33,32 +34,144 @@ QJsonObject settingsToJson(const ToolSettings& s)
             {QStringLiteral("pigment"), s.pigment}};
 }
 
-// Unset fields keep their current values; a field of the wrong type is refused (`why` names it).
+// A JSON value as the file has it (compact), for messages; a long one is cut.
+QString written(const QJsonValue& v)
+{
+    const QByteArray list = QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact);
+    const QString text = QString::fromUtf8(list.mid(1, list.size() - 2));
+    return text.size() > 60 ? text.left(57) + QStringLiteral("...") : text;
+}
+
+// Reads the fields of the header's settings or of a command's arguments. A missing field gives
+// its fallback; a present one of the wrong type, a fractional whole number or one outside its
+// range is refused (the first problem is kept, naming the field and its value as written) and
+// also gives the fallback: a refused value is never converted.
+class Fields
+{
+    // The replayer's context, so that lupdate files these messages where they are looked up.
+    Q_DECLARE_TR_FUNCTIONS(ug::core::SessionReplayer)
+
+public:
+    enum class Of { Setting, Argument };
+    Fields(const QJsonObject& o, Of of) : m_o(o), m_of(of) {}
+
+    bool has(const char* key) const { return m_o.contains(QLatin1String(key)); }
+    bool ok() const { return m_why.isEmpty(); }
+    const QString& why() const { return m_why; }
+    void refuse(const QString& why)
+    {
+        if (m_why.isEmpty())
+            m_why = why;
+    }
+    // An argument that must be given.
+    void need(const char* key)
+    {
+        if (!has(key))
+            refuse(tr("argument '%1' is missing").arg(QLatin1String(key)));
+    }
+    QString text(const char* key, const QString& fallback)
+    {
+        const QJsonValue v = value(key);
+        if (v.isUndefined() || v.isString())
+            return v.toString(fallback);
+        refuse(m_of == Of::Setting ? tr("the session's setting '%1' is not text").arg(QLatin1String(key))
+                                   : tr("argument '%1' is %2, not text").arg(QLatin1String(key), written(v)));
+        return fallback;
+    }
+    double number(const char* key, double fallback)
+    {
+        const QJsonValue v = value(key);
+        if (v.isUndefined() || v.isDouble())
+            return v.toDouble(fallback);
+        refuse(m_of == Of::Setting
+                   ? tr("the session's setting '%1' is not a number").arg(QLatin1String(key))
+                   : tr("argument '%1' is %2, not a number").arg(QLatin1String(key), written(v)));
+        return fallback;
+    }
+    double number(const char* key, double fallback, double lo, double hi)
+    {
+        const QJsonValue v = value(key);
+        if (v.isUndefined() || (v.isDouble() && v.toDouble() >= lo && v.toDouble() <= hi))
+            return v.toDouble(fallback);
+        refuse(tr("argument '%1' is %2, not a number in %3..%4")
+                   .arg(QLatin1String(key), written(v), written(lo), written(hi)));
+        return fallback;
+    }
+    double whole(const char* key, double fallback, double lo, double hi)
+    {
+        const QJsonValue v = value(key);
+        const double d = v.toDouble();
+        if (v.isUndefined() || (v.isDouble() && d == std::floor(d) && d >= lo && d <= hi))
+            return v.toDouble(fallback);
+        if (m_of == Of::Setting && !v.isDouble())
+            return number(key, fallback);
+        refuse(m_of == Of::Setting ? tr("the session's setting '%1' is %2, not a whole number in %3..%4")
+                                         .arg(QLatin1String(key), written(v), written(lo), written(hi))
+                                   : tr("argument '%1' is %2, not a whole number in %3..%4")
+                                         .arg(QLatin1String(key), written(v), written(lo), written(hi)));
+        return fallback;
+    }
+    // Any int; the range it must lie in is checked where it is used.
+    int integer(const char* key, int fallback)
+    {
+        const QJsonValue v = value(key);
+        const double d = v.toDouble();
+        if (v.isUndefined() || (v.isDouble() && d == std::floor(d)))
+            return int(
+                whole(key, fallback, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+        refuse(tr("argument '%1' is %2, not a whole number").arg(QLatin1String(key), written(v)));
+        return fallback;
+    }
+    int integer(const char* key, int fallback, int lo, int hi) { return int(whole(key, fallback, lo, hi)); }
+    bool boolean(const char* key, bool fallback)
+    {
+        const QJsonValue v = value(key);
+        if (v.isUndefined() || v.isBool())
+            return v.toBool(fallback);
+        refuse(m_of == Of::Setting
+                   ? tr("the session's setting '%1' is not true or false").arg(QLatin1String(key))
+                   : tr("argument '%1' is %2, not true or false").arg(QLatin1String(key), written(v)));
+        return fallback;
+    }
+    QJsonArray list(const char* key)
+    {
+        const QJsonValue v = value(key);
+        if (v.isUndefined() || v.isArray())
+            return v.toArray();
+        refuse(m_of == Of::Setting
+                   ? tr("the session's setting '%1' is not a list").arg(QLatin1String(key))
+                   : tr("argument '%1' is %2, not a list").arg(QLatin1String(key), written(v)));
+        return {};
+    }
+    QJsonObject object(const char* key)
+    {
+        const QJsonValue v = value(key);
+        if (!v.isUndefined() && !v.isObject())
+            refuse(tr("argument '%1' is %2, not an object").arg(QLatin1String(key), written(v)));
+        return v.toObject();
+    }
+
+private:
+    QJsonValue value(const char* key) const { return m_o.value(QLatin1String(key)); }
+
+    const QJsonObject& m_o;
+    Of m_of;
+    QString m_why;
+};
+
+// Unset fields keep their current values; a field of the wrong type is refused (`why` names it
+// and its value).
 ToolSettings settingsFromJson(const QJsonObject& o, ToolSettings s, QString& why)
 {
-    auto num = [&](const char* key, double& dst) {
-        const QJsonValue v = o.value(QLatin1String(key));
-        if (v.isUndefined())
-            return;
-        if (v.isDouble())
-            dst = v.toDouble();
-        else if (why.isEmpty())
-            why = tr("tool setting '%1' is not a number").arg(QLatin1String(key));
-    };
-    num("size", s.sizeMm);
-    num("pressure_response", s.pressureResponse);
-    num("load", s.load);
-    num("water", s.water);
-    num("hardness", s.hardness);
-    num("strength", s.strength);
-    if (const QJsonValue v = o.value(QStringLiteral("pigment")); !v.isUndefined()) {
-        if (v.isDouble() && v.toDouble() == std::floor(v.toDouble()) && std::abs(v.toDouble()) < 1e9)
-            s.pigment = v.toInt(-1);
-        else if (why.isEmpty())
-            why = tr("tool setting 'pigment' is not a whole number");
-    }
-    if (why.isEmpty())
-        why = s.validate();
+    Fields f(o, Fields::Of::Argument);
+    s.sizeMm = f.number("size", s.sizeMm);
+    s.pressureResponse = f.number("pressure_response", s.pressureResponse);
+    s.load = f.number("load", s.load);
+    s.water = f.number("water", s.water);
+    s.hardness = f.number("hardness", s.hardness);
+    s.strength = f.number("strength", s.strength);
+    s.pigment = f.integer("pigment", s.pigment);
+    why = f.ok() ? s.validate() : f.why();
     return s;
 }
 } // namespace
@@ -93,60 +206,43 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
     const QJsonObject st = header.settings;
     // A setting that is present must have its type (and whole numbers be whole): a mistyped one
     // is refused, not replaced by its default.
-    QString bad;
-    auto has = [&](const char* key) { return st.contains(QLatin1String(key)); };
-    auto text = [&](const char* key, const QString& fallback) {
-        const QJsonValue v = st.value(QLatin1String(key));
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isString() && bad.isEmpty())
-            bad = tr("the session's setting '%1' is not text").arg(QLatin1String(key));
-        return v.toString(fallback);
-    };
-    auto number = [&](const char* key, double fallback) {
-        const QJsonValue v = st.value(QLatin1String(key));
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isDouble() && bad.isEmpty())
-            bad = tr("the session's setting '%1' is not a number").arg(QLatin1String(key));
-        return v.toDouble(fallback);
-    };
-    // (The fallback where the value is refused: a number out of range is never converted.)
-    auto whole = [&](const char* key, double fallback, double lo, double hi) {
-        const double v = number(key, fallback);
-        if (v == std::floor(v) && v >= lo && v <= hi)
-            return v;
-        if (bad.isEmpty())
-            bad = tr("the session's setting '%1' is %2, not a whole number in %3..%4")
-                      .arg(QLatin1String(key))
-                      .arg(v)
-                      .arg(lo, 0, 'f', 0)
-                      .arg(hi, 0, 'f', 0);
-        return fallback;
-    };
+    Fields f(st, Fields::Of::Setting);
     ProjectSettings s;
-    s.name = text("name", QStringLiteral("session"));
-    s.fps = number("fps", 24.0);
-    if (bad.isEmpty() && !(s.fps >= 0.001 && s.fps <= 1000.0))
-        bad = tr("the session's frame rate %1 is outside 0.001..1000").arg(s.fps);
-    const QString substrateId = text("substrate", QStringLiteral("glass"));
-    s.paperSeed = std::uint32_t(whole("paper_seed", 1, 0, 4294967295.0));
-    s.pigmentSlotsPerLayer = int(whole("pigment_slots", 4, 0, sim::kMaxPigmentSlots));
-    const int layers = int(whole("layers", 1, 1, 256));
-    if (has("drying_paused") && !st.value(QStringLiteral("drying_paused")).isBool() && bad.isEmpty())
-        bad = tr("the session's setting 'drying_paused' is not true or false");
-    for (const char* key : {"media", "layer_names", "palette", "brush_presets"})
-        if (has(key) && !st.value(QLatin1String(key)).isArray() && bad.isEmpty())
-            bad = tr("the session's setting '%1' is not a list").arg(QLatin1String(key));
-    for (const char* key : {"media", "layer_names"})
-        for (const QJsonValue& v : st.value(QLatin1String(key)).toArray())
-            if (!v.isString() && bad.isEmpty())
-                bad =
-                    tr("the session's setting '%1' holds an entry that is not text").arg(QLatin1String(key));
-    if (!bad.isEmpty()) {
-        *error = bad;
+    s.name = f.text("name", QStringLiteral("session"));
+    s.fps = f.number("fps", 24.0);
+    if (f.ok() && !(s.fps >= 0.001 && s.fps <= 1000.0))
+        f.refuse(tr("the session's frame rate %1 is outside 0.001..1000").arg(s.fps));
+    const QString substrateId = f.text("substrate", QStringLiteral("glass"));
+    s.paperSeed = std::uint32_t(f.whole("paper_seed", 1, 0, 4294967295.0));
+    s.pigmentSlotsPerLayer = int(f.whole("pigment_slots", 4, 0, sim::kMaxPigmentSlots));
+    const int layers = int(f.whole("layers", 1, 1, 256));
+    s.dryingPaused = f.boolean("drying_paused", false);
+    const QJsonArray media = f.list("media");
+    const QJsonArray names = f.list("layer_names");
+    f.list("palette");
+    f.list("brush_presets");
+    // One entry per layer: a list of another length is a session written for other layers.
+    auto onePerLayer = [&](const char* key, const QJsonArray& entries) {
+        for (const QJsonValue& v : entries)
+            if (!v.isString())
+                f.refuse(
+                    tr("the session's setting '%1' holds an entry that is not text").arg(QLatin1String(key)));
+        if (f.ok() && f.has(key) && entries.size() != layers)
+            f.refuse(tr("the session's setting '%1' has length %2, not the %3 of 'layers'")
+                         .arg(QLatin1String(key))
+                         .arg(entries.size())
+                         .arg(layers));
+    };
+    onePerLayer("media", media);
+    onePerLayer("layer_names", names);
+    const double dryingSpeed = f.number("drying_speed", double(s.dryingSpeed));
+    if (f.ok() && !(dryingSpeed >= 0.0 && dryingSpeed <= 100.0))
+        f.refuse(tr("the session's drying speed %1 is outside 0..100").arg(dryingSpeed));
+    if (!f.ok()) {
+        *error = f.why();
         return nullptr;
     }
+    s.dryingSpeed = float(dryingSpeed);
     if (!(scale > 0.0 && scale <= 16.0)) {
         *error = tr("scale %1 is outside 0..16").arg(scale);
         return nullptr;
@@ -176,30 +272,16 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
             return nullptr;
         }
     }
-    if (st.contains(QStringLiteral("drying_speed"))) {
-        if (!st.value(QStringLiteral("drying_speed")).isDouble()) {
-            *error = tr("the session's setting '%1' is not a number").arg(QStringLiteral("drying_speed"));
-            return nullptr;
-        }
-        s.dryingSpeed = float(st.value(QStringLiteral("drying_speed")).toDouble(-1));
-        if (!(s.dryingSpeed >= 0.0f && s.dryingSpeed <= 100.0f)) {
-            *error = tr("the session's drying speed %1 is outside 0..100").arg(s.dryingSpeed);
-            return nullptr;
-        }
-    }
-    s.dryingPaused = st.value(QStringLiteral("drying_paused")).toBool(false);
     try {
         auto p = Project::create(s, 1, 1, 1, layers);
-        const QJsonArray media = st.value(QStringLiteral("media")).toArray();
-        const QJsonArray names = st.value(QStringLiteral("layer_names")).toArray();
         Shot shot = p->scenes().front().shots.front();
-        for (int i = 0; i < names.size() && i < layers; ++i) {
+        for (int i = 0; i < names.size(); ++i) {
             Layer l = shot.layers[std::size_t(i)];
             l.name = names[i].toString(l.name);
             p->setLayer(shot.id, l);
             shot.layers[std::size_t(i)] = l;
         }
-        for (int i = 0; i < media.size() && i < layers; ++i) {
+        for (int i = 0; i < media.size(); ++i) {
             const auto m = sim::mediumFromId(media[i].toString().toStdString());
             if (!m) {
                 *error = tr("the session's layer %1 has unknown medium '%2'").arg(i + 1).arg(media[i].toString());
@@ -266,12 +348,24 @@ input::SessionCommand SessionReplayer::toolState(const FrameSimulation& sim, qin
 
 bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& args, QString* error)
 {
-    ToolId active;
-    if (!toolFromKey(args.value(QStringLiteral("active")).toString(), active)) {
-        *error = tr("tool.state names unknown tool '%1'").arg(args.value(QStringLiteral("active")).toString());
+    Fields arg(args, Fields::Of::Argument);
+    arg.need("active");
+    const QString activeKey = arg.text("active", QString());
+    const QJsonObject tools = arg.object("tools");
+    const int brush = arg.integer("brush", sim.tools().activeBrush());
+    const bool keepLoad = arg.boolean("keep_load", false);
+    const QJsonObject carriedArgs = arg.object("carried");
+    const int layer = arg.integer("layer", 0);
+    const bool cleanNext = arg.boolean("clean_next", false);
+    if (!arg.ok()) {
+        *error = tr("tool.state: %1").arg(arg.why());
         return false;
     }
-    const QJsonObject tools = args.value(QStringLiteral("tools")).toObject();
+    ToolId active;
+    if (!toolFromKey(activeKey, active)) {
+        *error = tr("tool.state names unknown tool '%1'").arg(activeKey);
+        return false;
+    }
     for (auto it = tools.begin(); it != tools.end(); ++it) {
         ToolId t;
         if (!toolFromKey(it.key(), t)) {
@@ -285,14 +379,20 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
         QString bad;
         const ToolSettings s = settingsFromJson(it.value().toObject(), sim.tools().settings(t), bad);
         if (!bad.isEmpty()) {
-            *error = bad;
+            *error = tr("tool.state: the settings of tool '%1': %2").arg(it.key(), bad);
+            return false;
+        }
+        // As tool.settings: a pigment the palette lacks is refused, not painted as nothing.
+        if (s.pigment >= int(sim.settings().palette.size())) {
+            *error = tr("tool.state: tool '%1' has pigment %2, which is not in the palette")
+                         .arg(it.key())
+                         .arg(s.pigment);
             return false;
         }
         sim.tools().setSettings(t, s);
     }
     sim.tools().setActiveTool(active);
     if (args.contains(QStringLiteral("brush"))) {
-        const int brush = args.value(QStringLiteral("brush")).toInt(-1);
         // No presets: the built-in round, index 0.
         if (brush < 0 || brush >= std::max(1, int(sim.tools().brushPresets().size()))) {
             *error = tr("tool.state selects brush %1 of %2").arg(brush + 1).arg(sim.tools().brushPresets().size());
@@ -300,11 +400,20 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
         }
         sim.tools().setActiveBrush(brush);
     }
-    sim.tools().setKeepBrushLoad(args.value(QStringLiteral("keep_load")).toBool(false));
+    sim.tools().setKeepBrushLoad(keepLoad);
     std::optional<sim::brush::BrushLoad> carried;
     if (args.contains(QStringLiteral("carried"))) {
-        const QJsonObject o = args.value(QStringLiteral("carried")).toObject();
-        const QJsonArray pigment = o.value(QStringLiteral("pigment")).toArray();
+        Fields load(carriedArgs, Fields::Of::Argument);
+        load.need("capacity");
+        load.need("water");
+        load.need("pigment");
+        const double capacity = load.number("capacity", 0.0);
+        const double water = load.number("water", 0.0);
+        const QJsonArray pigment = load.list("pigment");
+        if (!load.ok()) {
+            *error = tr("tool.state: the brush's carried load: %1").arg(load.why());
+            return false;
+        }
         std::array<double, sim::kMaxPigmentSlots> amounts{};
         bool ok = pigment.size() == sim::kMaxPigmentSlots;
         for (int k = 0; ok && k < sim::kMaxPigmentSlots; ++k) {
@@ -312,8 +421,8 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
             amounts[std::size_t(k)] = pigment[k].toDouble();
         }
         try {
-            carried.emplace(o.value(QStringLiteral("capacity")).toDouble(-1));
-            ok = ok && carried->restore(o.value(QStringLiteral("water")).toDouble(-1), amounts);
+            carried.emplace(capacity);
+            ok = ok && carried->restore(water, amounts);
         } catch (const std::invalid_argument&) {
             ok = false;
         }
@@ -322,13 +431,12 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
             return false;
         }
     }
-    const int layer = args.value(QStringLiteral("layer")).toInt(0);
     if (layer < 0 || layer >= sim.layerCount()) {
         *error = tr("tool.state selects layer %1 of %2").arg(layer + 1).arg(sim.layerCount());
         return false;
     }
     sim.setActiveLayer(layer);
-    sim.tools().setCarried(carried, args.value(QStringLiteral("clean_next")).toBool(false)); // after: a layer change drops it
+    sim.tools().setCarried(carried, cleanNext); // after: a layer change drops it
     return true;
 }
 
@@ -415,6 +523,8 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
     const QString& type = c.type;
     const QJsonObject& a = c.args;
     auto bad = [&](const QString& why) { fail(tr("command '%1' at %2 s: %3").arg(type).arg(c.timeUs * 1e-6).arg(why)); };
+    // Every argument is read through `arg`: one of the wrong type is refused before the command acts.
+    Fields arg(a, Fields::Of::Argument);
     const bool frameSwitch = type == QLatin1String("frame.new") || type == QLatin1String("frame.select") ||
                              type == QLatin1String("frame.delete") || type == QLatin1String("frame.move");
     if (!frameSwitch)
@@ -422,14 +532,22 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
     try {
         const Shot* shot = m_project.shot(m_shotId);
         if (type == QLatin1String("tool.select")) {
+            arg.need("tool");
+            const QString key = arg.text("tool", QString());
+            if (!arg.ok())
+                return bad(arg.why());
             ToolId t;
-            if (!toolFromKey(a.value(QStringLiteral("tool")).toString(), t))
-                return bad(tr("unknown tool '%1'").arg(a.value(QStringLiteral("tool")).toString()));
+            if (!toolFromKey(key, t))
+                return bad(tr("unknown tool '%1'").arg(key));
             m_sim->tools().setActiveTool(t);
         } else if (type == QLatin1String("tool.settings")) {
+            arg.need("tool");
+            const QString key = arg.text("tool", QString());
+            if (!arg.ok())
+                return bad(arg.why());
             ToolId t;
-            if (!toolFromKey(a.value(QStringLiteral("tool")).toString(), t))
-                return bad(tr("unknown tool '%1'").arg(a.value(QStringLiteral("tool")).toString()));
+            if (!toolFromKey(key, t))
+                return bad(tr("unknown tool '%1'").arg(key));
             QString why;
             const ToolSettings s = settingsFromJson(a, m_sim->tools().settings(t), why);
             if (!why.isEmpty())
@@ -442,24 +560,33 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             if (!applyToolState(*m_sim, a, &why))
                 return bad(why);
         } else if (type == QLatin1String("layer.select")) {
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= m_sim->layerCount())
                 return bad(tr("layer %1 does not exist (the shot has %2)").arg(i).arg(m_sim->layerCount()));
             m_sim->setActiveLayer(i);
         } else if (type == QLatin1String("layer.add")) {
+            const QString medium = arg.text("medium", QStringLiteral("watercolour"));
+            const int at = arg.integer("index", int(shot->layers.size()));
+            const QString name = arg.text("name", tr("Layer"));
+            if (!arg.ok())
+                return bad(arg.why());
             commitLive();
-            const auto m = sim::mediumFromId(a.value(QStringLiteral("medium")).toString(QStringLiteral("watercolour")).toStdString());
+            const auto m = sim::mediumFromId(medium.toStdString());
             if (!m)
-                return bad(tr("unknown medium '%1'").arg(a.value(QStringLiteral("medium")).toString()));
-            const int at = a.value(QStringLiteral("index")).toInt(int(shot->layers.size()));
+                return bad(tr("unknown medium '%1'").arg(medium));
             if (at < 0 || at > int(shot->layers.size()))
                 return bad(tr("layer index %1 is outside 0..%2").arg(at).arg(shot->layers.size()));
-            m_project.undoStack()->push(new AddLayerCommand(&m_project, m_shotId, at,
-                                                            a.value(QStringLiteral("name")).toString(tr("Layer")), *m));
+            m_project.undoStack()->push(new AddLayerCommand(&m_project, m_shotId, at, name, *m));
             reloadSimulation();
             m_sim->setActiveLayer(at);
         } else if (type == QLatin1String("layer.remove")) {
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= int(shot->layers.size()) || shot->layers.size() < 2)
                 return bad(tr("layer %1 cannot be removed (the shot has %2)").arg(i).arg(shot->layers.size()));
             commitLive();
@@ -468,7 +595,11 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             reloadSimulation();
             m_sim->setActiveLayer(std::clamp(active > i ? active - 1 : active, 0, m_sim->layerCount() - 1));
         } else if (type == QLatin1String("layer.move")) {
-            const int from = a.value(QStringLiteral("from")).toInt(-1), to = a.value(QStringLiteral("to")).toInt(-1);
+            arg.need("from");
+            arg.need("to");
+            const int from = arg.integer("from", -1), to = arg.integer("to", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             const int n = int(shot->layers.size());
             if (from < 0 || from >= n || to < 0 || to >= n)
                 return bad(tr("layer move %1 -> %2 is outside 0..%3").arg(from).arg(to).arg(n - 1));
@@ -477,37 +608,54 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             reloadSimulation();
         } else if (type == QLatin1String("layer.set")) {
             commitLive();
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= int(shot->layers.size()))
                 return bad(tr("layer %1 does not exist (the shot has %2)").arg(i).arg(shot->layers.size()));
             Layer l = shot->layers[std::size_t(i)];
-            if (a.contains(QStringLiteral("name")))
-                l.name = a.value(QStringLiteral("name")).toString();
-            if (a.contains(QStringLiteral("medium"))) {
-                const auto m = sim::mediumFromId(a.value(QStringLiteral("medium")).toString().toStdString());
+            l.name = arg.text("name", l.name);
+            const QString medium = arg.text("medium", QString());
+            // Checked as doubles, so that no value outside a float's range is converted to one.
+            const double opacity = arg.number("opacity", double(l.opacity), 0.0, 1.0);
+            const double dryingSpeed = arg.number("drying_speed", double(l.dryingSpeed), 0.0, 100.0);
+            const QJsonArray slots = arg.list("pigment_slots");
+            const bool maskClear = arg.boolean("mask_clear", false);
+            for (auto [key, field] : {std::pair{"visible", &l.visible},
+                                      {"locked", &l.locked},
+                                      {"permanently_wet", &l.permanentlyWet},
+                                      {"mask_enabled", &l.maskEnabled},
+                                      {"mask_inverted", &l.maskInverted}})
+                *field = arg.boolean(key, *field);
+            if (!arg.ok())
+                return bad(arg.why());
+            l.opacity = float(opacity);
+            l.dryingSpeed = float(dryingSpeed);
+            if (arg.has("medium")) {
+                const auto m = sim::mediumFromId(medium.toStdString());
                 if (!m)
-                    return bad(tr("unknown medium '%1'").arg(a.value(QStringLiteral("medium")).toString()));
+                    return bad(tr("unknown medium '%1'").arg(medium));
                 l.medium = *m;
             }
-            if (a.contains(QStringLiteral("opacity")))
-                l.opacity = float(a.value(QStringLiteral("opacity")).toDouble(-1));
-            if (a.contains(QStringLiteral("drying_speed")))
-                l.dryingSpeed = float(a.value(QStringLiteral("drying_speed")).toDouble(-1));
-            if (a.contains(QStringLiteral("pigment_slots"))) {
-                const QJsonArray slots = a.value(QStringLiteral("pigment_slots")).toArray();
+            if (arg.has("pigment_slots")) {
                 if (slots.size() > sim::kMaxPigmentSlots)
                     return bad(tr("%1 pigment slots, at most %2").arg(slots.size()).arg(sim::kMaxPigmentSlots));
                 l.pigmentSlots.clear();
                 for (const QJsonValue& v : slots) {
-                    const int k = v.toInt(-2);
-                    if (k < -1 || k >= int(m_project.settings().palette.size()))
-                        return bad(tr("pigment slot names palette entry %1, which does not exist").arg(k));
-                    l.pigmentSlots.push_back(k);
+                    const double k = v.toDouble();
+                    if (!v.isDouble() || k != std::floor(k))
+                        return bad(
+                            tr("argument 'pigment_slots' holds %1, not a whole number").arg(written(v)));
+                    if (k < -1 || k >= double(m_project.settings().palette.size()))
+                        return bad(
+                            tr("pigment slot names palette entry %1, which does not exist").arg(written(v)));
+                    l.pigmentSlots.push_back(int(k));
                 }
             }
-            if (a.value(QStringLiteral("mask_clear")).toBool(false))
+            if (maskClear)
                 l.mask = {};
-            if (a.contains(QStringLiteral("mask"))) {
+            if (arg.has("mask")) {
                 QByteArray bytes;
                 QString why;
                 const auto& geo = m_project.settings().geometry;
@@ -519,17 +667,15 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
                     return bad(tr("the mask is %1x%2 cells with %3 channels; the canvas is %4x%5")
                                    .arg(l.mask.width()).arg(l.mask.height()).arg(l.mask.channels()).arg(g.width).arg(g.height));
             }
-            for (auto [key, field] : {std::pair{"visible", &l.visible}, {"locked", &l.locked}, {"permanently_wet", &l.permanentlyWet},
-                                      {"mask_enabled", &l.maskEnabled}, {"mask_inverted", &l.maskInverted}})
-                if (a.contains(QLatin1String(key)))
-                    *field = a.value(QLatin1String(key)).toBool();
             m_project.undoStack()->push(new SetLayerCommand(&m_project, m_shotId, l, tr("Layer settings")));
             reloadSimulation();
         } else if (type == QLatin1String("frame.new")) {
-            const int at = a.value(QStringLiteral("index")).toInt(m_frameIndex + 1);
+            const int at = arg.integer("index", m_frameIndex + 1);
+            const bool blank = arg.boolean("blank", false);
+            if (!arg.ok())
+                return bad(arg.why());
             if (at < 0 || at > int(shot->frames.size()))
                 return bad(tr("frame index %1 is outside 0..%2").arg(at).arg(shot->frames.size()));
-            const bool blank = a.value(QStringLiteral("blank")).toBool(false);
             commitLive();
             storeFrameRecording();
             auto* cmd = new InsertFrameCommand(&m_project, m_shotId, at,
@@ -540,7 +686,10 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             reloadSimulation();
             record(nullptr, &c);
         } else if (type == QLatin1String("frame.delete")) {
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= int(shot->frames.size()) || shot->frames.size() < 2)
                 return bad(tr("frame %1 cannot be deleted (the shot has %2)").arg(i).arg(shot->frames.size()));
             commitLive();
@@ -550,7 +699,11 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
                 --m_frameIndex;
             reloadSimulation(); // clamps the index when the last frame went
         } else if (type == QLatin1String("frame.move")) {
-            const int from = a.value(QStringLiteral("from")).toInt(-1), to = a.value(QStringLiteral("to")).toInt(-1);
+            arg.need("from");
+            arg.need("to");
+            const int from = arg.integer("from", -1), to = arg.integer("to", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             const int n = int(shot->frames.size());
             if (from < 0 || from >= n || to < 0 || to >= n)
                 return bad(tr("frame move %1 -> %2 is outside 0..%3").arg(from).arg(to).arg(n - 1));
@@ -560,7 +713,10 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             m_frameIndex = m_project.frameIndex(m_shotId, current);
             reloadSimulation();
         } else if (type == QLatin1String("frame.select")) {
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= int(shot->frames.size()))
                 return bad(tr("frame %1 does not exist (the shot has %2)").arg(i).arg(shot->frames.size()));
             commitLive();
@@ -569,18 +725,33 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             reloadSimulation();
         } else if (type == QLatin1String("frame.key") || type == QLatin1String("frame.hold")) {
             const Frame& f = shot->frames[std::size_t(m_frameIndex)];
-            const int hold = type == QLatin1String("frame.hold") ? a.value(QStringLiteral("hold")).toInt(0) : f.hold;
-            const bool key = type == QLatin1String("frame.key") ? a.value(QStringLiteral("key")).toBool(true) : f.isKey;
-            const QString label = type == QLatin1String("frame.key") ? a.value(QStringLiteral("label")).toString() : f.keyLabel;
+            int hold = f.hold;
+            bool key = f.isKey;
+            QString label = f.keyLabel;
+            if (type == QLatin1String("frame.hold")) {
+                arg.need("hold");
+                hold = arg.integer("hold", f.hold, 1, 1000);
+            } else {
+                key = arg.boolean("key", true);
+                label = arg.text("label", QString());
+            }
+            if (!arg.ok())
+                return bad(arg.why());
             m_project.undoStack()->push(new SetFrameMetaCommand(&m_project, m_shotId, f.id, hold, key, label));
         } else if (type == QLatin1String("data.part")) {
-            if (!a.value(QStringLiteral("data")).isString())
-                return bad(tr("no 'data' text"));
-            m_pendingData += a.value(QStringLiteral("data")).toString().toLatin1();
+            arg.need("data");
+            const QString data = arg.text("data", QString());
+            if (!arg.ok())
+                return bad(arg.why());
+            m_pendingData += data.toLatin1();
             if (m_pendingData.size() > kMaxPendingData)
                 return bad(tr("data parts exceed %1 bytes").arg(kMaxPendingData));
         } else if (type == QLatin1String("canvas.load")) {
-            const int i = a.value(QStringLiteral("layer")).toInt(-1);
+            arg.need("layer");
+            arg.need("data");
+            const int i = arg.integer("layer", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= m_sim->layerCount())
                 return bad(tr("layer %1 does not exist (the shot has %2)").arg(i).arg(m_sim->layerCount()));
             QByteArray bytes;
@@ -599,42 +770,62 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             m_sim->setState(i, state);
             commitLive();
         } else if (type == QLatin1String("palette.set")) {
+            arg.need("palette");
+            const QJsonArray palette = arg.list("palette");
+            if (!arg.ok())
+                return bad(arg.why());
             commitLive();
             ProjectSettings s = m_project.settings();
             QString why;
-            const QByteArray json = QJsonDocument(a.value(QStringLiteral("palette")).toArray()).toJson(QJsonDocument::Compact);
-            if (!a.value(QStringLiteral("palette")).isArray() || !Palette::fromJson(json, s.palette, why))
-                return bad(why.isEmpty() ? tr("no 'palette' array") : why);
+            const QByteArray json = QJsonDocument(palette).toJson(QJsonDocument::Compact);
+            if (!Palette::fromJson(json, s.palette, why))
+                return bad(why);
             m_project.setSettings(s);
             m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
         } else if (type == QLatin1String("paper.set")) {
-            commitLive();
             ProjectSettings s = m_project.settings();
-            const auto substrate = sim::substrateFromId(a.value(QStringLiteral("substrate")).toString().toStdString());
+            arg.need("substrate");
+            const QString substrateId = arg.text("substrate", QString());
+            // The header's paper_seed check: a whole number a seed holds, never converted otherwise.
+            const double seed = arg.whole("seed", double(s.paperSeed), 0, 4294967295.0);
+            if (!arg.ok())
+                return bad(arg.why());
+            commitLive();
+            const auto substrate = sim::substrateFromId(substrateId.toStdString());
             if (!substrate)
-                return bad(tr("unknown substrate '%1'").arg(a.value(QStringLiteral("substrate")).toString()));
+                return bad(tr("unknown substrate '%1'").arg(substrateId));
             s.substrate = *substrate;
-            s.paperSeed = std::uint32_t(a.value(QStringLiteral("seed")).toDouble(s.paperSeed));
+            s.paperSeed = std::uint32_t(seed);
             m_project.setSettings(s);
             reloadSimulation();
         } else if (type == QLatin1String("brush.select")) {
-            const int i = a.value(QStringLiteral("index")).toInt(-1);
+            arg.need("index");
+            const int i = arg.integer("index", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (i < 0 || i >= int(m_sim->tools().brushPresets().size()))
                 return bad(tr("brush %1 does not exist (there are %2)").arg(i).arg(m_sim->tools().brushPresets().size()));
             m_sim->tools().setActiveBrush(i);
         } else if (type == QLatin1String("brush.keep")) {
-            m_sim->tools().setKeepBrushLoad(a.value(QStringLiteral("on")).toBool(false));
+            const bool on = arg.boolean("on", false);
+            if (!arg.ok())
+                return bad(arg.why());
+            m_sim->tools().setKeepBrushLoad(on);
         } else if (type == QLatin1String("brush.reload")) {
             m_sim->tools().reloadBrush();
         } else if (type == QLatin1String("brush.clean")) {
             m_sim->tools().cleanBrush();
         } else if (type == QLatin1String("brush.presets")) {
+            arg.need("presets");
+            const QJsonArray presets = arg.list("presets");
+            if (!arg.ok())
+                return bad(arg.why());
             commitLive();
             ProjectSettings s = m_project.settings();
             QString why;
-            const QByteArray json = QJsonDocument(a.value(QStringLiteral("presets")).toArray()).toJson(QJsonDocument::Compact);
-            if (!a.value(QStringLiteral("presets")).isArray() || !brushPresetsFromJson(QString::fromUtf8(json), s.brushPresets, &why))
-                return bad(why.isEmpty() ? tr("no 'presets' array") : why);
+            const QByteArray json = QJsonDocument(presets).toJson(QJsonDocument::Compact);
+            if (!brushPresetsFromJson(QString::fromUtf8(json), s.brushPresets, &why))
+                return bad(why);
             if (s.brushPresets.empty())
                 return bad(tr("no brush presets"));
             m_project.setSettings(s);
@@ -642,27 +833,27 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             if (m_sim->tools().activeBrush() >= int(s.brushPresets.size()))
                 m_sim->tools().setActiveBrush(0);
         } else if (type == QLatin1String("sim.step")) {
-            const double dt = a.value(QStringLiteral("dt")).toDouble(-1.0);
-            const int count = a.value(QStringLiteral("count")).toInt(1);
-            if (!(dt >= 0.0 && dt <= 10.0))
-                return bad(tr("dt %1 is outside 0..10 s").arg(dt));
-            if (count < 1 || count > 100000)
-                return bad(tr("count %1 is outside 1..100000").arg(count));
+            arg.need("dt");
+            const double dt = arg.number("dt", 0.0, 0.0, 10.0);
+            const int count = arg.integer("count", 1, 1, 100000);
+            if (!arg.ok())
+                return bad(arg.why());
             for (int i = 0; i < count; ++i)
                 m_sim->step(dt);
         } else if (type == QLatin1String("drying.set")) {
-            commitLive();
             ProjectSettings s = m_project.settings();
-            if (a.contains(QStringLiteral("speed")))
-                s.dryingSpeed = float(a.value(QStringLiteral("speed")).toDouble(-1));
-            if (a.contains(QStringLiteral("paused")))
-                s.dryingPaused = a.value(QStringLiteral("paused")).toBool();
-            if (!(s.dryingSpeed >= 0.0f && s.dryingSpeed <= 100.0f))
-                return bad(tr("drying speed %1 is outside 0..100").arg(s.dryingSpeed));
+            const double speed = arg.number("speed", double(s.dryingSpeed), 0.0, 100.0);
+            s.dryingPaused = arg.boolean("paused", s.dryingPaused);
+            if (!arg.ok())
+                return bad(arg.why());
+            commitLive();
+            s.dryingSpeed = float(speed);
             m_project.setSettings(s);
             m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
         } else if (type == QLatin1String("dry.now")) {
-            const int layer = a.value(QStringLiteral("layer")).toInt(-1);
+            const int layer = arg.integer("layer", -1);
+            if (!arg.ok())
+                return bad(arg.why());
             if (layer < -1 || layer >= m_sim->layerCount())
                 return bad(tr("layer %1 does not exist (the shot has %2)").arg(layer).arg(m_sim->layerCount()));
             m_sim->dryNow(layer);

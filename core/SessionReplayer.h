@@ -24,7 +24,11 @@
 //   data.part {data}              base64 pieces of a long payload; a field "@parts" takes them
 //   layer.set also takes pigment_slots:[...], mask:data, mask_clear:true
 // Header settings: fps, substrate, paper_seed, pigment_slots, layers, media:[...],
-//   layer_names:[...], palette:[...], brush_presets:[...], drying_speed, drying_paused.
+//   layer_names:[...], palette:[...], brush_presets:[...], drying_speed, drying_paused
+//   (media and layer_names: one entry per layer).
+// A setting or argument that is present must have its type (a whole number be whole, in
+// range): one that does not is refused, named with its value as written, never replaced by
+// a default, rounded or converted out of range.
 #include "FrameSimulation.h"
 
 #include <input/SessionHeader.h>

@@ -1,10 +1,15 @@
 #include "ContactJson.h"
 
+#include "SessionHeader.h"
+
 #include <QCoreApplication>
 #include <QJsonArray>
 
+#include <QSizeF>
+
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace ug::input {
 
@@ -17,6 +22,12 @@ QString tr(const char* text)
 constexpr double kMaxSpeedMmPerS = 1.0e5;   // 100 m/s: faster than any hand
 constexpr double kMaxAngularRadPerS = 1.0e4;
 constexpr int kMaxFootprintCells = 512;
+
+// A value as it was written: the shortest text that reads back as the same double.
+QString num(double v)
+{
+    return QString::number(v, 'g', QLocale::FloatingPointShortest);
+}
 
 const char* const kCapNames[] = {"pressure", "tilt", "rotation", "velocity", "footprint", "angularVelocity"};
 
@@ -147,22 +158,8 @@ bool ContactJson::fromJson(const QJsonObject& o, Contact* out, QString* problem)
         return false;
     c.positionMm = QPointF(x, y);
     c.velocityMmPerS = QPointF(vx, vy);
-    if (std::hypot(vx, vy) > kMaxSpeedMmPerS) {
-        *problem = tr("velocity (%1, %2) mm/s is absurd").arg(vx).arg(vy);
+    if (!checkValues(c, problem))
         return false;
-    }
-    if (std::abs(c.angularVelocity) > kMaxAngularRadPerS) {
-        *problem = tr("angular velocity %1 rad/s is absurd").arg(c.angularVelocity);
-        return false;
-    }
-    if (c.pressure < 0.0 || c.pressure > 1.0) {
-        *problem = tr("pressure %1 is outside 0..1").arg(c.pressure);
-        return false;
-    }
-    if (std::abs(c.tiltXDeg) > 90.0 || std::abs(c.tiltYDeg) > 90.0) {
-        *problem = tr("tilt (%1, %2) is outside -90..90 degrees").arg(c.tiltXDeg).arg(c.tiltYDeg);
-        return false;
-    }
 
     const QJsonValue tool = o.value(QLatin1String("tool"));
     if (!tool.isUndefined()) {
@@ -205,7 +202,7 @@ bool ContactJson::fromJson(const QJsonObject& o, Contact* out, QString* problem)
             *problem = tr("footprint: %1").arg(*problem);
             return false;
         }
-        if (!(cell > 0.0) || cell > 100.0) {
+        if (!(cell >= kMinFootprintCellMm) || cell > kMaxFootprintCellMm) {
             *problem = tr("footprint: cell size %1 mm is absurd").arg(cell);
             return false;
         }
@@ -220,6 +217,105 @@ bool ContactJson::fromJson(const QJsonObject& o, Contact* out, QString* problem)
     }
     *out = c;
     return true;
+}
+
+bool ContactJson::checkValues(const Contact& c, QString* problem)
+{
+    const std::pair<const char*, double> values[] = {{"x", c.positionMm.x()},
+                                                     {"y", c.positionMm.y()},
+                                                     {"vx", c.velocityMmPerS.x()},
+                                                     {"vy", c.velocityMmPerS.y()},
+                                                     {"w", c.angularVelocity},
+                                                     {"pressure", c.pressure},
+                                                     {"tiltX", c.tiltXDeg},
+                                                     {"tiltY", c.tiltYDeg},
+                                                     {"rotation", c.rotationDeg},
+                                                     {"footprint x", c.footprint.originMm().x()},
+                                                     {"footprint y", c.footprint.originMm().y()},
+                                                     {"footprint cell", c.footprint.cellMm()}};
+    for (const auto& [key, v] : values) {
+        if (!std::isfinite(v)) {
+            *problem = tr("field '%1' is not a finite number").arg(QLatin1String(key));
+            return false;
+        }
+    }
+    const double vx = c.velocityMmPerS.x(), vy = c.velocityMmPerS.y();
+    if (std::hypot(vx, vy) > kMaxSpeedMmPerS) {
+        *problem = tr("velocity (%1, %2) mm/s is absurd").arg(vx).arg(vy);
+        return false;
+    }
+    if (std::abs(c.angularVelocity) > kMaxAngularRadPerS) {
+        *problem = tr("angular velocity %1 rad/s is absurd").arg(c.angularVelocity);
+        return false;
+    }
+    if (c.pressure < 0.0 || c.pressure > 1.0) {
+        *problem = tr("pressure %1 is outside 0..1").arg(c.pressure);
+        return false;
+    }
+    if (std::abs(c.tiltXDeg) > 90.0 || std::abs(c.tiltYDeg) > 90.0) {
+        *problem = tr("tilt (%1, %2) is outside -90..90 degrees").arg(c.tiltXDeg).arg(c.tiltYDeg);
+        return false;
+    }
+    const Footprint& f = c.footprint;
+    if (!f.isEmpty()) {
+        if (f.width() > kMaxFootprintCells || f.height() > kMaxFootprintCells) {
+            *problem = tr("footprint: %1 x %2 cells is more than %3 x %3")
+                           .arg(f.width())
+                           .arg(f.height())
+                           .arg(kMaxFootprintCells);
+            return false;
+        }
+        if (!(f.cellMm() >= kMinFootprintCellMm) || f.cellMm() > kMaxFootprintCellMm) {
+            *problem = tr("footprint: cell size %1 mm is absurd").arg(f.cellMm());
+            return false;
+        }
+    }
+    return true;
+}
+
+bool ContactJson::checkPlacement(const Contact& c, const SessionHeader& header, QString* problem)
+{
+    const double m = header.marginMm();
+    const auto outside = [&](QPointF p) {
+        return p.x() < -m || p.y() < -m || p.x() > header.canvasWidthMm + m ||
+               p.y() > header.canvasHeightMm + m;
+    };
+    if (outside(c.positionMm)) {
+        *problem = tr("position (%1, %2) mm is far outside the %3 x %4 mm canvas")
+                       .arg(c.positionMm.x())
+                       .arg(c.positionMm.y())
+                       .arg(header.canvasWidthMm)
+                       .arg(header.canvasHeightMm);
+        return false;
+    }
+    const Footprint& f = c.footprint;
+    if (f.isEmpty())
+        return true;
+    const QPointF from = f.originMm();
+    const QSizeF size(f.width() * f.cellMm(), f.height() * f.cellMm());
+    const QPointF to = from + QPointF(size.width(), size.height());
+    if (outside(from) || outside(to)) {
+        *problem = tr("footprint at (%1, %2) mm, %3 x %4 mm, is far outside the %5 x %6 mm canvas")
+                       .arg(num(from.x()), num(from.y()), num(size.width()), num(size.height()),
+                            num(header.canvasWidthMm), num(header.canvasHeightMm));
+        return false;
+    }
+    // A source's footprint covers its contact; allow as much again as the footprint is large.
+    const double reach = std::max(size.width(), size.height());
+    const QPointF p = c.positionMm;
+    if (p.x() < from.x() - reach || p.y() < from.y() - reach || p.x() > to.x() + reach ||
+        p.y() > to.y() + reach) {
+        *problem = tr("footprint at (%1, %2) mm, %3 x %4 mm, is not near the contact at (%5, %6) mm")
+                       .arg(num(from.x()), num(from.y()), num(size.width()), num(size.height()), num(p.x()),
+                            num(p.y()));
+        return false;
+    }
+    return true;
+}
+
+bool ContactJson::check(const Contact& c, const SessionHeader& header, QString* problem)
+{
+    return checkValues(c, problem) && checkPlacement(c, header, problem);
 }
 
 bool ContactJson::isFinite(const Contact& c)

@@ -3,6 +3,7 @@
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QLocale>
 #include <QSaveFile>
 
 #include <opencv2/calib3d.hpp>
@@ -28,6 +29,55 @@ QPointF apply(const std::array<double, 9>& h, QPointF p)
     const double w = h[6] * p.x() + h[7] * p.y() + h[8];
     return {(h[0] * p.x() + h[1] * p.y() + h[2]) / w, (h[3] * p.x() + h[4] * p.y() + h[5]) / w};
 }
+
+QString num(double v)
+{
+    return QString::number(v, 'g', QLocale::FloatingPointShortest);
+}
+
+// A field's value as it was written, for messages.
+QString written(const QVariant& v)
+{
+    switch (v.metaType().id()) {
+    case QMetaType::QString:
+        return QLatin1Char('"') + v.toString() + QLatin1Char('"');
+    case QMetaType::Bool:
+        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QMetaType::Double:
+    case QMetaType::Float:
+        return num(v.toDouble());
+    case QMetaType::QVariantList:
+    case QMetaType::QStringList:
+        return FtirCalibration::tr("a list");
+    case QMetaType::QVariantMap:
+    case QMetaType::QVariantHash:
+        return FtirCalibration::tr("an object");
+    default:
+        return v.isNull() ? QStringLiteral("null") : v.toString();
+    }
+}
+
+// A real number: JSON's and QSettings' numbers, not text or a boolean that converts.
+bool isNumber(const QVariant& v)
+{
+    switch (v.metaType().id()) {
+    case QMetaType::Int:
+    case QMetaType::UInt:
+    case QMetaType::LongLong:
+    case QMetaType::ULongLong:
+    case QMetaType::Double:
+    case QMetaType::Float:
+        return std::isfinite(v.toDouble());
+    default:
+        return false;
+    }
+}
+
+constexpr double kMaxCameraPx = 65536.0;
+constexpr double kMaxCanvasMm = 1.0e5; // 100 m
+// How far the camera frame's image on the canvas may differ from the canvas in area.
+constexpr double kMinAreaRatio = 1.0e-3;
+constexpr double kMaxAreaRatio = 1.0e3;
 } // namespace
 
 FtirCalibration::FtirCalibration()
@@ -58,6 +108,47 @@ bool FtirCalibration::setHomography(const std::array<double, 9>& h)
     }
     if (!std::isfinite(det) || std::abs(det) < 1e-12) {
         m_error = tr("the calibration is degenerate (the points are collinear or coincide)");
+        return false;
+    }
+    // The camera frame must land on the canvas plane as a proper quadrilateral: every corner
+    // in front of the horizon, convex, and neither a speck nor a continent next to the canvas.
+    const double cw = m_cameraSize.width(), ch = m_cameraSize.height();
+    const QPointF corners[4] = {QPointF(0, 0), QPointF(cw, 0), QPointF(cw, ch), QPointF(0, ch)};
+    QPointF mapped[4];
+    for (int i = 0; i < 4; ++i) {
+        const QPointF p = corners[i];
+        const double w = h[6] * p.x() + h[7] * p.y() + h[8];
+        mapped[i] = apply(h, p);
+        if (!(w > 0.0) || !std::isfinite(mapped[i].x()) || !std::isfinite(mapped[i].y())) {
+            m_error = tr("the calibration puts the horizon across the camera frame (the corner (%1, %2) px "
+                         "maps to w = %3, not in front of the camera)")
+                          .arg(num(p.x()), num(p.y()), num(w));
+            return false;
+        }
+    }
+    double area = 0.0;
+    int positive = 0, negative = 0;
+    for (int i = 0; i < 4; ++i) {
+        const QPointF a = mapped[i], b = mapped[(i + 1) % 4], c = mapped[(i + 2) % 4];
+        const double turn = (b.x() - a.x()) * (c.y() - b.y()) - (b.y() - a.y()) * (c.x() - b.x());
+        positive += turn > 0.0;
+        negative += turn < 0.0;
+        area += a.x() * b.y() - b.x() * a.y();
+    }
+    area = std::abs(area) / 2.0;
+    if (positive != 4 && negative != 4) {
+        m_error =
+            tr("the calibration folds the camera frame: its corners map to (%1, %2), (%3, %4), (%5, %6), "
+               "(%7, %8) mm, which is not a convex quadrilateral")
+                .arg(num(mapped[0].x()), num(mapped[0].y()), num(mapped[1].x()), num(mapped[1].y()),
+                     num(mapped[2].x()), num(mapped[2].y()), num(mapped[3].x()), num(mapped[3].y()));
+        return false;
+    }
+    const double canvasArea = m_canvasSize.width() * m_canvasSize.height();
+    if (!(area >= kMinAreaRatio * canvasArea) || !(area <= kMaxAreaRatio * canvasArea)) {
+        m_error =
+            tr("the calibration maps the camera frame onto %1 mm², absurd next to the %2 x %3 mm canvas")
+                .arg(num(area), num(m_canvasSize.width()), num(m_canvasSize.height()));
         return false;
     }
     m_h = h;
@@ -144,36 +235,82 @@ QVariantMap FtirCalibration::toVariantMap() const
 
 bool FtirCalibration::fromVariantMap(const QVariantMap& map, FtirCalibration* out, QString* error)
 {
-    const auto num = [&map](const char* key, bool* ok) { return map.value(QLatin1String(key)).toDouble(ok); };
-    bool ok1 = false, ok2 = false, ok3 = false, ok4 = false;
-    const QSizeF cam(num("cameraWidthPx", &ok1), num("cameraHeightPx", &ok2));
-    const QSizeF canvas(num("canvasWidthMm", &ok3), num("canvasHeightMm", &ok4));
-    if (!ok1 || !ok2 || !ok3 || !ok4 || !(cam.width() > 0) || !(cam.height() > 0) || !(canvas.width() > 0)
-        || !(canvas.height() > 0)) {
-        *error = tr("the calibration has no valid camera and canvas sizes");
+    const auto field = [&](const char* key, QVariant* value) {
+        const auto it = map.find(QLatin1String(key));
+        if (it == map.end()) {
+            *error = tr("the calibration has no '%1'").arg(QLatin1String(key));
+            return false;
+        }
+        *value = *it;
+        return true;
+    };
+    // A size: a real number, positive, at most max; whole when it counts pixels.
+    const auto size = [&](const char* key, double max, bool whole, double* out) {
+        QVariant v;
+        if (!field(key, &v))
+            return false;
+        const double d = v.toDouble();
+        if (!isNumber(v)) {
+            *error = tr("the calibration's '%1' is %2, not a number").arg(QLatin1String(key), written(v));
+            return false;
+        }
+        if (!(d > 0.0) || d > max || (whole && d != std::trunc(d))) {
+            *error = whole ? tr("the calibration's '%1' is %2, not a whole number of pixels from 1 to %3")
+                                 .arg(QLatin1String(key), written(v), QString::number(max))
+                           : tr("the calibration's '%1' is %2, not a size above 0 and up to %3 mm")
+                                 .arg(QLatin1String(key), written(v), QString::number(max));
+            return false;
+        }
+        *out = d;
+        return true;
+    };
+    double camW = 0, camH = 0, canvasW = 0, canvasH = 0;
+    if (!size("cameraWidthPx", kMaxCameraPx, true, &camW) ||
+        !size("cameraHeightPx", kMaxCameraPx, true, &camH) ||
+        !size("canvasWidthMm", kMaxCanvasMm, false, &canvasW) ||
+        !size("canvasHeightMm", kMaxCanvasMm, false, &canvasH))
+        return false;
+    QVariant hv;
+    if (!field("homography", &hv))
+        return false;
+    if (hv.metaType().id() != QMetaType::QVariantList) {
+        *error = tr("the calibration's 'homography' is %1, not a list of 9 numbers").arg(written(hv));
         return false;
     }
-    const QVariantList h = map.value(QLatin1String("homography")).toList();
+    const QVariantList h = hv.toList();
     if (h.size() != 9) {
         *error = tr("the calibration homography must have 9 numbers, not %1").arg(h.size());
         return false;
     }
-    FtirCalibration c(cam, canvas);
     std::array<double, 9> a{};
     for (int i = 0; i < 9; ++i) {
-        bool ok = false;
-        a[size_t(i)] = h[i].toDouble(&ok);
-        if (!ok) {
-            *error = tr("the calibration homography holds something that is not a number");
+        if (!isNumber(h[i])) {
+            *error = tr("the calibration homography's entry %1 is %2, not a finite number")
+                         .arg(i + 1)
+                         .arg(written(h[i]));
             return false;
         }
+        a[size_t(i)] = h[i].toDouble();
     }
+    QVariant fitted, residual;
+    if (!field("fitted", &fitted) || !field("residualMm", &residual))
+        return false;
+    if (fitted.metaType().id() != QMetaType::Bool) {
+        *error = tr("the calibration's 'fitted' is %1, not true or false").arg(written(fitted));
+        return false;
+    }
+    if (!isNumber(residual) || residual.toDouble() < 0.0) {
+        *error =
+            tr("the calibration's 'residualMm' is %1, not a distance of 0 mm or more").arg(written(residual));
+        return false;
+    }
+    FtirCalibration c(QSizeF(camW, camH), QSizeF(canvasW, canvasH));
     if (!c.setHomography(a)) {
         *error = c.m_error;
         return false;
     }
-    c.m_fitted = map.value(QLatin1String("fitted")).toBool();
-    c.m_residualMm = map.value(QLatin1String("residualMm")).toDouble();
+    c.m_fitted = fitted.toBool();
+    c.m_residualMm = residual.toDouble();
     *out = c;
     return true;
 }

@@ -1,6 +1,106 @@
 #include "FtirSettings.h"
 
+#include "ContactJson.h"
+
+#include <QCoreApplication>
+#include <QLocale>
+
+#include <cmath>
+
 namespace ug::input {
+
+namespace {
+QString tr(const char* text)
+{
+    return QCoreApplication::translate("ug::input::FtirSettings", text);
+}
+
+// A setting's value as it was written, for messages.
+QString written(const QVariant& v)
+{
+    switch (v.metaType().id()) {
+    case QMetaType::QString:
+        return QLatin1Char('"') + v.toString() + QLatin1Char('"');
+    case QMetaType::Bool:
+        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QMetaType::Double:
+    case QMetaType::Float:
+        return QString::number(v.toDouble(), 'g', QLocale::FloatingPointShortest);
+    case QMetaType::QVariantList:
+    case QMetaType::QStringList:
+        return tr("a list");
+    case QMetaType::QVariantMap:
+    case QMetaType::QVariantHash:
+        return tr("an object");
+    default:
+        return v.isNull() ? QStringLiteral("null") : v.toString();
+    }
+}
+
+bool isNumber(const QVariant& v)
+{
+    switch (v.metaType().id()) {
+    case QMetaType::Int:
+    case QMetaType::UInt:
+    case QMetaType::LongLong:
+    case QMetaType::ULongLong:
+    case QMetaType::Double:
+    case QMetaType::Float:
+        return true;
+    default:
+        return false;
+    }
+}
+
+// Reads map[key] into *out when it is there: a real number (not text, not a boolean) within
+// min..max. Absent leaves the default.
+bool readNumber(const QVariantMap& map, const char* key, double min, double max, double* out, QString* error)
+{
+    const auto it = map.find(QLatin1String(key));
+    if (it == map.end())
+        return true;
+    const double d = it->toDouble();
+    if (!isNumber(*it) || !std::isfinite(d)) {
+        *error = tr("setting '%1' is %2, not a number").arg(QLatin1String(key), written(*it));
+        return false;
+    }
+    if (d < min || d > max) {
+        *error = tr("setting '%1' is %2, outside %3..%4")
+                     .arg(QLatin1String(key), written(*it), QString::number(min), QString::number(max));
+        return false;
+    }
+    *out = d;
+    return true;
+}
+
+// As readNumber(), for a whole number.
+bool readInt(const QVariantMap& map, const char* key, int min, int max, int* out, QString* error)
+{
+    double d = *out;
+    if (!readNumber(map, key, min, max, &d, error))
+        return false;
+    if (d != std::trunc(d)) {
+        *error = tr("setting '%1' is %2, not a whole number")
+                     .arg(QLatin1String(key), written(map.value(QLatin1String(key))));
+        return false;
+    }
+    *out = int(d); // within min..max, so within int
+    return true;
+}
+
+bool readBool(const QVariantMap& map, const char* key, bool* out, QString* error)
+{
+    const auto it = map.find(QLatin1String(key));
+    if (it == map.end())
+        return true;
+    if (it->metaType().id() != QMetaType::Bool) {
+        *error = tr("setting '%1' is %2, not true or false").arg(QLatin1String(key), written(*it));
+        return false;
+    }
+    *out = it->toBool();
+    return true;
+}
+} // namespace
 
 QVariantMap FtirSettings::toVariantMap() const
 {
@@ -22,30 +122,52 @@ QVariantMap FtirSettings::toVariantMap() const
     };
 }
 
-FtirSettings FtirSettings::fromVariantMap(const QVariantMap& map)
+bool FtirSettings::fromVariantMap(const QVariantMap& map, FtirSettings* out, QString* error)
 {
     FtirSettings s;
-    const auto num = [&map](const char* key, double fallback) {
-        bool ok = false;
-        const double v = map.value(QLatin1String(key)).toDouble(&ok);
-        return ok ? v : fallback;
-    };
-    s.backgroundLearnFrames = int(num("backgroundLearnFrames", s.backgroundLearnFrames));
-    s.backgroundAdaptRate = num("backgroundAdaptRate", s.backgroundAdaptRate);
-    s.hotPixelFilter = int(num("hotPixelFilter", s.hotPixelFilter));
-    s.threshold = int(num("threshold", s.threshold));
-    s.minBlobAreaPx = int(num("minBlobAreaPx", s.minBlobAreaPx));
-    s.fullContactLevel = num("fullContactLevel", s.fullContactLevel);
-    s.confirmFrames = int(num("confirmFrames", s.confirmFrames));
-    s.maxMissingFrames = int(num("maxMissingFrames", s.maxMissingFrames));
-    s.gatePx = num("gatePx", s.gatePx);
-    s.velocitySmoothing = num("velocitySmoothing", s.velocitySmoothing);
-    if (map.contains(QLatin1String("opticalFlow")))
-        s.opticalFlow = map.value(QLatin1String("opticalFlow")).toBool();
-    s.flowWeight = num("flowWeight", s.flowWeight);
-    s.footprintCellMm = num("footprintCellMm", s.footprintCellMm);
-    s.tools = FootprintThresholds::fromVariantMap(map.value(QLatin1String("tools")).toMap());
-    return s;
+    constexpr int kMaxFrames = 100000;
+    constexpr double kMaxPx = 1.0e6;
+    if (!readInt(map, "backgroundLearnFrames", 0, kMaxFrames, &s.backgroundLearnFrames, error) ||
+        !readNumber(map, "backgroundAdaptRate", 0.0, 1.0, &s.backgroundAdaptRate, error) ||
+        !readInt(map, "hotPixelFilter", 0, 31, &s.hotPixelFilter, error) ||
+        !readInt(map, "threshold", 0, 255, &s.threshold, error) ||
+        !readInt(map, "minBlobAreaPx", 0, int(kMaxPx), &s.minBlobAreaPx, error) ||
+        !readNumber(map, "fullContactLevel", 1.0, 255.0, &s.fullContactLevel, error) ||
+        !readInt(map, "confirmFrames", 1, kMaxFrames, &s.confirmFrames, error) ||
+        !readInt(map, "maxMissingFrames", 0, kMaxFrames, &s.maxMissingFrames, error) ||
+        !readNumber(map, "gatePx", 0.0, kMaxPx, &s.gatePx, error) ||
+        !readNumber(map, "velocitySmoothing", 0.0, 1.0, &s.velocitySmoothing, error) ||
+        !readBool(map, "opticalFlow", &s.opticalFlow, error) ||
+        !readNumber(map, "flowWeight", 0.0, 1.0, &s.flowWeight, error) ||
+        !readNumber(map, "footprintCellMm", ContactJson::kMinFootprintCellMm,
+                    ContactJson::kMaxFootprintCellMm, &s.footprintCellMm, error))
+        return false;
+    // The median filter's aperture is odd; an even one would silently become the next odd.
+    if (s.hotPixelFilter >= 2 && s.hotPixelFilter % 2 == 0) {
+        *error = tr("setting 'hotPixelFilter' is %1: it must be 0 or 1 (off) or an odd aperture")
+                     .arg(s.hotPixelFilter);
+        return false;
+    }
+    const auto tools = map.find(QLatin1String("tools"));
+    if (tools != map.end()) {
+        if (tools->metaType().id() != QMetaType::QVariantMap) {
+            *error = tr("setting 'tools' is %1, not an object").arg(written(*tools));
+            return false;
+        }
+        const QVariantMap t = tools->toMap();
+        FootprintThresholds d;
+        double ignored = 0.0;
+        for (const char* key : {"fingerMaxAreaMm2", "fingerMinRoundness", "tissueMinSoftness",
+                                "palmMinRoundness", "minAreaMm2"}) {
+            if (!readNumber(t, key, 0.0, 1.0e9, &ignored, error)) {
+                *error = tr("tools: %1").arg(*error);
+                return false;
+            }
+        }
+        s.tools = FootprintThresholds::fromVariantMap(t); // every value there is a number now
+    }
+    *out = s;
+    return true;
 }
 
 } // namespace ug::input

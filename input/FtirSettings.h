@@ -30,7 +30,10 @@ struct FtirSettings
     FootprintThresholds tools;
 
     QVariantMap toVariantMap() const;
-    static FtirSettings fromVariantMap(const QVariantMap& map);
+    // Strict: a setting that is there must be a real number (a whole one for an int) or a
+    // boolean within its range; false with a translated error naming it and its value as
+    // written, *settings untouched. A setting that is not there keeps its default.
+    static bool fromVariantMap(const QVariantMap& map, FtirSettings* settings, QString* error);
 };
 
 } // namespace ug::input

@@ -361,7 +361,11 @@ Footprint FtirTracker::Private::footprintOf(const Blob& b) const
     double minX = 1e300, minY = 1e300, maxX = -1e300, maxY = -1e300;
     const double x0 = b.roi.x - 1.5, y0 = b.roi.y - 1.5;
     const double x1 = b.roi.x + b.roi.width + 0.5, y1 = b.roi.y + b.roi.height + 0.5;
+    const auto& h = calibration.homography();
     for (const QPointF& p : {QPointF(x0, y0), QPointF(x1, y0), QPointF(x1, y1), QPointF(x0, y1)}) {
+        // The calibration keeps the horizon off the frame, but the roi reaches 1.5 px past it.
+        if (!(h[6] * p.x() + h[7] * p.y() + h[8] > 0.0))
+            return {};
         const QPointF m = calibration.toCanvas(p);
         minX = std::min(minX, m.x());
         minY = std::min(minY, m.y());
@@ -369,8 +373,14 @@ Footprint FtirTracker::Private::footprintOf(const Blob& b) const
         maxY = std::max(maxY, m.y());
     }
     const QPointF origin(std::floor(minX / cell) * cell, std::floor(minY / cell) * cell);
-    const int w = std::clamp(int(std::ceil((maxX - origin.x()) / cell)), 1, 255);
-    const int hgt = std::clamp(int(std::ceil((maxY - origin.y()) / cell)), 1, 255);
+    // Clamped as doubles: an int cast of a value out of int's range is undefined.
+    const double cellsX = std::ceil((maxX - origin.x()) / cell),
+                 cellsY = std::ceil((maxY - origin.y()) / cell);
+    if (!std::isfinite(origin.x()) || !std::isfinite(origin.y()) || !std::isfinite(cellsX) ||
+        !std::isfinite(cellsY))
+        return {};
+    const int w = int(std::clamp(cellsX, 1.0, 255.0));
+    const int hgt = int(std::clamp(cellsY, 1.0, 255.0));
 
     // Destination cell -> canvas mm -> camera px -> padded roi px.
     const auto& inv = calibration.inverse();

@@ -1,9 +1,12 @@
 #include "SessionHeader.h"
 
 #include <QCoreApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace ug::input {
 
@@ -14,6 +17,14 @@ QString tr(const char* text)
 }
 constexpr double kMaxCanvasMm = 10000.0; // 10 m of glass
 constexpr int kMaxCells = 65536;
+
+// A JSON value as the file has it (compact), for messages; a long one is cut.
+QString written(const QJsonValue& v)
+{
+    const QByteArray list = QJsonDocument(QJsonArray{v}).toJson(QJsonDocument::Compact);
+    const QString text = QString::fromUtf8(list.mid(1, list.size() - 2));
+    return text.size() > 60 ? text.left(57) + QStringLiteral("...") : text;
+}
 } // namespace
 
 QJsonObject SessionHeader::toJson() const
@@ -56,21 +67,54 @@ bool SessionHeader::fromJson(const QJsonObject& o, SessionHeader* out, QString* 
     }
     SessionHeader h;
     h.version = version;
-    const QJsonObject canvas = o.value(QLatin1String("canvas")).toObject();
-    h.canvasWidthMm = canvas.value(QLatin1String("widthMm")).toDouble(-1.0);
-    h.canvasHeightMm = canvas.value(QLatin1String("heightMm")).toDouble(-1.0);
-    h.canvasWidthCells = canvas.value(QLatin1String("widthCells")).toInt(-1);
-    h.canvasHeightCells = canvas.value(QLatin1String("heightCells")).toInt(-1);
+    // Each canvas field is checked on its own, and a bad one quoted as the file has it: a
+    // missing or mistyped field never shows up as a substituted default.
+    const QJsonValue canvasValue = o.value(QLatin1String("canvas"));
+    if (canvasValue.isUndefined()) {
+        *problem = tr("the header has no 'canvas'");
+        return false;
+    }
+    if (!canvasValue.isObject()) {
+        *problem = tr("header field 'canvas' is %1, not an object").arg(written(canvasValue));
+        return false;
+    }
+    const QJsonObject canvas = canvasValue.toObject();
+    for (auto [key, cells] :
+         {std::pair{"widthMm", false}, {"heightMm", false}, {"widthCells", true}, {"heightCells", true}}) {
+        const QJsonValue v = canvas.value(QLatin1String(key));
+        if (v.isUndefined()) {
+            *problem = tr("the canvas has no '%1'").arg(QLatin1String(key));
+            return false;
+        }
+        if (!v.isDouble()) {
+            *problem = tr("canvas field '%1' is %2, not a number").arg(QLatin1String(key), written(v));
+            return false;
+        }
+        if (cells && v.toDouble() != std::floor(v.toDouble())) {
+            *problem = tr("canvas field '%1' is %2, not a whole number").arg(QLatin1String(key), written(v));
+            return false;
+        }
+    }
+    const QJsonValue widthMm = canvas.value(QLatin1String("widthMm"));
+    const QJsonValue heightMm = canvas.value(QLatin1String("heightMm"));
+    const QJsonValue widthCells = canvas.value(QLatin1String("widthCells"));
+    const QJsonValue heightCells = canvas.value(QLatin1String("heightCells"));
     const auto okMm = [](double mm) { return std::isfinite(mm) && mm > 0.0 && mm <= kMaxCanvasMm; };
-    if (!okMm(h.canvasWidthMm) || !okMm(h.canvasHeightMm)) {
-        *problem = tr("canvas size %1 x %2 mm is absurd").arg(h.canvasWidthMm).arg(h.canvasHeightMm);
+    if (!okMm(widthMm.toDouble()) || !okMm(heightMm.toDouble())) {
+        *problem = tr("canvas size %1 x %2 mm is absurd").arg(written(widthMm), written(heightMm));
         return false;
     }
-    if (h.canvasWidthCells < 1 || h.canvasHeightCells < 1 || h.canvasWidthCells > kMaxCells
-        || h.canvasHeightCells > kMaxCells) {
-        *problem = tr("canvas resolution %1 x %2 cells is absurd").arg(h.canvasWidthCells).arg(h.canvasHeightCells);
+    // Range first (as doubles): only a value an int holds is converted to one.
+    const auto okCells = [](double n) { return n >= 1.0 && n <= double(kMaxCells); };
+    if (!okCells(widthCells.toDouble()) || !okCells(heightCells.toDouble())) {
+        *problem =
+            tr("canvas resolution %1 x %2 cells is absurd").arg(written(widthCells), written(heightCells));
         return false;
     }
+    h.canvasWidthMm = widthMm.toDouble();
+    h.canvasHeightMm = heightMm.toDouble();
+    h.canvasWidthCells = int(widthCells.toDouble());
+    h.canvasHeightCells = int(heightCells.toDouble());
     const QJsonValue settings = o.value(QLatin1String("settings"));
     if (!settings.isUndefined() && !settings.isObject()) {
         *problem = tr("header field 'settings' is not an object");

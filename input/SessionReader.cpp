@@ -5,9 +5,9 @@
 #include <QBuffer>
 #include <QFile>
 #include <QFileInfo>
+#include <QHash>
 #include <QJsonDocument>
 #include <QJsonParseError>
-#include <QSet>
 
 namespace ug::input {
 
@@ -23,7 +23,8 @@ struct SessionReader::Private
     SessionHeader header;
     int line = 0;
     qint64 lastTimeUs = 0;
-    QSet<quint64> down;
+    QHash<quint64, int> down; // contacts down, with the line of their last event
+    SessionReader::OpenAtEnd openAtEnd = SessionReader::OpenAtEnd::Refuse;
     QString error;
     bool failed = false;
 };
@@ -44,7 +45,11 @@ bool SessionReader::fail(const QString& problem)
 
 bool SessionReader::open(const QString& path)
 {
-    d = std::make_unique<Private>();
+    {
+        const OpenAtEnd keep = d ? d->openAtEnd : OpenAtEnd::Refuse; // a setting, not state
+        d = std::make_unique<Private>();
+        d->openAtEnd = keep;
+    }
     d->name = path;
     d->file.setFileName(path);
     if (!d->file.open(QIODevice::ReadOnly)) {
@@ -58,7 +63,11 @@ bool SessionReader::open(const QString& path)
 
 bool SessionReader::open(QIODevice* device, const QString& name)
 {
-    d = std::make_unique<Private>();
+    {
+        const OpenAtEnd keep = d ? d->openAtEnd : OpenAtEnd::Refuse; // a setting, not state
+        d = std::make_unique<Private>();
+        d->openAtEnd = keep;
+    }
     d->name = name;
     d->dev = device;
     if (!device->isOpen() && !device->open(QIODevice::ReadOnly)) {
@@ -94,8 +103,21 @@ bool SessionReader::next(SessionEvent* event)
 {
     if (d->failed || !d->dev || !d->dev->isOpen())
         return false;
-    if (d->dev->atEnd())
+    if (d->dev->atEnd()) {
+        if (d->down.isEmpty() || d->openAtEnd == OpenAtEnd::Allow)
+            return false;
+        // A stroke without its up: a replay would drop it, so the file is refused.
+        auto first = d->down.cbegin();
+        for (auto it = d->down.cbegin(); it != d->down.cend(); ++it)
+            if (it.value() < first.value())
+                first = it;
+        d->failed = true;
+        d->error = tr("%1: contact %2 is still down at the end of the file (its last event is line %3)")
+                       .arg(d->name)
+                       .arg(quint32(first.key()))
+                       .arg(first.value());
         return false;
+    }
     ++d->line;
     const QByteArray line = d->dev->readLine(kMaxLineBytes);
     const bool endsLine = line.endsWith('\n');
@@ -108,7 +130,8 @@ bool SessionReader::next(SessionEvent* event)
     const QJsonDocument doc = QJsonDocument::fromJson(line, &error);
     if (error.error != QJsonParseError::NoError) {
         if (!endsLine)
-            return fail(tr("truncated line (the file ends inside an event)"));
+            return fail(tr("the file is cut short: it ends inside this line (the last complete line is %1)")
+                            .arg(d->line - 1));
         return fail(tr("malformed JSON at column %1: %2").arg(error.offset + 1).arg(error.errorString()));
     }
     if (!doc.isObject())
@@ -123,23 +146,19 @@ bool SessionReader::next(SessionEvent* event)
         if (!ContactJson::fromJson(o, &e.contact, &problem))
             return fail(problem);
         const Contact& c = e.contact;
-        const double m = d->header.marginMm();
-        if (c.positionMm.x() < -m || c.positionMm.y() < -m || c.positionMm.x() > d->header.canvasWidthMm + m
-            || c.positionMm.y() > d->header.canvasHeightMm + m)
-            return fail(tr("position (%1, %2) mm is far outside the %3 x %4 mm canvas")
-                            .arg(c.positionMm.x())
-                            .arg(c.positionMm.y())
-                            .arg(d->header.canvasWidthMm)
-                            .arg(d->header.canvasHeightMm));
+        if (!ContactJson::checkPlacement(c, d->header, &problem))
+            return fail(problem);
         const bool isDown = d->down.contains(c.key());
         if (c.phase == ContactPhase::Down) {
             if (isDown)
                 return fail(tr("contact %1 goes down twice").arg(c.id));
-            d->down.insert(c.key());
+            d->down.insert(c.key(), d->line);
         } else if (!isDown) {
             return fail(tr("contact %1 %2 before it went down").arg(c.id).arg(phaseName(c.phase)));
         } else if (c.phase == ContactPhase::Up) {
             d->down.remove(c.key());
+        } else {
+            d->down.insert(c.key(), d->line);
         }
     } else if (kind == QLatin1String("command")) {
         e.kind = SessionEvent::Kind::Command;
@@ -215,13 +234,19 @@ bool SessionReader::readAll(const QString& path, SessionHeader* header, QList<Se
     return drain(reader, header, events, error);
 }
 
+void SessionReader::setOpenAtEnd(OpenAtEnd open)
+{
+    d->openAtEnd = open;
+}
+
 bool SessionReader::readAll(const QByteArray& data, const QString& name, SessionHeader* header,
-                            QList<SessionEvent>* events, QString* error)
+                            QList<SessionEvent>* events, QString* error, OpenAtEnd open)
 {
     QBuffer buffer;
     buffer.setData(data);
     buffer.open(QIODevice::ReadOnly);
     SessionReader reader;
+    reader.setOpenAtEnd(open);
     if (!reader.open(&buffer, name)) {
         *error = reader.errorString();
         return false;

@@ -7,12 +7,16 @@
 #include <QFile>
 #include <QJsonDocument>
 
+#include <map>
+
 namespace ug::input {
 
 struct SessionWriter::Private
 {
     std::unique_ptr<QFile> file;
     QIODevice* device = nullptr;
+    SessionHeader header;
+    std::map<quint64, Contact> down; // by Contact::key()
     qint64 lastTimeUs = 0;
     qint64 events = 0;
     QString error;
@@ -43,6 +47,8 @@ bool SessionWriter::open(const QString& path, const SessionHeader& header)
 bool SessionWriter::open(QIODevice* device, const SessionHeader& header)
 {
     d->device = device;
+    d->header = header;
+    d->down.clear();
     d->lastTimeUs = 0;
     d->events = 0;
     d->error.clear();
@@ -56,8 +62,10 @@ bool SessionWriter::open(QIODevice* device, const SessionHeader& header)
     }
     QByteArray line = QJsonDocument(header.toJson()).toJson(QJsonDocument::Compact);
     line += '\n';
-    if (device->write(line) != line.size()) {
+    auto* file = qobject_cast<QFileDevice*>(device);
+    if (device->write(line) != line.size() || (file && !file->flush())) {
         d->error = tr("cannot write the session header: %1").arg(device->errorString());
+        d->device = nullptr;
         return false;
     }
     return true;
@@ -78,11 +86,36 @@ void SessionWriter::close()
 
 bool SessionWriter::writeContact(const Contact& contact)
 {
-    if (!ContactJson::isFinite(contact)) {
-        d->error = tr("contact %1 at %2 us has a value that is not finite").arg(contact.id).arg(contact.timeUs);
+    QString problem;
+    const bool isDown = d->down.count(contact.key()) > 0;
+    bool ok = ContactJson::check(contact, d->header, &problem);
+    if (ok && contact.phase == ContactPhase::Down && isDown) {
+        problem = tr("contact %1 goes down twice").arg(contact.id);
+        ok = false;
+    } else if (ok && contact.phase != ContactPhase::Down && !isDown) {
+        problem = tr("contact %1 %2 before it went down").arg(contact.id).arg(phaseName(contact.phase));
+        ok = false;
+    }
+    if (!ok) {
+        d->error = tr("contact %1 at %2 us: %3").arg(contact.id).arg(contact.timeUs).arg(problem);
         return false;
     }
-    return writeLine(QJsonDocument(ContactJson::toJson(contact)).toJson(QJsonDocument::Compact), contact.timeUs);
+    if (!writeLine(QJsonDocument(ContactJson::toJson(contact)).toJson(QJsonDocument::Compact),
+                   contact.timeUs))
+        return false;
+    if (contact.phase == ContactPhase::Up)
+        d->down.erase(contact.key());
+    else
+        d->down[contact.key()] = contact;
+    return true;
+}
+
+QList<Contact> SessionWriter::downContacts() const
+{
+    QList<Contact> out;
+    for (const auto& [key, c] : d->down)
+        out.append(c);
+    return out;
 }
 
 bool SessionWriter::writeCommand(const SessionCommand& command)
@@ -115,8 +148,12 @@ bool SessionWriter::writeLine(const QByteArray& json, qint64 timeUs)
         d->error = tr("cannot write the session: %1").arg(d->device->errorString());
         return false;
     }
-    if (d->file)
-        d->file->flush();
+    // A file is flushed line by line, whoever opened it: a crash loses at most this line, and
+    // a full disk is found here, not at close.
+    if (auto* file = qobject_cast<QFileDevice*>(d->device); file && !file->flush()) {
+        d->error = tr("cannot write the session: %1").arg(file->errorString());
+        return false;
+    }
     d->lastTimeUs = timeUs;
     ++d->events;
     return true;

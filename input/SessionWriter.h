@@ -1,10 +1,13 @@
 #pragma once
 // Records a session: the header, then one JSON line per contact or command, in time order.
-// It refuses what the reader would refuse (non-finite values, time going backwards), so a
-// file it wrote always replays; each line is flushed, so a crash loses at most the last one.
+// It refuses what the reader would refuse (ContactJson::check(): non-finite or absurd values,
+// a position or footprint far off the canvas; time going backwards, a contact moving before
+// it went down), so what it wrote replays once every contact still down has its up; each line
+// is flushed, so a crash loses at most the last one.
 #include "SessionHeader.h"
 
 #include <QCoreApplication>
+#include <QList>
 #include <memory>
 
 class QIODevice;
@@ -31,9 +34,12 @@ public:
     bool isOpen() const;
     void close();
 
+    // False, writing nothing, for a contact the reader would refuse (errorString() says why).
     bool writeContact(const Contact& contact);
     bool writeCommand(const SessionCommand& command);
 
+    // The last contact written of each one still down, by source and id.
+    QList<Contact> downContacts() const;
     qint64 eventCount() const;
     QString errorString() const;
 

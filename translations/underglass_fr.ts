@@ -243,6 +243,18 @@
         <source>%1: cannot create the folder %2</source>
         <translation>%1 : impossible de créer le dossier %2</translation>
     </message>
+    <message>
+        <source>stdout: cannot write: %1</source>
+        <translation>stdout : écriture impossible : %1</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1 : fichier introuvable</translation>
+    </message>
+    <message>
+        <source>%1 is not in this folder; replaying the installed %2</source>
+        <translation>%1 n&apos;est pas dans ce dossier ; relecture de %2, installé</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -525,6 +537,14 @@
         <source>shots &apos;%1&apos; and &apos;%2&apos; would write the same files (%3): rename one of them</source>
         <translation>les plans « %1 » et « %2 » écriraient les mêmes fichiers (%3) : renommez l&apos;un d&apos;eux</translation>
     </message>
+    <message>
+        <source>stdout: cannot write: %1</source>
+        <translation>stdout : écriture impossible : %1</translation>
+    </message>
+    <message>
+        <source>interrupted; stdout has the contacts of the first %1 frames only</source>
+        <translation>interrompu ; stdout ne contient que les contacts des %1 premières images</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -699,14 +719,6 @@
     <message>
         <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
         <translation>les données du support déclarent %1 octets pour %2x%3 cellules et %4 canaux</translation>
-    </message>
-    <message>
-        <source>tool setting &apos;%1&apos; is not a number</source>
-        <translation>le réglage d&apos;outil « %1 » n&apos;est pas un nombre</translation>
-    </message>
-    <message>
-        <source>tool setting &apos;pigment&apos; is not a whole number</source>
-        <translation>le réglage d&apos;outil « pigment » n&apos;est pas un nombre entier</translation>
     </message>
     <message>
         <source>the brush presets are %1 characters long, more than the %2 a project holds</source>
@@ -1028,20 +1040,24 @@
         <translation>l&apos;enregistrement s&apos;est arrêté au remplacement de tous les calques</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>impossible d&apos;écrire « %1 »</translation>
-    </message>
-    <message>
-        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;; the recording is in the first</source>
-        <translation>impossible de renommer « %1 » en « %2 » ; l&apos;enregistrement est dans le premier</translation>
-    </message>
-    <message>
-        <source>(the recording is in &apos;%1&apos;)</source>
-        <translation>(l&apos;enregistrement est dans « %1 »)</translation>
-    </message>
-    <message>
         <source>the recording ended at frame %1, a frame it had deleted that came back (undo or redo)</source>
         <translation>l&apos;enregistrement s&apos;est arrêté à l&apos;image %1, une image qu&apos;il avait supprimée et qui est revenue (annuler ou rétablir)</translation>
+    </message>
+    <message>
+        <source>the recording ended where a contact could not be recorded: %1</source>
+        <translation>l&apos;enregistrement s&apos;est arrêté là où un contact n&apos;a pas pu être enregistré : %1</translation>
+    </message>
+    <message>
+        <source>the recording could not be written: it is cut short in &apos;%1&apos;, and &apos;%2&apos; was left as it was</source>
+        <translation>l&apos;enregistrement n&apos;a pas pu être écrit : il est tronqué dans « %1 », et « %2 » est resté tel quel</translation>
+    </message>
+    <message>
+        <source>cannot rename &apos;%1&apos; to &apos;%2&apos; (%3); the recording is in the first</source>
+        <translation>impossible de renommer « %1 » en « %2 » (%3) ; l&apos;enregistrement est dans le premier</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>
@@ -1385,8 +1401,12 @@
         <translation>pigment « %1 » : %2 doit être un tableau de 3 nombres (r, v, b)</translation>
     </message>
     <message>
-        <source>pigment &apos;%1&apos;: staining must be above 0</source>
-        <translation>pigment « %1 » : le pouvoir tachant doit être supérieur à 0</translation>
+        <source>pigment &apos;%1&apos;: staining must be in [0.01, 100], got %2</source>
+        <translation>pigment « %1 » : la coloration doit être dans [0.01, 100], reçu %2</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be in [0, 1], got %3</source>
+        <translation>pigment « %1 » : %2 doit être dans [0, 1], reçu %3</translation>
     </message>
 </context>
 <context>
@@ -1433,6 +1453,14 @@
     <message>
         <source>%1: not enough memory for this project</source>
         <translation>%1 : mémoire insuffisante pour ce projet</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1 : le dossier %2 n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 is not writable</source>
+        <translation>%1 : le dossier %2 n&apos;est pas accessible en écriture</translation>
     </message>
 </context>
 <context>
@@ -1552,18 +1580,6 @@
         <translation>l&apos;image %1 n&apos;existe pas (le plan en a %2)</translation>
     </message>
     <message>
-        <source>dt %1 is outside 0..10 s</source>
-        <translation>dt %1 est hors de 0..10 s</translation>
-    </message>
-    <message>
-        <source>count %1 is outside 1..100000</source>
-        <translation>le nombre %1 est hors de 1..100000</translation>
-    </message>
-    <message>
-        <source>drying speed %1 is outside 0..100</source>
-        <translation>la vitesse de séchage %1 est hors de 0..100</translation>
-    </message>
-    <message>
         <source>unknown command</source>
         <translation>commande inconnue</translation>
     </message>
@@ -1644,10 +1660,6 @@
         <translation>le déplacement d&apos;image %1 -&gt; %2 est hors de 0..%3</translation>
     </message>
     <message>
-        <source>no &apos;data&apos; text</source>
-        <translation>pas de texte « data »</translation>
-    </message>
-    <message>
         <source>data parts exceed %1 bytes</source>
         <translation>les parties de données dépassent %1 octets</translation>
     </message>
@@ -1656,20 +1668,12 @@
         <translation>le support fait %1x%2 cellules avec %3 emplacements de pigment ; celui du calque fait %4x%5 avec %6</translation>
     </message>
     <message>
-        <source>no &apos;palette&apos; array</source>
-        <translation>pas de tableau « palette »</translation>
-    </message>
-    <message>
         <source>unknown substrate &apos;%1&apos;</source>
         <translation>support inconnu « %1 »</translation>
     </message>
     <message>
         <source>brush %1 does not exist (there are %2)</source>
         <translation>le pinceau %1 n&apos;existe pas (il y en a %2)</translation>
-    </message>
-    <message>
-        <source>no &apos;presets&apos; array</source>
-        <translation>pas de tableau « presets »</translation>
     </message>
     <message>
         <source>no brush presets</source>
@@ -1692,10 +1696,6 @@
         <translation>la cadence %1 de la session est hors de 0.001..1000</translation>
     </message>
     <message>
-        <source>the session&apos;s setting &apos;drying_paused&apos; is not true or false</source>
-        <translation>le réglage « drying_paused » de la session n&apos;est ni true ni false</translation>
-    </message>
-    <message>
         <source>the session&apos;s setting &apos;%1&apos; is not a list</source>
         <translation>le réglage « %1 » de la session n&apos;est pas une liste</translation>
     </message>
@@ -1706,6 +1706,70 @@
     <message>
         <source>tool.state: the settings of tool &apos;%1&apos; are not an object</source>
         <translation>tool.state : les réglages de l&apos;outil « %1 » ne sont pas un objet</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is missing</source>
+        <translation>l&apos;argument « %1 » manque</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not text</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un texte</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a number</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un nombre</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a number in %3..%4</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un nombre dans %3..%4</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a whole number in %3..%4</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un nombre entier dans %3..%4</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a whole number</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un nombre entier</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not true or false</source>
+        <translation>le réglage « %1 » de la session n&apos;est ni vrai ni faux</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not true or false</source>
+        <translation>l&apos;argument « %1 » vaut %2, ni vrai ni faux</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a list</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas une liste</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not an object</source>
+        <translation>l&apos;argument « %1 » vaut %2, pas un objet</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; has length %2, not the %3 of &apos;layers&apos;</source>
+        <translation>le réglage « %1 » de la session a une longueur de %2, pas les %3 de « layers »</translation>
+    </message>
+    <message>
+        <source>tool.state: %1</source>
+        <translation>tool.state : %1</translation>
+    </message>
+    <message>
+        <source>tool.state: the settings of tool &apos;%1&apos;: %2</source>
+        <translation>tool.state : les réglages de l&apos;outil « %1 » : %2</translation>
+    </message>
+    <message>
+        <source>tool.state: tool &apos;%1&apos; has pigment %2, which is not in the palette</source>
+        <translation>tool.state : l&apos;outil « %1 » a le pigment %2, qui n&apos;est pas dans la palette</translation>
+    </message>
+    <message>
+        <source>tool.state: the brush&apos;s carried load: %1</source>
+        <translation>tool.state : la charge portée par le pinceau : %1</translation>
+    </message>
+    <message>
+        <source>argument &apos;pigment_slots&apos; holds %1, not a whole number</source>
+        <translation>l&apos;argument « pigment_slots » contient %1, pas un nombre entier</translation>
     </message>
 </context>
 <context>
@@ -2335,6 +2399,10 @@
             <numerusform>%n image écrite : %1 … %2</numerusform>
             <numerusform>%n images écrites : %1 … %2</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Rendering the preview…</source>
+        <translation>Rendu de l&apos;aperçu…</translation>
     </message>
 </context>
 <context>
@@ -3236,6 +3304,18 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>● REC %1</source>
         <translation>● REC %1</translation>
     </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Échec de l&apos;enregistrement automatique : %1</translation>
+    </message>
+    <message>
+        <source>%1; using the built-in configuration instead</source>
+        <translation>%1 ; la configuration intégrée est utilisée à la place</translation>
+    </message>
+    <message>
+        <source>Finish the stroke before undoing or redoing</source>
+        <translation>Terminez le trait avant d&apos;annuler ou de rétablir</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3329,6 +3409,10 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>One cell is %1 mm (%2 cells per mm).</source>
         <translation>Une cellule mesure %1 mm (%2 cellules par mm).</translation>
+    </message>
+    <message>
+        <source>Cells must be square: for %1 x %2 cells over %3 mm the glass is %4 mm high.</source>
+        <translation>Les cellules doivent être carrées : pour %1 x %2 cellules sur %3 mm, le verre mesure %4 mm de haut.</translation>
     </message>
 </context>
 <context>

@@ -243,6 +243,18 @@
         <source>%1: cannot create the folder %2</source>
         <translation>%1: kan de map %2 niet maken</translation>
     </message>
+    <message>
+        <source>stdout: cannot write: %1</source>
+        <translation>stdout: kan niet schrijven: %1</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: bestand bestaat niet</translation>
+    </message>
+    <message>
+        <source>%1 is not in this folder; replaying the installed %2</source>
+        <translation>%1 staat niet in deze map; de geïnstalleerde %2 wordt afgespeeld</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -525,6 +537,14 @@
         <source>shots &apos;%1&apos; and &apos;%2&apos; would write the same files (%3): rename one of them</source>
         <translation>de shots &apos;%1&apos; en &apos;%2&apos; zouden dezelfde bestanden schrijven (%3): hernoem er een</translation>
     </message>
+    <message>
+        <source>stdout: cannot write: %1</source>
+        <translation>stdout: kan niet schrijven: %1</translation>
+    </message>
+    <message>
+        <source>interrupted; stdout has the contacts of the first %1 frames only</source>
+        <translation>onderbroken; stdout bevat alleen de contacten van de eerste %1 beelden</translation>
+    </message>
 </context>
 <context>
     <name>ug::core</name>
@@ -699,14 +719,6 @@
     <message>
         <source>the canvas data declares %1 bytes for %2x%3 cells with %4 channels</source>
         <translation>de doekgegevens geven %1 bytes op voor %2x%3 cellen met %4 kanalen</translation>
-    </message>
-    <message>
-        <source>tool setting &apos;%1&apos; is not a number</source>
-        <translation>gereedschapsinstelling &apos;%1&apos; is geen getal</translation>
-    </message>
-    <message>
-        <source>tool setting &apos;pigment&apos; is not a whole number</source>
-        <translation>gereedschapsinstelling &apos;pigment&apos; is geen geheel getal</translation>
     </message>
     <message>
         <source>the brush presets are %1 characters long, more than the %2 a project holds</source>
@@ -1028,20 +1040,24 @@
         <translation>de opname is gestopt waar alle lagen werden vervangen</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;</source>
-        <translation>kan &apos;%1&apos; niet schrijven</translation>
-    </message>
-    <message>
-        <source>cannot rename &apos;%1&apos; to &apos;%2&apos;; the recording is in the first</source>
-        <translation>kan &apos;%1&apos; niet hernoemen naar &apos;%2&apos;; de opname staat in het eerste</translation>
-    </message>
-    <message>
-        <source>(the recording is in &apos;%1&apos;)</source>
-        <translation>(de opname staat in &apos;%1&apos;)</translation>
-    </message>
-    <message>
         <source>the recording ended at frame %1, a frame it had deleted that came back (undo or redo)</source>
         <translation>de opname is gestopt bij beeld %1, een beeld dat de opname had verwijderd en dat terugkwam (ongedaan maken of opnieuw)</translation>
+    </message>
+    <message>
+        <source>the recording ended where a contact could not be recorded: %1</source>
+        <translation>de opname stopte waar een contact niet kon worden opgenomen: %1</translation>
+    </message>
+    <message>
+        <source>the recording could not be written: it is cut short in &apos;%1&apos;, and &apos;%2&apos; was left as it was</source>
+        <translation>de opname kon niet worden geschreven: ze is afgebroken in &apos;%1&apos;, en &apos;%2&apos; is gebleven zoals het was</translation>
+    </message>
+    <message>
+        <source>cannot rename &apos;%1&apos; to &apos;%2&apos; (%3); the recording is in the first</source>
+        <translation>kan &apos;%1&apos; niet hernoemen naar &apos;%2&apos; (%3); de opname staat in het eerste</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
     </message>
 </context>
 <context>
@@ -1385,8 +1401,12 @@
         <translation>pigment &apos;%1&apos;: %2 moet een array van 3 getallen zijn (r, g, b)</translation>
     </message>
     <message>
-        <source>pigment &apos;%1&apos;: staining must be above 0</source>
-        <translation>pigment &apos;%1&apos;: kleurkracht moet groter zijn dan 0</translation>
+        <source>pigment &apos;%1&apos;: staining must be in [0.01, 100], got %2</source>
+        <translation>pigment &apos;%1&apos;: kleurkracht moet in [0.01, 100] liggen, kreeg %2</translation>
+    </message>
+    <message>
+        <source>pigment &apos;%1&apos;: %2 must be in [0, 1], got %3</source>
+        <translation>pigment &apos;%1&apos;: %2 moet in [0, 1] liggen, kreeg %3</translation>
     </message>
 </context>
 <context>
@@ -1433,6 +1453,14 @@
     <message>
         <source>%1: not enough memory for this project</source>
         <translation>%1: niet genoeg geheugen voor dit project</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 does not exist</source>
+        <translation>%1: de map %2 bestaat niet</translation>
+    </message>
+    <message>
+        <source>%1: the folder %2 is not writable</source>
+        <translation>%1: de map %2 is niet beschrijfbaar</translation>
     </message>
 </context>
 <context>
@@ -1552,18 +1580,6 @@
         <translation>beeld %1 bestaat niet (het shot heeft er %2)</translation>
     </message>
     <message>
-        <source>dt %1 is outside 0..10 s</source>
-        <translation>dt %1 ligt buiten 0..10 s</translation>
-    </message>
-    <message>
-        <source>count %1 is outside 1..100000</source>
-        <translation>aantal %1 ligt buiten 1..100000</translation>
-    </message>
-    <message>
-        <source>drying speed %1 is outside 0..100</source>
-        <translation>droogsnelheid %1 ligt buiten 0..100</translation>
-    </message>
-    <message>
         <source>unknown command</source>
         <translation>onbekende opdracht</translation>
     </message>
@@ -1644,10 +1660,6 @@
         <translation>beeldverplaatsing %1 -&gt; %2 ligt buiten 0..%3</translation>
     </message>
     <message>
-        <source>no &apos;data&apos; text</source>
-        <translation>geen &apos;data&apos;-tekst</translation>
-    </message>
-    <message>
         <source>data parts exceed %1 bytes</source>
         <translation>de gegevensdelen zijn groter dan %1 bytes</translation>
     </message>
@@ -1656,20 +1668,12 @@
         <translation>het doek is %1x%2 cellen met %3 pigmentplaatsen; dat van de laag is %4x%5 met %6</translation>
     </message>
     <message>
-        <source>no &apos;palette&apos; array</source>
-        <translation>geen &apos;palette&apos;-array</translation>
-    </message>
-    <message>
         <source>unknown substrate &apos;%1&apos;</source>
         <translation>onbekende ondergrond &apos;%1&apos;</translation>
     </message>
     <message>
         <source>brush %1 does not exist (there are %2)</source>
         <translation>penseel %1 bestaat niet (er zijn er %2)</translation>
-    </message>
-    <message>
-        <source>no &apos;presets&apos; array</source>
-        <translation>geen &apos;presets&apos;-array</translation>
     </message>
     <message>
         <source>no brush presets</source>
@@ -1692,10 +1696,6 @@
         <translation>de beeldsnelheid %1 van de sessie ligt buiten 0.001..1000</translation>
     </message>
     <message>
-        <source>the session&apos;s setting &apos;drying_paused&apos; is not true or false</source>
-        <translation>de sessie-instelling &apos;drying_paused&apos; is niet true of false</translation>
-    </message>
-    <message>
         <source>the session&apos;s setting &apos;%1&apos; is not a list</source>
         <translation>de sessie-instelling &apos;%1&apos; is geen lijst</translation>
     </message>
@@ -1706,6 +1706,70 @@
     <message>
         <source>tool.state: the settings of tool &apos;%1&apos; are not an object</source>
         <translation>tool.state: de instellingen van gereedschap &apos;%1&apos; zijn geen object</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is missing</source>
+        <translation>argument &apos;%1&apos; ontbreekt</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not text</source>
+        <translation>argument &apos;%1&apos; is %2, geen tekst</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a number</source>
+        <translation>argument &apos;%1&apos; is %2, geen getal</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a number in %3..%4</source>
+        <translation>argument &apos;%1&apos; is %2, geen getal in %3..%4</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a whole number in %3..%4</source>
+        <translation>argument &apos;%1&apos; is %2, geen geheel getal in %3..%4</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a whole number</source>
+        <translation>argument &apos;%1&apos; is %2, geen geheel getal</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; is not true or false</source>
+        <translation>de sessie-instelling &apos;%1&apos; is niet true of false</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not true or false</source>
+        <translation>argument &apos;%1&apos; is %2, niet true of false</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not a list</source>
+        <translation>argument &apos;%1&apos; is %2, geen lijst</translation>
+    </message>
+    <message>
+        <source>argument &apos;%1&apos; is %2, not an object</source>
+        <translation>argument &apos;%1&apos; is %2, geen object</translation>
+    </message>
+    <message>
+        <source>the session&apos;s setting &apos;%1&apos; has length %2, not the %3 of &apos;layers&apos;</source>
+        <translation>de sessie-instelling &apos;%1&apos; heeft lengte %2, niet de %3 van &apos;layers&apos;</translation>
+    </message>
+    <message>
+        <source>tool.state: %1</source>
+        <translation>tool.state: %1</translation>
+    </message>
+    <message>
+        <source>tool.state: the settings of tool &apos;%1&apos;: %2</source>
+        <translation>tool.state: de instellingen van gereedschap &apos;%1&apos;: %2</translation>
+    </message>
+    <message>
+        <source>tool.state: tool &apos;%1&apos; has pigment %2, which is not in the palette</source>
+        <translation>tool.state: gereedschap &apos;%1&apos; heeft pigment %2, dat niet in het palet staat</translation>
+    </message>
+    <message>
+        <source>tool.state: the brush&apos;s carried load: %1</source>
+        <translation>tool.state: de lading van het penseel: %1</translation>
+    </message>
+    <message>
+        <source>argument &apos;pigment_slots&apos; holds %1, not a whole number</source>
+        <translation>argument &apos;pigment_slots&apos; bevat %1, geen geheel getal</translation>
     </message>
 </context>
 <context>
@@ -2335,6 +2399,10 @@
             <numerusform>%n beeld geschreven: %1 … %2</numerusform>
             <numerusform>%n beelden geschreven: %1 … %2</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Rendering the preview…</source>
+        <translation>Voorbeeld wordt berekend…</translation>
     </message>
 </context>
 <context>
@@ -3236,6 +3304,18 @@ Alles tot dat moment staat in %2.</translation>
         <source>● REC %1</source>
         <translation>● REC %1</translation>
     </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisch opslaan mislukt: %1</translation>
+    </message>
+    <message>
+        <source>%1; using the built-in configuration instead</source>
+        <translation>%1; de ingebouwde configuratie wordt gebruikt</translation>
+    </message>
+    <message>
+        <source>Finish the stroke before undoing or redoing</source>
+        <translation>Maak de streek af voor je ongedaan maakt of opnieuw doet</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3329,6 +3409,10 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>One cell is %1 mm (%2 cells per mm).</source>
         <translation>Eén cel is %1 mm (%2 cellen per mm).</translation>
+    </message>
+    <message>
+        <source>Cells must be square: for %1 x %2 cells over %3 mm the glass is %4 mm high.</source>
+        <translation>Cellen moeten vierkant zijn: voor %1 x %2 cellen over %3 mm is het glas %4 mm hoog.</translation>
     </message>
 </context>
 <context>

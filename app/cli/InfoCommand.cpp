@@ -13,6 +13,10 @@
 #include <QJsonObject>
 #include <QTextStream>
 
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
 namespace ug::cli {
 
 namespace {
@@ -78,6 +82,23 @@ QJsonObject describe(const core::Project& p)
     return o;
 }
 
+// Writes `text` to stdout and flushes it; empty when that worked, else why not (naming stdout).
+QString writeStdout(const QByteArray& text)
+{
+    errno = 0;
+    const bool written = std::fwrite(text.constData(), 1, size_t(text.size()), stdout) == size_t(text.size());
+    int error = written ? 0 : (errno != 0 ? errno : EIO);
+    errno = 0;
+    if (std::fflush(stdout) != 0 && error == 0)
+        error = errno != 0 ? errno : EIO;
+    if (std::ferror(stdout) && error == 0)
+        error = EIO;
+    if (error == 0)
+        return {};
+    return QCoreApplication::translate("cli", "stdout: cannot write: %1")
+        .arg(QString::fromLocal8Bit(std::strerror(error)));
+}
+
 int parseFileArg(QCommandLineParser& p, const QStringList& arguments, const QString& cmd, QString& file)
 {
     if (!p.parse(arguments))
@@ -111,11 +132,14 @@ int runInfo(const QStringList& arguments)
     if (!r.ok)
         return fail(r.error);
     const QJsonObject o = describe(*project);
-    QTextStream out(stdout);
     if (p.isSet(QStringLiteral("json"))) {
-        out << QJsonDocument(o).toJson(QJsonDocument::Compact) << "\n";
+        if (const QString why = writeStdout(QJsonDocument(o).toJson(QJsonDocument::Compact) + '\n');
+            !why.isEmpty())
+            return fail(why);
         return ExitOk;
     }
+    QString text;
+    QTextStream out(&text);
     const auto& s = project->settings();
     out << QCoreApplication::translate("cli", "Project:   %1").arg(s.name) << "\n"
         << QCoreApplication::translate("cli", "Canvas:    %1x%2 cells, %3x%4 mm, %5")
@@ -136,6 +160,9 @@ int runInfo(const QStringList& arguments)
                                .arg(sh.layers.size())
                 << "\n";
     }
+    out.flush();
+    if (const QString why = writeStdout(text.toUtf8()); !why.isEmpty())
+        return fail(why);
     return ExitOk;
 }
 

@@ -40,11 +40,17 @@ public:
         tick();
     }
     bool stopped() const { return m_stopped; }
+    // The file's line of the event the replay failed on (0 while it has not): the header is line
+    // 1 and every event a line, in the file's order (the reader refuses time going backwards, so
+    // the player's order is the file's).
+    qint64 errorLine() const { return m_errorLine; }
     void finish() { m_progress.finish(); }
 
 private:
     void tick()
     {
+        if (m_errorLine == 0 && m_r.hasError())
+            m_errorLine = m_done + 2;
         ++m_done;
         if (m_done % 64 == 0 || m_done == m_total)
             m_stopped = !m_callback(m_done, m_total) || m_stopped;
@@ -52,6 +58,7 @@ private:
     core::SessionReplayer& m_r;
     qint64 m_total;
     qint64 m_done = 0;
+    qint64 m_errorLine = 0;
     bool m_stopped = false;
     ProgressPrinter m_progress;
     core::ProjectStore::Progress m_callback = m_progress.callback();
@@ -94,27 +101,35 @@ int runReplay(const QStringList& arguments)
         if (!enableGlBackend(&why))
             return fail(QCoreApplication::translate("cli", "the GL backend is not available: %1").arg(why));
     }
+    // A bare file name that is not in this folder may be one of the installed sessions
+    // (demo/demo.ugsession); a path with a folder in it is always the file it names.
+    QString session = p.positionalArguments().first();
+    if (!QFileInfo::exists(session)) {
+        const QString installed = !session.isEmpty() && QFileInfo(session).fileName() == session
+                                      ? installedDataPath(QStringLiteral("demo/") + session)
+                                      : QString();
+        if (installed.isEmpty() || !QFileInfo(installed).isFile())
+            return fail(QCoreApplication::translate("cli", "%1: no such file").arg(session));
+        QTextStream(stderr) << QCoreApplication::translate(
+                                   "cli", "%1 is not in this folder; replaying the installed %2")
+                                   .arg(session, installed)
+                            << "\n";
+        session = installed;
+    }
+
     const QString out = p.value(QStringLiteral("out"));
     if (const QString why = checkProjectOutput(out); !why.isEmpty())
         return fail(why);
     if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
         return fail(QCoreApplication::translate("cli", "%1: the file exists (use --force to overwrite)").arg(out));
 
-    // A session that is not a file here may be one of the installed ones (demo/demo.ugsession).
-    QString session = p.positionalArguments().first();
-    if (!QFileInfo::exists(session)) {
-        const QString installed = installedDataPath(QStringLiteral("demo/") + QFileInfo(session).fileName());
-        if (!installed.isEmpty())
-            session = installed;
-    }
-
     input::SessionHeader header;
     QList<input::SessionEvent> events;
     if (!input::SessionReader::readAll(session, &header, &events, &err))
         return fail(err);
     auto project = core::SessionReplayer::createProject(header, scale, &err);
-    if (!project)
-        return fail(QStringLiteral("%1: %2").arg(session, err));
+    if (!project) // the header's settings: line 1
+        return fail(QStringLiteral("%1:1: %2").arg(session, err));
     const core::Id shot = project->scenes().front().shots.front().id;
     core::SessionReplayer replayer(*project, shot, 0, backend, threads);
     replayer.setHeader(header);
@@ -127,7 +142,8 @@ int runReplay(const QStringList& arguments)
         player.playAll();
     sink.finish();
     if (replayer.hasError())
-        return fail(QStringLiteral("%1: %2").arg(session, replayer.error()));
+        return fail(
+            QStringLiteral("%1:%2: %3").arg(session, QString::number(sink.errorLine()), replayer.error()));
     if (sink.stopped())
         return fail(QCoreApplication::translate("cli", "interrupted; %1 was not written").arg(out));
     replayer.finish();

@@ -17,8 +17,10 @@
 
 #include <opencv2/core.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 namespace ug::cli {
 
@@ -104,20 +106,24 @@ int runTrack(const QStringList& arguments)
     const qint64 total = capture.frameCount();
     QTextStream err(stderr);
     std::FILE* out = stdout;
-    const auto print = [out, footprints](const input::Contact& c) {
+    int writeError = 0; // errno of the first write that failed
+    const auto print = [out, footprints, &writeError](const input::Contact& c) {
+        if (writeError != 0)
+            return;
         QJsonObject o = input::ContactJson::toJson(c);
         if (!footprints)
             o.remove(QStringLiteral("footprint"));
         QByteArray line = QJsonDocument(o).toJson(QJsonDocument::Compact);
         line += '\n';
-        std::fwrite(line.constData(), 1, size_t(line.size()), out);
+        errno = 0;
+        if (std::fwrite(line.constData(), 1, size_t(line.size()), out) != size_t(line.size()))
+            writeError = errno != 0 ? errno : EIO;
     };
-
     cv::Mat image;
     qint64 t = 0;
     qint64 contacts = 0;
     int lastDecile = -1;
-    while (!ProgressPrinter::interrupted() && capture.read(&image, &t)) {
+    while (!ProgressPrinter::interrupted() && writeError == 0 && capture.read(&image, &t)) {
         for (const input::Contact& c : tracker.process(image, t)) {
             print(c);
             ++contacts;
@@ -140,12 +146,22 @@ int runTrack(const QStringList& arguments)
         print(c);
         ++contacts;
     }
-    std::fflush(out);
+    errno = 0;
+    if (std::fflush(out) != 0 && writeError == 0)
+        writeError = errno != 0 ? errno : EIO;
+    if (std::ferror(out) && writeError == 0)
+        writeError = EIO;
+    if (writeError != 0)
+        return fail(tr("stdout: cannot write: %1").arg(QString::fromLocal8Bit(std::strerror(writeError))));
     err << tr("track: %1 frames, %2 contact events%3")
                .arg(capture.framesRead())
                .arg(contacts)
                .arg(ProgressPrinter::interrupted() ? tr(" (interrupted)") : QString())
         << Qt::endl;
+    // As replay: stopped work is failed work (the contacts on stdout are the first frames' only).
+    if (ProgressPrinter::interrupted())
+        return fail(
+            tr("interrupted; stdout has the contacts of the first %1 frames only").arg(capture.framesRead()));
     return ExitOk;
 }
 

@@ -360,8 +360,9 @@ private Q_SLOTS:
                               << QStringLiteral("command 'tool.select' at 0.001 s: unknown tool 'chisel'");
         QTest::newRow("layer") << QStringLiteral("layer.select") << QJsonObject{{QStringLiteral("index"), 5}}
                                << QStringLiteral("command 'layer.select' at 0.001 s: layer 5 does not exist (the shot has 2)");
-        QTest::newRow("dt") << QStringLiteral("sim.step") << QJsonObject{{QStringLiteral("dt"), 100}}
-                            << QStringLiteral("command 'sim.step' at 0.001 s: dt 100 is outside 0..10 s");
+        QTest::newRow("dt")
+            << QStringLiteral("sim.step") << QJsonObject{{QStringLiteral("dt"), 100}}
+            << QStringLiteral("command 'sim.step' at 0.001 s: argument 'dt' is 100, not a number in 0..10");
         QTest::newRow("size") << QStringLiteral("tool.settings") << QJsonObject{{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("size"), -3}}
                               << QStringLiteral("command 'tool.settings' at 0.001 s: tool size -3 is outside 0.05..500 mm");
         QTest::newRow("canvas base64") << QStringLiteral("canvas.load") << QJsonObject{{QStringLiteral("layer"), 0}, {QStringLiteral("data"), QStringLiteral("!!")}}
@@ -434,6 +435,27 @@ private Q_SLOTS:
         QTest::newRow("names entry")
             << QStringLiteral("layer_names") << QJsonValue(QJsonArray{QStringLiteral("Sky"), true})
             << QStringLiteral("the session's setting 'layer_names' holds an entry that is not text");
+        // One entry per layer (2 here): a longer list was ignored past the last layer, unknown
+        // media included.
+        QTest::newRow("media longer")
+            << QStringLiteral("media")
+            << QJsonValue(QJsonArray{QStringLiteral("watercolour"), QStringLiteral("gouache"),
+                                     QStringLiteral("bogus")})
+            << QStringLiteral("the session's setting 'media' has length 3, not the 2 of 'layers'");
+        QTest::newRow("media shorter")
+            << QStringLiteral("media") << QJsonValue(QJsonArray{QStringLiteral("gouache")})
+            << QStringLiteral("the session's setting 'media' has length 1, not the 2 of 'layers'");
+        QTest::newRow("names longer")
+            << QStringLiteral("layer_names")
+            << QJsonValue(QJsonArray{QStringLiteral("Sky"), QStringLiteral("Sea"), QStringLiteral("Sand")})
+            << QStringLiteral("the session's setting 'layer_names' has length 3, not the 2 of 'layers'");
+        QTest::newRow("seed huge")
+            << QStringLiteral("paper_seed") << QJsonValue(4294967296.0)
+            << QStringLiteral(
+                   "the session's setting 'paper_seed' is 4294967296, not a whole number in 0..4294967295");
+        QTest::newRow("drying speed huge") // was converted to a float before its range was checked
+            << QStringLiteral("drying_speed") << QJsonValue(1e300)
+            << QStringLiteral("the session's drying speed 1e+300 is outside 0..100");
     }
     void mistypedHeaderSettingsAreRefused()
     {
@@ -461,14 +483,17 @@ private Q_SLOTS:
         };
         QTest::newRow("size text")
             << with("size", QStringLiteral("big"))
-            << QStringLiteral("command 'tool.settings' at 0.001 s: tool setting 'size' is not a number");
+            << QStringLiteral("command 'tool.settings' at 0.001 s: argument 'size' is \"big\", not a number");
         QTest::newRow("load list")
             << with("load", QJsonArray{1})
-            << QStringLiteral("command 'tool.settings' at 0.001 s: tool setting 'load' is not a number");
+            << QStringLiteral("command 'tool.settings' at 0.001 s: argument 'load' is [1], not a number");
         QTest::newRow("pigment fractional")
             << with("pigment", 1.5)
             << QStringLiteral(
-                   "command 'tool.settings' at 0.001 s: tool setting 'pigment' is not a whole number");
+                   "command 'tool.settings' at 0.001 s: argument 'pigment' is 1.5, not a whole number");
+        QTest::newRow("tool number")
+            << QJsonObject{{QStringLiteral("tool"), 3}}
+            << QStringLiteral("command 'tool.settings' at 0.001 s: argument 'tool' is 3, not text");
     }
     void mistypedToolSettingsAreRefused()
     {
@@ -479,6 +504,196 @@ private Q_SLOTS:
         QString err;
         QVERIFY(!replay(b.header(), b.events(), &err));
         QCOMPARE(err, error);
+    }
+
+    // tool.state sets every tool's settings as tool.settings does, with the same checks.
+    void toolStateChecksTheSettingsAsToolSettings_data()
+    {
+        QTest::addColumn<QJsonObject>("brush");
+        QTest::addColumn<QString>("error");
+        QTest::newRow("pigment not in the palette")
+            << QJsonObject{{QStringLiteral("pigment"), 200}}
+            << QStringLiteral(
+                   "command 'tool.state' at 0.001 s: tool.state: tool 'brush' has pigment 200, which is not "
+                   "in the palette");
+        QTest::newRow("size text")
+            << QJsonObject{{QStringLiteral("size"), QStringLiteral("big")}}
+            << QStringLiteral(
+                   "command 'tool.state' at 0.001 s: tool.state: the settings of tool 'brush': argument "
+                   "'size' is \"big\", not a number");
+    }
+    void toolStateChecksTheSettingsAsToolSettings()
+    {
+        QFETCH(QJsonObject, brush);
+        QFETCH(QString, error);
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.state"),
+                  {{QStringLiteral("active"), QStringLiteral("brush")},
+                   {QStringLiteral("tools"), QJsonObject{{QStringLiteral("brush"), brush}}}});
+        QString err;
+        QVERIFY(!replay(b.header(), b.events(), &err));
+        QCOMPARE(err, error);
+        // The same settings through tool.settings: refused too (the check tool.state lacked).
+        SessionBuilder settings;
+        QJsonObject args = brush;
+        args.insert(QStringLiteral("tool"), QStringLiteral("brush"));
+        settings.command(QStringLiteral("tool.settings"), args);
+        QVERIFY(!replay(settings.header(), settings.events(), &err));
+    }
+
+    // A command argument of the wrong type, a fractional whole number or one out of range is
+    // refused with its value as the file has it, never replaced by a default, rounded, wrapped
+    // around or converted out of range.
+    void mistypedCommandArgumentsAreRefused_data()
+    {
+        QTest::addColumn<QString>("type");
+        QTest::addColumn<QJsonObject>("args");
+        QTest::addColumn<QString>("error");
+        const QString glass = QStringLiteral("glass");
+        auto row = [](const char* name, const char* type, const QJsonObject& args, const char* error) {
+            QTest::newRow(name) << QString::fromLatin1(type) << args
+                                << QStringLiteral("command '%1' at 0.001 s: %2")
+                                       .arg(QLatin1String(type), QString::fromUtf8(error));
+        };
+        auto layer0 = [](const char* key, const QJsonValue& v) {
+            return QJsonObject{{QStringLiteral("index"), 0}, {QLatin1String(key), v}};
+        };
+        auto paper = [&](const QJsonValue& seed) {
+            return QJsonObject{{QStringLiteral("substrate"), glass}, {QStringLiteral("seed"), seed}};
+        };
+        row("seed negative", "paper.set", paper(-1),
+            "argument 'seed' is -1, not a whole number in 0..4294967295");
+        row("seed huge", "paper.set", paper(1e300),
+            "argument 'seed' is 1e+300, not a whole number in 0..4294967295");
+        row("seed above 32 bits", "paper.set", paper(4294967296.0),
+            "argument 'seed' is 4294967296, not a whole number in 0..4294967295");
+        row("seed text", "paper.set", paper(QStringLiteral("abc")),
+            "argument 'seed' is \"abc\", not a whole number in 0..4294967295");
+        row("seed fractional", "paper.set", paper(1.5),
+            "argument 'seed' is 1.5, not a whole number in 0..4294967295");
+        row("substrate missing", "paper.set", QJsonObject{{QStringLiteral("seed"), 3}},
+            "argument 'substrate' is missing");
+        row("visible text", "layer.set", layer0("visible", QStringLiteral("no")),
+            "argument 'visible' is \"no\", not true or false");
+        row("locked number", "layer.set", layer0("locked", 1), "argument 'locked' is 1, not true or false");
+        row("mask_clear object", "layer.set", layer0("mask_clear", QJsonObject{{QStringLiteral("a"), 1}}),
+            "argument 'mask_clear' is {\"a\":1}, not true or false");
+        row("name number", "layer.set", layer0("name", 5), "argument 'name' is 5, not text");
+        row("medium number", "layer.set", layer0("medium", 2), "argument 'medium' is 2, not text");
+        row("opacity text", "layer.set", layer0("opacity", QStringLiteral("x")),
+            "argument 'opacity' is \"x\", not a number in 0..1");
+        row("opacity huge", "layer.set", layer0("opacity", 1e300),
+            "argument 'opacity' is 1e+300, not a number in 0..1");
+        row("opacity above 1", "layer.set", layer0("opacity", 1.5),
+            "argument 'opacity' is 1.5, not a number in 0..1");
+        row("layer drying huge", "layer.set", layer0("drying_speed", -1e300),
+            "argument 'drying_speed' is -1e+300, not a number in 0..100");
+        row("slots not a list", "layer.set", layer0("pigment_slots", QStringLiteral("all")),
+            "argument 'pigment_slots' is \"all\", not a list");
+        row("slot text", "layer.set", layer0("pigment_slots", QJsonArray{1, QStringLiteral("a")}),
+            "argument 'pigment_slots' holds \"a\", not a whole number");
+        row("slot fractional", "layer.set", layer0("pigment_slots", QJsonArray{1.5}),
+            "argument 'pigment_slots' holds 1.5, not a whole number");
+        row("layer index missing", "layer.set", QJsonObject{{QStringLiteral("visible"), false}},
+            "argument 'index' is missing");
+        row("layer index fractional", "layer.set", QJsonObject{{QStringLiteral("index"), 0.5}},
+            "argument 'index' is 0.5, not a whole number");
+        row("layer index text", "layer.select", QJsonObject{{QStringLiteral("index"), QStringLiteral("1")}},
+            "argument 'index' is \"1\", not a whole number");
+        row("layer index beyond int", "layer.select", QJsonObject{{QStringLiteral("index"), 1e10}},
+            "argument 'index' is 10000000000, not a whole number in -2147483648..2147483647");
+        row("layer add name", "layer.add", QJsonObject{{QStringLiteral("name"), true}},
+            "argument 'name' is true, not text");
+        row("layer add index", "layer.add", QJsonObject{{QStringLiteral("index"), 1.5}},
+            "argument 'index' is 1.5, not a whole number");
+        row("layer remove missing", "layer.remove", QJsonObject{}, "argument 'index' is missing");
+        row("layer move to", "layer.move",
+            QJsonObject{{QStringLiteral("from"), 0}, {QStringLiteral("to"), 0.5}},
+            "argument 'to' is 0.5, not a whole number");
+        row("frame new index", "frame.new", QJsonObject{{QStringLiteral("index"), 0.5}},
+            "argument 'index' is 0.5, not a whole number");
+        row("frame new blank", "frame.new", QJsonObject{{QStringLiteral("blank"), QStringLiteral("yes")}},
+            "argument 'blank' is \"yes\", not true or false");
+        row("frame select", "frame.select", QJsonObject{{QStringLiteral("index"), QJsonValue::Null}},
+            "argument 'index' is null, not a whole number");
+        row("frame move", "frame.move", QJsonObject{{QStringLiteral("from"), 0}}, "argument 'to' is missing");
+        row("hold fractional", "frame.hold", QJsonObject{{QStringLiteral("hold"), 2.5}},
+            "argument 'hold' is 2.5, not a whole number in 1..1000");
+        row("hold huge", "frame.hold", QJsonObject{{QStringLiteral("hold"), 1e300}},
+            "argument 'hold' is 1e+300, not a whole number in 1..1000");
+        row("hold missing", "frame.hold", QJsonObject{}, "argument 'hold' is missing");
+        row("key text", "frame.key", QJsonObject{{QStringLiteral("key"), QStringLiteral("no")}},
+            "argument 'key' is \"no\", not true or false");
+        row("label number", "frame.key", QJsonObject{{QStringLiteral("label"), 3}},
+            "argument 'label' is 3, not text");
+        row("count fractional", "sim.step",
+            QJsonObject{{QStringLiteral("dt"), 0.01}, {QStringLiteral("count"), 2.5}},
+            "argument 'count' is 2.5, not a whole number in 1..100000");
+        row("count zero", "sim.step", QJsonObject{{QStringLiteral("dt"), 0.01}, {QStringLiteral("count"), 0}},
+            "argument 'count' is 0, not a whole number in 1..100000");
+        row("dt missing", "sim.step", QJsonObject{{QStringLiteral("count"), 2}}, "argument 'dt' is missing");
+        row("dt text", "sim.step", QJsonObject{{QStringLiteral("dt"), QStringLiteral("0.1")}},
+            "argument 'dt' is \"0.1\", not a number in 0..10");
+        row("drying speed huge", "drying.set", QJsonObject{{QStringLiteral("speed"), 1e300}},
+            "argument 'speed' is 1e+300, not a number in 0..100");
+        row("drying paused text", "drying.set", QJsonObject{{QStringLiteral("paused"), QStringLiteral("no")}},
+            "argument 'paused' is \"no\", not true or false");
+        row("dry layer", "dry.now", QJsonObject{{QStringLiteral("layer"), 0.5}},
+            "argument 'layer' is 0.5, not a whole number");
+        row("tool number", "tool.select", QJsonObject{{QStringLiteral("tool"), 5}},
+            "argument 'tool' is 5, not text");
+        row("tool missing", "tool.select", QJsonObject{}, "argument 'tool' is missing");
+        row("tool state layer", "tool.state",
+            QJsonObject{{QStringLiteral("active"), QStringLiteral("brush")}, {QStringLiteral("layer"), 0.5}},
+            "tool.state: argument 'layer' is 0.5, not a whole number");
+        row("tool state tools", "tool.state",
+            QJsonObject{{QStringLiteral("active"), QStringLiteral("brush")},
+                        {QStringLiteral("tools"), QJsonArray{}}},
+            "tool.state: argument 'tools' is [], not an object");
+        row("tool state keep", "tool.state",
+            QJsonObject{{QStringLiteral("active"), QStringLiteral("brush")},
+                        {QStringLiteral("keep_load"), 1}},
+            "tool.state: argument 'keep_load' is 1, not true or false");
+        row("brush index", "brush.select", QJsonObject{{QStringLiteral("index"), 0.5}},
+            "argument 'index' is 0.5, not a whole number");
+        row("brush keep", "brush.keep", QJsonObject{{QStringLiteral("on"), QStringLiteral("on")}},
+            "argument 'on' is \"on\", not true or false");
+        row("presets missing", "brush.presets", QJsonObject{}, "argument 'presets' is missing");
+        row("palette object", "palette.set", QJsonObject{{QStringLiteral("palette"), QJsonObject{}}},
+            "argument 'palette' is {}, not a list");
+        row("data number", "data.part", QJsonObject{{QStringLiteral("data"), 5}},
+            "argument 'data' is 5, not text");
+        row("canvas layer text", "canvas.load",
+            QJsonObject{{QStringLiteral("layer"), QStringLiteral("0")},
+                        {QStringLiteral("data"), QStringLiteral("AAAA")}},
+            "argument 'layer' is \"0\", not a whole number");
+        QTest::newRow("long value cut")
+            << QStringLiteral("layer.set") << layer0("name", QJsonArray{QString(100, QLatin1Char('x'))})
+            << QStringLiteral("command 'layer.set' at 0.001 s: argument 'name' is [\"%1..., not text")
+                   .arg(QString(55, QLatin1Char('x')));
+    }
+    void mistypedCommandArgumentsAreRefused()
+    {
+        QFETCH(QString, type);
+        QFETCH(QJsonObject, args);
+        QFETCH(QString, error);
+        SessionBuilder b;
+        b.command(type, args);
+        QString err;
+        QVERIFY(!replay(b.header(), b.events(), &err));
+        QCOMPARE(err, error);
+    }
+
+    // The seed a paper.set names is the project's, all 32 bits of it.
+    void paperSeedIsTakenWhole()
+    {
+        SessionBuilder b;
+        b.command(QStringLiteral("paper.set"), {{QStringLiteral("substrate"), QStringLiteral("glass")},
+                                                {QStringLiteral("seed"), 4294967295.0}});
+        QString err;
+        const auto p = replay(b.header(), b.events(), &err);
+        QVERIFY2(p, qPrintable(err));
+        QCOMPARE(p->settings().paperSeed, std::uint32_t(4294967295u));
     }
 
     void badCommandsNameTheProblem()

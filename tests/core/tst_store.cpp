@@ -348,7 +348,8 @@ private Q_SLOTS:
         auto p = test::makeProject(64, 64, 1, 1);
         const auto r = ProjectStore::save(*p, QStringLiteral("/nonexistent-dir/x.ugproj"));
         QVERIFY(!r.ok);
-        QVERIFY2(r.error.startsWith(QStringLiteral("/nonexistent-dir/x.ugproj.saving: cannot open")), qPrintable(r.error));
+        QCOMPARE(r.error,
+                 QStringLiteral("/nonexistent-dir/x.ugproj: the folder /nonexistent-dir does not exist"));
     }
 
     void refusesToOverwriteForeignDatabase()

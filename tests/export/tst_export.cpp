@@ -15,6 +15,7 @@
 
 #include <csignal>
 
+#include <signal.h>
 #include <sys/resource.h>
 
 using namespace ug;
@@ -529,6 +530,165 @@ private Q_SLOTS:
         run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--out"), notDir + QStringLiteral("/x_####.png")}, &rc, &err);
         QCOMPARE(rc, 1);
         QVERIFY2(err.contains(QStringLiteral("the output folder %1 is not a writable folder").arg(notDir)), qPrintable(err));
+    }
+
+    // replay names the line a bad command is on (line 1 for the header's settings), its value
+    // as the file has it, and writes nothing.
+    void replayNamesTheBadLine_data()
+    {
+        QTest::addColumn<QString>("settings");
+        QTest::addColumn<QString>("line3");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("command")
+            << QStringLiteral("{}")
+            << QStringLiteral(
+                   R"({"event":"command","t":2000,"type":"paper.set","args":{"substrate":"glass","seed":-1}})")
+            << QStringLiteral("3: command 'paper.set' at 0.002 s: argument 'seed' is -1, not a whole "
+                              "number in 0..4294967295");
+        QTest::newRow("header setting")
+            << QStringLiteral(R"({"layers":2,"media":["watercolour","gouache","bogus"]})")
+            << QStringLiteral(R"({"event":"command","t":2000,"type":"sim.step","args":{"dt":0.01}})")
+            << QStringLiteral("1: the session's setting 'media' has length 3, not the 2 of 'layers'");
+    }
+    void replayNamesTheBadLine()
+    {
+        QFETCH(QString, settings);
+        QFETCH(QString, line3);
+        QFETCH(QString, message);
+        const QString session = path(QStringLiteral("bad-line.ugsession"));
+        QFile f(session);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(QStringLiteral(
+                    R"({"format":"underglass-session","version":1,"canvas":{"widthMm":100,"heightMm":100,)"
+                    R"("widthCells":100,"heightCells":100},"settings":%1})"
+                    "\n"
+                    R"({"event":"command","t":1000,"type":"sim.step","args":{"dt":0.01}})"
+                    "\n%2\n")
+                    .arg(settings, line3)
+                    .toUtf8());
+        f.close();
+        const QString out = path(QStringLiteral("bad-line.ugproj"));
+        QFile::remove(out);
+        int rc = 0;
+        QString err;
+        run(kCli, {QStringLiteral("replay"), session, QStringLiteral("--out"), out}, &rc, &err);
+        QCOMPARE(rc, 1);
+        QVERIFY2(err.trimmed().endsWith(QStringLiteral("underglass-cli: %1:%2").arg(session, message)),
+                 qPrintable(err));
+        QVERIFY(!QFileInfo::exists(out));
+    }
+
+    // A session path is the file it names: a missing one is not swapped for the installed demo
+    // of the same name. Only a bare name missing from the working folder may be an installed
+    // session, and replay says which file it reads.
+    void replayReadsTheSessionItIsGiven()
+    {
+        int rc = 0;
+        QString err;
+        const QString missing = path(QStringLiteral("nowhere/demo.ugsession"));
+        const QString out = path(QStringLiteral("nowhere.ugproj"));
+        run(kCli, {QStringLiteral("replay"), missing, QStringLiteral("--out"), out}, &rc, &err);
+        QCOMPARE(rc, 1);
+        QCOMPARE(err.trimmed(), QStringLiteral("underglass-cli: %1: no such file").arg(missing));
+        QVERIFY(!QFileInfo::exists(out));
+
+        auto replayHere = [&](const QString& name, const QString& project) {
+            QProcess p;
+            p.setWorkingDirectory(m_dir.path());
+            p.start(kCli, {QStringLiteral("replay"), name, QStringLiteral("--out"), project});
+            p.waitForFinished(300000);
+            rc = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+            err = QString::fromUtf8(p.readAllStandardError());
+        };
+        // A bare name in the working folder is that file.
+        QVERIFY(QFile::copy(QStringLiteral(UG_TEST_DATA "/sessions/brush-stroke.ugsession"),
+                            path(QStringLiteral("here.ugsession"))));
+        replayHere(QStringLiteral("here.ugsession"), QStringLiteral("here.ugproj"));
+        QCOMPARE(rc, 0);
+        QVERIFY2(!err.contains(QStringLiteral("installed")), qPrintable(err));
+        QVERIFY(ProjectStore::validate(path(QStringLiteral("here.ugproj"))).ok);
+        // A bare name that is not here: the installed session of that name, said so, or none.
+        const QString installed = QDir::cleanPath(QFileInfo(kCli).absolutePath() +
+                                                  QStringLiteral("/../share/underglass/demo/demo.ugsession"));
+        replayHere(QStringLiteral("demo.ugsession"), QStringLiteral("demo.ugproj"));
+        if (QFileInfo::exists(installed)) {
+            QCOMPARE(rc, 0);
+            QVERIFY2(err.contains(
+                         QStringLiteral("demo.ugsession is not in this folder; replaying the installed %1")
+                             .arg(installed)),
+                     qPrintable(err));
+        } else {
+            QCOMPARE(rc, 1);
+            QCOMPARE(err.trimmed(), QStringLiteral("underglass-cli: demo.ugsession: no such file"));
+        }
+    }
+
+    // What info prints is checked as written: a full disk is failed work, naming stdout.
+    void infoFailsWhenStdoutDoes()
+    {
+        if (!QFileInfo::exists(QStringLiteral("/dev/full")))
+            QSKIP("no /dev/full here");
+        for (const QStringList& extra : {QStringList{QStringLiteral("--json")}, QStringList{}}) {
+            QProcess p;
+            p.setStandardOutputFile(QStringLiteral("/dev/full"));
+            p.start(kCli, QStringList{QStringLiteral("info"), m_project} + extra);
+            QVERIFY(p.waitForFinished(300000));
+            const QString err = QString::fromUtf8(p.readAllStandardError());
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(p.exitCode(), 1);
+            QVERIFY2(err.contains(QStringLiteral("underglass-cli: stdout: cannot write: ")), qPrintable(err));
+        }
+    }
+
+    // track's output is checked as written, and a Ctrl+C is failed work (as in replay), though the
+    // contacts so far are a complete stream.
+    void trackFailsWhenStoppedOrItsOutputDoes()
+    {
+#ifndef UG_FTIR_SYNTH
+        QSKIP("this build has no ug_ftir_synth");
+#else
+        const QString video = path(QStringLiteral("track.mkv"));
+        int rc = 0;
+        run(QStringLiteral(UG_FTIR_SYNTH),
+            {video, path(QStringLiteral("track.json")), QStringLiteral("--frames"), QStringLiteral("240")},
+            &rc);
+        QCOMPARE(rc, 0);
+        if (QFileInfo::exists(QStringLiteral("/dev/full"))) {
+            QProcess full;
+            full.setStandardOutputFile(QStringLiteral("/dev/full"));
+            full.start(kCli, {QStringLiteral("track"), video});
+            QVERIFY(full.waitForFinished(300000));
+            const QString err = QString::fromUtf8(full.readAllStandardError());
+            QCOMPARE(full.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(full.exitCode(), 1);
+            QVERIFY2(err.contains(QStringLiteral("underglass-cli: stdout: cannot write: ")), qPrintable(err));
+        }
+        QProcess p;
+        const QString jsonl = path(QStringLiteral("track.jsonl"));
+        p.setStandardOutputFile(jsonl);
+        p.setReadChannel(QProcess::StandardError);
+        p.start(kCli, {QStringLiteral("track"), video});
+        QVERIFY(p.waitForStarted());
+        // The first progress line comes once the signal handlers are in place.
+        QString err;
+        while (!err.contains(QStringLiteral("track: frame")) && p.state() == QProcess::Running) {
+            p.waitForReadyRead(10000);
+            err += QString::fromUtf8(p.readAllStandardError());
+        }
+        QVERIFY2(p.state() == QProcess::Running, "track ended before it could be interrupted");
+        QCOMPARE(::kill(pid_t(p.processId()), SIGINT), 0);
+        QVERIFY(p.waitForFinished(300000));
+        err += QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+        QCOMPARE(p.exitCode(), 1);
+        QVERIFY2(err.contains(
+                     QStringLiteral("underglass-cli: interrupted; stdout has the contacts of the first ")),
+                 qPrintable(err));
+        QFile out(jsonl);
+        QVERIFY(out.open(QIODevice::ReadOnly));
+        const QByteArray lines = out.readAll();
+        QVERIFY(lines.isEmpty() || lines.endsWith('\n'));
+#endif
     }
 };
 

@@ -475,9 +475,200 @@ private Q_SLOTS:
         FtirSettings s;
         s.threshold = 44;
         s.tools = t;
-        const FtirSettings sb = FtirSettings::fromVariantMap(s.toVariantMap());
+        FtirSettings sb;
+        QString error;
+        QVERIFY2(FtirSettings::fromVariantMap(s.toVariantMap(), &sb, &error), qPrintable(error));
         QCOMPARE(sb.threshold, 44);
         QCOMPARE(sb.tools.fingerMaxAreaMm2, 2000.0);
+        // The same through JSON (numbers come back as doubles or integers) and QSettings (INI).
+        QVERIFY2(FtirSettings::fromVariantMap(QJsonObject::fromVariantMap(s.toVariantMap()).toVariantMap(),
+                                              &sb, &error),
+                 qPrintable(error));
+        QCOMPARE(sb.threshold, 44);
+        const QString ini = m_dir.filePath(QStringLiteral("tracker.ini"));
+        QSettings(ini, QSettings::IniFormat).setValue(QStringLiteral("ftir/tracker"), s.toVariantMap());
+        QVERIFY2(FtirSettings::fromVariantMap(
+                     QSettings(ini, QSettings::IniFormat).value(QStringLiteral("ftir/tracker")).toMap(), &sb,
+                     &error),
+                 qPrintable(error));
+        QCOMPARE(sb.tools.fingerMaxAreaMm2, 2000.0);
+        // What is not there keeps its default.
+        QVERIFY(FtirSettings::fromVariantMap({}, &sb, &error));
+        QCOMPARE(sb.threshold, FtirSettings().threshold);
+    }
+
+    // A damaged setting is refused with its name and its value as written, never read as a
+    // default, a truthy string or an out-of-range int.
+    void trackerSettingsAreStrict_data()
+    {
+        QTest::addColumn<QString>("json");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("threshold text") << QStringLiteral(R"({"threshold":"abc"})")
+                                        << QStringLiteral("setting 'threshold' is \"abc\", not a number");
+        QTest::newRow("threshold numeric text")
+            << QStringLiteral(R"({"threshold":"30"})")
+            << QStringLiteral("setting 'threshold' is \"30\", not a number");
+        QTest::newRow("threshold range") << QStringLiteral(R"({"threshold":300})")
+                                         << QStringLiteral("setting 'threshold' is 300, outside 0..255");
+        QTest::newRow("threshold fraction")
+            << QStringLiteral(R"({"threshold":30.5})")
+            << QStringLiteral("setting 'threshold' is 30.5, not a whole number");
+        QTest::newRow("threshold bool") << QStringLiteral(R"({"threshold":true})")
+                                        << QStringLiteral("setting 'threshold' is true, not a number");
+        QTest::newRow("huge int") << QStringLiteral(R"({"confirmFrames":1e300})")
+                                  << QStringLiteral("setting 'confirmFrames' is 1e+300, outside 1..100000");
+        QTest::newRow("optical flow text")
+            << QStringLiteral(R"({"opticalFlow":"nope"})")
+            << QStringLiteral("setting 'opticalFlow' is \"nope\", not true or false");
+        QTest::newRow("optical flow number")
+            << QStringLiteral(R"({"opticalFlow":0})")
+            << QStringLiteral("setting 'opticalFlow' is 0, not true or false");
+        QTest::newRow("hot pixel negative")
+            << QStringLiteral(R"({"hotPixelFilter":-5})")
+            << QStringLiteral("setting 'hotPixelFilter' is -5, outside 0..31");
+        QTest::newRow("hot pixel even")
+            << QStringLiteral(R"({"hotPixelFilter":4})")
+            << QStringLiteral("setting 'hotPixelFilter' is 4: it must be 0 or 1 (off) or an odd aperture");
+        QTest::newRow("cell negative")
+            << QStringLiteral(R"({"footprintCellMm":-1})")
+            << QStringLiteral("setting 'footprintCellMm' is -1, outside 0.001..100");
+        QTest::newRow("adapt rate") << QStringLiteral(R"({"backgroundAdaptRate":2})")
+                                    << QStringLiteral("setting 'backgroundAdaptRate' is 2, outside 0..1");
+        QTest::newRow("tools not object")
+            << QStringLiteral(R"({"tools":3})") << QStringLiteral("setting 'tools' is 3, not an object");
+        QTest::newRow("tool threshold text")
+            << QStringLiteral(R"({"tools":{"fingerMaxAreaMm2":"big"}})")
+            << QStringLiteral("tools: setting 'fingerMaxAreaMm2' is \"big\", not a number");
+    }
+
+    void trackerSettingsAreStrict()
+    {
+        QFETCH(QString, json);
+        QFETCH(QString, expected);
+        const QVariantMap map = QJsonDocument::fromJson(json.toUtf8()).object().toVariantMap();
+        FtirSettings s;
+        s.threshold = 77;
+        QString error;
+        QVERIFY(!FtirSettings::fromVariantMap(map, &s, &error));
+        QCOMPARE(error, expected);
+        QCOMPARE(s.threshold, 77); // untouched
+    }
+
+    // A calibration file's fields are real numbers and booleans of the right range, and its
+    // homography a proper mapping of the camera frame onto the canvas; messages name the
+    // file, the field and its value as written.
+    void calibrationFilesAreStrict_data()
+    {
+        QTest::addColumn<QString>("json");
+        QTest::addColumn<QString>("expected");
+        const auto cal = [](const QString& fields) {
+            QString base =
+                QStringLiteral(R"("cameraWidthPx":320,"cameraHeightPx":240,"canvasWidthMm":320,)"
+                               R"("canvasHeightMm":240,"homography":[1,0,0,0,1,0,0,0,1],"fitted":true,)"
+                               R"("residualMm":0)");
+            // fields replace the base's of the same name
+            QJsonObject o = QJsonDocument::fromJson(QStringLiteral("{%1}").arg(base).toUtf8()).object();
+            const QJsonObject f =
+                QJsonDocument::fromJson(QStringLiteral("{%1}").arg(fields).toUtf8()).object();
+            for (auto it = f.begin(); it != f.end(); ++it) {
+                if (it.value().isNull())
+                    o.remove(it.key());
+                else
+                    o.insert(it.key(), it.value());
+            }
+            return QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Compact));
+        };
+        QTest::newRow("camera width text")
+            << cal(QStringLiteral(R"("cameraWidthPx":"320")"))
+            << QStringLiteral("the calibration's 'cameraWidthPx' is \"320\", not a number");
+        QTest::newRow("camera height bool")
+            << cal(QStringLiteral(R"("cameraHeightPx":true)"))
+            << QStringLiteral("the calibration's 'cameraHeightPx' is true, not a number");
+        QTest::newRow("camera width fraction")
+            << cal(QStringLiteral(R"("cameraWidthPx":320.5)"))
+            << QStringLiteral("the calibration's 'cameraWidthPx' is 320.5, not a whole number of pixels from "
+                              "1 to 65536");
+        QTest::newRow("canvas negative")
+            << cal(QStringLiteral(R"("canvasHeightMm":-240)"))
+            << QStringLiteral(
+                   "the calibration's 'canvasHeightMm' is -240, not a size above 0 and up to 100000 mm");
+        QTest::newRow("homography text")
+            << cal(QStringLiteral(R"("homography":["1",0,0,0,1,0,0,0,1])"))
+            << QStringLiteral("the calibration homography's entry 1 is \"1\", not a finite number");
+        QTest::newRow("homography bool")
+            << cal(QStringLiteral(R"("homography":[1,0,0,0,1,0,0,0,true])"))
+            << QStringLiteral("the calibration homography's entry 9 is true, not a finite number");
+        QTest::newRow("homography not a list")
+            << cal(QStringLiteral(R"("homography":7)"))
+            << QStringLiteral("the calibration's 'homography' is 7, not a list of 9 numbers");
+        QTest::newRow("fitted text") << cal(QStringLiteral(R"("fitted":"no")"))
+                                     << QStringLiteral(
+                                            "the calibration's 'fitted' is \"no\", not true or false");
+        QTest::newRow("fitted missing")
+            << cal(QStringLiteral(R"("fitted":null)")) << QStringLiteral("the calibration has no 'fitted'");
+        QTest::newRow("residual text")
+            << cal(QStringLiteral(R"("residualMm":"abc")"))
+            << QStringLiteral("the calibration's 'residualMm' is \"abc\", not a distance of 0 mm or more");
+        QTest::newRow("horizon across the frame")
+            << cal(QStringLiteral(R"("homography":[1,0,0,0,1,0,0.01,0,-1])"))
+            << QStringLiteral(
+                   "the calibration puts the horizon across the camera frame (the corner (0, 0) px maps "
+                   "to w = -1, not in front of the camera)");
+        // (A frame in front of the horizon maps to a convex quadrilateral: that check has no row.)
+        QTest::newRow("flat") << cal(QStringLiteral(R"("homography":[1,0,0,0,0.000001,0,0,0,1])"))
+                              << QStringLiteral(
+                                     "the calibration maps the camera frame onto 0.0768 mm², absurd next "
+                                     "to the 320 x 240 mm canvas");
+        QTest::newRow("speck") << cal(QStringLiteral(R"("homography":[0.01,0,0,0,0.01,0,0,0,1])"))
+                               << QStringLiteral(
+                                      "the calibration maps the camera frame onto 7.68 mm², absurd next "
+                                      "to the 320 x 240 mm canvas");
+        QTest::newRow("huge") << cal(QStringLiteral(R"("homography":[1e12,0,0,0,1e12,0,0,0,1])"))
+                              << QStringLiteral(
+                                     "the calibration maps the camera frame onto 7.68e+28 mm², absurd "
+                                     "next to the 320 x 240 mm canvas");
+    }
+
+    void calibrationFilesAreStrict()
+    {
+        QFETCH(QString, json);
+        QFETCH(QString, expected);
+        const QString file = m_dir.filePath(QStringLiteral("strict.json"));
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(json.toUtf8());
+        f.close();
+        FtirCalibration c(QSizeF(320, 240), QSizeF(400, 300));
+        const auto before = c.homography();
+        QVERIFY2(!c.loadFile(file), qPrintable(json));
+        QCOMPARE(c.errorString(), file + QStringLiteral(": ") + expected);
+        QCOMPARE(c.homography(), before); // not half applied
+    }
+
+    // A broken calibration in the source's settings is said and leaves the one it had; a
+    // broken tracker setting too.
+    void sourceRefusesBrokenSettings()
+    {
+        FtirSource source;
+        FtirCalibration fitted(QSizeF(320, 240), QSizeF(400, 300));
+        QVERIFY(
+            fitted.fitFourCorners({QPointF(10, 10), QPointF(300, 12), QPointF(305, 230), QPointF(8, 228)}));
+        source.setCalibration(fitted);
+        QVariantMap calibration = fitted.toVariantMap();
+        calibration.remove(QStringLiteral("fitted"));
+        FtirSettings tracker;
+        tracker.threshold = 50;
+        QVariantMap trackerMap = tracker.toVariantMap();
+        trackerMap.insert(QStringLiteral("threshold"), QStringLiteral("abc"));
+        source.setSettings(
+            {{QStringLiteral("calibration"), calibration}, {QStringLiteral("tracker"), trackerMap}});
+        QCOMPARE(source.errorString(), QStringLiteral("the calibration has no 'fitted'"));
+        QVERIFY(source.calibration().isFitted());
+        QCOMPARE(source.calibration().homography(), fitted.homography());
+        QCOMPARE(source.trackerSettings().threshold, FtirSettings().threshold);
+        source.setSettings({{QStringLiteral("tracker"), trackerMap}});
+        QCOMPARE(source.errorString(),
+                 QStringLiteral("FTIR tracker settings: setting 'threshold' is \"abc\", not a number"));
     }
 
     void featuresOfFootprints()

@@ -137,7 +137,8 @@ private Q_SLOTS:
         Contact c = tricky(1, ContactPhase::Down, 100);
         c.pressure = std::numeric_limits<double>::quiet_NaN();
         QVERIFY(!writer.writeContact(c));
-        QVERIFY(writer.errorString().contains(QStringLiteral("not finite")));
+        QCOMPARE(writer.errorString(),
+                 QStringLiteral("contact 1 at 100 us: field 'pressure' is not a finite number"));
         QVERIFY(writer.writeContact(tricky(1, ContactPhase::Down, 100)));
         QVERIFY(!writer.writeContact(tricky(1, ContactPhase::Move, 99)));
         QCOMPARE(writer.errorString(), QStringLiteral("timestamp 99 us is earlier than the previous event (100 us)"));
@@ -145,6 +146,125 @@ private Q_SLOTS:
         bad.canvasWidthCells = 0;
         SessionWriter second;
         QVERIFY(!second.open(&buffer, bad));
+    }
+
+    // The writer applies the reader's own checks (ContactJson::check()): a contact it refuses
+    // writes nothing, and the same contact written by hand is what the reader refuses.
+    void writerAppliesTheReaderLimits_data()
+    {
+        QTest::addColumn<Contact>("contact");
+        QTest::addColumn<QString>("expected");
+        Contact far = tricky(1, ContactPhase::Move, 200);
+        far.positionMm = QPointF(5000, 10);
+        far.footprint = {};
+        QTest::newRow("position far outside")
+            << far << QStringLiteral("position (5000, 10) mm is far outside the 400 x 300 mm canvas");
+        Contact fast = tricky(1, ContactPhase::Move, 200);
+        fast.velocityMmPerS = QPointF(2e5, 0);
+        QTest::newRow("absurd velocity") << fast << QStringLiteral("velocity (200000, 0) mm/s is absurd");
+        Contact spin = tricky(1, ContactPhase::Move, 200);
+        spin.angularVelocity = -2e4;
+        QTest::newRow("absurd spin") << spin << QStringLiteral("angular velocity -20000 rad/s is absurd");
+        Contact tilt = tricky(1, ContactPhase::Move, 200);
+        tilt.tiltYDeg = 91;
+        QTest::newRow("tilt") << tilt << QStringLiteral("tilt (-90, 91) is outside -90..90 degrees");
+        Contact fp = tricky(1, ContactPhase::Move, 200);
+        fp.footprint.setOriginMm(QPointF(5000, 10));
+        QTest::newRow("footprint far outside")
+            << fp
+            << QStringLiteral(
+                   "footprint at (5000, 10) mm, %1 x %2 mm, is far outside the 400 x 300 mm canvas")
+                   .arg(QString::number(fp.footprint.width() * fp.footprint.cellMm(), 'g',
+                                        QLocale::FloatingPointShortest),
+                        QString::number(fp.footprint.height() * fp.footprint.cellMm(), 'g',
+                                        QLocale::FloatingPointShortest));
+        Contact away = tricky(1, ContactPhase::Move, 200);
+        away.footprint = Footprint::ellipse(QPointF(350, 50), 2.0, 2.0, 0.0, 0.5);
+        QTest::newRow("footprint not near")
+            << away
+            << QStringLiteral("footprint at (%1, %2) mm, %3 x %4 mm, is not near the contact at (%5, %6) mm")
+                   .arg(QString::number(away.footprint.originMm().x(), 'g', QLocale::FloatingPointShortest),
+                        QString::number(away.footprint.originMm().y(), 'g', QLocale::FloatingPointShortest),
+                        QString::number(away.footprint.width() * 0.5, 'g', QLocale::FloatingPointShortest),
+                        QString::number(away.footprint.height() * 0.5, 'g', QLocale::FloatingPointShortest),
+                        QString::number(away.positionMm.x(), 'g', QLocale::FloatingPointShortest),
+                        QString::number(away.positionMm.y(), 'g', QLocale::FloatingPointShortest));
+        Contact cell = tricky(1, ContactPhase::Move, 200);
+        cell.footprint = Footprint(cell.positionMm, 1e-300, 2, 2);
+        QTest::newRow("footprint cell") << cell << QStringLiteral("footprint: cell size 1e-300 mm is absurd");
+        QTest::newRow("down twice") << tricky(1, ContactPhase::Down, 200)
+                                    << QStringLiteral("contact 1 goes down twice");
+        QTest::newRow("move before down")
+            << tricky(2, ContactPhase::Move, 200) << QStringLiteral("contact 2 move before it went down");
+    }
+
+    void writerAppliesTheReaderLimits()
+    {
+        QFETCH(Contact, contact);
+        QFETCH(QString, expected);
+        QBuffer buffer;
+        QVERIFY(buffer.open(QIODevice::ReadWrite));
+        SessionWriter writer;
+        QVERIFY(writer.open(&buffer, header()));
+        QVERIFY(writer.writeContact(tricky(1, ContactPhase::Down, 100)));
+        const QByteArray good = buffer.data();
+        QVERIFY(!writer.writeContact(contact));
+        QCOMPARE(writer.errorString(),
+                 QStringLiteral("contact %1 at 200 us: %2").arg(contact.id).arg(expected));
+        QCOMPARE(buffer.data(), good); // nothing half written
+        QCOMPARE(writer.downContacts().size(), 1);
+
+        // Written anyway, the reader refuses that line with the same problem.
+        QByteArray bad =
+            good + QJsonDocument(ContactJson::toJson(contact)).toJson(QJsonDocument::Compact) + '\n';
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY(!SessionReader::readAll(bad, QStringLiteral("bad"), nullptr, &events, &error));
+        QCOMPARE(error, QStringLiteral("bad:3: ") + expected);
+
+        // The good part, with the stroke ended, replays.
+        Contact up = writer.downContacts().first();
+        up.phase = ContactPhase::Up;
+        up.timeUs = 300;
+        QVERIFY(writer.writeContact(up));
+        QVERIFY(writer.downContacts().isEmpty());
+        QVERIFY2(SessionReader::readAll(buffer.data(), QStringLiteral("good"), nullptr, &events, &error),
+                 qPrintable(error));
+        QCOMPARE(events.size(), 2);
+    }
+
+    // A session that ends with a contact down loses that stroke on replay: refused, naming the
+    // contact and its last line, whether read whole or streamed.
+    void openContactAtTheEndIsRefused()
+    {
+        QBuffer buffer;
+        QVERIFY(buffer.open(QIODevice::ReadWrite));
+        SessionWriter writer;
+        QVERIFY(writer.open(&buffer, header()));
+        QVERIFY(writer.writeContact(tricky(7, ContactPhase::Down, 100)));
+        QVERIFY(writer.writeContact(tricky(7, ContactPhase::Move, 200)));
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY(!SessionReader::readAll(buffer.data(), QStringLiteral("open"), nullptr, &events, &error));
+        QCOMPARE(error,
+                 QStringLiteral(
+                     "open: contact 7 is still down at the end of the file (its last event is line 3)"));
+        SessionReader reader;
+        buffer.seek(0);
+        QVERIFY(reader.open(&buffer, QStringLiteral("open")));
+        SessionEvent e;
+        QVERIFY(reader.next(&e));
+        QVERIFY(reader.next(&e));
+        QVERIFY(!reader.next(&e));
+        QVERIFY(reader.hasError());
+        QCOMPARE(reader.errorString(), error);
+        // A frame's recorded input stored mid-stroke (a save while painting) reads whole: the
+        // stroke is not in the document yet, and its replay leaves it out too.
+        events.clear();
+        QVERIFY2(SessionReader::readAll(buffer.data(), QStringLiteral("open"), nullptr, &events, &error,
+                                        SessionReader::OpenAtEnd::Allow),
+                 qPrintable(error));
+        QCOMPARE(events.size(), 2);
     }
 
     void malformedSessionsAreRefused_data()
@@ -363,9 +483,11 @@ private Q_SLOTS:
         zeros.angularVelocity = -0.0;
         router.dispatchContact(zeros);
         QVERIFY(!std::signbit(live.contacts.last().velocityMmPerS.x()));
+        zeros.phase = ContactPhase::Up; // a session ends with every contact up
+        router.dispatchContact(zeros);
         writer.close();
         QCOMPARE(failures.size(), 0);
-        QCOMPARE(live.contacts.size(), 3 * 20 + 5 + 1);
+        QCOMPARE(live.contacts.size(), 3 * 20 + 5 + 2);
         QCOMPARE(live.commands.size(), 2);
 
         SessionHeader h;

@@ -14,12 +14,15 @@
 #include <ui/SimulationController.h>
 #include <ui/ToolsDock.h>
 
+#include <core/FrameSimulation.h>
 #include <core/LayerModel.h>
+#include <core/LiveSessionRecorder.h>
 #include <core/Palette.h>
 #include <core/Project.h>
 #include <core/SessionReplayer.h>
 #include <core/commands/FrameCommands.h>
 #include <core/commands/LayerCommands.h>
+#include <input/Contact.h>
 #include <input/SessionPlayer.h>
 #include <input/SessionReader.h>
 
@@ -39,6 +42,11 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <csignal>
+#ifdef Q_OS_UNIX
+#include <sys/resource.h>
+#endif
+
 using namespace ug;
 
 class TestSessionRecording : public QObject
@@ -57,6 +65,43 @@ private:
     void mouseStroke(QPointF fromMm, QPointF toMm, int steps = 8) { test::mouseStroke(canvas(), fromMm, toMm, steps); }
     bool settle(int index) { return test::settleTo(sim(), stack(), index); }
     QAbstractButton* button(QWidget* in, const QString& name) const { return in->findChild<QAbstractButton*>(name); }
+
+    // LiveSessionRecorder on its own, on a frame of the window's project.
+    struct Recorder
+    {
+        std::unique_ptr<core::FrameSimulation> sim;
+        core::LiveSessionRecorder rec;
+        core::LiveSessionRecorder::FrameInfo frame;
+    };
+    void startRecorder(Recorder& r, const QString& path, bool* ok, QString* error)
+    {
+        const core::Shot& shot = *m_window->session()->shot();
+        r.sim =
+            std::make_unique<core::FrameSimulation>(project()->settings(), shot, 0, ug::sim::Backend::Cpu, 1);
+        r.frame = {shot.frames[0].id, 1, false, {}};
+        *ok = r.rec.start(path, *r.sim, r.frame, 1000, error);
+    }
+    static input::Contact contactAt(input::ContactPhase phase, qint64 t, QPointF mm)
+    {
+        input::Contact c;
+        c.id = 1;
+        c.phase = phase;
+        c.timeUs = t;
+        c.positionMm = mm;
+        c.tool = input::ToolHint::Mouse;
+        return c;
+    }
+    static QByteArray contents(const QString& path)
+    {
+        QFile f(path);
+        return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+    }
+    static void writeFile(const QString& path, const QByteArray& data)
+    {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(data);
+    }
 
     // Replays `path` headless as the CLI does; empty string or the error.
     static QString replay(const QString& path, std::unique_ptr<core::Project>& out)
@@ -343,6 +388,106 @@ private Q_SLOTS:
         QVERIFY2(err.isEmpty(), qPrintable(err));
         QVERIFY(replayed->settings().brushPresets == project()->settings().brushPresets);
         compareShots(*m_window->session()->shot(), replayed->scenes().front().shots.front());
+    }
+
+    // A contact the writer refuses (far off the canvas) ends the recording with the reason;
+    // the stroke gets its up, and the file replaces the old recording whole and replays.
+    void refusedContactEndsTheRecording()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("refused.ugsession"));
+        writeFile(path, "an older recording\n");
+        Recorder r;
+        bool ok = false;
+        QString error;
+        startRecorder(r, path, &ok, &error);
+        QVERIFY2(ok, qPrintable(error));
+        r.rec.contact(contactAt(input::ContactPhase::Down, 2000, {10, 10}));
+        r.rec.contact(contactAt(input::ContactPhase::Move, 3000, {12, 10}));
+        QVERIFY(r.rec.isOpen());
+        r.rec.contact(contactAt(input::ContactPhase::Move, 4000, {5000, 10}));
+        QVERIFY(!r.rec.isOpen());
+        QCOMPARE(r.rec.stopReason(),
+                 QStringLiteral("the recording ended where a contact could not be recorded: "
+                                "contact 1 at 4000 us: position (5000, 10) mm is far outside "
+                                "the 60 x 40 mm canvas"));
+        QVERIFY(!QFile::exists(path + QStringLiteral(".part")));
+        input::SessionHeader header;
+        QList<input::SessionEvent> events;
+        QVERIFY2(input::SessionReader::readAll(path, &header, &events, &error), qPrintable(error));
+        QCOMPARE(events.last().kind, input::SessionEvent::Kind::Contact);
+        QCOMPARE(events.last().contact.phase, input::ContactPhase::Up);
+        QCOMPARE(events.last().contact.positionMm, QPointF(12, 10));
+        QVERIFY(!r.rec.finish(nullptr, {}, {}, &error));
+        QCOMPARE(error, r.rec.stopReason());
+    }
+
+    // Stopping with a contact still down ends its stroke there: the file replays.
+    void finishEndsContactsStillDown()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("down.ugsession"));
+        Recorder r;
+        bool ok = false;
+        QString error;
+        startRecorder(r, path, &ok, &error);
+        QVERIFY2(ok, qPrintable(error));
+        r.rec.contact(contactAt(input::ContactPhase::Down, 2000, {10, 10}));
+        r.rec.contact(contactAt(input::ContactPhase::Move, 3000, {11, 12}));
+        QVERIFY2(r.rec.finish(r.sim.get(), {r.frame}, {}, &error), qPrintable(error));
+        QList<input::SessionEvent> events;
+        QVERIFY2(input::SessionReader::readAll(path, nullptr, &events, &error), qPrintable(error));
+        QCOMPARE(events.last().contact.phase, input::ContactPhase::Up);
+        QCOMPARE(events.last().contact.positionMm, QPointF(11, 12));
+    }
+
+    // A recording that cannot be written keeps its .part and leaves the old file alone; the
+    // .part, cut short inside its last line, is refused by the reader, which says so.
+    void failedWriteKeepsTheOldRecording()
+    {
+#ifdef Q_OS_UNIX
+        const QString path = m_dir.filePath(QStringLiteral("full.ugsession"));
+        const QByteArray old = "the good recording\n";
+        writeFile(path, old);
+        Recorder r;
+        bool ok = false;
+        QString error;
+        startRecorder(r, path, &ok, &error);
+        QVERIFY2(ok, qPrintable(error));
+        r.rec.contact(contactAt(input::ContactPhase::Down, 2000, {10, 10}));
+        const QString part = path + QStringLiteral(".part");
+        const qint64 written = QFileInfo(part).size();
+        // The disk fills up 40 bytes into the next line.
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit before{};
+        QCOMPARE(getrlimit(RLIMIT_FSIZE, &before), 0);
+        rlimit full = before;
+        full.rlim_cur = rlim_t(written + 40);
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &full), 0);
+        for (int i = 1; i <= 3 && r.rec.isOpen(); ++i)
+            r.rec.contact(contactAt(input::ContactPhase::Move, 2000 + i * 1000, {10.0 + i, 10}));
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &before), 0);
+        QVERIFY(!r.rec.isOpen());
+        QVERIFY2(r.rec.stopReason().startsWith(QStringLiteral("cannot write '%1'").arg(part)),
+                 qPrintable(r.rec.stopReason()));
+        QVERIFY2(
+            r.rec.stopReason().endsWith(QStringLiteral("(the recording could not be written: it is cut short "
+                                                       "in '%1', and '%2' was left as it was)")
+                                            .arg(part, path)),
+            qPrintable(r.rec.stopReason()));
+        QCOMPARE(contents(path), old);
+        QVERIFY(QFile::exists(part));
+        QList<input::SessionEvent> events;
+        QVERIFY(!input::SessionReader::readAll(part, nullptr, &events, &error));
+        const int lines = int(contents(part).count('\n'));
+        QCOMPARE(error,
+                 QStringLiteral("%1:%2: the file is cut short: it ends inside this line (the last complete "
+                                "line is %3)")
+                     .arg(part)
+                     .arg(lines + 1)
+                     .arg(lines));
+        QVERIFY(!r.rec.finish(nullptr, {}, {}, &error));
+#else
+        QSKIP("fills the disk with RLIMIT_FSIZE");
+#endif
     }
 
     void unwritableFileIsRefused()

@@ -62,9 +62,17 @@ void FtirSource::setSettings(const QVariantMap& settings)
 {
     m_cameraIndex = settings.value(QStringLiteral("cameraIndex"), m_cameraIndex).toInt();
     m_videoFile = settings.value(QStringLiteral("videoFile"), m_videoFile).toString();
-    setTrackerSettings(FtirSettings::fromVariantMap(settings.value(QStringLiteral("tracker")).toMap()));
-    FtirCalibration calibration;
+    // A damaged part is refused whole and said; the source keeps what it had.
     QString error;
+    const QVariant tracker = settings.value(QStringLiteral("tracker"));
+    FtirSettings trackerSettings;
+    if (tracker.isValid() && tracker.metaType().id() != QMetaType::QVariantMap)
+        setErrorString(tr("FTIR tracker settings: not a group of settings"));
+    else if (FtirSettings::fromVariantMap(tracker.toMap(), &trackerSettings, &error))
+        setTrackerSettings(trackerSettings);
+    else
+        setErrorString(tr("FTIR tracker settings: %1").arg(error));
+    FtirCalibration calibration;
     if (settings.contains(QStringLiteral("calibration"))) {
         if (FtirCalibration::fromVariantMap(settings.value(QStringLiteral("calibration")).toMap(), &calibration, &error))
             setCalibration(calibration);
