@@ -382,13 +382,8 @@ bool SessionReplayer::applyToolState(FrameSimulation& sim, const QJsonObject& ar
             *error = tr("tool.state: the settings of tool '%1': %2").arg(it.key(), bad);
             return false;
         }
-        // As tool.settings: a pigment the palette lacks is refused, not painted as nothing.
-        if (s.pigment >= int(sim.settings().palette.size())) {
-            *error = tr("tool.state: tool '%1' has pigment %2, which is not in the palette")
-                         .arg(it.key())
-                         .arg(s.pigment);
-            return false;
-        }
+        // A pigment the palette lacks is kept: the live tools held it (a pigment added and
+        // undone again) and painted clear water with it, and so does the replay.
         sim.tools().setSettings(t, s);
     }
     sim.tools().setActiveTool(active);

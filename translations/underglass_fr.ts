@@ -1760,10 +1760,6 @@
         <translation>tool.state : les réglages de l&apos;outil « %1 » : %2</translation>
     </message>
     <message>
-        <source>tool.state: tool &apos;%1&apos; has pigment %2, which is not in the palette</source>
-        <translation>tool.state : l&apos;outil « %1 » a le pigment %2, qui n&apos;est pas dans la palette</translation>
-    </message>
-    <message>
         <source>tool.state: the brush&apos;s carried load: %1</source>
         <translation>tool.state : la charge portée par le pinceau : %1</translation>
     </message>

@@ -1760,10 +1760,6 @@
         <translation>tool.state: de instellingen van gereedschap &apos;%1&apos;: %2</translation>
     </message>
     <message>
-        <source>tool.state: tool &apos;%1&apos; has pigment %2, which is not in the palette</source>
-        <translation>tool.state: gereedschap &apos;%1&apos; heeft pigment %2, dat niet in het palet staat</translation>
-    </message>
-    <message>
         <source>tool.state: the brush&apos;s carried load: %1</source>
         <translation>tool.state: de lading van het penseel: %1</translation>
     </message>

@@ -113,11 +113,16 @@ void PaletteDock::refresh()
                              .arg(pig.K[0], 0, 'g', 3).arg(pig.K[1], 0, 'g', 3).arg(pig.K[2], 0, 'g', 3)
                              .arg(pig.S[0], 0, 'g', 3).arg(pig.S[1], 0, 'g', 3).arg(pig.S[2], 0, 'g', 3));
     }
-    m_pigments->setCurrentRow(std::min(current, m_pigments->count() - 1));
+    const int row = std::min(current, m_pigments->count() - 1);
+    m_pigments->setCurrentRow(row);
     if (const core::Layer* l = m_session->activeLayer())
         m_medium->setCurrentIndex(m_medium->findData(int(l->medium)));
     m_substrate->setCurrentIndex(m_substrate->findData(int(p->settings().substrate)));
     m_updating = false;
+    // The palette lost the selected pigment (an added pigment undone): the tools take the one
+    // now shown instead of keeping an index past the palette's end.
+    if (row != current && row >= 0)
+        Q_EMIT pigmentSelected(row);
 }
 
 void PaletteDock::addPigment()

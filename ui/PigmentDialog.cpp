@@ -80,7 +80,7 @@ PigmentDialog::PigmentDialog(QWidget* parent) : QDialog(parent)
 
     auto* props = new QFormLayout;
     m_density = new QDoubleSpinBox(this);
-    m_density->setRange(0.001, 10.0);
+    m_density->setRange(0.001, 1.0); // what LayerSetup::validate and the palette JSON accept
     m_density->setDecimals(3);
     m_density->setValue(0.05);
     m_staining = new QDoubleSpinBox(this);

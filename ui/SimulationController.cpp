@@ -10,6 +10,7 @@
 #include <core/SessionReplayer.h>
 #include <core/commands/LayerCommands.h>
 #include <input/Contact.h>
+#include <input/ContactJson.h>
 #include <input/SessionHeader.h>
 #include <input/SessionWriter.h>
 #ifdef UG_HAVE_SIM_GL
@@ -94,6 +95,7 @@ void SimulationController::post(Task task)
 
 void SimulationController::onProjectChanged(core::Project* project)
 {
+    m_recordable.clear();
     if (m_project)
         disconnect(m_project, nullptr, this, nullptr);
     if (m_project != project) {
@@ -406,8 +408,40 @@ void SimulationController::onCanvasChanged(core::Id shotId, core::Id frameId, co
     });
 }
 
-void SimulationController::onContact(const input::Contact& contact)
+void SimulationController::onContact(const input::Contact& sample)
 {
+    // What a recording cannot hold (a pointer dragged more than half a canvas past its edge, a
+    // footprint out there) reaches neither the paint nor the recordings, so that a replay of
+    // either does what the live frame did: the stroke waits for the pointer to come back
+    // within reach (a stroke pressed out there starts there), and a release out there ends it
+    // where it last was.
+    input::Contact contact = sample;
+    if (m_project) {
+        const sim::CanvasGeometry& g = m_project->settings().geometry;
+        input::SessionHeader h;
+        h.canvasWidthMm = g.widthMm;
+        h.canvasHeightMm = g.heightMm;
+        h.canvasWidthCells = g.width;
+        h.canvasHeightCells = g.height;
+        QString problem;
+        const auto last = m_recordable.find(contact.key());
+        if (!input::ContactJson::check(contact, h, &problem)) {
+            if (contact.phase != input::ContactPhase::Up || last == m_recordable.end())
+                return;
+            input::Contact up = last->second;
+            up.phase = input::ContactPhase::Up;
+            up.timeUs = std::max(up.timeUs, contact.timeUs);
+            contact = up;
+        } else if (contact.phase != input::ContactPhase::Down && last == m_recordable.end()) {
+            if (contact.phase == input::ContactPhase::Up)
+                return;
+            contact.phase = input::ContactPhase::Down;
+        }
+        if (contact.phase == input::ContactPhase::Up)
+            m_recordable.erase(contact.key());
+        else
+            m_recordable[contact.key()] = contact;
+    }
     if (contact.phase == input::ContactPhase::Down)
         m_strokeActive = true;
     post([this, contact](std::unique_ptr<core::FrameSimulation>& sim) {

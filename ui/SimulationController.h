@@ -27,6 +27,7 @@
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 class QBuffer;
@@ -245,6 +246,8 @@ private:
     std::atomic<quint64> m_imageSerial{0};
     std::atomic<bool> m_imageNotifyPending{false};
     std::atomic<bool> m_strokeActive{false};
+    // GUI thread: the last contact of each stroke that a recording can hold (onContact).
+    std::unordered_map<quint64, input::Contact> m_recordable;
     std::atomic<int> m_pendingDeliveries{0};
 
     // Recording (the ids are the GUI's view; the buffer and writer belong to the worker).

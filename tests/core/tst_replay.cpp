@@ -506,16 +506,24 @@ private Q_SLOTS:
         QCOMPARE(err, error);
     }
 
+    // A tool state that holds a pigment the palette lacks (the GUI keeps the index of a pigment
+    // added and undone again, and paints clear water with it) replays as it painted.
+    void toolStateKeepsAPigmentThePaletteLacks()
+    {
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.state"),
+                  {{QStringLiteral("active"), QStringLiteral("brush")},
+                   {QStringLiteral("tools"),
+                    QJsonObject{{QStringLiteral("brush"), QJsonObject{{QStringLiteral("pigment"), 200}}}}}});
+        QString err;
+        QVERIFY2(replay(b.header(), b.events(), &err), qPrintable(err));
+    }
+
     // tool.state sets every tool's settings as tool.settings does, with the same checks.
     void toolStateChecksTheSettingsAsToolSettings_data()
     {
         QTest::addColumn<QJsonObject>("brush");
         QTest::addColumn<QString>("error");
-        QTest::newRow("pigment not in the palette")
-            << QJsonObject{{QStringLiteral("pigment"), 200}}
-            << QStringLiteral(
-                   "command 'tool.state' at 0.001 s: tool.state: tool 'brush' has pigment 200, which is not "
-                   "in the palette");
         QTest::newRow("size text")
             << QJsonObject{{QStringLiteral("size"), QStringLiteral("big")}}
             << QStringLiteral(

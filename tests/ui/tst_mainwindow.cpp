@@ -539,14 +539,17 @@ private Q_SLOTS:
         QVERIFY(loaded.count() == 1 || loaded.wait(10000));
         QTRY_VERIFY(!m_window->io()->isBusy());
         QTest::qWait(50); // the close it queued has run by now
-        // Whatever the open ended with, a later edit is asked about again.
-        if (m_window->isVisible()) {
-            mouseStroke({40, 40}, {60, 50}, 4);
-            QTRY_VERIFY(m_window->isWindowModified());
-            answerNextMessageBox(QMessageBox::Cancel);
-            QVERIFY(!m_window->close());
-            QVERIFY(m_window->isVisible());
+        // Whatever the open ended with (cancelled, or done first and then closed, the project
+        // being clean), a later edit is asked about again.
+        if (!m_window->isVisible()) {
+            m_window->show();
+            QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
         }
+        mouseStroke({40, 40}, {60, 50}, 4);
+        QTRY_VERIFY(m_window->isWindowModified());
+        answerNextMessageBox(QMessageBox::Cancel);
+        QVERIFY(!m_window->close());
+        QVERIFY(m_window->isVisible());
     }
 
     // An edit that merges into the top undo step while a save runs (an opacity drag) keeps

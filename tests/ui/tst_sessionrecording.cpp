@@ -392,6 +392,26 @@ private Q_SLOTS:
 
     // A contact the writer refuses (far off the canvas) ends the recording with the reason;
     // the stroke gets its up, and the file replaces the old recording whole and replays.
+    // A stroke dragged and released far past the canvas (more than the margin a recording
+    // holds): neither the paint nor the recording sees the samples out there, the stroke ends
+    // where it last was in reach, the recording goes on and replays to the same shot.
+    void strokeDraggedFarOffTheCanvasReplays()
+    {
+        const QString path = m_dir.filePath(QStringLiteral("offcanvas.ugsession"));
+        QVERIFY(m_window->startSessionRecording(path));
+        const int steps = stack()->index();
+        mouseStroke({20, 20}, {200, 20}, 12); // the canvas is 60 mm wide
+        QVERIFY(settle(steps + 1));
+        mouseStroke({-150, 30}, {30, 30}, 12); // pressed far outside, comes in
+        QVERIFY(settle(steps + 2));
+        QVERIFY(m_window->action(QStringLiteral("actionRecordSession"))->isChecked());
+        stopAndCommit();
+        std::unique_ptr<core::Project> replayed;
+        const QString err = replay(path, replayed);
+        QVERIFY2(err.isEmpty(), qPrintable(err));
+        compareShots(*m_window->session()->shot(), replayed->scenes().front().shots.front());
+    }
+
     void refusedContactEndsTheRecording()
     {
         const QString path = m_dir.filePath(QStringLiteral("refused.ugsession"));
