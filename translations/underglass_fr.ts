@@ -3312,6 +3312,10 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>Finish the stroke before undoing or redoing</source>
         <translation>Terminez le trait avant d&apos;annuler ou de rétablir</translation>
     </message>
+    <message>
+        <source>%1 already exists. Replace it?</source>
+        <translation>%1 existe déjà. Le remplacer ?</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

@@ -3312,6 +3312,10 @@ Alles tot dat moment staat in %2.</translation>
         <source>Finish the stroke before undoing or redoing</source>
         <translation>Maak de streek af voor je ongedaan maakt of opnieuw doet</translation>
     </message>
+    <message>
+        <source>%1 already exists. Replace it?</source>
+        <translation>%1 bestaat al. Vervangen?</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

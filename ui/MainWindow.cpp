@@ -1147,8 +1147,15 @@ bool MainWindow::fileSaveAs()
     QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), kFileFilter());
     if (path.isEmpty())
         return false;
-    if (!path.endsWith(QStringLiteral(".ugproj")))
+    if (!path.endsWith(QStringLiteral(".ugproj"))) {
         path += QStringLiteral(".ugproj");
+        // The dialog asked about the name as typed, not this one.
+        if (QFileInfo::exists(path) &&
+            QMessageBox::question(this, tr("Save Project"),
+                                  tr("%1 already exists. Replace it?").arg(QFileInfo(path).fileName()),
+                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
+            return false;
+    }
     return saveTo(path);
 }
 
