@@ -359,6 +359,8 @@ void MainWindow::createDocks()
     m_history->setObjectName(QStringLiteral("historyView"));
     m_history->setEmptyLabel(tr("<opened>"));
     history->setWidget(m_history);
+    m_history->installEventFilter(this);
+    m_history->viewport()->installEventFilter(this);
 
     addDockWidget(Qt::LeftDockWidgetArea, m_tools);
     addDockWidget(Qt::LeftDockWidgetArea, m_palette);
@@ -1207,6 +1209,25 @@ void MainWindow::offerRecovery()
         updateTitle();
     });
     openFile(newest);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    // As Undo and Redo: the stroke in progress began from the canvas a step would replace.
+    if (m_history && (watched == m_history || watched == m_history->viewport()) && m_sim &&
+        m_sim->isStrokeActive()) {
+        switch (event->type()) {
+        case QEvent::MouseButtonPress:
+        case QEvent::MouseButtonRelease:
+        case QEvent::MouseButtonDblClick:
+        case QEvent::KeyPress:
+            statusBar()->showMessage(tr("Finish the stroke before undoing or redoing"), 4000);
+            return true;
+        default:
+            break;
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

@@ -114,6 +114,8 @@ Q_SIGNALS:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    // Keeps the History view from moving the undo index while a stroke is in progress.
+    bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
     void createActions();

@@ -623,6 +623,12 @@ private Q_SLOTS:
         m_window->findChild<QAction*>(QStringLiteral("actionUndo"))->trigger();
         QCOMPARE(stack()->count(), 1);
         QCOMPARE(stack()->index(), 1); // not undone
+        // Nor from the History view: a click on its first row (the state before any step).
+        auto* history = m_window->findChild<QListView*>(QStringLiteral("historyView"));
+        QVERIFY(history);
+        const QRect row0 = history->visualRect(history->model()->index(0, 0));
+        QTest::mouseClick(history->viewport(), Qt::LeftButton, {}, row0.center());
+        QCOMPARE(stack()->index(), 1);
         for (int i = 1; i <= 4; ++i) {
             QTest::qWait(8);
             sendMouse(QEvent::MouseMove, at(50 + 3 * i, 40), Qt::NoButton, Qt::LeftButton);
