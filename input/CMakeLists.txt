@@ -16,6 +16,7 @@ add_library(ugInput STATIC
     ToolMapper.h ToolMapper.cpp
     FtirSettings.h FtirSettings.cpp
     FtirCalibration.h FtirCalibration.cpp
+    VariantValue.h VariantValue.cpp
     FtirCornerCalibrator.h FtirCornerCalibrator.cpp
     FtirCapture.h FtirCapture.cpp
     FtirTracker.h FtirTracker.cpp

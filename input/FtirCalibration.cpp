@@ -1,4 +1,5 @@
 #include "FtirCalibration.h"
+#include "VariantValue.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -33,44 +34,6 @@ QPointF apply(const std::array<double, 9>& h, QPointF p)
 QString num(double v)
 {
     return QString::number(v, 'g', QLocale::FloatingPointShortest);
-}
-
-// A field's value as it was written, for messages.
-QString written(const QVariant& v)
-{
-    switch (v.metaType().id()) {
-    case QMetaType::QString:
-        return QLatin1Char('"') + v.toString() + QLatin1Char('"');
-    case QMetaType::Bool:
-        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    case QMetaType::Double:
-    case QMetaType::Float:
-        return num(v.toDouble());
-    case QMetaType::QVariantList:
-    case QMetaType::QStringList:
-        return FtirCalibration::tr("a list");
-    case QMetaType::QVariantMap:
-    case QMetaType::QVariantHash:
-        return FtirCalibration::tr("an object");
-    default:
-        return v.isNull() ? QStringLiteral("null") : v.toString();
-    }
-}
-
-// A real number: JSON's and QSettings' numbers, not text or a boolean that converts.
-bool isNumber(const QVariant& v)
-{
-    switch (v.metaType().id()) {
-    case QMetaType::Int:
-    case QMetaType::UInt:
-    case QMetaType::LongLong:
-    case QMetaType::ULongLong:
-    case QMetaType::Double:
-    case QMetaType::Float:
-        return std::isfinite(v.toDouble());
-    default:
-        return false;
-    }
 }
 
 constexpr double kMaxCameraPx = 65536.0;
@@ -250,15 +213,16 @@ bool FtirCalibration::fromVariantMap(const QVariantMap& map, FtirCalibration* ou
         if (!field(key, &v))
             return false;
         const double d = v.toDouble();
-        if (!isNumber(v)) {
-            *error = tr("the calibration's '%1' is %2, not a number").arg(QLatin1String(key), written(v));
+        if (!isRealNumber(v)) {
+            *error =
+                tr("the calibration's '%1' is %2, not a number").arg(QLatin1String(key), writtenValue(v));
             return false;
         }
         if (!(d > 0.0) || d > max || (whole && d != std::trunc(d))) {
             *error = whole ? tr("the calibration's '%1' is %2, not a whole number of pixels from 1 to %3")
-                                 .arg(QLatin1String(key), written(v), QString::number(max))
+                                 .arg(QLatin1String(key), writtenValue(v), QString::number(max))
                            : tr("the calibration's '%1' is %2, not a size above 0 and up to %3 mm")
-                                 .arg(QLatin1String(key), written(v), QString::number(max));
+                                 .arg(QLatin1String(key), writtenValue(v), QString::number(max));
             return false;
         }
         *out = d;
@@ -274,7 +238,7 @@ bool FtirCalibration::fromVariantMap(const QVariantMap& map, FtirCalibration* ou
     if (!field("homography", &hv))
         return false;
     if (hv.metaType().id() != QMetaType::QVariantList) {
-        *error = tr("the calibration's 'homography' is %1, not a list of 9 numbers").arg(written(hv));
+        *error = tr("the calibration's 'homography' is %1, not a list of 9 numbers").arg(writtenValue(hv));
         return false;
     }
     const QVariantList h = hv.toList();
@@ -284,10 +248,10 @@ bool FtirCalibration::fromVariantMap(const QVariantMap& map, FtirCalibration* ou
     }
     std::array<double, 9> a{};
     for (int i = 0; i < 9; ++i) {
-        if (!isNumber(h[i])) {
+        if (!isRealNumber(h[i])) {
             *error = tr("the calibration homography's entry %1 is %2, not a finite number")
                          .arg(i + 1)
-                         .arg(written(h[i]));
+                         .arg(writtenValue(h[i]));
             return false;
         }
         a[size_t(i)] = h[i].toDouble();
@@ -296,12 +260,12 @@ bool FtirCalibration::fromVariantMap(const QVariantMap& map, FtirCalibration* ou
     if (!field("fitted", &fitted) || !field("residualMm", &residual))
         return false;
     if (fitted.metaType().id() != QMetaType::Bool) {
-        *error = tr("the calibration's 'fitted' is %1, not true or false").arg(written(fitted));
+        *error = tr("the calibration's 'fitted' is %1, not true or false").arg(writtenValue(fitted));
         return false;
     }
-    if (!isNumber(residual) || residual.toDouble() < 0.0) {
-        *error =
-            tr("the calibration's 'residualMm' is %1, not a distance of 0 mm or more").arg(written(residual));
+    if (!isRealNumber(residual) || residual.toDouble() < 0.0) {
+        *error = tr("the calibration's 'residualMm' is %1, not a distance of 0 mm or more")
+                     .arg(writtenValue(residual));
         return false;
     }
     FtirCalibration c(QSizeF(camW, camH), QSizeF(canvasW, canvasH));

@@ -1,4 +1,5 @@
 #include "FtirSettings.h"
+#include "VariantValue.h"
 
 #include "ContactJson.h"
 
@@ -15,43 +16,6 @@ QString tr(const char* text)
     return QCoreApplication::translate("ug::input::FtirSettings", text);
 }
 
-// A setting's value as it was written, for messages.
-QString written(const QVariant& v)
-{
-    switch (v.metaType().id()) {
-    case QMetaType::QString:
-        return QLatin1Char('"') + v.toString() + QLatin1Char('"');
-    case QMetaType::Bool:
-        return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
-    case QMetaType::Double:
-    case QMetaType::Float:
-        return QString::number(v.toDouble(), 'g', QLocale::FloatingPointShortest);
-    case QMetaType::QVariantList:
-    case QMetaType::QStringList:
-        return tr("a list");
-    case QMetaType::QVariantMap:
-    case QMetaType::QVariantHash:
-        return tr("an object");
-    default:
-        return v.isNull() ? QStringLiteral("null") : v.toString();
-    }
-}
-
-bool isNumber(const QVariant& v)
-{
-    switch (v.metaType().id()) {
-    case QMetaType::Int:
-    case QMetaType::UInt:
-    case QMetaType::LongLong:
-    case QMetaType::ULongLong:
-    case QMetaType::Double:
-    case QMetaType::Float:
-        return true;
-    default:
-        return false;
-    }
-}
-
 // Reads map[key] into *out when it is there: a real number (not text, not a boolean) within
 // min..max. Absent leaves the default.
 bool readNumber(const QVariantMap& map, const char* key, double min, double max, double* out, QString* error)
@@ -60,13 +24,13 @@ bool readNumber(const QVariantMap& map, const char* key, double min, double max,
     if (it == map.end())
         return true;
     const double d = it->toDouble();
-    if (!isNumber(*it) || !std::isfinite(d)) {
-        *error = tr("setting '%1' is %2, not a number").arg(QLatin1String(key), written(*it));
+    if (!isRealNumber(*it) || !std::isfinite(d)) {
+        *error = tr("setting '%1' is %2, not a number").arg(QLatin1String(key), writtenValue(*it));
         return false;
     }
     if (d < min || d > max) {
         *error = tr("setting '%1' is %2, outside %3..%4")
-                     .arg(QLatin1String(key), written(*it), QString::number(min), QString::number(max));
+                     .arg(QLatin1String(key), writtenValue(*it), QString::number(min), QString::number(max));
         return false;
     }
     *out = d;
@@ -81,7 +45,7 @@ bool readInt(const QVariantMap& map, const char* key, int min, int max, int* out
         return false;
     if (d != std::trunc(d)) {
         *error = tr("setting '%1' is %2, not a whole number")
-                     .arg(QLatin1String(key), written(map.value(QLatin1String(key))));
+                     .arg(QLatin1String(key), writtenValue(map.value(QLatin1String(key))));
         return false;
     }
     *out = int(d); // within min..max, so within int
@@ -94,7 +58,7 @@ bool readBool(const QVariantMap& map, const char* key, bool* out, QString* error
     if (it == map.end())
         return true;
     if (it->metaType().id() != QMetaType::Bool) {
-        *error = tr("setting '%1' is %2, not true or false").arg(QLatin1String(key), written(*it));
+        *error = tr("setting '%1' is %2, not true or false").arg(QLatin1String(key), writtenValue(*it));
         return false;
     }
     *out = it->toBool();
@@ -151,7 +115,7 @@ bool FtirSettings::fromVariantMap(const QVariantMap& map, FtirSettings* out, QSt
     const auto tools = map.find(QLatin1String("tools"));
     if (tools != map.end()) {
         if (tools->metaType().id() != QMetaType::QVariantMap) {
-            *error = tr("setting 'tools' is %1, not an object").arg(written(*tools));
+            *error = tr("setting 'tools' is %1, not an object").arg(writtenValue(*tools));
             return false;
         }
         const QVariantMap t = tools->toMap();
