@@ -22,12 +22,12 @@ Autosaver::Autosaver(QObject* parent) : QObject(parent)
 
 Autosaver::~Autosaver()
 {
-    waitForFinished();
+    cancelAndWait();
 }
 
 void Autosaver::setProject(Project* project)
 {
-    waitForFinished();
+    cancelAndWait();
     discardRecovery();
     m_project = project;
     m_hasSaved = project != nullptr;
@@ -66,7 +66,7 @@ QStringList Autosaver::recoverableFiles()
 
 void Autosaver::saveNow()
 {
-    if (!m_project || m_watcher.isRunning())
+    if (!m_project || m_watcher.isRunning() || (m_holdWhile && m_holdWhile()))
         return;
     const quint64 revision = m_project->revision();
     const bool unchanged = m_hasSaved && revision == m_savedRevision;
@@ -89,12 +89,18 @@ void Autosaver::saveNow()
     m_pendingRevision = revision;
     m_pendingPath = path;
     DocumentSnapshot snap = ProjectStore::snapshot(*m_project);
-    m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path] { return ProjectStore::save(snap, path); }));
+    m_cancel = std::make_shared<std::atomic<bool>>(false);
+    m_watcher.setFuture(QtConcurrent::run([snap = std::move(snap), path, cancel = m_cancel] {
+        return ProjectStore::save(snap, path,
+                                  [cancel](std::int64_t, std::int64_t) { return !cancel->load(); });
+    }));
 }
 
 void Autosaver::onFinished()
 {
     const ProjectStore::Result r = m_watcher.result();
+    if (r.cancelled)
+        return; // superseded (cancelAndWait): the file keeps what it held
     if (!r.ok) {
         Q_EMIT failed(r.error);
         return;
@@ -119,6 +125,15 @@ void Autosaver::waitForFinished()
         m_watcher.waitForFinished();
 }
 
+void Autosaver::cancelAndWait()
+{
+    if (!m_watcher.isRunning())
+        return;
+    if (m_cancel)
+        m_cancel->store(true);
+    m_watcher.waitForFinished();
+}
+
 void Autosaver::protectRecovered(const QString& oldCopy)
 {
     m_oldRecovery = oldCopy;
@@ -128,7 +143,7 @@ void Autosaver::protectRecovered(const QString& oldCopy)
 
 void Autosaver::discardRecovery()
 {
-    waitForFinished();
+    cancelAndWait();
     if (!m_oldRecovery.isEmpty()) {
         QFile::remove(m_oldRecovery);
         m_oldRecovery.clear();

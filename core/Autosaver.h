@@ -11,6 +11,8 @@
 #include <QPointer>
 #include <QTimer>
 
+#include <atomic>
+#include <functional>
 #include <memory>
 
 namespace ug::core {
@@ -32,10 +34,17 @@ public:
     QString recoveryPath() const { return m_recoveryPath; }
     bool isSaving() const { return m_watcher.isRunning(); }
 
-    // Saves now if the project changed since the last (auto)save.
+    // Saves now if the project changed since the last (auto)save, unless `holdWhile` says an
+    // explicit save or load is under way (the next tick tries again).
     void saveNow();
-    // Waits for a save in flight (application shutdown).
+    void setHoldWhile(std::function<bool()> busy) { m_holdWhile = std::move(busy); }
+    // Waits for a save in flight.
     void waitForFinished();
+    // Stops a save in flight and waits the moment it takes to stop (a plane at most): the
+    // file it was writing keeps what it held before, since ProjectStore commits only a
+    // complete save. For when something supersedes that save: an explicit save of the same
+    // project, another project, closing. Emits neither saved() nor failed() for it.
+    void cancelAndWait();
     // Deletes this session's recovery copy (after a normal save or close), and the recovered
     // copy protectRecovered() was given if it is still there.
     void discardRecovery();
@@ -66,6 +75,8 @@ private:
     QString m_pendingPath;
     QString m_recoveryPath;
     std::unique_ptr<QLockFile> m_lock;
+    std::function<bool()> m_holdWhile;
+    std::shared_ptr<std::atomic<bool>> m_cancel; // of the save in flight
     QFutureWatcher<ProjectStore::Result> m_watcher;
 };
 

@@ -90,6 +90,8 @@ MainWindow::MainWindow(QWidget* parent)
     m_budget = new UndoBudget(this);
     m_io = new ProjectIo(this, this);
     m_autosaver = new core::Autosaver(this);
+    // Not while the project is being saved or opened: the same file, or a document on its way out.
+    m_autosaver->setHoldWhile([this] { return m_io->isBusy(); });
     connect(m_autosaver, &core::Autosaver::failed, this, [this](const QString& message) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 15000);
         Q_EMIT ioFailed(message);
@@ -308,7 +310,7 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow()
 {
     m_io->waitForFinished();
-    m_autosaver->waitForFinished();
+    m_autosaver->cancelAndWait();
     // The worker thread goes before the project it reads from.
     delete m_sim;
     m_sim = nullptr;
@@ -1168,7 +1170,8 @@ bool MainWindow::saveTo(const QString& path)
         return false;
     if (path.isEmpty())
         return fileSave();
-    m_autosaver->waitForFinished();
+    // An autosave in flight writes an older state than this save: it stops where it is.
+    m_autosaver->cancelAndWait();
     commitForSave();
     // Onto another file (Save As over an older project, or a file the dialog confirmed
     // replacing): a new file replaces it once written, whatever it held.
@@ -1257,7 +1260,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
     settings.setValue(QStringLiteral("mainWindow/geometry"), saveGeometry());
     settings.setValue(QStringLiteral("mainWindow/state"), saveState(kStateVersion));
     m_tools->saveSettings();
-    m_autosaver->waitForFinished();
+    m_autosaver->cancelAndWait();
     m_autosaver->discardRecovery();
     e->accept();
 }

@@ -29,15 +29,60 @@ QImage RippleDiffDialog::difference(const QImage& a, const QImage& b, int gain)
     return out;
 }
 
-RippleDiffDialog::RippleDiffDialog(const core::ProjectSettings& settings, const core::Shot& before,
-                                   const core::Resimulator::Ripple& ripple,
-                                   std::shared_ptr<const core::ColorConfig> config, const QString& display,
-                                   const QString& view, QWidget* parent)
-    : QDialog(parent)
+bool RippleDiffDialog::compare(const core::ProjectSettings& settings, const core::Shot& before,
+                               const core::Resimulator::Ripple& ripple, const core::ColorConfig* config,
+                               const QString& display, const QString& view, Comparison* out,
+                               const std::function<bool(int)>& keepGoing)
+{
+    *out = {};
+    FrameRenderer renderer(1);
+    const int downscale = std::max(1, settings.geometry.width / 200);
+    core::Shot afterShot = before; // copy-on-write: the planes are shared
+    afterShot.layers = ripple.layers;
+    for (std::size_t i = 0; i < ripple.frames.size(); ++i) {
+        const int frame = ripple.editedFrame + 1 + int(i);
+        if (frame < 0 || frame >= int(before.frames.size()))
+            break;
+        ++out->compared;
+        if (before.frames[std::size_t(frame)].canvases == ripple.frames[i])
+            continue;
+        ++out->changed;
+        if (int(out->rows.size()) >= kMaxRows)
+            continue;
+        if (keepGoing && !keepGoing(int(out->rows.size())))
+            return false;
+        Comparison::Row row;
+        row.frame = frame;
+        row.before = FrameRenderer::toDisplay(renderer.composite(settings, before, frame), config, display,
+                                              view, downscale);
+        row.after = FrameRenderer::toDisplay(renderer.composite(settings, afterShot, ripple.frames[i]),
+                                             config, display, view, downscale);
+        row.difference = difference(row.before, row.after);
+        out->rows.push_back(std::move(row));
+    }
+    return true;
+}
+
+RippleDiffDialog::RippleDiffDialog(const Comparison& comparison, QWidget* parent)
+    : QDialog(parent), m_changed(comparison.changed), m_shown(int(comparison.rows.size()))
 {
     setObjectName(QStringLiteral("rippleDiffDialog"));
     setWindowTitle(tr("What the re-run changed"));
     auto* layout = new QVBoxLayout(this);
+    QString summary;
+    if (m_changed == 0)
+        summary = tr("The re-run changed none of the %n later frame(s).", nullptr, comparison.compared);
+    else if (m_shown < m_changed)
+        summary = tr("The re-run changed %1 of the %n later frame(s); the first %2 are shown.", nullptr,
+                     comparison.compared)
+                      .arg(m_changed)
+                      .arg(m_shown);
+    else
+        summary = tr("The re-run changed %1 of the %n later frame(s).", nullptr, comparison.compared)
+                      .arg(m_changed);
+    auto* summaryLabel = new QLabel(summary, this);
+    summaryLabel->setObjectName(QStringLiteral("rippleDiffSummary"));
+    layout->addWidget(summaryLabel);
     auto* scroll = new QScrollArea(this);
     auto* grid = new QWidget(scroll);
     auto* g = new QGridLayout(grid);
@@ -45,31 +90,17 @@ RippleDiffDialog::RippleDiffDialog(const core::ProjectSettings& settings, const 
     g->addWidget(new QLabel(tr("<b>Before</b>"), grid), 0, 1);
     g->addWidget(new QLabel(tr("<b>After</b>"), grid), 0, 2);
     g->addWidget(new QLabel(tr("<b>Difference (×4)</b>"), grid), 0, 3);
-    FrameRenderer renderer(1);
-    const int downscale = std::max(1, settings.geometry.width / 200);
-    const int maxRows = 16; // the first ones say enough; each costs two composites
+    auto pic = [grid](const QImage& img) {
+        auto* l = new QLabel(grid);
+        l->setPixmap(QPixmap::fromImage(img));
+        return l;
+    };
     int row = 1;
-    for (std::size_t i = 0; i < ripple.frames.size() && row <= maxRows; ++i) {
-        const int frame = ripple.editedFrame + 1 + int(i);
-        const core::Frame& f = before.frames[std::size_t(frame)];
-        if (f.canvases == ripple.frames[i])
-            continue;
-        ++m_changed;
-        core::Shot afterShot = before;
-        afterShot.layers = ripple.layers;
-        const QImage a = FrameRenderer::toDisplay(renderer.composite(settings, before, frame), config.get(), display,
-                                                  view, downscale);
-        const QImage b = FrameRenderer::toDisplay(renderer.composite(settings, afterShot, ripple.frames[i]),
-                                                  config.get(), display, view, downscale);
-        auto pic = [grid](const QImage& img) {
-            auto* l = new QLabel(grid);
-            l->setPixmap(QPixmap::fromImage(img));
-            return l;
-        };
-        g->addWidget(new QLabel(QString::number(frame + 1), grid), row, 0);
-        g->addWidget(pic(a), row, 1);
-        g->addWidget(pic(b), row, 2);
-        g->addWidget(pic(difference(a, b)), row, 3);
+    for (const Comparison::Row& r : comparison.rows) {
+        g->addWidget(new QLabel(QString::number(r.frame + 1), grid), row, 0);
+        g->addWidget(pic(r.before), row, 1);
+        g->addWidget(pic(r.after), row, 2);
+        g->addWidget(pic(r.difference), row, 3);
         ++row;
     }
     if (row == 1)

@@ -54,15 +54,31 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     const int total = int(snapshot.frames.size()) - editedFrame - 1;
 
     m_running = true;
-    std::atomic<int> done{0};
+    std::atomic<int> done{0}, phase{0}; // phase 1: comparing the frames for the dialog
     std::atomic<bool> cancel{false}, over{false};
     core::Resimulator::Ripple ripple;
+    RippleDiffDialog::Comparison comparison;
+    bool compared = false;
     const int cancelAfter = m_cancelAfter;
+    const bool showDiff = m_showDiff;
+    const std::shared_ptr<const core::ColorConfig> config = m_config;
+    const QString display = m_display, view = m_view;
     std::thread worker([&] {
         result = core::Resimulator::computeRipple(settings, snapshot, editedFrame, &ripple, [&](int d, int) {
             done = d;
             return !cancel.load() && !(cancelAfter >= 0 && d >= cancelAfter);
         });
+        // The pictures of what changed are composited here too, not on the GUI thread. A
+        // cancel now skips only the comparison: the re-run itself is done.
+        if (result.ok && showDiff && !cancel.load()) {
+            done = 0;
+            phase = 1;
+            compared = RippleDiffDialog::compare(settings, snapshot, ripple, config.get(), display, view,
+                                                 &comparison, [&](int rows) {
+                                                     done = rows;
+                                                     return !cancel.load();
+                                                 });
+        }
         over = true;
     });
 
@@ -74,10 +90,19 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     progress.setWindowTitle(tr("Re-run forward"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(300);
+    progress.setAutoReset(false); // the comparison follows the last frame in the same dialog
+    progress.setAutoClose(false);
     QEventLoop loop;
     QTimer poll;
+    bool comparing = false;
     connect(&poll, &QTimer::timeout, &loop, [&] {
-        progress.setValue(done.load());
+        if (!comparing && phase.load() == 1) {
+            comparing = true;
+            progress.setLabelText(tr("Comparing the re-run frames with the ones they replace\u2026 "
+                                     "(Cancel skips the comparison; the re-run is kept.)"));
+            progress.setRange(0, RippleDiffDialog::kMaxRows);
+        }
+        progress.setValue(std::min(done.load(), progress.maximum()));
         if (progress.wasCanceled())
             cancel = true;
         if (over.load())
@@ -93,8 +118,8 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     if (result.ok) {
         if (core::Resimulator::applyRipple(*p, ripple)) {
             applied = true;
-            if (m_showDiff) {
-                RippleDiffDialog dialog(settings, snapshot, ripple, m_config, m_display, m_view, m_parent);
+            if (compared) {
+                RippleDiffDialog dialog(comparison, m_parent);
                 dialog.exec();
             }
         } else {

@@ -435,6 +435,46 @@ private Q_SLOTS:
         QVERIFY(ProjectStore::load(file, q).ok);
         QCOMPARE(firstShot(*q).frames[1].hold, 4);
     }
+
+    void autosaveCancelledKeepsTheFile()
+    {
+        // A save that something supersedes (an explicit save, another project, closing) stops
+        // at once: the file keeps what it held, and neither saved() nor failed() is emitted.
+        auto p = test::makeProject(512, 512, 4, 2, true);
+        const QString file = path("autosave-cancel.ugproj");
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        p->setFilePath(file);
+        p->undoStack()->setClean();
+        QFile f(file);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray before = f.readAll();
+        f.close();
+        Autosaver saver;
+        saver.setIntervalSeconds(0);
+        saver.setProject(p.get());
+        fillProject(*p, 11, 0.5); // every plane new: the save has some work to do
+        const Shot& s = firstShot(*p);
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 4, false, {}));
+        QSignalSpy saved(&saver, &Autosaver::saved), failed(&saver, &Autosaver::failed);
+        saver.saveNow();
+        QVERIFY(saver.isSaving());
+        saver.cancelAndWait();
+        QVERIFY(!saver.isSaving());
+        QTest::qWait(100); // the watcher's finished signal is delivered
+        QCOMPARE(saved.count(), 0);
+        QCOMPARE(failed.count(), 0);
+        QVERIFY(p->isModified());
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll() == before);
+        f.close();
+        // The next autosave writes the document as usual.
+        saver.saveNow();
+        QVERIFY(saved.wait(20000));
+        QVERIFY(!p->isModified());
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QCOMPARE(firstShot(*q).frames[1].hold, 4);
+    }
 };
 
 QTEST_MAIN(TestStore)

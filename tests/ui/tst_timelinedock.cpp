@@ -13,6 +13,7 @@
 #include <ui/MainWindow.h>
 #include <ui/OnionSkinCache.h>
 #include <ui/ProjectSession.h>
+#include <ui/RippleDiffDialog.h>
 #include <ui/RippleRunner.h>
 #include <ui/SimulationController.h>
 #include <ui/TimelineDock.h>
@@ -33,6 +34,7 @@
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 
 using namespace ug;
@@ -434,6 +436,52 @@ private Q_SLOTS:
         QVERIFY(pigment(shot().frames[2].canvases[0]) > pigment(stored3[0]));
         stack()->undo();
         QVERIFY(shot().frames[2].canvases == stored3);
+
+        // The comparison the dialog shows, made off the GUI thread: frame 3 changed, and the
+        // difference picture says where.
+        {
+            core::Resimulator::Ripple rip;
+            const core::Shot snap = shot();
+            QVERIFY(core::Resimulator::computeRipple(project()->settings(), snap, 1, &rip).ok);
+            ui::RippleDiffDialog::Comparison c;
+            QVERIFY(!ui::RippleDiffDialog::compare(project()->settings(), snap, rip, nullptr, {}, {}, &c,
+                                                   [](int) { return false; }));
+            QVERIFY(c.rows.empty());
+            QVERIFY(ui::RippleDiffDialog::compare(project()->settings(), snap, rip, nullptr, {}, {}, &c));
+            QCOMPARE(c.compared, 1);
+            QCOMPARE(c.changed, 1);
+            QCOMPARE(int(c.rows.size()), 1);
+            QCOMPARE(c.rows[0].frame, 2);
+            QCOMPARE(c.rows[0].before.size(), c.rows[0].after.size());
+            QVERIFY(c.rows[0].before != c.rows[0].after);
+            int lit = 0;
+            for (int y = 0; y < c.rows[0].difference.height(); ++y)
+                for (int x = 0; x < c.rows[0].difference.width(); ++x)
+                    lit += qGray(c.rows[0].difference.pixel(x, y)) > 0 ? 1 : 0;
+            QVERIFY(lit > 0);
+            QVERIFY(lit < c.rows[0].difference.width() * c.rows[0].difference.height());
+        }
+        // From the GUI: the dialog comes up once the re-run is applied, with what changed.
+        ripple->setShowDifferences(true);
+        int shown = -1, changed = -1;
+        QTimer watch;
+        connect(&watch, &QTimer::timeout, this, [&] {
+            for (QWidget* w : QApplication::topLevelWidgets())
+                if (auto* d = qobject_cast<ui::RippleDiffDialog*>(w); d && d->isVisible()) {
+                    shown = d->shownFrames();
+                    changed = d->changedFrames();
+                    d->reject();
+                }
+        });
+        watch.start(50);
+        r = ripple->run(1);
+        watch.stop();
+        ripple->setShowDifferences(false);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QCOMPARE(shown, 1);
+        QCOMPARE(changed, 1);
+        QCOMPARE(stack()->count(), steps + 1);
+        stack()->undo();
     }
 
     void rehearseKeepDiscard()
