@@ -413,7 +413,7 @@ void Compositor::compositeImpl(const std::vector<CompositeLayer>& layers, const 
                                 S[c] += xm * splat(pig[u]->S[std::size_t(c)]);
                             }
                         }
-                        const I4 painted = X > zero;
+                        const I4 painted = X > splat(kMinCompositedPaint);
                         if (!any(painted))
                             continue;
                         const F4 invX = one / select(painted, X, one);

@@ -21,6 +21,13 @@ namespace ug::sim {
 
 class ThreadPool;
 
+// Less paint than this in a cell (the sum of its pigment amounts) composites as none. Amounts
+// that small are what transport and deposition leave behind as subnormal floats; the mixture's
+// K and S are those sums over the amount, and 1 / 4e-45 is inf (0 * inf: NaN). Kubelka-Munk
+// tends to "no layer" as the amount goes to 0 (R -> 0, T -> 1), so this is its limit, not a
+// cut in what shows. Both the CPU and the GL compositor use it.
+inline constexpr float kMinCompositedPaint = 1e-20f;
+
 struct CompositeLayer
 {
     const CanvasState* state = nullptr;

@@ -70,6 +70,7 @@ uniform float uAmb;
 uniform float uFlatShade;
 uniform float uSpecular;
 uniform float uShininess;
+uniform float uMinPaint;
 uniform dvec3 uL;
 uniform dvec3 uHv;
 float expm1f(float x)
@@ -132,7 +133,8 @@ void main()
 {
     cellOfInvocation();
     float X = acc[gIdx];
-    if (X > 0.0) {
+    if (X > uMinPaint) { // sim::kMinCompositedPaint
+
         for (int c = 0; c < 3; ++c) {
             precise float Kc = acc[(1 + c) * uCells + gIdx] / X + uFillK;
             precise float Sc = acc[(4 + c) * uCells + gIdx] / X + uFillS;

@@ -203,6 +203,7 @@ Image GlCompositor::composite(const std::vector<CompositeLayer>& layers, const P
     GlProgram& pa = d->prog("compositeAccumulate", glsl::kCompositeAccumulate);
     GlProgram& pl = d->prog("compositeLayer", glsl::kCompositeLayer);
     pl.set("uDxMm", float(geo.cellSizeMm()));
+    pl.set("uMinPaint", kMinCompositedPaint);
     pl.set("uBump", float(st.bump));
     pl.set("uAmb", amb);
     pl.set("uFlatShade", flatShade);

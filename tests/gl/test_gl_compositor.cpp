@@ -13,6 +13,8 @@
 
 #include <QtTest/QtTest>
 
+#include <limits>
+
 using namespace ug::sim;
 using namespace ug::sim::test;
 
@@ -85,11 +87,15 @@ void TestGlCompositor::matchesCpu_data()
     QTest::addColumn<int>("substrate");
     QTest::addColumn<bool>("alpha");
     QTest::addColumn<bool>("impasto");
-    QTest::newRow("paper") << int(Substrate::ColdPress) << false << false;
-    QTest::newRow("paper alpha") << int(Substrate::ColdPress) << true << false;
-    QTest::newRow("glass") << int(Substrate::Glass) << false << false;
-    QTest::newRow("glass impasto") << int(Substrate::Glass) << false << true;
-    QTest::newRow("paper impasto alpha") << int(Substrate::HotPress) << true << true;
+    QTest::addColumn<bool>("subnormal");
+    QTest::newRow("paper") << int(Substrate::ColdPress) << false << false << false;
+    QTest::newRow("paper alpha") << int(Substrate::ColdPress) << true << false << false;
+    QTest::newRow("glass") << int(Substrate::Glass) << false << false << false;
+    QTest::newRow("glass impasto") << int(Substrate::Glass) << false << true << false;
+    QTest::newRow("paper impasto alpha") << int(Substrate::HotPress) << true << true << false;
+    // Amounts left behind as subnormal floats (transport leaves such traces): no paint.
+    QTest::newRow("glass subnormal traces") << int(Substrate::Glass) << false << false << true;
+    QTest::newRow("paper subnormal traces alpha") << int(Substrate::ColdPress) << true << false << true;
 }
 
 void TestGlCompositor::matchesCpu()
@@ -97,13 +103,21 @@ void TestGlCompositor::matchesCpu()
     QFETCH(int, substrate);
     QFETCH(bool, alpha);
     QFETCH(bool, impasto);
+    QFETCH(bool, subnormal);
     const int n = 160;
     std::vector<Pigment> pig = {curtis("Quinacridone Rose"), curtis("Ultramarine Blue")};
     LayerSetup w = setup(n, 40.0, Medium::Watercolour, Substrate(substrate), pig);
     LayerSetup g = setup(n, 40.0, Medium::Gouache, Substrate(substrate), {curtis("Hansa Yellow"), curtis("Burnt Umber")});
     LayerSetup im = setup(n, 40.0, Medium::Impasto, Substrate(substrate), {curtis("Burnt Umber"), curtis("Cadmium Red")});
-    const CanvasState s1 = paint(w, Medium::Watercolour, 0);
+    CanvasState s1 = paint(w, Medium::Watercolour, 0);
     const CanvasState s2 = paint(g, Medium::Gouache, 2);
+    if (subnormal)
+        for (int y = 0; y < 40; ++y)
+            for (int x = 0; x < n; ++x) {
+                const float tiny = std::numeric_limits<float>::denorm_min() * float(1 + x % 5);
+                s1.grid().set(CanvasState::depositedChannel(0), x, y, tiny);
+                s1.grid().set(CanvasState::suspendedChannel(1), x, y, y % 2 ? tiny : 0.0f);
+            }
     const CanvasState s3 = paint(im, Medium::Impasto, 1);
     std::vector<CompositeLayer> layers;
     layers.push_back({&s1, w.pigments, Medium::Watercolour, 1.0f, true});

@@ -15,6 +15,7 @@
 #include <QtTest/QtTest>
 
 #include <cstring>
+#include <limits>
 
 using namespace ug::sim;
 using namespace ug::sim::test;
@@ -33,6 +34,7 @@ private Q_SLOTS:
     void compositorIgnoresThreadCount();
     void compositorCacheMatchesFresh();
     void pureAbsorberLimit();
+    void subnormalPaintIsNoPaint();
 };
 
 // R and T per channel computed by hand (Python, double, direct sinh/cosh form of Curtis
@@ -194,6 +196,47 @@ void TestSimKubelkaMunk::pureAbsorberLimit()
         QVERIFY2(
             std::abs(double(v) - l.T[std::size_t(c)]) < 1e-5,
             qPrintable(QStringLiteral("channel %1: %2 against %3").arg(c).arg(v).arg(l.T[std::size_t(c)])));
+    }
+}
+
+void TestSimKubelkaMunk::subnormalPaintIsNoPaint()
+{
+    // Transport and deposition leave amounts like 4e-45 (subnormal) behind: the mixture's K
+    // and S (sums over the amount) must not turn into inf * 0. Such cells composite as no
+    // paint, which is Kubelka-Munk's limit for an amount going to 0.
+    const CanvasGeometry g{64, 64, 16.0, 16.0};
+    for (Substrate sub : {Substrate::Glass, Substrate::ColdPress}) {
+        const Paper paper(sub, 3, g);
+        CanvasState s(64, 64, 2), none(64, 64, 2);
+        const float tiny = std::numeric_limits<float>::denorm_min() * 3.0f; // 4.2e-45
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 32; ++x) {
+                s.grid().set(CanvasState::depositedChannel(0), x, y, tiny);
+                s.grid().set(CanvasState::suspendedChannel(1), x, y, x % 2 ? tiny : 1e-30f);
+            }
+        for (int y = 0; y < 64; ++y)
+            for (int x = 40; x < 64; ++x)
+                s.grid().set(CanvasState::depositedChannel(1), x, y, 0.3f);
+        const std::vector<Pigment> pig = {CurtisPalette::pigments()[3], CurtisPalette::pigments()[8]};
+        for (bool alpha : {false, true}) {
+            CompositeSettings st;
+            st.withAlpha = alpha;
+            const Image img =
+                Compositor(2).composite({{&s, pig, Medium::Watercolour, 1.0f, true}}, paper, st);
+            const Image bare =
+                Compositor(2).composite({{&none, pig, Medium::Watercolour, 1.0f, true}}, paper, st);
+            for (int y = 0; y < 64; ++y)
+                for (int x = 0; x < 64; ++x)
+                    for (int c = 0; c < img.channels; ++c) {
+                        const float v = img.at(x, y, c);
+                        QVERIFY2(std::isfinite(v),
+                                 qPrintable(
+                                     QStringLiteral("(%1, %2) channel %3: %4").arg(x).arg(y).arg(c).arg(v)));
+                        if (x < 32)
+                            QCOMPARE(v, bare.at(x, y, c));
+                    }
+            QVERIFY(img.at(50, 10, 0) != bare.at(50, 10, 0)); // the real paint shows
+        }
     }
 }
 
