@@ -5,11 +5,16 @@
 #include "commands/LayerCommands.h"
 
 #include <input/SessionReader.h>
+#include <input/SessionWriter.h>
+
+#include <QBuffer>
+#include <QJsonDocument>
 
 #include <QCoreApplication>
 #include <QUndoStack>
 
 #include <cmath>
+#include <optional>
 
 namespace ug::core {
 
@@ -43,6 +48,82 @@ sim::TiledGrid resampleMask(const sim::TiledGrid& mask, int width, int height)
     return out;
 }
 } // namespace
+
+input::SessionHeader Resimulator::recordingHeader(const ProjectSettings& settings, Id predecessorId)
+{
+    input::SessionHeader header;
+    const auto& g = settings.geometry;
+    header.canvasWidthMm = g.widthMm;
+    header.canvasHeightMm = g.heightMm;
+    header.canvasWidthCells = g.width;
+    header.canvasHeightCells = g.height;
+    header.application = QStringLiteral("Underglass");
+    header.settings = {{QStringLiteral("fps"), settings.fps},
+                       {QLatin1String(kRecordedAfterKey), double(predecessorId)}};
+    return header;
+}
+
+QByteArray Resimulator::holdRecording(const ProjectSettings& settings, Id predecessorId)
+{
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    input::SessionWriter writer;
+    writer.open(&buffer, recordingHeader(settings, predecessorId));
+    writer.close();
+    return buffer.data();
+}
+
+namespace {
+// The frame a recording names as the one it was made on top of; nullopt when it names none
+// (recorded before recordings did) or is not a recording.
+std::optional<Id> recordedAfter(const QByteArray& recording)
+{
+    // The header is the first line; the replay reads and checks the whole recording.
+    const qsizetype end = recording.indexOf('\n');
+    const QJsonObject header =
+        QJsonDocument::fromJson(recording.left(end < 0 ? recording.size() : end)).object();
+    const QJsonValue after = header.value(QLatin1String("settings"))
+                                 .toObject()
+                                 .value(QLatin1String(Resimulator::kRecordedAfterKey));
+    if (!after.isDouble())
+        return std::nullopt;
+    return Id(after.toDouble());
+}
+// A duplicate's recording: the header and nothing else.
+bool isHold(const QByteArray& recording)
+{
+    const qsizetype end = recording.indexOf('\n');
+    return end >= 0 && recording.indexOf('\n', end + 1) < 0 && recording.size() == end + 1;
+}
+} // namespace
+
+bool Resimulator::followsPredecessor(const Shot& shot, int index, QString* why)
+{
+    const Frame& f = shot.frames[std::size_t(index)];
+    if (f.recordedInput.isEmpty()) {
+        *why = tr("it has no recorded input (a blank or imported frame)");
+        return false;
+    }
+    const std::optional<Id> want = recordedAfter(f.recordedInput);
+    if (!want)
+        return true; // recorded before recordings named their predecessor
+    // The frame before it, or, through duplicates of it inserted since (each a hold of the
+    // frame before it, so the same paint), the one it was recorded after.
+    for (int k = index - 1;; --k) {
+        const Id have = k >= 0 ? shot.frames[std::size_t(k)].id : 0;
+        if (*want == have)
+            return true;
+        if (k < 0)
+            break;
+        const QByteArray& rec = shot.frames[std::size_t(k)].recordedInput;
+        const std::optional<Id> holdOf = isHold(rec) ? recordedAfter(rec) : std::nullopt;
+        if (!holdOf || *holdOf != (k > 0 ? shot.frames[std::size_t(k - 1)].id : 0))
+            break;
+    }
+    *why = tr("it was recorded on top of another frame than the one now before it (frames were moved, "
+              "inserted or deleted since)");
+    return false;
+}
 
 bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer>& layers,
                               std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error,
@@ -115,15 +196,30 @@ Resimulator::Result Resimulator::computeRipple(const ProjectSettings& settings, 
     Ripple ripple;
     ripple.shotId = shot.id;
     ripple.editedFrame = editedFrame;
+    ripple.frameIds.push_back(shot.frames[std::size_t(editedFrame)].id);
+    ripple.before.push_back(shot.frames[std::size_t(editedFrame)].canvases);
     std::vector<Layer> layers = shot.layers;
     std::vector<sim::CanvasState> states = shot.frames[std::size_t(editedFrame)].canvases;
     for (int k = editedFrame + 1; k < int(shot.frames.size()); ++k) {
         QString err;
+        if (!followsPredecessor(shot, k, &err)) {
+            // What was not painted from the frame before it cannot be re-run from it: the
+            // ripple ends here, and this frame and the ones after it stay as they are.
+            if (k == editedFrame + 1) {
+                r.error = tr("frame %1: %2").arg(k + 1).arg(err);
+                return r;
+            }
+            r.stoppedAt = k;
+            r.stopReason = err;
+            break;
+        }
         if (!replayFrame(settings, layers, states, shot.frames[std::size_t(k)].recordedInput, &err)) {
             r.error = tr("frame %1: %2").arg(k + 1).arg(err);
             return r;
         }
         ripple.frames.push_back(states);
+        ripple.frameIds.push_back(shot.frames[std::size_t(k)].id);
+        ripple.before.push_back(shot.frames[std::size_t(k)].canvases);
         ++r.framesDone;
         if (progress && !progress(r.framesDone, total)) {
             r.cancelled = true;
@@ -141,12 +237,29 @@ Resimulator::Result Resimulator::computeRipple(const ProjectSettings& settings, 
 bool Resimulator::applyRipple(Project& project, const Ripple& ripple)
 {
     const Shot* shot = project.shot(ripple.shotId);
-    if (!shot || ripple.layers.size() != shot->layers.size() ||
-        std::size_t(ripple.editedFrame + 1) + ripple.frames.size() != shot->frames.size())
+    const std::size_t first = std::size_t(ripple.editedFrame);
+    if (!shot || ripple.editedFrame < 0 || ripple.layers.size() != shot->layers.size() ||
+        ripple.frameIds.size() != ripple.frames.size() + 1 ||
+        ripple.before.size() != ripple.frameIds.size() ||
+        first + ripple.frameIds.size() > shot->frames.size())
         return false;
     for (std::size_t l = 0; l < shot->layers.size(); ++l)
         if (ripple.layers[l].id != shot->layers[l].id)
             return false;
+    // The frames where they were, holding what the replay started from: a frame moved, or
+    // paint that landed meanwhile (input that a window-modal dialog does not stop), refuses it.
+    for (std::size_t i = 0; i < ripple.frameIds.size(); ++i) {
+        const Frame& f = shot->frames[first + i];
+        if (f.id != ripple.frameIds[i] || !(f.canvases == ripple.before[i]))
+            return false;
+    }
+    bool changes = false;
+    for (std::size_t l = 0; l < ripple.layers.size(); ++l)
+        changes = changes || !sameLayer(ripple.layers[l], shot->layers[l]);
+    for (std::size_t i = 0; i < ripple.frames.size() && !changes; ++i)
+        changes = !(ripple.frames[i] == shot->frames[first + 1 + i].canvases);
+    if (!changes)
+        return true; // the same paint: nothing to undo either
     const Id shotId = ripple.shotId;
     const int editedFrame = ripple.editedFrame;
     QUndoStack* stack = project.undoStack();
@@ -155,7 +268,7 @@ bool Resimulator::applyRipple(Project& project, const Ripple& ripple)
         if (!sameLayer(ripple.layers[l], project.shot(shotId)->layers[l]))
             stack->push(new SetLayerCommand(&project, shotId, ripple.layers[l], tr("Layer settings")));
     for (std::size_t i = 0; i < ripple.frames.size(); ++i) {
-        const Frame& f = project.shot(shotId)->frames[std::size_t(editedFrame + 1) + i];
+        const Frame& f = project.shot(shotId)->frames[first + 1 + i];
         for (std::size_t l = 0; l < ripple.frames[i].size(); ++l)
             if (!(ripple.frames[i][l] == f.canvases[l]))
                 stack->push(new PaintCommand(&project, shotId, f.id, project.shot(shotId)->layers[l].id, f.canvases[l],
@@ -210,6 +323,10 @@ std::unique_ptr<Project> Resimulator::resimulatedShot(const Project& project, Id
     for (int k = 0; k < total; ++k) {
         const Frame& src = shot->frames[std::size_t(k)];
         QString err;
+        if (!followsPredecessor(*shot, k, &err)) {
+            r.error = tr("frame %1: %2").arg(k + 1).arg(err);
+            return nullptr;
+        }
         if (!replayFrame(settings, layers, states, src.recordedInput, &err, backend)) {
             r.error = tr("frame %1: %2").arg(k + 1).arg(err);
             return nullptr;

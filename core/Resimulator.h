@@ -7,6 +7,7 @@
 // is in millimetres), for `underglass-cli export --resimulate`.
 #include "Document.h"
 
+#include <input/SessionHeader.h>
 #include <sim/Stepper.h>
 
 #include <QString>
@@ -27,6 +28,11 @@ public:
         bool cancelled = false;
         QString error;
         int framesDone = 0;
+        // A ripple stops at the first frame that was not painted from the one before it (no
+        // recording, or recorded after another frame): its index, and why. -1 when it ran to
+        // the end. The frames before it are re-run; it and the frames after it are kept.
+        int stoppedAt = -1;
+        QString stopReason;
     };
     // (frames done, frames total); returning false cancels.
     using Progress = std::function<bool(int done, int total)>;
@@ -45,7 +51,23 @@ public:
         int editedFrame = -1;
         std::vector<Layer> layers;
         std::vector<std::vector<sim::CanvasState>> frames;
+        // What the replay started from, to check that nothing changed meanwhile: the ids of
+        // the edited frame and the frames re-run, and their canvases then.
+        std::vector<Id> frameIds;
+        std::vector<std::vector<sim::CanvasState>> before;
     };
+
+    // The key of a recording's header settings that names the frame (its id) it was recorded
+    // on top of: the frame before it when its recording started.
+    static constexpr const char* kRecordedAfterKey = "recorded_after_frame";
+    // The header a frame's recording starts with, naming its predecessor (0: it is the first).
+    static input::SessionHeader recordingHeader(const ProjectSettings& settings, Id predecessorId);
+    // The recording of a frame that is a copy of `predecessorId` and nothing more (a
+    // duplicated frame): replaying it changes nothing.
+    static QByteArray holdRecording(const ProjectSettings& settings, Id predecessorId);
+    // Whether frame `index` of `shot` can be replayed on its predecessor: it has a recording,
+    // and that recording was made after the frame now before it. False with the reason.
+    static bool followsPredecessor(const Shot& shot, int index, QString* why);
 
     // Replays frames editedFrame+1 .. last onto the edited frame's state, as one undo step.
     static Result rippleForward(Project& project, Id shotId, int editedFrame, const Progress& progress = {});
@@ -53,8 +75,9 @@ public:
     // it may run on a worker thread. `out` is filled only when the result is ok.
     static Result computeRipple(const ProjectSettings& settings, const Shot& shot, int editedFrame, Ripple* out,
                                 const Progress& progress = {});
-    // The other half: pushes a computed ripple onto the project's undo stack as one step.
-    // False (nothing pushed) when the shot no longer has the frames or layers it was made for.
+    // The other half: pushes a computed ripple onto the project's undo stack as one step
+    // (nothing when it changes nothing). False (nothing pushed) when the shot no longer has the
+    // frames, layers or canvases it was computed from.
     static bool applyRipple(Project& project, const Ripple& ripple);
 
     // The shot re-simulated from blank at `scale` times its resolution, in a new project

@@ -4,6 +4,7 @@
 #include "CanvasCodec.h"
 #include "Palette.h"
 #include "Project.h"
+#include "Resimulator.h"
 #include "commands/FrameCommands.h"
 #include "commands/LayerCommands.h"
 
@@ -443,7 +444,12 @@ void SessionReplayer::startFrameRecording(qint64 timeUs)
     m_frameBuffer.setData(QByteArray());
     m_frameBuffer.open(QIODevice::WriteOnly);
     m_frameWriter = std::make_unique<input::SessionWriter>();
-    m_frameWriter->open(&m_frameBuffer, m_header);
+    // Named after the frame it is made on top of: a ripple replays it only there.
+    input::SessionHeader header = m_header;
+    const Shot* shot = m_project.shot(m_shotId);
+    const Id predecessor = m_frameIndex > 0 ? shot->frames[std::size_t(m_frameIndex - 1)].id : 0;
+    header.settings.insert(QLatin1String(Resimulator::kRecordedAfterKey), double(predecessor));
+    m_frameWriter->open(&m_frameBuffer, header);
     m_frameWriter->writeCommand(toolState(*m_sim, timeUs));
 }
 
@@ -851,7 +857,22 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
                 return bad(arg.why());
             if (layer < -1 || layer >= m_sim->layerCount())
                 return bad(tr("layer %1 does not exist (the shot has %2)").arg(layer).arg(m_sim->layerCount()));
+            // An undo step, as Dry Now is in the application: a recorded undo of it (or of a
+            // stroke after it) finds the same steps on this stack.
+            std::vector<sim::CanvasState> before;
+            for (int l = 0; l < m_sim->layerCount(); ++l)
+                before.push_back(m_sim->state(l));
             m_sim->dryNow(layer);
+            const Shot* shot = m_project.shot(m_shotId);
+            const Id frameId = shot->frames[std::size_t(m_frameIndex)].id;
+            QUndoStack* stack = m_project.undoStack();
+            stack->beginMacro(tr("Dry now"));
+            for (int l = 0; l < m_sim->layerCount(); ++l)
+                if (layer < 0 || l == layer)
+                    stack->push(new PaintCommand(&m_project, m_shotId, frameId,
+                                                 shot->layers[std::size_t(l)].id, before[std::size_t(l)],
+                                                 m_sim->state(l), tr("Dry now")));
+            stack->endMacro();
         } else if (type == QLatin1String("undo") || type == QLatin1String("redo")) {
             commitLive();
             if (type == QLatin1String("undo"))

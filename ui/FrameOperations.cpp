@@ -4,6 +4,7 @@
 #include "SimulationController.h"
 
 #include <core/Project.h>
+#include <core/Resimulator.h>
 #include <core/commands/FrameCommands.h>
 
 #include <QUndoStack>
@@ -30,6 +31,7 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
     m_sim->storeRecording();
     const bool before = at == m_session->frameIndex();
     core::Id id = 0;
+    const core::Id source = m_session->frameId();
     try {
         auto* cmd = new core::InsertFrameCommand(p, m_session->shotId(), at,
                                                  copy ? core::InsertFrameCommand::CopyOf : core::InsertFrameCommand::Blank,
@@ -37,6 +39,12 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         cmd->setText(copy ? (record ? tr("New frame from this one") : tr("Duplicate frame")) : tr("New blank frame"));
         p->undoStack()->push(cmd);
         id = cmd->frameId();
+        // A duplicate right after its source is that frame held: a ripple passes through it
+        // unchanged (copied again from the re-run source) instead of stopping at it.
+        const core::Shot* shot = m_session->shot();
+        if (copy && !record && at > 0 && shot && shot->frames[std::size_t(at - 1)].id == source)
+            p->setRecordedInput(m_session->shotId(), id,
+                                core::Resimulator::holdRecording(p->settings(), source));
     } catch (const std::exception& e) {
         m_sim->frameInserted(0, before, !copy, go, false); // lets the steps go on
         Q_EMIT message(tr("No new frame: %1").arg(QString::fromUtf8(e.what())));

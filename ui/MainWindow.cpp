@@ -427,13 +427,11 @@ void MainWindow::createActions()
     connect(undo, &QAction::triggered, this, [this, strokeInProgress] {
         if (!m_session->project() || strokeInProgress())
             return;
-        m_sim->recordCommand(QStringLiteral("undo")); // the frame's recording replays it
-        m_session->project()->undoStack()->undo();
+        m_session->project()->undoStack()->undo(); // the frame's recording gets it from the stack
     });
     connect(redo, &QAction::triggered, this, [this, strokeInProgress] {
         if (!m_session->project() || strokeInProgress())
             return;
-        m_sim->recordCommand(QStringLiteral("redo"));
         m_session->project()->undoStack()->redo();
     });
     connect(makeAction(QStringLiteral("actionUndoBudget"), tr("Undo &Memory Budget\u2026")), &QAction::triggered,

@@ -118,6 +118,15 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     if (result.ok) {
         if (core::Resimulator::applyRipple(*p, ripple)) {
             applied = true;
+            if (result.stoppedAt >= 0 && m_showDiff)
+                QMessageBox::information(
+                    m_parent, tr("Re-run forward"),
+                    tr("Frames %1\u2013%2 were re-run. Frame %3 was not: %4. It and the frames after it are "
+                       "left as they were.")
+                        .arg(editedFrame + 2)
+                        .arg(result.stoppedAt)
+                        .arg(result.stoppedAt + 1)
+                        .arg(result.stopReason));
             if (compared) {
                 RippleDiffDialog dialog(comparison, m_parent);
                 dialog.exec();

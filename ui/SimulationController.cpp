@@ -7,6 +7,7 @@
 #include <core/ColorConfig.h>
 #include <core/FrameSimulation.h>
 #include <core/Project.h>
+#include <core/Resimulator.h>
 #include <core/SessionReplayer.h>
 #include <core/commands/LayerCommands.h>
 #include <input/Contact.h>
@@ -96,8 +97,10 @@ void SimulationController::post(Task task)
 void SimulationController::onProjectChanged(core::Project* project)
 {
     m_recordable.clear();
-    if (m_project)
+    if (m_project) {
         disconnect(m_project, nullptr, this, nullptr);
+        disconnect(m_project->undoStack(), nullptr, this, nullptr);
+    }
     if (m_project != project) {
         // Another document: nothing of the old one's live state or recording carries over.
         m_loadedFrameId = m_loadedShotId = 0;
@@ -119,6 +122,12 @@ void SimulationController::onProjectChanged(core::Project* project)
     m_project = project;
     if (project) {
         connect(project, &core::Project::canvasChanged, this, &SimulationController::onCanvasChanged);
+        // Undo and redo of the recorded frame's strokes, however asked for (the actions, the
+        // History view), go into its recording.
+        seenUndoCommands(project->undoStack(), m_undoSeen);
+        m_undoIndexSeen = project->undoStack()->index();
+        connect(project->undoStack(), &QUndoStack::indexChanged, this,
+                &SimulationController::onUndoIndexChanged);
         connect(project, &core::Project::layersChanged, this, [this](core::Id shot) {
             if (shot == m_session->shotId())
                 reloadLayers();
@@ -902,14 +911,11 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
         storeRecording(true);
     m_recordShotId = shotId;
     m_recordFrameId = frameId;
-    input::SessionHeader header;
-    const auto& g = p->settings().geometry;
-    header.canvasWidthMm = g.widthMm;
-    header.canvasHeightMm = g.heightMm;
-    header.canvasWidthCells = g.width;
-    header.canvasHeightCells = g.height;
-    header.application = QStringLiteral("Underglass");
-    header.settings = {{QStringLiteral("fps"), p->settings().fps}};
+    // The recording names the frame it is made on top of: a ripple replays it only there.
+    const int index = p->frameIndex(shotId, frameId);
+    const core::Shot* shot = p->shot(shotId);
+    const core::Id predecessor = shot && index > 0 ? shot->frames[std::size_t(index - 1)].id : 0;
+    const input::SessionHeader header = core::Resimulator::recordingHeader(p->settings(), predecessor);
     m_recDryingSpeed = p->settings().dryingSpeed;
     m_recDryingPaused = p->settings().dryingPaused;
     post([this, header, frameId](std::unique_ptr<core::FrameSimulation>& sim) {
@@ -944,6 +950,60 @@ void SimulationController::storeRecording(bool finish)
         m_recordFrameId = m_recordShotId = 0;
     if (m_project && m_project->frame(shot, frame) && !data.isEmpty() && m_project->frame(shot, frame)->recordedInput != data)
         m_project->setRecordedInput(shot, frame, data);
+}
+
+void SimulationController::seenUndoCommands(const QUndoStack* stack, std::vector<const QUndoCommand*>& out)
+{
+    out.resize(std::size_t(stack->count()));
+    for (int i = 0; i < stack->count(); ++i)
+        out[std::size_t(i)] = stack->command(i);
+}
+
+// A step that paints the recorded frame: a stroke or Dry now (a StrokeCommand, alone or in
+// the macro that also claims a pigment slot). The frame's replay has the same steps on its
+// own stack, in the same order, and nothing else that undo would reach first.
+bool SimulationController::paintsRecordedFrame(const QUndoCommand* c) const
+{
+    if (!c || m_recordFrameId == 0)
+        return false;
+    auto mine = [this](const QUndoCommand* x) {
+        const auto* s = dynamic_cast<const StrokeCommand*>(x);
+        return s && s->frameId() == m_recordFrameId && s->shotId() == m_recordShotId;
+    };
+    if (mine(c))
+        return true;
+    for (int i = 0; i < c->childCount(); ++i)
+        if (mine(c->child(i)))
+            return true;
+    return false;
+}
+
+void SimulationController::onUndoIndexChanged(int index)
+{
+    const QUndoStack* stack = m_project ? m_project->undoStack() : nullptr;
+    if (!stack)
+        return;
+    std::vector<const QUndoCommand*> now;
+    seenUndoCommands(stack, now);
+    const int was = m_undoIndexSeen;
+    // The commands between the two indices are the ones seen before at the same places
+    // when they were undone or redone; a push (or the budget dropping the oldest steps)
+    // puts others there.
+    auto same = [&](int i) {
+        return i >= 0 && i < int(now.size()) && i < int(m_undoSeen.size()) &&
+               now[std::size_t(i)] == m_undoSeen[std::size_t(i)];
+    };
+    if (index < was) {
+        for (int i = was - 1; i >= index; --i)
+            if (same(i) && paintsRecordedFrame(now[std::size_t(i)]))
+                recordCommand(QStringLiteral("undo"));
+    } else if (index > was) {
+        for (int i = was; i < index; ++i)
+            if (same(i) && paintsRecordedFrame(now[std::size_t(i)]))
+                recordCommand(QStringLiteral("redo"));
+    }
+    m_undoSeen = std::move(now);
+    m_undoIndexSeen = index;
 }
 
 void SimulationController::recordCommand(const QString& type)

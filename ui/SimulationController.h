@@ -19,6 +19,9 @@
 #include <QObject>
 #include <QPointer>
 
+class QUndoCommand;
+class QUndoStack;
+
 #include <array>
 #include <atomic>
 #include <condition_variable>
@@ -115,7 +118,8 @@ public:
     void storeRecording(); // writes what was recorded so far into the document
     bool isRecording() const { return m_recordFrameId != 0; }
     core::Id recordingFrameId() const { return m_recordFrameId; }
-    // Records a GUI command (undo / redo) into the frame's recording, in the worker's order.
+    // Records a GUI command into the frame's recording, in the worker's order. (Undo and redo
+    // of the frame's own strokes are recorded from the undo stack, whoever moves it.)
     void recordCommand(const QString& type);
 
     // Whole-session recording to a file (File > Record Session): everything the live frame
@@ -168,6 +172,12 @@ Q_SIGNALS:
     void sessionRecordingStopped(const QString& path, const QString& reason);
 
 private:
+    void onUndoIndexChanged(int index);
+    static void seenUndoCommands(const QUndoStack* stack, std::vector<const QUndoCommand*>& out);
+    bool paintsRecordedFrame(const QUndoCommand* command) const;
+    std::vector<const QUndoCommand*> m_undoSeen; // the stack's commands at the last index change
+    int m_undoIndexSeen = 0;
+
     using Task = std::function<void(std::unique_ptr<core::FrameSimulation>&)>;
     struct Finished
     {

@@ -102,6 +102,8 @@ public:
     void undo() override;
     // Memory this step keeps alive that the current document does not (both directions).
     std::size_t costBytes() const;
+    Id shotId() const { return m_shotId; }
+    Id frameId() const { return m_frameId; }
 
 private:
     Project* m_project;

@@ -5,10 +5,11 @@
 #include <core/CanvasCodec.h>
 #include <zstd.h>
 
-#include <cstring>
 #include <core/FrameSimulation.h>
 #include <core/Resimulator.h>
 #include <core/SessionReplayer.h>
+#include <core/commands/FrameCommands.h>
+#include <cstring>
 
 #include <input/SessionPlayer.h>
 #include <input/SessionReader.h>
@@ -234,6 +235,130 @@ private Q_SLOTS:
         QVERIFY(r.cancelled);
         QCOMPARE(p->undoStack()->count(), count);
         QVERIFY(test::sameDocument(*p, *before));
+    }
+
+    // A frame edited on frame 1 (index 0): one more stroke there, pushed as an undo step.
+    static void editFirstFrame(Project& p)
+    {
+        const Shot& shot = firstShot(p);
+        FrameSimulation sim(p.settings(), shot, 0);
+        sim.setActiveLayer(0);
+        sim.tools().setActiveTool(ToolId::Brush);
+        SessionBuilder extra;
+        extra.stroke(2, 2, 10, 3);
+        for (const auto& e : extra.events())
+            sim.applyContact(e.contact);
+        pushStroke(p, shot.id, shot.frames[0].id, sim.takeStroke());
+    }
+
+    void rippleStopsAtAFrameNotPaintedFromTheOneBefore()
+    {
+        const SessionBuilder b = animation();
+        {
+            // Unchanged input, unchanged frames: nothing to undo either.
+            auto p = replay(b.header(), b.events());
+            QVERIFY(p);
+            const int count = p->undoStack()->count();
+            const auto r = Resimulator::rippleForward(*p, firstShot(*p).id, 0);
+            QVERIFY2(r.ok, qPrintable(r.error));
+            QCOMPARE(r.framesDone, 3);
+            QCOMPARE(r.stoppedAt, -1);
+            QCOMPARE(p->undoStack()->count(), count);
+        }
+        {
+            // A blank frame inserted before frame 4: frames 2 and 3 are re-run, the blank
+            // one and frame 4 stay as they were.
+            auto p = replay(b.header(), b.events());
+            QVERIFY(p);
+            const Id shot = firstShot(*p).id;
+            p->undoStack()->push(new InsertFrameCommand(p.get(), shot, 3, InsertFrameCommand::Blank));
+            const std::vector<sim::CanvasState> fourth = firstShot(*p).frames[4].canvases;
+            editFirstFrame(*p);
+            const auto r = Resimulator::rippleForward(*p, shot, 0);
+            QVERIFY2(r.ok, qPrintable(r.error));
+            QCOMPARE(r.framesDone, 2);
+            QCOMPARE(r.stoppedAt, 3);
+            QVERIFY(r.stopReason.contains(QStringLiteral("no recorded input")));
+            QVERIFY(!(firstShot(*p).frames[1].canvases[0] == firstShot(*p).frames[4].canvases[0]));
+            QVERIFY(firstShot(*p).frames[4].canvases == fourth);
+        }
+        {
+            // Frame 4 moved to second place: its recording was made on frame 3, so nothing
+            // after frame 1 can be re-run.
+            auto p = replay(b.header(), b.events());
+            QVERIFY(p);
+            const Id shot = firstShot(*p).id;
+            p->undoStack()->push(new MoveFrameCommand(p.get(), shot, 3, 1));
+            editFirstFrame(*p);
+            const int count = p->undoStack()->count();
+            const auto r = Resimulator::rippleForward(*p, shot, 0);
+            QVERIFY(!r.ok);
+            QVERIFY2(r.error.startsWith(QStringLiteral("frame 2: ")) &&
+                         r.error.contains(QStringLiteral("another frame")),
+                     qPrintable(r.error));
+            QCOMPARE(p->undoStack()->count(), count);
+            // The same for the re-simulation of the whole shot.
+            Resimulator::Result rs;
+            QVERIFY(!Resimulator::resimulatedShot(*p, shot, 1.0, &rs));
+            QVERIFY2(rs.error.startsWith(QStringLiteral("frame 2: ")), qPrintable(rs.error));
+        }
+        {
+            // A duplicate of frame 2 after it is frame 2 held: the ripple passes through it,
+            // and frame 3 (recorded on frame 2) is still re-run after it.
+            auto p = replay(b.header(), b.events());
+            QVERIFY(p);
+            const Id shot = firstShot(*p).id;
+            auto* dup = new InsertFrameCommand(p.get(), shot, 2, InsertFrameCommand::CopyOf,
+                                               firstShot(*p).frames[1].id);
+            p->undoStack()->push(dup);
+            p->setRecordedInput(shot, dup->frameId(),
+                                Resimulator::holdRecording(p->settings(), firstShot(*p).frames[1].id));
+            editFirstFrame(*p);
+            const auto r = Resimulator::rippleForward(*p, shot, 0);
+            QVERIFY2(r.ok, qPrintable(r.error));
+            QCOMPARE(r.stoppedAt, -1);
+            QCOMPARE(r.framesDone, 4);
+            const Shot& s = firstShot(*p);
+            QVERIFY(s.frames[2].canvases == s.frames[1].canvases);
+            // And it equals the ripple of the same edit without the duplicate.
+            auto q = replay(b.header(), b.events());
+            editFirstFrame(*q);
+            QVERIFY(Resimulator::rippleForward(*q, firstShot(*q).id, 0).ok);
+            for (int f = 0; f < 4; ++f)
+                QVERIFY2(firstShot(*q).frames[std::size_t(f)].canvases ==
+                             s.frames[std::size_t(f < 2 ? f : f + 1)].canvases,
+                         qPrintable(QStringLiteral("frame %1").arg(f + 1)));
+        }
+    }
+
+    void rippleRefusedWhenTheShotChangedMeanwhile()
+    {
+        const SessionBuilder b = animation();
+        auto p = replay(b.header(), b.events());
+        QVERIFY(p);
+        const Id shot = firstShot(*p).id;
+        editFirstFrame(*p);
+        Resimulator::Ripple ripple;
+        QVERIFY(Resimulator::computeRipple(p->settings(), firstShot(*p), 0, &ripple).ok);
+        const int count = p->undoStack()->count();
+        // Paint that landed on frame 3 while the ripple ran.
+        {
+            sim::CanvasState c = firstShot(*p).frames[2].canvases[0];
+            c.set(sim::Channel::Water, 5, 5, 0.5f);
+            p->setCanvas(shot, firstShot(*p).frames[2].id, firstShot(*p).layers[0].id, std::move(c));
+        }
+        QVERIFY(!Resimulator::applyRipple(*p, ripple));
+        QCOMPARE(p->undoStack()->count(), count);
+        // Frames swapped meanwhile.
+        auto q = replay(b.header(), b.events());
+        editFirstFrame(*q);
+        QVERIFY(Resimulator::computeRipple(q->settings(), firstShot(*q), 0, &ripple).ok);
+        q->undoStack()->push(new MoveFrameCommand(q.get(), firstShot(*q).id, 2, 3));
+        const int qCount = q->undoStack()->count();
+        QVERIFY(!Resimulator::applyRipple(*q, ripple));
+        QCOMPARE(q->undoStack()->count(), qCount);
+        q->undoStack()->undo();
+        QVERIFY(Resimulator::applyRipple(*q, ripple));
     }
 
     void resimulationReproducesTheShot()

@@ -25,6 +25,8 @@
 #include <core/Project.h>
 #include <core/Resimulator.h>
 #include <core/TimelineModel.h>
+#include <core/commands/FrameCommands.h>
+#include <core/commands/LayerCommands.h>
 
 #include <QAction>
 #include <QApplication>
@@ -482,6 +484,49 @@ private Q_SLOTS:
         QCOMPARE(changed, 1);
         QCOMPARE(stack()->count(), steps + 1);
         stack()->undo();
+    }
+
+    void undoInARecordedFrameReplays()
+    {
+        // A recorded frame whose strokes are undone in between other steps, from the Undo
+        // action and from the History view: its replay on its predecessor gives it again.
+        mouseStroke({15, 25}, {65, 35});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->isRecording());
+        act("actionPauseSimulation")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        const int n = stack()->count();
+        mouseStroke({10, 20}, {60, 20}); // A
+        QVERIFY(waitForSteps(n + 1));
+        stack()->push(new core::SetFrameMetaCommand(project(), session()->shotId(), shot().frames[1].id, 3, false, {}));
+        act("actionUndo")->trigger(); // the hold: nothing of the frame's paint
+        act("actionUndo")->trigger(); // A
+        QVERIFY(sim()->waitForIdle());
+        QCOMPARE(stack()->index(), n);
+        mouseStroke({10, 40}, {60, 40}); // B
+        QVERIFY(waitForSteps(n + 1));
+        mouseStroke({10, 50}, {60, 50}); // C
+        QVERIFY(waitForSteps(n + 2));
+        stack()->setIndex(stack()->index() - 2); // as a click in the History view does: C and B
+        QVERIFY(sim()->waitForIdle());
+        act("actionRedo")->trigger(); // B again
+        QVERIFY(sim()->waitForIdle());
+        mouseStroke({20, 10}, {20, 50}); // D
+        QVERIFY(waitForSteps(n + 2));
+        act("actionPreviousFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 0);
+        QVERIFY(sim()->waitForIdle());
+        const QByteArray rec = shot().frames[1].recordedInput;
+        QCOMPARE(int(rec.count("\"undo\"")), 3);
+        QCOMPARE(int(rec.count("\"redo\"")), 1);
+        std::vector<core::Layer> layers = shot().layers;
+        std::vector<sim::CanvasState> states = shot().frames[0].canvases;
+        QString err;
+        QVERIFY2(core::Resimulator::replayFrame(project()->settings(), layers, states, rec, &err), qPrintable(err));
+        QVERIFY(states == shot().frames[1].canvases);
+        QVERIFY(pigment(states[0]) > pigment(shot().frames[0].canvases[0]));
     }
 
     void rehearseKeepDiscard()
