@@ -781,6 +781,17 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
             const QByteArray json = QJsonDocument(palette).toJson(QJsonDocument::Compact);
             if (!Palette::fromJson(json, s.palette, why))
                 return bad(why);
+            // A palette without a pigment some layer's slots hold would leave a document that
+            // names pigments it does not have (and that no file can hold).
+            for (const Scene& scene : m_project.scenes())
+                for (const Shot& sh : scene.shots)
+                    for (const Layer& l : sh.layers)
+                        for (int k : l.pigmentSlots)
+                            if (k >= int(s.palette.size()))
+                                return bad(tr("the new palette has %1 pigments; layer '%2' holds pigment %3")
+                                               .arg(s.palette.size())
+                                               .arg(l.name)
+                                               .arg(k + 1));
             m_project.setSettings(s);
             m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
         } else if (type == QLatin1String("paper.set")) {

@@ -6,6 +6,7 @@
 #include <zstd.h>
 
 #include <core/FrameSimulation.h>
+#include <core/Palette.h>
 #include <core/Resimulator.h>
 #include <core/SessionReplayer.h>
 #include <core/commands/FrameCommands.h>
@@ -359,6 +360,36 @@ private Q_SLOTS:
         QCOMPARE(q->undoStack()->count(), qCount);
         q->undoStack()->undo();
         QVERIFY(Resimulator::applyRipple(*q, ripple));
+    }
+
+    void paletteCannotDropAPigmentInUse()
+    {
+        // A stroke with palette entry 11 claims it for layer 1; a palette of three pigments
+        // would leave the layer naming a pigment the document lacks.
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("brush")}});
+        b.command(QStringLiteral("tool.settings"),
+                  {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("pigment"), 10}});
+        b.stroke(2, 4, 12, 5);
+        std::vector<sim::Pigment> three = Palette::defaultPalette();
+        three.resize(3);
+        const QJsonArray small = QJsonDocument::fromJson(Palette::toJson(three)).array();
+        SessionBuilder ok = b;
+        b.command(QStringLiteral("palette.set"), {{QStringLiteral("palette"), small}});
+        QString err;
+        QVERIFY(!replay(b.header(), b.events(), &err));
+        QVERIFY2(err.startsWith(QStringLiteral("command 'palette.set' at ")) &&
+                     err.endsWith(QStringLiteral(
+                         ": the new palette has 3 pigments; layer 'Layer 1' holds pigment 11")),
+                 qPrintable(err));
+        // Eleven or more pigments keep it.
+        std::vector<sim::Pigment> eleven = Palette::defaultPalette();
+        eleven.resize(11);
+        ok.command(QStringLiteral("palette.set"),
+                   {{QStringLiteral("palette"), QJsonDocument::fromJson(Palette::toJson(eleven)).array()}});
+        auto p = replay(ok.header(), ok.events(), &err);
+        QVERIFY2(p, qPrintable(err));
+        QCOMPARE(p->settings().palette.size(), std::size_t(11));
     }
 
     void resimulationReproducesTheShot()
