@@ -179,7 +179,14 @@ bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer
     }
     replayer.finish();
     const Shot* s = scratch.shot(2);
-    layers = s->layers;
+    // The replay took the locks the frame was painted under (its tool states); the shot's
+    // own are what they are now.
+    std::vector<Layer> out = s->layers;
+    for (Layer& l : out)
+        for (const Layer& in : layers)
+            if (in.id == l.id)
+                l.locked = in.locked;
+    layers = std::move(out);
     states = s->frames.front().canvases;
     return true;
 }

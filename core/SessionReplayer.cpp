@@ -336,6 +336,13 @@ input::SessionCommand SessionReplayer::toolState(const FrameSimulation& sim, qin
               {QStringLiteral("keep_load"), sim.tools().keepBrushLoad()},
               {QStringLiteral("clean_next"), sim.tools().cleanNext()},
               {QStringLiteral("tools"), tools}};
+    // Which layers refuse paint right now: a replay of this frame later, when the layers may
+    // be locked or unlocked otherwise, refuses the same strokes and no others.
+    QJsonArray locked;
+    for (int l = 0; l < sim.layerCount(); ++l)
+        if (sim.layer(l).locked)
+            locked.append(l);
+    c.args.insert(QStringLiteral("locked_layers"), locked);
     if (const auto& carried = sim.tools().carriedLoad()) {
         QJsonArray pigment;
         for (double p : carried->pigments())
@@ -557,6 +564,35 @@ void SessionReplayer::onCommand(const input::SessionCommand& c)
                 return bad(tr("pigment %1 is not in the palette").arg(s.pigment));
             m_sim->tools().setSettings(t, s);
         } else if (type == QLatin1String("tool.state")) {
+            if (arg.has("locked_layers")) {
+                // The locks as they were: on this document's layers, outside its undo history
+                // (a lock is not a step of the frame's paint). Before the tools: a layer
+                // change would drop the brush's carried load the tool state restores.
+                const QJsonArray locked = arg.list("locked_layers");
+                if (!arg.ok())
+                    return bad(arg.why());
+                const Shot* shot = m_project.shot(m_shotId);
+                std::vector<bool> want(shot->layers.size(), false);
+                for (const QJsonValue& v : locked) {
+                    const double k = v.toDouble(-1.0);
+                    if (!v.isDouble() || k != std::floor(k) || k < 0 || k >= double(want.size()))
+                        return bad(tr("tool.state: 'locked_layers' holds %1, not a layer of the %2")
+                                       .arg(written(v))
+                                       .arg(want.size()));
+                    want[std::size_t(k)] = true;
+                }
+                bool changed = false;
+                for (std::size_t i = 0; i < want.size(); ++i)
+                    if (shot->layers[i].locked != want[i]) {
+                        Layer l = shot->layers[i];
+                        l.locked = want[i];
+                        commitLive();
+                        m_project.setLayer(m_shotId, l);
+                        changed = true;
+                    }
+                if (changed)
+                    m_sim->updateLayers(m_project.settings(), *m_project.shot(m_shotId));
+            }
             QString why;
             if (!applyToolState(*m_sim, a, &why))
                 return bad(why);

@@ -371,7 +371,19 @@ void SimulationController::reloadLayers()
         if (!sim)
             return;
         const core::LiveSessionRecorder::Snapshot before = m_fileRec.capture(*sim);
+        std::vector<bool> locks;
+        for (int l = 0; l < sim->layerCount(); ++l)
+            locks.push_back(sim->layer(l).locked);
         sim->updateLayers(settings, layersOnly);
+        // A lock taken or released while the frame is recorded: its tool state again, which
+        // says which layers refuse paint from here on.
+        bool lockChanged = false;
+        for (int l = 0; l < sim->layerCount() && l < int(locks.size()); ++l)
+            lockChanged = lockChanged || sim->layer(l).locked != locks[std::size_t(l)];
+        if (lockChanged && m_recWriter) {
+            recFlushSteps();
+            m_recWriter->writeCommand(core::SessionReplayer::toolState(*sim, m_recLastUs));
+        }
         if (sim->tools().activeBrush() >= int(sim->tools().brushPresets().size()))
             sim->tools().setActiveBrush(0);
         fileSynchronise(before, *sim, frames);

@@ -362,6 +362,66 @@ private Q_SLOTS:
         QVERIFY(Resimulator::applyRipple(*q, ripple));
     }
 
+    void laterLocksDoNotChangeTheReplay()
+    {
+        // Frames 1 and 2 painted, then layer 1 locked on frame 3, where a stroke is refused.
+        // Replaying the shot (the layer locked now) paints frames 1 and 2 as they were painted
+        // and still refuses frame 3's stroke; the shot stays locked.
+        SessionBuilder b;
+        b.command(QStringLiteral("tool.select"), {{QStringLiteral("tool"), QStringLiteral("brush")}});
+        b.command(QStringLiteral("tool.settings"),
+                  {{QStringLiteral("tool"), QStringLiteral("brush")}, {QStringLiteral("pigment"), 4}});
+        b.stroke(2, 4, 12, 5);
+        b.command(QStringLiteral("frame.new"));
+        b.stroke(2, 8, 12, 8);
+        b.command(QStringLiteral("frame.new"));
+        b.command(QStringLiteral("layer.set"),
+                  {{QStringLiteral("index"), 0}, {QStringLiteral("locked"), true}});
+        b.stroke(2, 10, 12, 10);
+        b.command(QStringLiteral("frame.new"));
+        b.stroke(2, 2, 12, 2);
+        auto p = replay(b.header(), b.events());
+        QVERIFY(p);
+        const Shot& shot = firstShot(*p);
+        QVERIFY(shot.layers[0].locked);
+        // Frame 3's stroke was refused: no more pigment than frame 2 had.
+        auto amount = [](const sim::CanvasState& c) {
+            double sum = 0.0;
+            for (int k = 0; k < c.pigmentSlots(); ++k)
+                sum += c.totalSuspended(k) + c.totalDeposited(k);
+            return sum;
+        };
+        QVERIFY(amount(shot.frames[1].canvases[0]) > amount(shot.frames[0].canvases[0]));
+        QVERIFY(std::abs(amount(shot.frames[2].canvases[0]) - amount(shot.frames[1].canvases[0])) <
+                1e-6 * amount(shot.frames[1].canvases[0]));
+        QVERIFY(shot.frames[1].recordedInput.contains("locked_layers"));
+        Resimulator::Result r;
+        auto again = Resimulator::resimulatedShot(*p, shot.id, 1.0, &r);
+        QVERIFY2(again, qPrintable(r.error));
+        for (int f = 0; f < 4; ++f)
+            QVERIFY2(firstShot(*again).frames[std::size_t(f)].canvases ==
+                         shot.frames[std::size_t(f)].canvases,
+                     qPrintable(QStringLiteral("frame %1").arg(f + 1)));
+        QVERIFY(firstShot(*again).layers[0].locked);
+        // The ripple from frame 1 reproduces every frame: nothing to push.
+        const int count = p->undoStack()->count();
+        const auto rr = Resimulator::rippleForward(*p, shot.id, 0);
+        QVERIFY2(rr.ok, qPrintable(rr.error));
+        QCOMPARE(rr.framesDone, 3);
+        QCOMPARE(p->undoStack()->count(), count);
+        QVERIFY(firstShot(*p).layers[0].locked);
+        // Unlocked now: frame 3's stroke is still refused in the replay, as it was painted.
+        Layer l = firstShot(*p).layers[0];
+        l.locked = false;
+        p->setLayer(shot.id, l);
+        auto unlocked = Resimulator::resimulatedShot(*p, shot.id, 1.0, &r);
+        QVERIFY2(unlocked, qPrintable(r.error));
+        for (int f = 0; f < 4; ++f)
+            QVERIFY(firstShot(*unlocked).frames[std::size_t(f)].canvases ==
+                    shot.frames[std::size_t(f)].canvases);
+        QVERIFY(!firstShot(*unlocked).layers[0].locked);
+    }
+
     void paletteCannotDropAPigmentInUse()
     {
         // A stroke with palette entry 11 claims it for layer 1; a palette of three pigments
