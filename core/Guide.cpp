@@ -84,6 +84,42 @@ bool Guide::removeKey(int frame)
     return true;
 }
 
+void Guide::frameInserted(int index)
+{
+    for (GuideKey& k : keys)
+        if (k.frame >= index)
+            ++k.frame;
+}
+
+void Guide::frameRemoved(int index, int framesLeft)
+{
+    if (keys.size() == 1 && keys.front().frame == index) {
+        // The only pose holds for the whole shot: it stays, on a frame that still exists.
+        keys.front().frame = std::max(0, std::min(index, framesLeft - 1));
+        return;
+    }
+    std::erase_if(keys, [index](const GuideKey& k) { return k.frame == index; });
+    for (GuideKey& k : keys)
+        if (k.frame > index)
+            --k.frame;
+}
+
+void Guide::frameMoved(int from, int to)
+{
+    if (from == to)
+        return;
+    for (GuideKey& k : keys) {
+        if (k.frame == from)
+            k.frame = to;
+        else if (from < to && k.frame > from && k.frame <= to)
+            --k.frame;
+        else if (from > to && k.frame >= to && k.frame < from)
+            ++k.frame;
+    }
+    std::sort(keys.begin(), keys.end(),
+              [](const GuideKey& a, const GuideKey& b) { return a.frame < b.frame; });
+}
+
 QString Guide::validate() const
 {
     if (outline.size() > 100000)

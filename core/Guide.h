@@ -39,6 +39,14 @@ struct Guide
     // Sets or replaces the key at key.frame.
     void setKey(const GuideKey& key);
     bool removeKey(int frame);
+    // Keys follow their drawing when the shot's frames change (keys are frame indices): a frame
+    // inserted at `index` moves the keys at and after it one later; a frame removed there takes
+    // its key with it (a guide's only key stays, on the frame that took its place, among the
+    // `framesLeft`) and moves the later keys one earlier; a frame moved from `from` to `to`
+    // takes its key along.
+    void frameInserted(int index);
+    void frameRemoved(int index, int framesLeft);
+    void frameMoved(int from, int to);
     // Empty when valid, else names the first problem.
     QString validate() const;
 };

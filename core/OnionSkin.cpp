@@ -105,4 +105,13 @@ void OnionSkin::overlayWet(sim::Image& image, const sim::CanvasState& state, con
         }
 }
 
+bool layersComposeAlike(const std::vector<Layer>& a, const std::vector<Layer>& b)
+{
+    // The fields FrameSimulation::composite hands the compositor.
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Layer& x, const Layer& y) {
+        return x.id == y.id && x.medium == y.medium && x.visible == y.visible && x.opacity == y.opacity &&
+               x.pigmentSlots == y.pigmentSlots;
+    });
+}
+
 } // namespace ug::core

@@ -52,4 +52,9 @@ public:
                            float opacity, float threshold = 1e-4f);
 };
 
+// Whether two layer stacks turn the same canvases into the same picture: order, medium,
+// visibility, opacity and pigments count; a rename, a lock, the mask or the drying do not
+// (so the caches of composited frames keep them over such an edit).
+bool layersComposeAlike(const std::vector<Layer>& a, const std::vector<Layer>& b);
+
 } // namespace ug::core

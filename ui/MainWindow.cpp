@@ -185,14 +185,13 @@ MainWindow::MainWindow(QWidget* parent)
         updateStatus();
         updateReference();
         // Scrubbing: show the frame at once from the flipbook cache while the live
-        // simulation loads it.
+        // simulation loads it. The cache follows the current shot (and keeps its images
+        // while the shot stays the same), before it is asked for the frame.
+        if (m_session->project())
+            m_flipCache->setProject(m_session->project(), m_session->shotId());
         const QImage cached = m_flipCache->image(m_session->frameIndex());
         if (!cached.isNull() && !m_player->isPlaying())
             m_canvas->setImage(std::make_shared<const QImage>(cached));
-    });
-    connect(m_session, &ProjectSession::currentFrameChanged, this, [this] {
-        if (m_flipCache && m_session->project())
-            m_flipCache->setProject(m_session->project(), m_session->shotId());
     });
     connect(m_player, &FlipbookPlayer::frameDue, this, &MainWindow::showFlipFrame);
     connect(m_player, &FlipbookPlayer::stopped, this, [this] {

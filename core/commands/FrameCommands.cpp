@@ -20,6 +20,23 @@ const Shot& requireShot(const Project* p, Id shotId)
         throw std::invalid_argument("no shot with id " + std::to_string(shotId));
     return *s;
 }
+// Keeps the shot's guides as they are (for undo) and moves their keys with a frame edit.
+template <typename Shift> void shiftGuides(Project* p, Id shotId, std::vector<Guide>& before, Shift shift)
+{
+    before = requireShot(p, shotId).guides;
+    if (before.empty())
+        return;
+    std::vector<Guide> after = before;
+    for (Guide& g : after)
+        shift(g);
+    if (after != before)
+        p->setGuides(shotId, after);
+}
+void restoreGuides(Project* p, Id shotId, const std::vector<Guide>& before)
+{
+    if (requireShot(p, shotId).guides != before)
+        p->setGuides(shotId, before);
+}
 } // namespace
 
 InsertFrameCommand::InsertFrameCommand(Project* project, Id shotId, int index, Source source, Id sourceFrameId)
@@ -46,11 +63,13 @@ InsertFrameCommand::InsertFrameCommand(Project* project, Id shotId, int index, S
 void InsertFrameCommand::redo()
 {
     m_project->insertFrame(m_shotId, m_index, m_frame);
+    shiftGuides(m_project, m_shotId, m_guidesBefore, [this](Guide& g) { g.frameInserted(m_index); });
 }
 
 void InsertFrameCommand::undo()
 {
     m_frame = m_project->takeFrame(m_shotId, m_index);
+    restoreGuides(m_project, m_shotId, m_guidesBefore);
 }
 
 RemoveFrameCommand::RemoveFrameCommand(Project* project, Id shotId, Id frameId)
@@ -68,11 +87,15 @@ void RemoveFrameCommand::redo()
 {
     m_index = m_project->frameIndex(m_shotId, m_frameId);
     m_frame = m_project->takeFrame(m_shotId, m_index);
+    const int left = int(requireShot(m_project, m_shotId).frames.size());
+    shiftGuides(m_project, m_shotId, m_guidesBefore,
+                [this, left](Guide& g) { g.frameRemoved(m_index, left); });
 }
 
 void RemoveFrameCommand::undo()
 {
     m_project->insertFrame(m_shotId, m_index, std::move(m_frame));
+    restoreGuides(m_project, m_shotId, m_guidesBefore);
 }
 
 MoveFrameCommand::MoveFrameCommand(Project* project, Id shotId, int from, int to)
@@ -88,11 +111,13 @@ MoveFrameCommand::MoveFrameCommand(Project* project, Id shotId, int from, int to
 void MoveFrameCommand::redo()
 {
     m_project->moveFrame(m_shotId, m_from, m_to);
+    shiftGuides(m_project, m_shotId, m_guidesBefore, [this](Guide& g) { g.frameMoved(m_from, m_to); });
 }
 
 void MoveFrameCommand::undo()
 {
     m_project->moveFrame(m_shotId, m_to, m_from);
+    restoreGuides(m_project, m_shotId, m_guidesBefore);
 }
 
 SetFrameMetaCommand::SetFrameMetaCommand(Project* project, Id shotId, Id frameId, int hold, bool isKey,

@@ -1,6 +1,7 @@
 #pragma once
 // Undo commands on the frames of a shot: the paint-on-glass "next frame from this one",
-// insert, duplicate, delete, move, hold and keyframe marks.
+// insert, duplicate, delete, move, hold and keyframe marks. Guide keys name frames by
+// index, so inserting, deleting and moving a frame move them along with the drawings.
 #include <core/Document.h>
 
 #include <QUndoCommand>
@@ -27,6 +28,7 @@ private:
     Id m_shotId;
     int m_index;
     Frame m_frame;
+    std::vector<Guide> m_guidesBefore;
 };
 
 class RemoveFrameCommand : public QUndoCommand
@@ -42,6 +44,7 @@ private:
     Id m_frameId;
     int m_index = -1;
     Frame m_frame;
+    std::vector<Guide> m_guidesBefore;
 };
 
 class MoveFrameCommand : public QUndoCommand
@@ -56,6 +59,7 @@ private:
     Id m_shotId;
     int m_from;
     int m_to;
+    std::vector<Guide> m_guidesBefore;
 };
 
 class SetFrameMetaCommand : public QUndoCommand

@@ -223,6 +223,83 @@ private Q_SLOTS:
         bad.keys[0].opacity = 3;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SetGuidesCommand(p.get(), shot, {bad}, {}));
     }
+
+    void guideKeysFollowTheirFrames()
+    {
+        // Keys name frames by index: inserting, deleting or moving a frame moves them with
+        // their drawings, and undo puts them back as they were.
+        auto p = test::makeProject(64, 64, 5, 1, false);
+        const Id shot = p->scenes()[0].shots[0].id;
+        QUndoStack* stack = p->undoStack();
+        auto frameAt = [&](int i) { return p->shot(shot)->frames[std::size_t(i)].id; };
+        auto keys = [&] {
+            QList<int> out;
+            for (const GuideKey& k : p->shot(shot)->guides[0].keys)
+                out << k.frame;
+            return out;
+        };
+        auto poseOn = [&](Id frame) {
+            return p->shot(shot)->guides[0].evaluate(p->frameIndex(shot, frame)).positionMm;
+        };
+        const Id one = frameAt(1), three = frameAt(3);
+        Guide g;
+        g.name = QStringLiteral("path");
+        g.setKey({1, {1, 1}, 0, 1, 1, GuideKey::Easing::Linear});
+        g.setKey({3, {9, 9}, 0, 1, 1, GuideKey::Easing::Linear});
+        stack->push(new SetGuidesCommand(p.get(), shot, {g}, QStringLiteral("Add guide")));
+
+        stack->push(new InsertFrameCommand(p.get(), shot, 0, InsertFrameCommand::Blank));
+        QCOMPARE(keys(), (QList<int>{2, 4}));
+        QCOMPARE(poseOn(one), QPointF(1, 1));
+        QCOMPARE(poseOn(three), QPointF(9, 9));
+        stack->undo();
+        QVERIFY(p->shot(shot)->guides[0] == g);
+        stack->redo();
+        QCOMPARE(keys(), (QList<int>{2, 4}));
+        stack->undo();
+        // After the last key: nothing moves.
+        stack->push(new InsertFrameCommand(p.get(), shot, 4, InsertFrameCommand::CopyOf, frameAt(3)));
+        QCOMPARE(keys(), (QList<int>{1, 3}));
+        stack->undo();
+
+        stack->push(new RemoveFrameCommand(p.get(), shot, frameAt(0)));
+        QCOMPARE(keys(), (QList<int>{0, 2}));
+        QCOMPARE(poseOn(three), QPointF(9, 9));
+        stack->undo();
+        QVERIFY(p->shot(shot)->guides[0] == g);
+        // A keyed frame takes its key along.
+        stack->push(new RemoveFrameCommand(p.get(), shot, one));
+        QCOMPARE(keys(), QList<int>{2});
+        QCOMPARE(poseOn(three), QPointF(9, 9));
+        stack->undo();
+        QVERIFY(p->shot(shot)->guides[0] == g);
+        stack->redo();
+        QCOMPARE(keys(), QList<int>{2});
+        stack->undo();
+
+        // The moved frame takes its key, the frames it passes move theirs one along.
+        stack->push(new MoveFrameCommand(p.get(), shot, 3, 0));
+        QCOMPARE(keys(), (QList<int>{0, 2}));
+        QCOMPARE(poseOn(one), QPointF(1, 1));
+        QCOMPARE(poseOn(three), QPointF(9, 9));
+        stack->undo();
+        QVERIFY(p->shot(shot)->guides[0] == g);
+        stack->push(new MoveFrameCommand(p.get(), shot, 0, 4));
+        QCOMPARE(keys(), (QList<int>{0, 2}));
+        QCOMPARE(poseOn(three), QPointF(9, 9));
+        stack->undo();
+        QVERIFY(p->shot(shot)->guides[0] == g);
+
+        // A guide's only key stays when its frame goes, on a frame that is left.
+        Guide held = g;
+        held.keys = {g.keys[1]};
+        held.keys[0].frame = 4;
+        stack->push(new SetGuidesCommand(p.get(), shot, {held}, QStringLiteral("Set guide")));
+        stack->push(new RemoveFrameCommand(p.get(), shot, frameAt(4)));
+        QCOMPARE(keys(), QList<int>{3});
+        stack->undo();
+        QCOMPARE(keys(), QList<int>{4});
+    }
 };
 
 QTEST_MAIN(TestTimeline)

@@ -39,6 +39,8 @@
 #include <QTimer>
 #include <QUndoStack>
 
+#include <functional>
+
 using namespace ug;
 using core::TimelineModel;
 
@@ -135,6 +137,36 @@ private:
         if (tool == core::ToolId::Brush)
             s.load = 1.0;
         m_window->toolsDock()->setSettings(tool, s);
+    }
+
+    // Sets layer 0's properties through the undo stack, as the layers dock does.
+    void editLayer(const std::function<void(core::Layer&)>& edit)
+    {
+        core::Layer l = shot().layers[0];
+        edit(l);
+        stack()->push(new core::SetLayerCommand(project(), session()->shotId(), l, QStringLiteral("edit")));
+    }
+    static double maxDifference(const sim::Image& a, const sim::Image& b)
+    {
+        if (a.pixels.size() != b.pixels.size())
+            return 1e9;
+        double d = 0.0;
+        for (std::size_t i = 0; i < a.pixels.size(); ++i)
+            d = std::max(d, double(std::abs(a.pixels[i] - b.pixels[i])));
+        return d;
+    }
+    // Paint on frame 0, a blank frame 1 current, the onion skin showing frame 0 under it.
+    void onionOverPaintedFrame()
+    {
+        mouseStroke({20, 30}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionBlankFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->waitForIdle());
+        core::OnionSkinSettings s = m_window->onionSkin()->settings();
+        s.before = 1;
+        s.after = 0;
+        m_window->onionSkin()->setSettings(s);
     }
 
 private Q_SLOTS:
@@ -556,6 +588,105 @@ private Q_SLOTS:
         QVERIFY(pigment(canvasOf(0, 0)) > 0.0);
         stack()->undo();
         QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+    }
+
+    void flipbookCacheKeptWhileScrubbing()
+    {
+        for (int i = 0; i < 3; ++i)
+            act("actionBlankFrame")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        ui::FlipbookCache* cache = m_window->flipbookCache();
+        cache->setProject(project(), session()->shotId());
+        QSignalSpy progress(cache, &ui::FlipbookCache::progress);
+        cache->fill(0, 3);
+        QTRY_VERIFY_WITH_TIMEOUT(cache->isComplete(0, 3), 10000);
+        QCOMPARE(progress.last().at(0).toInt(), 4);
+        QCOMPARE(progress.last().at(1).toInt(), 4);
+        // Scrubbing keeps every image, and shows the cached one at once.
+        for (int f : {0, 2, 1, 3, 2}) {
+            session()->setFrameIndex(f);
+            QVERIFY2(cache->isComplete(0, 3), qPrintable(QStringLiteral("after scrubbing to %1").arg(f)));
+            QVERIFY(canvas()->image() && *canvas()->image() == cache->image(f));
+        }
+        QCOMPARE(cache->cachedCount(), 4);
+        // Edits that do not change the picture keep them; an opacity change drops them.
+        editLayer([](core::Layer& l) { l.name = QStringLiteral("renamed"); });
+        editLayer([](core::Layer& l) { l.locked = true; });
+        QVERIFY(cache->isComplete(0, 3));
+        editLayer([](core::Layer& l) {
+            l.locked = false;
+            l.opacity = 0.5f;
+        });
+        QCOMPARE(cache->cachedCount(), 0);
+        cache->fill(0, 3);
+        QTRY_VERIFY_WITH_TIMEOUT(cache->isComplete(0, 3), 10000);
+        // A canvas edit drops its frame only; the count of cached frames follows.
+        const core::Id layer = shot().layers[0].id;
+        stack()->push(new core::PaintCommand(project(), session()->shotId(), shot().frames[1].id, layer, canvasOf(1, 0),
+                                             project()->emptyCanvas(), QStringLiteral("paint")));
+        QVERIFY(!cache->contains(1));
+        QVERIFY(cache->contains(0) && cache->contains(2) && cache->contains(3));
+        progress.clear();
+        cache->fill(0, 3);
+        QTRY_VERIFY_WITH_TIMEOUT(cache->isComplete(0, 3), 10000);
+        QCOMPARE(progress.last().at(0).toInt(), 4);
+        // Frames moved: the range holds other frames, counted again.
+        stack()->push(
+            new core::InsertFrameCommand(project(), session()->shotId(), 0, core::InsertFrameCommand::Blank));
+        progress.clear();
+        cache->fill(0, 4);
+        QTRY_VERIFY_WITH_TIMEOUT(cache->isComplete(0, 4), 10000);
+        QCOMPARE(progress.size(), 1);
+        QCOMPARE(progress.last().at(0).toInt(), 5);
+        QCOMPARE(progress.last().at(1).toInt(), 5);
+    }
+
+    void onionSkinDropsAStaleNeighbour()
+    {
+        onionOverPaintedFrame();
+        const core::Id f0 = shot().frames[0].id;
+        ui::OnionSkinCache* onion = m_window->onionSkin();
+        onion->setEnabled(true); // frame 0's render is on its way...
+        QVERIFY(!onion->isReady());
+        // ... when frame 0 changes: its paint is wiped, and it is asked for again.
+        const core::Id layer = shot().layers[0].id;
+        stack()->push(new core::PaintCommand(project(), session()->shotId(), f0, layer, canvasOf(0, 0),
+                                             project()->emptyCanvas(), QStringLiteral("wipe")));
+        QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+        QTRY_VERIFY_WITH_TIMEOUT(onion->isReady(), 5000);
+        QTest::qWait(300); // both renders are back
+        ui::FrameRenderer r(1);
+        const sim::Image now = r.composite(project()->settings(), shot(), 0);
+        QVERIFY(onion->image(f0));
+        QVERIFY2(maxDifference(*onion->image(f0), now) < 1e-5, "the onion skin shows frame 0 as it was");
+    }
+
+    void onionSkinLayerEditsOffTheGuiThread()
+    {
+        onionOverPaintedFrame();
+        const core::Id f0 = shot().frames[0].id;
+        ui::OnionSkinCache* onion = m_window->onionSkin();
+        onion->setEnabled(true);
+        QVERIFY(!onion->hasBackdrop()); // the worker composites it, not the GUI thread
+        QTRY_VERIFY_WITH_TIMEOUT(onion->isReady(), 5000);
+        QVERIFY(onion->hasBackdrop());
+        const std::shared_ptr<const sim::Image> before = onion->image(f0);
+        QVERIFY(before);
+        // A rename or a lock changes no picture: nothing is rendered again.
+        editLayer([](core::Layer& l) { l.name = QStringLiteral("renamed"); });
+        editLayer([](core::Layer& l) { l.locked = true; });
+        QVERIFY(onion->isReady());
+        QCOMPARE(onion->image(f0), before);
+        // An opacity change does: the neighbour and the backdrop come again from the worker.
+        editLayer([](core::Layer& l) { l.opacity = 0.4f; });
+        QVERIFY(!onion->isReady());
+        QVERIFY(!onion->hasBackdrop());
+        QVERIFY(!onion->image(f0));
+        QTRY_VERIFY_WITH_TIMEOUT(onion->isReady(), 5000);
+        QVERIFY(onion->hasBackdrop());
+        ui::FrameRenderer r(1);
+        QVERIFY(maxDifference(*onion->image(f0), r.composite(project()->settings(), shot(), 0)) < 1e-5);
+        QVERIFY(maxDifference(*onion->image(f0), *before) > 1e-3);
     }
 
     // UG_TIMELINE_SHOT=DIR UG_TIMELINE_PROJECT=demo.ugproj: screenshots for the user guide.
