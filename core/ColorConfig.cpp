@@ -30,11 +30,15 @@ QString qs(const char* s)
 }
 } // namespace
 
+// The compositor's colour space, in the built-in config.
+constexpr const char* kSourceSpace = "Linear Rec.709 (sRGB)";
+
 class ColorConfig::Private
 {
 public:
     OCIO::ConstConfigRcPtr config;
     QString source;
+    bool isBuiltin = false;
     mutable std::mutex mutex;
     mutable std::map<std::string, OCIO::ConstCPUProcessorRcPtr> cpu;
 
@@ -47,6 +51,33 @@ public:
         auto p = make()->getOptimizedCPUProcessor(OCIO::BIT_DEPTH_F32, OCIO::BIT_DEPTH_F32, OCIO::OPTIMIZATION_DEFAULT);
         cpu.emplace(key, p);
         return p;
+    }
+
+    // Underglass' pixels to a colour space of this config. Another config than the built-in
+    // one is reached through the aces_interchange role of both (sourceConversionError() says
+    // whether it has one); throws OCIO::Exception.
+    OCIO::ConstProcessorRcPtr sourceTo(const char* to) const
+    {
+        if (isBuiltin)
+            return config->getProcessor(kSourceSpace, to);
+        return OCIO::Config::GetProcessorFromConfigs(ColorConfig::builtin()->d->config, kSourceSpace, config,
+                                                     to);
+    }
+
+    OCIO::ConstProcessorRcPtr sourceToDisplay(const char* display, const char* view) const
+    {
+        auto dv = OCIO::DisplayViewTransform::Create();
+        dv->setDisplay(display);
+        dv->setView(view);
+        if (isBuiltin) {
+            dv->setSrc(kSourceSpace);
+            return config->getProcessor(dv);
+        }
+        const char* interchange = config->getColorSpace(OCIO::ROLE_INTERCHANGE_SCENE)->getName();
+        auto group = sourceTo(interchange)->createGroupTransform();
+        dv->setSrc(interchange);
+        group->appendTransform(dv);
+        return config->getProcessor(group);
     }
 };
 
@@ -69,6 +100,7 @@ std::shared_ptr<const ColorConfig> ColorConfig::builtin()
         std::istringstream in(builtinText().toStdString());
         d->config = OCIO::Config::CreateFromStream(in);
         d->source = QStringLiteral("built-in");
+        d->isBuiltin = true;
         return std::shared_ptr<const ColorConfig>(new ColorConfig(std::move(d)));
     }();
     return shared;
@@ -100,6 +132,29 @@ std::shared_ptr<const ColorConfig> ColorConfig::load(QString* error)
 QString ColorConfig::source() const
 {
     return d->source;
+}
+
+QString ColorConfig::sourceSpace()
+{
+    return QString::fromLatin1(kSourceSpace);
+}
+
+QString ColorConfig::sourceConversionError() const
+{
+    if (d->isBuiltin)
+        return {};
+    auto cs = d->config->getColorSpace(OCIO::ROLE_INTERCHANGE_SCENE);
+    if (!cs)
+        return tr("%1: the colour configuration has no role '%2': Underglass needs it to convert its pixels "
+                  "('%3' of its built-in configuration) into this configuration")
+            .arg(d->source, qs(OCIO::ROLE_INTERCHANGE_SCENE), sourceSpace());
+    if (cs->isData() || cs->getReferenceSpaceType() != OCIO::REFERENCE_SPACE_SCENE)
+        return tr("%1: the colour configuration's role '%2' is '%3', not a scene-referred colour space: "
+                  "Underglass "
+                  "needs one to convert its pixels ('%4' of its built-in configuration) into this "
+                  "configuration")
+            .arg(d->source, qs(OCIO::ROLE_INTERCHANGE_SCENE), qs(cs->getName()), sourceSpace());
+    return {};
 }
 
 QString ColorConfig::workingSpace() const
@@ -163,22 +218,67 @@ QString ColorConfig::defaultView(const QString& display) const
 bool ColorConfig::applyDisplay(float* rgba, int width, int height, const QString& display, const QString& view,
                                QString* error) const
 {
+    if (const QString why = sourceConversionError(); !why.isEmpty()) {
+        if (error)
+            *error = why;
+        return false;
+    }
     try {
         const std::string disp = display.toStdString(), v = view.toStdString();
         const std::string key = "display|" + disp + "|" + v;
-        auto proc = d->processor(key, [&] {
-            auto t = OCIO::DisplayViewTransform::Create();
-            t->setSrc(OCIO::ROLE_SCENE_LINEAR);
-            t->setDisplay(disp.c_str());
-            t->setView(v.c_str());
-            return d->config->getProcessor(t);
-        });
+        auto proc = d->processor(key, [&] { return d->sourceToDisplay(disp.c_str(), v.c_str()); });
         OCIO::PackedImageDesc img(rgba, width, height, 4);
         proc->apply(img);
         return true;
     } catch (const OCIO::Exception& e) {
         if (error)
             *error = tr("display '%1' view '%2': %3").arg(display, view, qs(e.what()));
+        return false;
+    }
+}
+
+bool ColorConfig::fromSource(float* pixels, int width, int height, int channels, const QString& to,
+                             QString* error) const
+{
+    if (!hasColorSpace(to)) {
+        if (error)
+            *error = tr("unknown colour space '%1' (the config has: %2)")
+                         .arg(to, colorSpaces().join(QStringLiteral(", ")));
+        return false;
+    }
+    if (channels != 3 && channels != 4) {
+        if (error)
+            *error = tr("colour conversion needs 3 or 4 channels, not %1").arg(channels);
+        return false;
+    }
+    if (const QString why = sourceConversionError(); !why.isEmpty()) {
+        if (error)
+            *error = why;
+        return false;
+    }
+    try {
+        const std::string t = to.toStdString();
+        auto proc = d->processor("source|" + t, [&] { return d->sourceTo(t.c_str()); });
+        if (proc->isNoOp())
+            return true;
+        OCIO::PackedImageDesc img(pixels, width, height, channels);
+        proc->apply(img);
+        return true;
+    } catch (const OCIO::Exception& e) {
+        if (error)
+            *error = tr("'%1' to '%2': %3").arg(sourceSpace(), to, qs(e.what()));
+        return false;
+    }
+}
+
+bool ColorConfig::fromSourceIsIdentity(const QString& to) const
+{
+    if (!hasColorSpace(to) || !sourceConversionError().isEmpty())
+        return false;
+    try {
+        const std::string t = to.toStdString();
+        return d->processor("source|" + t, [&] { return d->sourceTo(t.c_str()); })->isNoOp();
+    } catch (const OCIO::Exception&) {
         return false;
     }
 }
@@ -212,13 +312,14 @@ bool ColorConfig::convert(float* pixels, int width, int height, int channels, co
 
 bool ColorConfig::displayShader(const QString& display, const QString& view, GpuShader& out, QString* error) const
 {
+    if (const QString why = sourceConversionError(); !why.isEmpty()) {
+        if (error)
+            *error = why;
+        return false;
+    }
     try {
-        auto t = OCIO::DisplayViewTransform::Create();
-        t->setSrc(OCIO::ROLE_SCENE_LINEAR);
         const std::string disp = display.toStdString(), v = view.toStdString();
-        t->setDisplay(disp.c_str());
-        t->setView(v.c_str());
-        auto gpu = d->config->getProcessor(t)->getDefaultGPUProcessor();
+        auto gpu = d->sourceToDisplay(disp.c_str(), v.c_str())->getDefaultGPUProcessor();
         auto desc = OCIO::GpuShaderDesc::CreateShaderDesc();
         desc->setLanguage(OCIO::GPU_LANGUAGE_GLSL_4_0);
         desc->setFunctionName("ugOcioDisplay");

@@ -26,7 +26,13 @@ public:
     static QByteArray builtinText();
 
     QString source() const;        // file path, or "built-in"
-    QString workingSpace() const;  // the scene_linear role's colour space
+    // The colour space of every pixel Underglass composites: "Linear Rec.709 (sRGB)" of the
+    // built-in config, whatever config is loaded. Another config gets them through its
+    // aces_interchange role (OCIO's conversion between two configs).
+    static QString sourceSpace();
+    // Empty when this config can take those pixels, else names the config and what it lacks.
+    QString sourceConversionError() const;
+    QString workingSpace() const; // the scene_linear role's colour space (EXR's default output)
     QStringList colorSpaces() const;
     bool hasColorSpace(const QString& name) const;
     // Canonical name for a name or alias; empty when unknown.
@@ -37,13 +43,19 @@ public:
     QString defaultDisplay() const;
     QString defaultView(const QString& display) const;
 
-    // Working space -> display/view, in place on RGBA float pixels (alpha untouched).
+    // sourceSpace() -> display/view of this config, in place on RGBA float pixels (alpha untouched).
     bool applyDisplay(float* rgba, int width, int height, const QString& display, const QString& view,
                       QString* error = nullptr) const;
-    // Colour space conversion in place on interleaved float pixels of 3 or 4 channels.
+    // sourceSpace() -> `to` of this config, in place on interleaved float pixels of 3 or 4
+    // channels (alpha untouched: straight colour is what a non-linear conversion needs).
+    bool fromSource(float* pixels, int width, int height, int channels, const QString& to,
+                    QString* error = nullptr) const;
+    // Whether fromSource(to) leaves every value as it is.
+    bool fromSourceIsIdentity(const QString& to) const;
+    // Colour space conversion within this config, in place on interleaved float pixels of 3 or 4 channels.
     bool convert(float* pixels, int width, int height, int channels, const QString& from, const QString& to,
                  QString* error = nullptr) const;
-    // GLSL (4.x core) for working space -> display/view, for GPU views: the shader text, its
+    // GLSL (4.x core) for sourceSpace() -> display/view, for GPU views: the shader text, its
     // function name and whether it needs LUT textures (the built-in config never does).
     struct GpuShader
     {

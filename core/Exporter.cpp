@@ -11,6 +11,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QTemporaryDir>
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
@@ -197,6 +198,51 @@ QString inStripes(sim::ThreadPool& workers, int height, const std::function<QStr
     return {};
 }
 
+// Premultiplied RGBA to straight colour and back, in place; a pixel without coverage keeps
+// its colour (there is nothing to divide).
+void unpremultiply(float* rgba, std::size_t pixels)
+{
+    for (std::size_t i = 0; i < pixels; ++i) {
+        float* p = rgba + i * 4;
+        if (p[3] > 0.0f)
+            for (int c = 0; c < 3; ++c)
+                p[c] /= p[3];
+    }
+}
+
+void premultiply(float* rgba, std::size_t pixels)
+{
+    for (std::size_t i = 0; i < pixels; ++i) {
+        float* p = rgba + i * 4;
+        if (p[3] > 0.0f)
+            for (int c = 0; c < 3; ++c)
+                p[c] *= p[3];
+    }
+}
+
+// False with `error` made from `message` (frame, value, channel, x, y) at the first value of
+// the interleaved pixels that is NaN or infinite: such a value would go into the file
+// silently (and spread through every later composite or filter downstream).
+bool finiteOrError(const float* pixels, int width, std::size_t cells, int channels,
+                   const std::vector<std::string>& names, int number, const char* message, QString& error)
+{
+    const std::size_t n = cells * std::size_t(channels);
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(pixels[i])) {
+            const std::size_t cell = i / std::size_t(channels);
+            const int c = int(i % std::size_t(channels));
+            error = tr(message)
+                        .arg(number)
+                        .arg(double(pixels[i]))
+                        .arg(c < int(names.size()) ? QString::fromStdString(names[std::size_t(c)])
+                                                   : QString::number(c))
+                        .arg(cell % std::size_t(width))
+                        .arg(cell / std::size_t(width));
+            return false;
+        }
+    return true;
+}
+
 // Composites one drawing of the shot, converts it to the output colour space, adds the AOVs
 // and resamples: everything but the file. False with `error` set when it cannot.
 bool prepareFrame(const Project& project, const Shot& shot, int number, int drawing, const ExportOptions& options,
@@ -224,18 +270,34 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     compositor.composite(stack, paper, cs, image, cache);
     const int ch = image.channels;
     const std::size_t cells = std::size_t(image.width) * std::size_t(image.height);
+    if (!finiteOrError(
+            image.pixels.data(), image.width, cells, ch, names, number,
+            QT_TRANSLATE_NOOP("ug::core::Exporter",
+                              "frame %1: the composite has a value that is not a finite number (%2) in "
+                              "channel %3 at pixel (%4, %5)"),
+            error))
+        return false;
     // Colour conversion in stripes of rows on the pool: OCIO's CPU processors are safe to
     // share between threads and work pixel by pixel, so the stripes change no value.
     const int width = image.width;
     const std::size_t row = std::size_t(width);
-    if (useDisplay) {
+    const bool convertColour = useDisplay || !config.fromSourceIsIdentity(outSpace);
+    // A non-linear conversion is of colour, not of colour times coverage: alpha comes off
+    // before it and goes back on after, in the output's encoding (as EXR and TIFF store it;
+    // PNG's straight alpha comes off again once the frame is resampled).
+    const bool associated = ch == 4 && convertColour;
+    if (convertColour) {
         error = inStripes(workers, image.height, [&](int y0, int rows) {
             QString e;
             float* px = image.pixels.data() + std::size_t(y0) * row * std::size_t(ch);
-            if (ch == 4) {
+            const std::size_t n = row * std::size_t(rows);
+            if (associated)
+                unpremultiply(px, n);
+            if (!useDisplay) {
+                config.fromSource(px, width, rows, ch, outSpace, &e);
+            } else if (ch == 4) {
                 config.applyDisplay(px, width, rows, options.display, options.view, &e);
             } else {
-                const std::size_t n = row * std::size_t(rows);
                 std::vector<float> rgba(n * 4, 1.0f);
                 for (std::size_t i = 0; i < n; ++i)
                     for (int c = 0; c < 3; ++c)
@@ -245,13 +307,8 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
                         for (int c = 0; c < 3; ++c)
                             px[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
             }
-            return e;
-        });
-    } else if (outSpace != config.workingSpace()) {
-        const QString from = config.workingSpace();
-        error = inStripes(workers, image.height, [&](int y0, int rows) {
-            QString e;
-            config.convert(image.pixels.data() + std::size_t(y0) * row * std::size_t(ch), width, rows, ch, from, outSpace, &e);
+            if (associated)
+                premultiply(px, n);
             return e;
         });
     }
@@ -317,6 +374,17 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
         out.pixels.assign(std::size_t(out.width) * std::size_t(out.height) * std::size_t(nch), 0.0f);
         resized.get_pixels(resized.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
     }
+
+    if (ch == 4 && options.format == ExportOptions::Format::Png)
+        unpremultiply(out.pixels.data(), std::size_t(out.width) * std::size_t(out.height)); // PNG: straight
+    if (!finiteOrError(
+            out.pixels.data(), out.width, std::size_t(out.width) * std::size_t(out.height), nch, names,
+            number,
+            QT_TRANSLATE_NOOP("ug::core::Exporter",
+                              "frame %1: the frame to write has a value that is not a finite number (%2) "
+                              "in channel %3 at pixel (%4, %5)"),
+            error))
+        return false;
 
     out.nativeType = fileType;
     if (fileType == OIIO::TypeDesc::FLOAT) {
@@ -406,33 +474,62 @@ QString ExportOptions::effectiveColorSpace(const ColorConfig& config) const
         QStringLiteral("sRGB Encoded Rec.709")); // validate() refuses a config without it
 }
 
+namespace {
+// The frame number fields of a file name: # runs and printf's %d, %04d.
+QRegularExpressionMatchIterator frameFields(const QString& fileName)
+{
+    static const QRegularExpression field(QStringLiteral("#+|%0?(\\d*)d"));
+    return field.globalMatch(fileName);
+}
+
+QString withShot(QString text, const QString& shot)
+{
+    return text.replace(QLatin1String("{shot}"), QString(shot).replace(QLatin1Char('/'), QLatin1Char('_')));
+}
+} // namespace
+
 QString ExportOptions::fileName(int frame) const
 {
-    static const QRegularExpression hashes(QStringLiteral("#+"));
-    static const QRegularExpression printf(QStringLiteral("%0?(\\d*)d"));
-    QString name = pattern;
-    QRegularExpressionMatch m = hashes.match(QFileInfo(name).fileName());
-    if (m.hasMatch()) {
-        const int width = int(m.capturedLength());
-        const int at = int(name.lastIndexOf(m.captured(0)));
-        name.replace(at, width, QString::number(frame).rightJustified(width, QLatin1Char('0')));
-        return name;
-    }
-    m = printf.match(name);
-    if (m.hasMatch()) {
-        const int width = m.captured(1).isEmpty() ? 0 : m.captured(1).toInt();
+    // The field is found and replaced in the file name as the pattern has it, before {shot}
+    // is: a folder, or a shot's name, with a # or %d in it stays as it is.
+    const qsizetype slash = pattern.lastIndexOf(QLatin1Char('/'));
+    const QString folder = pattern.left(slash + 1);
+    QString name = pattern.mid(slash + 1);
+    QRegularExpressionMatchIterator fields = frameFields(name);
+    if (fields.hasNext()) {
+        const QRegularExpressionMatch m = fields.next();
+        const int width =
+            m.captured(0).startsWith(QLatin1Char('#')) ? int(m.capturedLength()) : m.captured(1).toInt();
         name.replace(m.capturedStart(), m.capturedLength(), QString::number(frame).rightJustified(width, QLatin1Char('0')));
     }
-    return name;
+    return withShot(folder, shot) + withShot(name, shot);
+}
+
+QString ExportOptions::firstExistingFile(int first, int last) const
+{
+    for (int n = first; n <= last; ++n)
+        if (const QString f = fileName(n); QFileInfo::exists(f))
+            return f;
+    return {};
 }
 
 QString ExportOptions::validate(const ColorConfig& config) const
 {
     if (pattern.isEmpty())
         return tr("--out: an output pattern is required, e.g. frames/shot_####.exr");
-    static const QRegularExpression frameField(QStringLiteral("#+|%0?\\d*d"));
-    if (!frameField.match(QFileInfo(pattern).fileName()).hasMatch())
-        return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
+    {
+        int fields = 0;
+        for (QRegularExpressionMatchIterator it = frameFields(QFileInfo(pattern).fileName()); it.hasNext();
+             it.next())
+            ++fields;
+        if (fields == 0)
+            return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
+        if (fields > 1)
+            return tr("--out '%1' has %2 frame number fields (# runs or %04d) in its file name: it may have "
+                      "only one")
+                .arg(pattern)
+                .arg(fields);
+    }
     if (!display.isEmpty() || !view.isEmpty()) {
         if (!config.displays().contains(display))
             return tr("unknown display '%1' (the config has: %2)").arg(display, config.displays().join(QStringLiteral(", ")));
@@ -484,12 +581,12 @@ QString ExportOptions::validate(const ColorConfig& config) const
         return tr("AOVs need EXR (they are extra channels of the same file)");
     if (first > 0 && last > 0 && first > last)
         return tr("frame range %1-%2 is empty").arg(first).arg(last);
-    return {};
+    return config.sourceConversionError();
 }
 
 QString ExportOptions::checkOutputFolder() const
 {
-    const QString dir = QFileInfo(pattern).absolutePath();
+    const QString dir = QFileInfo(fileName(1)).absolutePath();
     QFileInfo d(dir);
     // A missing folder is made, as a render would; one that cannot be made is an error.
     if (!d.exists() && !QDir().mkpath(dir))
@@ -512,16 +609,6 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                                       const std::shared_ptr<const ColorConfig>& config, const Progress& progress)
 {
     Result r;
-    // The staging folder goes once the export ends, however it ends.
-    struct Cleanup
-    {
-        QString dir;
-        ~Cleanup()
-        {
-            if (!dir.isEmpty())
-                QDir(dir).removeRecursively();
-        }
-    } cleanup{QFileInfo(options.fileName(1)).absolutePath() + QStringLiteral("/.underglass-partial-%1").arg(QCoreApplication::applicationPid())};
     const Shot* shot = project.shot(shotId);
     if (!shot) {
         r.error = tr("no shot with id %1").arg(shotId);
@@ -562,13 +649,27 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
     std::map<int, int> pigmentIndex;
     if (options.aovs) {
         aovNames = {QStringLiteral("water"), QStringLiteral("height"), QStringLiteral("wetness")};
+        const auto& palette = project.settings().palette;
         for (const Layer& layer : shot->layers)
             for (int p : layer.pigmentSlots)
                 if (p >= 0 && !pigmentIndex.count(p)) {
                     pigmentIndex[p] = int(aovNames.size());
-                    aovNames << QStringLiteral("density.") +
-                                    QString::fromStdString(project.settings().palette[std::size_t(p)].name)
-                                        .replace(QLatin1Char(' '), QLatin1Char('_'));
+                    // A slot may still hold the index of a pigment since taken off the palette
+                    // (the composite paints it with the first): named by its index.
+                    const QString pigment = p < int(palette.size())
+                                                ? QString::fromStdString(palette[std::size_t(p)].name)
+                                                : QStringLiteral("pigment_%1").arg(p);
+                    const QString base = QStringLiteral("density.") +
+                                         QString(pigment).replace(QLatin1Char(' '), QLatin1Char('_'));
+                    // Names that are the same once spaces are replaced (or from the start) get
+                    // their palette index: the same channel names on every export, and none
+                    // left for the writer to rename as it likes.
+                    QString name = base;
+                    if (aovNames.contains(name))
+                        name = base + QStringLiteral("_%1").arg(p);
+                    for (int k = 2; aovNames.contains(name); ++k)
+                        name = base + QStringLiteral("_%1_%2").arg(p).arg(k);
+                    aovNames << name;
                 }
     }
     const int nAov = int(aovNames.size());
@@ -639,6 +740,17 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         }
     } join{producer, stop, queue};
 
+    // Each file is written in a staging folder of this export's own beside the targets, under
+    // its final name (DPX records the file name in its header), then renamed into place in one
+    // step. The folder, and only it, goes once the export ends, however it ends: another
+    // export into the same folder (a farm task beside this one) has its own.
+    const QString targetFolder = QFileInfo(options.fileName(first)).absolutePath();
+    QTemporaryDir staging(targetFolder + QStringLiteral("/.underglass-partial-XXXXXX"));
+    if (!staging.isValid()) {
+        r.error = tr("%1: cannot create a staging folder: %2").arg(targetFolder, staging.errorString());
+        return r;
+    }
+
     const int total = last - first + 1;
     FrameItem item;
     while (queue.pop(item)) {
@@ -666,8 +778,10 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         const ShotRef ref = project.shotRef(shotId);
         outSpec.attribute("underglass:scene", project.scenes()[std::size_t(ref.scene)].name.toStdString());
         outSpec.attribute("underglass:colorspace", colourName.toStdString());
+        // PNG stores straight alpha, and gets it as it is (the writer would divide associated
+        // colour by alpha itself); EXR and TIFF store colour premultiplied, as made above.
         if (colourCh == 4)
-            outSpec.attribute("oiio:UnassociatedAlpha", 0);
+            outSpec.attribute("oiio:UnassociatedAlpha", options.format == ExportOptions::Format::Png ? 1 : 0);
         if (options.format == ExportOptions::Format::Exr) {
             outSpec.attribute("compression", options.exrCompression.toStdString());
             std::array<float, 8> chroma;
@@ -690,15 +804,8 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
                                                   .toStdString());
         outSpec.attribute("DateTime", "1970:01:01 00:00:00");
 
-        // Written in a hidden folder beside the target under its final name (DPX records the
-        // file name in its header), then renamed into place in one step.
         const QString target = options.fileName(number);
-        const QString stagingDir = QFileInfo(target).absolutePath() + QStringLiteral("/.underglass-partial-%1").arg(QCoreApplication::applicationPid());
-        if (!QDir().mkpath(stagingDir)) {
-            r.error = tr("%1: cannot create a staging folder").arg(stagingDir);
-            return r;
-        }
-        const QString temp = stagingDir + QLatin1Char('/') + QFileInfo(target).fileName();
+        const QString temp = staging.filePath(QFileInfo(target).fileName());
         // The writer encodes into memory and the file is written here, every write checked: not
         // every writer reports a write that failed (on a full disk the PNG writer closed with
         // success behind a file cut short, or empty). The buffer and its proxy outlive the

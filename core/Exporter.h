@@ -1,6 +1,7 @@
 #pragma once
 // Writes a shot as a colour-managed image sequence: composite each frame (Kubelka-Munk, in
-// the working space), convert to the output colour space with OCIO, write with OIIO.
+// linear Rec.709: ColorConfig::sourceSpace()), convert to the output colour space with OCIO,
+// write with OIIO. A frame with a value that is not finite is an error, never a file.
 //
 // Frame numbers are the shot's timeline numbers (1-based, a held drawing repeated), so a
 // frame range means the same frames on every machine and a farm can split a shot by range.
@@ -24,19 +25,25 @@ struct ExportOptions
 {
     enum class Format { Exr, Tiff, Png, Dpx };
     Format format = Format::Exr;
-    QString pattern;             // "out/shot_####.exr": # run = zero-padded frame number; also %04d
+    // "out/shot_####.exr": one frame number field in the file name, a # run (zero-padded to its
+    // length) or %04d / %d; {shot} anywhere is replaced by `shot` ('/' in it becomes '_').
+    QString pattern;
+    QString shot;
     int first = -1;              // timeline frame numbers, inclusive; -1: the shot's first / last
     int last = -1;
     QString colorSpace;          // output colour space; empty: the format's default (see below)
     QString display, view;       // when both set: a display/view transform instead of colorSpace
     double scale = 1.0;          // resample the output by this factor
-    bool alpha = false;          // paint over a transparent substrate, premultiplied RGBA
+    // Paint over a transparent substrate: RGBA, premultiplied in the file's colour space (EXR,
+    // TIFF), straight (PNG, which stores it so).
+    bool alpha = false;
     bool exrHalf = true;         // EXR: half or float
     QString exrCompression = QStringLiteral("zip");
     bool aovs = false;           // EXR: water, paint height, wetness and each pigment's density
     int bits = 0;                // PNG 8 or 16, TIFF 16, DPX 10; 0: the format's default
 
-    // Working space for EXR, sRGB-encoded Rec.709 for integer formats.
+    // The config's scene_linear for EXR, sRGB-encoded Rec.709 for integer formats. The pixels
+    // are converted to it from ColorConfig::sourceSpace().
     QString effectiveColorSpace(const ColorConfig& config) const;
     static bool formatFromName(const QString& name, Format& out);
     static QString extension(Format f);
@@ -46,6 +53,8 @@ struct ExportOptions
     QString checkOutputFolder() const;
     // The file name of a frame number.
     QString fileName(int frame) const;
+    // The first of the frames first..last whose file exists; empty when none does.
+    QString firstExistingFile(int first, int last) const;
 };
 
 class Exporter

@@ -9,7 +9,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDialogButtonBox>
+#include <QDir>
 #include <QDoubleSpinBox>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -20,10 +22,9 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTimer>
-#include <QEventLoop>
-#include <QDir>
 #include <QVBoxLayout>
 #include <QtConcurrent/QtConcurrentRun>
 
@@ -33,6 +34,27 @@ namespace ug::ui {
 
 namespace {
 const char* kFormats[] = {"exr", "tiff", "png", "dpx"};
+
+// The frame number fields of a file name, as core::ExportOptions reads them.
+const QRegularExpression& frameField()
+{
+    static const QRegularExpression field(QStringLiteral("#+|%0?\\d*d"));
+    return field;
+}
+
+// `pattern` with its file name's extension made `ext`: only a suffix after the frame field
+// is an extension ("shot.####" has none, and keeps its field).
+QString withExtension(const QString& pattern, const QString& ext)
+{
+    const qsizetype slash = pattern.lastIndexOf(QLatin1Char('/'));
+    const QString name = pattern.mid(slash + 1);
+    qsizetype fieldEnd = 0;
+    for (QRegularExpressionMatchIterator it = frameField().globalMatch(name); it.hasNext();)
+        fieldEnd = it.next().capturedEnd();
+    const qsizetype dot = name.lastIndexOf(QLatin1Char('.'));
+    const QString stem = dot >= fieldEnd && dot > 0 ? name.left(dot) : name;
+    return pattern.left(slash + 1) + stem + QLatin1Char('.') + ext;
+}
 } // namespace
 
 ExportDialog::ExportDialog(core::Project* project, core::Id shotId, int frameIndex,
@@ -135,12 +157,8 @@ ExportDialog::ExportDialog(core::Project* project, core::Id shotId, int frameInd
     });
     connect(m_format, &QComboBox::currentIndexChanged, this, [this] {
         // Keep the pattern's extension in step with the format.
-        const QString ext = core::ExportOptions::extension(options().format);
-        QString p = m_pattern->text();
-        const int dot = p.lastIndexOf(QLatin1Char('.'));
-        if (dot > p.lastIndexOf(QLatin1Char('/')))
-            p = p.left(dot);
-        m_pattern->setText(p + QLatin1Char('.') + ext);
+        m_pattern->setText(
+            withExtension(m_pattern->text(), core::ExportOptions::extension(options().format)));
         updateEnabled();
         updatePreview();
     });
@@ -153,7 +171,7 @@ ExportDialog::ExportDialog(core::Project* project, core::Id shotId, int frameInd
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
         if (runExport())
             accept();
-        else
+        else if (!m_lastError.isEmpty())
             QMessageBox::warning(this, tr("Export"), m_lastError);
     });
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -224,6 +242,8 @@ core::ExportOptions ExportDialog::options() const
     core::ExportOptions o;
     core::ExportOptions::formatFromName(QLatin1String(kFormats[std::max(0, m_format->currentIndex())]), o.format);
     o.pattern = m_pattern->text();
+    if (const core::Shot* shot = m_project->shot(m_shotId))
+        o.shot = shot->name;
     o.first = m_first->value();
     o.last = m_last->value();
     if (m_useDisplay->isChecked()) {
@@ -252,8 +272,8 @@ void ExportDialog::browse()
     QString file = QFileDialog::getSaveFileName(this, tr("Export to"), m_pattern->text(), tr("Image sequence (*.%1)").arg(ext));
     if (file.isEmpty())
         return;
-    // A chosen name becomes a numbered pattern: name_####.ext
-    if (!file.contains(QLatin1Char('#'))) {
+    // A chosen name without a frame field becomes a numbered pattern: name_####.ext
+    if (!frameField().match(QFileInfo(file).fileName()).hasMatch()) {
         const QFileInfo fi(file);
         file = fi.absolutePath() + QLatin1Char('/') + fi.completeBaseName() + QStringLiteral("_####.") + ext;
     }
@@ -289,7 +309,7 @@ void ExportDialog::updatePreview()
             for (int c = 0; c < 3; ++c)
                 img.pixels[i * 3 + std::size_t(c)] = rgba[i * 4 + std::size_t(c)];
     } else if (encoded) {
-        ok = m_config->convert(img.pixels.data(), img.width, img.height, 3, m_config->workingSpace(), space, &err);
+        ok = m_config->fromSource(img.pixels.data(), img.width, img.height, 3, space, &err);
     }
     if (!ok) {
         m_status->setText(err);
@@ -323,6 +343,21 @@ bool ExportDialog::runExport()
             m_lastError = problem;
             return false;
         }
+    // Frames already there are replaced only when the user says so, as Save As asks.
+    if (const QString existing = o.firstExistingFile(o.first, o.last); !existing.isEmpty()) {
+        int count = 0;
+        for (int n = o.first; n <= o.last; ++n)
+            count += QFileInfo::exists(o.fileName(n)) ? 1 : 0;
+        const auto answer = QMessageBox::question(
+            this, tr("Export"),
+            tr("%n of the frames to export already exist, the first %1. Replace them?", nullptr, count)
+                .arg(QFileInfo(existing).fileName()),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer != QMessageBox::Yes) {
+            m_lastError.clear(); // the user's choice: nothing to warn about
+            return false;
+        }
+    }
     const int total = o.last - o.first + 1;
     QProgressDialog progress(tr("Exporting %n frame(s)\u2026", nullptr, total), tr("Cancel"), 0, total, this);
     progress.setWindowModality(Qt::WindowModal);

@@ -39,8 +39,9 @@ public:
     // The options as the dialog sets them (validated by core when exporting).
     core::ExportOptions options() const;
     void setPattern(const QString& pattern);
-    // Runs the export with a progress dialog; false when it failed or was cancelled, with
-    // the reason in lastError(). Public so tests can drive it.
+    // Runs the export with a progress dialog, after asking before it replaces frames that
+    // exist; false when it failed or was cancelled, with the reason in lastError() (empty
+    // when the user chose not to replace the frames). Public so tests can drive it.
     bool runExport();
     QString lastError() const { return m_lastError; }
     QStringList written() const { return m_written; }

@@ -104,6 +104,11 @@ MainWindow::MainWindow(QWidget* parent)
 
     QString colorError;
     m_color = core::ColorConfig::load(&colorError);
+    if (m_color && !m_color->sourceConversionError().isEmpty()) {
+        // A config the canvas's pixels cannot be brought into shows nothing right.
+        colorError = m_color->sourceConversionError();
+        m_color = nullptr;
+    }
     if (!m_color) {
         // Shown in the status bar below: the canvas and the export still need a config.
         m_color = core::ColorConfig::builtin();

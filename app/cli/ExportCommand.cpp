@@ -1,5 +1,6 @@
 // underglass-cli export FILE.ugproj [--scene S] [--shot SH | --all-shots] [--frames A-B]
-//     --format exr|tiff|png|dpx [--colorspace NAME] [--scale K] --out PATTERN [--resimulate [--backend cpu|gl]] ...
+//     --format exr|tiff|png|dpx [--colorspace NAME] [--scale K] --out PATTERN [--force]
+//     [--resimulate [--backend cpu|gl]] ...
 #include "CliCommand.h"
 #include "CliUtil.h"
 
@@ -57,7 +58,10 @@ int runExport(const QStringList& arguments)
     p.addOption({QStringLiteral("view"), tr("The view of --display."), QStringLiteral("NAME")});
     p.addOption({QStringLiteral("scale"), tr("Resolution scale K (with --resimulate: simulate at K times the resolution)."), QStringLiteral("K"), QStringLiteral("1")});
     p.addOption({QStringLiteral("out"), tr("Output pattern, e.g. frames/shot_####.exr (# = frame number digits)."), QStringLiteral("PATTERN")});
-    p.addOption({QStringLiteral("alpha"), tr("Paint over a transparent substrate (premultiplied RGBA).")});
+    p.addOption({QStringLiteral("force"), tr("Overwrite frames that exist already.")});
+    p.addOption(
+        {QStringLiteral("alpha"),
+         tr("Paint over a transparent substrate (RGBA: premultiplied in EXR and TIFF, straight in PNG).")});
     p.addOption({QStringLiteral("aovs"), tr("EXR: add water, height, wetness and pigment density channels.")});
     p.addOption({QStringLiteral("float"), tr("EXR: 32-bit float instead of half.")});
     p.addOption({QStringLiteral("compression"), tr("EXR compression (none, rle, zips, zip, piz, pxr24, b44, b44a, dwaa, dwab)."), QStringLiteral("NAME"), QStringLiteral("zip")});
@@ -195,13 +199,30 @@ int runExport(const QStringList& arguments)
             seen.emplace(target, name);
         }
     }
-    int frames = 0;
+    // Every shot's options, checked, and no frame replaced unless asked: before anything is
+    // written, so a refused export leaves the folder as it was.
+    std::vector<core::ExportOptions> options;
     for (int s : which) {
         const core::Shot& shot = shots[std::size_t(s)];
         core::ExportOptions so = o;
-        so.pattern = QString(pattern).replace(QLatin1String("{shot}"), QString(shot.name).replace(QLatin1Char('/'), QLatin1Char('_')));
+        so.pattern = pattern;
+        so.shot = shot.name;
         if (const QString e = so.validate(*config); !e.isEmpty())
             return usageError(cmd, e);
+        if (!p.isSet(QStringLiteral("force"))) {
+            const auto [shotFirst, shotLast] = core::Exporter::frameRange(shot);
+            const QString existing =
+                so.firstExistingFile(std::max(shotFirst, so.first > 0 ? so.first : shotFirst),
+                                     std::min(shotLast, so.last > 0 ? so.last : shotLast));
+            if (!existing.isEmpty())
+                return fail(tr("%1: the frame exists (use --force to overwrite)").arg(existing));
+        }
+        options.push_back(so);
+    }
+    int frames = 0;
+    for (std::size_t i = 0; i < which.size(); ++i) {
+        const core::Shot& shot = shots[std::size_t(which[i])];
+        core::ExportOptions so = options[i];
         if (const QString e = so.checkOutputFolder(); !e.isEmpty())
             return fail(e);
         const core::Project* source = project.get();

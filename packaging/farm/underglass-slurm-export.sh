@@ -203,7 +203,9 @@ if [ "$resimulate" = 1 ]; then
     if [ "$nshots" -gt 1 ] && [[ $pattern != *"{shot}"* ]]; then
         die 2 "OUT_PATTERN '$pattern' has no {shot}: the scene's $nshots shots would overwrite each other"
     fi
-    cmd=("$cli" export "$project" --scene "$scene" --shot "$((index + 1))" --resimulate
+    # --force: a task owns its shot's frames, and a task run again (a failed or preempted
+    # one) writes the same bytes over what it left.
+    cmd=("$cli" export "$project" --scene "$scene" --shot "$((index + 1))" --resimulate --force
         --format "$format" --out "$pattern" "$@")
     say "task $index of $count: re-simulating scene $scene shot $((index + 1)) of $nshots"
 else
@@ -221,7 +223,8 @@ else
         say "task $index of $count: no frames (only $n frames in $frames); nothing to do"
         exit 0
     fi
-    cmd=("$cli" export "$project" --scene "$scene" --frames "$a-$b" --format "$format" --out "$pattern")
+    # --force: a task owns its chunk's frames (see the resimulate case above).
+    cmd=("$cli" export "$project" --scene "$scene" --frames "$a-$b" --format "$format" --out "$pattern" --force)
     [ -n "$shot" ] && cmd+=(--shot "$shot")
     cmd+=("$@")
     say "task $index of $count: frames $a-$b of $frames"

@@ -7,3 +7,5 @@ if(TARGET ug_ftir_synth)
     target_compile_definitions(tst_export PRIVATE UG_FTIR_SYNTH="$<TARGET_FILE:ug_ftir_synth>")
     add_dependencies(tst_export ug_ftir_synth)
 endif()
+# File > Export and the files already there, and the pattern as the format or Browse changes it.
+ug_add_test(NAME tst_exportdialog_files SOURCES tst_exportdialog_files.cpp LIBS ug::ui LABELS export ui XVFB TIMEOUT 120)

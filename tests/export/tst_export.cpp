@@ -36,10 +36,15 @@ struct Pixels
     float at(int x, int y, int c) const { return data[(std::size_t(y) * spec.width + x) * spec.nchannels + c]; }
 };
 
-Pixels readImage(const QString& path)
+// `stored`: the values as the file stores them (PNG's straight colour is not premultiplied
+// on reading).
+Pixels readImage(const QString& path, bool stored = false)
 {
     Pixels p;
-    auto in = OIIO::ImageInput::open(path.toStdString());
+    OIIO::ImageSpec hints;
+    if (stored)
+        hints.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.toStdString(), &hints);
     if (!in)
         return p;
     p.spec = in->spec();
@@ -62,6 +67,30 @@ QString run(const QString& program, const QStringList& args, int* rc, QString* e
 
 const QString kCli = QStringLiteral(UG_CLI);
 const QString kConfig = QStringLiteral(UG_SOURCE_DIR "/resources/ocio/config.ocio");
+
+// The environment without $OCIO: the built-in config.
+QProcessEnvironment builtinConfigEnv()
+{
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("OCIO"));
+    return env;
+}
+
+// A copy of the built-in config with one edit, e.g. another scene_linear.
+QString editedConfig(const QString& file, const QString& pattern, const QString& replacement)
+{
+    QFile in(kConfig);
+    if (!in.open(QIODevice::ReadOnly))
+        return {};
+    const QString text =
+        QString::fromUtf8(in.readAll())
+            .replace(QRegularExpression(pattern, QRegularExpression::MultilineOption), replacement);
+    QFile out(file);
+    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return {};
+    out.write(text.toUtf8());
+    return file;
+}
 } // namespace
 
 class TestExport : public QObject
@@ -134,14 +163,21 @@ private Q_SLOTS:
         QString err;
         // The linear data, exported without conversion, as float.
         const QString lin = path(QStringLiteral("lin_####.exr"));
-        run(kCli, {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("exr"), QStringLiteral("--float"),
-                   QStringLiteral("--colorspace"), QStringLiteral("Linear Rec.709 (sRGB)"), QStringLiteral("--frames"), QStringLiteral("2"),
-                   QStringLiteral("--out"), lin}, &rc, &err);
+        run(kCli,
+            {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("exr"),
+             QStringLiteral("--float"), QStringLiteral("--colorspace"),
+             QStringLiteral("Linear Rec.709 (sRGB)"), QStringLiteral("--frames"), QStringLiteral("2"),
+             QStringLiteral("--out"), lin, QStringLiteral("--force")},
+            &rc, &err);
         QVERIFY2(rc == 0, qPrintable(err));
         const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
         const QString outPattern = path(QStringLiteral("out_####.") + ext);
-        run(kCli, QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format, QStringLiteral("--colorspace"), space,
-                              QStringLiteral("--frames"), QStringLiteral("2"), QStringLiteral("--out"), outPattern} + extra, &rc, &err);
+        run(kCli,
+            QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format,
+                        QStringLiteral("--colorspace"), space, QStringLiteral("--frames"),
+                        QStringLiteral("2"), QStringLiteral("--out"), outPattern, QStringLiteral("--force")} +
+                extra,
+            &rc, &err);
         QVERIFY2(rc == 0, qPrintable(err));
         // OCIO's own tool on the same linear data.
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -154,6 +190,7 @@ private Q_SLOTS:
         QCOMPARE(a.spec.width, 160);
         QCOMPARE(b.spec.width, 160);
         double worst = 0.0;
+        int nonFinite = 0; // std::max(worst, NaN) is worst: counted instead, and none may be
         const bool integer = format != QLatin1String("exr");
         const bool half = format == QLatin1String("exr") && !extra.contains(QStringLiteral("--float"));
         for (int y = 0; y < a.spec.height; ++y)
@@ -165,9 +202,13 @@ private Q_SLOTS:
                     double d = std::abs(a.at(x, y, a.channel(c)) - expect);
                     if (half)
                         d /= std::max(1.0, std::abs(expect)); // half: relative precision
-                    worst = std::max(worst, d);
+                    if (!std::isfinite(d))
+                        ++nonFinite;
+                    else
+                        worst = std::max(worst, d);
                 }
-        qInfo("worst difference %.3g (tolerance %.3g)", worst, tolerance);
+        qInfo("worst difference %.3g (tolerance %.3g), %d values not finite", worst, tolerance, nonFinite);
+        QCOMPARE(nonFinite, 0);
         QVERIFY(worst <= tolerance + 1e-7);
     }
 
@@ -194,8 +235,12 @@ private Q_SLOTS:
         QString err;
         const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
         const QString out = path(QStringLiteral("meta_") + format + QStringLiteral("_####.") + ext);
-        run(kCli, QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format, QStringLiteral("--frames"), QStringLiteral("3"),
-                              QStringLiteral("--out"), out} + extra, &rc, &err);
+        run(kCli,
+            QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format,
+                        QStringLiteral("--frames"), QStringLiteral("3"), QStringLiteral("--out"), out,
+                        QStringLiteral("--force")} +
+                extra,
+            &rc, &err);
         QVERIFY2(rc == 0, qPrintable(err));
         const QString info = run(QStringLiteral("oiiotool"), {QStringLiteral("--info"), QStringLiteral("-v"), ExportOptions{ExportOptions::Format::Png, out}.fileName(3)}, &rc);
         QCOMPARE(rc, 0);
@@ -278,6 +323,362 @@ private Q_SLOTS:
         QVERIFY(most > 0.05f);
     }
 
+    // Alpha: the colour of a semi-transparent pixel is the straight colour converted, not the
+    // premultiplied one: PNG stores it straight, TIFF (associated alpha) multiplied by alpha
+    // after the conversion. The reference is OCIO's ocioconvert on the linear EXR's straight colour.
+    void alphaIsConvertedAsStraightColour_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QStringList>("convert");
+        QTest::addColumn<bool>("straight");
+        QTest::newRow("png 16 sRGB") << QStringLiteral("png")
+                                     << QStringList{QStringLiteral("--colorspace"),
+                                                    QStringLiteral("sRGB Encoded Rec.709")}
+                                     << true;
+        QTest::newRow("png 16 display/view")
+            << QStringLiteral("png")
+            << QStringList{QStringLiteral("--display"), QStringLiteral("sRGB"), QStringLiteral("--view"),
+                           QStringLiteral("Standard")}
+            << true;
+        QTest::newRow("tiff 16 sRGB")
+            << QStringLiteral("tiff")
+            << QStringList{QStringLiteral("--colorspace"), QStringLiteral("sRGB Encoded Rec.709")} << false;
+    }
+    void alphaIsConvertedAsStraightColour()
+    {
+        QFETCH(QString, format);
+        QFETCH(QStringList, convert);
+        QFETCH(bool, straight);
+        int rc = 0;
+        QString err;
+        const QString tag = QString::fromLatin1(QTest::currentDataTag())
+                                .replace(QLatin1Char(' '), QLatin1Char('_'))
+                                .replace(QLatin1Char('/'), QLatin1Char('_'));
+        const QString lin = path(QStringLiteral("alin_%1_####.exr").arg(tag));
+        run(kCli,
+            {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("exr"),
+             QStringLiteral("--float"), QStringLiteral("--alpha"), QStringLiteral("--frames"),
+             QStringLiteral("1"), QStringLiteral("--out"), lin},
+            &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const QString ext = format == QLatin1String("tiff") ? QStringLiteral("tif") : format;
+        const QString out = path(QStringLiteral("aout_%1_####.").arg(tag) + ext);
+        run(kCli,
+            QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format,
+                        QStringLiteral("--bits"), QStringLiteral("16"), QStringLiteral("--alpha"),
+                        QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"), out} +
+                convert,
+            &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        // The straight linear colour, through ocioconvert.
+        const Pixels linear = readImage(ExportOptions{ExportOptions::Format::Exr, lin}.fileName(1));
+        QCOMPARE(linear.spec.nchannels, 4);
+        const int w = linear.spec.width, h = linear.spec.height;
+        std::vector<float> straightRgb(std::size_t(w) * h * 3, 0.0f);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float a = linear.at(x, y, 3);
+                for (int c = 0; c < 3; ++c)
+                    straightRgb[(std::size_t(y) * w + x) * 3 + c] = a > 0.0f ? linear.at(x, y, c) / a : 0.0f;
+            }
+        const QString straightFile = path(QStringLiteral("astraight_%1.exr").arg(tag));
+        {
+            auto o = OIIO::ImageOutput::create(straightFile.toStdString());
+            QVERIFY(o);
+            QVERIFY(o->open(straightFile.toStdString(), OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT)));
+            QVERIFY(o->write_image(OIIO::TypeDesc::FLOAT, straightRgb.data()));
+            QVERIFY(o->close());
+        }
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("OCIO"), kConfig);
+        const QString ref = path(QStringLiteral("aref_%1.exr").arg(tag));
+        const bool view = convert.first() == QLatin1String("--display");
+        run(QStringLiteral("ocioconvert"),
+            view ? QStringList{QStringLiteral("--view"), straightFile,
+                               QStringLiteral("Linear Rec.709 (sRGB)"), ref, convert[1], convert[3]}
+                 : QStringList{straightFile, QStringLiteral("Linear Rec.709 (sRGB)"), ref, convert[1]},
+            &rc, &err, env);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const Pixels expected = readImage(ref);
+        const Pixels got = readImage(ExportOptions{ExportOptions::Format::Png, out}.fileName(1), true);
+        QCOMPARE(got.spec.nchannels, 4);
+        QCOMPARE(got.spec.width, w);
+        int semi = 0, nonFinite = 0;
+        double worst = 0.0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float a = linear.at(x, y, 3);
+                QVERIFY(std::abs(got.at(x, y, 3) - a) <= 1.0 / 65535.0 + 1e-7);
+                if (!(a >= 0.2f && a <= 0.9f))
+                    continue;
+                ++semi;
+                for (int c = 0; c < 3; ++c) {
+                    const double want = std::clamp(double(expected.at(x, y, c)), 0.0, 1.0);
+                    const double have = straight ? got.at(x, y, c) : got.at(x, y, c) / got.at(x, y, 3);
+                    const double d = std::abs(have - want);
+                    if (!std::isfinite(d))
+                        ++nonFinite;
+                    else
+                        worst = std::max(worst, d);
+                }
+            }
+        qInfo("%d semi-transparent pixels, worst difference %.3g", semi, worst);
+        QVERIFY(semi > 20);
+        QCOMPARE(nonFinite, 0);
+        // 16 bits, and for associated alpha the division by an alpha of at least 0.2.
+        QVERIFY(worst <= (straight ? 1.0 : 5.0) / 65535.0 + 1e-6);
+    }
+
+    // The pixels are linear Rec.709 whatever the config calls scene_linear: a studio config
+    // whose scene_linear is ACEScg gives the same files as the built-in config (it reaches them
+    // through aces_interchange), and one without aces_interchange is refused, naming it.
+    void sourceIsLinearRec709WhateverTheConfig_data()
+    {
+        QTest::addColumn<QString>("format");
+        QTest::addColumn<QStringList>("extra");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("png 16 default")
+            << QStringLiteral("png") << QStringList{QStringLiteral("--bits"), QStringLiteral("16")}
+            << 1.0 / 65535.0;
+        QTest::newRow("exr float linear Rec.709")
+            << QStringLiteral("exr")
+            << QStringList{QStringLiteral("--float"), QStringLiteral("--colorspace"),
+                           QStringLiteral("Linear Rec.709 (sRGB)")}
+            << 1e-5;
+        QTest::newRow("exr float ACEScg")
+            << QStringLiteral("exr")
+            << QStringList{QStringLiteral("--float"), QStringLiteral("--colorspace"),
+                           QStringLiteral("ACEScg")}
+            << 1e-5;
+        QTest::newRow("png 16 display/view")
+            << QStringLiteral("png")
+            << QStringList{QStringLiteral("--bits"),    QStringLiteral("16"),
+                           QStringLiteral("--display"), QStringLiteral("sRGB"),
+                           QStringLiteral("--view"),    QStringLiteral("ACES 1.0 - SDR Video")}
+            << 1.0 / 65535.0;
+    }
+    void sourceIsLinearRec709WhateverTheConfig()
+    {
+        QFETCH(QString, format);
+        QFETCH(QStringList, extra);
+        QFETCH(double, tolerance);
+        const QString studio =
+            editedConfig(path(QStringLiteral("acescg-scene-linear.ocio")),
+                         QStringLiteral("^  scene_linear: .*$"), QStringLiteral("  scene_linear: ACEScg"));
+        QVERIFY(!studio.isEmpty());
+        QProcessEnvironment studioEnv = QProcessEnvironment::systemEnvironment();
+        studioEnv.insert(QStringLiteral("OCIO"), studio);
+        const QString tag = QString::number(qHash(QString::fromLatin1(QTest::currentDataTag())));
+        Pixels images[2];
+        for (int i = 0; i < 2; ++i) {
+            const QString out = path(QStringLiteral("src%1_%2_####.").arg(tag).arg(i) + format);
+            int rc = 0;
+            QString err;
+            run(kCli,
+                QStringList{QStringLiteral("export"), m_project, QStringLiteral("--format"), format,
+                            QStringLiteral("--frames"), QStringLiteral("2"), QStringLiteral("--out"), out} +
+                    extra,
+                &rc, &err, i == 0 ? builtinConfigEnv() : studioEnv);
+            QVERIFY2(rc == 0, qPrintable(err));
+            images[i] = readImage(ExportOptions{ExportOptions::Format::Png, out}.fileName(2));
+        }
+        QCOMPARE(images[1].spec.width, images[0].spec.width);
+        QCOMPARE(images[1].data.size(), images[0].data.size());
+        QVERIFY(!images[0].data.empty());
+        double worst = 0.0;
+        int nonFinite = 0;
+        for (std::size_t i = 0; i < images[0].data.size(); ++i) {
+            const double d = std::abs(double(images[0].data[i]) - images[1].data[i]) /
+                             std::max(1.0, std::abs(double(images[0].data[i])));
+            if (!std::isfinite(d))
+                ++nonFinite;
+            else
+                worst = std::max(worst, d);
+        }
+        qInfo("worst difference %.3g (tolerance %.3g)", worst, tolerance);
+        QCOMPARE(nonFinite, 0);
+        QVERIFY(worst <= tolerance + 1e-7);
+    }
+    void configWithoutInterchangeIsRefused()
+    {
+        const QString noRole = editedConfig(path(QStringLiteral("no-interchange.ocio")),
+                                            QStringLiteral("^  aces_interchange: .*\\n"), QString());
+        QVERIFY(!noRole.isEmpty());
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert(QStringLiteral("OCIO"), noRole);
+        int rc = 0;
+        QString err;
+        run(kCli,
+            {QStringLiteral("export"), m_project, QStringLiteral("--format"), QStringLiteral("png"),
+             QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"),
+             path(QStringLiteral("norole/n_####.png"))},
+            &rc, &err, env);
+        QVERIFY2(rc != 0, qPrintable(err));
+        QVERIFY2(
+            err.contains(
+                QStringLiteral("%1: the colour configuration has no role 'aces_interchange'").arg(noRole)),
+            qPrintable(err));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("norole/n_0001.png"))));
+    }
+
+    // The staging folder is this export's own: a folder of the old name (.underglass-partial-
+    // and a process id, which another container's task shares) is left as it is.
+    void stagingFolderIsThisExportsOwn()
+    {
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        const QString dir = path(QStringLiteral("staging"));
+        const QString other =
+            dir + QStringLiteral("/.underglass-partial-%1").arg(QCoreApplication::applicationPid());
+        QVERIFY(QDir().mkpath(other));
+        QFile f(other + QStringLiteral("/s_0001.exr"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("another task's frame");
+        f.close();
+        ExportOptions o;
+        o.format = ExportOptions::Format::Exr;
+        o.pattern = dir + QStringLiteral("/s_####.exr");
+        o.first = o.last = 1;
+        const auto r = Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin());
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QVERIFY(QFileInfo::exists(other + QStringLiteral("/s_0001.exr")));
+        QCOMPARE(QDir(dir).entryList(QDir::Files | QDir::Dirs | QDir::Hidden | QDir::NoDotAndDotDot),
+                 (QStringList{QFileInfo(other).fileName(), QStringLiteral("s_0001.exr")}));
+    }
+
+    // AOV channel names are unique and the same on every export: names that only differ in a
+    // space and '_', or not at all, get their palette index; a slot holding an index beyond
+    // the palette is named by it (and does not read past the palette).
+    void aovNamesAreUnique()
+    {
+        std::unique_ptr<Project> base;
+        QVERIFY(ProjectStore::load(m_project, base).ok);
+        ProjectSettings s = base->settings();
+        s.palette.resize(4);
+        s.palette[0].name = "Burnt Umber";
+        s.palette[1].name = "Burnt_Umber";
+        s.palette[2].name = "Burnt Umber";
+        s.palette[3].name = "Sepia";
+        s.pigmentSlotsPerLayer = 4;
+        auto p = Project::create(s, 1, 1, 1, 1);
+        Layer l = p->scenes()[0].shots[0].layers[0];
+        l.pigmentSlots = {0, 1, 2, 3};
+        p->setLayer(p->scenes()[0].shots[0].id, l);
+        const QString file = path(QStringLiteral("aovnames.ugproj"));
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        int rc = 0;
+        QString err;
+        run(kCli,
+            {QStringLiteral("export"), file, QStringLiteral("--format"), QStringLiteral("exr"),
+             QStringLiteral("--aovs"), QStringLiteral("--out"), path(QStringLiteral("aovnames/n_####.exr"))},
+            &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        const Pixels px = readImage(path(QStringLiteral("aovnames/n_0001.exr")));
+        QStringList names;
+        for (const std::string& n : px.spec.channelnames)
+            if (QString::fromStdString(n).startsWith(QStringLiteral("density.")))
+                names << QString::fromStdString(n);
+        names.sort();
+        QCOMPARE(names,
+                 (QStringList{QStringLiteral("density.Burnt_Umber"), QStringLiteral("density.Burnt_Umber_1"),
+                              QStringLiteral("density.Burnt_Umber_2"), QStringLiteral("density.Sepia")}));
+    }
+
+    // The frame field is found and replaced in the file name as the pattern has it, before
+    // {shot}: a '#' in a shot's name or a %d in a folder stays; two fields are refused.
+    void frameFieldIsTheFileNames_data()
+    {
+        QTest::addColumn<QString>("shot");
+        QTest::addColumn<QString>("pattern");
+        QTest::addColumn<QString>("expected"); // the file of frame 1, or the error
+        QTest::newRow("# in the shot's name")
+            << QStringLiteral("a#b") << QStringLiteral("ff1/{shot}_####.png")
+            << QStringLiteral("ff1/a#b_0001.png");
+        QTest::newRow("%d in a folder") << QStringLiteral("s") << QStringLiteral("ff2/v%03d/f.%04d.png")
+                                        << QStringLiteral("ff2/v%03d/f.0001.png");
+        QTest::newRow("# in a folder")
+            << QStringLiteral("s") << QStringLiteral("ff3/x##/f_#.png") << QStringLiteral("ff3/x##/f_1.png");
+        QTest::newRow("two fields")
+            << QStringLiteral("s") << QStringLiteral("ff4/sh_##_v####.png")
+            << QStringLiteral(
+                   "has 2 frame number fields (# runs or %04d) in its file name: it may have only one");
+    }
+    void frameFieldIsTheFileNames()
+    {
+        QFETCH(QString, shot);
+        QFETCH(QString, pattern);
+        QFETCH(QString, expected);
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        p->setShotName(p->scenes()[0].shots[0].id, shot);
+        const QString file = path(QStringLiteral("named.ugproj"));
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        int rc = 0;
+        QString err;
+        run(kCli,
+            {QStringLiteral("export"), file, QStringLiteral("--format"), QStringLiteral("png"),
+             QStringLiteral("--frames"), QStringLiteral("1"), QStringLiteral("--out"), path(pattern)},
+            &rc, &err);
+        if (expected.startsWith(QStringLiteral("has "))) {
+            QCOMPARE(rc, 2);
+            QVERIFY2(err.contains(QStringLiteral("--out '%1' ").arg(path(pattern)) + expected),
+                     qPrintable(err));
+            return;
+        }
+        QVERIFY2(rc == 0, qPrintable(err));
+        QVERIFY2(QFileInfo::exists(path(expected)), qPrintable(err));
+    }
+
+    // Frames already there are not replaced without --force.
+    void existingFramesNeedForce()
+    {
+        const QStringList args{QStringLiteral("export"),   m_project,
+                               QStringLiteral("--format"), QStringLiteral("png"),
+                               QStringLiteral("--frames"), QStringLiteral("2-3"),
+                               QStringLiteral("--out"),    path(QStringLiteral("force/f_####.png"))};
+        QVERIFY(QDir().mkpath(path(QStringLiteral("force"))));
+        QFile f(path(QStringLiteral("force/f_0003.png")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("not a frame");
+        f.close();
+        int rc = 0;
+        QString err;
+        run(kCli, args, &rc, &err);
+        QCOMPARE(rc, 1);
+        QVERIFY2(err.trimmed().endsWith(
+                     QStringLiteral("\nunderglass-cli: %1: the frame exists (use --force to overwrite)")
+                         .arg(path(QStringLiteral("force/f_0003.png")))),
+                 qPrintable(err));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("force/f_0002.png"))));
+        run(kCli, args + QStringList{QStringLiteral("--force")}, &rc, &err);
+        QVERIFY2(rc == 0, qPrintable(err));
+        QCOMPARE(readImage(path(QStringLiteral("force/f_0003.png"))).spec.width, 160);
+    }
+
+    // A frame with a value that is not a finite number is refused, naming the frame and the
+    // first such pixel, and no file is written for it.
+    void nonFiniteFramesAreRefused()
+    {
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        const Shot& shot = p->scenes()[0].shots[0];
+        sim::CanvasState c = shot.frames[0].canvases[0];
+        c.set(sim::Channel::Water, 7, 5, std::numeric_limits<float>::quiet_NaN());
+        c.grid().set(sim::CanvasState::suspendedChannel(0), 7, 5, std::numeric_limits<float>::quiet_NaN());
+        p->setCanvas(shot.id, shot.frames[0].id, shot.layers[0].id, c);
+        ExportOptions o;
+        o.format = ExportOptions::Format::Exr;
+        o.aovs = true;
+        o.pattern = path(QStringLiteral("nan/n_####.exr"));
+        const auto r = Exporter::exportShot(*p, shot.id, o, ColorConfig::builtin());
+        QVERIFY(!r.ok);
+        QVERIFY2(r.error.startsWith(QStringLiteral("frame 1: ")) &&
+                     r.error.contains(QStringLiteral("not a finite number")) &&
+                     r.error.contains(QStringLiteral(" at pixel (")),
+                 qPrintable(r.error));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("nan/n_0001.exr"))));
+    }
+
     void framesFollowTheTimelineAndScale()
     {
         int rc = 0;
@@ -352,7 +753,8 @@ private Q_SLOTS:
         const QString file = path(QStringLiteral("minimal.ocio"));
         QFile f(file);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write("ocio_profile_version: 2\nroles:\n  default: raw\n  scene_linear: lin\ndisplays:\n  sRGB:\n"
+        f.write("ocio_profile_version: 2\nroles:\n  aces_interchange: lin\n  default: raw\n  scene_linear: "
+                "lin\ndisplays:\n  sRGB:\n"
                 "    - !<View> {name: Raw, colorspace: raw}\ncolorspaces:\n  - !<ColorSpace>\n    name: raw\n"
                 "    isdata: true\n  - !<ColorSpace>\n    name: lin\n");
         f.close();
