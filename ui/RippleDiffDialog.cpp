@@ -104,7 +104,9 @@ RippleDiffDialog::RippleDiffDialog(const Comparison& comparison, QWidget* parent
         ++row;
     }
     if (row == 1)
-        g->addWidget(new QLabel(tr("No frame changed."), grid), 1, 0, 1, 4);
+        g->addWidget(new QLabel(tr("No frame changed."), grid), row++, 0, 1, 4);
+    g->setRowStretch(row, 1); // the rows stay at the top, however few
+    g->setColumnStretch(4, 1);
     scroll->setWidget(grid);
     scroll->setWidgetResizable(true);
     layout->addWidget(scroll);

@@ -13,6 +13,7 @@
 #include <input/Contact.h>
 #include <input/ContactJson.h>
 #include <input/SessionHeader.h>
+#include <input/SessionReader.h>
 #include <input/SessionWriter.h>
 #ifdef UG_HAVE_SIM_GL
 #include <sim/KernelIsa.h>
@@ -174,6 +175,7 @@ void SimulationController::reload()
         if (leaving && m_recordFrameId != 0 && m_recordFrameId != m_session->frameId())
             storeRecording(true);
     }
+    const bool arrived = m_session->frameId() != m_loadedFrameId || m_session->shotId() != m_loadedShotId;
     m_loadedShotId = m_session->shotId();
     m_loadedFrameId = m_session->frameId();
     if (!p || !shot || frame < 0 || shot->layers.empty()) {
@@ -238,6 +240,13 @@ void SimulationController::reload()
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
     });
+    // Back on a frame painted from the one before it: the visit goes on its recording.
+    // (A new frame's recording is started by FrameOperations once it is made.)
+    QString why;
+    if (arrived && m_recordFrameId == 0 && !shot->frames[std::size_t(frame)].recordedInput.isEmpty() &&
+        core::Resimulator::followsPredecessor(*shot, frame, &why))
+        continueRecording(shot->id, shot->frames[std::size_t(frame)].id,
+                          shot->frames[std::size_t(frame)].recordedInput);
 }
 
 std::unique_ptr<core::FrameSimulation> SimulationController::makeSimulation(const core::ProjectSettings& settings,
@@ -942,7 +951,51 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
         m_recWriter->open(m_recBuffer.get(), header);
         m_recStepCount = 0;
         m_recRehearsalMark = -1;
+        m_recTimeOffset = 0;
+        m_recNeedOffset = false;
+        m_recOriginal.clear();
+        m_recVisitStart = -1;
         recStart(*sim);
+    });
+}
+
+void SimulationController::continueRecording(core::Id shotId, core::Id frameId, const QByteArray& recording)
+{
+    m_recordShotId = shotId;
+    m_recordFrameId = frameId;
+    post([this, frameId, recording](std::unique_ptr<core::FrameSimulation>& sim) {
+        m_recWriter.reset();
+        m_recBuffer.reset();
+        if (!sim || sim->frameId() != frameId)
+            return;
+        input::SessionHeader header;
+        QList<input::SessionEvent> events;
+        QString why;
+        if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, &why,
+                                           input::SessionReader::OpenAtEnd::Allow))
+            return; // left as it is: a ripple replaying it reports what is wrong with it
+        m_recBuffer = std::make_unique<QBuffer>();
+        m_recBuffer->open(QIODevice::ReadWrite);
+        m_recWriter = std::make_unique<input::SessionWriter>();
+        m_recWriter->open(m_recBuffer.get(), header);
+        qint64 last = 0;
+        for (const input::SessionEvent& e : events) {
+            if (e.kind == input::SessionEvent::Kind::Contact) {
+                m_recWriter->writeContact(e.contact);
+                last = std::max(last, e.contact.timeUs);
+            } else {
+                m_recWriter->writeCommand(e.command);
+                last = std::max(last, e.command.timeUs);
+            }
+        }
+        m_recLastUs = last;
+        m_recStepCount = 0;
+        m_recRehearsalMark = -1;
+        m_recTimeOffset = 0;
+        m_recNeedOffset = true;
+        recStart(*sim); // the tools as they are now
+        m_recOriginal = recording;
+        m_recVisitStart = m_recBuffer->size();
     });
 }
 
@@ -1049,7 +1102,11 @@ void SimulationController::recContact(const input::Contact& contact)
         return;
     recFlushSteps();
     input::Contact c = contact;
-    c.timeUs = std::max(c.timeUs, m_recLastUs);
+    if (m_recNeedOffset) {
+        m_recTimeOffset = std::max<qint64>(0, m_recLastUs + 1000 - c.timeUs);
+        m_recNeedOffset = false;
+    }
+    c.timeUs = std::max(c.timeUs + m_recTimeOffset, m_recLastUs);
     m_recLastUs = c.timeUs;
     m_recWriter->writeContact(c);
 }
@@ -1086,6 +1143,8 @@ QByteArray SimulationController::recTake(bool close)
         return {};
     recFlushSteps();
     QByteArray data = m_recBuffer->data();
+    if (m_recVisitStart >= 0 && m_recBuffer->size() == m_recVisitStart)
+        data = m_recOriginal; // a visit that changed nothing leaves the recording as it was
     if (close) {
         m_recWriter->close();
         m_recWriter.reset();

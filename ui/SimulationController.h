@@ -115,6 +115,9 @@ public:
     // tool and layer commands, the worker's steps) is written as a session into a buffer,
     // stored as the frame's recordedInput when the frame is left, or by storeRecording().
     void startRecording(core::Id shotId, core::Id frameId);
+    // A later visit to a frame that has a recording made on the frame now before it: what
+    // the visit does is added to that recording (the frame stays re-runnable with it).
+    void continueRecording(core::Id shotId, core::Id frameId, const QByteArray& recording);
     void storeRecording(); // writes what was recorded so far into the document
     bool isRecording() const { return m_recordFrameId != 0; }
     core::Id recordingFrameId() const { return m_recordFrameId; }
@@ -278,6 +281,13 @@ private:
     double m_recStepDt = 0.0;
     int m_recStepCount = 0;
     qint64 m_recRehearsalMark = -1; // buffer size when the rehearsal began
+    // A recording continued on a later visit to its frame (continueRecording): the live times
+    // are moved past its last event (the old part may come from another run of the program),
+    // and while the visit adds nothing the recording stays the bytes it was.
+    qint64 m_recTimeOffset = 0;
+    bool m_recNeedOffset = false;
+    QByteArray m_recOriginal;
+    qint64 m_recVisitStart = -1; // buffer size once the visit's tool state is written
 
     bool m_rehearsing = false;
     bool m_skipLeaveCommit = false;

@@ -561,6 +561,54 @@ private Q_SLOTS:
         QVERIFY(pigment(states[0]) > pigment(shot().frames[0].canvases[0]));
     }
 
+    void laterVisitsGoOnTheRecording()
+    {
+        // Frame 2 made from frame 1 with stroke A, left, then visited again: a visit that does
+        // nothing leaves its recording as it was; one that paints (stroke B) adds to it, and
+        // the recording still makes frame 2 from frame 1.
+        mouseStroke({15, 25}, {65, 35});
+        QVERIFY(waitForSteps(1));
+        act("actionPauseSimulation")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->isRecording());
+        mouseStroke({10, 20}, {60, 20}); // A
+        QVERIFY(waitForSteps(3));
+        act("actionPreviousFrame")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(!sim()->isRecording());
+        const QByteArray first = shot().frames[1].recordedInput;
+        QVERIFY(!first.isEmpty());
+        act("actionNextFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(sim()->isRecording());
+        act("actionPreviousFrame")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(shot().frames[1].recordedInput == first);
+        act("actionNextFrame")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        mouseStroke({10, 45}, {60, 45}); // B
+        QVERIFY(waitForSteps(4));
+        act("actionPreviousFrame")->trigger();
+        QVERIFY(sim()->waitForIdle());
+        const QByteArray both = shot().frames[1].recordedInput;
+        QVERIFY(both.size() > first.size());
+        QVERIFY(both.startsWith(first.left(first.indexOf('\n'))));
+        std::vector<core::Layer> layers = shot().layers;
+        std::vector<sim::CanvasState> states = shot().frames[0].canvases;
+        QString err;
+        QVERIFY2(core::Resimulator::replayFrame(project()->settings(), layers, states, both, &err),
+                 qPrintable(err));
+        QVERIFY(states == shot().frames[1].canvases);
+        // Without the second visit's input, frame 2 is not what it shows.
+        layers = shot().layers;
+        states = shot().frames[0].canvases;
+        QVERIFY(core::Resimulator::replayFrame(project()->settings(), layers, states, first, &err));
+        QVERIFY(!(states == shot().frames[1].canvases));
+    }
+
     void rehearseKeepDiscard()
     {
         const int steps = stack()->count();
