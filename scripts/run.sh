@@ -20,13 +20,32 @@ else
         "$cli" new "$demo" --size 512x512 --mm 160x160 --frames 24 --layers 2 --fill
     fi
 fi
-if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -x "$UG_BUILD/app/underglass" ]; then
+# Whether the display answers: a stale DISPLAY (no X server) would make the GUI abort.
+display_answers() {
+    [ -n "${WAYLAND_DISPLAY:-}" ] && return 0
+    [ -n "${DISPLAY:-}" ] || return 1
+    if command -v xset >/dev/null 2>&1; then
+        timeout 5 xset q >/dev/null 2>&1
+        return
+    fi
+    # No xset: look for the server's socket (':N' -> /tmp/.X11-unix/XN, 'host:N' -> TCP 6000+N).
+    local host=${DISPLAY%:*} num=${DISPLAY##*:}
+    num=${num%%.*}
+    [[ "$num" =~ ^[0-9]+$ ]] || return 1
+    if [ -z "$host" ] || [ "$host" = unix ]; then
+        [ -S "/tmp/.X11-unix/X$num" ]
+    else
+        timeout 3 bash -c "exec 3<>/dev/tcp/$host/$((6000 + num))" 2>/dev/null
+    fi
+}
+if [ -x "$UG_BUILD/app/underglass" ] && display_answers; then
     say "starting Underglass on $demo"
     exec "$UG_BUILD/app/underglass" "$demo"
 fi
 if "$cli" export --help >/dev/null 2>&1; then
+    [ -n "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && say "DISPLAY=$DISPLAY does not answer (no X server there)"
     say "no display: exporting the demo shot in batch"
-    "$cli" export "$demo" --format exr --out "$demo_dir/frames/demo_####.exr"
+    "$cli" export "$demo" --format exr --out "$demo_dir/frames/demo_####.exr" --force # ours, from the last run
     say "frames written to $demo_dir/frames/"
 else
     say "no display: project summary of $demo"

@@ -673,7 +673,33 @@ ToolResult CpuStepper::apply(const ToolOp& opIn)
         op.kind = ToolKind::DryDeposit;
     if (op.kind == ToolKind::Push || op.kind == ToolKind::Spatula)
         return push(op);
-    return pointwise(op);
+    if (!op.limitsIntake())
+        return pointwise(op);
+    // A tool that may gain only so much (a brush near full): when the op would take more, the
+    // canvas goes back to before it and the op runs again at a lower strength, so that what
+    // the tool could not hold stays on the canvas.
+    const double cx = op.x + 0.5 * op.vx * op.dt, cy = op.y + 0.5 * op.vy * op.dt;
+    const double e = FootprintSampler(op, cx, cy).supportMm();
+    const std::vector<int> tiles = tilesInRect(cx - e, cy - e, cx + e, cy + e);
+    TiledGrid& g = m_state.grid();
+    std::vector<PlanePtr> before;
+    for (int t : tiles)
+        for (int c = 0; c < g.channels(); ++c)
+            before.push_back(g.planePtr(t, c));
+    ToolResult r = pointwise(op);
+    const double cellArea = cellMm() * cellMm();
+    for (int tries = 0; tries < 4; ++tries) {
+        const double scale = op.intakeScale(r, cellArea);
+        if (scale >= 1.0)
+            break;
+        std::size_t i = 0;
+        for (int t : tiles)
+            for (int c = 0; c < g.channels(); ++c)
+                g.setPlane(t, c, before[i++]);
+        op.strength *= scale;
+        r = pointwise(op);
+    }
+    return r;
 }
 
 ToolResult CpuStepper::pointwise(const ToolOp& op)

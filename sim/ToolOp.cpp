@@ -1,5 +1,6 @@
 #include "ToolOp.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -56,6 +57,8 @@ void ToolOp::validate(int pigmentSlots) const
     range("strength", strength, 0.0, 1.0, "in [0, 1]");
     range("dt", dt, 0.0, 1e4, "in [0, 1e4] s");
     range("drybrush", drybrush, 0.0, 1.0, "in [0, 1]");
+    if (!(maxWaterIntake >= 0.0))
+        fail("maxWaterIntake", maxWaterIntake, "non-negative (infinity: no limit)");
     if (!footprint.isEmpty() || footprint.width != 0 || footprint.height != 0) {
         if (footprint.width <= 0 || footprint.height <= 0 ||
             std::size_t(footprint.width) * std::size_t(footprint.height) != footprint.values.size())
@@ -67,6 +70,23 @@ void ToolOp::validate(int pigmentSlots) const
             if (!std::isfinite(v) || v < 0.0f || v > 1.0f)
                 fail("footprint value", v, "in [0, 1]");
     }
+}
+
+bool ToolOp::limitsIntake() const
+{
+    return kind == ToolKind::Deposit && std::isfinite(maxWaterIntake);
+}
+
+double ToolOp::intakeScale(const ToolResult& r, double cellArea) const
+{
+    if (!limitsIntake())
+        return 1.0;
+    // Every flow of a Deposit is proportional to strength; the margin covers the float
+    // rounding of the cells' amounts when the op runs again scaled.
+    const double gain = (r.waterTaken - r.waterGiven) * cellArea;
+    if (!(gain > maxWaterIntake))
+        return 1.0;
+    return std::max(0.0, maxWaterIntake / gain * (1.0 - 1e-4));
 }
 
 } // namespace ug::sim

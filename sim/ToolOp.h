@@ -8,9 +8,12 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace ug::sim {
+
+struct ToolResult;
 
 enum class ToolKind : int {
     Deposit = 0,   // brush: lays pigment and water, picks pigment up (bidirectional)
@@ -60,9 +63,19 @@ struct ToolOp
     double dt = 1.0 / 60.0;    // s the contact covers
     double drybrush = 0.0;     // 0..1: cells with paper height below this get nothing
     std::uint32_t seed = 0;    // texture of tissue, sponge and spray
+    // Deposit: the most water (mm^3) the tool may gain from the canvas (taken minus given):
+    // what a brush still has room for. The stepper lowers the whole transfer (as a lower
+    // strength would) so that the op stays within it; what is not taken stays on the canvas.
+    // Infinity: no limit.
+    double maxWaterIntake = std::numeric_limits<double>::infinity();
 
     // Throws std::invalid_argument naming the first bad field and its value.
     void validate(int pigmentSlots) const;
+    // Whether the intake limit applies to this op (a Deposit with a finite limit).
+    bool limitsIntake() const;
+    // The factor [0, 1] the transfer must be scaled by so that `result` (the op's sums, in
+    // per-area amounts; cellAreaMm2 turns them into volumes) stays within the intake limit.
+    double intakeScale(const ToolResult& result, double cellAreaMm2) const;
 };
 
 // What an operation moved between the tool and the canvas, summed over cells (per-area

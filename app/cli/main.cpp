@@ -14,7 +14,17 @@
 #include <QTranslator>
 
 #include <array>
+#include <cerrno>
+#include <cstddef>
 #include <cstdio>
+#include <cstring>
+#include <string>
+
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <sys/un.h>
+#include <unistd.h>
 
 namespace ug::cli {
 
@@ -72,27 +82,105 @@ int usageError(const QString& command, const QString& message)
 } // namespace ug::cli
 
 namespace {
-// The GL backend needs a window-system connection: only then is the application a GUI one.
-bool wantsGl(int argc, char** argv)
+// Whether something listens on the stream socket `addr` (connect within two seconds).
+bool answers(int family, const sockaddr* addr, socklen_t len)
 {
-    // Without a display Qt would abort; the command then says why GL is unavailable.
-    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
-        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+    const int fd = ::socket(family, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    if (fd < 0)
         return false;
+    bool ok = ::connect(fd, addr, len) == 0;
+    if (!ok && errno == EINPROGRESS) {
+        pollfd p{fd, POLLOUT, 0};
+        int err = 0;
+        socklen_t el = sizeof err;
+        ok = ::poll(&p, 1, 2000) == 1 && ::getsockopt(fd, SOL_SOCKET, SO_ERROR, &err, &el) == 0 && err == 0;
+    }
+    ::close(fd);
+    return ok;
+}
+
+bool unixAnswers(const std::string& path, bool abstract)
+{
+    sockaddr_un a{};
+    a.sun_family = AF_UNIX;
+    const std::size_t off = abstract ? 1 : 0;
+    if (path.size() + off >= sizeof a.sun_path)
+        return false;
+    std::memcpy(a.sun_path + off, path.data(), path.size());
+    return answers(AF_UNIX, reinterpret_cast<const sockaddr*>(&a),
+                   socklen_t(offsetof(sockaddr_un, sun_path) + off + path.size() + (abstract ? 0 : 1)));
+}
+
+// Whether an X server answers on `display` ([host]:N[.screen]): ':N' and 'unix:N' are the
+// socket /tmp/.X11-unix/XN (abstract or on disk), '/path:N' that path, 'host:N' TCP 6000 + N.
+// Qt's xcb plugin aborts the process when it cannot connect, so the CLI asks first.
+bool xServerAnswers(const QByteArray& display)
+{
+    const int colon = display.lastIndexOf(':');
+    if (colon < 0)
+        return false;
+    const QByteArray host = display.left(colon);
+    if (host.endsWith(':'))
+        return true; // DECnet: let Qt try
+    QByteArray num = display.mid(colon + 1);
+    if (const int dot = num.indexOf('.'); dot >= 0)
+        num.truncate(dot);
+    bool ok = false;
+    const int n = num.toInt(&ok);
+    if (!ok || n < 0 || n > 59535)
+        return false;
+    if (host.startsWith('/'))
+        return unixAnswers(display.toStdString(), false) || unixAnswers(host.toStdString(), false);
+    if (host.isEmpty() || host == "unix") {
+        const std::string path = "/tmp/.X11-unix/X" + std::to_string(n);
+        return unixAnswers(path, true) || unixAnswers(path, false);
+    }
+    addrinfo hints{};
+    hints.ai_socktype = SOCK_STREAM;
+    addrinfo* list = nullptr;
+    if (::getaddrinfo(host.constData(), std::to_string(6000 + n).c_str(), &hints, &list) != 0)
+        return false;
+    bool up = false;
+    for (addrinfo* a = list; a && !up; a = a->ai_next)
+        up = answers(a->ai_family, a->ai_addr, a->ai_addrlen);
+    ::freeaddrinfo(list);
+    return up;
+}
+
+// The GL backend needs a window-system connection: only then is the application a GUI one.
+// When it would connect to an X server that does not answer (a stale DISPLAY), *deadDisplay
+// names the display and the answer is false.
+bool wantsGl(int argc, char** argv, QByteArray* deadDisplay)
+{
+    bool gl = false;
     for (int i = 1; i < argc; ++i) {
         const QByteArray a(argv[i]);
         if (a == "--backend=gl" || (a == "--backend" && i + 1 < argc && QByteArray(argv[i + 1]) == "gl"))
-            return true;
+            gl = true;
     }
-    return false;
+    // Without a display Qt would abort; the command then says why GL is unavailable.
+    if (!gl || (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+                qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")))
+        return false;
+    // Qt connects to X when asked for xcb, or by default when there is no Wayland display.
+    const QByteArray platform = qgetenv("QT_QPA_PLATFORM");
+    const bool x11 =
+        platform.startsWith("xcb") || (platform.isEmpty() && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"));
+    if (x11 && !xServerAnswers(qgetenv("DISPLAY"))) {
+        *deadDisplay = qgetenv("DISPLAY");
+        return false;
+    }
+    return true;
 }
 } // namespace
 
 int main(int argc, char** argv)
 {
 #ifdef UG_HAVE_SIM_GL
-    std::unique_ptr<QCoreApplication> holder(wantsGl(argc, argv) ? new QGuiApplication(argc, argv)
-                                                                 : new QCoreApplication(argc, argv));
+    QByteArray deadDisplay;
+    std::unique_ptr<QCoreApplication> holder(wantsGl(argc, argv, &deadDisplay)
+                                                 ? new QGuiApplication(argc, argv)
+                                                 : new QCoreApplication(argc, argv));
 #else
     std::unique_ptr<QCoreApplication> holder(new QCoreApplication(argc, argv));
 #endif
@@ -132,6 +220,14 @@ int main(int argc, char** argv)
         if (first == QLatin1String(c.name)) {
             args.removeAt(1);
             args[0] = QStringLiteral("underglass-cli ") + first;
+#ifdef UG_HAVE_SIM_GL
+            if (!deadDisplay.isNull() && !args.contains(QLatin1String("--help")) &&
+                !args.contains(QLatin1String("-h")))
+                return ug::cli::fail(QCoreApplication::translate("cli",
+                                                                 "the GL backend needs a display, but no X "
+                                                                 "server answers on DISPLAY '%1'")
+                                         .arg(QString::fromLocal8Bit(deadDisplay)));
+#endif
             return c.run(args);
         }
     }

@@ -6,11 +6,42 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDir>
 #include <QFileInfo>
+#include <QIcon>
 #include <QSurfaceFormat>
 #include <QTimer>
 
 #include <cstdio>
+
+namespace {
+// The application's ID: the installed .desktop file (packaging/) and icon (resources/icons/)
+// are named after it, so the desktop matches windows to the launcher and its icon.
+constexpr auto kAppId = "org.underglass.Underglass";
+
+// The icon theme's icon when installed; else the PNGs of an install prefix or a build tree
+// next to the executable.
+QIcon applicationIcon()
+{
+    const QString id = QString::fromLatin1(kAppId);
+    QIcon icon = QIcon::fromTheme(id);
+    if (!icon.isNull())
+        return icon;
+    const QDir bin(QApplication::applicationDirPath());
+    for (const QString& root :
+         {QStringLiteral("../share/icons/hicolor"), QStringLiteral("../../resources/icons/hicolor")}) {
+        for (int size : {16, 22, 24, 48, 64, 128, 512}) {
+            const QString png =
+                bin.filePath(QStringLiteral("%1/%2x%2/apps/%3.png").arg(root).arg(size).arg(id));
+            if (QFileInfo::exists(png))
+                icon.addFile(png, QSize(size, size));
+        }
+        if (!icon.isNull())
+            break;
+    }
+    return icon;
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -19,6 +50,8 @@ int main(int argc, char** argv)
     QApplication::setApplicationName(QStringLiteral("Underglass"));
     QApplication::setOrganizationName(QStringLiteral("Underglass"));
     QApplication::setApplicationVersion(QStringLiteral(UG_VERSION));
+    QGuiApplication::setDesktopFileName(QString::fromLatin1(kAppId));
+    QApplication::setWindowIcon(applicationIcon());
     ug::ui::LanguageSetting::installTranslators(app);
 
     QCommandLineParser parser;

@@ -108,6 +108,11 @@ bool BrushLoad::restore(double water, const std::array<double, kMaxPigmentSlots>
 
 void BrushLoad::fill(ToolOp& op, double area) const
 {
+    if (!(area >= 0.0 && area <= 1e12)) {
+        std::ostringstream s;
+        s << "brush footprint area must be finite and non-negative, got " << area << " mm^2";
+        throw std::invalid_argument(s.str());
+    }
     const double wet = m_water / m_capacity;
     op.water = std::min(1e4, kFullWaterMm * wet);
     const double total = totalPigment();
@@ -122,6 +127,8 @@ void BrushLoad::fill(ToolOp& op, double area) const
     const double reach = kFullWaterMm * area * op.pressure * op.strength;
     if (reach > kMaxShare * m_capacity)
         op.strength *= kMaxShare * m_capacity / reach;
+    // And it takes no more water than it has room for: the stepper leaves the rest.
+    op.maxWaterIntake = std::max(0.0, m_capacity - m_water);
 }
 
 void BrushLoad::apply(const ToolResult& r, double cellArea)

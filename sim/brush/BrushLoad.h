@@ -49,10 +49,13 @@ public:
     bool restore(double water, const std::array<double, kMaxPigmentSlots>& pigment);
     const std::array<double, kMaxPigmentSlots>& pigments() const { return m_pigment; }
 
-    // Sets op.water and op.pigment from the load and lowers op.strength so that the op cannot
-    // give more than the brush holds. footprintAreaMm2: sum of footprint weights x sample area.
+    // Sets op.water and op.pigment from the load, lowers op.strength so that the op cannot
+    // give more than the brush holds, and sets op.maxWaterIntake to the room left, so that it
+    // cannot take more water than it holds either. footprintAreaMm2: sum of footprint weights
+    // x sample area (finite, >= 0, else std::invalid_argument).
     void fill(ToolOp& op, double footprintAreaMm2) const;
     // Books what the stepper moved: ToolResult sums (per-cell amounts) x the cell area (mm^2).
+    // An op filled by fill() keeps the water within the capacity.
     void apply(const ToolResult& result, double cellAreaMm2);
 
 private:

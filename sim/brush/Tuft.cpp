@@ -147,6 +147,12 @@ void Tuft::restShape(const HandlePose& pose, std::vector<Vec3>& out) const
 
 HandlePose Tuft::poseFor(double x, double y, double pressure, double tiltX, double tiltY, double rotation) const
 {
+    // Out of [0, 1] is clamped; NaN is refused like a bad pose field (it used to press fully).
+    if (!std::isfinite(pressure)) {
+        std::ostringstream s;
+        s << "brush pose pressure must be finite, got " << pressure;
+        throw std::invalid_argument(s.str());
+    }
     HandlePose p;
     p.x = x;
     p.y = y;

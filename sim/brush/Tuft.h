@@ -35,7 +35,8 @@ public:
     const BrushPreset& preset() const { return m_preset; }
 
     // A pose for a pressure 0..1: at 0 the tip just reaches the glass along the handle's
-    // axis, at 1 the ferrule has sunk pressDepth of the tuft's length towards it.
+    // axis, at 1 the ferrule has sunk pressDepth of the tuft's length towards it. Pressure
+    // outside [0, 1] is clamped; a NaN or infinite one throws std::invalid_argument.
     HandlePose poseFor(double x, double y, double pressure, double tiltX, double tiltY, double rotation) const;
 
     // Starts a stroke: the tuft at rest under `pose`, then relaxed against the glass.

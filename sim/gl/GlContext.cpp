@@ -8,6 +8,8 @@
 #include <QSurfaceFormat>
 #include <QThread>
 
+#include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 namespace ug::sim::gl {
@@ -50,6 +52,7 @@ GLint GlProgram::location(const char* name)
 namespace {
 thread_local std::weak_ptr<GlContext> t_context;
 thread_local QOffscreenSurface* t_surface = nullptr; // lent by the GUI thread (useSurface)
+thread_local std::string t_rejected;                 // rejectProgramForTesting
 
 QSurfaceFormat computeFormat()
 {
@@ -77,6 +80,11 @@ std::shared_ptr<QOffscreenSurface> GlContext::makeSurface(std::string* why)
         return nullptr;
     }
     return surface;
+}
+
+void GlContext::rejectProgramForTesting(const std::string& name)
+{
+    t_rejected = name;
 }
 
 void GlContext::useSurface(QOffscreenSurface* surface)
@@ -150,6 +158,28 @@ GlContext::GlContext()
         throw std::runtime_error("GL backend needs 14 storage buffers per compute shader; " + m_renderer +
                                  " offers " + std::to_string(blocks));
     }
+    // The kernels bind up to binding 15 (the footprint): 16 binding points.
+    GLint bindings = 0;
+    m_f->glGetIntegerv(0x90DD /*GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS*/, &bindings);
+    if (bindings < 16) {
+        m_context->doneCurrent();
+        if (m_ownSurface)
+            delete m_surface;
+        delete m_context;
+        m_surface = nullptr;
+        m_context = nullptr;
+        throw std::runtime_error(
+            "GL backend needs 16 storage buffer bindings (the footprint is at binding 15); " + m_renderer +
+            " offers " + std::to_string(bindings));
+    }
+    for (unsigned i = 0; i < 3; ++i) {
+        GLint n = 0;
+        m_f->glGetIntegeri_v(0x91BE /*GL_MAX_COMPUTE_WORK_GROUP_COUNT*/, i, &n);
+        if (n > 0)
+            m_maxGroups[i] = n;
+    }
+    while (m_f->glGetError() != 0) {
+    } // queries a driver does not know are not the kernels' errors
 }
 
 GlContext::~GlContext()
@@ -197,6 +227,9 @@ void GlContext::makeCurrent()
 GlProgram& GlContext::program(const std::string& name, const std::vector<const char*>& parts, int localX, int localY,
                               const std::string& defines)
 {
+    if (!t_rejected.empty() && name == t_rejected)
+        throw std::runtime_error("GL backend: compute shader " + name +
+                                 " does not compile: rejected for testing");
     const auto it = m_programs.find(name);
     if (it != m_programs.end())
         return *it->second;
@@ -251,6 +284,12 @@ GLuint GlContext::createBuffer(std::size_t bytes, const void* data)
         m_f->glClearBufferData(0x90D2, 0x822E /*GL_R32F*/, 0x1903 /*GL_RED*/, 0x1406 /*GL_FLOAT*/, &zero);
     }
     m_f->glBindBuffer(0x90D2, 0);
+    try {
+        check("allocating a storage buffer of " + std::to_string(bytes) + " bytes");
+    } catch (...) {
+        m_f->glDeleteBuffers(1, &id);
+        throw;
+    }
     return id;
 }
 
@@ -276,13 +315,67 @@ void GlContext::bind(int binding, GLuint id)
     m_f->glBindBufferBase(0x90D2, GLuint(binding), id);
 }
 
+int GlContext::maxGroupCountZ() const
+{
+    return m_zLimit > 0 ? std::min<int>(m_zLimit, m_maxGroups[2]) : m_maxGroups[2];
+}
+
 void GlContext::dispatch(GlProgram& p, int gx, int gy, int gz)
 {
     if (gx <= 0 || gy <= 0 || gz <= 0)
         return;
+    if (gx > m_maxGroups[0] || gy > m_maxGroups[1])
+        throw std::runtime_error("GL backend: a dispatch of " + std::to_string(gx) + " x " +
+                                 std::to_string(gy) + " work groups exceeds " + m_renderer + "'s limit of " +
+                                 std::to_string(m_maxGroups[0]) + " x " + std::to_string(m_maxGroups[1]));
     m_f->glUseProgram(p.id());
-    m_f->glDispatchCompute(GLuint(gx), GLuint(gy), GLuint(gz));
+    const int chunk = maxGroupCountZ();
+    for (int z0 = 0; z0 < gz; z0 += chunk) {
+        p.set("uZBase", z0);
+        m_f->glDispatchCompute(GLuint(gx), GLuint(gy), GLuint(std::min(chunk, gz - z0)));
+    }
     barrier();
+}
+
+namespace {
+std::string glErrorName(unsigned e)
+{
+    switch (e) {
+    case 0x0500:
+        return "GL_INVALID_ENUM";
+    case 0x0501:
+        return "GL_INVALID_VALUE";
+    case 0x0502:
+        return "GL_INVALID_OPERATION";
+    case 0x0505:
+        return "GL_OUT_OF_MEMORY";
+    case 0x0506:
+        return "GL_INVALID_FRAMEBUFFER_OPERATION";
+    case 0x0507:
+        return "GL_CONTEXT_LOST";
+    default:
+        break;
+    }
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%04X", e);
+    return std::string("GL error ") + hex;
+}
+} // namespace
+
+void GlContext::check(const std::string& operation)
+{
+    const unsigned e = m_f->glGetError();
+    if (e == 0)
+        return;
+    std::string all = glErrorName(e);
+    // Errors queue up (one flag per kind); report and clear them all.
+    for (int i = 0; i < 8; ++i) {
+        const unsigned more = m_f->glGetError();
+        if (more == 0 || more == 0x0507)
+            break;
+        all += ", " + glErrorName(more);
+    }
+    throw std::runtime_error("GL backend: " + operation + " failed: " + all);
 }
 
 void GlContext::barrier()

@@ -68,15 +68,26 @@ public:
     // the local size; throws std::runtime_error with the compiler's log.
     GlProgram& program(const std::string& name, const std::vector<const char*>& parts, int localX = 16,
                        int localY = 16, const std::string& defines = {});
+    // Tests: program(name) then fails as if the driver rejected that shader (empty: none).
+    static void rejectProgramForTesting(const std::string& name);
 
-    // Storage buffers.
+    // Storage buffers. createBuffer throws std::runtime_error when the driver refuses it.
     GLuint createBuffer(std::size_t bytes, const void* data = nullptr);
     void deleteBuffer(GLuint& id);
     void clearBuffer(GLuint id, std::size_t offset, std::size_t bytes);
     void bind(int binding, GLuint id);
-    // Dispatch, then a storage + update barrier so the next pass sees the writes.
+    // Dispatch, then a storage + update barrier so the next pass sees the writes. A z count
+    // above the device's GL_MAX_COMPUTE_WORK_GROUP_COUNT (65535 guaranteed) is split into
+    // several dispatches; the kernels see the whole range through listIndex() (uZBase). An x or
+    // y count above the limit throws std::runtime_error.
     void dispatch(GlProgram& p, int gx, int gy, int gz);
     void barrier();
+    // Throws std::runtime_error naming `operation` and the GL error when one is pending.
+    void check(const std::string& operation);
+    // The largest group count per dispatch in z; limitGroupCountZ lowers it (tests use it to
+    // split small dispatches; 0 restores the device's limit).
+    int maxGroupCountZ() const;
+    void limitGroupCountZ(int n) { m_zLimit = n; }
 
 private:
     GlContext();
@@ -85,6 +96,8 @@ private:
     QOpenGLContext* m_context = nullptr;
     QOpenGLFunctions_4_3_Core* m_f = nullptr;
     std::string m_renderer, m_version;
+    GLint m_maxGroups[3] = {65535, 65535, 65535};
+    int m_zLimit = 0;
     std::map<std::string, std::unique_ptr<GlProgram>> m_programs;
 };
 

@@ -45,7 +45,14 @@ constexpr int kFpBinding = 15;
 
 bool isImpasto(const SimParams& p) { return !p.fluid && !p.dryMedium; }
 
+constexpr const char* kPushFacesDefine = "#define PUSH_FACES 1\n";
+
 const char* fpDefine() { return "#define FP_BINDING 15\n"; }
+
+// Occupancy queries per tile the buffers hold: active() asks 3 + one per pigment pair,
+// dryNow() one per channel pair (every channel of kMaxPigmentSlots pigments).
+constexpr int kOccupancyQueries = std::max(3 + (kMaxPigmentSlots + 1) / 2,
+                                           (kFixedChannels + kChannelsPerPigment * kMaxPigmentSlots + 1) / 2);
 
 } // namespace
 
@@ -128,9 +135,8 @@ struct GlStepper::Impl
         for (int t = 0; t < tiles; ++t)
             all[std::size_t(t)] = t;
         listAll = ctx->createBuffer(std::size_t(tiles) * 4, all.data());
-        const int queries = 3 + (kMaxPigmentSlots + 1) / 2 + 8;
-        occMax = ctx->createBuffer(std::size_t(tiles) * 4 * queries);
-        occNz = ctx->createBuffer(std::size_t(tiles) * 4 * queries);
+        occMax = ctx->createBuffer(std::size_t(tiles) * 4 * kOccupancyQueries);
+        occNz = ctx->createBuffer(std::size_t(tiles) * 4 * kOccupancyQueries);
         if (!dummy)
             dummy = ctx->createBuffer(64);
         const std::size_t n = std::size_t(tiles) * std::size_t(C);
@@ -163,6 +169,7 @@ struct GlStepper::Impl
         f->glBindBuffer(kSsbo, b);
         f->glGetBufferSubData(kSsbo, GLintptr(offset), GLsizeiptr(bytes), data);
         f->glBindBuffer(kSsbo, 0);
+        ctx->check("reading back " + std::to_string(bytes) + " bytes at " + std::to_string(offset));
     }
     void uploadGridChannel(GLuint b, const TiledGrid& g, int channel)
     {
@@ -207,7 +214,7 @@ struct GlStepper::Impl
         return p;
     }
     // A plain (non-tile-list) program: the prelude is still there for the list binding.
-    GlProgram& linear(const std::string& name, const char* body, int localX)
+    GlProgram& linear(const std::string& name, const char* body, int localX = 64)
     {
         GlProgram& p = ctx->program(name, {glsl::kPrelude, body}, localX, 1);
         p.set("uTilesX", tilesX);
@@ -216,6 +223,36 @@ struct GlStepper::Impl
         p.set("uHeight", H);
         p.set("uHasMask", hasMask ? 1 : 0);
         return p;
+    }
+    // Builds every program the stepper runs, so that a driver that rejects one fails the
+    // construction (and the caller can fall back) rather than the first step.
+    void buildPrograms()
+    {
+        for (const auto& [name, body] : std::initializer_list<std::pair<const char*, const char*>>{
+                 {"wetMask", glsl::kWetMask},
+                 {"blurH", glsl::kBlurH},
+                 {"blurV", glsl::kBlurV},
+                 {"velocity", glsl::kVelocity},
+                 {"relax", glsl::kRelax},
+                 {"faces", glsl::kFaces},
+                 {"transport", glsl::kTransport},
+                 {"paperWater", glsl::kPaperWater},
+                 {"paperPigment", glsl::kPaperPigment},
+                 {"paintDryPigment", glsl::kPaintDryPigment},
+                 {"paintDryVolume", glsl::kPaintDryVolume},
+                 {"tool", glsl::kTool},
+                 {"pushWeights", glsl::kPushWeights},
+                 {"pushVelocity", glsl::kPushVelocity},
+                 {"pushFractions", glsl::kPushFractions},
+                 {"pushMomentum", glsl::kPushMomentum},
+                 {"flatten", glsl::kFlatten},
+                 {"settleAll", glsl::kSettleAll}})
+            prog(name, body);
+        prog("pushTransport", glsl::kTransport, kPushFacesDefine);
+        linear("paperSums", glsl::kPaperSums);
+        linear("toolSums", glsl::kToolSums);
+        linear("planeSum", glsl::kPlaneSum);
+        linear("occupancy", glsl::kOccupancy, 256);
     }
     void bindCommon(GLuint list)
     {
@@ -295,6 +332,10 @@ struct GlStepper::Impl
     // returns nonzero flags [query][tile] and the maxima of query 0 / 1 in maxW / maxUV.
     std::vector<unsigned> occupancy(const std::vector<Query>& qs, bool maxima)
     {
+        if (qs.size() > std::size_t(kOccupancyQueries))
+            throw std::logic_error("GL backend: " + std::to_string(qs.size()) +
+                                   " occupancy queries per tile exceed the buffers' " +
+                                   std::to_string(kOccupancyQueries));
         std::vector<int> list;
         for (int t = 0; t < tiles; ++t) {
             bool any = false;
@@ -313,8 +354,7 @@ struct GlStepper::Impl
         if (n == 0)
             return nz;
         setList(listB, list);
-        GlProgram& p = ctx->program("occupancy", {glsl::kPrelude, glsl::kOccupancy}, 256, 1);
-        p.set("uTilesX", tilesX);
+        GlProgram& p = linear("occupancy", glsl::kOccupancy, 256);
         for (std::size_t q = 0; q < qs.size(); ++q) {
             p.set("uMode", qs[q].mode);
             p.set("uOffset", int(q) * n);
@@ -619,7 +659,7 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
         run(pp, listA, n);
     }
     ensure(paperSums, paperSumsCap, std::size_t(n) * 3 * sizeof(double));
-    GlProgram& psum = linear("paperSums", glsl::kPaperSums, 64);
+    GlProgram& psum = linear("paperSums", glsl::kPaperSums);
     psum.set("uCount", n);
     bindCommon(listA);
     bindN({e, ce, a, paperSums});
@@ -690,10 +730,13 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
         changed.push_back(j);
     ensure(work, workCap, std::size_t(n) * std::size_t(nch) * kPB);
     ensure(res, resCap, std::size_t(n) * std::size_t(nv) * kPB);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < nch; ++j)
-            copyTile(cur[std::size_t(workCh[std::size_t(j)])], std::size_t(list[std::size_t(i)]) * kPB, work,
-                     (std::size_t(i) * std::size_t(nch) + std::size_t(j)) * kPB);
+    auto copyIn = [&] {
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < nch; ++j)
+                copyTile(cur[std::size_t(workCh[std::size_t(j)])], std::size_t(list[std::size_t(i)]) * kPB,
+                         work, (std::size_t(i) * std::size_t(nch) + std::size_t(j)) * kPB);
+    };
+    copyIn();
     uploadFootprint(op);
     setList(listA, list);
     GlProgram& p = prog("tool", glsl::kTool);
@@ -719,15 +762,50 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
     p.set("uToothCapacity", float(sp.toothCapacity));
     p.set("uSeed", unsigned(op.seed));
     p.set("uDx", cellMm());
-    bindN({work, paperH, res});
-    run(p, listA, n);
     ensureSums(std::size_t(n) * std::size_t(nAcc));
-    GlProgram& ps = linear("toolSums", glsl::kToolSums, 64);
+    GlProgram& ps = linear("toolSums", glsl::kToolSums);
     ps.set("uCount", n);
     ps.set("uSlots", slots);
-    bindCommon(listA);
-    bindN({res, sums});
-    ctx->dispatch(ps, (n * nAcc + 63) / 64, 1, 1);
+    // Runs the op on the work copy of the tiles and reads its sums back.
+    auto runOnce = [&] {
+        bindN({work, paperH, res});
+        run(p, listA, n);
+        bindCommon(listA);
+        bindN({res, sums});
+        ctx->dispatch(ps, (n * nAcc + 63) / 64, 1, 1);
+        std::vector<double> s(std::size_t(n) * std::size_t(nAcc));
+        download(sums, 0, s.size() * sizeof(double), s.data());
+        ToolResult r;
+        for (int i = 0; i < n; ++i) {
+            const double* v = s.data() + std::size_t(i) * std::size_t(nAcc);
+            r.waterTaken += v[0];
+            r.waterGiven += v[1];
+            r.volumeTaken += v[2];
+            r.volumeGiven += v[3];
+            r.cellsTouched += int(std::lround(v[4]));
+            for (int k = 0; k < slots; ++k) {
+                r.pigmentGiven[std::size_t(k)] += v[5 + k];
+                r.pigmentTaken[std::size_t(k)] += v[5 + slots + k];
+            }
+        }
+        return r;
+    };
+    ToolResult r = runOnce();
+    // A tool that may gain only so much (CpuStepper::apply): run again at a lower strength on
+    // a fresh copy of the tiles (the state itself is not written yet).
+    double strength = op.strength;
+    const double cellArea = cellMm() * cellMm();
+    for (int tries = 0; tries < 4 && op.limitsIntake(); ++tries) {
+        ToolOp scaled = op;
+        scaled.strength = strength;
+        const double scale = scaled.intakeScale(r, cellArea);
+        if (scale >= 1.0)
+            break;
+        strength *= scale;
+        p.set("uStrength", float(strength));
+        copyIn();
+        r = runOnce();
+    }
     std::vector<int> outs;
     for (int j : changed) {
         outs.push_back(workCh[std::size_t(j)]);
@@ -739,21 +817,6 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
     compacted(list);
     for (int t : list)
         touched[std::size_t(t)] = 1;
-    std::vector<double> s(std::size_t(n) * std::size_t(nAcc));
-    download(sums, 0, s.size() * sizeof(double), s.data());
-    ToolResult r;
-    for (int i = 0; i < n; ++i) {
-        const double* v = s.data() + std::size_t(i) * std::size_t(nAcc);
-        r.waterTaken += v[0];
-        r.waterGiven += v[1];
-        r.volumeTaken += v[2];
-        r.volumeGiven += v[3];
-        r.cellsTouched += int(std::lround(v[4]));
-        for (int k = 0; k < slots; ++k) {
-            r.pigmentGiven[std::size_t(k)] += v[5 + k];
-            r.pigmentTaken[std::size_t(k)] += v[5 + slots + k];
-        }
-    }
     return r;
 }
 
@@ -811,7 +874,7 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
     GlProgram& pw = prog("pushWeights", glsl::kPushWeights);
     GlProgram& pu = prog("pushVelocity", glsl::kPushVelocity);
     GlProgram& pf = prog("pushFractions", glsl::kPushFractions);
-    GlProgram& pt = prog("pushTransport", glsl::kTransport, "#define PUSH_FACES 1\n");
+    GlProgram& pt = prog("pushTransport", glsl::kTransport, kPushFacesDefine);
     pw.set("uPressure", float(op.pressure));
     pw.set("uDxF", float(dx));
     pu.set("uVx", float(op.vx));
@@ -932,7 +995,7 @@ void GlStepper::Impl::dryNow()
     const int n = int(list.size());
     setList(listA, list);
     ensureSums(std::size_t(n) * 2);
-    GlProgram& ps = linear("planeSum", glsl::kPlaneSum, 64);
+    GlProgram& ps = linear("planeSum", glsl::kPlaneSum);
     ps.set("uCount", n);
     std::vector<double> s(std::size_t(n) * 2);
     for (int q = 0; q < 2; ++q) {
@@ -1007,6 +1070,7 @@ void GlStepper::Impl::setState(const CanvasState& state)
             }
             dirty[i] = 0;
         }
+    ctx->check("uploading the canvas state");
     resident = state;
     std::fill(touched.begin(), touched.end(), 0);
     std::fill(stepped.begin(), stepped.end(), 0);
@@ -1058,6 +1122,7 @@ GlStepper::GlStepper(const LayerSetup& setup, int threads) : d(std::make_unique<
     d->ctx = GlContext::current();
     d->f = d->ctx->f();
     d->threads = threads > 0 ? threads : 1;
+    d->buildPrograms();
     setSetup(setup);
 }
 
@@ -1129,9 +1194,10 @@ ToolResult GlStepper::apply(const ToolOp& opIn)
     if (d->setup.params.dryMedium && op.kind == ToolKind::Deposit)
         op.kind = ToolKind::DryDeposit;
     d->ctx->makeCurrent();
-    if (op.kind == ToolKind::Push || op.kind == ToolKind::Spatula)
-        return d->push(op);
-    return d->pointwise(op);
+    const ToolResult r =
+        (op.kind == ToolKind::Push || op.kind == ToolKind::Spatula) ? d->push(op) : d->pointwise(op);
+    d->ctx->check("a tool operation");
+    return r;
 }
 
 void GlStepper::step(double dt)
@@ -1150,6 +1216,7 @@ void GlStepper::step(double dt)
         else if (isImpasto(p))
             d->stepPaintClock(dt, act);
     }
+    d->ctx->check("a simulation step");
     d->totals += d->last;
 }
 
@@ -1158,6 +1225,7 @@ void GlStepper::dryNow()
     d->ctx->makeCurrent();
     d->flushPending();
     d->dryNow();
+    d->ctx->check("dry now");
 }
 
 const StepStats& GlStepper::lastStats() const

@@ -566,6 +566,47 @@ private Q_SLOTS:
         QVERIFY(!rr.simulation().tools().carriedLoad());
     }
 
+    // A brush that keeps its load and passes through a flood fills up to its capacity, no
+    // further, and the tool state of that brush replays (it used to hold more than its
+    // capacity, and applyToolState refused the recording).
+    void floodedBrushLoadRoundTrips()
+    {
+        sim::CanvasState flood(64, 48, 4);
+        for (int c : {int(sim::Channel::Water)})
+            flood.grid().fill(c, 3.0f);
+        const QString text = QString::fromLatin1(CanvasCodec::encode(flood).toBase64());
+        SessionBuilder b;
+        for (int layer : {0, 1})
+            b.command(QStringLiteral("canvas.load"),
+                      {{QStringLiteral("layer"), layer}, {QStringLiteral("data"), text}});
+        b.command(QStringLiteral("tool.settings"), {{QStringLiteral("tool"), QStringLiteral("brush")},
+                                                    {QStringLiteral("load"), 0.5},
+                                                    {QStringLiteral("size"), 3.0},
+                                                    {QStringLiteral("pigment"), 1}});
+        b.command(QStringLiteral("brush.keep"), {{QStringLiteral("on"), true}});
+        b.stroke(2, 6, 14, 6, 30);
+        b.stroke(2, 8, 14, 8, 30);
+        auto q = SessionReplayer::createProject(b.header(), 1.0, nullptr);
+        QVERIFY(q);
+        SessionReplayer rr(*q, firstShot(*q).id, 0);
+        input::SessionPlayer player;
+        player.setSink(&rr);
+        player.setEvents(b.events());
+        player.playAll();
+        QVERIFY2(!rr.hasError(), qPrintable(rr.error()));
+        const auto carried = rr.simulation().tools().carriedLoad();
+        QVERIFY(carried.has_value());
+        qInfo("brush water after the flood: %.4f of %.4f mm^3", carried->water(), carried->capacity());
+        QVERIFY(carried->water() <= carried->capacity());
+        QVERIFY(carried->water() > 0.9 * carried->capacity()); // it did fill up
+        const input::SessionCommand st = SessionReplayer::toolState(rr.simulation(), 0);
+        rr.simulation().tools().reloadBrush();
+        QString why;
+        QVERIFY2(SessionReplayer::applyToolState(rr.simulation(), st.args, &why), qPrintable(why));
+        QVERIFY(rr.simulation().tools().carriedLoad().has_value());
+        QCOMPARE(rr.simulation().tools().carriedLoad()->water(), carried->water());
+    }
+
     void badCommandsNameTheProblem_data()
     {
         QTest::addColumn<QString>("type");

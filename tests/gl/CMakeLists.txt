@@ -4,7 +4,7 @@ ug_add_test(NAME test_sim_conformance SOURCES test_conformance.cpp ../sim/SimTes
             LIBS ug::sim LABELS sim TIMEOUT 240)
 if(TARGET ug::sim_gl)
     ug_add_test(NAME test_gl_conformance SOURCES test_conformance.cpp ../sim/SimTestUtil.h
-                LIBS ug::sim_gl Qt6::Gui LABELS gl XVFB TIMEOUT 300)
+                LIBS ug::sim_gl Qt6::Gui LABELS gl XVFB TIMEOUT 480)
     target_compile_definitions(test_gl_conformance PRIVATE UG_CONFORMANCE_GL=1)
 endif()
 if(TARGET ug::sim_gl)

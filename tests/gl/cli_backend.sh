@@ -14,7 +14,11 @@ grep -Eq "backend: cpu \((baseline|avx2|avx512)\)" "$tmp/cpu.log" || { echo "the
 mkdir "$tmp/c" "$tmp/g"
 "$cli" export "$tmp/cpu.ugproj" --format exr --float --aovs --out "$tmp/c/f_####.exr" 2>/dev/null
 "$cli" export "$tmp/gl.ugproj" --format exr --float --aovs --out "$tmp/g/f_####.exr" 2>/dev/null
-cmp "$tmp/c/f_0001.exr" "$tmp/g/f_0001.exr"
+# Every frame, not just the first: the same set of files, equal byte for byte.
+n=0
+for f in "$tmp"/c/*.exr; do cmp "$f" "$tmp/g/$(basename "$f")"; n=$((n + 1)); done
+[ "$n" -gt 0 ] || { echo "no exported frames"; exit 1; }
+[ "$(ls "$tmp/g" | wc -l)" -eq "$n" ] || { echo "the GL project exports $(ls "$tmp/g" | wc -l) files, the CPU one $n"; exit 1; }
 # export --resimulate --backend gl re-runs the shot on GL: the same frames as on the CPU.
 mkdir "$tmp/rc" "$tmp/rg"
 "$cli" export "$tmp/cpu.ugproj" --format exr --float --resimulate --out "$tmp/rc/f_####.exr" 2>/dev/null
@@ -30,4 +34,13 @@ set +e
 "$cli" replay "$session" --out "$tmp/x.ugproj" --backend vulkan 2>"$tmp/err.log"; rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q "unknown backend 'vulkan' (cpu, gl)" "$tmp/err.log" || { echo "bad --backend: rc=$rc"; cat "$tmp/err.log"; exit 1; }
+# A stale DISPLAY (no X server there) is a clear failure naming it, not an abort in xcb.
+set +e
+env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY DISPLAY=:77 "$cli" replay "$session" --out "$tmp/d.ugproj" --backend gl \
+    >"$tmp/dead.out" 2>"$tmp/dead.log"; rc=$?
+set -e
+[ "$rc" -eq 1 ] && grep -q "no X server answers on DISPLAY ':77'" "$tmp/dead.log" && [ ! -e "$tmp/d.ugproj" ] ||
+    { echo "--backend gl with a dead DISPLAY: rc=$rc"; cat "$tmp/dead.log"; exit 1; }
+# Without --backend gl the same stale DISPLAY does not matter (the CPU needs no display).
+env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY DISPLAY=:77 "$cli" replay "$session" --out "$tmp/d.ugproj" 2>/dev/null
 echo "1 passed, 0 failed"

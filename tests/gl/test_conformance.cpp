@@ -11,6 +11,7 @@
 
 #if UG_CONFORMANCE_GL
 #include <sim/gl/GlBackend.h>
+#include <sim/gl/GlContext.h>
 #include <sim/gl/GlStepper.h>
 #endif
 
@@ -28,9 +29,15 @@ namespace {
 constexpr bool kExact = false;
 std::unique_ptr<Stepper> makeBackend(const LayerSetup& s) { return std::make_unique<gl::GlStepper>(s); }
 #else
+// The CPU against itself on another thread count (determinism whatever the threads).
 constexpr bool kExact = true;
-std::unique_ptr<Stepper> makeBackend(const LayerSetup& s) { return std::make_unique<CpuStepper>(s, 2); }
+std::unique_ptr<Stepper> makeBackend(const LayerSetup& s)
+{
+    return std::make_unique<CpuStepper>(s, 1);
+}
 #endif
+// The reference the backend is compared with.
+constexpr int kReferenceThreads = 3;
 
 // Tolerances (GL against the CPU reference). The GL kernels do the CPU's float arithmetic
 // in the CPU's order with `precise` (no FMA contraction); what differs is the GPU's
@@ -112,7 +119,7 @@ using Scenario = std::function<void(Stepper&, std::vector<ToolResult>&)>;
 void conform(const char* name, const LayerSetup& setup, const Scenario& run)
 {
     std::unique_ptr<Stepper> got = makeBackend(setup);
-    CpuStepper want(setup, 2);
+    CpuStepper want(setup, kReferenceThreads);
     std::vector<ToolResult> rg, rw;
     run(*got, rg);
     run(want, rw);
@@ -150,6 +157,17 @@ ToolOp circling(int i, double c, double r, double speed, double dt, double radiu
     return pushOp(c + r * std::cos(a), c + r * std::sin(a), -speed * std::sin(a), speed * std::cos(a), radius, dt);
 }
 
+std::vector<Pigment> palette(int n)
+{
+    const char* names[] = {"Quinacridone Rose", "Ultramarine Blue", "Indian Red",    "Phthalo Green",
+                           "Burnt Sienna",      "Hansa Yellow",     "Cerulean Blue", "Cadmium Red",
+                           "Hookers Green",     "Burnt Umber"};
+    std::vector<Pigment> v;
+    for (int i = 0; i < n; ++i)
+        v.push_back(curtis(names[i % 10]));
+    return v;
+}
+
 std::string message(const std::function<void()>& fn)
 {
     try {
@@ -176,6 +194,14 @@ private Q_SLOTS:
     void masks();
     void sampledFootprintAndTilt();
     void dryNowAndPermanentlyWet();
+    void manyPigmentsDryNow_data();
+    void manyPigmentsDryNow();
+    void nonSquareCanvas_data();
+    void nonSquareCanvas();
+    void depositIntakeLimit();
+    void splitDispatchesAgree();
+    void glErrorsAreReported();
+    void kernelsBuiltAtConstruction();
     void uploadedZeroPlanesCountAsPaint();
     void conservationAndPositivity();
     void extremeInputs();
@@ -373,6 +399,182 @@ void TestConformance::dryNowAndPermanentlyWet()
         st.dryNow();
         st.step(1.0 / 30);
     });
+}
+
+// Every pigment slot the layer may have: dryNow must find and dry every tile (it queries every
+// channel), and the paint must go on simulating after it.
+void TestConformance::manyPigmentsDryNow_data()
+{
+    QTest::addColumn<int>("pigments");
+    QTest::newRow("15") << 15;
+    QTest::newRow("16") << kMaxPigmentSlots;
+}
+
+void TestConformance::manyPigmentsDryNow()
+{
+    QFETCH(int, pigments);
+    const int cells = 128;
+    const double mm = 32.0;
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::ColdPress, palette(pigments));
+    conform(
+        ("pigments " + std::to_string(pigments)).c_str(), s, [&](Stepper& st, std::vector<ToolResult>& r) {
+            for (int k = 0; k < pigments; ++k)
+                r.push_back(
+                    st.apply(deposit(2 + (k % 8) * (mm - 4) / 8, 4 + (k / 8) * (mm / 2), 5.0, 0.3, k, 0.5f)));
+            for (int i = 0; i < 4; ++i)
+                st.step(1.0 / 30);
+            st.dryNow();
+            const CanvasState dried = st.state();
+            QCOMPARE(dried.total(Channel::Water), 0.0);
+            for (int k = 0; k < pigments; ++k)
+                QCOMPARE(dried.totalSuspended(k), 0.0);
+            QVERIFY(st.activeTiles().empty());
+            r.push_back(st.apply(deposit(mm / 2, mm / 2, 3.0, 0.3, pigments - 1, 0.5f)));
+            for (int i = 0; i < 4; ++i)
+                st.step(1.0 / 30);
+            QVERIFY(st.totals().steppedTiles > 0);
+            QVERIFY(st.state().total(Channel::Water) > 0.0);
+        });
+}
+
+// A canvas wider than high, neither a multiple of the tile size (padding on both edges, a
+// tile row and column of different lengths), with paint at the far corners and a mask.
+void TestConformance::nonSquareCanvas_data()
+{
+    QTest::addColumn<int>("medium");
+    QTest::newRow("watercolour") << int(Medium::Watercolour);
+    QTest::newRow("impasto") << int(Medium::Impasto);
+}
+
+void TestConformance::nonSquareCanvas()
+{
+    QFETCH(int, medium);
+    const CanvasGeometry gm{200, 90, 50.0, 22.5};
+    LayerSetup s = LayerSetup::make(gm, Medium(medium), Substrate::ColdPress, 7, palette(3));
+    auto mask = std::make_shared<TiledGrid>(200, 90, 1);
+    for (int y = 60; y < 90; ++y)
+        for (int x = 150; x < 200; ++x)
+            mask->set(0, x, y, 1.0f);
+    s.mask = mask;
+    conform("non-square", s, [&](Stepper& st, std::vector<ToolResult>& r) {
+        r.push_back(st.apply(deposit(48.5, 21.0, 5.0, 0.3, 0, 0.8f)));
+        r.push_back(st.apply(deposit(1.0, 21.5, 4.0, 0.3, 1, 0.8f)));
+        r.push_back(st.apply(deposit(49.0, 1.0, 4.0, 0.3, 2, 0.8f)));
+        r.push_back(st.apply(deposit(25.0, 11.0, 8.0, 0.3, 2, 0.8f)));
+        for (int i = 0; i < 12; ++i) {
+            ToolOp p = pushOp(40 + 0.3 * i, 18, 30.0, 20.0, 3.0, 1.0 / 60);
+            if (i % 4 == 0)
+                p.kind = ToolKind::Spatula;
+            st.apply(p);
+            st.step(1.0 / 30);
+        }
+        ToolOp t;
+        t.kind = ToolKind::Absorb;
+        t.x = 49.5;
+        t.y = 22.0;
+        t.radius = 4.0;
+        t.strength = 0.6;
+        t.seed = 99;
+        r.push_back(st.apply(t));
+        st.step(1.0 / 30);
+    });
+}
+
+// A thirsty brush with little room (ToolOp::maxWaterIntake) on a flood: the op runs again at
+// a lower strength on both backends, and takes no more than the limit.
+void TestConformance::depositIntakeLimit()
+{
+    const double mm = 32.0, c = mm / 2;
+    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::Glass,
+                         {curtis("Indian Red"), curtis("Phthalo Green")});
+    const double cellArea = (mm / 128) * (mm / 128);
+    conform("intake limit", s, [&](Stepper& st, std::vector<ToolResult>& r) {
+        ToolOp wash = deposit(c, c, 12.0, 3.0, 1, 1.0f);
+        wash.hardness = 1.0;
+        st.apply(wash);
+        for (double limit : {5.0, 0.5, 0.0}) {
+            ToolOp op = deposit(c - 4 + limit, c, 4.0, 0.0, 0, 0.2f);
+            op.maxWaterIntake = limit;
+            r.push_back(st.apply(op));
+            QVERIFY((r.back().waterTaken - r.back().waterGiven) * cellArea <= limit);
+            QVERIFY(limit == 0.0 || r.back().waterTaken * cellArea > 0.9 * limit); // it did take
+        }
+        st.step(1.0 / 30);
+    });
+}
+
+// A tile list longer than the device's group count in z is dispatched in pieces: the
+// results are the same bits as one dispatch (forced here with a limit of 2 groups).
+void TestConformance::splitDispatchesAgree()
+{
+#if UG_CONFORMANCE_GL
+    const double mm = 40.0, c = mm / 2;
+    LayerSetup s = setup(160, mm, Medium::Watercolour, Substrate::ColdPress,
+                         {curtis("Quinacridone Rose"), curtis("Ultramarine Blue")});
+    auto run = [&] {
+        gl::GlStepper st(s);
+        st.apply(deposit(c - 4, c, 9.0, 0.25, 0, 0.6f));
+        st.apply(deposit(c + 5, c + 2, 9.0, 0.3, 1, 0.8f));
+        for (int i = 0; i < 6; ++i) {
+            st.apply(circling(i, c, 5.0, 40.0, 1.0 / 60));
+            st.step(1.0 / 30);
+        }
+        st.dryNow();
+        st.apply(deposit(c, c, 12.0, 0.3, 1, 0.8f));
+        st.step(1.0 / 30);
+        return std::make_pair(st.state(), st.totals().evaporated);
+    };
+    const auto whole = run();
+    auto ctx = gl::GlContext::current();
+    ctx->limitGroupCountZ(2);
+    QCOMPARE(ctx->maxGroupCountZ(), 2);
+    const auto split = run();
+    ctx->limitGroupCountZ(0);
+    QVERIFY(ctx->maxGroupCountZ() >= 65535);
+    QVERIFY(split.first == whole.first);
+    QCOMPARE(split.second, whole.second);
+#else
+    QSKIP("GL backend only");
+#endif
+}
+
+// A GL error is an exception naming the operation and the error, not a silent zero.
+void TestConformance::glErrorsAreReported()
+{
+#if UG_CONFORMANCE_GL
+    auto ctx = gl::GlContext::current();
+    ctx->makeCurrent();
+    ctx->check("nothing"); // nothing pending
+    gl::GLuint b = ctx->createBuffer(64);
+    ctx->clearBuffer(b, 1024, 64); // past the end: GL_INVALID_VALUE
+    const std::string m = message([&] { ctx->check("clearing a buffer"); });
+    ctx->deleteBuffer(b);
+    QCOMPARE(m, std::string("GL backend: clearing a buffer failed: GL_INVALID_VALUE"));
+    ctx->check("after the error"); // reported once, then cleared
+#else
+    QSKIP("GL backend only");
+#endif
+}
+
+// A driver that rejects one of the kernels fails the construction (the application then falls
+// back to the CPU), not the first step that needs the kernel.
+void TestConformance::kernelsBuiltAtConstruction()
+{
+#if UG_CONFORMANCE_GL
+    LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::Glass, {curtis("Cadmium Red")});
+    for (const char* kernel : {"tool", "flatten", "planeSum", "occupancy"}) {
+        gl::GlContext::rejectProgramForTesting(kernel);
+        const std::string m = message([&] { gl::GlStepper st(s); });
+        gl::GlContext::rejectProgramForTesting({});
+        QVERIFY2(m.find(std::string("compute shader ") + kernel + " does not compile") != std::string::npos,
+                 m.c_str());
+    }
+    gl::GlStepper ok(s); // and the kernels build again
+    ok.apply(deposit(8, 8, 3.0, 0.2, 0, 0.5f));
+    ok.step(1.0 / 30);
+#else
+    QSKIP("GL backend only");
+#endif
 }
 
 // The CPU counts a plane that was handed over (even holding zeros) as paint: a tile with

@@ -423,6 +423,108 @@ private Q_SLOTS:
         QCOMPARE(load.totalPigment(), 0.0);
         QCOMPARE(load.water(), load.capacity());
     }
+
+    // On a flooded canvas the brush fills up to its capacity and no further: the water it has
+    // no room for stays on the canvas (water is conserved), and the load it ends with is one
+    // a recording can restore.
+    void brushHoldsNoMoreThanItsCapacity_data()
+    {
+        QTest::addColumn<double>("washMm");
+        QTest::newRow("1 mm") << 1.0;
+        QTest::newRow("3 mm") << 3.0;
+    }
+    void brushHoldsNoMoreThanItsCapacity()
+    {
+        QFETCH(double, washMm);
+        const double cell = 0.1;
+        auto st = createStepper(Backend::Cpu,
+                                setup(400, 40.0, Medium::Watercolour, Substrate::Glass,
+                                      {curtis("Quinacridone Rose"), curtis("Cerulean Blue")}),
+                                1);
+        ToolOp wash = deposit(20.0, 20.0, 8.0, washMm, 1, 2.0f);
+        wash.hardness = 1.0;
+        st->apply(wash);
+        const double canvas0 = st->state().total(Channel::Water) * cell * cell;
+        Tuft t(preset("round"));
+        BrushLoad load(BrushLoad::capacityFor(t.preset()));
+        load.reload(0, 0.3, 0.9);
+        const double brush0 = load.water();
+        double x = 8.0, most = 0.0;
+        HandlePose pose = t.poseFor(x, 20.0, 0.8, 0.0, 0.0, 0.0);
+        t.reset(pose);
+        int limited = 0;
+        for (int k = 0; k < 48; ++k) {
+            const double x0 = x;
+            x += 0.5;
+            pose = t.poseFor(x, 20.0, 0.8, 0.0, 0.0, 0.0);
+            t.update(pose, 0.005);
+            ToolOp op;
+            op.kind = ToolKind::Deposit;
+            op.x = x0;
+            op.y = 20.0;
+            op.vx = 100.0;
+            op.dt = 0.005;
+            op.footprint = t.footprint(cell, x0 + 0.25, 20.0);
+            double area = 0.0;
+            for (float v : op.footprint.values)
+                area += v;
+            load.fill(op, area * cell * cell);
+            QCOMPARE(op.maxWaterIntake, load.capacity() - load.water());
+            if (op.footprint.isEmpty())
+                continue;
+            const ToolResult r = st->apply(op);
+            limited += (r.waterTaken - r.waterGiven) * cell * cell > 0.99 * op.maxWaterIntake ? 1 : 0;
+            load.apply(r, cell * cell);
+            most = std::max(most, load.water());
+        }
+        const double canvas1 = st->state().total(Channel::Water) * cell * cell;
+        qInfo("wash %.1f mm: brush water %.3f (most %.3f) of %.3f mm^3; %d ops limited; water balance %.3g "
+              "mm^3",
+              washMm, load.water(), most, load.capacity(), limited,
+              canvas1 + load.water() - canvas0 - brush0);
+        QVERIFY(limited > 0); // the brush did fill up
+        QVERIFY(most <= load.capacity());
+        QVERIFY(load.water() > 0.99 * load.capacity());
+        QVERIFY(std::abs(canvas1 + load.water() - canvas0 - brush0) <= 1e-5 * canvas0); // nothing dropped
+        QVERIFY(canvas1 > 0.5 * canvas0);                                               // the rest stayed
+        BrushLoad copy(load.capacity());
+        QVERIFY(copy.restore(load.water(), load.pigments()));
+        QCOMPARE(copy.water(), load.water());
+    }
+
+    // fill() refuses a footprint area that is not a number or negative; poseFor a NaN pressure.
+    void badFootprintAreaAndPressureRefused()
+    {
+        BrushLoad b(1.0);
+        b.reload(0, 1.0, 1.0);
+        for (double a : {std::nan(""), -5.0, std::numeric_limits<double>::infinity()}) {
+            ToolOp op;
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, b.fill(op, a));
+        }
+        try {
+            ToolOp op;
+            b.fill(op, -5.0);
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString::fromLatin1(e.what()),
+                     QStringLiteral("brush footprint area must be finite and non-negative, got -5 mm^2"));
+        }
+        ToolOp ok;
+        b.fill(ok, 0.0);
+        Tuft t(preset("round"));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, t.poseFor(0, 0, std::nan(""), 0, 0, 0));
+        try {
+            (void)t.poseFor(0, 0, std::nan(""), 0, 0, 0);
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString::fromLatin1(e.what()),
+                     QStringLiteral("brush pose pressure must be finite, got nan"));
+        }
+        // Out of range is still clamped: 2 presses like 1.
+        QCOMPARE(t.poseFor(0, 0, 2.0, 0, 0, 0).height, t.poseFor(0, 0, 1.0, 0, 0, 0).height);
+        // A negative intake limit is a bad op.
+        ToolOp neg = deposit(1, 1, 1, 0.1, 0, 0.1f);
+        neg.maxWaterIntake = -1.0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, neg.validate(1));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestSimBrush)

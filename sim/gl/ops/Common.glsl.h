@@ -16,6 +16,7 @@ uniform int uTilesY;
 uniform int uWidth;
 uniform int uHeight;
 uniform int uHasMask;
+uniform int uZBase; // first list entry of this dispatch (GlContext::dispatch splits long lists)
 layout(std430, binding = 0) readonly buffer ListB { int tileList[]; };
 layout(std430, binding = 1) readonly buffer FlagsB { uint tileFlags[]; };
 layout(std430, binding = 2) readonly buffer MaskB { float maskBuf[]; };
@@ -38,6 +39,8 @@ float openAt(ivec2 g)
     return 1.0;
 }
 #define RD(buf, g) (inPadded(g) ? buf[idxOf(g)] : 0.0)
+// The list entry of this work group in a tile-list dispatch.
+int listIndex() { return uZBase + int(gl_WorkGroupID.z); }
 // The cell of this invocation in a tile-list dispatch: (4, 4, tiles) groups of 16 x 16.
 int gTile;
 ivec2 gLocal;
@@ -45,7 +48,7 @@ ivec2 gCell;
 int gIdx;
 void cellOfInvocation()
 {
-    gTile = tileList[gl_WorkGroupID.z];
+    gTile = tileList[listIndex()];
     gLocal = ivec2(gl_WorkGroupID.xy * 16u + gl_LocalInvocationID.xy);
     gCell = ivec2((gTile % uTilesX) * 64, (gTile / uTilesX) * 64) + gLocal;
     gIdx = gTile * 4096 + gLocal.y * 64 + gLocal.x;

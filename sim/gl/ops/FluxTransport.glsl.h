@@ -84,7 +84,7 @@ void main()
     cellOfInvocation();
     ivec2 c = gCell;
 #ifdef PUSH_FACES
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     float fL = FU[(li * 64 + gLocal.y) * 65 + gLocal.x];
     float fR = FU[(li * 64 + gLocal.y) * 65 + gLocal.x + 1];
     float fT = FV[(li * 65 + gLocal.y) * 64 + gLocal.x];

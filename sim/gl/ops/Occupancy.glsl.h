@@ -15,7 +15,8 @@ shared float sMax[256];
 shared uint sNz[256];
 void main()
 {
-    int tile = tileList[gl_WorkGroupID.z];
+    int li = listIndex();
+    int tile = tileList[li];
     uint lid = gl_LocalInvocationID.x;
     int base = tile * 4096;
     float m = 0.0;
@@ -45,8 +46,8 @@ void main()
         barrier();
     }
     if (lid == 0u) {
-        outMax[uOffset + int(gl_WorkGroupID.z)] = sMax[0];
-        outNonZero[uOffset + int(gl_WorkGroupID.z)] = sNz[0];
+        outMax[uOffset + li] = sMax[0];
+        outNonZero[uOffset + li] = sNz[0];
     }
 }
 )GLSL";

@@ -14,7 +14,7 @@ uniform float uPressure;
 uniform float uDxF;
 void main()
 {
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     ivec2 w = ivec2(gl_WorkGroupID.xy * 16u + gl_LocalInvocationID.xy);
     if (w.x >= 70 || w.y >= 70)
         return;
@@ -37,7 +37,7 @@ uniform float uVy;
 float Wt(int li, ivec2 l) { return PW[li * 4900 + (l.y + 3) * 70 + (l.x + 3)]; }
 void main()
 {
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     ivec2 w = ivec2(gl_WorkGroupID.xy * 16u + gl_LocalInvocationID.xy);
     if (w.x >= 68 || w.y >= 68)
         return;
@@ -74,7 +74,7 @@ float limiter(int li, ivec2 l)
 }
 void main()
 {
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     ivec2 l = ivec2(gl_WorkGroupID.xy * 16u + gl_LocalInvocationID.xy);
     if (l.x > 64 || l.y > 64)
         return;
@@ -118,7 +118,7 @@ float weightAt(int li, ivec2 l)
 void main()
 {
     cellOfInvocation();
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     ivec2 c = gCell;
     float w0 = weightAt(li, gLocal);
     float o = openAt(c);
@@ -164,7 +164,7 @@ float flux(ivec2 a, float wa, ivec2 b, float wb)
 void main()
 {
     cellOfInvocation();
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     ivec2 c = gCell;
     const ivec2 off[4] = ivec2[4](-DX, DX, -DY, DY);
     float wc = weightAt(li, gLocal);

@@ -55,7 +55,7 @@ void settle(int i)
 void main()
 {
     cellOfInvocation();
-    int li = int(gl_WorkGroupID.z);
+    int li = listIndex();
     int i = gLocal.y * 64 + gLocal.x;
     gNch = 5 + 2 * uSlots;
     gNv = 7 + 3 * uSlots;
