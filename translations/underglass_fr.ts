@@ -255,6 +255,10 @@
         <source>%1 is not in this folder; replaying the installed %2</source>
         <translation>%1 n&apos;est pas dans ce dossier ; relecture de %2, installé</translation>
     </message>
+    <message>
+        <source>the GL backend needs a display, but no X server answers on DISPLAY &apos;%1&apos;</source>
+        <translation>le moteur GL a besoin d&apos;un affichage, mais aucun serveur X ne répond sur DISPLAY &apos;%1&apos;</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -344,10 +348,6 @@
     <message>
         <source>Output pattern, e.g. frames/shot_####.exr (# = frame number digits).</source>
         <translation>Motif de sortie, p. ex. frames/shot_####.exr (# = chiffres du numéro d&apos;image).</translation>
-    </message>
-    <message>
-        <source>Paint over a transparent substrate (premultiplied RGBA).</source>
-        <translation>Peinture sur un support transparent (RVBA prémultiplié).</translation>
     </message>
     <message>
         <source>EXR: add water, height, wetness and pigment density channels.</source>
@@ -544,6 +544,18 @@
     <message>
         <source>interrupted; stdout has the contacts of the first %1 frames only</source>
         <translation>interrompu ; stdout ne contient que les contacts des %1 premières images</translation>
+    </message>
+    <message>
+        <source>Overwrite frames that exist already.</source>
+        <translation>Remplacer les images qui existent déjà.</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (RGBA: premultiplied in EXR and TIFF, straight in PNG).</source>
+        <translation>Peinture sur un support transparent (RVBA : prémultiplié en EXR et TIFF, non prémultiplié en PNG).</translation>
+    </message>
+    <message>
+        <source>%1: the frame exists (use --force to overwrite)</source>
+        <translation>%1 : l&apos;image existe (--force pour la remplacer)</translation>
     </message>
 </context>
 <context>
@@ -806,6 +818,14 @@
         <source>&apos;%1&apos; to &apos;%2&apos;: %3</source>
         <translation>« %1 » vers « %2 » : %3</translation>
     </message>
+    <message>
+        <source>%1: the colour configuration has no role &apos;%2&apos;: Underglass needs it to convert its pixels (&apos;%3&apos; of its built-in configuration) into this configuration</source>
+        <translation>%1 : la configuration des couleurs n&apos;a pas de rôle &apos;%2&apos; : Underglass en a besoin pour convertir ses pixels (&apos;%3&apos; de sa configuration intégrée) dans cette configuration</translation>
+    </message>
+    <message>
+        <source>%1: the colour configuration&apos;s role &apos;%2&apos; is &apos;%3&apos;, not a scene-referred colour space: Underglass needs one to convert its pixels (&apos;%4&apos; of its built-in configuration) into this configuration</source>
+        <translation>%1 : le rôle &apos;%2&apos; de la configuration des couleurs est &apos;%3&apos;, pas un espace de couleur de scène : Underglass en a besoin pour convertir ses pixels (&apos;%4&apos; de sa configuration intégrée) dans cette configuration</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Db</name>
@@ -888,6 +908,10 @@
         <source>the colour configuration has no colour space &apos;sRGB Encoded Rec.709&apos;, the default for %1 files: name one with --colorspace (the config has: %2)</source>
         <translation>la configuration des couleurs n&apos;a pas d&apos;espace colorimétrique « sRGB Encoded Rec.709 », celui par défaut des fichiers %1 : nommez-en un avec --colorspace (la configuration a : %2)</translation>
     </message>
+    <message>
+        <source>--out &apos;%1&apos; has %2 frame number fields (# runs or %04d) in its file name: it may have only one</source>
+        <translation>--out &apos;%1&apos; a %2 champs de numéro d&apos;image (suites de # ou %04d) dans son nom de fichier : un seul est permis</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Exporter</name>
@@ -916,8 +940,16 @@
         <translation>annulé après %1 images sur %2</translation>
     </message>
     <message>
-        <source>%1: cannot create a staging folder</source>
-        <translation>%1 : impossible de créer un dossier temporaire</translation>
+        <source>frame %1: the composite has a value that is not a finite number (%2) in channel %3 at pixel (%4, %5)</source>
+        <translation>image %1 : le composite a une valeur qui n&apos;est pas un nombre fini (%2) dans le canal %3 au pixel (%4, %5)</translation>
+    </message>
+    <message>
+        <source>frame %1: the frame to write has a value that is not a finite number (%2) in channel %3 at pixel (%4, %5)</source>
+        <translation>image %1 : l&apos;image à écrire a une valeur qui n&apos;est pas un nombre fini (%2) dans le canal %3 au pixel (%4, %5)</translation>
+    </message>
+    <message>
+        <source>%1: cannot create a staging folder: %2</source>
+        <translation>%1 : impossible de créer un dossier temporaire : %2</translation>
     </message>
 </context>
 <context>
@@ -1509,6 +1541,14 @@
         <source>scale %1 is outside 0..16</source>
         <translation>l&apos;échelle %1 est hors de 0..16</translation>
     </message>
+    <message>
+        <source>it has no recorded input (a blank or imported frame)</source>
+        <translation>elle n&apos;a pas d&apos;entrées enregistrées (une image vierge ou importée)</translation>
+    </message>
+    <message>
+        <source>it was recorded on top of another frame than the one now before it (frames were moved, inserted or deleted since)</source>
+        <translation>elle a été enregistrée sur une autre image que celle qui la précède maintenant (des images ont été déplacées, insérées ou supprimées depuis)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Saver</name>
@@ -1766,6 +1806,18 @@
     <message>
         <source>argument &apos;pigment_slots&apos; holds %1, not a whole number</source>
         <translation>l&apos;argument « pigment_slots » contient %1, pas un nombre entier</translation>
+    </message>
+    <message>
+        <source>tool.state: &apos;locked_layers&apos; holds %1, not a layer of the %2</source>
+        <translation>tool.state : &apos;locked_layers&apos; contient %1, qui n&apos;est pas un des %2 calques</translation>
+    </message>
+    <message>
+        <source>the new palette has %1 pigments; layer &apos;%2&apos; holds pigment %3</source>
+        <translation>la nouvelle palette a %1 pigments ; le calque &apos;%2&apos; contient le pigment %3</translation>
+    </message>
+    <message>
+        <source>Dry now</source>
+        <translation>Sécher maintenant</translation>
     </message>
 </context>
 <context>
@@ -2399,6 +2451,13 @@
     <message>
         <source>Rendering the preview…</source>
         <translation>Rendu de l&apos;aperçu…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the frames to export already exist, the first %1. Replace them?</source>
+        <translation>
+            <numerusform>%n des images à exporter existe déjà, la première %1. La remplacer ?</numerusform>
+            <numerusform>%n des images à exporter existent déjà, la première %1. Les remplacer ?</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3719,6 +3778,27 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>No frame changed.</source>
         <translation>Aucune image n&apos;a changé.</translation>
     </message>
+    <message numerus="yes">
+        <source>The re-run changed none of the %n later frame(s).</source>
+        <translation>
+            <numerusform>Le recalcul n&apos;a changé aucune des %n image suivante.</numerusform>
+            <numerusform>Le recalcul n&apos;a changé aucune des %n images suivantes.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); the first %2 are shown.</source>
+        <translation>
+            <numerusform>Le recalcul a changé %1 des %n image suivante ; les %2 premières sont montrées.</numerusform>
+            <numerusform>Le recalcul a changé %1 des %n images suivantes ; les %2 premières sont montrées.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s).</source>
+        <translation>
+            <numerusform>Le recalcul a changé %1 de l&apos;image suivante (%n).</numerusform>
+            <numerusform>Le recalcul a changé %1 des %n images suivantes.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::RippleRunner</name>
@@ -3745,6 +3825,14 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>the shot changed while its frames were re-run</source>
         <translation>le plan a changé pendant le recalcul de ses images</translation>
+    </message>
+    <message>
+        <source>Comparing the re-run frames with the ones they replace… (Cancel skips the comparison; the re-run is kept.)</source>
+        <translation>Comparaison des images recalculées avec celles qu&apos;elles remplacent… (Annuler saute la comparaison ; le recalcul est conservé.)</translation>
+    </message>
+    <message>
+        <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>
+        <translation>Les images %1–%2 ont été recalculées. L&apos;image %3 ne l&apos;a pas été : %4. Elle et les images suivantes sont restées telles quelles.</translation>
     </message>
 </context>
 <context>
@@ -3804,6 +3892,10 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Terminez le trait avant de changer de moteur de simulation</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>entrées enregistrées</translation>
     </message>
 </context>
 <context>

@@ -255,6 +255,10 @@
         <source>%1 is not in this folder; replaying the installed %2</source>
         <translation>%1 staat niet in deze map; de geïnstalleerde %2 wordt afgespeeld</translation>
     </message>
+    <message>
+        <source>the GL backend needs a display, but no X server answers on DISPLAY &apos;%1&apos;</source>
+        <translation>de GL-backend heeft een beeldscherm nodig, maar geen X-server antwoordt op DISPLAY &apos;%1&apos;</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -344,10 +348,6 @@
     <message>
         <source>Output pattern, e.g. frames/shot_####.exr (# = frame number digits).</source>
         <translation>Uitvoerpatroon, bijv. frames/shot_####.exr (# = cijfers van het beeldnummer).</translation>
-    </message>
-    <message>
-        <source>Paint over a transparent substrate (premultiplied RGBA).</source>
-        <translation>Verf op een transparante ondergrond (voorvermenigvuldigde RGBA).</translation>
     </message>
     <message>
         <source>EXR: add water, height, wetness and pigment density channels.</source>
@@ -544,6 +544,18 @@
     <message>
         <source>interrupted; stdout has the contacts of the first %1 frames only</source>
         <translation>onderbroken; stdout bevat alleen de contacten van de eerste %1 beelden</translation>
+    </message>
+    <message>
+        <source>Overwrite frames that exist already.</source>
+        <translation>Bestaande beelden overschrijven.</translation>
+    </message>
+    <message>
+        <source>Paint over a transparent substrate (RGBA: premultiplied in EXR and TIFF, straight in PNG).</source>
+        <translation>Verf op een transparante ondergrond (RGBA: voorvermenigvuldigd in EXR en TIFF, recht in PNG).</translation>
+    </message>
+    <message>
+        <source>%1: the frame exists (use --force to overwrite)</source>
+        <translation>%1: het beeld bestaat al (gebruik --force om te overschrijven)</translation>
     </message>
 </context>
 <context>
@@ -806,6 +818,14 @@
         <source>&apos;%1&apos; to &apos;%2&apos;: %3</source>
         <translation>&apos;%1&apos; naar &apos;%2&apos;: %3</translation>
     </message>
+    <message>
+        <source>%1: the colour configuration has no role &apos;%2&apos;: Underglass needs it to convert its pixels (&apos;%3&apos; of its built-in configuration) into this configuration</source>
+        <translation>%1: de kleurconfiguratie heeft geen rol &apos;%2&apos;: Underglass heeft die nodig om zijn pixels (&apos;%3&apos; van zijn ingebouwde configuratie) naar deze configuratie om te zetten</translation>
+    </message>
+    <message>
+        <source>%1: the colour configuration&apos;s role &apos;%2&apos; is &apos;%3&apos;, not a scene-referred colour space: Underglass needs one to convert its pixels (&apos;%4&apos; of its built-in configuration) into this configuration</source>
+        <translation>%1: de rol &apos;%2&apos; van de kleurconfiguratie is &apos;%3&apos;, geen scene-referred kleurruimte: Underglass heeft die nodig om zijn pixels (&apos;%4&apos; van zijn ingebouwde configuratie) naar deze configuratie om te zetten</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Db</name>
@@ -888,6 +908,10 @@
         <source>the colour configuration has no colour space &apos;sRGB Encoded Rec.709&apos;, the default for %1 files: name one with --colorspace (the config has: %2)</source>
         <translation>de kleurconfiguratie heeft geen kleurruimte &apos;sRGB Encoded Rec.709&apos;, de standaard voor %1-bestanden: noem er een met --colorspace (de configuratie heeft: %2)</translation>
     </message>
+    <message>
+        <source>--out &apos;%1&apos; has %2 frame number fields (# runs or %04d) in its file name: it may have only one</source>
+        <translation>--out &apos;%1&apos; heeft %2 beeldnummervelden (reeksen # of %04d) in de bestandsnaam: er mag er maar één zijn</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Exporter</name>
@@ -916,8 +940,16 @@
         <translation>geannuleerd na %1 van %2 beelden</translation>
     </message>
     <message>
-        <source>%1: cannot create a staging folder</source>
-        <translation>%1: kan geen tijdelijke map maken</translation>
+        <source>frame %1: the composite has a value that is not a finite number (%2) in channel %3 at pixel (%4, %5)</source>
+        <translation>beeld %1: de compositie heeft een waarde die geen eindig getal is (%2) in kanaal %3 op pixel (%4, %5)</translation>
+    </message>
+    <message>
+        <source>frame %1: the frame to write has a value that is not a finite number (%2) in channel %3 at pixel (%4, %5)</source>
+        <translation>beeld %1: het te schrijven beeld heeft een waarde die geen eindig getal is (%2) in kanaal %3 op pixel (%4, %5)</translation>
+    </message>
+    <message>
+        <source>%1: cannot create a staging folder: %2</source>
+        <translation>%1: kan geen tussenmap maken: %2</translation>
     </message>
 </context>
 <context>
@@ -1509,6 +1541,14 @@
         <source>scale %1 is outside 0..16</source>
         <translation>schaal %1 ligt buiten 0..16</translation>
     </message>
+    <message>
+        <source>it has no recorded input (a blank or imported frame)</source>
+        <translation>het heeft geen opgenomen invoer (een leeg of geïmporteerd beeld)</translation>
+    </message>
+    <message>
+        <source>it was recorded on top of another frame than the one now before it (frames were moved, inserted or deleted since)</source>
+        <translation>het is opgenomen op een ander beeld dan het beeld dat er nu voor staat (sindsdien zijn beelden verplaatst, ingevoegd of verwijderd)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Saver</name>
@@ -1766,6 +1806,18 @@
     <message>
         <source>argument &apos;pigment_slots&apos; holds %1, not a whole number</source>
         <translation>argument &apos;pigment_slots&apos; bevat %1, geen geheel getal</translation>
+    </message>
+    <message>
+        <source>tool.state: &apos;locked_layers&apos; holds %1, not a layer of the %2</source>
+        <translation>tool.state: &apos;locked_layers&apos; bevat %1, geen van de %2 lagen</translation>
+    </message>
+    <message>
+        <source>the new palette has %1 pigments; layer &apos;%2&apos; holds pigment %3</source>
+        <translation>het nieuwe palet heeft %1 pigmenten; laag &apos;%2&apos; bevat pigment %3</translation>
+    </message>
+    <message>
+        <source>Dry now</source>
+        <translation>Nu drogen</translation>
     </message>
 </context>
 <context>
@@ -2399,6 +2451,13 @@
     <message>
         <source>Rendering the preview…</source>
         <translation>Voorbeeld wordt berekend…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the frames to export already exist, the first %1. Replace them?</source>
+        <translation>
+            <numerusform>%n van de te exporteren beelden bestaat al, het eerste %1. Vervangen?</numerusform>
+            <numerusform>%n van de te exporteren beelden bestaan al, het eerste %1. Vervangen?</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3719,6 +3778,27 @@ Alles tot dat moment staat in %2.</translation>
         <source>No frame changed.</source>
         <translation>Geen enkel beeld is veranderd.</translation>
     </message>
+    <message numerus="yes">
+        <source>The re-run changed none of the %n later frame(s).</source>
+        <translation>
+            <numerusform>De herberekening heeft het %n latere beeld niet veranderd.</numerusform>
+            <numerusform>De herberekening heeft geen van de %n latere beelden veranderd.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); the first %2 are shown.</source>
+        <translation>
+            <numerusform>De herberekening heeft %1 van het %n latere beeld veranderd; de eerste %2 worden getoond.</numerusform>
+            <numerusform>De herberekening heeft %1 van de %n latere beelden veranderd; de eerste %2 worden getoond.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s).</source>
+        <translation>
+            <numerusform>De herberekening heeft %1 van het %n latere beeld veranderd.</numerusform>
+            <numerusform>De herberekening heeft %1 van de %n latere beelden veranderd.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::RippleRunner</name>
@@ -3745,6 +3825,14 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>the shot changed while its frames were re-run</source>
         <translation>het shot is veranderd terwijl de beelden opnieuw werden doorgerekend</translation>
+    </message>
+    <message>
+        <source>Comparing the re-run frames with the ones they replace… (Cancel skips the comparison; the re-run is kept.)</source>
+        <translation>De opnieuw berekende beelden worden vergeleken met de beelden die ze vervangen… (Annuleren slaat de vergelijking over; de herberekening blijft.)</translation>
+    </message>
+    <message>
+        <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>
+        <translation>Beelden %1–%2 zijn opnieuw berekend. Beeld %3 niet: %4. Het en de beelden erna zijn gebleven zoals ze waren.</translation>
     </message>
 </context>
 <context>
@@ -3804,6 +3892,10 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Maak de streek af voordat de simulatiebackend verandert</translation>
+    </message>
+    <message>
+        <source>recorded input</source>
+        <translation>opgenomen invoer</translation>
     </message>
 </context>
 <context>
