@@ -14,6 +14,10 @@ set(UG_TS_FILES)
 foreach(lang ${UG_LANGUAGES})
     list(APPEND UG_TS_FILES ${CMAKE_CURRENT_SOURCE_DIR}/underglass_${lang}.ts)
 endforeach()
+# English is the sources' language; it needs only the plural forms ("%n frame(s)" reads
+# "1 frame", "2 frames"): lupdate -pluralonly. The application falls back to it for a
+# language it has no translation for.
+set(UG_PLURAL_TS ${CMAKE_CURRENT_SOURCE_DIR}/underglass_en.ts)
 set(UG_TRANSLATIONS_DIR ${CMAKE_BINARY_DIR}/share/underglass/translations)
 set(UG_LUPDATE_DIRS ui app core)
 set(UG_LUPDATE_OPTIONS -locations none -no-ui-lines)
@@ -22,7 +26,7 @@ set(UG_LUPDATE_OPTIONS -locations none -no-ui-lines)
 # translator looks when the caller's context misses (see add_fallback_context.py).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(qm_files)
-foreach(ts ${UG_TS_FILES})
+foreach(ts ${UG_TS_FILES} ${UG_PLURAL_TS})
     get_filename_component(base ${ts} NAME_WE)
     set(qm ${UG_TRANSLATIONS_DIR}/${base}.qm)
     set(full_ts ${CMAKE_CURRENT_BINARY_DIR}/${base}.ts)
@@ -41,6 +45,7 @@ set(UG_TRANSLATIONS_DIR ${UG_TRANSLATIONS_DIR} PARENT_SCOPE)
 # Not part of ALL: rewrites the .ts files in the source tree.
 add_custom_target(ug_update_translations
     COMMAND Qt6::lupdate ${UG_LUPDATE_OPTIONS} ${UG_LUPDATE_DIRS} -ts ${UG_TS_FILES}
+    COMMAND Qt6::lupdate ${UG_LUPDATE_OPTIONS} -pluralonly ${UG_LUPDATE_DIRS} -ts ${UG_PLURAL_TS}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COMMENT "Updating the .ts files from the sources"
     VERBATIM)

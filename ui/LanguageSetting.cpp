@@ -67,7 +67,11 @@ QString LanguageSetting::installTranslators(QCoreApplication& app)
         QLocale::setDefault(locale);
     auto* ours = new FallbackTranslator(&app);
     if (!ours->load(locale, QStringLiteral("underglass"), QStringLiteral("_"), translationsDir())) {
-        delete ours;
+        // No translation for that language: English, with its plural forms ("1 frame").
+        if (ours->load(QStringLiteral("underglass_en"), translationsDir()))
+            QCoreApplication::installTranslator(ours);
+        else
+            delete ours;
         return QStringLiteral("en");
     }
     // Qt's own strings (standard buttons, the command line help), when installed.
@@ -113,7 +117,8 @@ QMenu* LanguageSetting::createMenu(QWidget* parent)
     menu->addSeparator();
     add(QStringLiteral("en"), QStringLiteral("English"));
     for (const QString& code : availableLanguages())
-        add(code, nativeName(code));
+        if (code != QLatin1String("en")) // the plural forms of the sources, listed above
+            add(code, nativeName(code));
     return menu;
 }
 

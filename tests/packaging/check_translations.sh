@@ -13,7 +13,9 @@ for ts in "$src"/translations/underglass_*.ts; do
     name=$(basename "$ts")
     cp "$ts" "$tmp/$name"
     # (lupdate warns about every file-local tr() helper; show that only when it fails)
-    (cd "$src" && "$lupdate" -silent -locations none -no-ui-lines ui app core -ts "$tmp/$name") \
+    only=()
+    [ "$name" = underglass_en.ts ] && only=(-pluralonly) # English: its plural forms alone
+    (cd "$src" && "$lupdate" -silent -locations none -no-ui-lines "${only[@]}" ui app core -ts "$tmp/$name") \
         2>"$tmp/lupdate.log" || { cat "$tmp/lupdate.log" >&2; exit 1; }
     for kind in unfinished vanished obsolete; do
         n=$(grep -c "type=\"$kind\"" "$tmp/$name" || true)

@@ -4,10 +4,11 @@
 // window renders paint.
 #include <ui/CanvasView.h>
 #include <ui/DryingDock.h>
+#include <ui/LanguageSetting.h>
 #include <ui/LayersDock.h>
 #include <ui/MainWindow.h>
-#include <ui/PaintLibraryDock.h>
 #include <ui/NewProjectDialog.h>
+#include <ui/PaintLibraryDock.h>
 #include <ui/PaletteDock.h>
 #include <ui/PigmentDialog.h>
 #include <ui/ProjectIo.h>
@@ -49,6 +50,7 @@
 #include <QTabletEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTranslator>
 #include <QUndoStack>
 #include <QWindow>
 
@@ -151,6 +153,38 @@ private:
     }
 
 private Q_SLOTS:
+    void englishPluralsWhereNoTranslationIs_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("English") << QStringLiteral("en");
+        QTest::newRow("no translation (German)") << QStringLiteral("de");
+    }
+    void englishPluralsWhereNoTranslationIs()
+    {
+        // The sources say "%n frame(s)"; English reads "1 frame", "3 frames", also as the
+        // fallback for a language without a translation.
+        QFETCH(QString, language);
+        qputenv("UG_TRANSLATIONS_DIR", QByteArrayLiteral(UG_BINARY_DIR "/share/underglass/translations"));
+        const QString before = ui::LanguageSetting::chosenLanguage();
+        ui::LanguageSetting::setChosenLanguage(language);
+        QCOMPARE(ui::LanguageSetting::installTranslators(*qApp), QStringLiteral("en"));
+        auto text = [](int n) {
+            return QCoreApplication::translate("ug::ui::ExportDialog", "%n frame(s) written: %1 \u2026 %2",
+                                               nullptr, n)
+                .arg(QStringLiteral("a"), QStringLiteral("b"));
+        };
+        const QString one = text(1), three = text(3);
+        for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+            QCoreApplication::removeTranslator(t);
+            delete t;
+        }
+        QLocale::setDefault(QLocale::c());
+        ui::LanguageSetting::setChosenLanguage(before);
+        qunsetenv("UG_TRANSLATIONS_DIR");
+        QCOMPARE(one, QStringLiteral("1 frame written: a \u2026 b"));
+        QCOMPARE(three, QStringLiteral("3 frames written: a \u2026 b"));
+    }
+
     void init()
     {
         if (!m_eventClock.isValid())

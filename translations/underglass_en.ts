@@ -1,0 +1,83 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en">
+<context>
+    <name>ug::ui::CameraTableDialog</name>
+    <message numerus="yes">
+        <source>The recording ended after %n touch(es).</source>
+        <translation>
+            <numerusform>The recording ended after %n touch.</numerusform>
+            <numerusform>The recording ended after %n touches.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped after %n touch(es).</source>
+        <translation>
+            <numerusform>Stopped after %n touch.</numerusform>
+            <numerusform>Stopped after %n touches.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::ExportDialog</name>
+    <message numerus="yes">
+        <source>%n frame(s) in %1, from frame %2 to %3</source>
+        <translation>
+            <numerusform>%n frame in %1, from frame %2 to %3</numerusform>
+            <numerusform>%n frames in %1, from frame %2 to %3</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n of the frames to export already exist, the first %1. Replace them?</source>
+        <translation>
+            <numerusform>%n of the frames to export already exists: %1. Replace it?</numerusform>
+            <numerusform>%n of the frames to export already exist, the first %1. Replace them?</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Exporting %n frame(s)…</source>
+        <translation>
+            <numerusform>Exporting %n frame…</numerusform>
+            <numerusform>Exporting %n frames…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Export cancelled: %n frame(s) written, each one whole.</source>
+        <translation>
+            <numerusform>Export cancelled: %n frame written, whole.</numerusform>
+            <numerusform>Export cancelled: %n frames written, each one whole.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n frame(s) written: %1 … %2</source>
+        <translation>
+            <numerusform>%n frame written: %1 … %2</numerusform>
+            <numerusform>%n frames written: %1 … %2</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>ug::ui::RippleDiffDialog</name>
+    <message numerus="yes">
+        <source>The re-run changed none of the %n later frame(s).</source>
+        <translation>
+            <numerusform>The re-run did not change the %n later frame.</numerusform>
+            <numerusform>The re-run changed none of the %n later frames.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); the first %2 are shown.</source>
+        <translation>
+            <numerusform>The re-run changed %1 of the %n later frame; the first %2 are shown.</numerusform>
+            <numerusform>The re-run changed %1 of the %n later frames; the first %2 are shown.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s).</source>
+        <translation>
+            <numerusform>The re-run changed %1 of the %n later frame.</numerusform>
+            <numerusform>The re-run changed %1 of the %n later frames.</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>
