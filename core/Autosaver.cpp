@@ -68,6 +68,8 @@ void Autosaver::saveNow()
 {
     if (!m_project || m_watcher.isRunning() || (m_holdWhile && m_holdWhile()))
         return;
+    if (m_beforeSnapshot)
+        m_beforeSnapshot();
     const quint64 revision = m_project->revision();
     const bool unchanged = m_hasSaved && revision == m_savedRevision;
     if (unchanged && !m_project->filePath().isEmpty())

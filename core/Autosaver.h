@@ -38,6 +38,8 @@ public:
     // explicit save or load is under way (the next tick tries again).
     void saveNow();
     void setHoldWhile(std::function<bool()> busy) { m_holdWhile = std::move(busy); }
+    // Called before a save looks at the project (to bring into it what lives elsewhere).
+    void setBeforeSnapshot(std::function<void()> f) { m_beforeSnapshot = std::move(f); }
     // Waits for a save in flight.
     void waitForFinished();
     // Stops a save in flight and waits the moment it takes to stop (a plane at most): the
@@ -76,6 +78,7 @@ private:
     QString m_recoveryPath;
     std::unique_ptr<QLockFile> m_lock;
     std::function<bool()> m_holdWhile;
+    std::function<void()> m_beforeSnapshot;
     std::shared_ptr<std::atomic<bool>> m_cancel; // of the save in flight
     QFutureWatcher<ProjectStore::Result> m_watcher;
 };

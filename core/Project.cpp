@@ -303,7 +303,8 @@ void Project::setRecordedInput(Id shotId, Id frameId, const QByteArray& input)
 {
     Shot* s = shotMut(shotId);
     s->frames[std::size_t(frameIndex(shotId, frameId))].recordedInput = input;
-    Q_EMIT framesChanged(shotId);
+    ++m_revision; // a document to save, though nothing on screen changed
+    Q_EMIT recordedInputChanged(shotId, frameId);
 }
 
 void Project::insertLayer(Id shotId, int index, Layer layer, std::vector<sim::CanvasState> canvases)

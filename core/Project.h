@@ -95,6 +95,9 @@ Q_SIGNALS:
     void settingsChanged();
     void structureChanged();                         // scenes or shots added/removed/renamed
     void framesChanged(ug::core::Id shotId);         // frames added/removed/moved/meta
+    // A frame's recorded input was stored: nothing anyone shows or simulates changes (a frame
+    // reloaded for it would drop a stroke in progress).
+    void recordedInputChanged(ug::core::Id shotId, ug::core::Id frameId);
     void layersChanged(ug::core::Id shotId);         // layers added/removed/moved/properties
     void canvasChanged(ug::core::Id shotId, ug::core::Id frameId, ug::core::Id layerId);
     void referenceChanged(ug::core::Id shotId);

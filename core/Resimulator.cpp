@@ -1,5 +1,6 @@
 #include "Resimulator.h"
 
+#include "CanvasCodec.h"
 #include "Project.h"
 #include "SessionReplayer.h"
 #include "commands/LayerCommands.h"
@@ -8,12 +9,14 @@
 #include <input/SessionWriter.h>
 
 #include <QBuffer>
+#include <QJsonArray>
 #include <QJsonDocument>
 
 #include <QCoreApplication>
 #include <QUndoStack>
 
 #include <cmath>
+#include <map>
 #include <optional>
 
 namespace ug::core {
@@ -47,9 +50,47 @@ sim::TiledGrid resampleMask(const sim::TiledGrid& mask, int width, int height)
         }
     return out;
 }
+// A re-run frame's new paint as an undo step. While it is done or undone, what the document
+// shows is what the frames' recordings make (isChangingPaint()): nothing to record.
+int g_rerunDepth = 0; // GUI thread: undo steps run there
+class RerunPaintCommand : public PaintCommand
+{
+public:
+    using PaintCommand::PaintCommand;
+    void redo() override
+    {
+        ++g_rerunDepth;
+        PaintCommand::redo();
+        --g_rerunDepth;
+    }
+    void undo() override
+    {
+        ++g_rerunDepth;
+        PaintCommand::undo();
+        --g_rerunDepth;
+    }
+};
 } // namespace
 
-input::SessionHeader Resimulator::recordingHeader(const ProjectSettings& settings, Id predecessorId)
+bool Resimulator::isChangingPaint()
+{
+    return g_rerunDepth > 0;
+}
+
+namespace {
+constexpr const char* kLayerIdsKey = "layer_ids";
+constexpr const char* kStaleKey = "stale";
+QJsonArray layerIds(const std::vector<Layer>& layers)
+{
+    QJsonArray ids;
+    for (const Layer& l : layers)
+        ids.append(double(l.id));
+    return ids;
+}
+} // namespace
+
+input::SessionHeader Resimulator::recordingHeader(const ProjectSettings& settings, Id predecessorId,
+                                                  const std::vector<Layer>& layers)
 {
     input::SessionHeader header;
     const auto& g = settings.geometry;
@@ -59,18 +100,33 @@ input::SessionHeader Resimulator::recordingHeader(const ProjectSettings& setting
     header.canvasHeightCells = g.height;
     header.application = QStringLiteral("Underglass");
     header.settings = {{QStringLiteral("fps"), settings.fps},
-                       {QLatin1String(kRecordedAfterKey), double(predecessorId)}};
+                       {QLatin1String(kRecordedAfterKey), double(predecessorId)},
+                       {QLatin1String(kLayerIdsKey), layerIds(layers)}};
     return header;
 }
 
-QByteArray Resimulator::holdRecording(const ProjectSettings& settings, Id predecessorId)
+QByteArray Resimulator::holdRecording(const ProjectSettings& settings, Id predecessorId,
+                                      const std::vector<Layer>& layers)
 {
     QBuffer buffer;
     buffer.open(QIODevice::WriteOnly);
     input::SessionWriter writer;
-    writer.open(&buffer, recordingHeader(settings, predecessorId));
+    writer.open(&buffer, recordingHeader(settings, predecessorId, layers));
     writer.close();
     return buffer.data();
+}
+
+QByteArray Resimulator::markedStale(const QByteArray& recording)
+{
+    const qsizetype end = recording.indexOf('\n');
+    QJsonObject header = QJsonDocument::fromJson(recording.left(end < 0 ? recording.size() : end)).object();
+    if (header.isEmpty())
+        return recording;
+    QJsonObject settings = header.value(QLatin1String("settings")).toObject();
+    settings.insert(QLatin1String(kStaleKey), true);
+    header.insert(QStringLiteral("settings"), settings);
+    return QJsonDocument(header).toJson(QJsonDocument::Compact) + '\n' +
+           (end < 0 ? QByteArray() : recording.mid(end + 1));
 }
 
 namespace {
@@ -97,12 +153,92 @@ bool isHold(const QByteArray& recording)
 }
 } // namespace
 
+std::vector<input::SessionCommand> Resimulator::canvasLoadCommands(int layer, const sim::CanvasState& state,
+                                                                   qint64 timeUs)
+{
+    // Well inside the reader's 4 MiB line, as the session recorder's pieces.
+    constexpr qsizetype kPartBytes = qsizetype(3) << 20;
+    std::vector<input::SessionCommand> out;
+    auto command = [&](const char* type, QJsonObject args) {
+        input::SessionCommand c;
+        c.timeUs = timeUs;
+        c.type = QLatin1String(type);
+        c.args = std::move(args);
+        out.push_back(std::move(c));
+    };
+    const QByteArray text = CanvasCodec::encode(state).toBase64();
+    QJsonValue data = QString::fromLatin1(text);
+    if (text.size() > kPartBytes) {
+        for (qsizetype at = 0; at < text.size(); at += kPartBytes)
+            command("data.part", {{QStringLiteral("data"), QString::fromLatin1(text.mid(at, kPartBytes))}});
+        data = QStringLiteral("@parts");
+    }
+    command("canvas.load", {{QStringLiteral("layer"), layer}, {QStringLiteral("data"), data}});
+    return out;
+}
+
+QByteArray Resimulator::withCanvasLoad(const QByteArray& recording, int layer, const sim::CanvasState& state)
+{
+    input::SessionHeader header;
+    QList<input::SessionEvent> events;
+    QString why;
+    if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, &why,
+                                       input::SessionReader::OpenAtEnd::Allow))
+        return {};
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    input::SessionWriter writer;
+    writer.open(&buffer, header);
+    qint64 last = 0;
+    std::map<quint64, input::Contact> down;
+    for (const input::SessionEvent& e : events) {
+        if (e.kind == input::SessionEvent::Kind::Contact) {
+            writer.writeContact(e.contact);
+            last = std::max(last, e.contact.timeUs);
+            if (e.contact.phase == input::ContactPhase::Up)
+                down.erase(e.contact.key());
+            else
+                down[e.contact.key()] = e.contact;
+        } else {
+            writer.writeCommand(e.command);
+            last = std::max(last, e.command.timeUs);
+        }
+    }
+    for (auto& [key, c] : down) {
+        c.phase = input::ContactPhase::Up;
+        c.timeUs = last;
+        writer.writeContact(c);
+    }
+    for (const input::SessionCommand& c : canvasLoadCommands(layer, state, last))
+        writer.writeCommand(c);
+    writer.close();
+    return buffer.data();
+}
+
 bool Resimulator::followsPredecessor(const Shot& shot, int index, QString* why)
 {
     const Frame& f = shot.frames[std::size_t(index)];
     if (f.recordedInput.isEmpty()) {
         *why = tr("it has no recorded input (a blank or imported frame)");
         return false;
+    }
+    {
+        const qsizetype end = f.recordedInput.indexOf('\n');
+        const QJsonObject settings =
+            QJsonDocument::fromJson(f.recordedInput.left(end < 0 ? f.recordedInput.size() : end))
+                .object()
+                .value(QLatin1String("settings"))
+                .toObject();
+        if (settings.value(QLatin1String(kStaleKey)).toBool()) {
+            *why =
+                tr("it was painted on a visit its recording could not follow (while it stood out of place)");
+            return false;
+        }
+        const QJsonValue ids = settings.value(QLatin1String(kLayerIdsKey));
+        if (ids.isArray() && ids.toArray() != layerIds(shot.layers)) {
+            *why = tr("the shot's layers were added, removed or reordered since it was recorded");
+            return false;
+        }
     }
     const std::optional<Id> want = recordedAfter(f.recordedInput);
     if (!want)
@@ -116,7 +252,13 @@ bool Resimulator::followsPredecessor(const Shot& shot, int index, QString* why)
         if (k < 0)
             break;
         const QByteArray& rec = shot.frames[std::size_t(k)].recordedInput;
-        const std::optional<Id> holdOf = isHold(rec) ? recordedAfter(rec) : std::nullopt;
+        const bool stale = QJsonDocument::fromJson(rec.left(rec.indexOf('\n')))
+                               .object()
+                               .value(QLatin1String("settings"))
+                               .toObject()
+                               .value(QLatin1String(kStaleKey))
+                               .toBool();
+        const std::optional<Id> holdOf = isHold(rec) && !stale ? recordedAfter(rec) : std::nullopt;
         if (!holdOf || *holdOf != (k > 0 ? shot.frames[std::size_t(k - 1)].id : 0))
             break;
     }
@@ -278,8 +420,8 @@ bool Resimulator::applyRipple(Project& project, const Ripple& ripple)
         const Frame& f = project.shot(shotId)->frames[first + 1 + i];
         for (std::size_t l = 0; l < ripple.frames[i].size(); ++l)
             if (!(ripple.frames[i][l] == f.canvases[l]))
-                stack->push(new PaintCommand(&project, shotId, f.id, project.shot(shotId)->layers[l].id, f.canvases[l],
-                                             ripple.frames[i][l], tr("Re-simulate")));
+                stack->push(new RerunPaintCommand(&project, shotId, f.id, project.shot(shotId)->layers[l].id,
+                                                  f.canvases[l], ripple.frames[i][l], tr("Re-simulate")));
     }
     stack->endMacro();
     return true;

@@ -7,6 +7,7 @@
 // is in millimetres), for `underglass-cli export --resimulate`.
 #include "Document.h"
 
+#include <input/SessionCommand.h>
 #include <input/SessionHeader.h>
 #include <sim/Stepper.h>
 
@@ -57,14 +58,31 @@ public:
         std::vector<std::vector<sim::CanvasState>> before;
     };
 
+    // True while a re-run's result is put in place or taken back (applyRipple's undo steps):
+    // the paint that changes is what the recordings make, not something to record.
+    static bool isChangingPaint();
+
     // The key of a recording's header settings that names the frame (its id) it was recorded
     // on top of: the frame before it when its recording started.
     static constexpr const char* kRecordedAfterKey = "recorded_after_frame";
-    // The header a frame's recording starts with, naming its predecessor (0: it is the first).
-    static input::SessionHeader recordingHeader(const ProjectSettings& settings, Id predecessorId);
+    // The header a frame's recording starts with, naming its predecessor (0: it is the first)
+    // and the shot's layers (their ids, in order: a recording names layers by index).
+    static input::SessionHeader recordingHeader(const ProjectSettings& settings, Id predecessorId,
+                                                const std::vector<Layer>& layers);
     // The recording of a frame that is a copy of `predecessorId` and nothing more (a
     // duplicated frame): replaying it changes nothing.
-    static QByteArray holdRecording(const ProjectSettings& settings, Id predecessorId);
+    static QByteArray holdRecording(const ProjectSettings& settings, Id predecessorId,
+                                    const std::vector<Layer>& layers);
+    // `recording` marked as no longer making its frame (it was painted on where the recording
+    // could not follow): a re-run stops there instead of replacing that paint.
+    static QByteArray markedStale(const QByteArray& recording);
+    // The commands that make a replay's layer `layer` hold `state` exactly (canvas.load, with
+    // data.part pieces before it when the data is long), at `timeUs`.
+    static std::vector<input::SessionCommand> canvasLoadCommands(int layer, const sim::CanvasState& state,
+                                                                 qint64 timeUs);
+    // `recording` with, at its end, layer `layer` made to hold `state` (a contact still down
+    // there is lifted first). Empty when `recording` cannot be read.
+    static QByteArray withCanvasLoad(const QByteArray& recording, int layer, const sim::CanvasState& state);
     // Whether frame `index` of `shot` can be replayed on its predecessor: it has a recording,
     // and that recording was made after the frame now before it. False with the reason.
     static bool followsPredecessor(const Shot& shot, int index, QString* why);

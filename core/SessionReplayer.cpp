@@ -455,7 +455,11 @@ void SessionReplayer::startFrameRecording(qint64 timeUs)
     input::SessionHeader header = m_header;
     const Shot* shot = m_project.shot(m_shotId);
     const Id predecessor = m_frameIndex > 0 ? shot->frames[std::size_t(m_frameIndex - 1)].id : 0;
-    header.settings.insert(QLatin1String(Resimulator::kRecordedAfterKey), double(predecessor));
+    const QJsonObject mine =
+        Resimulator::recordingHeader(m_project.settings(), predecessor, shot->layers).settings;
+    for (auto it = mine.begin(); it != mine.end(); ++it)
+        if (it.key() != QLatin1String("fps") || !header.settings.contains(it.key()))
+            header.settings.insert(it.key(), it.value());
     m_frameWriter->open(&m_frameBuffer, header);
     m_frameWriter->writeCommand(toolState(*m_sim, timeUs));
 }

@@ -1549,6 +1549,14 @@
         <source>it was recorded on top of another frame than the one now before it (frames were moved, inserted or deleted since)</source>
         <translation>elle a été enregistrée sur une autre image que celle qui la précède maintenant (des images ont été déplacées, insérées ou supprimées depuis)</translation>
     </message>
+    <message>
+        <source>it was painted on a visit its recording could not follow (while it stood out of place)</source>
+        <translation>elle a été peinte lors d&apos;une visite que son enregistrement ne pouvait pas suivre (quand elle n&apos;était pas à sa place)</translation>
+    </message>
+    <message>
+        <source>the shot&apos;s layers were added, removed or reordered since it was recorded</source>
+        <translation>des calques du plan ont été ajoutés, supprimés ou réordonnés depuis son enregistrement</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Saver</name>

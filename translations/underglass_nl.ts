@@ -1549,6 +1549,14 @@
         <source>it was recorded on top of another frame than the one now before it (frames were moved, inserted or deleted since)</source>
         <translation>het is opgenomen op een ander beeld dan het beeld dat er nu voor staat (sindsdien zijn beelden verplaatst, ingevoegd of verwijderd)</translation>
     </message>
+    <message>
+        <source>it was painted on a visit its recording could not follow (while it stood out of place)</source>
+        <translation>er is op geschilderd tijdens een bezoek dat de opname niet kon volgen (toen het niet op zijn plaats stond)</translation>
+    </message>
+    <message>
+        <source>the shot&apos;s layers were added, removed or reordered since it was recorded</source>
+        <translation>de lagen van het shot zijn sinds de opname toegevoegd, verwijderd of anders geordend</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Saver</name>

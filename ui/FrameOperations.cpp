@@ -44,7 +44,7 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         const core::Shot* shot = m_session->shot();
         if (copy && !record && at > 0 && shot && shot->frames[std::size_t(at - 1)].id == source)
             p->setRecordedInput(m_session->shotId(), id,
-                                core::Resimulator::holdRecording(p->settings(), source));
+                                core::Resimulator::holdRecording(p->settings(), source, shot->layers));
     } catch (const std::exception& e) {
         m_sim->frameInserted(0, before, !copy, go, false); // lets the steps go on
         Q_EMIT message(tr("No new frame: %1").arg(QString::fromUtf8(e.what())));

@@ -92,6 +92,9 @@ MainWindow::MainWindow(QWidget* parent)
     m_autosaver = new core::Autosaver(this);
     // Not while the project is being saved or opened: the same file, or a document on its way out.
     m_autosaver->setHoldWhile([this] { return m_io->isBusy(); });
+    // The live frame's recording goes into the document it writes (a recovered project's
+    // frames replay to what they show).
+    m_autosaver->setBeforeSnapshot([this] { m_sim->storeRecording(); });
     connect(m_autosaver, &core::Autosaver::failed, this, [this](const QString& message) {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(message), 15000);
         Q_EMIT ioFailed(message);
@@ -431,11 +434,13 @@ void MainWindow::createActions()
     connect(undo, &QAction::triggered, this, [this, strokeInProgress] {
         if (!m_session->project() || strokeInProgress())
             return;
-        m_session->project()->undoStack()->undo(); // the frame's recording gets it from the stack
+        m_sim->storeRecording(); // an undone insert takes the recorded frame away with its recording
+        m_session->project()->undoStack()->undo();
     });
     connect(redo, &QAction::triggered, this, [this, strokeInProgress] {
         if (!m_session->project() || strokeInProgress())
             return;
+        m_sim->storeRecording();
         m_session->project()->undoStack()->redo();
     });
     connect(makeAction(QStringLiteral("actionUndoBudget"), tr("Undo &Memory Budget\u2026")), &QAction::triggered,
@@ -1232,6 +1237,11 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event)
             break;
         }
     }
+    // A step undone from the History view may take away the frame being recorded (its
+    // insert): what it recorded so far is stored with it first.
+    if (m_history && (watched == m_history || watched == m_history->viewport()) && m_sim &&
+        (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::KeyPress))
+        m_sim->storeRecording();
     return QMainWindow::eventFilter(watched, event);
 }
 

@@ -24,6 +24,7 @@
 #include <QFile>
 #include <QJsonObject>
 #include <QOffscreenSurface>
+#include <map>
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
@@ -172,10 +173,23 @@ void SimulationController::reload()
         }
         if (leaving)
             m_skipLeaveCommit = false;
+        const bool recordedVisit = m_recordFrameId != 0 && m_recordFrameId == m_loadedFrameId;
         if (leaving && m_recordFrameId != 0 && m_recordFrameId != m_session->frameId())
             storeRecording(true);
+        // A frame painted on a visit its recording did not follow (it stood out of place):
+        // the recording no longer makes it, and a re-run stops there rather than replace it.
+        if (leaving && !recordedVisit && p == m_project && p && m_visitFrameId == m_loadedFrameId) {
+            const core::Frame* f = p->frame(m_loadedShotId, m_loadedFrameId);
+            if (f && !f->recordedInput.isEmpty() && !(f->canvases == m_visitCanvases))
+                m_project->setRecordedInput(m_loadedShotId, m_loadedFrameId,
+                                            core::Resimulator::markedStale(f->recordedInput));
+        }
     }
     const bool arrived = m_session->frameId() != m_loadedFrameId || m_session->shotId() != m_loadedShotId;
+    if (arrived) {
+        m_visitFrameId = 0;
+        m_visitCanvases.clear();
+    }
     m_loadedShotId = m_session->shotId();
     m_loadedFrameId = m_session->frameId();
     if (!p || !shot || frame < 0 || shot->layers.empty()) {
@@ -240,6 +254,10 @@ void SimulationController::reload()
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
     });
+    if (arrived) {
+        m_visitFrameId = shot->frames[std::size_t(frame)].id;
+        m_visitCanvases = shot->frames[std::size_t(frame)].canvases; // copy-on-write: no planes copied
+    }
     // Back on a frame painted from the one before it: the visit goes on its recording.
     // (A new frame's recording is started by FrameOperations once it is made.)
     QString why;
@@ -428,10 +446,15 @@ void SimulationController::onCanvasChanged(core::Id shotId, core::Id frameId, co
     if (it == m_layerIds.end() || !canvas)
         return reload();
     const int index = int(it - m_layerIds.begin());
-    post([this, index, state = *canvas](std::unique_ptr<core::FrameSimulation>& sim) {
+    // Paint the document gave the live frame (an undo or redo, a stamp): its recording says
+    // what the canvas became, exactly.
+    const bool recorded = frameId == m_recordFrameId && !core::Resimulator::isChangingPaint();
+    post([this, index, recorded, state = *canvas](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim || index >= sim->layerCount())
             return;
         m_fileRec.canvasSet(*sim, index, state);
+        if (recorded)
+            recCanvasLoad(*sim, index, state);
         sim->setState(index, state);
         std::lock_guard lock(m_mutex);
         m_needComposite = true;
@@ -936,7 +959,8 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
     const int index = p->frameIndex(shotId, frameId);
     const core::Shot* shot = p->shot(shotId);
     const core::Id predecessor = shot && index > 0 ? shot->frames[std::size_t(index - 1)].id : 0;
-    const input::SessionHeader header = core::Resimulator::recordingHeader(p->settings(), predecessor);
+    const input::SessionHeader header = core::Resimulator::recordingHeader(
+        p->settings(), predecessor, shot ? shot->layers : std::vector<core::Layer>{});
     m_recDryingSpeed = p->settings().dryingSpeed;
     m_recDryingPaused = p->settings().dryingPaused;
     post([this, header, frameId](std::unique_ptr<core::FrameSimulation>& sim) {
@@ -951,6 +975,7 @@ void SimulationController::startRecording(core::Id shotId, core::Id frameId)
         m_recWriter->open(m_recBuffer.get(), header);
         m_recStepCount = 0;
         m_recRehearsalMark = -1;
+        m_recLastUs = m_liveLastUs; // the live clock (a continued recording may have moved it)
         m_recTimeOffset = 0;
         m_recNeedOffset = false;
         m_recOriginal.clear();
@@ -979,14 +1004,33 @@ void SimulationController::continueRecording(core::Id shotId, core::Id frameId, 
         m_recWriter = std::make_unique<input::SessionWriter>();
         m_recWriter->open(m_recBuffer.get(), header);
         qint64 last = 0;
+        std::map<quint64, input::Contact> down;
         for (const input::SessionEvent& e : events) {
             if (e.kind == input::SessionEvent::Kind::Contact) {
                 m_recWriter->writeContact(e.contact);
                 last = std::max(last, e.contact.timeUs);
+                if (e.contact.phase == input::ContactPhase::Up)
+                    down.erase(e.contact.key());
+                else
+                    down[e.contact.key()] = e.contact;
             } else {
                 m_recWriter->writeCommand(e.command);
                 last = std::max(last, e.command.timeUs);
             }
+        }
+        if (!down.empty()) {
+            // The frame was left during a stroke, which the live frame then dropped (it
+            // reloaded what the document held): the replay lifts the contact and takes the
+            // paint the frame came back with.
+            for (auto& [key, c] : down) {
+                c.phase = input::ContactPhase::Up;
+                c.timeUs = last;
+                m_recWriter->writeContact(c);
+            }
+            for (int l = 0; l < sim->layerCount(); ++l)
+                for (const input::SessionCommand& c :
+                     core::Resimulator::canvasLoadCommands(l, sim->state(l), last))
+                    m_recWriter->writeCommand(c);
         }
         m_recLastUs = last;
         m_recStepCount = 0;
@@ -1024,23 +1068,21 @@ void SimulationController::seenUndoCommands(const QUndoStack* stack, std::vector
         out[std::size_t(i)] = stack->command(i);
 }
 
-// A step that paints the recorded frame: a stroke or Dry now (a StrokeCommand, alone or in
-// the macro that also claims a pigment slot). The frame's replay has the same steps on its
-// own stack, in the same order, and nothing else that undo would reach first.
-bool SimulationController::paintsRecordedFrame(const QUndoCommand* c) const
+// The frames whose paint an undone or redone step changed: a stroke or Dry now (a
+// StrokeCommand, alone or in the macro that also claims a pigment slot). A re-run's own steps
+// (PaintCommand) are left out: their paint is what the recordings make.
+void SimulationController::strokeFrames(const QUndoCommand* c,
+                                        std::vector<std::pair<core::Id, core::Id>>& out)
 {
-    if (!c || m_recordFrameId == 0)
-        return false;
-    auto mine = [this](const QUndoCommand* x) {
-        const auto* s = dynamic_cast<const StrokeCommand*>(x);
-        return s && s->frameId() == m_recordFrameId && s->shotId() == m_recordShotId;
+    if (!c)
+        return;
+    auto add = [&out](const QUndoCommand* x) {
+        if (const auto* s = dynamic_cast<const StrokeCommand*>(x))
+            out.emplace_back(s->frameId(), s->paintedLayerId());
     };
-    if (mine(c))
-        return true;
+    add(c);
     for (int i = 0; i < c->childCount(); ++i)
-        if (mine(c->child(i)))
-            return true;
-    return false;
+        add(c->child(i));
 }
 
 void SimulationController::onUndoIndexChanged(int index)
@@ -1058,17 +1100,40 @@ void SimulationController::onUndoIndexChanged(int index)
         return i >= 0 && i < int(now.size()) && i < int(m_undoSeen.size()) &&
                now[std::size_t(i)] == m_undoSeen[std::size_t(i)];
     };
-    if (index < was) {
-        for (int i = was - 1; i >= index; --i)
-            if (same(i) && paintsRecordedFrame(now[std::size_t(i)]))
-                recordCommand(QStringLiteral("undo"));
-    } else if (index > was) {
-        for (int i = was; i < index; ++i)
-            if (same(i) && paintsRecordedFrame(now[std::size_t(i)]))
-                recordCommand(QStringLiteral("redo"));
-    }
+    std::vector<std::pair<core::Id, core::Id>> touched; // (frame, layer)
+    for (int i = std::min(index, was); i < std::max(index, was); ++i)
+        if (same(i))
+            strokeFrames(now[std::size_t(i)], touched);
     m_undoSeen = std::move(now);
     m_undoIndexSeen = index;
+    // The live frame's recording gets the canvas the undo left (onCanvasChanged). Another
+    // frame's stored recording gets it at its end, so that it still makes what the frame
+    // holds: an undo of its stroke from the History view is part of its paint's story too.
+    const core::Shot* shot = m_session->shot();
+    if (!shot)
+        return;
+    for (const auto& [frameId, layerId] : touched) {
+        if (frameId == m_recordFrameId)
+            continue;
+        const core::Frame* f = m_project->frame(shot->id, frameId);
+        const sim::CanvasState* c = m_project->canvas(shot->id, frameId, layerId);
+        const int layer = m_project->layerIndex(shot->id, layerId);
+        if (!f || !c || layer < 0 || f->recordedInput.isEmpty())
+            continue;
+        const QByteArray rec = core::Resimulator::withCanvasLoad(f->recordedInput, layer, *c);
+        if (!rec.isEmpty())
+            m_project->setRecordedInput(shot->id, frameId, rec);
+    }
+}
+
+void SimulationController::recCanvasLoad(const core::FrameSimulation& sim, int layer,
+                                         const sim::CanvasState& state)
+{
+    if (!m_recWriter || sim.state(layer) == state)
+        return;
+    recFlushSteps();
+    for (const input::SessionCommand& c : core::Resimulator::canvasLoadCommands(layer, state, m_recLastUs))
+        m_recWriter->writeCommand(c);
 }
 
 void SimulationController::recordCommand(const QString& type)
@@ -1098,6 +1163,7 @@ void SimulationController::recFlushSteps()
 void SimulationController::recContact(const input::Contact& contact)
 {
     m_fileRec.contact(contact);
+    m_liveLastUs = std::max(m_liveLastUs, contact.timeUs);
     if (!m_recWriter)
         return;
     recFlushSteps();
@@ -1208,7 +1274,7 @@ bool SimulationController::startSessionRecording(const QString& path, QString* e
             return;
         }
         try {
-            ok = m_fileRec.start(path, *sim, info, m_recLastUs, &why);
+            ok = m_fileRec.start(path, *sim, info, m_liveLastUs, &why);
         } catch (const std::exception& e) {
             m_fileRec.abandon();
             QFile::remove(path + QStringLiteral(".part"));
@@ -1347,6 +1413,14 @@ void SimulationController::discardRehearsal()
     // Back to the document, which still holds the frame as it was when the rehearsal began.
     m_loadedFrameId = m_session->frameId();
     reload();
+    // The tools and locks stay as the rehearsal left them, but the recording lost what
+    // changed them: it says again how they are.
+    post([this](std::unique_ptr<core::FrameSimulation>& sim) {
+        if (!sim || !m_recWriter)
+            return;
+        recFlushSteps();
+        m_recWriter->writeCommand(core::SessionReplayer::toolState(*sim, m_recLastUs));
+    });
 }
 
 // --- onion skin ---------------------------------------------------------------------------------

@@ -121,8 +121,8 @@ public:
     void storeRecording(); // writes what was recorded so far into the document
     bool isRecording() const { return m_recordFrameId != 0; }
     core::Id recordingFrameId() const { return m_recordFrameId; }
-    // Records a GUI command into the frame's recording, in the worker's order. (Undo and redo
-    // of the frame's own strokes are recorded from the undo stack, whoever moves it.)
+    // Records a GUI command into the frame's recording, in the worker's order. (What undo
+    // and redo do to a frame's paint goes into its recording as the canvas they leave.)
     void recordCommand(const QString& type);
 
     // Whole-session recording to a file (File > Record Session): everything the live frame
@@ -177,7 +177,8 @@ Q_SIGNALS:
 private:
     void onUndoIndexChanged(int index);
     static void seenUndoCommands(const QUndoStack* stack, std::vector<const QUndoCommand*>& out);
-    bool paintsRecordedFrame(const QUndoCommand* command) const;
+    static void strokeFrames(const QUndoCommand* command, std::vector<std::pair<core::Id, core::Id>>& out);
+    void recCanvasLoad(const core::FrameSimulation& sim, int layer, const sim::CanvasState& state); // worker
     std::vector<const QUndoCommand*> m_undoSeen; // the stack's commands at the last index change
     int m_undoIndexSeen = 0;
 
@@ -284,6 +285,9 @@ private:
     // A recording continued on a later visit to its frame (continueRecording): the live times
     // are moved past its last event (the old part may come from another run of the program),
     // and while the visit adds nothing the recording stays the bytes it was.
+    qint64 m_liveLastUs = 0;                       // the latest live contact time (worker)
+    core::Id m_visitFrameId = 0;                   // GUI: the frame loaded, and its paint when it was
+    std::vector<sim::CanvasState> m_visitCanvases; // (to see whether a visit changed it)
     qint64 m_recTimeOffset = 0;
     bool m_recNeedOffset = false;
     QByteArray m_recOriginal;

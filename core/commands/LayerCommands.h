@@ -104,6 +104,7 @@ public:
     std::size_t costBytes() const;
     Id shotId() const { return m_shotId; }
     Id frameId() const { return m_frameId; }
+    Id paintedLayerId() const { return m_layerId; }
 
 private:
     Project* m_project;

@@ -312,8 +312,9 @@ private Q_SLOTS:
             auto* dup = new InsertFrameCommand(p.get(), shot, 2, InsertFrameCommand::CopyOf,
                                                firstShot(*p).frames[1].id);
             p->undoStack()->push(dup);
-            p->setRecordedInput(shot, dup->frameId(),
-                                Resimulator::holdRecording(p->settings(), firstShot(*p).frames[1].id));
+            p->setRecordedInput(
+                shot, dup->frameId(),
+                Resimulator::holdRecording(p->settings(), firstShot(*p).frames[1].id, firstShot(*p).layers));
             editFirstFrame(*p);
             const auto r = Resimulator::rippleForward(*p, shot, 0);
             QVERIFY2(r.ok, qPrintable(r.error));

@@ -521,7 +521,8 @@ private Q_SLOTS:
     void undoInARecordedFrameReplays()
     {
         // A recorded frame whose strokes are undone in between other steps, from the Undo
-        // action and from the History view: its replay on its predecessor gives it again.
+        // action and from the History view: its replay on its predecessor gives it again (its
+        // recording holds the canvas each undo and redo left).
         mouseStroke({15, 25}, {65, 35});
         QVERIFY(waitForSteps(1));
         act("actionNewFrame")->trigger();
@@ -551,8 +552,9 @@ private Q_SLOTS:
         QCOMPARE(session()->frameIndex(), 0);
         QVERIFY(sim()->waitForIdle());
         const QByteArray rec = shot().frames[1].recordedInput;
-        QCOMPARE(int(rec.count("\"undo\"")), 3);
-        QCOMPARE(int(rec.count("\"redo\"")), 1);
+        // Each undo and redo of a stroke (A; C and B from the History view; B again) left its
+        // canvas in the recording; undoing the hold left nothing there.
+        QCOMPARE(int(rec.count("\"canvas.load\"")), 4);
         std::vector<core::Layer> layers = shot().layers;
         std::vector<sim::CanvasState> states = shot().frames[0].canvases;
         QString err;
