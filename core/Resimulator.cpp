@@ -177,39 +177,51 @@ std::vector<input::SessionCommand> Resimulator::canvasLoadCommands(int layer, co
     return out;
 }
 
-QByteArray Resimulator::withCanvasLoad(const QByteArray& recording, int layer, const sim::CanvasState& state)
+bool Resimulator::reopenRecording(const QByteArray& recording, QIODevice* device,
+                                  input::SessionWriter& writer, Reopened* out)
 {
     input::SessionHeader header;
     QList<input::SessionEvent> events;
     QString why;
     if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, &why,
                                        input::SessionReader::OpenAtEnd::Allow))
-        return {};
-    QBuffer buffer;
-    buffer.open(QIODevice::WriteOnly);
-    input::SessionWriter writer;
-    writer.open(&buffer, header);
-    qint64 last = 0;
+        return false;
+    writer.open(device, header);
+    Reopened r;
     std::map<quint64, input::Contact> down;
     for (const input::SessionEvent& e : events) {
         if (e.kind == input::SessionEvent::Kind::Contact) {
             writer.writeContact(e.contact);
-            last = std::max(last, e.contact.timeUs);
+            r.lastUs = std::max(r.lastUs, e.contact.timeUs);
             if (e.contact.phase == input::ContactPhase::Up)
                 down.erase(e.contact.key());
             else
                 down[e.contact.key()] = e.contact;
         } else {
             writer.writeCommand(e.command);
-            last = std::max(last, e.command.timeUs);
+            r.lastUs = std::max(r.lastUs, e.command.timeUs);
         }
     }
     for (auto& [key, c] : down) {
         c.phase = input::ContactPhase::Up;
-        c.timeUs = last;
-        writer.writeContact(c);
+        c.timeUs = r.lastUs;
+        r.lifted.push_back(c);
     }
-    for (const input::SessionCommand& c : canvasLoadCommands(layer, state, last))
+    *out = std::move(r);
+    return true;
+}
+
+QByteArray Resimulator::withCanvasLoad(const QByteArray& recording, int layer, const sim::CanvasState& state)
+{
+    QBuffer buffer;
+    buffer.open(QIODevice::WriteOnly);
+    input::SessionWriter writer;
+    Reopened r;
+    if (!reopenRecording(recording, &buffer, writer, &r))
+        return {};
+    for (const input::Contact& up : r.lifted)
+        writer.writeContact(up);
+    for (const input::SessionCommand& c : canvasLoadCommands(layer, state, r.lastUs))
         writer.writeCommand(c);
     writer.close();
     return buffer.data();

@@ -7,6 +7,7 @@
 // is in millimetres), for `underglass-cli export --resimulate`.
 #include "Document.h"
 
+#include <input/Contact.h>
 #include <input/SessionCommand.h>
 #include <input/SessionHeader.h>
 #include <sim/Stepper.h>
@@ -15,6 +16,13 @@
 
 #include <functional>
 #include <memory>
+#include <vector>
+
+class QIODevice;
+
+namespace ug::input {
+class SessionWriter;
+}
 
 namespace ug::core {
 
@@ -80,6 +88,16 @@ public:
     // data.part pieces before it when the data is long), at `timeUs`.
     static std::vector<input::SessionCommand> canvasLoadCommands(int layer, const sim::CanvasState& state,
                                                                  qint64 timeUs);
+    // A recording to go on: its header and events written again to `writer` (opened here on
+    // `device`), the time of its last event, and an "up" for each contact still down at its
+    // end (not written: for the caller to lift them if it goes on). False when it cannot be read.
+    struct Reopened
+    {
+        qint64 lastUs = 0;
+        std::vector<input::Contact> lifted;
+    };
+    static bool reopenRecording(const QByteArray& recording, QIODevice* device, input::SessionWriter& writer,
+                                Reopened* out);
     // `recording` with, at its end, layer `layer` made to hold `state` (a contact still down
     // there is lifted first). Empty when `recording` cannot be read.
     static QByteArray withCanvasLoad(const QByteArray& recording, int layer, const sim::CanvasState& state);

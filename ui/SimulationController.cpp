@@ -993,40 +993,23 @@ void SimulationController::continueRecording(core::Id shotId, core::Id frameId, 
         m_recBuffer.reset();
         if (!sim || sim->frameId() != frameId)
             return;
-        input::SessionHeader header;
-        QList<input::SessionEvent> events;
-        QString why;
-        if (!input::SessionReader::readAll(recording, tr("recorded input"), &header, &events, &why,
-                                           input::SessionReader::OpenAtEnd::Allow))
-            return; // left as it is: a ripple replaying it reports what is wrong with it
         m_recBuffer = std::make_unique<QBuffer>();
         m_recBuffer->open(QIODevice::ReadWrite);
         m_recWriter = std::make_unique<input::SessionWriter>();
-        m_recWriter->open(m_recBuffer.get(), header);
-        qint64 last = 0;
-        std::map<quint64, input::Contact> down;
-        for (const input::SessionEvent& e : events) {
-            if (e.kind == input::SessionEvent::Kind::Contact) {
-                m_recWriter->writeContact(e.contact);
-                last = std::max(last, e.contact.timeUs);
-                if (e.contact.phase == input::ContactPhase::Up)
-                    down.erase(e.contact.key());
-                else
-                    down[e.contact.key()] = e.contact;
-            } else {
-                m_recWriter->writeCommand(e.command);
-                last = std::max(last, e.command.timeUs);
-            }
+        core::Resimulator::Reopened old;
+        if (!core::Resimulator::reopenRecording(recording, m_recBuffer.get(), *m_recWriter, &old)) {
+            // Left as it is: a ripple replaying it reports what is wrong with it.
+            m_recWriter.reset();
+            m_recBuffer.reset();
+            return;
         }
-        if (!down.empty()) {
+        const qint64 last = old.lastUs;
+        if (!old.lifted.empty()) {
             // The frame was left during a stroke, which the live frame then dropped (it
             // reloaded what the document held): the replay lifts the contact and takes the
             // paint the frame came back with.
-            for (auto& [key, c] : down) {
-                c.phase = input::ContactPhase::Up;
-                c.timeUs = last;
-                m_recWriter->writeContact(c);
-            }
+            for (const input::Contact& up : old.lifted)
+                m_recWriter->writeContact(up);
             for (int l = 0; l < sim->layerCount(); ++l)
                 for (const input::SessionCommand& c :
                      core::Resimulator::canvasLoadCommands(l, sim->state(l), last))
