@@ -146,32 +146,27 @@ GlContext::GlContext()
     };
     m_renderer = str(0x1F01 /*GL_RENDERER*/);
     m_version = str(0x1F02 /*GL_VERSION*/);
-    GLint blocks = 0;
-    m_f->glGetIntegerv(0x90DB /*GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS*/, &blocks);
-    if (blocks < 14) {
+    // A device short of what the kernels bind: nothing of it is kept.
+    auto refuse = [this](const std::string& why) {
         m_context->doneCurrent();
         if (m_ownSurface)
             delete m_surface;
         delete m_context;
         m_surface = nullptr;
         m_context = nullptr;
-        throw std::runtime_error("GL backend needs 14 storage buffers per compute shader; " + m_renderer +
-                                 " offers " + std::to_string(blocks));
-    }
+        throw std::runtime_error(why);
+    };
+    GLint blocks = 0;
+    m_f->glGetIntegerv(0x90DB /*GL_MAX_COMPUTE_SHADER_STORAGE_BLOCKS*/, &blocks);
+    if (blocks < 14)
+        refuse("GL backend needs 14 storage buffers per compute shader; " + m_renderer + " offers " +
+               std::to_string(blocks));
     // The kernels bind up to binding 15 (the footprint): 16 binding points.
     GLint bindings = 0;
     m_f->glGetIntegerv(0x90DD /*GL_MAX_SHADER_STORAGE_BUFFER_BINDINGS*/, &bindings);
-    if (bindings < 16) {
-        m_context->doneCurrent();
-        if (m_ownSurface)
-            delete m_surface;
-        delete m_context;
-        m_surface = nullptr;
-        m_context = nullptr;
-        throw std::runtime_error(
-            "GL backend needs 16 storage buffer bindings (the footprint is at binding 15); " + m_renderer +
-            " offers " + std::to_string(bindings));
-    }
+    if (bindings < 16)
+        refuse("GL backend needs 16 storage buffer bindings (the footprint is at binding 15); " + m_renderer +
+               " offers " + std::to_string(bindings));
     for (unsigned i = 0; i < 3; ++i) {
         GLint n = 0;
         m_f->glGetIntegeri_v(0x91BE /*GL_MAX_COMPUTE_WORK_GROUP_COUNT*/, i, &n);
