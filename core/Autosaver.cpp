@@ -12,6 +12,17 @@
 
 namespace ug::core {
 
+namespace {
+// A save that committed before anything waited for it: the project learns the file's new save
+// serial at once, not when the finished signal arrives, so a save its caller starts next (Save
+// right after cancelAndWait()) carries it and is not refused.
+void adoptSerial(Project* project, const QString& savedPath, const ProjectStore::Result& r)
+{
+    if (r.ok && project && savedPath == project->filePath())
+        project->setSaveSerial(r.serial);
+}
+} // namespace
+
 Autosaver::Autosaver(QObject* parent) : QObject(parent)
 {
     m_timer.setSingleShot(false);
@@ -116,15 +127,21 @@ void Autosaver::onFinished()
         m_oldRecovery.clear();
     }
     // Committed to the project's own file: the document on disk now equals this state.
-    if (m_project && m_pendingPath == m_project->filePath() && m_project->revision() == m_pendingRevision)
-        m_project->undoStack()->setClean();
+    if (m_project && m_pendingPath == m_project->filePath()) {
+        // The file's new save serial: the next save into it checks for it.
+        adoptSerial(m_project, m_pendingPath, r);
+        if (m_project->revision() == m_pendingRevision)
+            m_project->undoStack()->setClean();
+    }
     Q_EMIT saved(m_pendingPath);
 }
 
 void Autosaver::waitForFinished()
 {
-    if (m_watcher.isRunning())
-        m_watcher.waitForFinished();
+    if (!m_watcher.isRunning())
+        return;
+    m_watcher.waitForFinished();
+    adoptSerial(m_project, m_pendingPath, m_watcher.result());
 }
 
 void Autosaver::cancelAndWait()
@@ -134,6 +151,7 @@ void Autosaver::cancelAndWait()
     if (m_cancel)
         m_cancel->store(true);
     m_watcher.waitForFinished();
+    adoptSerial(m_project, m_pendingPath, m_watcher.result());
 }
 
 void Autosaver::protectRecovered(const QString& oldCopy)

@@ -66,6 +66,11 @@ public:
     QString filePath() const { return m_filePath; }
     void setFilePath(const QString& path);
     bool isModified() const;
+    // The random id the project file held when this document was loaded from it or last saved
+    // there (empty: none, or an older file). A save compares it with the file's to notice another
+    // program's save since; not part of the document, so not undoable.
+    QString saveSerial() const { return m_saveSerial; }
+    void setSaveSerial(const QString& serial) { m_saveSerial = serial; }
 
     // --- mutation, for undo commands and loading only ----------------------------------
     void setSettings(const ProjectSettings& settings);
@@ -114,6 +119,7 @@ private:
     QUndoStack* m_undo;
     quint64 m_revision = 0;
     QString m_filePath;
+    QString m_saveSerial;
 };
 
 } // namespace ug::core

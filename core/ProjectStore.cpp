@@ -14,6 +14,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QUndoStack>
+#include <QUuid>
 #include <QtConcurrent/QtConcurrentMap>
 
 #include <sqlite3.h>
@@ -30,6 +31,8 @@
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
+
+#include <sys/stat.h>
 
 namespace ug::core {
 
@@ -318,7 +321,10 @@ struct GridRow
 {
     int width = 0, height = 0;
     QStringList channels;
-    std::vector<Key> keys; // tiles * channels
+    std::size_t tiles = 0;
+    // The zstd plane list (tiles * channels keys), its declared size checked: unpacked only
+    // while it is read (the file holds it, so it takes no more memory than the file's size).
+    QByteArray packed;
 };
 
 // The longest texts a project holds, the same on saving and loading (a save refuses a longer
@@ -334,14 +340,21 @@ constexpr qsizetype kMaxInputBytes = qsizetype(256) << 20;
 class Loader
 {
 public:
-    Loader(Db& db, const ProjectStore::Progress& progress) : m_db(db), m_progress(progress) {}
+    // `schema`: the version the file was written with (before any migration of its copy).
+    Loader(Db& db, std::int64_t schema, const ProjectStore::Progress& progress)
+        : m_db(db), m_schema(schema), m_progress(progress)
+    {
+    }
     DocumentSnapshot run();
 
 private:
     [[noreturn]] void bad(const QString& what) { fail(tr("%1: %2").arg(m_db.path(), what)); }
     void readMeta();
     void readPalette();
-    void readGrids();
+    // Only the grids something refers to (id -> used as a mask), each with at most the
+    // channels its use has.
+    void readGrids(const std::unordered_map<std::int64_t, bool>& uses);
+    std::vector<Key> unpack(std::int64_t id, const GridRow& g);
     void readPlanes();
     sim::TiledGrid buildGrid(std::int64_t gridId, int channelCount, bool canvas, const QString& owner);
     QVariant metaValue(const char* key);
@@ -354,8 +367,11 @@ private:
     // integer, R a number, T text, B a blob; lower case also takes NULL, ? anything. Values of
     // another type would otherwise be read as 0, an empty text or a rounded number.
     void checkRow(const Stmt& s, const char* table, const char* types);
+    // Column c as a boolean: 0 or 1 (NULL, where checkRow let one through, is false).
+    bool flag(const Stmt& s, int c, const char* table);
 
     Db& m_db;
+    std::int64_t m_schema;
     const ProjectStore::Progress& m_progress;
     DocumentSnapshot m_doc;
     std::map<QString, QVariant> m_meta;
@@ -431,6 +447,18 @@ void Loader::checkRow(const Stmt& s, const char* table, const char* types)
         bad(tr("table '%1', row %2: column '%3' holds %4, expected %5")
                 .arg(QString::fromLatin1(table), row, s.columnName(c), typeName(t), expected));
     }
+}
+
+bool Loader::flag(const Stmt& s, int c, const char* table)
+{
+    if (s.type(c) == SQLITE_NULL)
+        return false;
+    const std::int64_t v = s.integer(c);
+    if (v != 0 && v != 1)
+        bad(tr("table '%1', row %2: column '%3' is %4, expected 0 or 1")
+                .arg(QString::fromLatin1(table), s.text(0).left(40), s.columnName(c))
+                .arg(v));
+    return v == 1;
 }
 
 QString Loader::boundedText(const Stmt& s, int c, const QString& what)
@@ -512,6 +540,13 @@ void Loader::readMeta()
     st.dryingPaused = metaInt("drying_paused", 0, 1) != 0;
     st.pigmentSlotsPerLayer = int(metaInt("pigment_slots", 0, sim::kMaxPigmentSlots));
     m_doc.nextId = Id(metaInt("next_id", 1, std::int64_t(1) << 53));
+    // Older files have none.
+    if (auto it = m_meta.find(QStringLiteral("save_serial")); it != m_meta.end()) {
+        m_doc.serial = metaText("save_serial");
+        if (m_doc.serial.size() > 64)
+            bad(tr("project setting 'save_serial' is longer than 64 characters"));
+    }
+    m_doc.serialPath = m_db.path();
     if (auto it = m_meta.find(QStringLiteral("brush_presets")); it != m_meta.end()) {
         QString why;
         if (it->second.typeId() != QMetaType::QString)
@@ -547,8 +582,9 @@ void Loader::readPalette()
     }
 }
 
-void Loader::readGrids()
+void Loader::readGrids(const std::unordered_map<std::int64_t, bool>& uses)
 {
+    const int canvasChannels = sim::CanvasState::channelCountFor(m_doc.settings.pigmentSlotsPerLayer);
     Stmt s(m_db, "SELECT id, width, height, channels, planes FROM grids");
     std::int64_t count = 0;
     while (s.step()) {
@@ -556,6 +592,9 @@ void Loader::readGrids()
         if (++count > 10'000'000)
             bad(tr("too many canvas grids"));
         const std::int64_t id = s.integer(0);
+        const auto use = uses.find(id);
+        if (use == uses.end())
+            continue; // unreferenced: harmless, dropped at the next save
         GridRow g;
         if (s.integer(1) != m_doc.settings.geometry.width || s.integer(2) != m_doc.settings.geometry.height)
             bad(tr("grid %1 is %2x%3 cells, the canvas is %4x%5")
@@ -574,9 +613,19 @@ void Loader::readGrids()
         for (int c = 1; c < int(g.channels.size()); ++c)
             if (g.channels.indexOf(g.channels[c]) < c)
                 bad(tr("grid %1 lists channel '%2' twice").arg(id).arg(g.channels[c]));
-        const std::size_t tiles = std::size_t((g.width + sim::kTileSize - 1) / sim::kTileSize) *
-                                  std::size_t((g.height + sim::kTileSize - 1) / sim::kTileSize);
-        const std::size_t expected = tiles * std::size_t(g.channels.size()) * kKeyBytes;
+        // And no more channels than its use has: the list's size grows with them.
+        if (use->second && g.channels.size() > 1)
+            bad(tr("grid %1 is a layer's mask but has %2 channels; a mask has one")
+                    .arg(id)
+                    .arg(g.channels.size()));
+        if (!use->second && g.channels.size() > canvasChannels)
+            bad(tr("grid %1 has %2 channels, more than the %3 a canvas of this project has")
+                    .arg(id)
+                    .arg(g.channels.size())
+                    .arg(canvasChannels));
+        g.tiles = std::size_t((g.width + sim::kTileSize - 1) / sim::kTileSize) *
+                  std::size_t((g.height + sim::kTileSize - 1) / sim::kTileSize);
+        const std::size_t expected = g.tiles * std::size_t(g.channels.size()) * kKeyBytes;
         const int stored = s.bytes(4);
         const unsigned long long declared = ZSTD_getFrameContentSize(s.blobData(4), std::size_t(stored));
         if (declared != expected)
@@ -586,19 +635,28 @@ void Loader::readGrids()
                              ? QStringLiteral("?")
                              : QString::number(declared))
                     .arg(expected));
-        g.keys.resize(tiles * std::size_t(g.channels.size()));
-        const std::size_t n = ZSTD_decompress(g.keys.data(), expected, s.blobData(4), std::size_t(stored));
-        if (ZSTD_isError(n) || n != expected)
-            bad(tr("grid %1 has a damaged plane list").arg(id));
+        g.packed = s.blob(4);
         m_grids.emplace(id, std::move(g));
     }
+}
+
+// Unpacked when needed and dropped after: all lists at once would double what the canvases take.
+std::vector<Key> Loader::unpack(std::int64_t id, const GridRow& g)
+{
+    const std::size_t expected = g.tiles * std::size_t(g.channels.size()) * kKeyBytes;
+    std::vector<Key> keys(g.tiles * std::size_t(g.channels.size()));
+    const std::size_t n =
+        ZSTD_decompress(keys.data(), expected, g.packed.constData(), std::size_t(g.packed.size()));
+    if (ZSTD_isError(n) || n != expected)
+        bad(tr("grid %1 has a damaged plane list").arg(id));
+    return keys;
 }
 
 void Loader::readPlanes()
 {
     KeySet needed;
     for (const auto& [id, g] : m_grids)
-        for (const Key& k : g.keys)
+        for (const Key& k : unpack(id, g))
             if (k != kEmptyKey)
                 needed.insert(k);
     const std::int64_t total = std::int64_t(needed.size());
@@ -706,20 +764,22 @@ sim::TiledGrid Loader::buildGrid(std::int64_t gridId, int channelCount, bool can
         map[std::size_t(c)] = ch;
     }
     // Every save lists all the channels of a canvas (or the mask's one): a missing one is
-    // damage, not paint that was never there. Except the dried impasto volume, which came
-    // after the first release: its files have none, and none is right for them.
+    // damage, not paint that was never there. Except the dried impasto volume in files older
+    // than schema 3 (it came after the first release): they have none, and none is right for them.
+    const bool dryVolumeOptional = canvas && m_schema < 3;
     if (int(map.size()) != channelCount)
         for (int ch = 0; ch < channelCount; ++ch)
             if (std::find(map.begin(), map.end(), ch) == map.end() &&
-                !(canvas && ch == int(sim::Channel::DryVolume)))
+                !(dryVolumeOptional && ch == int(sim::Channel::DryVolume)))
                 bad(tr("grid %1 lacks channel '%2'")
                         .arg(gridId)
                         .arg(canvas ? QString::fromStdString(sim::CanvasState::channelName(ch))
                                     : QStringLiteral("mask")));
     const int tiles = grid.tileCount();
+    const std::vector<Key> keys = unpack(gridId, g);
     for (int t = 0; t < tiles; ++t)
         for (int c = 0; c < int(map.size()); ++c) {
-            const Key& k = g.keys[std::size_t(t) * map.size() + std::size_t(c)];
+            const Key& k = keys[std::size_t(t) * map.size() + std::size_t(c)];
             if (k == kEmptyKey)
                 continue;
             auto p = m_planes.find(k);
@@ -734,7 +794,6 @@ DocumentSnapshot Loader::run()
 {
     readMeta();
     readPalette();
-    readGrids();
 
     // Structure, checked for dangling references and duplicates on the way in.
     std::map<std::int64_t, std::size_t> sceneIndex;
@@ -774,7 +833,7 @@ DocumentSnapshot Loader::run()
             sh.reference.opacity = s.type(5) == SQLITE_NULL ? 0.5f : float(s.real(5));
             if (!(sh.reference.opacity >= 0.0f && sh.reference.opacity <= 1.0f))
                 bad(tr("shot %1 has reference opacity %2, expected 0 to 1").arg(s.integer(0)).arg(sh.reference.opacity));
-            sh.reference.above = s.integer(6) != 0;
+            sh.reference.above = flag(s, 6, "shots");
             if (s.type(7) != SQLITE_NULL) {
                 if (s.bytes(7) > kMaxGuidesBytes)
                     bad(tr("the guides of shot %1 are larger than 64 MB").arg(s.integer(0)));
@@ -825,15 +884,15 @@ DocumentSnapshot Loader::run()
             if (!medium)
                 bad(tr("layer %1 has unknown medium '%2'").arg(id).arg(s.text(3)));
             l.medium = *medium;
-            l.visible = s.integer(4) != 0;
-            l.locked = s.integer(5) != 0;
+            l.visible = flag(s, 4, "layers");
+            l.locked = flag(s, 5, "layers");
             l.opacity = float(s.real(6));
             l.dryingSpeed = float(s.real(7));
             if (!(l.opacity >= 0.0f && l.opacity <= 1.0f))
                 bad(tr("layer %1 has opacity %2, expected 0 to 1").arg(id).arg(l.opacity));
             if (!(l.dryingSpeed >= 0.0f && l.dryingSpeed <= 100.0f))
                 bad(tr("layer %1 has drying speed %2, expected 0 to 100").arg(id).arg(l.dryingSpeed));
-            l.permanentlyWet = s.integer(8) != 0;
+            l.permanentlyWet = flag(s, 8, "layers");
             const QStringList slots = boundedText(s, 9, tr("the pigment slots of layer %1").arg(id))
                                           .split(QLatin1Char(','), Qt::SkipEmptyParts);
             if (slots.size() != m_doc.settings.pigmentSlotsPerLayer)
@@ -847,8 +906,8 @@ DocumentSnapshot Loader::run()
             }
             if (s.type(10) != SQLITE_NULL)
                 masks.push_back({sh->second, sh->second->layers.size(), s.integer(10), id});
-            l.maskEnabled = s.integer(11) != 0;
-            l.maskInverted = s.integer(12) != 0;
+            l.maskEnabled = flag(s, 11, "layers");
+            l.maskInverted = flag(s, 12, "layers");
             if (layers.count(id))
                 bad(tr("layer id %1 is used twice").arg(id));
             layers[id] = {sh->second, sh->second->layers.size()};
@@ -872,7 +931,7 @@ DocumentSnapshot Loader::run()
             f.hold = int(std::clamp<std::int64_t>(s.integer(2), -1, 1001));
             if (f.hold < 1 || f.hold > 1000)
                 bad(tr("frame %1 has hold %2, expected 1 to 1000").arg(id).arg(s.integer(2)));
-            f.isKey = s.integer(3) != 0;
+            f.isKey = flag(s, 3, "frames");
             f.keyLabel = boundedText(s, 4, tr("the key label of frame %1").arg(id));
             if (s.type(5) == SQLITE_BLOB) {
                 if (s.bytes(5) > kMaxInputBytes)
@@ -893,6 +952,22 @@ DocumentSnapshot Loader::run()
             bad(tr("shot %1 has no layer").arg(id));
     }
 
+    // The grids the masks and canvases refer to, and nothing else: a grid row's plane list may
+    // be large however small the file is.
+    {
+        std::unordered_map<std::int64_t, bool> uses;
+        for (const PendingMask& m : masks)
+            uses.emplace(m.grid, true);
+        Stmt s(m_db, "SELECT grid_id FROM canvases");
+        while (s.step()) {
+            if (s.type(0) != SQLITE_INTEGER)
+                continue; // refused below, with the row it is in
+            if (const auto it = uses.find(s.integer(0)); it != uses.end() && it->second)
+                bad(tr("grid %1 is a layer's mask and also a canvas").arg(s.integer(0)));
+            uses.emplace(s.integer(0), false);
+        }
+        readGrids(uses);
+    }
     readPlanes();
     for (const PendingMask& m : masks)
         m.shot->layers[m.layer].mask = buildGrid(m.grid, 1, false, tr("the mask of layer %1").arg(m.layerId));
@@ -964,7 +1039,7 @@ DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& 
         fail(tr("%1: not an Underglass project (schema %2)").arg(path).arg(version));
     if (version == ProjectStore::kSchemaVersion) {
         file.exec("BEGIN");
-        Loader loader(file, progress);
+        Loader loader(file, version, progress);
         DocumentSnapshot doc = loader.run();
         file.exec("COMMIT");
         return doc;
@@ -980,13 +1055,13 @@ DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& 
     }
     sqlite3_backup_finish(b);
     migrate(copy, version);
-    Loader loader(copy, progress);
+    Loader loader(copy, version, progress);
     return loader.run();
 }
 
 // --- saving ----------------------------------------------------------------------------
 
-void writeMeta(Db& db, const DocumentSnapshot& doc)
+void writeMeta(Db& db, const DocumentSnapshot& doc, const QString& serial)
 {
     Stmt s(db, "INSERT INTO meta(key, value) VALUES(?, ?)");
     const ProjectSettings& st = doc.settings;
@@ -1015,6 +1090,26 @@ void writeMeta(Db& db, const DocumentSnapshot& doc)
                  .arg(kMaxSettingChars));
     put("brush_presets", presets);
     put("app_version", QCoreApplication::applicationVersion());
+    put("save_serial", serial);
+}
+
+// Whether two paths name one file (links resolved where the file exists).
+bool sameFile(const QString& a, const QString& b)
+{
+    const QFileInfo fa(a), fb(b);
+    if (fa.absoluteFilePath() == fb.absoluteFilePath())
+        return true;
+    const QString ca = fa.canonicalFilePath();
+    return !ca.isEmpty() && ca == fb.canonicalFilePath();
+}
+
+// The file's save serial; empty when it has none (written before serials, or never saved).
+QString fileSerial(Db& db)
+{
+    if (!db.pragmaInt("SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'"))
+        return {};
+    Stmt s(db, "SELECT value FROM meta WHERE key = 'save_serial'");
+    return s.step() && s.type(0) == SQLITE_TEXT ? s.text(0) : QString();
 }
 
 class Saver
@@ -1159,7 +1254,7 @@ void Saver::run()
     }
     m_db.exec("DELETE FROM meta; DELETE FROM palette; DELETE FROM scenes; DELETE FROM shots; DELETE FROM layers;"
               "DELETE FROM frames; DELETE FROM canvases; DELETE FROM grids;");
-    writeMeta(m_db, m_doc);
+    writeMeta(m_db, m_doc, m_result.serial);
     {
         Stmt s(m_db, "INSERT INTO palette VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
         for (std::size_t i = 0; i < m_doc.settings.palette.size(); ++i) {
@@ -1271,6 +1366,8 @@ template <typename F> ProjectStore::Result guarded(const QString& path, F&& body
     } catch (const std::exception& e) {
         r.error = QString::fromUtf8(e.what());
     }
+    if (!r.ok)
+        r.serial.clear();
     return r;
 }
 
@@ -1278,13 +1375,18 @@ template <typename F> ProjectStore::Result guarded(const QString& path, F&& body
 
 DocumentSnapshot ProjectStore::snapshot(const Project& project)
 {
-    return {project.settings(), project.scenes(), project.nextId()};
+    return {project.settings(), project.scenes(), project.nextId(), project.saveSerial(), project.filePath()};
 }
 
-ProjectStore::Result ProjectStore::save(const Project& project, const QString& path, const Progress& progress,
+ProjectStore::Result ProjectStore::save(Project& project, const QString& path, const Progress& progress,
                                         SaveMode mode)
 {
-    return save(snapshot(project), path, progress, mode);
+    Result r = save(snapshot(project), path, progress, mode);
+    // Into its own file, or a first save of a project that has none yet (whose caller may make
+    // `path` its file next): the serial now on disk is the one the project knows.
+    if (r.ok && (project.filePath().isEmpty() || sameFile(path, project.filePath())))
+        project.setSaveSerial(r.serial);
+    return r;
 }
 
 ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QString& path,
@@ -1292,16 +1394,26 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
 {
     return guarded(path, [&](Result& r) {
         checkSizes(doc, path);
-        const bool replacing = mode == SaveMode::Replace && QFileInfo::exists(path);
-        if (replacing && QFileInfo(path).isDir())
+        // Replace (and a first save) write the file a link points to, not a file in the link's place.
+        QString dest = path;
+        if (mode == SaveMode::Replace || !QFileInfo::exists(path)) {
+            const QFileInfo link(path);
+            if (link.isSymLink()) {
+                dest = link.canonicalFilePath();
+                if (dest.isEmpty()) // a dangling link: the file it names is created
+                    dest = link.symLinkTarget();
+            }
+        }
+        const bool replacing = mode == SaveMode::Replace && QFileInfo::exists(dest);
+        if (replacing && QFileInfo(dest).isDir())
             fail(tr("%1: is a folder, not a project file").arg(path));
-        const bool existing = !replacing && QFileInfo::exists(path);
+        const bool existing = !replacing && QFileInfo::exists(dest);
         if (existing)
             preflight(path);
         if (!existing) {
             // Named here, with the path asked for (SQLite would name its temporary file, and
             // say only "unable to open database file").
-            const QFileInfo folder(QFileInfo(path).absolutePath());
+            const QFileInfo folder(QFileInfo(dest).absolutePath());
             if (!folder.isDir())
                 fail(tr("%1: the folder %2 does not exist").arg(path, folder.filePath()));
             if (!folder.isWritable())
@@ -1309,10 +1421,17 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         }
         // A first save (or one that replaces a file) goes to a temporary file renamed into
         // place once committed, so the target never exists half-written and what was there
-        // stays until then; later saves are transactions in the file.
-        const QString target = existing ? path : path + QStringLiteral(".saving");
-        if (!existing)
-            QFile::remove(target);
+        // stays until then; later saves are transactions in the file. The temporary name is
+        // unique, so two processes saving beside each other never touch each other's file.
+        auto uniqueName = [](const QString& base) {
+            QString name;
+            do
+                name =
+                    base + QStringLiteral(".saving-") + QUuid::createUuid().toString(QUuid::Id128).left(12);
+            while (QFileInfo::exists(name) || QFileInfo::exists(name + QStringLiteral("-journal")));
+            return name;
+        };
+        const QString target = existing ? path : uniqueName(dest);
         struct TempGuard
         {
             QString file;
@@ -1325,6 +1444,9 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
                 }
             }
         } guard{existing ? QString() : target};
+        // The serial this save writes; the document learns it from the result.
+        const QString serial = QUuid::createUuid().toString(QUuid::WithoutBraces);
+        r.serial = serial;
         {
             Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
             db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
@@ -1347,6 +1469,18 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
                              .arg(kOldestSchema)
                              .arg(kSchemaVersion));
                 db.exec("BEGIN IMMEDIATE");
+                // Under the write lock, so no other save can come between this check and ours.
+                // Only a save into the file the document came from is checked: the serial it knows
+                // is that file's.
+                if (!doc.serialPath.isEmpty() && sameFile(path, doc.serialPath)) {
+                    const QString onDisk = fileSerial(db);
+                    if (!onDisk.isEmpty() && onDisk != doc.serial) {
+                        sqlite3_exec(db.handle(), "ROLLBACK", nullptr, nullptr, nullptr);
+                        fail(tr("%1: changed by another program since it was opened or last saved here; "
+                                "save under another name (Save As) to keep both")
+                                 .arg(path));
+                    }
+                }
                 if (v < kSchemaVersion)
                     migrate(db, v);
             }
@@ -1363,12 +1497,37 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
             }
         }
         if (!existing) {
-            // A journal left beside the path (of the file being replaced, or of one removed
-            // since) belongs to other contents: SQLite would roll it back into the new file.
-            QFile::remove(path + QStringLiteral("-journal"));
-            if (std::rename(QFile::encodeName(target).constData(), QFile::encodeName(path).constData()) != 0)
-                fail(tr("%1: cannot create: %2").arg(path, QString::fromLocal8Bit(std::strerror(errno))));
+            // The new file keeps the access rights of the one it replaces (a read-only file
+            // stays read-only).
+            if (replacing) {
+                struct stat old;
+                if (::stat(QFile::encodeName(dest).constData(), &old) == 0)
+                    ::chmod(QFile::encodeName(target).constData(), old.st_mode & 07777);
+            }
+            // A journal left beside the destination (of the file being replaced, or of one
+            // removed since) belongs to other contents: SQLite would roll it back into the new
+            // file. It is moved aside, not deleted, until the new file is in place: a failed
+            // rename puts it back, so the old file keeps what it needs to recover.
+            const QString journal = dest + QStringLiteral("-journal");
+            QString journalAside;
+            if (QFileInfo::exists(journal)) {
+                journalAside = uniqueName(journal);
+                if (std::rename(QFile::encodeName(journal).constData(),
+                                QFile::encodeName(journalAside).constData()) != 0)
+                    fail(tr("%1: cannot move the journal %2 aside: %3")
+                             .arg(path, journal, QString::fromLocal8Bit(std::strerror(errno))));
+            }
+            if (std::rename(QFile::encodeName(target).constData(), QFile::encodeName(dest).constData()) !=
+                0) {
+                const QString why = QString::fromLocal8Bit(std::strerror(errno));
+                if (!journalAside.isEmpty())
+                    std::rename(QFile::encodeName(journalAside).constData(),
+                                QFile::encodeName(journal).constData());
+                fail(tr("%1: cannot create: %2").arg(path, why));
+            }
             guard.keep = true;
+            if (!journalAside.isEmpty())
+                QFile::remove(journalAside);
         }
     });
 }
@@ -1380,6 +1539,7 @@ ProjectStore::Result ProjectStore::load(const QString& path, std::unique_ptr<Pro
         auto project = std::make_unique<Project>();
         project->resetDocument(std::move(doc.settings), std::move(doc.scenes), doc.nextId);
         project->setFilePath(QFileInfo(path).absoluteFilePath());
+        project->setSaveSerial(doc.serial);
         out = std::move(project);
     });
 }

@@ -5,9 +5,11 @@
 // 64x64 tile) are zstd-compressed blobs keyed by a BLAKE2b hash of their content, so a
 // plane shared by a hundred frames is stored once and a save writes only planes the file
 // does not hold yet. A save is one transaction: a process killed at any moment leaves the
-// last committed save whole. Opening validates everything it reads (schema, ids,
-// references, sizes, hashes) and reports the first problem in one sentence naming it;
-// no value read from a file can make it allocate without bound.
+// last committed save whole. Every save writes a new random save serial into the file's meta
+// table; a save into the file a document came from refuses when the serial there is no longer
+// the one the document knows (another program saved since). Opening validates everything it reads (schema,
+// ids, references, sizes, hashes) and reports the first problem in one sentence naming it; no value read from
+// a file can make it allocate without bound.
 #include "Document.h"
 
 #include <QString>
@@ -28,6 +30,11 @@ struct DocumentSnapshot
     ProjectSettings settings;
     std::vector<Scene> scenes;
     Id nextId = 1;
+    // The save serial of the file at serialPath as this document last saw it (loaded from it or
+    // saved there; empty: the file had none). An Update-mode save into serialPath refuses to
+    // write when the file holds another serial: someone else saved there meanwhile.
+    QString serial;
+    QString serialPath;
 };
 
 class ProjectStore
@@ -49,6 +56,7 @@ public:
         std::int64_t planesReused = 0;  // planes the file already held
         std::int64_t rawBytes = 0;      // uncompressed bytes of the planes written
         std::int64_t storedBytes = 0;   // compressed bytes of the planes written
+        QString serial;                 // the save serial a successful save wrote into the file
     };
 
     static DocumentSnapshot snapshot(const Project& project);
@@ -58,7 +66,9 @@ public:
     enum class SaveMode { Update, Replace };
     static Result save(const DocumentSnapshot& doc, const QString& path, const Progress& progress = {},
                        SaveMode mode = SaveMode::Update);
-    static Result save(const Project& project, const QString& path, const Progress& progress = {},
+    // Saving the project into its own file (or a project without one) also updates its save
+    // serial (Project::saveSerial()).
+    static Result save(Project& project, const QString& path, const Progress& progress = {},
                        SaveMode mode = SaveMode::Update);
 
     // On success `out` holds the project (its file path set, undo stack clean).

@@ -132,6 +132,8 @@ void ProjectIo::onFinished()
     if (m_saving) {
         if (o.result.ok && m_saveProject) {
             m_saveProject->setFilePath(m_path);
+            // The serial the save wrote: the next save into this file checks for it.
+            m_saveProject->setSaveSerial(o.result.serial);
             // Clean only if nothing was edited while the save ran (a merged edit included).
             if (m_saveProject->revision() == m_saveRevision)
                 m_saveProject->undoStack()->setClean();

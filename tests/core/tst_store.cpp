@@ -12,6 +12,10 @@
 
 #include <sqlite3.h>
 
+#include <fcntl.h>
+#include <linux/fs.h>
+#include <sys/ioctl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -34,6 +38,45 @@ void execSql(const QString& path, const char* sql)
     sqlite3_free(err);
     sqlite3_close(db);
     QCOMPARE(rc, SQLITE_OK);
+}
+QString queryText(const QString& path, const char* sql)
+{
+    sqlite3* db = nullptr;
+    sqlite3_open_v2(QFile::encodeName(path).constData(), &db, SQLITE_OPEN_READONLY, nullptr);
+    sqlite3_stmt* st = nullptr;
+    QString out;
+    if (sqlite3_prepare_v2(db, sql, -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW)
+        out = QString::fromUtf8(reinterpret_cast<const char*>(sqlite3_column_text(st, 0)));
+    sqlite3_finalize(st);
+    sqlite3_close(db);
+    return out;
+}
+QByteArray contents(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+// The temporary files a save beside `file` left behind.
+QStringList leftovers(const QString& file)
+{
+    const QFileInfo fi(file);
+    return QDir(fi.absolutePath())
+        .entryList({fi.fileName() + QStringLiteral(".saving*")}, QDir::Files | QDir::Hidden);
+}
+// Sets or clears a file's immutable flag (only root may); false where the file system has none.
+bool setImmutable(const QString& path, bool on)
+{
+    const int fd = ::open(QFile::encodeName(path).constData(), O_RDONLY);
+    if (fd < 0)
+        return false;
+    int flags = 0;
+    bool ok = ::ioctl(fd, FS_IOC_GETFLAGS, &flags) == 0;
+    if (ok) {
+        flags = on ? (flags | FS_IMMUTABLE_FL) : (flags & ~FS_IMMUTABLE_FL);
+        ok = ::ioctl(fd, FS_IOC_SETFLAGS, &flags) == 0;
+    }
+    ::close(fd);
+    return ok;
 }
 } // namespace
 
@@ -193,7 +236,7 @@ private Q_SLOTS:
         const QString fresh = path("fresh.ugproj");
         QVERIFY(ProjectStore::save(*p, fresh, [](std::int64_t, std::int64_t) { return false; }).cancelled);
         QVERIFY(!QFileInfo::exists(fresh));
-        QVERIFY(!QFileInfo::exists(fresh + QStringLiteral(".saving")));
+        QCOMPARE(leftovers(fresh), QStringList());
     }
 
     // SaveMode::Replace (what `underglass-cli new/replay --force` use) writes a new file and puts
@@ -245,7 +288,7 @@ private Q_SLOTS:
             ProjectStore::SaveMode::Replace);
         QCOMPARE(r.cancelled, cancel);
         QCOMPARE(r.ok, !cancel);
-        QVERIFY(!QFileInfo::exists(file + QStringLiteral(".saving")));
+        QCOMPARE(leftovers(file), QStringList());
         std::unique_ptr<Project> q;
         QVERIFY2(ProjectStore::load(file, q).ok, qPrintable(ProjectStore::load(file, q).error));
         if (cancel) {
@@ -360,6 +403,290 @@ private Q_SLOTS:
         const auto r = ProjectStore::save(*p, file);
         QVERIFY(!r.ok);
         QCOMPARE(r.error, file + QStringLiteral(": not an Underglass project (application id 0x00000000)"));
+    }
+
+    // Two programs (or two machines) with one file open: the save that comes second finds that
+    // the file is no longer the one its document came from, and refuses to overwrite it.
+    void saveRefusesAFileChangedSinceLoaded()
+    {
+        const QString file = path("shared.ugproj");
+        const QString other = path("shared-mine.ugproj");
+        QFile::remove(file);
+        QFile::remove(other);
+        {
+            auto p = test::makeProject(64, 64, 2, 1);
+            QVERIFY(ProjectStore::save(*p, file).ok);
+            QVERIFY(!p->saveSerial().isEmpty());
+            QCOMPARE(queryText(file, "SELECT value FROM meta WHERE key = 'save_serial'"), p->saveSerial());
+        }
+        std::unique_ptr<Project> a, b;
+        QVERIFY(ProjectStore::load(file, a).ok);
+        QVERIFY(ProjectStore::load(file, b).ok);
+        QCOMPARE(a->saveSerial(), b->saveSerial());
+        const Shot& sa = firstShot(*a);
+        a->undoStack()->push(new SetFrameMetaCommand(a.get(), sa.id, sa.frames[0].id, 3, false, {}));
+        const auto first = ProjectStore::save(*a, file);
+        QVERIFY2(first.ok, qPrintable(first.error));
+        QCOMPARE(a->saveSerial(), first.serial);
+        // Its next save passes: the project learnt the serial it wrote.
+        QVERIFY(ProjectStore::save(*a, file).ok);
+        const QByteArray afterA = contents(file);
+
+        const Shot& sb = firstShot(*b);
+        b->undoStack()->push(new SetFrameMetaCommand(b.get(), sb.id, sb.frames[1].id, 5, false, {}));
+        const QString known = b->saveSerial();
+        const auto second = ProjectStore::save(*b, file);
+        QVERIFY(!second.ok);
+        QCOMPARE(second.error,
+                 file + QStringLiteral(": changed by another program since it was opened or last "
+                                       "saved here; save under another name (Save As) to keep both"));
+        QCOMPARE(contents(file), afterA);
+        QCOMPARE(b->saveSerial(), known);
+        // The snapshot path (the GUI's and the autosaver's) is checked the same way.
+        QVERIFY(!ProjectStore::save(ProjectStore::snapshot(*b), file).ok);
+        QCOMPARE(contents(file), afterA);
+        // Save As keeps both.
+        const auto saveAs = ProjectStore::save(*b, other, {}, ProjectStore::SaveMode::Replace);
+        QVERIFY2(saveAs.ok, qPrintable(saveAs.error));
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(other, q).ok);
+        QCOMPARE(firstShot(*q).frames[1].hold, 5);
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QCOMPARE(firstShot(*q).frames[0].hold, 3);
+        QCOMPARE(firstShot(*q).frames[1].hold, 1);
+
+        // A file without a serial (written before there were any) is accepted.
+        execSql(file, "DELETE FROM meta WHERE key = 'save_serial'");
+        b->setFilePath(QFileInfo(file).absoluteFilePath());
+        const auto old = ProjectStore::save(*b, file);
+        QVERIFY2(old.ok, qPrintable(old.error));
+        QCOMPARE(b->saveSerial(), old.serial);
+    }
+
+    // The autosaver carries the serial: its save updates the project's, so the next save (its
+    // own or an explicit one) passes.
+    void autosaveUpdatesTheSerial()
+    {
+        const QString file = path("autosave-serial.ugproj");
+        QFile::remove(file);
+        {
+            auto p = test::makeProject(64, 64, 2, 1, false);
+            QVERIFY(ProjectStore::save(*p, file).ok);
+        }
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(file, p).ok);
+        const QString loaded = p->saveSerial();
+        Autosaver saver;
+        saver.setIntervalSeconds(0);
+        saver.setProject(p.get());
+        QSignalSpy saved(&saver, &Autosaver::saved), failed(&saver, &Autosaver::failed);
+        for (int hold = 2; hold <= 3; ++hold) {
+            const Shot& s = firstShot(*p);
+            p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, hold, false, {}));
+            saver.saveNow();
+            QVERIFY(saved.wait(10000));
+            QCOMPARE(failed.count(), 0);
+        }
+        QVERIFY(p->saveSerial() != loaded);
+        QCOMPARE(queryText(file, "SELECT value FROM meta WHERE key = 'save_serial'"), p->saveSerial());
+        QVERIFY(ProjectStore::save(ProjectStore::snapshot(*p), file).ok);
+        // What Save does while an autosave runs: wait for it and save at once, before the
+        // autosave's finished signal is delivered. The project knows the autosave's serial by then.
+        p->setSaveSerial(queryText(file, "SELECT value FROM meta WHERE key = 'save_serial'"));
+        const Shot& s = firstShot(*p);
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 6, false, {}));
+        saver.saveNow();
+        QVERIFY(saver.isSaving());
+        saver.waitForFinished();
+        const DocumentSnapshot snap = ProjectStore::snapshot(*p); // as ProjectIo::save() takes it
+        QVERIFY(saved.wait(10000));                               // the autosave's signal, late
+        QCOMPARE(failed.count(), 0);
+        const auto now = ProjectStore::save(snap, file); // on ProjectIo's worker, after that
+        QVERIFY2(now.ok, qPrintable(now.error));
+    }
+
+    // Schema 3 files list every canvas channel: only older files may lack the dried impasto volume.
+    void missingDryVolumeRefusedFromSchema3()
+    {
+        const QString copy = path("no-dry-volume-v3.ugproj");
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(QStringLiteral(UG_TEST_DATA "/old/no-dry-volume.ugproj"), copy));
+        QFile::setPermissions(copy, QFile::ReadOwner | QFile::WriteOwner);
+        // What a schema-2 file migrated by hand (or a damaged schema-3 one) looks like.
+        execSql(copy, "ALTER TABLE shots ADD COLUMN guides TEXT; PRAGMA user_version = 3;");
+        const QString grid = queryText(copy, "SELECT min(grid_id) FROM canvases");
+        const auto v = ProjectStore::validate(copy);
+        QVERIFY(!v.ok);
+        QCOMPARE(v.error, copy + QStringLiteral(": grid %1 lacks channel 'paint.volume.dry'").arg(grid));
+        std::unique_ptr<Project> q;
+        QCOMPARE(ProjectStore::load(copy, q).error, v.error);
+        QVERIFY(!q);
+    }
+
+    void booleanColumnsAreZeroOrOne_data()
+    {
+        QTest::addColumn<QString>("table");
+        QTest::addColumn<QString>("column");
+        QTest::newRow("frames.is_key") << QStringLiteral("frames") << QStringLiteral("is_key");
+        QTest::newRow("layers.visible") << QStringLiteral("layers") << QStringLiteral("visible");
+        QTest::newRow("layers.mask_inverted") << QStringLiteral("layers") << QStringLiteral("mask_inverted");
+        QTest::newRow("shots.ref_above") << QStringLiteral("shots") << QStringLiteral("ref_above");
+    }
+    void booleanColumnsAreZeroOrOne()
+    {
+        QFETCH(QString, table);
+        QFETCH(QString, column);
+        const QString file = path("bool.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(64, 64, 2, 1);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        const QString id =
+            queryText(file, QStringLiteral("SELECT min(id) FROM %1").arg(table).toUtf8().constData());
+        execSql(
+            file,
+            QStringLiteral("UPDATE %1 SET %2 = 5 WHERE id = %3").arg(table, column, id).toUtf8().constData());
+        const auto v = ProjectStore::validate(file);
+        QVERIFY(!v.ok);
+        QCOMPARE(v.error, file + QStringLiteral(": table '%1', row %2: column '%3' is 5, expected 0 or 1")
+                                     .arg(table, id, column));
+        execSql(
+            file,
+            QStringLiteral("UPDATE %1 SET %2 = 1 WHERE id = %3").arg(table, column, id).toUtf8().constData());
+        QVERIFY(ProjectStore::validate(file).ok);
+    }
+
+    // Save As over a file keeps its access rights, writes through a link to the file it names,
+    // and touches no temporary file but its own.
+    void replacingSaveKeepsModeLinksAndOthersTemporaries()
+    {
+        const QString real = path("replaced-real.ugproj");
+        const QString link = path("replaced-link.ugproj");
+        for (const QString& f : {real, link})
+            QFile::remove(f);
+        auto old = test::makeProject(64, 64, 1, 1);
+        QVERIFY(ProjectStore::save(*old, real).ok);
+        QCOMPARE(::chmod(QFile::encodeName(real).constData(), 0444), 0);
+        QVERIFY(QFile::link(real, link));
+        // Another program's save in progress beside it.
+        const QString theirs = link + QStringLiteral(".saving");
+        const QString theirsReal = real + QStringLiteral(".saving");
+        for (const QString& f : {theirs, theirsReal}) {
+            QFile t(f);
+            QVERIFY(t.open(QIODevice::WriteOnly));
+            t.write("someone else's");
+        }
+        auto fresh = test::makeProject(64, 64, 3, 1);
+        const auto r = ProjectStore::save(*fresh, link, {}, ProjectStore::SaveMode::Replace);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        QVERIFY(QFileInfo(link).isSymLink());
+        struct stat st;
+        QCOMPARE(::stat(QFile::encodeName(real).constData(), &st), 0);
+        QCOMPARE(int(st.st_mode & 07777), 0444);
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(real, q).ok);
+        QVERIFY(test::sameDocument(*fresh, *q));
+        QCOMPARE(contents(theirs), QByteArray("someone else's"));
+        QCOMPARE(contents(theirsReal), QByteArray("someone else's"));
+        QCOMPARE(leftovers(real), QStringList{QFileInfo(theirsReal).fileName()});
+        QFile::remove(theirs);
+        QFile::remove(theirsReal);
+        QFile::remove(link);
+        ::chmod(QFile::encodeName(real).constData(), 0644);
+    }
+
+    // A Save As whose last step (the rename) fails leaves the old file recoverable: its journal
+    // is where SQLite looks for it.
+    void failedReplaceKeepsTheOldJournal()
+    {
+        const QString file = path("replace-fails.ugproj");
+        const QString journal = file + QStringLiteral("-journal");
+        QFile::remove(file);
+        QFile::remove(journal);
+        auto old = test::makeProject(64, 64, 1, 1);
+        QVERIFY(ProjectStore::save(*old, file).ok);
+        // A hot journal, as a process that died inside a transaction leaves it.
+        const pid_t pid = fork();
+        if (pid == 0) {
+            sqlite3* db = nullptr;
+            sqlite3_open(QFile::encodeName(file).constData(), &db);
+            sqlite3_exec(db,
+                         "PRAGMA journal_mode = DELETE; BEGIN IMMEDIATE; UPDATE planes SET data = "
+                         "zeroblob(length(data));",
+                         nullptr, nullptr, nullptr);
+            _exit(0);
+        }
+        QVERIFY(pid > 0);
+        int status = 0;
+        QCOMPARE(waitpid(pid, &status, 0), pid);
+        const QByteArray hot = contents(journal);
+        QVERIFY(hot.size() > 512);
+        if (!setImmutable(file, true))
+            QSKIP("this file system (or user) cannot make a file immutable");
+        auto fresh = test::makeProject(64, 64, 2, 1);
+        const auto r = ProjectStore::save(*fresh, file, {}, ProjectStore::SaveMode::Replace);
+        setImmutable(file, false);
+        QVERIFY(!r.ok);
+        QVERIFY2(r.error.startsWith(file + QStringLiteral(": cannot create: ")), qPrintable(r.error));
+        QCOMPARE(contents(journal), hot);
+        QCOMPARE(leftovers(file), QStringList());
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(test::sameDocument(*old, *q));
+    }
+
+    // A grid row's plane list can demand far more memory than the file takes: only the grids
+    // canvases and masks refer to are unpacked, with no more channels than their use has.
+    void gridListsAreBoundedByTheirUse()
+    {
+        const QString file = path("grid-use.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(150, 90, 2, 1);
+        const Shot& s = firstShot(*p);
+        Layer l = s.layers[0];
+        l.mask = sim::TiledGrid(150, 90, 1);
+        l.mask.set(0, 3, 4, 1.0f);
+        p->setLayer(s.id, l);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        const QByteArray saved = contents(file);
+        auto restore = [&] {
+            QFile::remove(file);
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(saved);
+        };
+        // A row nothing refers to, whose list (were it unpacked) would be damaged: it is not read.
+        QStringList many;
+        for (int c = 0; c < 64; ++c)
+            many << QStringLiteral("x%1").arg(c);
+        execSql(file, QStringLiteral("INSERT INTO grids VALUES(999999, 150, 90, '%1', zeroblob(16))")
+                          .arg(many.join(QLatin1Char(',')))
+                          .toUtf8()
+                          .constData());
+        const auto v = ProjectStore::validate(file);
+        QVERIFY2(v.ok, qPrintable(v.error));
+
+        // A canvas with more channels than the project's canvases have.
+        restore();
+        const QString canvasGrid = queryText(file, "SELECT min(grid_id) FROM canvases");
+        execSql(file, "UPDATE grids SET channels = channels || ',x1,x2' WHERE id = (SELECT min(grid_id) FROM "
+                      "canvases)");
+        const int channels = sim::CanvasState::channelCountFor(p->settings().pigmentSlotsPerLayer);
+        QCOMPARE(
+            ProjectStore::validate(file).error,
+            file + QStringLiteral(": grid %1 has %2 channels, more than the %3 a canvas of this project has")
+                       .arg(canvasGrid)
+                       .arg(channels + 2)
+                       .arg(channels));
+
+        // A mask of more than one.
+        restore();
+        const QString maskGrid = queryText(file, "SELECT mask_grid FROM layers WHERE mask_grid IS NOT NULL");
+        QVERIFY(!maskGrid.isEmpty());
+        execSql(file, "UPDATE grids SET channels = 'mask,x1' WHERE id = (SELECT mask_grid FROM layers WHERE "
+                      "mask_grid IS NOT NULL)");
+        QCOMPARE(ProjectStore::validate(file).error,
+                 file + QStringLiteral(": grid %1 is a layer's mask but has 2 channels; a mask has one")
+                            .arg(maskGrid));
     }
 
     void badFiles_data()
