@@ -1398,6 +1398,26 @@
         <source>the key label of frame %1</source>
         <translation>l&apos;étiquette de clé de l&apos;image %1</translation>
     </message>
+    <message>
+        <source>table &apos;%1&apos;, row %2: column &apos;%3&apos; is %4, expected 0 or 1</source>
+        <translation>table &apos;%1&apos;, ligne %2 : la colonne &apos;%3&apos; vaut %4, 0 ou 1 attendu</translation>
+    </message>
+    <message>
+        <source>project setting &apos;save_serial&apos; is longer than 64 characters</source>
+        <translation>le réglage du projet &apos;save_serial&apos; dépasse 64 caractères</translation>
+    </message>
+    <message>
+        <source>grid %1 is a layer&apos;s mask but has %2 channels; a mask has one</source>
+        <translation>la grille %1 est le masque d&apos;un calque mais a %2 canaux ; un masque en a un</translation>
+    </message>
+    <message>
+        <source>grid %1 has %2 channels, more than the %3 a canvas of this project has</source>
+        <translation>la grille %1 a %2 canaux, plus que les %3 d&apos;une toile de ce projet</translation>
+    </message>
+    <message>
+        <source>grid %1 is a layer&apos;s mask and also a canvas</source>
+        <translation>la grille %1 est le masque d&apos;un calque et aussi une toile</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1493,6 +1513,14 @@
     <message>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1 : le dossier %2 n&apos;est pas accessible en écriture</translation>
+    </message>
+    <message>
+        <source>%1: changed by another program since it was opened or last saved here; save under another name (Save As) to keep both</source>
+        <translation>%1 : modifié par un autre programme depuis son ouverture ou son dernier enregistrement ici ; enregistrez sous un autre nom (Enregistrer sous) pour garder les deux</translation>
+    </message>
+    <message>
+        <source>%1: cannot move the journal %2 aside: %3</source>
+        <translation>%1 : impossible de mettre le journal %2 de côté : %3</translation>
     </message>
 </context>
 <context>
@@ -3383,6 +3411,30 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>%1 already exists. Replace it?</source>
         <translation>%1 existe déjà. Le remplacer ?</translation>
     </message>
+    <message>
+        <source>Not saved: the project stays open.</source>
+        <translation>Non enregistré : le projet reste ouvert.</translation>
+    </message>
+    <message>
+        <source>Save cancelled: the project stays open, and the file on disk is as it was.</source>
+        <translation>Enregistrement annulé : le projet reste ouvert, et le fichier sur le disque est tel qu&apos;il était.</translation>
+    </message>
+    <message>
+        <source>A save is under way: open %1 again once it is done.</source>
+        <translation>Un enregistrement est en cours : ouvrez %1 à nouveau une fois terminé.</translation>
+    </message>
+    <message>
+        <source>Another project is being opened.</source>
+        <translation>Un autre projet est en cours d&apos;ouverture.</translation>
+    </message>
+    <message>
+        <source>A project is being opened: save again once it is open.</source>
+        <translation>Un projet est en cours d&apos;ouverture : enregistrez à nouveau une fois qu&apos;il est ouvert.</translation>
+    </message>
+    <message>
+        <source>A save is already under way; the latest changes are saved after it.</source>
+        <translation>Un enregistrement est déjà en cours ; les dernières modifications seront enregistrées ensuite.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3900,10 +3952,6 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Terminez le trait avant de changer de moteur de simulation</translation>
-    </message>
-    <message>
-        <source>recorded input</source>
-        <translation>entrées enregistrées</translation>
     </message>
 </context>
 <context>

@@ -1398,6 +1398,26 @@
         <source>the key label of frame %1</source>
         <translation>het sleutellabel van beeld %1</translation>
     </message>
+    <message>
+        <source>table &apos;%1&apos;, row %2: column &apos;%3&apos; is %4, expected 0 or 1</source>
+        <translation>tabel &apos;%1&apos;, rij %2: kolom &apos;%3&apos; is %4, verwacht 0 of 1</translation>
+    </message>
+    <message>
+        <source>project setting &apos;save_serial&apos; is longer than 64 characters</source>
+        <translation>projectinstelling &apos;save_serial&apos; is langer dan 64 tekens</translation>
+    </message>
+    <message>
+        <source>grid %1 is a layer&apos;s mask but has %2 channels; a mask has one</source>
+        <translation>raster %1 is het masker van een laag maar heeft %2 kanalen; een masker heeft er één</translation>
+    </message>
+    <message>
+        <source>grid %1 has %2 channels, more than the %3 a canvas of this project has</source>
+        <translation>raster %1 heeft %2 kanalen, meer dan de %3 van een doek van dit project</translation>
+    </message>
+    <message>
+        <source>grid %1 is a layer&apos;s mask and also a canvas</source>
+        <translation>raster %1 is het masker van een laag en ook een doek</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
@@ -1493,6 +1513,14 @@
     <message>
         <source>%1: the folder %2 is not writable</source>
         <translation>%1: de map %2 is niet beschrijfbaar</translation>
+    </message>
+    <message>
+        <source>%1: changed by another program since it was opened or last saved here; save under another name (Save As) to keep both</source>
+        <translation>%1: gewijzigd door een ander programma sinds het hier geopend of laatst opgeslagen is; sla op onder een andere naam (Opslaan als) om beide te houden</translation>
+    </message>
+    <message>
+        <source>%1: cannot move the journal %2 aside: %3</source>
+        <translation>%1: kan het journaal %2 niet opzij zetten: %3</translation>
     </message>
 </context>
 <context>
@@ -3383,6 +3411,30 @@ Alles tot dat moment staat in %2.</translation>
         <source>%1 already exists. Replace it?</source>
         <translation>%1 bestaat al. Vervangen?</translation>
     </message>
+    <message>
+        <source>Not saved: the project stays open.</source>
+        <translation>Niet opgeslagen: het project blijft open.</translation>
+    </message>
+    <message>
+        <source>Save cancelled: the project stays open, and the file on disk is as it was.</source>
+        <translation>Opslaan geannuleerd: het project blijft open en het bestand op schijf is zoals het was.</translation>
+    </message>
+    <message>
+        <source>A save is under way: open %1 again once it is done.</source>
+        <translation>Er wordt opgeslagen: open %1 opnieuw als dat klaar is.</translation>
+    </message>
+    <message>
+        <source>Another project is being opened.</source>
+        <translation>Er wordt een ander project geopend.</translation>
+    </message>
+    <message>
+        <source>A project is being opened: save again once it is open.</source>
+        <translation>Er wordt een project geopend: sla opnieuw op als het open is.</translation>
+    </message>
+    <message>
+        <source>A save is already under way; the latest changes are saved after it.</source>
+        <translation>Er wordt al opgeslagen; de laatste wijzigingen worden daarna opgeslagen.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3900,10 +3952,6 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Maak de streek af voordat de simulatiebackend verandert</translation>
-    </message>
-    <message>
-        <source>recorded input</source>
-        <translation>opgenomen invoer</translation>
     </message>
 </context>
 <context>

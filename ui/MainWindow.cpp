@@ -62,6 +62,8 @@
 #include <QUndoView>
 #include <QtPlugin>
 
+#include <utility>
+
 // The pointer input plugins, built static; see ui/CMakeLists.txt.
 Q_IMPORT_PLUGIN(MousePlugin)
 Q_IMPORT_PLUGIN(TabletPlugin)
@@ -247,13 +249,23 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_drying, &DryingDock::statusChanged, this, &MainWindow::updateStatus);
     connect(m_io, &ProjectIo::saved, this, [this](const QString& path, const core::ProjectStore::Result& r) {
         if (!r.ok) {
+            // What waited for this save waits no more: the user stays on this project.
+            const bool putOff = bool(m_afterSave);
+            m_afterSave = nullptr;
+            m_queuedSave.clear();
+            m_queuedSaveProject = nullptr;
+            m_closeAfterSave = false;
             if (!r.cancelled) {
                 QMessageBox::warning(this, tr("Save failed"), r.error);
                 Q_EMIT ioFailed(r.error);
+                if (putOff)
+                    statusBar()->showMessage(tr("Not saved: the project stays open."), 5000);
             } else {
-                statusBar()->showMessage(tr("Save cancelled; the file on disk is as it was."), 5000);
+                statusBar()->showMessage(
+                    putOff ? tr("Save cancelled: the project stays open, and the file on disk is as it was.")
+                           : tr("Save cancelled; the file on disk is as it was."),
+                    5000);
             }
-            m_closeAfterSave = false;
             return;
         }
         m_recoveredUnsaved = false;
@@ -262,10 +274,12 @@ MainWindow::MainWindow(QWidget* parent)
         updateTitle();
         statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);
         Q_EMIT projectSaved(path);
-        if (m_closeAfterSave) {
-            m_closeAfterSave = false;
-            QTimer::singleShot(0, this, &QWidget::close);
-        }
+        // A save asked for during this one holds later edits: the close or the put-off action
+        // waits for it too. (It starts from the event loop, not inside the worker's signal.)
+        if (!m_queuedSave.isEmpty())
+            QTimer::singleShot(0, this, &MainWindow::startQueuedSave);
+        else
+            continueAfterSave();
     });
     connect(m_io, &ProjectIo::loaded, this,
             [this](const QString& path, core::Project* project, const core::ProjectStore::Result& r) {
@@ -942,6 +956,9 @@ void MainWindow::newDefaultProject()
 
 void MainWindow::setProject(std::unique_ptr<core::Project> project)
 {
+    // What belonged to the document being replaced: recovered-and-unsaved, an action put off.
+    m_recoveredUnsaved = false;
+    m_afterSave = nullptr;
     if (m_player->isPlaying())
         toggleFlip();
     m_flipCache->setProject(nullptr, 0);
@@ -1090,15 +1107,12 @@ void MainWindow::updateRecentMenu()
         const QString path = files.at(i);
         QAction* a = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
         a->setToolTip(path);
-        connect(a, &QAction::triggered, this, [this, path] {
-            if (maybeSave())
-                openFile(path);
-        });
+        connect(a, &QAction::triggered, this, [this, path] { openRecent(path); });
     }
     m_recentMenu->setEnabled(!files.isEmpty());
 }
 
-bool MainWindow::maybeSave()
+bool MainWindow::maybeSave(std::function<void()> retry)
 {
     const core::Project* p = m_session->project();
     if (!p || (!p->isModified() && !m_recoveredUnsaved))
@@ -1108,16 +1122,36 @@ bool MainWindow::maybeSave()
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Discard)
         return true;
-    if (answer == QMessageBox::Save) {
-        // The save runs on a worker; the caller's action goes on only after it (not now).
-        fileSave();
-    }
+    // The save runs on a worker: the caller's action goes on only after it (not now), and not
+    // at all when it fails or is cancelled.
+    if (answer == QMessageBox::Save && fileSave() && retry)
+        m_afterSave = std::move(retry);
     return false;
+}
+
+void MainWindow::continueAfterSave()
+{
+    if (m_closeAfterSave) {
+        m_closeAfterSave = false;
+        m_afterSave = nullptr;
+        QTimer::singleShot(0, this, &QWidget::close);
+    } else if (m_afterSave) {
+        QTimer::singleShot(0, this, std::exchange(m_afterSave, nullptr));
+    }
+}
+
+void MainWindow::startQueuedSave()
+{
+    const QString path = std::exchange(m_queuedSave, QString());
+    const bool sameProject = m_queuedSaveProject && m_queuedSaveProject == m_session->project();
+    m_queuedSaveProject = nullptr;
+    if (path.isEmpty() || !sameProject || !saveTo(path))
+        continueAfterSave();
 }
 
 void MainWindow::fileNew()
 {
-    if (!maybeSave())
+    if (!maybeSave([this] { fileNew(); }))
         return;
     NewProjectDialog dialog(this);
     if (dialog.exec() != QDialog::Accepted)
@@ -1131,16 +1165,29 @@ void MainWindow::fileNew()
 
 void MainWindow::fileOpen()
 {
-    if (!maybeSave())
+    if (!maybeSave([this] { fileOpen(); }))
         return;
     const QString path = QFileDialog::getOpenFileName(this, tr("Open Project"), QString(), kFileFilter());
     if (!path.isEmpty())
         openFile(path);
 }
 
+void MainWindow::openRecent(const QString& path)
+{
+    if (maybeSave([this, path] { openRecent(path); }))
+        openFile(path);
+}
+
 bool MainWindow::openFile(const QString& path)
 {
-    return m_io->load(path);
+    if (m_io->load(path))
+        return true;
+    statusBar()->showMessage(
+        m_io->isSaving()
+            ? tr("A save is under way: open %1 again once it is done.").arg(QFileInfo(path).fileName())
+            : tr("Another project is being opened."),
+        5000);
+    return false;
 }
 
 bool MainWindow::fileSave()
@@ -1177,6 +1224,19 @@ bool MainWindow::saveTo(const QString& path)
         return false;
     if (path.isEmpty())
         return fileSave();
+    if (m_io->isBusy()) {
+        if (!m_io->isSaving()) {
+            statusBar()->showMessage(tr("A project is being opened: save again once it is open."), 5000);
+            return false;
+        }
+        // The save under way writes the state from when it began: this one follows it with
+        // the latest (one queued save, the last asked for).
+        m_queuedSave = path;
+        m_queuedSaveProject = p;
+        statusBar()->showMessage(tr("A save is already under way; the latest changes are saved after it."),
+                                 5000);
+        return true;
+    }
     // An autosave in flight writes an older state than this save: it stops where it is.
     m_autosaver->cancelAndWait();
     commitForSave();

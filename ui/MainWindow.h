@@ -11,6 +11,7 @@
 #include <QMainWindow>
 #include <QPointer>
 
+#include <functional>
 #include <memory>
 
 class QAction;
@@ -68,6 +69,7 @@ public:
     // Opens a file through the worker; the result arrives later (projectOpened / ioFailed).
     bool openFile(const QString& path);
     // Saves to `path` (empty: the project's own file, or ask); false when nothing was started.
+    // While a save runs, this one is queued (the latest request) and starts when it is done.
     bool saveTo(const QString& path);
     // Asks about recovery copies left by a crashed session (called once at start).
     void offerRecovery();
@@ -129,9 +131,15 @@ private:
     void updateReference();
     void updateRecentMenu();
     void addRecentFile(const QString& path);
-    bool maybeSave(); // true: go on (saved, discarded, or nothing to save)
+    // true: go on (discarded, or nothing to save). A Save started here runs `retry` once it
+    // succeeds (the action asks again then, should the project have changed during the save).
+    bool maybeSave(std::function<void()> retry = {});
     void fileNew();
     void fileOpen();
+    void openRecent(const QString& path);
+    void startQueuedSave();
+    // What waited for the save that just succeeded: the close, or the action maybeSave() put off.
+    void continueAfterSave();
     bool fileSave();
     bool fileSaveAs();
     void importReference();
@@ -201,6 +209,9 @@ private:
     bool m_closeAfterSave = false; // a close waits for the save in flight, then asks again
     bool m_closeAfterLoad = false; // a close cancelled the load in flight and waits for it
     bool m_recoveredUnsaved = false;
+    std::function<void()> m_afterSave; // put off by the prompt's Save: runs when that save succeeds
+    QString m_queuedSave;              // a save asked for while another ran
+    QPointer<core::Project> m_queuedSaveProject;
 };
 
 } // namespace ug::ui

@@ -36,6 +36,7 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -44,15 +45,22 @@
 #include <QMouseEvent>
 #include <QPointingDevice>
 #include <QPushButton>
+#include <QScopeGuard>
+#include <QSemaphore>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTabletEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QThreadPool>
 #include <QTranslator>
 #include <QUndoStack>
 #include <QWindow>
+
+#include <functional>
+#include <memory>
 
 using namespace ug;
 
@@ -150,6 +158,75 @@ private:
                 if (QAbstractButton* b = box->button(which))
                     b->click();
         });
+    }
+
+    // Answers the first modal `T` shown within 20 s with `answer` (it may come after a save).
+    template <class T> void answerDialogWhenShown(std::function<void(T*)> answer)
+    {
+        auto* poll = new QTimer(m_window.get());
+        auto clock = std::make_shared<QElapsedTimer>();
+        clock->start();
+        QObject::connect(poll, &QTimer::timeout, poll, [poll, clock, answer] {
+            if (auto* d = qobject_cast<T*>(QApplication::activeModalWidget())) {
+                poll->stop();
+                answer(d);
+            } else if (clock->elapsed() > 20000) {
+                poll->stop();
+            }
+        });
+        poll->start(50);
+    }
+    // Holds every thread of the global pool (the one ProjectIo's worker runs on) until the
+    // returned guard goes: a save started meanwhile stays under way.
+    static auto holdWorkerPool()
+    {
+        auto gate = std::make_shared<QSemaphore>(0);
+        QThreadPool* pool = QThreadPool::globalInstance();
+        const int n = pool->maxThreadCount();
+        auto started = std::make_shared<QSemaphore>(0);
+        for (int i = 0; i < n; ++i)
+            pool->start([gate, started] {
+                started->release();
+                gate->acquire();
+            });
+        started->acquire(n);
+        return qScopeGuard([gate, n] { gate->release(n); });
+    }
+    // An edit that leaves the project modified without a stroke: the active layer's opacity.
+    void setOpacity(float opacity)
+    {
+        const core::Id shot = m_window->session()->shotId(), layer = m_window->session()->activeLayerId();
+        core::Layer l = *project()->layer(shot, layer);
+        l.opacity = opacity;
+        stack()->push(new core::SetLayerCommand(project(), shot, l, QStringLiteral("opacity")));
+    }
+    float savedOpacity(const QString& path) const
+    {
+        std::unique_ptr<core::Project> back;
+        if (!core::ProjectStore::load(path, back).ok)
+            return -1.0f;
+        const ui::ProjectSession* s = m_window->session();
+        return back->layer(s->shotId(), s->activeLayerId())->opacity;
+    }
+    QAction* recentAction(const QString& path) const
+    {
+        for (QAction* a : m_window->findChildren<QAction*>())
+            if (a->toolTip() == path)
+                return a;
+        qWarning("no recent file %s", qPrintable(path));
+        return nullptr;
+    }
+    // Two saved projects, `b` (two layers) then the open one at `a` (one layer), edited since.
+    void twoProjectsEdited(const QString& a, const QString& b)
+    {
+        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+        QVERIFY(m_window->saveTo(b));
+        QVERIFY(saved.wait(10000));
+        smallProject(1);
+        QVERIFY(m_window->saveTo(a));
+        QVERIFY(saved.wait(10000));
+        setOpacity(0.5f);
+        QVERIFY(m_window->isWindowModified());
     }
 
 private Q_SLOTS:
@@ -568,8 +645,13 @@ private Q_SLOTS:
         QVERIFY(m_window->saveTo(path));
         QVERIFY(saved.wait(10000));
         QSignalSpy loaded(m_window->io(), &ui::ProjectIo::loaded);
-        QVERIFY(m_window->openFile(path));
-        QVERIFY(!m_window->close()); // busy: waits
+        {
+            // The open stays under way until the close has asked (a small file could be read
+            // before it, and the close would then not wait).
+            const auto hold = holdWorkerPool();
+            QVERIFY(m_window->openFile(path));
+            QVERIFY(!m_window->close()); // busy: waits
+        }
         QVERIFY(loaded.count() == 1 || loaded.wait(10000));
         QTRY_VERIFY(!m_window->io()->isBusy());
         QTest::qWait(50); // the close it queued has run by now
@@ -710,6 +792,137 @@ private Q_SLOTS:
             again->canvas(session->shotId(), session->frameId(), session->activeLayerId());
         QVERIFY(copied && *copied == painted);
         answerNextMessageBox(QMessageBox::Discard);
+    }
+
+    // "Save" in the unsaved-changes prompt saves, then carries out what the user asked for.
+    void promptSaveThenCarriesOn_data()
+    {
+        QTest::addColumn<QString>("action");
+        QTest::newRow("open recent") << QStringLiteral("recent");
+        QTest::newRow("open") << QStringLiteral("open");
+        QTest::newRow("new") << QStringLiteral("new");
+    }
+    void promptSaveThenCarriesOn()
+    {
+        QFETCH(QString, action);
+        // Files of this row's own: each row's window saves its own first project.
+        const QString a = g_home->filePath(QStringLiteral("carry-a-%1.ugproj").arg(action));
+        const QString b = g_home->filePath(QStringLiteral("carry-b-%1.ugproj").arg(action));
+        twoProjectsEdited(a, b);
+        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        answerNextMessageBox(QMessageBox::Save);
+        if (action == QLatin1String("recent")) {
+            QAction* recent = recentAction(b);
+            QVERIFY(recent);
+            recent->trigger();
+        } else if (action == QLatin1String("open")) {
+            answerDialogWhenShown<QFileDialog>([b](QFileDialog* d) {
+                d->selectFile(b);
+                static_cast<QDialog*>(d)->accept(); // protected in QFileDialog
+            });
+            m_window->action(QStringLiteral("actionOpen"))->trigger();
+        } else {
+            answerDialogWhenShown<ui::NewProjectDialog>([](ui::NewProjectDialog* d) { d->accept(); });
+            m_window->action(QStringLiteral("actionNew"))->trigger();
+        }
+        QVERIFY(saved.count() == 1 || saved.wait(10000));
+        QCOMPARE(saved.first().first().toString(), a);
+        QCOMPARE(savedOpacity(a), 0.5f);
+        if (action == QLatin1String("new")) {
+            QTRY_VERIFY_WITH_TIMEOUT(project()->filePath().isEmpty(), 10000);
+        } else {
+            QVERIFY(opened.count() == 1 || opened.wait(10000));
+            QCOMPARE(opened.first().first().toString(), b);
+            QCOMPARE(project()->filePath(), b);
+        }
+        QVERIFY(!m_window->isWindowModified());
+    }
+
+    // A prompted save that is cancelled opens nothing: the project stays, and the status bar
+    // says so.
+    void promptSaveCancelledStays()
+    {
+        const QString a = g_home->filePath(QStringLiteral("stay-a.ugproj"));
+        const QString b = g_home->filePath(QStringLiteral("stay-b.ugproj"));
+        twoProjectsEdited(a, b);
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        {
+            auto hold = holdWorkerPool();
+            answerNextMessageBox(QMessageBox::Save);
+            QAction* recent = recentAction(b);
+            QVERIFY(recent);
+            recent->trigger();
+            QVERIFY(m_window->io()->isSaving());
+            m_window->io()->cancel();
+        }
+        QVERIFY(saved.wait(10000));
+        QVERIFY(saved.first().at(1).value<core::ProjectStore::Result>().cancelled);
+        QTest::qWait(200);
+        QCOMPARE(opened.count(), 0);
+        QCOMPARE(project()->filePath(), a);
+        QVERIFY(m_window->isWindowModified());
+        QVERIFY2(m_window->statusBar()->currentMessage().contains(QStringLiteral("stays open")),
+                 qPrintable(m_window->statusBar()->currentMessage()));
+    }
+
+    // Save while a save runs is not dropped: it says so and saves the latest state after it.
+    void saveDuringSaveIsQueued()
+    {
+        const QString path = g_home->filePath(QStringLiteral("queued.ugproj"));
+        setOpacity(0.5f);
+        QSignalSpy saved(m_window->io(), &ui::ProjectIo::saved);
+        {
+            auto hold = holdWorkerPool();
+            QVERIFY(m_window->saveTo(path));
+            QVERIFY(m_window->io()->isSaving());
+            setOpacity(0.25f); // after the first save's snapshot
+            QVERIFY(m_window->saveTo(path));
+            QVERIFY2(m_window->statusBar()->currentMessage().contains(QStringLiteral("already under way")),
+                     qPrintable(m_window->statusBar()->currentMessage()));
+        }
+        QTRY_COMPARE_WITH_TIMEOUT(saved.count(), 2, 10000);
+        QVERIFY(saved.at(0).at(1).value<core::ProjectStore::Result>().ok);
+        QVERIFY(saved.at(1).at(1).value<core::ProjectStore::Result>().ok);
+        QCOMPARE(savedOpacity(path), 0.25f);
+        QTRY_VERIFY(!m_window->isWindowModified());
+        QVERIFY(!m_window->io()->isBusy());
+    }
+
+    // Recovered work is unsaved work, but only until another project takes its place.
+    void otherProjectAfterRecoveryIsClean()
+    {
+        const QString recoveryDir = core::Autosaver::recoveryDirectory();
+        auto clearRecovery = [recoveryDir] {
+            for (const QString& f : QDir(recoveryDir).entryList({QStringLiteral("*.ugproj")}))
+                QFile::remove(recoveryDir + QLatin1Char('/') + f);
+        };
+        clearRecovery();
+        auto cleanUp = qScopeGuard(clearRecovery);
+        const QString other = g_home->filePath(QStringLiteral("after-recovery.ugproj"));
+        QVERIFY(core::ProjectStore::save(*project(), other).ok);
+        setOpacity(0.5f);
+        QDir().mkpath(recoveryDir);
+        const QString orphan = recoveryDir + QStringLiteral("/untitled-2-1.ugproj");
+        QVERIFY(core::ProjectStore::save(*project(), orphan).ok);
+        QCOMPARE(core::Autosaver::recoverableFiles(), QStringList{orphan});
+
+        m_window->newDefaultProject();
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        answerNextMessageBox(QMessageBox::Yes);
+        m_window->offerRecovery();
+        QVERIFY(opened.wait(10000));
+        QTRY_VERIFY(m_window->isWindowModified());
+
+        QVERIFY(m_window->openFile(other));
+        QVERIFY(opened.wait(10000));
+        QCOMPARE(project()->filePath(), other);
+        QVERIFY(!m_window->isWindowModified());
+        m_window->newDefaultProject();
+        QVERIFY(!m_window->isWindowModified());
+        answerNextMessageBox(QMessageBox::Cancel); // should the prompt come, it keeps the window
+        QVERIFY(m_window->close());
     }
 
     void dockLayoutRestored()
