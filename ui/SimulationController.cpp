@@ -1119,11 +1119,6 @@ void SimulationController::recCanvasLoad(const core::FrameSimulation& sim, int l
         m_recWriter->writeCommand(c);
 }
 
-void SimulationController::recordCommand(const QString& type)
-{
-    post([this, type](std::unique_ptr<core::FrameSimulation>&) { recCommand(type, {}); });
-}
-
 void SimulationController::recStart(core::FrameSimulation& sim)
 {
     if (!m_recWriter)

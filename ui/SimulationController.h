@@ -121,9 +121,8 @@ public:
     void storeRecording(); // writes what was recorded so far into the document
     bool isRecording() const { return m_recordFrameId != 0; }
     core::Id recordingFrameId() const { return m_recordFrameId; }
-    // Records a GUI command into the frame's recording, in the worker's order. (What undo
-    // and redo do to a frame's paint goes into its recording as the canvas they leave.)
-    void recordCommand(const QString& type);
+    // (What undo and redo do to a frame's paint goes into its recording as the canvas they
+    // leave: onCanvasChanged, onUndoIndexChanged.)
 
     // Whole-session recording to a file (File > Record Session): everything the live frame
     // and its successors go through, from now until stopSessionRecording(), replayable by
