@@ -47,7 +47,7 @@ struct SimParams
 
     // Evaporation
     double evaporation = 0.004;          // mm/s from the water surface
-    double edgeEvaporation = 6.0;        // extra factor times (1 - M') near the wet-area edge
+    double edgeEvaporation = 20.0;       // extra factor times (1 - M') near the wet-area edge
     double capillaryEvaporation = 0.002; // mm/s from the paper where no surface water is left
 
     // Paint body

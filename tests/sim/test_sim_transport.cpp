@@ -212,10 +212,29 @@ void TestSimTransport::extremeInputsStayFiniteAndPositive()
         huge.pigment.weights[1] = 1.0f;
         st.apply(huge);
         st.apply(deposit(c + 3, c, 2.0, 1e-7, 1, 1e-7f));
+        int moved = 0;
         for (int i = 0; i < 20; ++i) {
-            st.apply(pushOp(c, c, (i % 2 ? 1 : -1) * 1e5, 3e4, 4.0, 0.1)); // far beyond any CFL
-            st.step(i % 3 == 0 ? 1e3 : 0.5);                                // huge dt
+            // Far beyond any CFL, and on the canvas: 12 mm (48 cells) across the paint in
+            // 0.12 ms (the largest speed an op may have), more than the push's substeps can
+            // follow at its Courant number.
+            const double dir = i % 2 ? 1.0 : -1.0;
+            const CanvasState before = st.state();
+            st.apply(pushOp(c - dir * 6.0, c + (i % 3 - 1) * 2.0, dir * 1e5, (i % 4 < 2 ? 1 : -1) * 3e4, 4.0,
+                            1.2e-4));
+            if (!(st.state() == before))
+                ++moved;
+            // What it moves arrives somewhere: every pigment's total is kept.
+            for (int k = 0; k < 2; ++k) {
+                const CanvasState after = st.state();
+                const double a = before.totalSuspended(k) + before.totalDeposited(k);
+                const double b = after.totalSuspended(k) + after.totalDeposited(k);
+                QVERIFY2(std::abs(b - a) <= 1e-5 * a, mediumId(m).data());
+            }
+            st.step(i % 3 == 0 ? 1e3 : 0.5); // huge dt
         }
+        // The first push (before any step has dried the paint) moves it, in every medium.
+        qInfo("%s: %d of 20 extreme pushes changed the canvas", mediumId(m).data(), moved);
+        QVERIFY2(moved >= 1, mediumId(m).data());
         double mn;
         const CanvasState out = st.state();
         QVERIFY2(allFinite(out, &mn), mediumId(m).data());

@@ -14,6 +14,7 @@ class TestSimWatercolour : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    void edgeDarkening_data();
     void edgeDarkening();
     void granulation();
     void granulationDriftWithoutDiffusion();
@@ -23,12 +24,24 @@ private Q_SLOTS:
 };
 
 // A blob dried on paper leaves more pigment at its rim than inside (flow towards the
-// faster-evaporating edge carries suspended pigment there).
+// faster-evaporating edge carries suspended pigment there), at the default drying speed and
+// faster, and at two resolutions of the same physical canvas.
+void TestSimWatercolour::edgeDarkening_data()
+{
+    QTest::addColumn<int>("cells");
+    QTest::addColumn<double>("speed");
+    QTest::newRow("128 cells, drying x1") << 128 << 1.0;
+    QTest::newRow("256 cells, drying x1") << 256 << 1.0;
+    QTest::newRow("128 cells, drying x4") << 128 << 4.0;
+}
+
 void TestSimWatercolour::edgeDarkening()
 {
+    QFETCH(int, cells);
+    QFETCH(double, speed);
     const double mm = 32.0;
-    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate::HotPress, {curtis("Quinacridone Rose")});
-    s.drying.globalSpeed = 4.0;
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::HotPress, {curtis("Quinacridone Rose")});
+    s.drying.globalSpeed = speed;
     CpuStepper st(s, 2);
     const double R = 6.0, c = mm / 2;
     ToolOp op = deposit(c, c, R, 0.25, 0, 0.4f);
@@ -36,15 +49,26 @@ void TestSimWatercolour::edgeDarkening()
     st.apply(op);
     const int steps = stepUntilDry(st, 0.1, 3000);
     const CanvasState out = st.state();
-    const double dx = mm / 128;
+    const double dx = mm / cells;
     auto dep = [&](int x, int y) { return double(out.grid().at(CanvasState::depositedChannel(0), x, y)); };
-    // The rim: the outermost millimetre that holds pigment.
-    const auto [rimSum, rimN] = ring(out, dx, c, c, R - 1.2, R, dep);
     const auto [inSum, inN] = ring(out, dx, c, c, 0.0, R / 2, dep);
-    const double rim = rimSum / rimN, interior = inSum / inN;
-    qInfo("edge darkening: %d steps, rim %.4f interior %.4f ratio %.2f", steps, rim, interior, rim / interior);
+    const double interior = inSum / inN;
+    // The blob's edge: the outermost ring of one cell whose deposit is at least half the
+    // interior's (the faint fringe beyond it is not what an eye calls the blob). The rim is the
+    // outermost millimetre inside that edge.
+    double edge = 0.0;
+    for (double r = 0.0; r < 2.0 * R; r += dx) {
+        const auto [sum, n] = ring(out, dx, c, c, r, r + dx, dep);
+        if (n > 0 && sum / n >= 0.5 * interior)
+            edge = r + dx;
+    }
+    const auto [rimSum, rimN] = ring(out, dx, c, c, edge - 1.0, edge, dep);
+    const double rim = rimSum / rimN;
+    qInfo("edge darkening: %d steps, edge at %.2f mm, rim %.4f interior %.4f ratio %.2f", steps, edge, rim,
+          interior, rim / interior);
     QVERIFY(out.total(Channel::Water) == 0.0);
-    QVERIFY(rim >= 1.5 * interior);
+    QVERIFY(edge > R - 1.0 && edge < R + 2.0);
+    QVERIFY2(rim >= 1.5 * interior, qPrintable(QStringLiteral("rim/interior %1").arg(rim / interior)));
 }
 
 // A strongly granulating pigment settles into the paper's valleys: its deposit correlates
@@ -169,10 +193,14 @@ void TestSimWatercolour::glazing()
     const CanvasState dried = bottom.state();
     CpuStepper top(s, 2);
     top.apply(deposit(c, c, 6.0, 0.2, 1, 0.5f));
-    stepUntilDry(top, 0.1, 3000);
-    // The dry layer is untouched by the other layer's simulation, and in one layer a new
-    // wash over dried, staining pigment lifts little of it.
+    const int topSteps = stepUntilDry(top, 0.1, 3000);
+    // The dry layer, stepped alongside while the wash on the layer above dries, keeps every
+    // bit (and goes idle); in one layer, a new wash over dried, staining pigment lifts little
+    // of it.
+    for (int i = 0; i < topSteps; ++i)
+        bottom.step(0.1);
     QVERIFY(bottom.state() == dried);
+    QCOMPARE(bottom.lastStats().steppedTiles, 0);
     CpuStepper same(s, 2);
     same.setState(dried);
     const double before = dried.totalDeposited(0);
