@@ -748,6 +748,7 @@ ToolResult CpuStepper::pointwise(const ToolOp& op)
         for (int k = 0; k < slots; ++k) {
             tt.suspended[k] = mp(CanvasState::suspendedChannel(k));
             tt.deposited[k] = mp(CanvasState::depositedChannel(k));
+            tt.staining[k] = m_setup.pigments[std::size_t(k)].staining;
         }
         tt.height = pg.plane(t, Paper::Height);
         tt.mask = (mask && !mask->isEmpty(t, 0)) ? mask->plane(t, 0) : nullptr;

@@ -755,6 +755,11 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
         wsum += op.pigment.weights[std::size_t(k)];
     p.set("uWsum", wsum);
     p.set("uWeights", op.pigment.weights.data(), kMaxPigmentSlots);
+    std::array<float, kMaxPigmentSlots> staining;
+    staining.fill(1.0f);
+    for (int k = 0; k < slots; ++k)
+        staining[std::size_t(k)] = setup.pigments[std::size_t(k)].staining;
+    p.set("uStaining", staining.data(), kMaxPigmentSlots);
     p.set("uFullWater", float(sp.fullWater));
     p.set("uWetThreshold", float(sp.wetThreshold));
     p.set("uGrainSoftness", float(sp.grainSoftness));

@@ -123,9 +123,10 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                         const float take = (g - b) * f * 0.5f;
                         g -= take;
                         r.pigmentTaken[std::size_t(k)] += take;
-                        // Scrubbing lifts a little settled pigment, less for staining ones.
+                        // Scrubbing lifts a little settled pigment, less for staining ones
+                        // (as the paper transfer's lifting: in inverse proportion).
                         float& d = t.deposited[k][i];
-                        const float lift = d * f * 0.05f;
+                        const float lift = d * f * 0.05f / t.staining[k];
                         d -= lift;
                         r.pigmentTaken[std::size_t(k)] += lift;
                     }
@@ -169,6 +170,13 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     const float take = t.paperWater[i] * f * 0.5f;
                     t.paperWater[i] -= take;
                     r.waterTaken += take;
+                }
+                // Wet oil paint comes away with its pigment: the same fraction of the volume
+                // as of the suspended pigment, so the paint left keeps its concentration.
+                if (impasto && t.volume) {
+                    const float take = t.volume[i] * f;
+                    t.volume[i] -= take;
+                    r.volumeTaken += take;
                 }
                 for (int k = 0; k < t.slots; ++k) {
                     const float take = t.suspended[k][i] * f;

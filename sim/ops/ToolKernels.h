@@ -20,6 +20,7 @@ struct ToolTile
     float* dryVolume = nullptr;
     float* suspended[16] = {};
     float* deposited[16] = {};
+    float staining[16] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}; // per slot, > 0
     const float* height = nullptr;
     const float* mask = nullptr; // may be null
     int slots = 0;

@@ -190,6 +190,7 @@ private Q_SLOTS:
     void pushWetWatercolour();
     void impastoPushSpatulaDrying();
     void pointwiseTools();
+    void scrubAndTissueOnSettledPaint();
     void dryMedia();
     void masks();
     void sampledFootprintAndTilt();
@@ -318,6 +319,40 @@ void TestConformance::pointwiseTools()
             r.push_back(st.apply(t));
             st.step(1.0 / 30);
         }
+    });
+}
+
+// Tools on paint that is already there: a clean wet brush scrubbing dried watercolour (a
+// staining and a non-staining pigment lift differently), and a tissue on wet oil paint
+// (it takes volume with the pigment).
+void TestConformance::scrubAndTissueOnSettledPaint()
+{
+    const double mm = 32.0, c = mm / 2;
+    const std::vector<Pigment> pig = {curtis("Cerulean Blue"), curtis("Burnt Umber")};
+    LayerSetup wc = setup(128, mm, Medium::Watercolour, Substrate::ColdPress, pig);
+    conform("scrub", wc, [&](Stepper& st, std::vector<ToolResult>& r) {
+        CanvasState s(128, 128, 2);
+        s.grid().fill(CanvasState::depositedChannel(0), 0.4f);
+        s.grid().fill(CanvasState::depositedChannel(1), 0.4f);
+        st.setState(s);
+        for (int i = 0; i < 4; ++i)
+            r.push_back(st.apply(deposit(c + i, c, 4.0, 0.3, -1, 0.0f)));
+        st.step(1.0 / 30);
+    });
+    LayerSetup oil = setup(128, mm, Medium::Impasto, Substrate::Glass, pig);
+    conform("tissue on oil", oil, [&](Stepper& st, std::vector<ToolResult>& r) {
+        r.push_back(st.apply(deposit(c, c, 8.0, 0.0, 0, 0.6f)));
+        r.push_back(st.apply(deposit(c + 3, c, 5.0, 0.0, 1, 0.4f)));
+        ToolOp t;
+        t.kind = ToolKind::Absorb;
+        t.x = c + 1.0;
+        t.y = c;
+        t.radius = 4.0;
+        t.strength = 0.7;
+        t.seed = 77;
+        r.push_back(st.apply(t));
+        QVERIFY(r.back().volumeTaken > 0.0);
+        st.step(1.0 / 30);
     });
 }
 

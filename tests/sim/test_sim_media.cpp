@@ -27,6 +27,8 @@ private Q_SLOTS:
     void permanentlyWetNeverDries();
     void dryingSpeedScalesDrying();
     void toolsRemoveAndAdd();
+    void tissueLiftsWetOilPaint();
+    void scrubbingLiftsStainingPigmentLess();
     void paperIsDeterministicAndResolutionIndependent();
     void fillIsDeterministicAndFast();
 };
@@ -363,6 +365,55 @@ void TestSimMedia::toolsRemoveAndAdd()
     ToolOp loaded = deposit(8, 8, 2.0, 0.3, 0, 3.0f);
     const ToolResult rl = d.apply(loaded);
     QVERIFY(rl.pigmentGiven[0] > 0.0);
+}
+
+// A tissue on wet oil paint takes paint, not just its pigment: the volume goes with the
+// pigment in the same proportion, so what stays keeps its colour, and what went is reported.
+void TestSimMedia::tissueLiftsWetOilPaint()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Impasto, Substrate::Glass, {curtis("Cadmium Red")});
+    CpuStepper st(s, 2);
+    st.apply(deposit(8, 8, 6.0, 0.0, 0, 0.6f));
+    const CanvasState s0 = st.state();
+    ToolOp tissue = deposit(8, 8, 3.0, 0.0, -1, 0.0f);
+    tissue.kind = ToolKind::Absorb;
+    tissue.strength = 0.8;
+    const ToolResult r = st.apply(tissue);
+    const CanvasState s1 = st.state();
+    const double v0 = s0.total(Channel::PaintVolume), v1 = s1.total(Channel::PaintVolume);
+    qInfo("tissue on wet oil paint: volume %.4f -> %.4f (taken %.4f), pigment taken %.4f", v0, v1,
+          r.volumeTaken, r.pigmentTaken[0]);
+    QVERIFY(r.volumeTaken > 0.0);
+    QVERIFY(std::abs(v0 - r.volumeTaken - v1) <= 1e-5 * v0);
+    QVERIFY(std::abs(s0.totalSuspended(0) - r.pigmentTaken[0] - s1.totalSuspended(0)) <=
+            1e-5 * s0.totalSuspended(0));
+    // Under the tissue's centre the paint is thinner, at the concentration it had.
+    const float pv0 = s0.at(Channel::PaintVolume, 32, 32), pv1 = s1.at(Channel::PaintVolume, 32, 32);
+    const float g0 = s0.grid().at(CanvasState::suspendedChannel(0), 32, 32);
+    const float g1 = s1.grid().at(CanvasState::suspendedChannel(0), 32, 32);
+    QVERIFY(pv0 > 0.0f && pv1 < 0.5f * pv0);
+    QVERIFY(std::abs(g1 / pv1 - g0 / pv0) <= 1e-5f * (g0 / pv0));
+}
+
+// A clean wet brush scrubbed over dried paint lifts some of it: a staining pigment (Burnt
+// Umber, staining 9.3) much less than a non-staining one (Cerulean Blue, 1.0) with the same
+// deposit.
+void TestSimMedia::scrubbingLiftsStainingPigmentLess()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::HotPress,
+                         {curtis("Cerulean Blue"), curtis("Burnt Umber")});
+    CanvasState dried(64, 64, 2);
+    dried.grid().fill(CanvasState::depositedChannel(0), 0.5f);
+    dried.grid().fill(CanvasState::depositedChannel(1), 0.5f);
+    CpuStepper st(s, 2);
+    st.setState(dried);
+    for (int i = 0; i < 30; ++i)
+        st.apply(deposit(8, 8, 4.0, 0.3, -1, 0.0f)); // clean, wet
+    const double d0 = dried.totalDeposited(0), d1 = st.state().totalDeposited(0);
+    const double u0 = dried.totalDeposited(1), u1 = st.state().totalDeposited(1);
+    qInfo("scrubbing: cerulean deposit %.3f -> %.3f, burnt umber %.3f -> %.3f", d0, d1, u0, u1);
+    QVERIFY(d1 < d0 && u1 < u0);
+    QVERIFY((u0 - u1) < 0.25 * (d0 - d1));
 }
 
 void TestSimMedia::paperIsDeterministicAndResolutionIndependent()

@@ -25,6 +25,7 @@ uniform float uDrybrush;
 uniform float uAmount;
 uniform float uWsum;
 uniform float uWeights[16];
+uniform float uStaining[16];
 uniform float uFullWater;
 uniform float uWetThreshold;
 uniform float uGrainSoftness;
@@ -142,7 +143,7 @@ void main()
                 WK(5 + k) = ng;
                 RES(7 + S + 2 * k) = take;
                 float d = WK(5 + S + k);
-                precise float lift = d * f * 0.05;
+                precise float lift = d * f * 0.05 / uStaining[k];
                 precise float nd = d - lift;
                 WK(5 + S + k) = nd;
                 RES(7 + S + 2 * k + 1) = lift;
@@ -191,6 +192,12 @@ void main()
             precise float ns = WK(1) - take2;
             WK(1) = ns;
             RES(1) = take2;
+        }
+        if (uImpasto != 0) {
+            precise float takeV = WK(2) * f;
+            precise float nv = WK(2) - takeV;
+            WK(2) = nv;
+            RES(4) = takeV;
         }
         for (int k = 0; k < S; ++k) {
             precise float take = WK(5 + k) * f;
