@@ -57,6 +57,9 @@ Footprint Footprint::ellipse(QPointF centreMm, double diameterXMm, double diamet
         return {};
     const double rx = diameterXMm / 2.0;
     const double ry = diameterYMm / 2.0;
+    // A mask holds at most 255 cells a side: a large ellipse on a fine grid gets coarser
+    // cells rather than being cut to a square in its middle.
+    cellMm = std::max(cellMm, 2.0 * std::max(rx, ry) / 253.0);
     const double reach = std::max(rx, ry) + cellMm;
     const int cells = std::min(255, int(std::ceil(2.0 * reach / cellMm)));
     const QPointF origin(centreMm.x() - cells * cellMm / 2.0, centreMm.y() - cells * cellMm / 2.0);

@@ -319,10 +319,11 @@ bool FtirCalibration::loadFile(const QString& path)
 bool FtirCalibration::saveFile(const QString& path) const
 {
     QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
+    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(toJson()).toJson()) < 0 || !f.commit()) {
+        m_error = tr("%1: cannot write: %2").arg(path, f.errorString());
         return false;
-    f.write(QJsonDocument(toJson()).toJson());
-    return f.commit();
+    }
+    return true;
 }
 
 } // namespace ug::input

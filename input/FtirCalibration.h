@@ -57,7 +57,7 @@ private:
     std::array<double, 9> m_inv{};
     bool m_fitted = false;
     double m_residualMm = 0.0;
-    QString m_error;
+    mutable QString m_error; // saveFile() says why it failed too
 };
 
 } // namespace ug::input

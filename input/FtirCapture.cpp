@@ -82,6 +82,8 @@ bool FtirCapture::read(cv::Mat* frame, qint64* timeUs)
     if (!m_capture->read(*frame) || frame->empty()) {
         if (m_read == 0)
             m_error = tr("the video holds no readable frame");
+        else if (!m_isFile)
+            m_error = tr("the camera stopped delivering frames (was it unplugged?)");
         return false;
     }
     *timeUs = m_isFile ? qint64(std::llround(double(m_read) * 1.0e6 / m_fps)) : m_clock.nsecsElapsed() / 1000;

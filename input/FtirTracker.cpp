@@ -350,7 +350,7 @@ bool FtirTracker::Private::flowMotion(const Blob& b, double dtS, QPointF* velMm,
 
 Footprint FtirTracker::Private::footprintOf(const Blob& b) const
 {
-    const double cell = settings.footprintCellMm > 0.0 ? settings.footprintCellMm : 1.0;
+    double cell = settings.footprintCellMm > 0.0 ? settings.footprintCellMm : 1.0;
     // Blob brightness as weights: fullContactLevel above the background is a full press.
     cv::Mat weights;
     diff(b.roi).convertTo(weights, CV_8U, 255.0 / std::max(1.0, settings.fullContactLevel));
@@ -372,6 +372,11 @@ Footprint FtirTracker::Private::footprintOf(const Blob& b) const
         maxX = std::max(maxX, m.x());
         maxY = std::max(maxY, m.y());
     }
+    // A mask holds at most 255 cells a side: a blob that big on a fine grid gets coarser
+    // cells rather than a mask cut off at its right and bottom.
+    const double extent = std::max(maxX - minX, maxY - minY);
+    if (std::isfinite(extent) && extent / cell > 254.0)
+        cell = extent / 254.0;
     const QPointF origin(std::floor(minX / cell) * cell, std::floor(minY / cell) * cell);
     // Clamped as doubles: an int cast of a value out of int's range is undefined.
     const double cellsX = std::ceil((maxX - origin.x()) / cell),

@@ -35,8 +35,18 @@ void SessionPlayer::setEvents(const QList<SessionEvent>& events)
 
 void SessionPlayer::setSpeed(double speed)
 {
-    if (speed > 0.0 && std::isfinite(speed))
-        m_speed = speed;
+    if (!(speed > 0.0 && std::isfinite(speed)))
+        return;
+    if (m_running) {
+        // Go on from where the replay is now: rescaling the time already played would deliver
+        // a burst (faster) or stall (slower).
+        const qint64 t = now();
+        m_startSessionUs += qint64(std::floor(double(t - m_startClockUs) * m_speed));
+        m_startClockUs = t;
+    }
+    m_speed = speed;
+    if (m_running)
+        schedule();
 }
 
 qint64 SessionPlayer::now() const
@@ -94,10 +104,12 @@ int SessionPlayer::poll()
         return 0;
     int n = 0;
     const qint64 t = now();
-    while (!atEnd() && nextDueUs() <= t) {
+    while (m_running && !atEnd() && nextDueUs() <= t) {
         deliver(m_events.at(m_next++));
         ++n;
     }
+    if (!m_running)
+        return n; // the sink stopped the replay
     if (atEnd()) {
         m_running = false;
         Q_EMIT finished();

@@ -15,7 +15,10 @@ QPointF VelocityEstimator::update(QPointF positionMm, qint64 timeUs)
     const qint64 dt = timeUs - m_lastUs;
     if (dt > 0) {
         const QPointF v = (positionMm - m_last) * (1.0e6 / double(dt));
-        m_velocity = m_hasVelocity ? m_velocity + (v - m_velocity) * m_smoothing : v;
+        // After a pause (a finger held still sends no moves) the old velocity is of a motion
+        // that ended: blended in, it would push the paint on in the old direction.
+        const bool stale = dt > kStaleUs;
+        m_velocity = m_hasVelocity && !stale ? m_velocity + (v - m_velocity) * m_smoothing : v;
         m_hasVelocity = true;
         m_last = positionMm;
         m_lastUs = timeUs;

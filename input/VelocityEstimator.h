@@ -22,6 +22,9 @@ public:
     QPointF velocity() const { return m_velocity; }
 
 private:
+    // Samples further apart than this do not smooth across the gap.
+    static constexpr qint64 kStaleUs = 100'000;
+
     double m_smoothing;
     QPointF m_last;
     qint64 m_lastUs = 0;

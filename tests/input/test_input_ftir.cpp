@@ -23,6 +23,7 @@
 #include <QtTest>
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 
@@ -321,6 +322,100 @@ private Q_SLOTS:
         QCOMPARE(errors.first().at(0).toString(), m_dir.filePath(QStringLiteral("gone.mkv")) + QStringLiteral(": no such file"));
     }
 
+    // A run that ended by itself (a camera that did not open, the video's end) leaves the
+    // source ready to start again: Start in the camera table dialog must not do nothing.
+    void sourceStartsAgainAfterItsRunEnded()
+    {
+        FtirSource source;
+        source.setRealTime(false);
+        source.setCalibration(m_calibration);
+        source.setVideoFile(m_dir.filePath(QStringLiteral("gone.mkv")));
+        QSignalSpy errors(&source, &InputSource::errorOccurred);
+        QSignalSpy finished(&source, &FtirSource::finished);
+        QSignalSpy contacts(&source, &InputSource::contactReady);
+        QVERIFY(source.start());
+        QVERIFY(errors.wait(5000));
+        QTRY_VERIFY(!source.isRunning());
+
+        source.setVideoFile(m_video);
+        finished.clear();
+        QVERIFY(source.start());
+        QVERIFY(source.isRunning());
+        QVERIFY(finished.wait(30000));
+        QTRY_VERIFY(!source.isRunning());
+        QCoreApplication::processEvents();
+        const qsizetype first = contacts.size();
+        QVERIFY(first > 0);
+
+        // The same file again: the same contacts again.
+        finished.clear();
+        QVERIFY(source.start());
+        QVERIFY(finished.wait(30000));
+        QCoreApplication::processEvents();
+        QCOMPARE(contacts.size(), 2 * first);
+    }
+
+    // A video that opens but holds no frame ends the run with the reason, not in silence.
+    void sourceSaysWhyItsCaptureEnded()
+    {
+        QFile whole(m_video);
+        QVERIFY(whole.open(QIODevice::ReadOnly));
+        const QByteArray bytes = whole.readAll();
+        const QString cut = m_dir.filePath(QStringLiteral("cut.mkv"));
+        FtirCapture probe;
+        // The header alone: as short as OpenCV still opens, with no whole frame in it.
+        qsizetype size = 0;
+        for (qsizetype n = 256; n < bytes.size() / 4 && size == 0; n += 256) {
+            QFile f(cut);
+            QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+            f.write(bytes.left(n));
+            f.close();
+            cv::Mat frame;
+            qint64 t = 0;
+            if (probe.openFile(cut) && !probe.read(&frame, &t))
+                size = n;
+            probe.close();
+        }
+        if (size == 0)
+            QSKIP("no cut of the video opens without a frame");
+        FtirSource source;
+        source.setRealTime(false);
+        source.setVideoFile(cut);
+        QStringList said;
+        connect(&source, &InputSource::errorOccurred, this, [&said](const QString& e) { said << e; });
+        connect(&source, &FtirSource::finished, this, [&said] { said << QStringLiteral("finished"); });
+        QVERIFY(source.start());
+        QTRY_COMPARE(said.size(), 2);
+        // The reason comes last: the camera table dialog shows it, not "the recording ended".
+        QCOMPARE(said, QStringList({QStringLiteral("finished"),
+                                    QStringLiteral("the video holds no readable frame")}));
+        source.disconnect(this);
+    }
+
+    // A blob wider than 255 footprint cells (a fine footprint setting) keeps its whole shape,
+    // in coarser cells, instead of a mask cut off at its right and bottom.
+    void largeBlobFootprintIsNotCropped()
+    {
+        FtirSettings s;
+        s.confirmFrames = 1;
+        s.opticalFlow = false;
+        s.footprintCellMm = 0.1;
+        FtirTracker tracker;
+        tracker.setSettings(s);
+        tracker.setCalibration(FtirCalibration(QSizeF(320, 240), QSizeF(400, 300))); // 1.25 mm per px
+        const cv::Mat blank(240, 320, CV_8U, cv::Scalar(10));
+        tracker.setBackground(blank);
+        cv::Mat frame = blank.clone();
+        cv::circle(frame, cv::Point(160, 120), 20, cv::Scalar(250), cv::FILLED);
+        const QList<Contact> c = tracker.process(frame, 33333);
+        QCOMPARE(c.size(), 1);
+        QCOMPARE(c[0].phase, ContactPhase::Down);
+        const Footprint& f = c[0].footprint;
+        QVERIFY(f.width() <= 255 && f.height() <= 255);
+        const double area = std::numbers::pi * 25.0 * 25.0; // a 20 px radius
+        QVERIFY2(std::abs(f.areaMm2() - area) < 0.1 * area, qPrintable(QString::number(f.areaMm2())));
+    }
+
     void unreadableVideoIsRefused()
     {
         FtirCapture capture;
@@ -400,6 +495,12 @@ private Q_SLOTS:
         QCOMPARE(fromJson.homography(), cal.homography());
         const QString file = m_dir.filePath(QStringLiteral("cal.json"));
         QVERIFY(cal.saveFile(file));
+        // A save that cannot be written says why (the dialog showed "FILE: " and nothing).
+        const QString nowhere = m_dir.filePath(QStringLiteral("no/such/dir/cal.json"));
+        QVERIFY(!cal.saveFile(nowhere));
+        QVERIFY2(cal.errorString().startsWith(nowhere + QStringLiteral(": cannot write: ")),
+                 qPrintable(cal.errorString()));
+        QVERIFY(cal.errorString().size() > nowhere.size() + 16);
         FtirCalibration loaded;
         QVERIFY(loaded.loadFile(file));
         QCOMPARE(loaded.homography(), cal.homography());

@@ -358,6 +358,80 @@ private Q_SLOTS:
         QCOMPARE(fast.contacts.size() + fast.commands.size(), 5); // 0, 5, 7.5, 10, 15 ms at 2x
     }
 
+    // A speed change mid-replay goes on from where the replay is: the time already played is
+    // not rescaled (no burst of events when it gets faster).
+    void speedChangeGoesOnFromNow()
+    {
+        QList<SessionEvent> events;
+        for (int i = 0; i <= 10; ++i) {
+            SessionEvent e;
+            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 10000);
+            events.append(e);
+        }
+        FakeClock clock;
+        RecordingSink sink;
+        SessionPlayer player;
+        player.setAutoPoll(false);
+        player.setClock(&clock);
+        player.setSink(&sink);
+        player.setEvents(events);
+        player.start();
+        clock.advance(50000);
+        QCOMPARE(player.poll(), 5);
+        QCOMPARE(sink.contacts.size(), 6); // 0 .. 50 ms
+        player.setSpeed(2.0);
+        QCOMPARE(player.nextDueUs(), qint64(55000)); // 60 ms of session, 10 ms on at 2x
+        QCOMPARE(player.poll(), 0);
+        clock.advance(4999);
+        QCOMPARE(player.poll(), 0);
+        clock.advance(1);
+        QCOMPARE(player.poll(), 1);
+        player.setSpeed(0.5);
+        clock.advance(19999);
+        QCOMPARE(player.poll(), 0);
+        clock.advance(1);
+        QCOMPARE(player.poll(), 1);
+        QCOMPARE(sink.contacts.size(), 8);
+    }
+
+    // A sink that stops the replay (an error, the user) gets no further event from that poll.
+    void sinkCanStopTheReplay()
+    {
+        QList<SessionEvent> events;
+        for (int i = 0; i < 4; ++i) {
+            SessionEvent e;
+            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 10000);
+            events.append(e);
+        }
+        FakeClock clock;
+        SessionPlayer player;
+        struct StoppingSink final : SessionSink
+        {
+            SessionPlayer* player = nullptr;
+            int seen = 0;
+            void onContact(const Contact&) override
+            {
+                if (++seen == 2)
+                    player->stop();
+            }
+            void onCommand(const SessionCommand&) override {}
+        } sink;
+        sink.player = &player;
+        player.setAutoPoll(false);
+        player.setClock(&clock);
+        player.setSink(&sink);
+        player.setEvents(events);
+        QSignalSpy finished(&player, &SessionPlayer::finished);
+        player.start();
+        QCOMPARE(sink.seen, 1);
+        clock.advance(100000);      // everything is due
+        QCOMPARE(player.poll(), 1); // the event that stopped it, nothing after
+        QCOMPARE(sink.seen, 2);
+        QCOMPARE(player.position(), 2);
+        QVERIFY(!player.isRunning());
+        QCOMPARE(finished.size(), 0);
+    }
+
     void autoPollPlaysInRealTime()
     {
         QList<SessionEvent> events;

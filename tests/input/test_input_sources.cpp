@@ -119,6 +119,66 @@ private Q_SLOTS:
         QVERIFY(!send(QEvent::MouseButtonRelease, QPointF(0, 0), Qt::LeftButton, Qt::NoButton, 60));
     }
 
+    // A release that never reaches the canvas (a popup took the grab mid-stroke) ends that
+    // contact where it was last seen; the next press is a stroke of its own, not a line from
+    // the old one.
+    void mouseReleaseLostMidStroke()
+    {
+        InputRegistry registry;
+        auto mouse = make(registry, QStringLiteral("mouse"));
+        QSignalSpy spy(mouse.get(), &InputSource::contactReady);
+        const auto send = [&mouse](QEvent::Type type, QPointF pos, Qt::MouseButton button,
+                                   Qt::MouseButtons buttons, ulong ts) {
+            QMouseEvent e(type, pos, pos, pos, button, buttons, Qt::NoModifier);
+            e.setTimestamp(ts);
+            return mouse->handleEvent(&e);
+        };
+        QVERIFY(send(QEvent::MouseButtonPress, QPointF(40, 30), Qt::LeftButton, Qt::LeftButton, 10));
+        QVERIFY(send(QEvent::MouseMove, QPointF(60, 30), Qt::NoButton, Qt::LeftButton, 20));
+        QVERIFY(send(QEvent::MouseButtonPress, QPointF(100, 30), Qt::LeftButton, Qt::LeftButton, 40));
+        QVERIFY(send(QEvent::MouseButtonDblClick, QPointF(100, 30), Qt::LeftButton, Qt::LeftButton, 41));
+        QVERIFY(!send(QEvent::MouseMove, QPointF(120, 30), Qt::NoButton, Qt::NoButton, 50)); // a hover
+        QList<Contact> c = contacts(spy);
+        QCOMPARE(c.size(), 5);
+        QCOMPARE(c[2].phase, ContactPhase::Up);
+        QCOMPARE(c[2].id, c[0].id);
+        QCOMPARE(c[2].positionMm, QPointF(20, 10));
+        QCOMPARE(c[3].phase, ContactPhase::Down);
+        QVERIFY(c[3].id != c[0].id);
+        QCOMPARE(c[3].positionMm, QPointF(40, 10));
+        QCOMPARE(c[4].phase, ContactPhase::Up);
+        QCOMPARE(c[4].id, c[3].id);
+        QCOMPARE(c[4].positionMm, QPointF(40, 10));
+    }
+
+    void tabletReleaseLostMidStroke()
+    {
+        InputRegistry registry;
+        auto tablet = make(registry, QStringLiteral("tablet"));
+        QSignalSpy tspy(tablet.get(), &InputSource::contactReady);
+        const QPointingDevice pen(
+            QStringLiteral("pen"), 12, QInputDevice::DeviceType::Stylus, QPointingDevice::PointerType::Pen,
+            QInputDevice::Capability::Position | QInputDevice::Capability::Pressure, 1, 2);
+        const auto pen_ = [&tablet, &pen](QEvent::Type type, QPointF pos, qreal pressure) {
+            QTabletEvent e(type, &pen, pos, pos, pressure, 0.0f, 0.0f, 0.0f, 0.0, 0.0f, Qt::NoModifier,
+                           type == QEvent::TabletMove ? Qt::NoButton : Qt::LeftButton, Qt::LeftButton);
+            return tablet->handleEvent(&e);
+        };
+        QVERIFY(pen_(QEvent::TabletPress, QPointF(40, 30), 0.5));
+        QVERIFY(pen_(QEvent::TabletMove, QPointF(60, 30), 0.6));
+        QVERIFY(pen_(QEvent::TabletPress, QPointF(100, 30), 0.4));
+        const QList<Contact> c = contacts(tspy);
+        QCOMPARE(c.size(), 4);
+        QCOMPARE(c[2].phase, ContactPhase::Up);
+        QCOMPARE(c[2].id, c[0].id);
+        QCOMPARE(c[2].positionMm, QPointF(20, 10));
+        QCOMPARE(c[2].pressure, 0.0);
+        QCOMPARE(c[3].phase, ContactPhase::Down);
+        QVERIFY(c[3].id != c[0].id);
+        QCOMPARE(c[3].positionMm, QPointF(40, 10));
+        QCOMPARE(c[3].pressure, 0.4);
+    }
+
     void tablet()
     {
         InputRegistry registry;
@@ -217,13 +277,25 @@ private Q_SLOTS:
         }
     }
 
+    // Whatever id the window system gives the device (a handle on Windows may not fit in 32
+    // bits; some report -1), a cancel ends that device's contacts and only those.
+    void touchCancelEndsTheDevicesContacts_data()
+    {
+        QTest::addColumn<qint64>("systemId");
+        QTest::newRow("small") << qint64(31);
+        QTest::newRow("negative") << qint64(-1);
+        QTest::newRow("beyond 32 bits") << (qint64(1) << 33);
+    }
+
     void touchCancelEndsTheDevicesContacts()
     {
+        QFETCH(qint64, systemId);
         InputRegistry registry;
         auto source = make(registry, QStringLiteral("touch"));
         QSignalSpy spy(source.get(), &InputSource::contactReady);
-        const QPointingDevice table(QStringLiteral("table"), 31, QInputDevice::DeviceType::TouchScreen,
-                                    QPointingDevice::PointerType::Finger, QInputDevice::Capability::Position, 10, 0);
+        const QPointingDevice table(QStringLiteral("table"), systemId, QInputDevice::DeviceType::TouchScreen,
+                                    QPointingDevice::PointerType::Finger, QInputDevice::Capability::Position,
+                                    10, 0);
         QTouchEvent begin(QEvent::TouchBegin, &table, Qt::NoModifier,
                           {QEventPoint(4, QEventPoint::Pressed, QPointF(1, 1), QPointF(1, 1)),
                            QEventPoint(5, QEventPoint::Pressed, QPointF(2, 2), QPointF(2, 2))});
@@ -235,8 +307,45 @@ private Q_SLOTS:
         QCOMPARE(c[2].phase, ContactPhase::Up);
         QCOMPARE(c[3].phase, ContactPhase::Up);
         QCOMPARE(QSet<quint32>({c[2].id, c[3].id}), QSet<quint32>({c[0].id, c[1].id}));
+        QCOMPARE(qobject_cast<TouchSource*>(source.get())->activeContacts(), 0);
         // No area reported: the default 9 mm disc around the contact.
         QVERIFY(std::abs(c[0].footprint.areaMm2() - std::numbers::pi * 4.5 * 4.5) < 6.0);
+    }
+
+    // A finger that pushes, holds still (no moves come while it does) and then moves on
+    // another way moves the other way: the velocity from before the pause is not blended in.
+    void velocityForgetsAPause()
+    {
+        TouchSource source;
+        source.setViewTransform(view());
+        QSignalSpy spy(&source, &InputSource::contactReady);
+        TouchSource::Point p;
+        p.deviceId = 7;
+        p.phase = ContactPhase::Down;
+        p.position = QPointF(20, 10);
+        source.handlePoint(p, 0);
+        p.phase = ContactPhase::Move;
+        p.position = QPointF(40, 10);
+        source.handlePoint(p, 10'000);
+        p.position = QPointF(60, 10);
+        source.handlePoint(p, 20'000);
+        p.position = QPointF(60, 12);
+        source.handlePoint(p, 1'020'000);
+        const QList<Contact> c = contacts(spy);
+        QCOMPARE(c.size(), 4);
+        QCOMPARE(c[2].velocityMmPerS, QPointF(1000, 0)); // 10 mm in 10 ms
+        QCOMPARE(c[3].velocityMmPerS, QPointF(0, 1));    // 1 mm in the second after the pause
+    }
+
+    // A mask holds 255 cells a side: a palm on a fine canvas gets coarser cells, not a square
+    // cut from its middle; a finger keeps the canvas's cells.
+    void largeEllipseIsNotCropped()
+    {
+        const Footprint palm = Footprint::ellipse(QPointF(200, 150), 60.0, 40.0, 0.0, 0.1);
+        QVERIFY(palm.width() <= 255 && palm.height() <= 255);
+        const double area = std::numbers::pi * 30.0 * 20.0;
+        QVERIFY2(std::abs(palm.areaMm2() - area) < 0.02 * area, qPrintable(QString::number(palm.areaMm2())));
+        QCOMPARE(Footprint::ellipse(QPointF(200, 150), 9.0, 9.0, 0.0, 0.1).cellMm(), 0.1);
     }
 
     void touchEllipseBecomesFootprint()

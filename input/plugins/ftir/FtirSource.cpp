@@ -9,6 +9,8 @@
 
 #include <opencv2/core.hpp>
 
+#include <utility>
+
 namespace ug::input {
 
 FtirSource::FtirSource(QObject* parent)
@@ -83,13 +85,35 @@ void FtirSource::setSettings(const QVariantMap& settings)
 
 bool FtirSource::start()
 {
-    if (m_thread)
+    if (m_thread && !m_thread->isFinished())
         return true;
+    // A run that ended by itself (the video's end, a camera that failed) leaves its thread:
+    // clear it, or Start would do nothing until the source is destroyed.
+    if (m_thread) {
+        m_thread->wait();
+        delete m_thread;
+        m_thread = nullptr;
+    }
     m_stop = false;
+    {
+        QMutexLocker lock(&m_mutex);
+        m_failure.clear();
+    }
     m_thread = QThread::create([this] { run(); });
-    connect(m_thread, &QThread::finished, this, [this] {
+    const quint64 runNumber = ++m_runs;
+    connect(m_thread, &QThread::finished, this, [this, runNumber] {
+        if (runNumber != m_runs)
+            return; // an earlier run's end, queued before this run started
         setRunning(false);
         Q_EMIT finished();
+        // Why the run ended, after the end itself: a listener's last word is the reason.
+        QString failure;
+        {
+            QMutexLocker lock(&m_mutex);
+            failure = std::exchange(m_failure, QString());
+        }
+        if (!failure.isEmpty())
+            setErrorString(failure);
     });
     setRunning(true);
     m_thread->start();
@@ -112,8 +136,8 @@ void FtirSource::run()
     FtirCapture capture;
     const bool opened = m_videoFile.isEmpty() ? capture.openCamera(m_cameraIndex) : capture.openFile(m_videoFile);
     if (!opened) {
-        const QString message = capture.errorString();
-        QMetaObject::invokeMethod(this, [this, message] { setErrorString(message); }, Qt::QueuedConnection);
+        QMutexLocker lock(&m_mutex);
+        m_failure = capture.errorString();
         return;
     }
     FtirTracker tracker;
@@ -154,6 +178,11 @@ void FtirSource::run()
                 Q_EMIT contactReady(c);
             Q_EMIT cameraPointsReady(points);
         }, Qt::QueuedConnection);
+    }
+    // A capture that failed (a camera unplugged, a video without a readable frame) says why.
+    if (!m_stop) {
+        QMutexLocker lock(&m_mutex);
+        m_failure = capture.errorString();
     }
     const QList<Contact> ends = tracker.finish(t);
     QMetaObject::invokeMethod(this, [this, ends] {

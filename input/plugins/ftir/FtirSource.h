@@ -61,6 +61,8 @@ private:
     FtirCalibration m_calibration;
     bool m_changed = true;
     QThread* m_thread = nullptr;
+    QString m_failure;  // why the capture ended, set by the run, said once it has finished
+    quint64 m_runs = 0; // start() count: tells a queued end of an earlier run from this one's
     std::atomic<bool> m_stop{false};
 };
 

@@ -20,10 +20,17 @@ bool MouseSource::handleEvent(QEvent* event)
     if (e->source() != Qt::MouseEventNotSynthesized)
         return false;
 
+    const bool press = (type == QEvent::MouseButtonPress || type == QEvent::MouseButtonDblClick) &&
+                       e->button() == Qt::LeftButton;
+    // The release of the contact that is down never came (a popup or another window took the
+    // grab): end it where it was last seen, or the next press would go on drawing its stroke.
+    if (m_down && ((press && type == QEvent::MouseButtonPress) ||
+                   (type == QEvent::MouseMove && !(e->buttons() & Qt::LeftButton))))
+        endLostContact(m_clock.timeUs(e->timestamp()));
     Contact c;
-    if ((type == QEvent::MouseButtonPress || type == QEvent::MouseButtonDblClick) && e->button() == Qt::LeftButton) {
+    if (press) {
         if (m_down)
-            return true;
+            return true; // a double click's own event, after the press that began the contact
         m_down = true;
         m_contactId = allocateId();
         c.phase = ContactPhase::Down;
@@ -45,9 +52,25 @@ bool MouseSource::handleEvent(QEvent* event)
     else
         c.velocityMmPerS = m_velocity.update(c.positionMm, c.timeUs);
     c.capabilities = Contact::HasVelocity;
+    m_lastMm = c.positionMm;
     e->accept();
     Q_EMIT contactReady(c);
     return true;
+}
+
+void MouseSource::endLostContact(qint64 timeUs)
+{
+    Contact c;
+    c.id = m_contactId;
+    c.phase = ContactPhase::Up;
+    c.timeUs = timeUs;
+    c.positionMm = m_lastMm;
+    c.pressure = 1.0;
+    c.tool = ToolHint::Mouse;
+    c.velocityMmPerS = m_velocity.update(c.positionMm, c.timeUs);
+    c.capabilities = Contact::HasVelocity;
+    m_down = false;
+    Q_EMIT contactReady(c);
 }
 
 } // namespace ug::input

@@ -17,8 +17,11 @@ public:
     bool handleEvent(QEvent* event) override;
 
 private:
+    void endLostContact(qint64 timeUs);
+
     bool m_down = false;
     quint32 m_contactId = 0;
+    QPointF m_lastMm;
     PointerClock m_clock;
     VelocityEstimator m_velocity;
 };

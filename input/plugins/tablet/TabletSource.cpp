@@ -21,8 +21,17 @@ bool TabletSource::handleEvent(QEvent* event)
     auto* e = static_cast<QTabletEvent*>(event);
     Contact c;
     if (type == QEvent::TabletPress) {
-        if (m_down)
-            return true;
+        if (m_down) {
+            // The release of the contact that is down never came (the pen left the window's
+            // grab): end it where it was last seen, or this press would go on drawing its stroke.
+            Contact up = m_last;
+            up.phase = ContactPhase::Up;
+            up.timeUs = m_clock.timeUs(e->timestamp());
+            up.pressure = 0.0;
+            up.velocityMmPerS = m_velocity.update(up.positionMm, up.timeUs);
+            m_down = false;
+            Q_EMIT contactReady(up);
+        }
         m_down = true;
         m_contactId = allocateId();
         c.phase = ContactPhase::Down;
@@ -71,6 +80,7 @@ bool TabletSource::handleEvent(QEvent* event)
         m_velocity.reset(c.positionMm, c.timeUs);
     else
         c.velocityMmPerS = m_velocity.update(c.positionMm, c.timeUs);
+    m_last = c;
     e->accept();
     Q_EMIT contactReady(c);
     return true;

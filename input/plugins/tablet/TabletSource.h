@@ -19,6 +19,7 @@ public:
 private:
     bool m_down = false;
     quint32 m_contactId = 0;
+    Contact m_last; // the contact's latest sample, to end it when its release was lost
     PointerClock m_clock;
     VelocityEstimator m_velocity;
 };

@@ -78,6 +78,8 @@ void TouchSource::handlePoint(const Point& point, qint64 timeUs)
         }
         Active a;
         a.id = allocateId();
+        a.deviceId = point.deviceId;
+        a.pointId = point.pointId;
         it = m_active.insert(k, a);
     } else if (it == m_active.end()) {
         return; // a move or release of a touch that began before we were attached
@@ -128,13 +130,13 @@ void TouchSource::cancelDevice(qint64 deviceId, qint64 timeUs)
 {
     QList<quint64> keys;
     for (auto it = m_active.cbegin(); it != m_active.cend(); ++it)
-        if ((it.key() >> 32) == quint64(deviceId))
+        if (it->deviceId == deviceId)
             keys.append(it.key());
     std::sort(keys.begin(), keys.end());
     for (quint64 k : keys) {
         Point up;
         up.deviceId = deviceId;
-        up.pointId = int(quint32(k));
+        up.pointId = m_active.value(k).pointId;
         up.phase = ContactPhase::Up;
         up.position = m_lastPosition.value(k);
         handlePoint(up, timeUs);

@@ -48,6 +48,8 @@ private:
     struct Active
     {
         quint32 id = 0;
+        qint64 deviceId = 0; // the key's halves cannot be read back for every device id
+        int pointId = 0;
         VelocityEstimator velocity;
     };
     static quint64 key(qint64 deviceId, int pointId) { return (quint64(deviceId) << 32) ^ quint32(pointId); }
