@@ -3495,7 +3495,7 @@ Tout ce qui précède se trouve dans %2.</translation>
     </message>
     <message>
         <source>Canvas</source>
-        <translation>Support</translation>
+        <translation>Canevas</translation>
     </message>
     <message>
         <source> mm</source>
@@ -3670,6 +3670,18 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>Stamp &apos;%1&apos;</source>
         <translation>Tamponner « %1 »</translation>
     </message>
+    <message>
+        <source>The paint library already has &apos;%1&apos;. Replace it?</source>
+        <translation>La bibliothèque de peinture contient déjà « %1 ». Le remplacer ?</translation>
+    </message>
+    <message>
+        <source>Delete &apos;%1&apos; from the paint library? This cannot be undone.</source>
+        <translation>Supprimer « %1 » de la bibliothèque de peinture ? Cette action est irréversible.</translation>
+    </message>
+    <message>
+        <source>Finish the stroke or the rehearsal before stamping.</source>
+        <translation>Terminez le trait ou l&apos;essai avant de tamponner.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::PaletteDock</name>
@@ -3795,6 +3807,22 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>K and S cannot all be zero: the pigment would be invisible.</source>
         <translation>K et S ne peuvent pas être tous nuls : le pigment serait invisible.</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rouge</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>vert</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>bleu</translation>
+    </message>
+    <message>
+        <source>In %1, the swatch over black must be darker than over white, and neither may be pure black or pure white.</source>
+        <translation>Dans le %1, l’échantillon sur noir doit être plus sombre que sur blanc, et aucun des deux ne peut être noir pur ou blanc pur.</translation>
     </message>
 </context>
 <context>
@@ -3952,6 +3980,10 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Terminez le trait avant de changer de moteur de simulation</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; is locked: Dry now leaves it wet</source>
+        <translation>Le calque « %1 » est verrouillé : Sécher maintenant le laisse humide</translation>
     </message>
 </context>
 <context>

@@ -3670,6 +3670,18 @@ Alles tot dat moment staat in %2.</translation>
         <source>Stamp &apos;%1&apos;</source>
         <translation>&apos;%1&apos; stempelen</translation>
     </message>
+    <message>
+        <source>The paint library already has &apos;%1&apos;. Replace it?</source>
+        <translation>De verfbibliotheek heeft al &apos;%1&apos;. Vervangen?</translation>
+    </message>
+    <message>
+        <source>Delete &apos;%1&apos; from the paint library? This cannot be undone.</source>
+        <translation>&apos;%1&apos; uit de verfbibliotheek verwijderen? Dit kan niet ongedaan worden gemaakt.</translation>
+    </message>
+    <message>
+        <source>Finish the stroke or the rehearsal before stamping.</source>
+        <translation>Maak de streek of de oefening af voordat u stempelt.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::PaletteDock</name>
@@ -3795,6 +3807,22 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>K and S cannot all be zero: the pigment would be invisible.</source>
         <translation>K en S kunnen niet allemaal nul zijn: het pigment zou onzichtbaar zijn.</translation>
+    </message>
+    <message>
+        <source>red</source>
+        <translation>rood</translation>
+    </message>
+    <message>
+        <source>green</source>
+        <translation>groen</translation>
+    </message>
+    <message>
+        <source>blue</source>
+        <translation>blauw</translation>
+    </message>
+    <message>
+        <source>In %1, the swatch over black must be darker than over white, and neither may be pure black or pure white.</source>
+        <translation>In het %1 moet het staal op zwart donkerder zijn dan op wit, en geen van beide mag zuiver zwart of zuiver wit zijn.</translation>
     </message>
 </context>
 <context>
@@ -3952,6 +3980,10 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>Finish the stroke before changing the simulation backend</source>
         <translation>Maak de streek af voordat de simulatiebackend verandert</translation>
+    </message>
+    <message>
+        <source>The layer &apos;%1&apos; is locked: Dry now leaves it wet</source>
+        <translation>De laag &apos;%1&apos; is vergrendeld: Nu drogen laat haar nat</translation>
     </message>
 </context>
 <context>

@@ -84,7 +84,10 @@ DryingDock::DryingDock(ProjectSession* session, QWidget* parent)
     m_layerSpeed->setRange(0.0, 100.0);
     m_layerSpeed->setSingleStep(0.1);
     m_layerSpeed->setPrefix(tr("\u00d7"));
-    connect(m_layerSpeed, &QDoubleSpinBox::editingFinished, this, [this] {
+    // Arrows and the wheel apply at once (one undo step, merged by layer); typed text at
+    // Return or when the box is left.
+    m_layerSpeed->setKeyboardTracking(false);
+    connect(m_layerSpeed, &QDoubleSpinBox::valueChanged, this, [this] {
         core::Project* p = m_session->project();
         const core::Layer* l = m_session->activeLayer();
         if (!p || !l || m_updating || float(m_layerSpeed->value()) == l->dryingSpeed)
@@ -126,8 +129,10 @@ QString DryingDock::statusText() const
         return tr("Layer stays wet");
     if (p->settings().dryingPaused)
         return tr("Drying paused");
-    const double speed = p->settings().dryingSpeed * (l ? l->dryingSpeed : 1.0f);
-    return tr("Drying \u00d7%1").arg(speed, 0, 'f', 1);
+    const double speed = double(p->settings().dryingSpeed) * (l ? double(l->dryingSpeed) : 1.0);
+    // Below x0.1 (a slow layer at a slow global speed) one decimal would read x0.0: still drying.
+    return speed >= 0.095 ? tr("Drying \u00d7%1").arg(speed, 0, 'f', 1)
+                          : tr("Drying \u00d7%1").arg(speed, 0, 'g', 1);
 }
 
 void DryingDock::refresh()

@@ -133,6 +133,11 @@ bool LayersDock::maskOverlayShown() const
     return m_maskOverlay->isChecked();
 }
 
+void LayersDock::setMaskOverlayShown(bool shown)
+{
+    m_maskOverlay->setChecked(shown);
+}
+
 void LayersDock::onProjectChanged(core::Project* project)
 {
     m_model->setProject(project, m_session->shotId());

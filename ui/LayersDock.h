@@ -31,6 +31,8 @@ public:
     core::LayerModel* model() const { return m_model; }
     QListView* view() const { return m_view; }
     bool maskOverlayShown() const;
+    // The "Show" box, kept with View > Show Mask Overlay (maskOverlayToggled when it changes).
+    void setMaskOverlayShown(bool shown);
 
     // Actions, also used by the Layer menu.
     void addLayer();

@@ -242,9 +242,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_tools, &ToolsDock::editBrushesRequested, this, &MainWindow::editBrushes);
     connect(m_layers, &LayersDock::maskToolRequested, this, [this](bool erase) {
         m_tools->setActiveTool(erase ? core::ToolId::MaskEraser : core::ToolId::MaskBrush);
-        m_canvas->setMaskOverlayVisible(true);
+        action(QStringLiteral("actionShowMask"))->setChecked(true);
     });
-    connect(m_layers, &LayersDock::maskOverlayToggled, m_canvas, &CanvasView::setMaskOverlayVisible);
+    // The dock's "Show" box and View > Show Mask Overlay are one setting: each follows the other.
+    connect(m_layers, &LayersDock::maskOverlayToggled, action(QStringLiteral("actionShowMask")),
+            &QAction::setChecked);
     connect(m_drying, &DryingDock::dryNowRequested, m_sim, &SimulationController::dryNow);
     connect(m_drying, &DryingDock::statusChanged, this, &MainWindow::updateStatus);
     connect(m_io, &ProjectIo::saved, this, [this](const QString& path, const core::ProjectStore::Result& r) {
@@ -375,7 +377,7 @@ void MainWindow::createDocks()
     m_palette = new PaletteDock(m_session, this);
     m_layers = new LayersDock(m_session, this);
     m_drying = new DryingDock(m_session, this);
-    m_libraryDock = new PaintLibraryDock(m_session, m_library.get(), this);
+    m_libraryDock = new PaintLibraryDock(m_session, m_library.get(), m_sim, this);
     auto* history = new QDockWidget(tr("History"), this);
     history->setObjectName(QStringLiteral("HistoryDock"));
     m_history = new QUndoView(history);
@@ -481,7 +483,10 @@ void MainWindow::createActions()
     QAction* mask = makeAction(QStringLiteral("actionShowMask"), tr("Show &Mask Overlay"));
     mask->setCheckable(true);
     mask->setChecked(true);
-    connect(mask, &QAction::toggled, m_canvas, &CanvasView::setMaskOverlayVisible);
+    connect(mask, &QAction::toggled, this, [this](bool on) {
+        m_canvas->setMaskOverlayVisible(on);
+        m_layers->setMaskOverlayShown(on);
+    });
     QAction* ref = makeAction(QStringLiteral("actionShowReference"), tr("Show R&eference Image"));
     ref->setCheckable(true);
     ref->setChecked(true);

@@ -2,11 +2,13 @@
 
 #include "PaintLibrary.h"
 #include "ProjectSession.h"
+#include "SimulationController.h"
 #include "StrokeCommand.h"
 
 #include <core/Project.h>
 #include <core/commands/LayerCommands.h>
 
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QInputDialog>
 #include <QListWidget>
@@ -17,8 +19,9 @@
 
 namespace ug::ui {
 
-PaintLibraryDock::PaintLibraryDock(ProjectSession* session, PaintLibrary* library, QWidget* parent)
-    : QDockWidget(tr("Paint Library"), parent), m_session(session), m_library(library)
+PaintLibraryDock::PaintLibraryDock(ProjectSession* session, PaintLibrary* library, SimulationController* sim,
+                                   QWidget* parent)
+    : QDockWidget(tr("Paint Library"), parent), m_session(session), m_library(library), m_sim(sim)
 {
     setObjectName(QStringLiteral("PaintLibraryDock"));
     auto* w = new QWidget(this);
@@ -45,6 +48,14 @@ PaintLibraryDock::PaintLibraryDock(ProjectSession* session, PaintLibrary* librar
                                                    QLineEdit::Normal, tr("Wash"), &ok);
         if (!ok || name.trimmed().isEmpty())
             return;
+        // Names that differ only in characters a file name cannot hold share one file.
+        const QString path = m_library->pathOf(name);
+        if (QFileInfo::exists(path) &&
+            QMessageBox::question(
+                this, tr("Paint Library"),
+                tr("The paint library already has '%1'. Replace it?").arg(QFileInfo(path).completeBaseName()),
+                QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
+            return;
         QString error;
         if (!saveActiveLayer(name, &error))
             QMessageBox::warning(this, tr("Paint Library"), error);
@@ -62,7 +73,14 @@ PaintLibraryDock::PaintLibraryDock(ProjectSession* session, PaintLibrary* librar
             QMessageBox::warning(this, tr("Paint Library"), error);
     });
     connect(del, &QPushButton::clicked, this, [this] {
-        if (m_list->currentItem() && m_library->remove(m_list->currentItem()->text()))
+        if (!m_list->currentItem())
+            return;
+        const QString name = m_list->currentItem()->text();
+        if (QMessageBox::question(this, tr("Paint Library"),
+                                  tr("Delete '%1' from the paint library? This cannot be undone.").arg(name),
+                                  QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
+            return;
+        if (m_library->remove(name))
             refresh();
     });
     refresh();
@@ -79,6 +97,8 @@ bool PaintLibraryDock::saveActiveLayer(const QString& name, QString* error)
     const core::Project* p = m_session->project();
     if (!p)
         return false;
+    if (m_sim)
+        m_sim->commitLive(); // the layer as it looks now, not as its last stroke left it
     const bool ok = m_library->saveLayer(*p, m_session->shotId(), m_session->frameId(), m_session->activeLayerId(),
                                          name, error);
     refresh();
@@ -96,6 +116,13 @@ bool PaintLibraryDock::stampIntoActiveLayer(const QString& name, QString* error)
     if (layer->locked) {
         if (error)
             *error = tr("The layer '%1' is locked.").arg(layer->name);
+        return false;
+    }
+    // The paint as it is now is what the stamp goes onto (and what undo gives back): the live
+    // frame's flow since its last stroke would otherwise be replaced by the stroke's end.
+    if (m_sim && !m_sim->commitLive()) {
+        if (error)
+            *error = tr("Finish the stroke or the rehearsal before stamping.");
         return false;
     }
     PaintLibrary::Stamp s;

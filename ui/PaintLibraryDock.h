@@ -9,12 +9,16 @@ namespace ug::ui {
 
 class PaintLibrary;
 class ProjectSession;
+class SimulationController;
 
 class PaintLibraryDock : public QDockWidget
 {
     Q_OBJECT
 public:
-    PaintLibraryDock(ProjectSession* session, PaintLibrary* library, QWidget* parent = nullptr);
+    // `sim` (may be null): the live frame, whose paint went on moving since its last stroke;
+    // it is put into the document before a layer is saved or stamped.
+    PaintLibraryDock(ProjectSession* session, PaintLibrary* library, SimulationController* sim = nullptr,
+                     QWidget* parent = nullptr);
 
     QListWidget* list() const { return m_list; }
     bool saveActiveLayer(const QString& name, QString* error = nullptr);
@@ -27,6 +31,7 @@ Q_SIGNALS:
 private:
     ProjectSession* m_session;
     PaintLibrary* m_library;
+    SimulationController* m_sim;
     QListWidget* m_list;
 };
 

@@ -174,9 +174,20 @@ void PigmentDialog::recompute()
                           PigmentSwatch::linearFromSrgb(m_overBlack.blueF())};
         sim::Rgb K, S;
         std::string why;
-        if (!sim::KubelkaMunk::invertSwatch(Rw, Rb, K, S, &why)) {
+        // The inversion's own reason is the simulator's English; the one a painter can act
+        // on (0 < over black < over white < 1 in every channel) is said here, translated.
+        const QString channelNames[3] = {tr("red"), tr("green"), tr("blue")};
+        QString channelError;
+        for (std::size_t c = 0; c < 3 && channelError.isEmpty(); ++c)
+            if (!(Rb[c] > 0.0 && Rb[c] < Rw[c] && Rw[c] < 1.0))
+                channelError =
+                    tr("In %1, the swatch over black must be darker than over white, and neither may be "
+                       "pure black or pure white.")
+                        .arg(channelNames[c]);
+        if (!channelError.isEmpty() || !sim::KubelkaMunk::invertSwatch(Rw, Rb, K, S, &why)) {
             if (error.isEmpty())
-                error = tr("This swatch cannot be a paint layer: %1").arg(QString::fromStdString(why));
+                error = tr("This swatch cannot be a paint layer: %1")
+                            .arg(channelError.isEmpty() ? QString::fromStdString(why) : channelError);
         } else {
             for (int c = 0; c < 3; ++c) {
                 p.K[std::size_t(c)] = float(K[std::size_t(c)]);

@@ -141,9 +141,12 @@ void SimulationController::onProjectChanged(core::Project* project)
         // Drying and palette edits keep the live paint; a new substrate needs a new paper.
         connect(project, &core::Project::settingsChanged, this, [this] {
             const core::ProjectSettings& s = m_project->settings();
-            if (s.substrate != m_substrate || s.paperSeed != m_paperSeed)
+            if (s.substrate != m_substrate || s.paperSeed != m_paperSeed) {
+                // The frame is read again: what the paint did since its last stroke goes into
+                // the document first, or the paint would jump back to the stroke's end.
+                commitLive();
                 reload();
-            else
+            } else
                 reloadLayers();
         });
     }
@@ -607,8 +610,16 @@ void SimulationController::dryNow()
         if (!sim || sim->layerCount() == 0)
             return;
         const int l = sim->activeLayer();
-        if (sim->layer(l).locked)
+        if (sim->layer(l).locked) {
+            // Said, as a stroke on a locked layer is: the button must not look broken.
+            QMetaObject::invokeMethod(
+                this,
+                [this, name = sim->layer(l).name] {
+                    Q_EMIT warning(tr("The layer '%1' is locked: Dry now leaves it wet").arg(name));
+                },
+                Qt::QueuedConnection);
             return;
+        }
         Finished f;
         f.shotId = sim->shotId();
         f.frameId = sim->frameId();

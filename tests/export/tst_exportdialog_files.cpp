@@ -113,7 +113,11 @@ private Q_SLOTS:
         const QString chosen = m_dir.filePath(QStringLiteral("x_%04d.exr"));
         QTimer poll;
         whenShown<QFileDialog>(poll, [&](QFileDialog* dialog) {
-            dialog->selectFile(chosen);
+            // selectFile() leaves the file name box alone while it has the focus (which it
+            // gets when the dialog's window is activated, sooner or later): type the path.
+            auto* name = dialog->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+            QVERIFY(name);
+            name->setText(chosen);
             QMetaObject::invokeMethod(dialog, "accept");
         });
         browse->click();

@@ -37,6 +37,8 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
+#include <QFormLayout>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -47,6 +49,7 @@
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSemaphore>
+#include <QSet>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -519,6 +522,76 @@ private Q_SLOTS:
         QVERIFY(activeCanvas() == dried);
     }
 
+    // The layer's drying speed follows the box's arrows at once, as one undo step (it once
+    // waited for the box to lose focus: the status line went on saying x1.0).
+    void layerDryingSpeedArrowsApplyAtOnce()
+    {
+        ui::DryingDock* dock = m_window->dryingDock();
+        ui::ProjectSession* s = m_window->session();
+        auto* box = dock->findChild<QDoubleSpinBox*>(QStringLiteral("layerDryingSpeed"));
+        const int steps = stack()->count();
+        for (int i = 0; i < 3; ++i)
+            QTest::keyClick(box, Qt::Key_Up);
+        QVERIFY(qAbs(s->activeLayer()->dryingSpeed - 1.3f) < 1e-5f);
+        QCOMPARE(dock->statusText(), ui::DryingDock::tr("Drying \u00d7%1").arg(QStringLiteral("1.3")));
+        QCOMPARE(stack()->count(), steps + 1); // merged
+        stack()->undo();
+        QCOMPARE(s->activeLayer()->dryingSpeed, 1.0f);
+        QCOMPARE(box->value(), 1.0);
+    }
+
+    // Slow drying is still drying: x0.03, not x0.0.
+    void dryingStatusShowsSlowSpeeds()
+    {
+        ui::ProjectSession* s = m_window->session();
+        core::ProjectSettings st = project()->settings();
+        st.dryingSpeed = 0.1f;
+        stack()->push(new core::SetSettingsCommand(project(), st, QStringLiteral("slow")));
+        core::Layer l = *s->activeLayer();
+        l.dryingSpeed = 0.3f;
+        stack()->push(new core::SetLayerCommand(project(), s->shotId(), l, QStringLiteral("slower")));
+        QCOMPARE(m_window->dryingDock()->statusText(),
+                 ui::DryingDock::tr("Drying \u00d7%1").arg(QStringLiteral("0.03")));
+    }
+
+    // Dry now on a locked layer changes nothing, and says why (it used to do nothing silently).
+    void dryNowOnLockedLayerSaysSo()
+    {
+        ui::LayersDock* layers = m_window->layersDock();
+        QTest::mouseClick(button(layers, QStringLiteral("lockLayer")), Qt::LeftButton);
+        QVERIFY(m_window->session()->activeLayer()->locked);
+        QVERIFY(m_window->simulation()->waitForIdle());
+        QSignalSpy warned(m_window->simulation(), &ui::SimulationController::warning);
+        const int steps = stack()->count();
+        QTest::mouseClick(button(m_window->dryingDock(), QStringLiteral("dryNow")), Qt::LeftButton);
+        QVERIFY(warned.count() == 1 || warned.wait(5000));
+        QVERIFY(warned.first().first().toString().contains(m_window->session()->activeLayer()->name));
+        QCOMPARE(stack()->count(), steps);
+    }
+
+    // The dock's "Show" box and View > Show Mask Overlay are one setting.
+    void maskOverlayShowFollowsViewMenu()
+    {
+        ui::LayersDock* dock = m_window->layersDock();
+        auto* show = dock->findChild<QCheckBox*>(QStringLiteral("maskOverlay"));
+        QAction* menu = m_window->action(QStringLiteral("actionShowMask"));
+        QVERIFY(show->isChecked() && menu->isChecked());
+        QTest::mouseClick(show, Qt::LeftButton);
+        QVERIFY(!show->isChecked());
+        QVERIFY(!menu->isChecked());
+        QVERIFY(!canvas()->isMaskOverlayVisible());
+        menu->trigger();
+        QVERIFY(show->isChecked());
+        QVERIFY(canvas()->isMaskOverlayVisible());
+        menu->trigger();
+        QVERIFY(!show->isChecked());
+        // Picking the mask brush shows the overlay, and both say so.
+        QTest::mouseClick(button(dock, QStringLiteral("paintMask")), Qt::LeftButton);
+        QVERIFY(canvas()->isMaskOverlayVisible());
+        QVERIFY(show->isChecked());
+        QVERIFY(menu->isChecked());
+    }
+
     void saveOpenRoundTrip()
     {
         mouseStroke({10, 10}, {70, 50}, 10);
@@ -565,10 +638,10 @@ private Q_SLOTS:
     {
         mouseStroke({10, 10}, {40, 40}, 8);
         QVERIFY(waitForSteps(1));
-        const sim::CanvasState painted = activeCanvas();
         ui::PaintLibraryDock* lib = m_window->paintLibraryDock();
         QString error;
         QVERIFY2(lib->saveActiveLayer(QStringLiteral("wash"), &error), qPrintable(error));
+        const sim::CanvasState painted = activeCanvas(); // as saved: the paint as it was then
         m_window->action(QStringLiteral("actionBlankFrame"))->trigger();
         QCOMPARE(m_window->session()->frameIndex(), 1);
         QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
@@ -578,6 +651,130 @@ private Q_SLOTS:
         QVERIFY(activeCanvas() == painted);
         stack()->undo();
         QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+    }
+
+    // The library takes the paint as it is now: wet paint that went on moving after its last
+    // stroke is what is saved, and what a stamp goes onto (and undo gives back). It once took
+    // the stroke's end, and a stamp put the live frame back there.
+    void paintLibraryTakesThePaintAsItIsNow()
+    {
+        ui::SimulationController* sim = m_window->simulation();
+        ui::PaintLibraryDock* lib = m_window->paintLibraryDock();
+        auto liveDiffers = [&](const sim::CanvasState& from) {
+            const std::vector<sim::CanvasState> live = sim->liveStates();
+            for (const sim::CanvasState& c : live)
+                if (c.width() == from.width() && !(c == from) && pigmentTotal(c) > 0.0)
+                    return true;
+            return false;
+        };
+        mouseStroke({10, 30}, {60, 30}, 10);
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState strokeEnd = activeCanvas();
+        QTRY_VERIFY_WITH_TIMEOUT(liveDiffers(strokeEnd), 10000);
+        QString error;
+        QVERIFY2(lib->saveActiveLayer(QStringLiteral("as it is now"), &error), qPrintable(error));
+        QVERIFY(!(activeCanvas() == strokeEnd)); // the document took the live paint first
+        const sim::CanvasState saved = activeCanvas();
+
+        // A stamp onto a frame whose paint has moved on: undo gives back the moved paint.
+        m_window->action(QStringLiteral("actionBlankFrame"))->trigger();
+        QVERIFY(sim->waitForIdle());
+        const int before = stack()->count();
+        mouseStroke({20, 10}, {20, 50}, 10);
+        QVERIFY(waitForSteps(before + 1));
+        const sim::CanvasState strokeEnd2 = activeCanvas();
+        QTRY_VERIFY_WITH_TIMEOUT(liveDiffers(strokeEnd2), 10000);
+        QVERIFY2(lib->stampIntoActiveLayer(QStringLiteral("as it is now"), &error), qPrintable(error));
+        stack()->undo();
+        QVERIFY(!(activeCanvas() == strokeEnd2));
+        QVERIFY(!(activeCanvas() == saved));
+    }
+
+    // A new substrate keeps the paint as it is now: wet paint that moved on after its last
+    // stroke stays where it went (the frame was reloaded from the stroke's end).
+    void substrateChangeKeepsTheLivePaint()
+    {
+        ui::SimulationController* sim = m_window->simulation();
+        const int layer =
+            project()->layerIndex(m_window->session()->shotId(), m_window->session()->activeLayerId());
+        mouseStroke({10, 30}, {60, 30}, 10);
+        QVERIFY(waitForSteps(1));
+        const sim::CanvasState strokeEnd = activeCanvas();
+        QTRY_VERIFY_WITH_TIMEOUT(!(sim->liveStates().at(std::size_t(layer)) == strokeEnd), 10000);
+        m_window->action(QStringLiteral("actionPauseSimulation"))->setChecked(true);
+        QVERIFY(sim->waitForIdle());
+        const sim::CanvasState moved = sim->liveStates().at(std::size_t(layer));
+        auto* substrate = m_window->paletteDock()->findChild<QComboBox*>(QStringLiteral("substrate"));
+        const int rough = substrate->findData(int(sim::Substrate::Rough));
+        substrate->setCurrentIndex(rough);
+        Q_EMIT substrate->activated(rough);
+        QCOMPARE(project()->settings().substrate, sim::Substrate::Rough);
+        QVERIFY(sim->waitForIdle());
+        QVERIFY(sim->liveStates().at(std::size_t(layer)) == moved);
+        m_window->action(QStringLiteral("actionPauseSimulation"))->setChecked(false);
+    }
+
+    // Saving an asset under a name the library has asks before replacing it, and Delete asks
+    // too (both once went ahead silently: a second "Wash" replaced the first).
+    void paintLibraryAsksBeforeReplacing()
+    {
+        mouseStroke({10, 10}, {40, 40}, 8);
+        QVERIFY(waitForSteps(1));
+        ui::PaintLibraryDock* lib = m_window->paintLibraryDock();
+        const QString name = QStringLiteral("replace me");
+        QString error;
+        QVERIFY2(lib->saveActiveLayer(name, &error), qPrintable(error));
+        const sim::CanvasState painted = activeCanvas(); // as saved
+        m_window->action(QStringLiteral("actionBlankFrame"))->trigger();
+        QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+
+        // By their labels, as the painter finds them.
+        auto labelled = [lib](const QString& text) -> QAbstractButton* {
+            for (QPushButton* b : lib->findChildren<QPushButton*>())
+                if (b->text() == text)
+                    return b;
+            return nullptr;
+        };
+        QAbstractButton* save = labelled(ui::PaintLibraryDock::tr("Save layer\u2026"));
+        QAbstractButton* del = labelled(ui::PaintLibraryDock::tr("Delete"));
+        QVERIFY(save && del);
+        bool asked = false;
+        auto saveAs = [&](QMessageBox::StandardButton answer) {
+            asked = false;
+            answerDialogWhenShown<QInputDialog>([name](QInputDialog* d) {
+                d->setTextValue(name);
+                d->accept();
+            });
+            answerDialogWhenShown<QMessageBox>([&asked, answer](QMessageBox* box) {
+                asked = true;
+                box->button(answer)->click();
+            });
+            QTest::mouseClick(save, Qt::LeftButton);
+        };
+        // No: the asset keeps the painted layer.
+        saveAs(QMessageBox::No);
+        QVERIFY(asked);
+        QVERIFY2(lib->stampIntoActiveLayer(name, &error), qPrintable(error));
+        QVERIFY(activeCanvas() == painted);
+        stack()->undo();
+        QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+        // Yes: replaced by this frame's bare layer.
+        saveAs(QMessageBox::Yes);
+        QVERIFY(asked);
+        QVERIFY2(lib->stampIntoActiveLayer(name, &error), qPrintable(error));
+        QCOMPARE(pigmentTotal(activeCanvas()), 0.0);
+
+        auto* list = lib->findChild<QListWidget*>(QStringLiteral("assetList"));
+        const QList<QListWidgetItem*> items = list->findItems(name, Qt::MatchExactly);
+        QCOMPARE(items.size(), 1);
+        list->setCurrentItem(items.first());
+        answerDialogWhenShown<QMessageBox>([](QMessageBox* box) { box->button(QMessageBox::No)->click(); });
+        QTest::mouseClick(del, Qt::LeftButton);
+        QCOMPARE(list->findItems(name, Qt::MatchExactly).size(), 1);
+        list->setCurrentItem(list->findItems(name, Qt::MatchExactly).first());
+        answerDialogWhenShown<QMessageBox>([](QMessageBox* box) { box->button(QMessageBox::Yes)->click(); });
+        QTest::mouseClick(del, Qt::LeftButton);
+        QCOMPARE(list->findItems(name, Qt::MatchExactly).size(), 0);
     }
 
     void frameShortcuts()
@@ -818,7 +1015,11 @@ private Q_SLOTS:
             recent->trigger();
         } else if (action == QLatin1String("open")) {
             answerDialogWhenShown<QFileDialog>([b](QFileDialog* d) {
-                d->selectFile(b);
+                // selectFile() leaves the file name box alone while it has the focus (which it
+                // gets when the dialog's window is activated, sooner or later): type the path.
+                auto* name = d->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"));
+                QVERIFY(name);
+                name->setText(b);
                 static_cast<QDialog*>(d)->accept(); // protected in QFileDialog
             });
             m_window->action(QStringLiteral("actionOpen"))->trigger();
@@ -995,6 +1196,63 @@ private Q_SLOTS:
         QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before + 1);
         stack()->undo();
         QCOMPARE(m_window->paletteDock()->pigmentList()->count(), before);
+    }
+
+    // A swatch that cannot be paint is refused with a reason the painter can act on, in the
+    // dialog's words (it was the simulator's English: "swatch red channel needs 0 < Rb < Rw < 1").
+    void pigmentSwatchErrorIsTheDialogs()
+    {
+        ui::PigmentDialog dialog;
+        dialog.setSwatch(QColor(100, 100, 100), QColor(200, 200, 200));
+        QVERIFY(!dialog.isValid());
+        const QString expected =
+            ui::PigmentDialog::tr("This swatch cannot be a paint layer: %1")
+                .arg(ui::PigmentDialog::tr(
+                         "In %1, the swatch over black must be darker than over white, and neither "
+                         "may be pure black or pure white.")
+                         .arg(ui::PigmentDialog::tr("red")));
+        QCOMPARE(dialog.findChild<QLabel*>(QStringLiteral("pigmentError"))->text(), expected);
+        dialog.setSwatch(QColor(200, 120, 255), QColor(60, 30, 25)); // pure white in blue
+        QCOMPARE(
+            dialog.findChild<QLabel*>(QStringLiteral("pigmentError"))->text(),
+            ui::PigmentDialog::tr("This swatch cannot be a paint layer: %1")
+                .arg(ui::PigmentDialog::tr("In %1, the swatch over black must be darker than over white, and "
+                                           "neither may be pure black or pure white.")
+                         .arg(ui::PigmentDialog::tr("blue"))));
+    }
+
+    // In French the new-project dialog's rows say different things (the canvas's cells and the
+    // substrate were both "Support"), and the pigment dialog's reason is French.
+    void frenchLabelsAreDistinct()
+    {
+        qputenv("UG_TRANSLATIONS_DIR", QByteArrayLiteral(UG_BINARY_DIR "/share/underglass/translations"));
+        const QString before = ui::LanguageSetting::chosenLanguage();
+        ui::LanguageSetting::setChosenLanguage(QStringLiteral("fr"));
+        auto restore = qScopeGuard([before] {
+            for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+                QCoreApplication::removeTranslator(t);
+                delete t;
+            }
+            QLocale::setDefault(QLocale::c());
+            ui::LanguageSetting::setChosenLanguage(before);
+            qunsetenv("UG_TRANSLATIONS_DIR");
+        });
+        QVERIFY(ui::LanguageSetting::installTranslators(*qApp).startsWith(QLatin1String("fr")));
+        ui::NewProjectDialog d;
+        QStringList labels;
+        for (QLabel* l : d.findChildren<QLabel*>())
+            if (auto* form = qobject_cast<QFormLayout*>(d.layout()->itemAt(0)->layout());
+                form && form->indexOf(l) >= 0 && !l->text().isEmpty())
+                labels << l->text();
+        QVERIFY(labels.size() >= 6);
+        QCOMPARE(QSet<QString>(labels.begin(), labels.end()).size(), labels.size());
+
+        ui::PigmentDialog pigment;
+        pigment.setSwatch(QColor(100, 100, 100), QColor(200, 200, 200));
+        const QString reason = pigment.findChild<QLabel*>(QStringLiteral("pigmentError"))->text();
+        QVERIFY2(!reason.contains(QLatin1String("swatch")) && !reason.contains(QLatin1String("channel")),
+                 qPrintable(reason));
+        QVERIFY2(reason.contains(QLatin1String("rouge")), qPrintable(reason));
     }
 
     void referenceAboveAndBelow()
