@@ -69,9 +69,23 @@ qint64 InputRouter::stamp()
 
 void InputRouter::dispatchContact(const Contact& in)
 {
-    // A source bug must not reach the paint live and then be missing from the recording.
-    if (!ContactJson::isFinite(in))
+    // A source bug must not reach the paint live and then be missing from the recording: the
+    // sample is dropped. A release is not: dropped, it would leave its stroke down until the
+    // source's next contact, so it ends the contact where its last sample was.
+    if (!ContactJson::isFinite(in)) {
+        const auto last = m_down.constFind(in.key());
+        if (in.phase != ContactPhase::Up || last == m_down.cend())
+            return;
+        Contact up = *last;
+        up.phase = ContactPhase::Up;
+        up.timeUs = in.timeUs;
+        dispatchContact(up);
         return;
+    }
+    if (in.phase == ContactPhase::Up)
+        m_down.remove(in.key());
+    else
+        m_down.insert(in.key(), in);
     Contact c = in;
     const qint64 arrived = now();
     if (in.timeUs > 0) {

@@ -78,6 +78,7 @@ private:
         qint64 lastDeviceUs = 0;
     };
     QHash<quint32, Timeline> m_timelines; // by source number
+    QHash<quint64, Contact> m_down;       // the latest sample of each contact down, by key
 };
 
 } // namespace ug::input

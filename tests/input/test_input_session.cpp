@@ -496,6 +496,49 @@ private Q_SLOTS:
             QVERIFY(sink.contacts[i].timeUs >= sink.contacts[i - 1].timeUs);
     }
 
+    // A sample with a value that is not a number is dropped (it would reach the paint and not
+    // the recording), but a release is not left out: it ends the contact where its last good
+    // sample was, live and in the recording alike.
+    void routerEndsAContactWhoseReleaseIsBroken()
+    {
+        FakeClock clock;
+        clock.set(1000);
+        RecordingSink sink;
+        InputRouter router;
+        router.setClock(&clock);
+        router.setSink(&sink);
+        auto sample = [](ContactPhase phase, double x, qint64 t) {
+            Contact c;
+            c.source = 1;
+            c.id = 4;
+            c.phase = phase;
+            c.timeUs = t;
+            c.positionMm = {x, 2.0};
+            c.pressure = 0.5;
+            return c;
+        };
+        router.dispatchContact(sample(ContactPhase::Down, 1.0, 100));
+        router.dispatchContact(sample(ContactPhase::Move, 2.0, 200));
+        Contact bad = sample(ContactPhase::Move, 3.0, 300);
+        bad.pressure = std::numeric_limits<double>::quiet_NaN();
+        router.dispatchContact(bad);
+        QCOMPARE(sink.contacts.size(), 2); // a broken move is dropped
+        Contact badUp = sample(ContactPhase::Up, std::numeric_limits<double>::infinity(), 400);
+        router.dispatchContact(badUp);
+        QCOMPARE(sink.contacts.size(), 3);
+        const Contact& up = sink.contacts.last();
+        QCOMPARE(up.phase, ContactPhase::Up);
+        QCOMPARE(up.key(), badUp.key());
+        QCOMPARE(up.positionMm, QPointF(2.0, 2.0));
+        QVERIFY(up.timeUs >= sink.contacts[1].timeUs);
+        // Ended: another broken release of it, or of a contact never seen, sends nothing.
+        router.dispatchContact(badUp);
+        Contact stranger = badUp;
+        stranger.id = 9;
+        router.dispatchContact(stranger);
+        QCOMPARE(sink.contacts.size(), 3);
+    }
+
     void replayIsBitIdenticalToLive()
     {
         const QString path = m_dir.filePath(QStringLiteral("live.ugsession"));
