@@ -47,6 +47,13 @@ struct PigmentLoad
     float amount = 0.0f;
 };
 
+// The rate tools (Absorb, RemoveWater, Dry, Wet: tissue and sponge, water eraser, dryer,
+// spray) act for the time an op covers: their strength is the fraction (or, for the spray,
+// the share of its water) per this many seconds, so that a device sampling faster (a 240 Hz
+// pen against a 60 Hz mouse) or a contact held still acts as long, not as often. The contact
+// tools (Deposit, DryDeposit, RemovePigment) transfer per op, and Push moves by its velocity.
+inline constexpr double kToolRateSeconds = 1.0 / 60.0;
+
 struct ToolOp
 {
     ToolKind kind = ToolKind::Deposit;

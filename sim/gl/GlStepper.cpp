@@ -760,6 +760,7 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
     for (int k = 0; k < slots; ++k)
         staining[std::size_t(k)] = setup.pigments[std::size_t(k)].staining;
     p.set("uStaining", staining.data(), kMaxPigmentSlots);
+    p.set("uExposure", float(op.dt / kToolRateSeconds));
     p.set("uFullWater", float(sp.fullWater));
     p.set("uWetThreshold", float(sp.wetThreshold));
     p.set("uGrainSoftness", float(sp.grainSoftness));

@@ -46,6 +46,12 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
 {
     const float strength = float(op.strength);
     const float wsum = weightSum(op.pigment, t.slots);
+    // The rate tools' fractions per kToolRateSeconds, over the op's dt: 1 - (1 - f)^(dt / T),
+    // which n ops of dt / n compound to the same as one op of dt (exactly f at dt = T).
+    const float exposure = float(op.dt / kToolRateSeconds);
+    const auto overDt = [exposure](float f) {
+        return exposure == 1.0f ? f : 1.0f - std::pow(1.0f - f, exposure);
+    };
     const bool impasto = !params.fluid && !params.dryMedium;
     // Rows and columns beyond the footprint's support weigh 0, so they are skipped unevaluated.
     const double support = fp.supportMm();
@@ -160,14 +166,15 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
             case ToolKind::Absorb: {
                 // Tissue and sponge: fibres make the footprint uneven.
                 const float tex = 0.4f + 0.6f * toolTexture(op.seed, mx, my, 0.3);
-                const float f = std::clamp(f0 * strength * tex, 0.0f, 1.0f);
+                const float fRate = std::clamp(f0 * strength * tex, 0.0f, 1.0f);
+                const float f = overDt(fRate);
                 if (t.water) {
                     const float take = t.water[i] * f;
                     t.water[i] -= take;
                     r.waterTaken += take;
                 }
                 if (t.paperWater) {
-                    const float take = t.paperWater[i] * f * 0.5f;
+                    const float take = t.paperWater[i] * overDt(fRate * 0.5f);
                     t.paperWater[i] -= take;
                     r.waterTaken += take;
                 }
@@ -198,7 +205,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 break;
             }
             case ToolKind::RemoveWater: {
-                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                const float f = overDt(std::clamp(f0 * strength, 0.0f, 1.0f));
                 if (t.water) {
                     const float take = t.water[i] * f;
                     t.water[i] -= take;
@@ -212,7 +219,8 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 break;
             }
             case ToolKind::Dry: {
-                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                const float fRate = std::clamp(f0 * strength, 0.0f, 1.0f);
+                const float f = overDt(fRate);
                 if (t.water) {
                     const float take = t.water[i] * f;
                     t.water[i] -= take;
@@ -229,7 +237,8 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     r.waterTaken += take;
                 }
                 if (impasto && t.wetness) {
-                    t.wetness[i] = std::max(0.0f, t.wetness[i] - f);
+                    // The paint's drying clock runs down in proportion to the time.
+                    t.wetness[i] = std::max(0.0f, t.wetness[i] - fRate * exposure);
                     if (t.wetness[i] <= 0.0f)
                         dryPaint(t, i);
                 }
@@ -239,7 +248,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 // Spray: droplets about 0.2 mm across.
                 const float drop = smoothstep(0.45f, 0.65f, toolTexture(op.seed, mx, my, 0.2));
                 if (t.water) {
-                    const float add = float(op.water) * f0 * strength * drop;
+                    const float add = float(op.water) * f0 * strength * drop * exposure;
                     t.water[i] += add;
                     r.waterGiven += add;
                 }

@@ -319,6 +319,21 @@ void TestConformance::pointwiseTools()
             r.push_back(st.apply(t));
             st.step(1.0 / 30);
         }
+        // The rate tools over other intervals than their rate's (a 240 Hz sample, a 50 ms one).
+        for (ToolKind k : {ToolKind::Absorb, ToolKind::RemoveWater, ToolKind::Dry, ToolKind::Wet})
+            for (double dt : {1.0 / 240, 0.05}) {
+                ToolOp t;
+                t.kind = k;
+                t.x = c - 2.0;
+                t.y = c - 1.0;
+                t.radius = 3.0;
+                t.strength = 0.5;
+                t.water = 0.15;
+                t.dt = dt;
+                t.seed = 99u + unsigned(k);
+                r.push_back(st.apply(t));
+            }
+        st.step(1.0 / 30);
     });
 }
 

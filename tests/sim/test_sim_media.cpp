@@ -29,6 +29,8 @@ private Q_SLOTS:
     void toolsRemoveAndAdd();
     void tissueLiftsWetOilPaint();
     void scrubbingLiftsStainingPigmentLess();
+    void rateToolsActForTheirTime_data();
+    void rateToolsActForTheirTime();
     void paperIsDeterministicAndResolutionIndependent();
     void fillIsDeterministicAndFast();
 };
@@ -325,6 +327,7 @@ void TestSimMedia::toolsRemoveAndAdd()
         ToolOp o = deposit(8, 8, 3.0, 0.0, -1, 0.0f);
         o.kind = k;
         o.strength = strength;
+        o.dt = kToolRateSeconds; // the rate tools act for the time an op covers
         return o;
     };
     // Tissue: takes water and suspended pigment, unevenly; what it took is reported.
@@ -378,6 +381,7 @@ void TestSimMedia::tissueLiftsWetOilPaint()
     ToolOp tissue = deposit(8, 8, 3.0, 0.0, -1, 0.0f);
     tissue.kind = ToolKind::Absorb;
     tissue.strength = 0.8;
+    tissue.dt = kToolRateSeconds;
     const ToolResult r = st.apply(tissue);
     const CanvasState s1 = st.state();
     const double v0 = s0.total(Channel::PaintVolume), v1 = s1.total(Channel::PaintVolume);
@@ -414,6 +418,59 @@ void TestSimMedia::scrubbingLiftsStainingPigmentLess()
     qInfo("scrubbing: cerulean deposit %.3f -> %.3f, burnt umber %.3f -> %.3f", d0, d1, u0, u1);
     QVERIFY(d1 < d0 && u1 < u0);
     QVERIFY((u0 - u1) < 0.25 * (d0 - d1));
+}
+
+// The dryer, spray, tissue and water eraser act for the time they are held: a tablet that
+// sends four samples where a mouse sends one does what the mouse does, and so does one op
+// covering the four samples' time.
+void TestSimMedia::rateToolsActForTheirTime_data()
+{
+    QTest::addColumn<int>("kind");
+    QTest::newRow("dryer") << int(ToolKind::Dry);
+    QTest::newRow("spray") << int(ToolKind::Wet);
+    QTest::newRow("tissue") << int(ToolKind::Absorb);
+    QTest::newRow("water eraser") << int(ToolKind::RemoveWater);
+}
+
+void TestSimMedia::rateToolsActForTheirTime()
+{
+    QFETCH(int, kind);
+    LayerSetup s = setup(64, 16.0, Medium::Watercolour, Substrate::ColdPress, {curtis("Cadmium Red")});
+    CpuStepper seed(s, 1);
+    seed.apply(deposit(8, 8, 7.0, 0.4, 0, 0.6f));
+    const CanvasState s0 = seed.state();
+    // Held still for 1/15 s, sampled at 15, 60 and 240 Hz.
+    auto held = [&](int samples) {
+        CpuStepper st(s, 1);
+        st.setState(s0);
+        double taken = 0.0, given = 0.0;
+        for (int i = 0; i < samples; ++i) {
+            ToolOp op = deposit(8, 8, 3.0, 0.0, -1, 0.0f);
+            op.kind = ToolKind(kind);
+            op.strength = 0.3;
+            op.water = 0.2;
+            op.seed = 5;
+            op.dt = (1.0 / 15.0) / samples;
+            const ToolResult r = st.apply(op);
+            taken += r.waterTaken;
+            given += r.waterGiven;
+        }
+        return std::make_tuple(st.state().total(Channel::Water), st.state().total(Channel::Capillary),
+                               taken + given);
+    };
+    const auto [w15, c15, m15] = held(1);
+    const auto [w60, c60, m60] = held(4);
+    const auto [w240, c240, m240] = held(16);
+    const double w0 = s0.total(Channel::Water);
+    qInfo("water %.4f -> %.4f / %.4f / %.4f at 15 / 60 / 240 Hz (moved %.4f / %.4f / %.4f)", w0, w15, w60,
+          w240, m15, m60, m240);
+    QVERIFY(std::abs(w15 - w0) > 0.02 * w0); // it did something
+    for (double w : {w60, w240})
+        QVERIFY2(std::abs(w - w15) <= 1e-4 * w0, qPrintable(QString::number(w - w15)));
+    for (double c : {c60, c240})
+        QVERIFY(std::abs(c - c15) <= 1e-4 * std::max(1.0, c15));
+    for (double m : {m60, m240})
+        QVERIFY(std::abs(m - m15) <= 1e-4 * m15);
 }
 
 void TestSimMedia::paperIsDeterministicAndResolutionIndependent()

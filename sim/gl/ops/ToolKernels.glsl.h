@@ -26,6 +26,7 @@ uniform float uAmount;
 uniform float uWsum;
 uniform float uWeights[16];
 uniform float uStaining[16];
+uniform float uExposure;
 uniform float uFullWater;
 uniform float uWetThreshold;
 uniform float uGrainSoftness;
@@ -43,6 +44,14 @@ float smoothstepF(float a, float b, float x)
 {
     precise float t = clamp((x - a) / (b - a), 0.0, 1.0);
     precise float r = t * t * (3.0 - 2.0 * t);
+    return r;
+}
+// A rate tool's fraction per kToolRateSeconds over the op's dt (ops/ToolKernels).
+float overDt(float f)
+{
+    if (uExposure == 1.0)
+        return f;
+    precise float r = 1.0 - pow(1.0 - f, uExposure);
     return r;
 }
 void settle(int i)
@@ -182,13 +191,14 @@ void main()
     }
     if (uKind == 2) { // Absorb
         precise float tex = 0.4 + 0.6 * toolTexture(uSeed, mx, my, 0.3LF);
-        precise float f = clamp(f0 * uStrength * tex, 0.0, 1.0);
+        precise float fRate = clamp(f0 * uStrength * tex, 0.0, 1.0);
+        precise float f = overDt(fRate);
         if (uFluid != 0) {
             precise float take = WK(0) * f;
             precise float nw = WK(0) - take;
             WK(0) = nw;
             RES(0) = take;
-            precise float take2 = WK(1) * f * 0.5;
+            precise float take2 = WK(1) * overDt(fRate * 0.5);
             precise float ns = WK(1) - take2;
             WK(1) = ns;
             RES(1) = take2;
@@ -224,12 +234,13 @@ void main()
         return;
     }
     if (uKind == 4) { // RemoveWater
+        precise float fe = overDt(f);
         if (uFluid != 0) {
-            precise float take = WK(0) * f;
+            precise float take = WK(0) * fe;
             precise float nw = WK(0) - take;
             WK(0) = nw;
             RES(0) = take;
-            precise float take2 = WK(1) * f;
+            precise float take2 = WK(1) * fe;
             precise float ns = WK(1) - take2;
             WK(1) = ns;
             RES(1) = take2;
@@ -237,8 +248,9 @@ void main()
         return;
     }
     if (uKind == 5) { // Dry
+        precise float fe = overDt(f);
         if (uFluid != 0) {
-            precise float take = WK(0) * f;
+            precise float take = WK(0) * fe;
             precise float nw = WK(0) - take;
             WK(0) = nw;
             RES(0) = take;
@@ -247,13 +259,13 @@ void main()
                 WK(0) = 0.0;
                 settle(i);
             }
-            precise float take2 = WK(1) * f;
+            precise float take2 = WK(1) * fe;
             precise float ns = WK(1) - take2;
             WK(1) = ns;
             RES(2) = take2;
         }
         if (uImpasto != 0) {
-            precise float nwet = max(0.0, WK(3) - f);
+            precise float nwet = max(0.0, WK(3) - f * uExposure);
             WK(3) = nwet;
             if (nwet <= 0.0) {
                 precise float dv = WK(4) + WK(2);
@@ -267,7 +279,7 @@ void main()
     if (uKind == 6) { // Wet
         float drop = smoothstepF(0.45, 0.65, toolTexture(uSeed, mx, my, 0.2LF));
         if (uFluid != 0) {
-            precise float add = uWater * f0 * uStrength * drop;
+            precise float add = uWater * f0 * uStrength * drop * uExposure;
             precise float nw = WK(0) + add;
             WK(0) = nw;
             RES(3) = add;
