@@ -77,6 +77,18 @@ Contact tricky(quint32 id, ContactPhase phase, qint64 t)
     c.footprint = Footprint::ellipse(c.positionMm, 7.3, 3.1, 17.0, 0.37);
     return c;
 }
+
+// One contact of `count` samples (down, then moves) `spacingUs` apart from `startUs`.
+QList<SessionEvent> strokeEvents(int count, qint64 spacingUs, qint64 startUs = 0)
+{
+    QList<SessionEvent> events;
+    for (int i = 0; i < count; ++i) {
+        SessionEvent e;
+        e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, startUs + i * spacingUs);
+        events.append(e);
+    }
+    return events;
+}
 } // namespace
 
 class TestInputSession : public QObject
@@ -309,12 +321,7 @@ private Q_SLOTS:
 
     void realTimeReplayFollowsTheClock()
     {
-        QList<SessionEvent> events;
-        for (int i = 0; i < 4; ++i) {
-            SessionEvent e;
-            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, 1000000 + i * 10000);
-            events.append(e);
-        }
+        QList<SessionEvent> events = strokeEvents(4, 10000, 1000000);
         SessionEvent cmd;
         cmd.kind = SessionEvent::Kind::Command;
         cmd.command.timeUs = 1015000;
@@ -362,12 +369,7 @@ private Q_SLOTS:
     // not rescaled (no burst of events when it gets faster).
     void speedChangeGoesOnFromNow()
     {
-        QList<SessionEvent> events;
-        for (int i = 0; i <= 10; ++i) {
-            SessionEvent e;
-            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 10000);
-            events.append(e);
-        }
+        const QList<SessionEvent> events = strokeEvents(11, 10000);
         FakeClock clock;
         RecordingSink sink;
         SessionPlayer player;
@@ -397,12 +399,7 @@ private Q_SLOTS:
     // A sink that stops the replay (an error, the user) gets no further event from that poll.
     void sinkCanStopTheReplay()
     {
-        QList<SessionEvent> events;
-        for (int i = 0; i < 4; ++i) {
-            SessionEvent e;
-            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 10000);
-            events.append(e);
-        }
+        const QList<SessionEvent> events = strokeEvents(4, 10000);
         FakeClock clock;
         SessionPlayer player;
         struct StoppingSink final : SessionSink
@@ -434,12 +431,7 @@ private Q_SLOTS:
 
     void autoPollPlaysInRealTime()
     {
-        QList<SessionEvent> events;
-        for (int i = 0; i < 3; ++i) {
-            SessionEvent e;
-            e.contact = tricky(1, i == 0 ? ContactPhase::Down : ContactPhase::Move, i * 20000);
-            events.append(e);
-        }
+        const QList<SessionEvent> events = strokeEvents(3, 20000);
         RecordingSink sink;
         SessionPlayer player;
         player.setSink(&sink);

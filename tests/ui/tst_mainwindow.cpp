@@ -233,6 +233,18 @@ private:
     }
 
 private Q_SLOTS:
+    // Takes out the translators installTranslators() put in and gives back the language
+    // chosen before a test changed it.
+    static void restoreLanguage(const QString& before)
+    {
+        for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
+            QCoreApplication::removeTranslator(t);
+            delete t;
+        }
+        QLocale::setDefault(QLocale::c());
+        ui::LanguageSetting::setChosenLanguage(before);
+        qunsetenv("UG_TRANSLATIONS_DIR");
+    }
     void englishPluralsWhereNoTranslationIs_data()
     {
         QTest::addColumn<QString>("language");
@@ -254,13 +266,7 @@ private Q_SLOTS:
                 .arg(QStringLiteral("a"), QStringLiteral("b"));
         };
         const QString one = text(1), three = text(3);
-        for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
-            QCoreApplication::removeTranslator(t);
-            delete t;
-        }
-        QLocale::setDefault(QLocale::c());
-        ui::LanguageSetting::setChosenLanguage(before);
-        qunsetenv("UG_TRANSLATIONS_DIR");
+        restoreLanguage(before);
         QCOMPARE(one, QStringLiteral("1 frame written: a \u2026 b"));
         QCOMPARE(three, QStringLiteral("3 frames written: a \u2026 b"));
     }
@@ -1228,15 +1234,7 @@ private Q_SLOTS:
         qputenv("UG_TRANSLATIONS_DIR", QByteArrayLiteral(UG_BINARY_DIR "/share/underglass/translations"));
         const QString before = ui::LanguageSetting::chosenLanguage();
         ui::LanguageSetting::setChosenLanguage(QStringLiteral("fr"));
-        auto restore = qScopeGuard([before] {
-            for (QTranslator* t : qApp->findChildren<QTranslator*>()) {
-                QCoreApplication::removeTranslator(t);
-                delete t;
-            }
-            QLocale::setDefault(QLocale::c());
-            ui::LanguageSetting::setChosenLanguage(before);
-            qunsetenv("UG_TRANSLATIONS_DIR");
-        });
+        auto restore = qScopeGuard([before] { restoreLanguage(before); });
         QVERIFY(ui::LanguageSetting::installTranslators(*qApp).startsWith(QLatin1String("fr")));
         ui::NewProjectDialog d;
         QStringList labels;
