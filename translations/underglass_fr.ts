@@ -323,7 +323,7 @@
     </message>
     <message>
         <source>Timeline frame range A-B (inclusive), or one frame A.</source>
-        <translation>Plage d&apos;images A-B de la timeline (incluse), ou une image A.</translation>
+        <translation>Plage d&apos;images A-B de la ligne temporelle (incluse), ou une image A.</translation>
     </message>
     <message>
         <source>exr, tiff, png or dpx.</source>
@@ -3997,7 +3997,7 @@ Tout ce qui précède se trouve dans %2.</translation>
     <name>ug::ui::TimelineDock</name>
     <message>
         <source>Timeline</source>
-        <translation>Timeline</translation>
+        <translation>Ligne temporelle</translation>
     </message>
     <message>
         <source>Scene</source>

@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QRadioButton>
 #include <QRegularExpression>
@@ -239,7 +240,8 @@ void CameraTableDialog::onCameraPoints(const QList<QPointF>& points)
     } else {
         m_source->setCalibration(c);
         saveSettings(m_source);
-        setStatus(tr("Calibrated: the four corners fit within %1 mm.").arg(c.residualMm(), 0, 'f', 2));
+        setStatus(tr("Calibrated: the four corners fit within %1 mm.")
+                      .arg(QLocale().toString(c.residualMm(), 'f', 2)));
     }
     updateUi();
 }
@@ -296,9 +298,11 @@ void CameraTableDialog::updateUi()
     m_file->setEnabled(m_useFile->isChecked() && !running);
     const input::FtirCalibration c = m_source->calibration();
     m_calibrationLabel->setText(
-        c.isFitted() ? tr("Calibrated from four corners (mean error %1 mm).").arg(c.residualMm(), 0, 'f', 2)
-                     : tr("Not calibrated: the whole camera frame is mapped onto the whole canvas. Calibrate for a "
-                          "table whose camera sees more than the canvas or sees it at an angle."));
+        c.isFitted()
+            ? tr("Calibrated from four corners (mean error %1 mm).")
+                  .arg(QLocale().toString(c.residualMm(), 'f', 2))
+            : tr("Not calibrated: the whole camera frame is mapped onto the whole canvas. Calibrate for a "
+                 "table whose camera sees more than the canvas or sees it at an angle."));
     m_calibrate->setEnabled(!isCalibrating());
 }
 

@@ -12,6 +12,7 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSlider>
 #include <QUndoStack>
@@ -55,8 +56,9 @@ DryingDock::DryingDock(ProjectSession* session, QWidget* parent)
     m_speedLabel->setMinimumWidth(40);
     speedRow->addWidget(m_speed, 1);
     speedRow->addWidget(m_speedLabel);
-    connect(m_speed, &QSlider::valueChanged, this,
-            [this](int value) { m_speedLabel->setText(tr("\u00d7%1").arg(speedOfSlider(value), 0, 'f', 1)); });
+    connect(m_speed, &QSlider::valueChanged, this, [this](int value) {
+        m_speedLabel->setText(tr("\u00d7%1").arg(QLocale().toString(speedOfSlider(value), 'f', 1)));
+    });
     // One undo step per drag, not per pixel of it.
     connect(m_speed, &QSlider::sliderReleased, this, [this] { setGlobalSpeed(speedOfSlider(m_speed->value())); });
     connect(m_speed, &QSlider::actionTriggered, this, [this](int action) {
@@ -131,8 +133,8 @@ QString DryingDock::statusText() const
         return tr("Drying paused");
     const double speed = double(p->settings().dryingSpeed) * (l ? double(l->dryingSpeed) : 1.0);
     // Below x0.1 (a slow layer at a slow global speed) one decimal would read x0.0: still drying.
-    return speed >= 0.095 ? tr("Drying \u00d7%1").arg(speed, 0, 'f', 1)
-                          : tr("Drying \u00d7%1").arg(speed, 0, 'g', 1);
+    return speed >= 0.095 ? tr("Drying \u00d7%1").arg(QLocale().toString(speed, 'f', 1))
+                          : tr("Drying \u00d7%1").arg(QLocale().toString(speed, 'g', 1));
 }
 
 void DryingDock::refresh()
@@ -144,7 +146,7 @@ void DryingDock::refresh()
     m_updating = true;
     const core::Layer* l = m_session->activeLayer();
     m_speed->setValue(sliderOfSpeed(p->settings().dryingSpeed));
-    m_speedLabel->setText(tr("\u00d7%1").arg(p->settings().dryingSpeed, 0, 'f', 1));
+    m_speedLabel->setText(tr("\u00d7%1").arg(QLocale().toString(p->settings().dryingSpeed, 'f', 1)));
     m_pause->setChecked(p->settings().dryingPaused);
     m_wet->setChecked(l && l->permanentlyWet);
     m_layerSpeed->setValue(l ? l->dryingSpeed : 1.0);

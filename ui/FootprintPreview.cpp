@@ -2,6 +2,7 @@
 
 #include <QFontMetricsF>
 
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 #include <QRadialGradient>
@@ -57,7 +58,10 @@ void FootprintPreview::paintEvent(QPaintEvent*)
     p.setBrush(g);
     p.drawEllipse(c, r, r);
     p.setPen(QColor(90, 90, 90));
-    drawCaption(p, QRectF(0, h - 16, h, 16), tr("%1 mm in %2 mm").arg(m_settings.sizeMm, 0, 'f', 1).arg(mmScale, 0, 'f', 0));
+    drawCaption(p, QRectF(0, h - 16, h, 16),
+                tr("%1 mm in %2 mm")
+                    .arg(QLocale().toString(m_settings.sizeMm, 'f', 1))
+                    .arg(QLocale().toString(mmScale, 'f', 0)));
 
     // Pressure response: strength = pressure ^ response.
     const QRectF curve(h + 8, 8, std::max(10.0, width() - h - 16.0), h - 38.0);

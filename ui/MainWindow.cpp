@@ -41,19 +41,20 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFile>
-#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QImageReader>
 #include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSettings>
 #include <QScreen>
+#include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTimer>
@@ -1036,8 +1037,8 @@ void MainWindow::updateStatus()
         m_sizeLabel->setText(tr("%1 \u00d7 %2 px \u00b7 %3 \u00d7 %4 mm")
                                  .arg(g.width)
                                  .arg(g.height)
-                                 .arg(g.widthMm, 0, 'f', 0)
-                                 .arg(g.heightMm, 0, 'f', 0));
+                                 .arg(QLocale().toString(g.widthMm, 'f', 0))
+                                 .arg(QLocale().toString(g.heightMm, 'f', 0)));
         m_frameLabel->setText(tr("Frame %1 / %2").arg(m_session->frameIndex() + 1).arg(m_session->frameCount()));
     }
     m_zoomLabel->setText(tr("Zoom %1%").arg(qRound(m_canvas->zoom() * 100.0)));
@@ -1046,7 +1047,7 @@ void MainWindow::updateStatus()
     const double rate = m_sim->stepsPerSecond();
     m_rateLabel->setText(!m_sim->isRunning() ? tr("Sim paused")
                          : rate < 0.5        ? tr("Sim at rest")
-                                             : tr("Sim %1 steps/s").arg(rate, 0, 'f', 0));
+                                             : tr("Sim %1 steps/s").arg(QLocale().toString(rate, 'f', 0)));
 
     m_dryingLabel->setText(m_drying->statusText());
 }

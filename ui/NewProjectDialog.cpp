@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -122,14 +123,16 @@ void NewProjectDialog::updateInfo()
     const double squareMm = m_widthMm->value() * m_height->value() / m_width->value();
     // Within the box's 0.1 mm: the height it shows for square cells is rounded too.
     const bool square = m_square->isChecked() || std::abs(m_heightMm->value() - squareMm) <= 0.05 + 1e-9;
-    QString text = tr("One cell is %1 mm (%2 cells per mm).").arg(cell, 0, 'f', 3).arg(1.0 / cell, 0, 'f', 2);
+    QString text = tr("One cell is %1 mm (%2 cells per mm).")
+                       .arg(QLocale().toString(cell, 'f', 3))
+                       .arg(QLocale().toString(1.0 / cell, 'f', 2));
     if (!square)
         text += QLatin1Char('\n') +
                 tr("Cells must be square: for %1 x %2 cells over %3 mm the glass is %4 mm high.")
                     .arg(m_width->value())
                     .arg(m_height->value())
-                    .arg(m_widthMm->value(), 0, 'f', 1)
-                    .arg(squareMm, 0, 'f', 2);
+                    .arg(QLocale().toString(m_widthMm->value(), 'f', 1))
+                    .arg(QLocale().toString(squareMm, 'f', 2));
     m_info->setText(text);
     if (m_ok)
         m_ok->setEnabled(square);

@@ -14,6 +14,7 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QListWidget>
+#include <QLocale>
 #include <QPushButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -110,8 +111,12 @@ void PaletteDock::refresh()
             name = tr("%1 (user)").arg(name);
         auto* item = new QListWidgetItem(PigmentSwatch::icon(pig, 18), name, m_pigments);
         item->setToolTip(tr("K %1 %2 %3, S %4 %5 %6")
-                             .arg(pig.K[0], 0, 'g', 3).arg(pig.K[1], 0, 'g', 3).arg(pig.K[2], 0, 'g', 3)
-                             .arg(pig.S[0], 0, 'g', 3).arg(pig.S[1], 0, 'g', 3).arg(pig.S[2], 0, 'g', 3));
+                             .arg(QLocale().toString(pig.K[0], 'g', 3))
+                             .arg(QLocale().toString(pig.K[1], 'g', 3))
+                             .arg(QLocale().toString(pig.K[2], 'g', 3))
+                             .arg(QLocale().toString(pig.S[0], 'g', 3))
+                             .arg(QLocale().toString(pig.S[1], 'g', 3))
+                             .arg(QLocale().toString(pig.S[2], 'g', 3)));
     }
     const int row = std::min(current, m_pigments->count() - 1);
     m_pigments->setCurrentRow(row);
