@@ -579,7 +579,8 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     tp.depositRate = float(sp.depositRate);
     tp.liftRate = float(sp.liftRate);
     tp.pigmentDiffusion = float(std::min(0.125, sp.pigmentDiffusion * dt / (dx * dx)));
-    tp.granulationDrift = float(sp.granulationDrift * dt / (dx * dx));
+    // Speed k * gamma * slope, slope = (h_a - h_b) * relief / dx: a face moves that times dt / dx.
+    tp.granulationDrift = float(sp.granulationDrift * paper.reliefMm() * dt / (dx * dx));
     tp.settleWhenDry = !m_setup.drying.permanentlyWet;
     tp.slots = slots;
     for (int k = 0; k < slots; ++k) {

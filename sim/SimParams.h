@@ -35,7 +35,9 @@ struct SimParams
     double liftRate = 10.0;       // 1/s, times rho / staining
     double fullWater = 0.2;       // mm: water depth at which deposition stops (w_frac = 1)
     double pigmentDiffusion = 0.3; // mm^2/s, suspended pigment mixing in the wet film
-    double granulationDrift = 0.5; // mm^2/s, downhill drift of pigment of granulation 1 per unit slope
+    // mm/s: downhill drift speed of suspended pigment of granulation 1 per unit slope of the
+    // paper's real relief (mm of height per mm), so shallow grain draws pigment in less.
+    double granulationDrift = 25.0;
 
     // Capillary layer
     double absorption = 0.01;      // mm/s of water taken by paper of absorbency 1

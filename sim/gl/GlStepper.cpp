@@ -647,7 +647,7 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
     pp.set("uDepositRate", float(sp.depositRate));
     pp.set("uLiftRate", float(sp.liftRate));
     pp.set("uPigmentDiffusion", float(std::min(0.125, sp.pigmentDiffusion * dt / (dx * dx))));
-    pp.set("uGranulationDrift", float(sp.granulationDrift * dt / (dx * dx)));
+    pp.set("uGranulationDrift", float(sp.granulationDrift * paper.reliefMm() * dt / (dx * dx)));
     pp.set("uSettleWhenDry", setup.drying.permanentlyWet ? 0 : 1);
     for (int k = 0; k < slots; ++k) {
         const Pigment& pig = setup.pigments[std::size_t(k)];

@@ -29,7 +29,8 @@ struct PaperTransferParams
     float fullWater = 0.2f;
     float depositRate = 0.0f, liftRate = 0.0f;
     float pigmentDiffusion = 0.0f; // per-face rate, min(1/8, D dt / dx^2)
-    float granulationDrift = 0.0f; // k dt / dx^2: fraction per unit height drop, times gamma
+    float granulationDrift =
+        0.0f;                   // k relief dt / dx^2: fraction per unit (normalised) height drop, times gamma
     bool settleWhenDry = true;  // false while permanently wet
     int slots = 0;
     std::array<float, 16> density{}, staining{}, granulation{};

@@ -7,6 +7,8 @@
 
 #include <QtTest/QtTest>
 
+#include <tuple>
+
 using namespace ug::sim;
 using namespace ug::sim::test;
 
@@ -18,6 +20,7 @@ private Q_SLOTS:
     void edgeDarkening();
     void granulation();
     void granulationDriftWithoutDiffusion();
+    void granulationDriftFollowsRelief();
     void wetOnWet();
     void backrun();
     void glazing();
@@ -235,33 +238,84 @@ void TestSimWatercolour::glazing()
 QTEST_GUILESS_MAIN(TestSimWatercolour)
 // Granulating pigment drifts downhill even where suspended pigment does not diffuse: the drift
 // used to ride on the diffusion's plane and vanished with pigmentDiffusion = 0.
-void TestSimWatercolour::granulationDriftWithoutDiffusion()
+namespace {
+// Granulating pigment left to drift (no diffusion, drying paused) on a substrate: its total
+// and its pigment-weighted mean paper height, with and without drift, and the paper's mean
+// squared height step between neighbouring cells under the paint.
+struct DriftRun
 {
-    auto run = [](double drift) {
-        LayerSetup s =
-            setup(64, 16.0, Medium::Watercolour, Substrate::Rough, {curtis("French Ultramarine")}, 5);
+    double still = 0.0, drifted = 0.0;             // pigment totals
+    double stillHeight = 0.0, driftedHeight = 0.0; // pigment-weighted mean paper height
+    double stepSquared = 0.0;                      // mean (h_a - h_b)^2 over faces
+};
+DriftRun driftOn(Substrate substrate, double drift, int steps = 20)
+{
+    constexpr int n = 64;
+    double stepSquared = 0.0;
+    auto run = [&](double k) {
+        LayerSetup s = setup(n, 16.0, Medium::Watercolour, substrate, {curtis("French Ultramarine")}, 5);
         s.params.pigmentDiffusion = 0.0;
-        s.params.granulationDrift = drift;
+        s.params.granulationDrift = k;
         s.drying.paused = true;
         CpuStepper st(s, 1);
         st.apply(deposit(8.0, 8.0, 6.0, 0.3, 0, 0.5f));
-        for (int i = 0; i < 20; ++i)
+        for (int i = 0; i < steps; ++i)
             st.step(0.05);
         const CanvasState out = st.state();
-        double total = 0.0, uphill = 0.0;
-        for (int y = 0; y < 64; ++y)
-            for (int x = 0; x < 64; ++x) {
+        double total = 0.0, weighted = 0.0, sq = 0.0;
+        int faces = 0;
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
                 const double g = pigmentAt(out, 0, x, y);
+                const double h = s.paper->height(x, y);
                 total += g;
-                uphill += g * s.paper->height(x, y);
+                weighted += g * h;
+                if (x + 1 < n && y + 1 < n && std::hypot(x - n / 2, y - n / 2) < n / 4) {
+                    sq += std::pow(s.paper->height(x + 1, y) - h, 2) +
+                          std::pow(s.paper->height(x, y + 1) - h, 2);
+                    faces += 2;
+                }
             }
-        return std::pair{total, uphill / total};
+        stepSquared = sq / faces;
+        return std::pair{total, weighted / total};
     };
-    const auto [still, stillHeight] = run(0.0);
-    const auto [drifted, driftedHeight] = run(2.0);
-    qInfo("pigment-weighted paper height: no drift %.6f, drift %.6f", stillHeight, driftedHeight);
-    QVERIFY(std::abs(drifted - still) <= 1e-5 * still); // drift moves pigment, creates none
-    QVERIFY(driftedHeight < stillHeight - 1e-4);        // and moves it into the valleys
+    DriftRun r;
+    std::tie(r.still, r.stillHeight) = run(0.0);
+    std::tie(r.drifted, r.driftedHeight) = run(drift);
+    r.stepSquared = stepSquared;
+    return r;
+}
+} // namespace
+
+void TestSimWatercolour::granulationDriftWithoutDiffusion()
+{
+    const DriftRun r = driftOn(Substrate::Rough, 50.0);
+    qInfo("pigment-weighted paper height: no drift %.6f, drift %.6f", r.stillHeight, r.driftedHeight);
+    QVERIFY(std::abs(r.drifted - r.still) <= 1e-5 * r.still); // drift moves pigment, creates none
+    QVERIFY(r.driftedHeight < r.stillHeight - 1e-4);          // and moves it into the valleys
+}
+
+// The drift is a speed per unit slope of the paper's real relief (mm per mm), not of its
+// normalised height texture: the shallow grain of hot-press (5 um) draws pigment into its
+// valleys far less than rough paper's (40 um) for the same normalised height steps. Measured
+// where the drift is linear (weak, short, below its cap): the pigment-weighted height lost
+// per mean squared height step goes as relief, 1/8 from rough to hot-press (it was the same
+// for every paper).
+void TestSimWatercolour::granulationDriftFollowsRelief()
+{
+    const double k = 0.1 * SimParams::forMedium(Medium::Watercolour).granulationDrift;
+    double perStep[3] = {};
+    const Substrate papers[3] = {Substrate::HotPress, Substrate::ColdPress, Substrate::Rough};
+    for (int i = 0; i < 3; ++i) {
+        const DriftRun r = driftOn(papers[i], k, 4);
+        QVERIFY(std::abs(r.drifted - r.still) <= 1e-5 * r.still);
+        QVERIFY(r.driftedHeight < r.stillHeight);
+        perStep[i] = (r.stillHeight - r.driftedHeight) / r.stepSquared;
+    }
+    qInfo("height lost per mean squared height step: hot-press %.4f, cold-press %.4f, rough %.4f", perStep[0],
+          perStep[1], perStep[2]);
+    QVERIFY2(perStep[0] < 0.5 * perStep[1], "hot-press (5 um) drifts much less than cold-press (20 um)");
+    QVERIFY2(perStep[1] < 0.75 * perStep[2], "cold-press (20 um) drifts less than rough (40 um)");
 }
 
 #include "test_sim_watercolour.moc"
