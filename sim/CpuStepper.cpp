@@ -42,6 +42,7 @@ StepStats& StepStats::operator+=(const StepStats& o)
 {
     steppedTiles += o.steppedTiles;
     substeps += o.substeps;
+    paperPasses += o.paperPasses;
     evaporated += o.evaporated;
     capillaryEvaporated += o.capillaryEvaporated;
     absorbed += o.absorbed;
@@ -561,15 +562,19 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         });
     }
 
-    // Transfer, capillary flow, evaporation: once per step.
+    // Transfer, capillary flow, evaporation: once per step, in as many passes as the explicit
+    // diffusions need to stay below their caps.
+    const int paperPasses = paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, dt, dx);
+    const double pdt = dt / paperPasses;
+    m_last.paperPasses = paperPasses;
     PaperTransferParams tp;
-    tp.dt = float(dt);
+    tp.dt = float(pdt);
     tp.speed = float(speed);
     tp.absorption = float(sp.absorption);
     tp.evaporation = float(sp.evaporation);
     tp.edgeEvaporation = float(sp.edgeEvaporation);
     tp.capEvaporation = float(sp.capillaryEvaporation);
-    tp.capRate = float(std::min(1.0, sp.capillaryDiffusion * dt / (dx * dx)));
+    tp.capRate = float(std::min(1.0, sp.capillaryDiffusion * pdt / (dx * dx)));
     tp.capSource = float(sp.capillarySource);
     tp.capMin = vp.capMin;
     tp.capMax = vp.capMax;
@@ -578,9 +583,9 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     tp.fullWater = float(sp.fullWater);
     tp.depositRate = float(sp.depositRate);
     tp.liftRate = float(sp.liftRate);
-    tp.pigmentDiffusion = float(std::min(0.125, sp.pigmentDiffusion * dt / (dx * dx)));
+    tp.pigmentDiffusion = float(std::min(0.125, sp.pigmentDiffusion * pdt / (dx * dx)));
     // Speed k * gamma * slope, slope = (h_a - h_b) * relief / dx: a face moves that times dt / dx.
-    tp.granulationDrift = float(sp.granulationDrift * paper.reliefMm() * dt / (dx * dx));
+    tp.granulationDrift = float(sp.granulationDrift * paper.reliefMm() * pdt / (dx * dx));
     tp.settleWhenDry = !m_setup.drying.permanentlyWet;
     tp.slots = slots;
     for (int k = 0; k < slots; ++k) {
@@ -598,34 +603,40 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     std::vector<int> index(std::size_t(m_state.grid().tileCount()), -1);
     for (std::size_t i = 0; i < tiles.size(); ++i)
         index[std::size_t(tiles[i])] = int(i);
-    runPass(tiles, outs, 6 + 2 * slots, [&](int tile, float* const* o) {
-        const TiledGrid& g = m_state.grid();
-        WindowArena& A = WindowArena::local();
-        Window w = A.alloc(0), sw = A.alloc(1), hw = A.alloc(1), aw = A.alloc(0), mw = A.alloc(1), ow = A.alloc(1);
-        Window gw[kMaxPigmentSlots];
-        GatherSource src[5 + kMaxPigmentSlots] = {
-            {&w, &g, chW}, {&sw, &g, chS}, {&hw, &pg, Paper::Height}, {&aw, &pg, Paper::Absorbency}, {&mw, &g, chM}};
-        for (int k = 0; k < slots; ++k) {
-            gw[k] = A.alloc(1);
-            src[5 + k] = {&gw[k], &g, CanvasState::suspendedChannel(k)};
+    for (int pass = 0; pass < paperPasses; ++pass) {
+        runPass(tiles, outs, 6 + 2 * slots, [&](int tile, float* const* o) {
+            const TiledGrid& g = m_state.grid();
+            WindowArena& A = WindowArena::local();
+            Window w = A.alloc(1), sw = A.alloc(1), hw = A.alloc(1), aw = A.alloc(0), mw = A.alloc(1),
+                   ow = A.alloc(1);
+            Window gw[kMaxPigmentSlots];
+            GatherSource src[5 + kMaxPigmentSlots] = {{&w, &g, chW},
+                                                      {&sw, &g, chS},
+                                                      {&hw, &pg, Paper::Height},
+                                                      {&aw, &pg, Paper::Absorbency},
+                                                      {&mw, &g, chM}};
+            for (int k = 0; k < slots; ++k) {
+                gw[k] = A.alloc(1);
+                src[5 + k] = {&gw[k], &g, CanvasState::suspendedChannel(k)};
+            }
+            gatherSet(src, 5 + slots, tile);
+            gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            PaperTransferIn in{&w, &sw, &hw, &aw, &mw, &ow, {}, {}};
+            PaperTransferOut out{o[0], o[1], o[2], {}, {}};
+            for (int k = 0; k < slots; ++k) {
+                in.suspended[k] = &gw[k];
+                in.deposited[k] = g.plane(tile, CanvasState::depositedChannel(k));
+                out.suspended[k] = o[3 + k];
+                out.deposited[k] = o[3 + slots + k];
+            }
+            sums[std::size_t(index[std::size_t(tile)])] = paperTransferTile(tp, in, out);
+            return false;
+        });
+        for (const PaperTransferSums& s : sums) {
+            m_last.evaporated += s.evaporated;
+            m_last.capillaryEvaporated += s.capillaryEvaporated;
+            m_last.absorbed += s.absorbed;
         }
-        gatherSet(src, 5 + slots, tile);
-        gatherOpen(ow, g, tile, m_stepped.data(), mask);
-        PaperTransferIn in{&w, &sw, &hw, &aw, &mw, &ow, {}, {}};
-        PaperTransferOut out{o[0], o[1], o[2], {}, {}};
-        for (int k = 0; k < slots; ++k) {
-            in.suspended[k] = &gw[k];
-            in.deposited[k] = g.plane(tile, CanvasState::depositedChannel(k));
-            out.suspended[k] = o[3 + k];
-            out.deposited[k] = o[3 + slots + k];
-        }
-        sums[std::size_t(index[std::size_t(tile)])] = paperTransferTile(tp, in, out);
-        return false;
-    });
-    for (const PaperTransferSums& s : sums) {
-        m_last.evaporated += s.evaporated;
-        m_last.capillaryEvaporated += s.capillaryEvaporated;
-        m_last.absorbed += s.absorbed;
     }
 }
 

@@ -22,6 +22,7 @@ struct StepStats
 {
     int steppedTiles = 0;
     int substeps = 0;
+    int paperPasses = 0;              // passes of the paper transfer (see paperTransferPasses)
     double evaporated = 0.0;          // surface water gone to the air
     double capillaryEvaporated = 0.0; // paper water gone to the air
     double absorbed = 0.0;            // surface water taken into the paper

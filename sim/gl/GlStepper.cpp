@@ -13,6 +13,7 @@
 #include "ops/WaterVelocity.h"
 
 #include "ops/FootprintSampler.h"
+#include "ops/PaperTransfer.h"
 #include "ops/PushTransport.h"
 #include "ops/Window.h"
 
@@ -625,53 +626,60 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
         last.bytesMoved += double(n) * double(3 + slots + int(transportOuts.size())) * double(kPB);
     }
 
-    GlProgram& pw = prog("paperWater", glsl::kPaperWater);
-    pw.set("uDt", float(dt));
-    pw.set("uSpeed", float(speed));
-    pw.set("uAbsorption", float(sp.absorption));
-    pw.set("uEvaporation", float(sp.evaporation));
-    pw.set("uEdgeEvaporation", float(sp.edgeEvaporation));
-    pw.set("uCapEvaporation", float(sp.capillaryEvaporation));
-    pw.set("uCapRate", float(std::min(1.0, sp.capillaryDiffusion * dt / (dx * dx))));
-    pw.set("uCapSource", float(sp.capillarySource));
-    pw.set("uCapMin", capMin);
-    pw.set("uCapMax", capMax);
-    pw.set("uCapScale", capScale);
-    pw.set("uWetThreshold", thr);
-    pw.set("uFullWater", float(sp.fullWater));
-    bindN({ch(chW), ch(chS), paperH, paperA, ch(chM), nx(chW), nx(chS), nx(chWet), e, ce, a});
-    run(pw, listA, n);
-    GlProgram& pp = prog("paperPigment", glsl::kPaperPigment);
-    pp.set("uDt", float(dt));
-    pp.set("uFullWater", float(sp.fullWater));
-    pp.set("uDepositRate", float(sp.depositRate));
-    pp.set("uLiftRate", float(sp.liftRate));
-    pp.set("uPigmentDiffusion", float(std::min(0.125, sp.pigmentDiffusion * dt / (dx * dx))));
-    pp.set("uGranulationDrift", float(sp.granulationDrift * paper.reliefMm() * dt / (dx * dx)));
-    pp.set("uSettleWhenDry", setup.drying.permanentlyWet ? 0 : 1);
-    for (int k = 0; k < slots; ++k) {
-        const Pigment& pig = setup.pigments[std::size_t(k)];
-        pp.set("uDensity", pig.density);
-        pp.set("uStaining", pig.staining);
-        pp.set("uGranulation", pig.granulation);
-        const int gs = CanvasState::suspendedChannel(k), gd = CanvasState::depositedChannel(k);
-        bindN({ch(gs), ch(gd), ch(chM), paperH, nx(chW), nx(gs), nx(gd)});
-        run(pp, listA, n);
-    }
-    ensure(paperSums, paperSumsCap, std::size_t(n) * 3 * sizeof(double));
-    GlProgram& psum = linear("paperSums", glsl::kPaperSums);
-    psum.set("uCount", n);
-    bindCommon(listA);
-    bindN({e, ce, a, paperSums});
-    ctx->dispatch(psum, (3 * n + 63) / 64, 1, 1);
-    pendingSums = n;
+    // Once per step, in as many passes of dt / n as the explicit diffusions need (the CPU's rule).
+    const int paperPasses = ops::paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, dt, dx);
+    const double pdt = dt / paperPasses;
+    last.paperPasses = paperPasses;
     std::vector<int> outs = {chW, chS, chWet};
     for (int k = 0; k < slots; ++k)
         outs.push_back(CanvasState::suspendedChannel(k));
     for (int k = 0; k < slots; ++k)
         outs.push_back(CanvasState::depositedChannel(k));
-    commit(list, outs);
-    last.bytesMoved += double(n) * double(6 + 2 * slots + int(outs.size())) * double(kPB);
+    ensure(paperSums, paperSumsCap, std::size_t(n) * 3 * std::size_t(paperPasses) * sizeof(double));
+    for (int pass = 0; pass < paperPasses; ++pass) {
+        GlProgram& pw = prog("paperWater", glsl::kPaperWater);
+        pw.set("uDt", float(pdt));
+        pw.set("uSpeed", float(speed));
+        pw.set("uAbsorption", float(sp.absorption));
+        pw.set("uEvaporation", float(sp.evaporation));
+        pw.set("uEdgeEvaporation", float(sp.edgeEvaporation));
+        pw.set("uCapEvaporation", float(sp.capillaryEvaporation));
+        pw.set("uCapRate", float(std::min(1.0, sp.capillaryDiffusion * pdt / (dx * dx))));
+        pw.set("uCapSource", float(sp.capillarySource));
+        pw.set("uCapMin", capMin);
+        pw.set("uCapMax", capMax);
+        pw.set("uCapScale", capScale);
+        pw.set("uWetThreshold", thr);
+        pw.set("uFullWater", float(sp.fullWater));
+        bindN({ch(chW), ch(chS), paperH, paperA, ch(chM), nx(chW), nx(chS), nx(chWet), e, ce, a});
+        run(pw, listA, n);
+        GlProgram& pp = prog("paperPigment", glsl::kPaperPigment);
+        pp.set("uDt", float(pdt));
+        pp.set("uFullWater", float(sp.fullWater));
+        pp.set("uDepositRate", float(sp.depositRate));
+        pp.set("uLiftRate", float(sp.liftRate));
+        pp.set("uPigmentDiffusion", float(std::min(0.125, sp.pigmentDiffusion * pdt / (dx * dx))));
+        pp.set("uGranulationDrift", float(sp.granulationDrift * paper.reliefMm() * pdt / (dx * dx)));
+        pp.set("uSettleWhenDry", setup.drying.permanentlyWet ? 0 : 1);
+        for (int k = 0; k < slots; ++k) {
+            const Pigment& pig = setup.pigments[std::size_t(k)];
+            pp.set("uDensity", pig.density);
+            pp.set("uStaining", pig.staining);
+            pp.set("uGranulation", pig.granulation);
+            const int gs = CanvasState::suspendedChannel(k), gd = CanvasState::depositedChannel(k);
+            bindN({ch(gs), ch(gd), ch(chM), paperH, nx(chW), nx(gs), nx(gd), ch(chW), ch(chS)});
+            run(pp, listA, n);
+        }
+        GlProgram& psum = linear("paperSums", glsl::kPaperSums);
+        psum.set("uCount", n);
+        psum.set("uOffset", 3 * n * pass);
+        bindCommon(listA);
+        bindN({e, ce, a, paperSums});
+        ctx->dispatch(psum, (3 * n + 63) / 64, 1, 1);
+        commit(list, outs);
+        last.bytesMoved += double(n) * double(6 + 2 * slots + int(outs.size())) * double(kPB);
+    }
+    pendingSums = n * paperPasses;
 }
 
 void GlStepper::Impl::stepPaintClock(double dt, const std::vector<int>& list)

@@ -2,6 +2,7 @@
 #include "KernelDispatch.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ug::sim::ops {
 
@@ -48,6 +49,24 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT],
         ceR[kT], aR[kT];
     alignas(64) float capC[kT + 2];
+    // The water a cell's suspended pigment is mixed into (surface + paper, at the start of the
+    // pass) and its inverse (0 where there is none), on the tile and a ring of one cell: the
+    // diffusion evens out concentrations, not amounts.
+    constexpr int kRs = kT + 2;
+    alignas(64) float waterT[kRs * kRs], waterInv[kRs * kRs];
+    if (diffuse)
+        for (int y = -1; y < kT + 1; ++y) {
+            const float* __restrict w = in.water->row(y);
+            const float* __restrict s = in.paperWater->row(y);
+            float* __restrict t = waterT + (y + 1) * kRs + 1;
+            float* __restrict inv = waterInv + (y + 1) * kRs + 1;
+            for (int x = -1; x < kT + 1; ++x) {
+                const float tw = w[x] + s[x];
+                const float r = 1.0f / tw;
+                t[x] = tw;
+                inv[x] = tw > 0.0f ? r : 0.0f;
+            }
+        }
     constexpr int kLanes = 8;
     static_assert(kT % kLanes == 0);
     alignas(64) double evapLanes[kLanes] = {}, capEvapLanes[kLanes] = {}, absorbedLanes[kLanes] = {};
@@ -157,11 +176,20 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             const float gam = p.granulation[k];
             const float kDep = p.depositRate * p.density[k] * p.dt;
             const float kLift = p.liftRate * p.density[k] / p.staining[k] * p.dt;
-            // Between two wet cells only; same float on both sides of a face.
-            auto face = [=](float ga, float gb, float ma) {
-                const float f = pd * (ga - gb);
+            // Between two wet cells only, by the difference of concentrations through the
+            // shallower water (so at most pd of the donor's pigment); the same float, negated,
+            // on both sides of a face.
+            auto face = [=](float ga, float ia, float ta, float gb, float ib, float tb, float ma) {
+                const float q = pd * minSelect(ta, tb);
+                const float f = q * (ga * ia - gb * ib);
                 return ma > 0.0f ? f : 0.0f;
             };
+            const float* __restrict tr = waterT + (y + 1) * kRs + 1;
+            const float* __restrict tUp = tr - kRs;
+            const float* __restrict tDn = tr + kRs;
+            const float* __restrict ir = waterInv + (y + 1) * kRs + 1;
+            const float* __restrict iUp = ir - kRs;
+            const float* __restrict iDn = ir + kRs;
             auto down = [=](float ga, float ha, float gb, float hb, float ma) {
                 const float dh = ha - hb;
                 const float fa = minSelect(0.125f, drift * dh) * ga;
@@ -169,11 +197,14 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 const float f = dh > 0.0f ? fa : fb;
                 return ma <= 0.0f ? 0.0f : f;
             };
-            for (int x = 0; x < kT; ++x) {
-                const float g0 = gr[x];
-                gR[x] = g0 + (face(gr[x - 1], g0, m[x - 1]) + face(gr[x + 1], g0, m[x + 1]) +
-                              face(gUp[x], g0, mUp[x]) + face(gDn[x], g0, mDn[x]));
-            }
+            if (diffuse)
+                for (int x = 0; x < kT; ++x) {
+                    const float g0 = gr[x], ic = ir[x], tc = tr[x];
+                    gR[x] = g0 + (face(gr[x - 1], ir[x - 1], tr[x - 1], g0, ic, tc, m[x - 1]) +
+                                  face(gr[x + 1], ir[x + 1], tr[x + 1], g0, ic, tc, m[x + 1]) +
+                                  face(gUp[x], iUp[x], tUp[x], g0, ic, tc, mUp[x]) +
+                                  face(gDn[x], iDn[x], tDn[x], g0, ic, tc, mDn[x]));
+                }
             if (drift > 0.0f)
                 for (int x = 0; x < kT; ++x) {
                     const float g0 = gr[x], hc = h[x];
@@ -224,5 +255,12 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
 UG_SIM_KERNEL(PaperTransferSums, paperTransferTile,
               (const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out),
               paperTransferTileImpl, (p, in, out))
+
+int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double dt, double dx)
+{
+    const double r = dt / (dx * dx);
+    const double need = std::max({1.0, pigmentDiffusion * r / 0.125, capillaryDiffusion * r / 1.0});
+    return int(std::min<double>(kMaxPaperPasses, std::ceil(need)));
+}
 
 } // namespace ug::sim::ops

@@ -5,9 +5,12 @@
 // TransferPigment in Van Laerhoven's time-explicit form, with granulation by paper height),
 // the drift of granulating pigment down the paper relief into its valleys (fraction
 // min(1/8, k gamma dt (h_a - h_b) / dx^2) of the higher cell's suspended pigment), the
-// diffusion of suspended pigment between wet cells (what makes wet-on-wet bloom softly;
-// face flux r (g_a - g_b), r <= 1/8 so it is conservative and positive), and settling of
-// what is suspended when the water is gone.
+// diffusion of suspended pigment between wet cells (what makes wet-on-wet bloom softly): it
+// evens out concentrations in the water, face flux r min(t_a, t_b) (g_a / t_a - g_b / t_b)
+// with t the cell's surface + paper water at the start of the pass, so pigment stays with
+// deep water instead of spreading onto the thin film over the grain's peaks; r <= 1/8, so it
+// is conservative and positive, and it is r (g_a - g_b) where the water is even. Then the
+// settling of what is suspended when the water is gone.
 #include "Window.h"
 
 #include <array>
@@ -29,9 +32,9 @@ struct PaperTransferParams
     float fullWater = 0.2f;
     float depositRate = 0.0f, liftRate = 0.0f;
     float pigmentDiffusion = 0.0f; // per-face rate, min(1/8, D dt / dx^2)
-    float granulationDrift =
-        0.0f;                   // k relief dt / dx^2: fraction per unit (normalised) height drop, times gamma
-    bool settleWhenDry = true;  // false while permanently wet
+    // k relief dt / dx^2: fraction per unit (normalised) height drop, times gamma.
+    float granulationDrift = 0.0f;
+    bool settleWhenDry = true; // false while permanently wet
     int slots = 0;
     std::array<float, 16> density{}, staining{}, granulation{};
     static constexpr int kHalo = 1;
@@ -39,7 +42,7 @@ struct PaperTransferParams
 
 struct PaperTransferIn
 {
-    const Window* water;      // halo >= 0 (pointwise)
+    const Window* water;      // halo >= 1 (the pigment diffusion reads its neighbours)
     const Window* paperWater; // halo 1
     const Window* height;     // halo 1
     const Window* absorbency; // halo 0
@@ -64,6 +67,14 @@ struct PaperTransferSums
     double capillaryEvaporated = 0.0; // paper water
     double absorbed = 0.0;            // surface -> paper
 };
+
+// The explicit diffusions are capped per pass (pigment r <= 1/8 per face, to stay positive
+// beside the granulation drift; capillary r <= 1): a step of dt whose D dt / dx^2 exceeds a
+// cap runs the paper transfer as this many passes of dt / n, so that both spread as far as
+// their coefficients say at any cell size and step. At most kMaxPaperPasses (beyond that the
+// rates are capped and spread slower).
+inline constexpr int kMaxPaperPasses = 16;
+int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double dt, double dx);
 
 PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out);
 

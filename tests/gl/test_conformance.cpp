@@ -186,6 +186,8 @@ class TestConformance : public QObject
 private Q_SLOTS:
     void initTestCase();
     void watercolourWash();
+    void paperPasses_data();
+    void paperPasses();
     void gouacheOnHotPress();
     void pushWetWatercolour();
     void impastoPushSpatulaDrying();
@@ -236,6 +238,39 @@ void TestConformance::watercolourWash()
         for (int i = 0; i < 24; ++i)
             st.step(1.0 / 30);
     });
+}
+
+// Coarse steps on fine cells: the paper transfer runs in several passes of dt / n
+// (paperTransferPasses), its drying accounts summed over all of them.
+void TestConformance::paperPasses_data()
+{
+    QTest::addColumn<bool>("depositing");
+    QTest::newRow("diffusion only") << false;
+    QTest::newRow("wash drying on cold-press") << true;
+}
+
+void TestConformance::paperPasses()
+{
+    QFETCH(bool, depositing);
+    const double mm = 16.0, c = mm / 2;
+    LayerSetup s = setup(128, mm, Medium::Watercolour, depositing ? Substrate::ColdPress : Substrate::Glass,
+                         {curtis("Hansa Yellow"), curtis("French Ultramarine")});
+    if (!depositing) {
+        s.params.depositRate = 0.0;
+        s.params.liftRate = 0.0;
+        s.drying.paused = true;
+    } else {
+        s.drying.globalSpeed = 4.0;
+    }
+    conform(depositing ? "paper passes, wash" : "paper passes, diffusion", s,
+            [&](Stepper& st, std::vector<ToolResult>& r) {
+                r.push_back(st.apply(deposit(c - 2, c, 4.0, 0.25, 0, 0.6f)));
+                r.push_back(st.apply(deposit(c + 2, c, 4.0, 0.25, 1, 0.6f)));
+                for (int i = 0; i < 6; ++i) {
+                    st.step(0.1);
+                    QCOMPARE(st.lastStats().paperPasses, 16);
+                }
+            });
 }
 
 void TestConformance::gouacheOnHotPress()

@@ -40,6 +40,9 @@ private Q_SLOTS:
     void identicalAcrossKernelVariants_data();
     void identicalAcrossKernelVariants();
     void resolutionIndependence();
+    void pigmentDiffusionSpreadsAsItsCoefficient_data();
+    void pigmentDiffusionSpreadsAsItsCoefficient();
+    void evenlyMixedPigmentStaysEven();
     void paintFollowsFinger();
     void dryTilesCostNothing();
     void footprintZeroBeyondSupport_data();
@@ -566,6 +569,109 @@ void TestSimTransport::identicalAcrossKernelVariants()
     for (KernelIsa isa : {KernelIsa::Avx2, KernelIsa::Avx512})
         if (!kernelIsaSupported(isa))
             QVERIFY_THROWS_EXCEPTION(std::invalid_argument, setKernelIsa(isa));
+}
+
+// Pigment mixed evenly into a film of uneven depth is at rest: the diffusion evens out
+// concentrations (pigment per water), and the transport carries water and pigment by the same
+// fractions, so the concentration stays the same everywhere while the film levels. (Diffusing
+// amounts instead moved pigment from the deep half onto the shallow one: on paper, from the
+// valleys' pools onto the thin film over the grain's peaks.)
+void TestSimTransport::evenlyMixedPigmentStaysEven()
+{
+    const int cells = 64;
+    const double mm = 16.0;
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::Glass, {curtis("Hansa Yellow")});
+    s.params.depositRate = 0.0;
+    s.params.liftRate = 0.0;
+    s.drying.paused = true;
+    CpuStepper st(s, 2);
+    CanvasState init(cells, cells, s.pigments.size());
+    const float conc = 2.0f;
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x) {
+            const float w = x < cells / 2 ? 0.4f : 0.1f;
+            init.set(Channel::Water, x, y, w);
+            init.grid().set(CanvasState::suspendedChannel(0), x, y, conc * w);
+        }
+    st.setState(init);
+    for (int i = 0; i < 30; ++i)
+        st.step(1.0 / 60);
+    const CanvasState out = st.state();
+    double worst = 0.0, wMin = 1e9, wMax = 0.0;
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x) {
+            const double w = out.at(Channel::Water, x, y);
+            const double g = out.grid().at(CanvasState::suspendedChannel(0), x, y);
+            wMin = std::min(wMin, w);
+            wMax = std::max(wMax, w);
+            worst = std::max(worst, std::abs(g / w - conc) / conc);
+        }
+    qInfo("film %.3f..%.3f mm deep; worst concentration error %.2e", wMin, wMax, worst);
+    QVERIFY(wMax - wMin > 0.05); // the film is still uneven
+    QVERIFY2(worst <= 1e-4, qPrintable(QStringLiteral("concentration off by %1").arg(worst)));
+}
+
+// Suspended pigment in a still, uniformly wet film spreads as its coefficient says: the
+// explicit diffusion moves the pigment's variance by exactly 2 r dx^2 per axis and pass, so
+// over T the second moment grows by 4 D T, however coarse the step or fine the cells (the
+// paper transfer then takes several passes of dt / n, paperTransferPasses; with one pass the
+// rate was capped at 1/8 per face, and the last two rows spread 4 and 15 times too slowly).
+void TestSimTransport::pigmentDiffusionSpreadsAsItsCoefficient_data()
+{
+    QTest::addColumn<int>("cells");
+    QTest::addColumn<double>("dt");
+    QTest::addColumn<int>("passes");
+    QTest::newRow("0.25 mm cells, 1/60 s") << 64 << 1.0 / 60 << 1;
+    QTest::newRow("0.25 mm cells, 0.1 s") << 64 << 0.1 << 4;
+    QTest::newRow("0.125 mm cells, 0.1 s") << 128 << 0.1 << 16;
+}
+
+void TestSimTransport::pigmentDiffusionSpreadsAsItsCoefficient()
+{
+    QFETCH(int, cells);
+    QFETCH(double, dt);
+    QFETCH(int, passes);
+    const double mm = 16.0, dx = mm / cells, c = mm / 2;
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::Glass, {curtis("Hansa Yellow")});
+    s.params.depositRate = 0.0; // pigment stays suspended
+    s.params.liftRate = 0.0;
+    s.params.granulationDrift = 0.0;
+    s.params.edgeDarkening = 0.0; // no pressure towards the canvas border: the film stays still
+    s.drying.paused = true;
+    CpuStepper st(s, 2);
+    CanvasState init(cells, cells, s.pigments.size());
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x)
+            init.set(Channel::Water, x, y, 0.2f);
+    for (int y = cells / 2 - 1; y <= cells / 2; ++y)
+        for (int x = cells / 2 - 1; x <= cells / 2; ++x)
+            init.grid().set(CanvasState::suspendedChannel(0), x, y, 1.0f);
+    st.setState(init);
+    auto moment = [&](const CanvasState& out) {
+        double m = 0.0, w = 0.0;
+        for (int y = 0; y < cells; ++y)
+            for (int x = 0; x < cells; ++x) {
+                const double g = out.grid().at(CanvasState::suspendedChannel(0), x, y);
+                const double px = (x + 0.5) * dx - c, py = (y + 0.5) * dx - c;
+                m += g * (px * px + py * py);
+                w += g;
+            }
+        return std::pair{m / w, w};
+    };
+    const auto [m0, total0] = moment(st.state());
+    const double T = 0.4;
+    const int steps = int(std::lround(T / dt));
+    for (int i = 0; i < steps; ++i) {
+        st.step(dt);
+        QCOMPARE(st.lastStats().paperPasses, passes);
+    }
+    const auto [m1, total1] = moment(st.state());
+    const double expected = 4.0 * s.params.pigmentDiffusion * steps * dt;
+    qInfo("pigment second moment grew %.5f mm^2, 4 D T = %.5f mm^2 (%d paper passes per step)", m1 - m0,
+          expected, passes);
+    QVERIFY(std::abs(total1 - total0) <= 1e-5 * total0);
+    QVERIFY2(std::abs((m1 - m0) - expected) <= 0.01 * expected,
+             qPrintable(QStringLiteral("grew %1 mm^2, expected %2").arg(m1 - m0).arg(expected)));
 }
 
 // The same strokes on the same physical canvas at 512^2 and 1024^2: after averaging both

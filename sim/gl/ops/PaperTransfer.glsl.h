@@ -108,6 +108,8 @@ layout(std430, binding = 6) readonly buffer B6 { float Hp[]; };
 layout(std430, binding = 7) readonly buffer B7 { float Wnew[]; };
 layout(std430, binding = 8) writeonly buffer B8 { float Gout[]; };
 layout(std430, binding = 9) writeonly buffer B9 { float Dout[]; };
+layout(std430, binding = 10) readonly buffer B10 { float Wold[]; }; // water at the pass's start
+layout(std430, binding = 11) readonly buffer B11 { float Sold[]; }; // paper water at the pass's start
 uniform float uDt;
 uniform float uFullWater;
 uniform float uDepositRate;
@@ -118,11 +120,24 @@ uniform int uSettleWhenDry;
 uniform float uDensity;
 uniform float uStaining;
 uniform float uGranulation;
-float face(float ga, float gb, float ma)
+// The water pigment is mixed into, and its inverse (0 where there is none).
+float waterAt(ivec2 c)
+{
+    precise float t = RD(Wold, c) + RD(Sold, c);
+    return t;
+}
+float inverseOf(float t)
+{
+    precise float r = 1.0 / t;
+    return t > 0.0 ? r : 0.0;
+}
+float face(float ga, float ta, float gb, float tb, float ma)
 {
     if (!(ma > 0.0))
         return 0.0;
-    precise float r = uPigmentDiffusion * (ga - gb);
+    precise float q = uPigmentDiffusion * min(ta, tb);
+    precise float d = ga * inverseOf(ta) - gb * inverseOf(tb);
+    precise float r = q * d;
     return r;
 }
 float downhill(float drift, float ga, float ha, float gb, float hb, float ma)
@@ -160,7 +175,10 @@ void main()
     if (m > 0.0 && (uPigmentDiffusion > 0.0 || uGranulationDrift > 0.0)) {
         float ml = RD(M, c - DX), mr = RD(M, c + DX), mu = RD(M, c - DY), md = RD(M, c + DY);
         float gl = RD(G, c - DX), gr = RD(G, c + DX), gu = RD(G, c - DY), gd = RD(G, c + DY);
-        precise float fs = ((face(gl, g0, ml) + face(gr, g0, mr)) + face(gu, g0, mu)) + face(gd, g0, md);
+        float t0 = waterAt(c);
+        float tl = waterAt(c - DX), tr = waterAt(c + DX), tu = waterAt(c - DY), td = waterAt(c + DY);
+        precise float fs = ((face(gl, tl, g0, t0, ml) + face(gr, tr, g0, t0, mr)) + face(gu, tu, g0, t0, mu)) +
+                           face(gd, td, g0, t0, md);
         g = g + fs;
         precise float drift = uGranulationDrift * uGranulation;
         if (drift > 0.0) {
@@ -196,6 +214,7 @@ layout(std430, binding = 4) readonly buffer B4 { float CE[]; };
 layout(std430, binding = 5) readonly buffer B5 { float A[]; };
 layout(std430, binding = 6) writeonly buffer B6 { double outSum[]; };
 uniform int uCount;
+uniform int uOffset; // this pass's first sum: a step of several paper passes keeps them all
 void main()
 {
     int gid = int(gl_GlobalInvocationID.x);
@@ -216,7 +235,7 @@ void main()
     precise double total = 0.0LF;
     for (int l = 0; l < 8; ++l)
         total = total + lane[l];
-    outSum[gid] = total;
+    outSum[uOffset + gid] = total;
 }
 )GLSL";
 
