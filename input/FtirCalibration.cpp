@@ -313,7 +313,21 @@ bool FtirCalibration::loadFile(const QString& path)
         return false;
     }
     *this = c;
+    m_origin = path;
     return true;
+}
+
+QString FtirCalibration::checkCamera(QSize frameSize) const
+{
+    if (!m_fitted || QSizeF(frameSize) == m_cameraSize)
+        return {};
+    const QString problem =
+        tr("the calibration is for a %1 x %2 camera, but the camera gives %3 x %4 frames; "
+           "calibrate again or load a calibration made with this camera")
+            .arg(num(m_cameraSize.width()), num(m_cameraSize.height()))
+            .arg(frameSize.width())
+            .arg(frameSize.height());
+    return m_origin.isEmpty() ? problem : tr("%1: %2").arg(m_origin, problem);
 }
 
 bool FtirCalibration::saveFile(const QString& path) const

@@ -6,6 +6,7 @@
 #include <QJsonObject>
 #include <QList>
 #include <QPointF>
+#include <QSize>
 #include <QSizeF>
 #include <QVariantMap>
 
@@ -45,8 +46,17 @@ public:
     static bool fromVariantMap(const QVariantMap& map, FtirCalibration* calibration, QString* error);
     QJsonObject toJson() const;
     static bool fromJson(const QJsonObject& object, FtirCalibration* calibration, QString* error);
+    // Reads a calibration file; origin() is then its path.
     bool loadFile(const QString& path);
     bool saveFile(const QString& path) const;
+
+    // Where the calibration came from (a calibration or settings file), for messages; empty
+    // for one made here. Not saved with it.
+    QString origin() const { return m_origin; }
+    void setOrigin(const QString& origin) { m_origin = origin; }
+    // A fit holds for the camera resolution it was made at only: empty when frames of this
+    // size may use it, otherwise why not, naming origin() and both resolutions.
+    QString checkCamera(QSize frameSize) const;
 
 private:
     bool setHomography(const std::array<double, 9>& h);
@@ -57,6 +67,7 @@ private:
     std::array<double, 9> m_inv{};
     bool m_fitted = false;
     double m_residualMm = 0.0;
+    QString m_origin;
     mutable QString m_error; // saveFile() says why it failed too
 };
 

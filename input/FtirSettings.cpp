@@ -6,6 +6,7 @@
 #include <QCoreApplication>
 #include <QLocale>
 
+#include <algorithm>
 #include <cmath>
 
 namespace ug::input {
@@ -52,6 +53,47 @@ bool readInt(const QVariantMap& map, const char* key, int min, int max, int* out
     return true;
 }
 
+int editDistance(const QString& a, const QString& b)
+{
+    QList<int> row(b.size() + 1);
+    for (qsizetype j = 0; j <= b.size(); ++j)
+        row[j] = int(j);
+    for (qsizetype i = 1; i <= a.size(); ++i) {
+        int diagonal = row[0];
+        row[0] = int(i);
+        for (qsizetype j = 1; j <= b.size(); ++j) {
+            const int up = row[j];
+            const bool same = a.at(i - 1).toCaseFolded() == b.at(j - 1).toCaseFolded();
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = up;
+        }
+    }
+    return row[b.size()];
+}
+
+// Every key of the map must be one of `known`: a misspelt setting would otherwise keep its
+// default without a word. The message names the nearest known key when one is close.
+bool checkKnownKeys(const QVariantMap& map, const QStringList& known, QString* error)
+{
+    for (auto it = map.cbegin(); it != map.cend(); ++it) {
+        if (known.contains(it.key()))
+            continue;
+        QString nearest;
+        int best = std::max<int>(2, int(it.key().size()) / 3) + 1;
+        for (const QString& k : known) {
+            const int d = editDistance(it.key(), k);
+            if (d < best) {
+                best = d;
+                nearest = k;
+            }
+        }
+        *error = nearest.isEmpty() ? tr("unknown setting '%1'").arg(it.key())
+                                   : tr("unknown setting '%1' (did you mean '%2'?)").arg(it.key(), nearest);
+        return false;
+    }
+    return true;
+}
+
 bool readBool(const QVariantMap& map, const char* key, bool* out, QString* error)
 {
     const auto it = map.find(QLatin1String(key));
@@ -89,6 +131,8 @@ QVariantMap FtirSettings::toVariantMap() const
 bool FtirSettings::fromVariantMap(const QVariantMap& map, FtirSettings* out, QString* error)
 {
     FtirSettings s;
+    if (!checkKnownKeys(map, s.toVariantMap().keys(), error))
+        return false;
     constexpr int kMaxFrames = 100000;
     constexpr double kMaxPx = 1.0e6;
     if (!readInt(map, "backgroundLearnFrames", 0, kMaxFrames, &s.backgroundLearnFrames, error) ||
@@ -119,6 +163,10 @@ bool FtirSettings::fromVariantMap(const QVariantMap& map, FtirSettings* out, QSt
             return false;
         }
         const QVariantMap t = tools->toMap();
+        if (!checkKnownKeys(t, FootprintThresholds().toVariantMap().keys(), error)) {
+            *error = tr("tools: %1").arg(*error);
+            return false;
+        }
         FootprintThresholds d;
         double ignored = 0.0;
         for (const char* key : {"fingerMaxAreaMm2", "fingerMinRoundness", "tissueMinSoftness",

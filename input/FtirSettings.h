@@ -32,7 +32,8 @@ struct FtirSettings
     QVariantMap toVariantMap() const;
     // Strict: a setting that is there must be a real number (a whole one for an int) or a
     // boolean within its range; false with a translated error naming it and its value as
-    // written, *settings untouched. A setting that is not there keeps its default.
+    // written, *settings untouched. A setting that is not there keeps its default; one that is
+    // not a setting (a misspelt name) is refused, naming it and the nearest real one.
     static bool fromVariantMap(const QVariantMap& map, FtirSettings* settings, QString* error);
 };
 

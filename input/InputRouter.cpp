@@ -6,6 +6,8 @@
 #include "SessionSink.h"
 #include "SessionWriter.h"
 
+#include <QTimer>
+
 #include <algorithm>
 
 namespace ug::input {
@@ -19,9 +21,14 @@ double canonical(double v)
 } // namespace
 
 InputRouter::InputRouter(QObject* parent)
-    : QObject(parent)
-    , m_ownClock(new SteadySessionClock)
+    : QObject(parent), m_ownClock(new SteadySessionClock), m_repeatTimer(new QTimer(this))
 {
+    m_repeatTimer->setSingleShot(true);
+    m_repeatTimer->setTimerType(Qt::PreciseTimer);
+    connect(m_repeatTimer, &QTimer::timeout, this, [this] {
+        repeatSilentContacts();
+        scheduleRepeat(); // nothing was due yet (the clock is not the timer's): look again
+    });
 }
 
 InputRouter::~InputRouter()
@@ -51,9 +58,22 @@ void InputRouter::removeSource(InputSource* source)
     for (qsizetype i = m_sources.size() - 1; i >= 0; --i) {
         if (m_sources.at(i).source == source) {
             disconnect(m_sources.at(i).connection);
+            // Its contacts still down will get no up from it: they are not repeated forever.
+            for (Down& d : m_down)
+                if (d.last.source == m_sources.at(i).number)
+                    d.repeats = false;
             m_sources.removeAt(i);
         }
     }
+    scheduleRepeat();
+}
+
+bool InputRouter::repeats(quint32 sourceNumber) const
+{
+    for (const Connection& c : m_sources)
+        if (c.number == sourceNumber && c.source)
+            return !c.source->reportsWhileStill();
+    return true; // dispatched by hand (tests, scripts): treated as a pointer
 }
 
 qint64 InputRouter::now() const
@@ -76,16 +96,12 @@ void InputRouter::dispatchContact(const Contact& in)
         const auto last = m_down.constFind(in.key());
         if (in.phase != ContactPhase::Up || last == m_down.cend())
             return;
-        Contact up = *last;
+        Contact up = last->last;
         up.phase = ContactPhase::Up;
         up.timeUs = in.timeUs;
         dispatchContact(up);
         return;
     }
-    if (in.phase == ContactPhase::Up)
-        m_down.remove(in.key());
-    else
-        m_down.insert(in.key(), in);
     Contact c = in;
     const qint64 arrived = now();
     if (in.timeUs > 0) {
@@ -110,10 +126,69 @@ void InputRouter::dispatchContact(const Contact& in)
     c.tiltYDeg = canonical(c.tiltYDeg);
     c.rotationDeg = canonical(c.rotationDeg);
     c.footprint.setOriginMm(QPointF(canonical(c.footprint.originMm().x()), canonical(c.footprint.originMm().y())));
+    if (in.phase == ContactPhase::Up) {
+        m_down.remove(in.key());
+    } else {
+        // A move never seen going down (a stream joined mid-stroke) is no stroke to go on with.
+        const auto was = m_down.constFind(in.key());
+        const bool stroke = in.phase == ContactPhase::Down || (was != m_down.cend() && was->repeats);
+        m_down.insert(in.key(), Down{in, c, stroke && repeats(in.source)});
+    }
+    send(c);
+    scheduleRepeat();
+}
+
+void InputRouter::send(const Contact& c)
+{
     if (m_recorder && m_recorder->isOpen() && !m_recorder->writeContact(c))
         Q_EMIT recordingFailed(m_recorder->errorString());
     if (m_sink)
         m_sink->onContact(c);
+}
+
+int InputRouter::repeatSilentContacts()
+{
+    const qint64 t = now();
+    QList<quint64> due;
+    for (auto it = m_down.cbegin(); it != m_down.cend(); ++it)
+        if (it->repeats && t - it->sent.timeUs >= kRepeatUs)
+            due.append(it.key());
+    std::sort(due.begin(), due.end()); // the hash's order is not the same from run to run
+    int sent = 0;
+    for (const quint64 key : std::as_const(due)) {
+        const auto it = m_down.find(key); // a sink may have ended it since (a dialog's event loop)
+        if (it == m_down.end() || !it->repeats)
+            continue;
+        Contact r = it->sent;
+        r.phase = ContactPhase::Move;
+        r.velocityMmPerS = QPointF();
+        r.angularVelocity = 0.0;
+        r.timeUs = stamp();
+        it->sent = r;
+        send(r);
+        ++sent;
+    }
+    return sent;
+}
+
+void InputRouter::setAutoRepeat(bool autoRepeat)
+{
+    m_autoRepeat = autoRepeat;
+    scheduleRepeat();
+}
+
+void InputRouter::scheduleRepeat()
+{
+    qint64 next = -1;
+    for (const Down& d : std::as_const(m_down))
+        if (d.repeats && (next < 0 || d.sent.timeUs + kRepeatUs < next))
+            next = d.sent.timeUs + kRepeatUs;
+    if (!m_autoRepeat || next < 0) {
+        m_repeatTimer->stop();
+        return;
+    }
+    const qint64 waitUs = std::clamp<qint64>(next - now(), 0, kRepeatUs);
+    m_repeatTimer->start(int((waitUs + 999) / 1000));
 }
 
 void InputRouter::dispatchCommand(const QString& type, const QJsonObject& args)

@@ -10,6 +10,14 @@
 // stamped faster than they come: synthesized ones). So events the window system delivers
 // in a burst keep the intervals the hand made, and velocities stay those of the hand.
 // Contacts without a timestamp (0) get the arrival time.
+//
+// A contact held still sends nothing from a mouse (and from some tablets and touch screens),
+// yet a rate tool (dryer, spray, tissue) acts for the time its samples cover: a contact that
+// is down and has had no sample for kRepeatUs is repeated, its latest sample again with zero
+// velocity at the session time, every kRepeatUs until a real sample or its up comes. Repeats
+// are recorded like any sample, so a replay (which never adds any) gives the same paint.
+// Sources that report every contact all the time (InputSource::reportsWhileStill(): a camera)
+// are not repeated.
 #include "Contact.h"
 #include "SessionCommand.h"
 
@@ -17,6 +25,8 @@
 #include <QHash>
 #include <QObject>
 #include <QPointer>
+
+class QTimer;
 
 namespace ug::input {
 
@@ -51,11 +61,22 @@ public:
 
     qint64 now() const;
 
+    // Repeats every contact down and silent for kRepeatUs or more on the clock, once each, at
+    // the session time now; returns how many. A timer calls it when the next repeat is due
+    // (setAutoRepeat(false) leaves it to the caller: tests with a fake clock).
+    int repeatSilentContacts();
+    void setAutoRepeat(bool autoRepeat);
+    bool autoRepeat() const { return m_autoRepeat; }
+    static constexpr qint64 kRepeatUs = 16'667; // 1/60 s
+
 Q_SIGNALS:
     void recordingFailed(const QString& message);
 
 private:
     qint64 stamp();
+    void send(const Contact& c);
+    bool repeats(quint32 sourceNumber) const;
+    void scheduleRepeat();
 
     struct Connection
     {
@@ -78,7 +99,15 @@ private:
         qint64 lastDeviceUs = 0;
     };
     QHash<quint32, Timeline> m_timelines; // by source number
-    QHash<quint64, Contact> m_down;       // the latest sample of each contact down, by key
+    struct Down
+    {
+        Contact last;         // the latest sample as its source gave it
+        Contact sent;         // the latest sample (or repeat) as it was sent, on the session clock
+        bool repeats = false; // silent, it is repeated
+    };
+    QHash<quint64, Down> m_down; // each contact down, by key
+    QTimer* m_repeatTimer = nullptr;
+    bool m_autoRepeat = true;
 };
 
 } // namespace ug::input

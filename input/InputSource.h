@@ -29,6 +29,10 @@ public:
     virtual bool start();
     virtual void stop();
     virtual bool isRunning() const { return m_running; }
+    // True for a device that reports each contact on every frame it takes, moving or not (a
+    // camera): InputRouter does not repeat its contacts when they fall silent. Pointer devices
+    // send nothing while held still, so the router repeats theirs.
+    virtual bool reportsWhileStill() const { return false; }
 
     // Feeds one Qt event; true when it was consumed as a contact. attach() routes a
     // widget's or window's events here through an event filter.

@@ -1,7 +1,9 @@
 #pragma once
 // Replays recorded events to a SessionSink in timestamp order: as fast as possible for
 // headless runs, or in real time against a SessionClock. Because the sink is the same one
-// live input reaches through InputRouter, a replay runs exactly the code live input ran.
+// live input reaches through InputRouter, a replay runs exactly the code live input ran. It
+// adds nothing of its own: the repeats InputRouter sends for a contact held still are in the
+// recording, and are replayed as they were recorded.
 #include "SessionEvent.h"
 
 #include <QList>

@@ -121,7 +121,12 @@ UsbScan::Status UsbDiscovery::rescan()
     m_status = scan.status;
     m_problem = scan.problem;
     const QList<UsbDeviceInfo> before = m_devices;
-    m_devices = scan.status == UsbScan::Status::Ok ? scan.devices : QList<UsbDeviceInfo>();
+    // A scan that failed (a bus busy for a moment, a permission being changed) says nothing
+    // about the devices: they stay listed until a scan that worked no longer finds them.
+    if (scan.status == UsbScan::Status::Ok) {
+        m_devices = scan.devices;
+        m_scannedOk = true;
+    }
     const bool first = !m_scanned;
     m_scanned = true;
 
@@ -156,32 +161,46 @@ QList<UsbDeviceInfo> UsbDiscovery::devices(UsbDeviceInfo::Category category) con
 
 QString UsbDiscovery::statusMessage() const
 {
-    switch (m_status) {
-    case UsbScan::Status::Unavailable:
-        return tr("USB devices cannot be listed on this system (%1). Cameras and tablets may still work through "
-                  "their system drivers.")
-            .arg(m_problem);
-    case UsbScan::Status::NoPermission:
-        return tr("No permission to read the USB devices (%1). Install the Underglass udev rules or ask your "
-                  "administrator for access.")
-            .arg(m_problem);
-    case UsbScan::Status::Ok:
-        break;
+    // Whole sentences, each translated as one: a translator cannot reorder pieces.
+    if (!m_scannedOk) {
+        switch (m_status) {
+        case UsbScan::Status::Unavailable:
+            return tr("USB devices cannot be listed on this system (%1). Cameras and tablets may still work "
+                      "through their system drivers.")
+                .arg(m_problem);
+        case UsbScan::Status::NoPermission:
+            return tr("No permission to read the USB devices (%1). Install the Underglass udev rules or ask "
+                      "your administrator for access.")
+                .arg(m_problem);
+        case UsbScan::Status::Ok:
+            break;
+        }
     }
-    const qsizetype cameras = devices(UsbDeviceInfo::Category::Camera).size();
-    const qsizetype tablets = devices(UsbDeviceInfo::Category::Tablet).size();
+    QStringList sentences;
+    if (m_status != UsbScan::Status::Ok)
+        sentences
+            << tr("The last USB scan failed (%1); the devices found before stay listed until a scan works "
+                  "again.")
+                   .arg(m_problem);
+    const int cameras = int(devices(UsbDeviceInfo::Category::Camera).size());
+    const int tablets = int(devices(UsbDeviceInfo::Category::Tablet).size());
     if (cameras == 0 && tablets == 0)
-        return tr("No USB camera or tablet is connected. Connect one and it will appear here.");
+        sentences << tr("No USB camera or tablet is connected. Connect one and it will appear here.");
+    else if (tablets == 0)
+        sentences << tr("%n USB camera(s) connected, no tablet.", nullptr, cameras);
+    else if (cameras == 0)
+        sentences << tr("%n USB tablet(s) connected, no camera.", nullptr, tablets);
+    else
+        sentences << tr("%n USB camera(s) connected.", nullptr, cameras)
+                  << tr("%n USB tablet(s) connected.", nullptr, tablets);
     QStringList denied;
     for (const UsbDeviceInfo& d : m_devices)
         if (d.permissionDenied && d.category != UsbDeviceInfo::Category::Other)
             denied << d.displayName();
-    const QString found = tr("%n camera(s)", nullptr, int(cameras)) + QLatin1Char(' ') + tr("and") + QLatin1Char(' ')
-        + tr("%n tablet(s) connected.", nullptr, int(tablets));
-    if (denied.isEmpty())
-        return found;
-    return found + QLatin1Char(' ')
-        + tr("No permission to open %1; install the Underglass udev rules.").arg(denied.join(QStringLiteral(", ")));
+    if (!denied.isEmpty())
+        sentences << tr("No permission to open %1; install the Underglass udev rules.")
+                         .arg(denied.join(QStringLiteral(", ")));
+    return sentences.join(QLatin1Char(' '));
 }
 
 } // namespace ug::input

@@ -2,7 +2,9 @@
 // Watches the USB bus for cameras and tablets so the application can offer the FTIR source
 // when a camera arrives and drop it when it leaves. Uses libusb hotplug where the platform
 // supports it, and polls otherwise; either way a rescan is diffed into deviceArrived() /
-// deviceLeft(). When there is nothing to find, statusMessage() says why in plain words.
+// deviceLeft(). A scan that fails keeps the devices the last good one found (and says so):
+// only a scan that worked and no longer finds a device makes it leave. When there is nothing
+// to find, statusMessage() says why in plain words.
 #include "UsbScan.h"
 
 #include <QObject>
@@ -41,7 +43,7 @@ public:
     QList<UsbDeviceInfo> devices() const { return m_devices; }
     QList<UsbDeviceInfo> devices(UsbDeviceInfo::Category category) const;
     UsbScan::Status status() const { return m_status; }
-    // One translated sentence for the device dialog or the status bar.
+    // Translated whole sentences for the device dialog or the status bar.
     QString statusMessage() const;
 
 Q_SIGNALS:
@@ -66,6 +68,7 @@ private:
     UsbScan::Status m_status = UsbScan::Status::Ok;
     QString m_problem;
     bool m_scanned = false;
+    bool m_scannedOk = false; // a scan has worked: m_devices is what it found
     QString m_lastMessage;
 
     friend int usbHotplugCallback(void*, void*, int, void*);

@@ -120,6 +120,7 @@ CameraTableDialog::CameraTableDialog(input::FtirSource* source, input::UsbDiscov
     const QVariantMap s = m_source->settings();
     m_file->setText(s.value(QStringLiteral("videoFile")).toString());
     (m_file->text().isEmpty() ? m_useCamera : m_useFile)->setChecked(true);
+    setStatus(m_source->errorString()); // a setting restoreSettings() refused, or why the last run ended
     refreshDevices();
     updateUi();
 }
@@ -249,17 +250,22 @@ void CameraTableDialog::onCameraPoints(const QList<QPointF>& points)
 void CameraTableDialog::loadCalibration()
 {
     const QString f = QFileDialog::getOpenFileName(this, tr("Load Calibration"), QString(), tr("Calibrations (*.json)"));
-    if (f.isEmpty())
-        return;
+    if (!f.isEmpty())
+        loadCalibrationFile(f);
+}
+
+bool CameraTableDialog::loadCalibrationFile(const QString& path)
+{
     input::FtirCalibration c;
-    if (!c.loadFile(f)) {
-        setStatus(tr("%1: %2").arg(f, c.errorString()));
-        return;
+    if (!c.loadFile(path)) {
+        setStatus(c.errorString()); // names the file already
+        return false;
     }
     m_source->setCalibration(c);
     saveSettings(m_source);
-    setStatus(tr("Calibration loaded from %1").arg(QFileInfo(f).fileName()));
+    setStatus(tr("Calibration loaded from %1").arg(QFileInfo(path).fileName()));
     updateUi();
+    return true;
 }
 
 void CameraTableDialog::saveCalibration()
@@ -269,8 +275,7 @@ void CameraTableDialog::saveCalibration()
     if (f.isEmpty())
         return;
     const input::FtirCalibration c = m_source->calibration();
-    setStatus(c.saveFile(f) ? tr("Calibration saved to %1").arg(QFileInfo(f).fileName())
-                            : tr("%1: %2").arg(f, c.errorString()));
+    setStatus(c.saveFile(f) ? tr("Calibration saved to %1").arg(QFileInfo(f).fileName()) : c.errorString());
 }
 
 void CameraTableDialog::resetCalibration()
@@ -310,8 +315,15 @@ void CameraTableDialog::restoreSettings(input::FtirSource* source)
 {
     QSettings q;
     const QVariantMap s = q.value(QStringLiteral("ftir/settings")).toMap();
-    if (!s.isEmpty())
-        source->setSettings(s);
+    if (s.isEmpty())
+        return;
+    // Said at once (nothing else listens this early) and kept as the source's error, which
+    // the dialog shows when it opens.
+    const QMetaObject::Connection said =
+        QObject::connect(source, &input::InputSource::errorOccurred, source,
+                         [](const QString& e) { qWarning("%s", qPrintable(e)); });
+    source->setSettings(s, q.fileName());
+    QObject::disconnect(said);
 }
 
 void CameraTableDialog::saveSettings(const input::FtirSource* source)

@@ -39,13 +39,16 @@ public:
     // Source choice without the widgets (tests, scripts).
     void useVideoFile(const QString& path);
     void useCamera(int index);
+    // Load… without the file dialog: false with the reason (naming the file) in the status line.
+    bool loadCalibrationFile(const QString& path);
     bool start();   // false with the reason in the status line
     void stop();
     void startCalibration();
     bool isCalibrating() const { return m_calibrator.has_value(); }
     QString statusText() const;
 
-    // The source's settings (device, tracker, calibration) in QSettings group "ftir".
+    // The source's settings (device, tracker, calibration) in QSettings group "ftir". What is
+    // refused on restore is said naming the settings file (a warning, and the source's error).
     static void restoreSettings(input::FtirSource* source);
     static void saveSettings(const input::FtirSource* source);
 

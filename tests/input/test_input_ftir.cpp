@@ -640,6 +640,17 @@ private Q_SLOTS:
         QTest::newRow("tool threshold text")
             << QStringLiteral(R"({"tools":{"fingerMaxAreaMm2":"big"}})")
             << QStringLiteral("tools: setting 'fingerMaxAreaMm2' is \"big\", not a number");
+        // A misspelt setting would keep its default in silence: it is refused, with the nearest name.
+        QTest::newRow("misspelt") << QStringLiteral(R"({"treshold":40})")
+                                  << QStringLiteral("unknown setting 'treshold' (did you mean 'threshold'?)");
+        QTest::newRow("wrong case") << QStringLiteral(R"({"Threshold":40})")
+                                    << QStringLiteral(
+                                           "unknown setting 'Threshold' (did you mean 'threshold'?)");
+        QTest::newRow("not a setting")
+            << QStringLiteral(R"({"colour":1})") << QStringLiteral("unknown setting 'colour'");
+        QTest::newRow("misspelt tool threshold")
+            << QStringLiteral(R"({"tools":{"fingerMaxArea":3}})")
+            << QStringLiteral("tools: unknown setting 'fingerMaxArea' (did you mean 'fingerMaxAreaMm2'?)");
     }
 
     void trackerSettingsAreStrict()
@@ -770,6 +781,89 @@ private Q_SLOTS:
         source.setSettings({{QStringLiteral("tracker"), trackerMap}});
         QCOMPARE(source.errorString(),
                  QStringLiteral("FTIR tracker settings: setting 'threshold' is \"abc\", not a number"));
+    }
+
+    // Settings read from a file say which file: a misspelt tracker setting or a group the
+    // source does not know is refused naming the file and the key; the rest still applies.
+    void settingsFileNamesItsMistakes()
+    {
+        const QString ini = m_dir.filePath(QStringLiteral("misspelt.ini"));
+        FtirSettings tracker;
+        QVariantMap trackerMap = tracker.toVariantMap();
+        trackerMap.remove(QStringLiteral("threshold"));
+        trackerMap.insert(QStringLiteral("treshold"), 44);
+        {
+            QSettings q(ini, QSettings::IniFormat);
+            q.setValue(QStringLiteral("ftir/settings"),
+                       QVariantMap{{QStringLiteral("tracker"), trackerMap},
+                                   {QStringLiteral("calibraton"), m_calibration.toVariantMap()},
+                                   {QStringLiteral("cameraIndex"), 3}});
+        }
+        const QVariantMap read =
+            QSettings(ini, QSettings::IniFormat).value(QStringLiteral("ftir/settings")).toMap();
+        FtirSource source;
+        FtirSettings before;
+        before.threshold = 61;
+        source.setTrackerSettings(before);
+        QSignalSpy errors(&source, &InputSource::errorOccurred);
+        source.setSettings(read, ini);
+        QCOMPARE(errors.size(), 2);
+        QCOMPARE(errors.at(0).at(0).toString(),
+                 ini + QStringLiteral(
+                           ": 'calibraton' is not an FTIR setting (they are cameraIndex, videoFile, tracker, "
+                           "calibration)"));
+        QCOMPARE(errors.at(1).at(0).toString(),
+                 ini + QStringLiteral(": FTIR tracker settings: unknown setting 'treshold' (did you mean "
+                                      "'threshold'?)"));
+        QCOMPARE(source.trackerSettings().threshold, 61); // refused whole
+        QCOMPARE(source.cameraIndex(), 3);
+        QVERIFY(!source.calibration().isFitted());
+        // A calibration from the file carries its name, for the messages about it.
+        source.setSettings({{QStringLiteral("calibration"), m_calibration.toVariantMap()}}, ini);
+        QCOMPARE(source.calibration().origin(), ini);
+    }
+
+    // A fit belongs to the camera resolution it was made at: the source refuses frames of
+    // another size, naming the calibration file and both resolutions, and tracks nothing.
+    void calibrationFromAnotherCameraIsRefused()
+    {
+        FtirCalibration vga(QSizeF(640, 480), QSizeF(400, 300));
+        QVERIFY(vga.fitFourCorners({QPointF(8, 6), QPointF(632, 12), QPointF(624, 474), QPointF(14, 466)}));
+        const QString file = m_dir.filePath(QStringLiteral("vga-calibration.json"));
+        QVERIFY2(vga.saveFile(file), qPrintable(vga.errorString()));
+        FtirCalibration loaded;
+        QVERIFY2(loaded.loadFile(file), qPrintable(loaded.errorString()));
+        QCOMPARE(loaded.origin(), file);
+        const QString expected =
+            file + QStringLiteral(": the calibration is for a 640 x 480 camera, but the camera "
+                                  "gives 320 x 240 frames; calibrate again or load a "
+                                  "calibration made with this camera");
+        QCOMPARE(loaded.checkCamera(QSize(320, 240)), expected);
+        QCOMPARE(loaded.checkCamera(QSize(640, 480)), QString());
+        QCOMPARE(FtirCalibration(QSizeF(640, 480), QSizeF(400, 300)).checkCamera(QSize(320, 240)),
+                 QString()); // unfitted: the whole frame is mapped, whatever its size
+
+        FtirSource source;
+        source.setRealTime(false);
+        source.setCalibration(loaded);
+        source.setVideoFile(m_video); // 320 x 240
+        QSignalSpy errors(&source, &InputSource::errorOccurred);
+        QSignalSpy contacts(&source, &InputSource::contactReady);
+        QSignalSpy finished(&source, &FtirSource::finished);
+        QVERIFY(source.start());
+        QVERIFY(finished.wait(30000));
+        QTRY_COMPARE(errors.size(), 1);
+        QCOMPARE(errors.first().at(0).toString(), expected);
+        QCOMPARE(contacts.size(), 0);
+        QVERIFY(!source.isRunning());
+        // The right calibration tracks the same video.
+        source.setCalibration(m_calibration);
+        finished.clear();
+        QVERIFY(source.start());
+        QVERIFY(finished.wait(30000));
+        QCoreApplication::processEvents();
+        QVERIFY(contacts.size() > 0);
+        QCOMPARE(errors.size(), 1);
     }
 
     void featuresOfFootprints()

@@ -78,6 +78,19 @@ Contact tricky(quint32 id, ContactPhase phase, qint64 t)
     return c;
 }
 
+// A source whose contacts a test sends by hand; `still` says whether it reports while still.
+class HandSource final : public InputSource
+{
+public:
+    explicit HandSource(bool still) : m_still(still) {}
+    QString id() const override { return QStringLiteral("hand"); }
+    bool reportsWhileStill() const override { return m_still; }
+    void send(const Contact& c) { Q_EMIT contactReady(c); }
+
+private:
+    bool m_still;
+};
+
 // One contact of `count` samples (down, then moves) `spacingUs` apart from `startUs`.
 QList<SessionEvent> strokeEvents(int count, qint64 spacingUs, qint64 startUs = 0)
 {
@@ -529,6 +542,192 @@ private Q_SLOTS:
         stranger.id = 9;
         router.dispatchContact(stranger);
         QCOMPARE(sink.contacts.size(), 3);
+    }
+
+    // A mouse held still sends nothing, but the dryer under it must go on drying: the router
+    // repeats a contact down and silent for one interval with its latest sample (same place,
+    // pressure and footprint; no velocity) at the session time, once per interval, until a
+    // real sample or the up. The repeats are recorded, and a replay gives them back, adding none.
+    void routerRepeatsAContactHeldStill()
+    {
+        FakeClock clock;
+        clock.set(1'000'000);
+        RecordingSink live;
+        QBuffer buffer;
+        QVERIFY(buffer.open(QIODevice::WriteOnly));
+        SessionWriter writer;
+        QVERIFY(writer.open(&buffer, header()));
+        InputRouter router;
+        router.setClock(&clock);
+        router.setAutoRepeat(false); // this test says when the timer would have fired
+        router.setSink(&live);
+        router.setRecorder(&writer);
+        QSignalSpy failures(&router, &InputRouter::recordingFailed);
+        constexpr qint64 kRepeat = InputRouter::kRepeatUs;
+
+        Contact c = tricky(1, ContactPhase::Down, 0);
+        router.dispatchContact(c);
+        QCOMPARE(router.repeatSilentContacts(), 0); // it just landed
+        clock.advance(8000);
+        c.phase = ContactPhase::Move;
+        c.positionMm += QPointF(0.5, 0.25);
+        c.footprint.setOriginMm(c.footprint.originMm() + QPointF(0.5, 0.25));
+        router.dispatchContact(c);
+        const Contact moved = live.contacts.last();
+        QVERIFY(moved.velocityMmPerS != QPointF());
+        // Held still: nothing before one interval has passed, then one repeat.
+        clock.advance(kRepeat - 1);
+        QCOMPARE(router.repeatSilentContacts(), 0);
+        clock.advance(1);
+        QCOMPARE(router.repeatSilentContacts(), 1);
+        const Contact r = live.contacts.last();
+        QCOMPARE(r.phase, ContactPhase::Move);
+        QCOMPARE(r.key(), moved.key());
+        QCOMPARE(r.timeUs, clock.nowUs());
+        QCOMPARE(r.timeUs - moved.timeUs, kRepeat);
+        QCOMPARE(r.positionMm, moved.positionMm);
+        QCOMPARE(r.pressure, moved.pressure);
+        QCOMPARE(r.footprint.originMm(), moved.footprint.originMm());
+        QVERIFY(r.footprint == moved.footprint);
+        QCOMPARE(r.velocityMmPerS, QPointF());
+        QCOMPARE(r.angularVelocity, 0.0);
+        QCOMPARE(r.tool, moved.tool);
+        QCOMPARE(r.capabilities, moved.capabilities);
+        QCOMPARE(router.repeatSilentContacts(), 0); // once per interval
+        // The next interval counts from the repeat; a late timer sends one repeat, at its time.
+        clock.advance(kRepeat - 1);
+        QCOMPARE(router.repeatSilentContacts(), 0);
+        clock.advance(4 * kRepeat);
+        QCOMPARE(router.repeatSilentContacts(), 1);
+        QCOMPARE(live.contacts.last().timeUs, clock.nowUs());
+        // A real sample takes over, and the interval counts from it.
+        clock.advance(5000);
+        c.positionMm += QPointF(0.5, 0.0);
+        c.footprint.setOriginMm(c.footprint.originMm() + QPointF(0.5, 0.0));
+        router.dispatchContact(c);
+        clock.advance(kRepeat - 1);
+        QCOMPARE(router.repeatSilentContacts(), 0);
+        clock.advance(1);
+        QCOMPARE(router.repeatSilentContacts(), 1);
+        QCOMPARE(live.contacts.last().positionMm, c.positionMm);
+        // Up: no more repeats, however long.
+        clock.advance(3000);
+        c.phase = ContactPhase::Up;
+        router.dispatchContact(c);
+        clock.advance(10 * kRepeat);
+        QCOMPARE(router.repeatSilentContacts(), 0);
+        QCOMPARE(live.contacts.size(), 7); // down, move, 3 repeats, move, up
+        for (qsizetype i = 1; i < live.contacts.size(); ++i)
+            QVERIFY(live.contacts[i].timeUs - live.contacts[i - 1].timeUs >= 3000);
+        writer.close();
+        QCOMPARE(failures.size(), 0);
+
+        // Recorded like any sample; a replay (in real time, polled far apart) adds none.
+        SessionHeader h;
+        QList<SessionEvent> events;
+        QString error;
+        QVERIFY2(SessionReader::readAll(buffer.data(), QStringLiteral("held.ugsession"), &h, &events, &error),
+                 qPrintable(error));
+        QCOMPARE(events.size(), live.contacts.size());
+        FakeClock replayClock;
+        RecordingSink replayed;
+        SessionPlayer player;
+        player.setClock(&replayClock);
+        player.setAutoPoll(false);
+        player.setSink(&replayed);
+        player.setEvents(events);
+        player.start();
+        for (int i = 0; i < 20 && player.isRunning(); ++i) {
+            replayClock.advance(10 * kRepeat);
+            player.poll();
+        }
+        QCOMPARE(replayed.contacts.size(), live.contacts.size());
+        for (qsizetype i = 0; i < live.contacts.size(); ++i)
+            QVERIFY2(replayed.contacts[i].isIdenticalTo(live.contacts[i]), qPrintable(QString::number(i)));
+    }
+
+    // A source that reports its contacts while they are still (a camera, even at 30 frames a
+    // second; a tablet that keeps reporting) gets no repeats; a silent one beside it does.
+    void routerRepeatsOnlySilentContacts()
+    {
+        FakeClock clock;
+        clock.set(2'000'000);
+        RecordingSink sink;
+        InputRouter router;
+        router.setClock(&clock);
+        router.setAutoRepeat(false);
+        router.setSink(&sink);
+        HandSource camera(true), tablet(false), mouse(false);
+        const quint32 cameraNo = router.addSource(&camera);
+        const quint32 tabletNo = router.addSource(&tablet);
+        const quint32 mouseNo = router.addSource(&mouse);
+        auto sample = [&](ContactPhase phase) {
+            Contact c;
+            c.id = 1;
+            c.phase = phase;
+            c.positionMm = {10.0, 10.0};
+            c.timeUs = 0; // arrival time
+            return c;
+        };
+        camera.send(sample(ContactPhase::Down));
+        tablet.send(sample(ContactPhase::Down));
+        mouse.send(sample(ContactPhase::Down));
+        int repeats = 0;
+        for (qint64 t = 1000; t <= 500'000; t += 1000) {
+            clock.set(2'000'000 + t);
+            if (t % 33'000 == 0)
+                camera.send(sample(ContactPhase::Move));
+            if (t % 8000 == 0)
+                tablet.send(sample(ContactPhase::Move));
+            repeats += router.repeatSilentContacts();
+        }
+        QList<qint64> mouseTimes;
+        for (const Contact& c : std::as_const(sink.contacts)) {
+            if (c.source == mouseNo)
+                mouseTimes.append(c.timeUs);
+            else
+                QVERIFY(c.source == cameraNo || c.source == tabletNo);
+        }
+        QCOMPARE(sink.contacts.size(), 3 + 500 / 33 + 500 / 8 + repeats);
+        // Only the mouse was repeated: once per interval, polled every millisecond.
+        QCOMPARE(mouseTimes.size(), 1 + repeats);
+        QVERIFY(repeats >= 500'000 / (InputRouter::kRepeatUs + 1000));
+        for (qsizetype i = 1; i < mouseTimes.size(); ++i) {
+            const qint64 gap = mouseTimes[i] - mouseTimes[i - 1];
+            QVERIFY2(gap >= InputRouter::kRepeatUs && gap < InputRouter::kRepeatUs + 1000,
+                     qPrintable(QString::number(gap)));
+        }
+        // A removed source's contact, which will never get its up from it, is not repeated.
+        tablet.send(sample(ContactPhase::Up));
+        router.removeSource(&mouse);
+        clock.advance(10 * InputRouter::kRepeatUs);
+        QCOMPARE(router.repeatSilentContacts(), 0);
+    }
+
+    // On the router's own clock and timer: a contact held down is repeated while the event loop
+    // runs, and stops being repeated at its up.
+    void routerRepeatsOnItsOwnTimer()
+    {
+        RecordingSink sink;
+        InputRouter router;
+        router.setSink(&sink);
+        Contact c;
+        c.source = 1;
+        c.id = 1;
+        c.positionMm = {5.0, 5.0};
+        c.tool = ToolHint::Mouse;
+        router.dispatchContact(c);
+        QTRY_VERIFY(sink.contacts.size() >= 3);
+        c.phase = ContactPhase::Up;
+        router.dispatchContact(c);
+        const qsizetype n = sink.contacts.size();
+        for (qsizetype i = 1; i + 1 < n; ++i) {
+            QCOMPARE(sink.contacts[i].phase, ContactPhase::Move);
+            QCOMPARE(sink.contacts[i].positionMm, c.positionMm);
+            QVERIFY(sink.contacts[i].timeUs - sink.contacts[i - 1].timeUs >= InputRouter::kRepeatUs);
+        }
+        QTest::qWait(5 * InputRouter::kRepeatUs / 1000);
+        QCOMPARE(sink.contacts.size(), n);
     }
 
     void replayIsBitIdenticalToLive()

@@ -5,6 +5,7 @@
 #include <input/UsbDiscovery.h>
 
 #include <QSignalSpy>
+#include <QTranslator>
 #include <QtTest>
 
 using namespace ug::input;
@@ -24,6 +25,25 @@ UsbDeviceInfo device(quint16 vid, quint16 pid, quint8 cls, QList<quint8> interfa
     d.category = UsbDeviceClassifier::classify(d);
     return d;
 }
+
+// Translates every UsbDiscovery text as «text», noting what it was asked for: a status made of
+// whole translated sentences is then nothing but «...» parts.
+class MarkingTranslator final : public QTranslator
+{
+public:
+    bool isEmpty() const override { return false; }
+    QString translate(const char* context, const char* source, const char* disambiguation,
+                      int n) const override
+    {
+        Q_UNUSED(disambiguation)
+        Q_UNUSED(n)
+        if (qstrcmp(context, "ug::input::UsbDiscovery") != 0)
+            return {};
+        asked << QString::fromUtf8(source);
+        return QStringLiteral("\u00ab%1\u00bb").arg(QString::fromUtf8(source));
+    }
+    mutable QStringList asked;
+};
 } // namespace
 
 class TestInputUsb : public QObject
@@ -80,7 +100,7 @@ private Q_SLOTS:
         QCOMPARE(cam.category, UsbDeviceInfo::Category::Camera);
         QCOMPARE(cam.displayName(), QStringLiteral("USB device 1415:2000"));
         QCOMPARE(discovery.devices(UsbDeviceInfo::Category::Camera).size(), 1);
-        QCOMPARE(discovery.statusMessage(), QStringLiteral("1 camera(s) and 0 tablet(s) connected."));
+        QCOMPARE(discovery.statusMessage(), QStringLiteral("1 USB camera(s) connected, no tablet."));
         QCOMPARE(left.size(), 0);
 
         // A tablet the user may not open.
@@ -88,9 +108,10 @@ private Q_SLOTS:
         wacom.permissionDenied = true;
         scan.devices.append(wacom);
         QCOMPARE(discovery.rescan(), UsbScan::Status::Ok);
-        QCOMPARE(discovery.statusMessage(),
-                 QStringLiteral("1 camera(s) and 1 tablet(s) connected. No permission to open USB device 056a:0374; "
-                                "install the Underglass udev rules."));
+        QCOMPARE(
+            discovery.statusMessage(),
+            QStringLiteral("1 USB camera(s) connected. 1 USB tablet(s) connected. No permission to open USB "
+                           "device 056a:0374; install the Underglass udev rules."));
 
         // Unplugged: it leaves, once.
         scan.devices.removeAt(1);
@@ -102,6 +123,88 @@ private Q_SLOTS:
         QVERIFY(status.size() >= 3);
         discovery.stop();
         QVERIFY(!discovery.isWatching());
+    }
+
+    // A scan that fails for a moment keeps the devices found before (nothing leaves, and
+    // nothing arrives again after), and says the scan failed; only a scan that works and no
+    // longer lists a device makes it leave.
+    void failedScanKeepsTheDevices()
+    {
+        UsbScan scan;
+        scan.devices = {device(0x1415, 0x2000, 0x00, {0xff}, "", 5),
+                        device(0x056a, 0x0374, 0x00, {0x03}, "", 6)};
+        UsbDiscovery discovery;
+        discovery.setScanner([&scan] { return scan; });
+        QSignalSpy arrived(&discovery, &UsbDiscovery::deviceArrived);
+        QSignalSpy left(&discovery, &UsbDiscovery::deviceLeft);
+        QSignalSpy status(&discovery, &UsbDiscovery::statusChanged);
+        QCOMPARE(discovery.rescan(), UsbScan::Status::Ok);
+        QCOMPARE(arrived.size(), 2);
+
+        UsbScan failed;
+        failed.status = UsbScan::Status::NoPermission;
+        failed.problem = QStringLiteral("Resource busy");
+        std::swap(scan, failed);
+        QCOMPARE(discovery.rescan(), UsbScan::Status::NoPermission);
+        QCOMPARE(left.size(), 0);
+        QCOMPARE(discovery.devices().size(), 2);
+        QCOMPARE(discovery.devices(UsbDeviceInfo::Category::Camera).size(), 1);
+        const QString said =
+            QStringLiteral("The last USB scan failed (Resource busy); the devices found before stay "
+                           "listed until a scan works again. 1 USB camera(s) connected. 1 USB "
+                           "tablet(s) connected.");
+        QCOMPARE(discovery.statusMessage(), said);
+        QCOMPARE(status.last().at(0).toString(), said);
+
+        // The bus is back, without the tablet: the tablet leaves, the camera stays, once.
+        std::swap(scan, failed);
+        scan.devices.removeAt(1);
+        QCOMPARE(discovery.rescan(), UsbScan::Status::Ok);
+        QCOMPARE(left.size(), 1);
+        QCOMPARE(left.last().at(0).value<UsbDeviceInfo>().category, UsbDeviceInfo::Category::Tablet);
+        QCOMPARE(arrived.size(), 2);
+        QCOMPARE(discovery.statusMessage(), QStringLiteral("1 USB camera(s) connected, no tablet."));
+    }
+
+    // Each status is whole sentences, each translated as one (with its count as a plural):
+    // never a sentence glued from translated pieces a translator could not reorder.
+    void statusIsWholeTranslatedSentences()
+    {
+        MarkingTranslator translator;
+        QCoreApplication::installTranslator(&translator);
+        UsbScan scan;
+        UsbDiscovery discovery;
+        discovery.setScanner([&scan] { return scan; });
+        UsbDeviceInfo denied = device(0x056a, 0x0374, 0x00, {0x03}, "", 6);
+        denied.permissionDenied = true;
+        const QList<QList<UsbDeviceInfo>> buses = {
+            {},
+            {device(0x1415, 0x2000, 0x00, {0xff}, "", 5)},
+            {device(0x1415, 0x2000, 0x00, {0xff}, "", 5), device(0x046d, 0x0825, 0xef, {0x0e}, "", 7)},
+            {device(0x256c, 0x006d, 0x00, {0x03}, "", 8)},
+            {device(0x1415, 0x2000, 0x00, {0xff}, "", 5), denied},
+        };
+        QStringList messages;
+        for (const QList<UsbDeviceInfo>& bus : buses) {
+            scan.status = UsbScan::Status::Ok;
+            scan.devices = bus;
+            discovery.rescan();
+            messages << discovery.statusMessage();
+        }
+        scan.status = UsbScan::Status::Unavailable;
+        scan.problem = QStringLiteral("busy");
+        discovery.rescan();
+        messages << discovery.statusMessage();
+        QCoreApplication::removeTranslator(&translator);
+
+        static const QRegularExpression wholeSentences(
+            QStringLiteral("^\u00ab[^\u00ab\u00bb]+\u00bb( \u00ab[^\u00ab\u00bb]+\u00bb)*$"));
+        for (const QString& m : std::as_const(messages))
+            QVERIFY2(wholeSentences.match(m).hasMatch(), qPrintable(m));
+        for (const QString& source : std::as_const(translator.asked))
+            QVERIFY2(source.endsWith(QLatin1Char('.')), qPrintable(source));
+        QCOMPARE(messages.at(2), QStringLiteral("\u00ab2 USB camera(s) connected, no tablet.\u00bb"));
+        QCOMPARE(messages.at(3), QStringLiteral("\u00ab1 USB tablet(s) connected, no camera.\u00bb"));
     }
 
     void messagesWhenNothingCanBeFound()

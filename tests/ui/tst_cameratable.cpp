@@ -19,6 +19,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -159,6 +160,43 @@ private Q_SLOTS:
         input::FtirSource other;
         ui::CameraTableDialog::restoreSettings(&other);
         QVERIFY(other.calibration().isFitted());
+    }
+
+    // Load… names the file once in its errors (the calibration's own message names it); a
+    // calibration from another camera resolution is refused when the table starts, naming
+    // the file and both resolutions, and no touch reaches the canvas through it.
+    void calibrationErrorsNameTheFileOnce()
+    {
+        ui::CameraTableDialog* dialog = m_window->cameraTable();
+        const QString broken = m_dir.filePath(QStringLiteral("broken-calibration.json"));
+        {
+            QFile f(broken);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{");
+        }
+        QVERIFY(!dialog->loadCalibrationFile(broken));
+        QCOMPARE(dialog->statusText().count(QStringLiteral("broken-calibration.json")), 1);
+        QVERIFY(dialog->statusText().startsWith(broken + QStringLiteral(": not a JSON calibration")));
+
+        input::FtirCalibration vga(QSizeF(640, 480), QSizeF(64.0, 48.0));
+        QVERIFY(vga.fitFourCorners({QPointF(8, 6), QPointF(632, 12), QPointF(624, 474), QPointF(14, 466)}));
+        const QString file = m_dir.filePath(QStringLiteral("vga-calibration.json"));
+        QVERIFY(vga.saveFile(file));
+        QVERIFY2(dialog->loadCalibrationFile(file), qPrintable(dialog->statusText()));
+        const QString video = cornerVideo(); // 320 x 240
+        QVERIFY(!video.isEmpty());
+        QSignalSpy contacts(m_window->ftirSource(), &input::InputSource::contactReady);
+        QSignalSpy finished(m_window->ftirSource(), &input::FtirSource::finished);
+        dialog->useVideoFile(video);
+        QVERIFY2(dialog->start(), qPrintable(dialog->statusText()));
+        QVERIFY(finished.wait(30000));
+        QTRY_VERIFY(dialog->statusText().contains(QStringLiteral("640 x 480")));
+        QVERIFY2(dialog->statusText().contains(QStringLiteral("320 x 240")),
+                 qPrintable(dialog->statusText()));
+        QCOMPARE(dialog->statusText().count(QStringLiteral("vga-calibration.json")), 1);
+        QCOMPARE(contacts.size(), 0);
+        m_window->ftirSource()->setCalibration(input::FtirCalibration(QSizeF(320, 240), QSizeF(64.0, 48.0)));
+        ui::CameraTableDialog::saveSettings(m_window->ftirSource());
     }
 
     void missingVideoIsRefused()

@@ -62,6 +62,20 @@ QVariantMap FtirSource::settings() const
 
 void FtirSource::setSettings(const QVariantMap& settings)
 {
+    setSettings(settings, QString());
+}
+
+void FtirSource::setSettings(const QVariantMap& settings, const QString& file)
+{
+    const auto say = [this, &file](const QString& problem) {
+        setErrorString(file.isEmpty() ? problem : tr("%1: %2").arg(file, problem));
+    };
+    static const QStringList known = {QStringLiteral("cameraIndex"), QStringLiteral("videoFile"),
+                                      QStringLiteral("tracker"), QStringLiteral("calibration")};
+    for (auto it = settings.cbegin(); it != settings.cend(); ++it)
+        if (!known.contains(it.key()))
+            say(tr("'%1' is not an FTIR setting (they are %2)")
+                    .arg(it.key(), known.join(QStringLiteral(", "))));
     m_cameraIndex = settings.value(QStringLiteral("cameraIndex"), m_cameraIndex).toInt();
     m_videoFile = settings.value(QStringLiteral("videoFile"), m_videoFile).toString();
     // A damaged part is refused whole and said; the source keeps what it had.
@@ -69,17 +83,20 @@ void FtirSource::setSettings(const QVariantMap& settings)
     const QVariant tracker = settings.value(QStringLiteral("tracker"));
     FtirSettings trackerSettings;
     if (tracker.isValid() && tracker.metaType().id() != QMetaType::QVariantMap)
-        setErrorString(tr("FTIR tracker settings: not a group of settings"));
+        say(tr("FTIR tracker settings: not a group of settings"));
     else if (FtirSettings::fromVariantMap(tracker.toMap(), &trackerSettings, &error))
         setTrackerSettings(trackerSettings);
     else
-        setErrorString(tr("FTIR tracker settings: %1").arg(error));
+        say(tr("FTIR tracker settings: %1").arg(error));
     FtirCalibration calibration;
     if (settings.contains(QStringLiteral("calibration"))) {
-        if (FtirCalibration::fromVariantMap(settings.value(QStringLiteral("calibration")).toMap(), &calibration, &error))
+        if (FtirCalibration::fromVariantMap(settings.value(QStringLiteral("calibration")).toMap(),
+                                            &calibration, &error)) {
+            calibration.setOrigin(file);
             setCalibration(calibration);
-        else
-            setErrorString(error);
+        } else {
+            say(error);
+        }
     }
 }
 
@@ -146,11 +163,16 @@ void FtirSource::run()
     QElapsedTimer wall;
     wall.start();
     QSize size;
+    QString refused; // why the frames may not be tracked
     while (!m_stop && capture.read(&frame, &t)) {
         const QSize now(frame.cols, frame.rows);
         {
             QMutexLocker lock(&m_mutex);
             if (m_changed || now != size) {
+                // A fit made at another resolution would put every touch in the wrong place.
+                refused = m_calibration.checkCamera(now);
+                if (!refused.isEmpty())
+                    break;
                 tracker.setSettings(m_settings);
                 // Without a fit the whole camera frame maps onto the canvas, whatever its size.
                 tracker.setCalibration(m_calibration.isFitted()
@@ -180,9 +202,9 @@ void FtirSource::run()
         }, Qt::QueuedConnection);
     }
     // A capture that failed (a camera unplugged, a video without a readable frame) says why.
-    if (!m_stop) {
+    if (!refused.isEmpty() || !m_stop) {
         QMutexLocker lock(&m_mutex);
-        m_failure = capture.errorString();
+        m_failure = refused.isEmpty() ? capture.errorString() : refused;
     }
     const QList<Contact> ends = tracker.finish(t);
     QMetaObject::invokeMethod(this, [this, ends] {

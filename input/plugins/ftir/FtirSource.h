@@ -22,6 +22,9 @@ public:
     explicit FtirSource(QObject* parent = nullptr);
     ~FtirSource() override;
     QString id() const override { return QStringLiteral("ftir"); }
+    // Every tracked contact is in every frame (a frame it is missing from is occlusion, which
+    // the tracker bridges, not stillness).
+    bool reportsWhileStill() const override { return true; }
 
     // A camera index (/dev/videoN) or, when a file is set, a video file instead.
     void setCameraIndex(int index) { m_cameraIndex = index; }
@@ -33,11 +36,16 @@ public:
 
     void setTrackerSettings(const FtirSettings& settings);
     FtirSettings trackerSettings() const;
+    // A fitted calibration made at another resolution than the frames' stops the run, saying
+    // why (FtirCalibration::checkCamera()).
     void setCalibration(const FtirCalibration& calibration);
     FtirCalibration calibration() const;
 
     QVariantMap settings() const override;
     void setSettings(const QVariantMap& settings) override;
+    // As setSettings(), for settings read from `file` (a QSettings file): what is refused is
+    // said with the file's name, and a calibration from there names it too.
+    void setSettings(const QVariantMap& settings, const QString& file);
 
     bool start() override;
     void stop() override;
