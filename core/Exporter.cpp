@@ -18,6 +18,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -56,6 +57,64 @@ bool chromaticitiesFor(const QString& space, std::array<float, 8>& out)
         return false;
     out = it->second;
     return true;
+}
+
+// DPX's transfer and colorimetric codes (as OIIO names them, dpx:Transfer and dpx:Colorimetric)
+// for the colour space written, found from the conversion itself so that any config's spaces
+// get them: a conversion from linear Rec.709 that is linear is "Linear"; one that keeps pure
+// red, green and blue apart and grey grey keeps Rec.709's primaries ("ITU-R 709-4"); the
+// BT.709 curve is "ITU-R 709-4" too. Anything else (the sRGB curve, a power of 2.4, a log
+// curve, other primaries) has no code of its own in DPX: "User defined", which the file's
+// description then names.
+// `convert` converts `n` RGB pixels from linear Rec.709 in place, as the export does.
+std::pair<std::string, std::string> dpxCharacteristics(const std::function<bool(float* rgb, int n)>& convert)
+{
+    // Rows: black, red, green, blue, white, grey 0.18 and 0.36, a colour and twice it, and
+    // points on the grey ramp for the curve.
+    static const float in[][3] = {{0, 0, 0},
+                                  {1, 0, 0},
+                                  {0, 1, 0},
+                                  {0, 0, 1},
+                                  {1, 1, 1},
+                                  {0.18f, 0.18f, 0.18f},
+                                  {0.36f, 0.36f, 0.36f},
+                                  {0.2f, 0.05f, 0.1f},
+                                  {0.4f, 0.1f, 0.2f},
+                                  {0.01f, 0.01f, 0.01f},
+                                  {0.1f, 0.1f, 0.1f},
+                                  {0.5f, 0.5f, 0.5f},
+                                  {0.9f, 0.9f, 0.9f}};
+    constexpr int kRows = int(std::size(in));
+    std::vector<float> px(kRows * 3);
+    for (int i = 0; i < kRows; ++i)
+        for (int c = 0; c < 3; ++c)
+            px[std::size_t(i * 3 + c)] = in[i][c];
+    const std::string userDefined = "User defined";
+    if (!convert(px.data(), kRows))
+        return {userDefined, userDefined};
+    auto v = [&](int row, int c) { return double(px[std::size_t(row * 3 + c)]); };
+    auto near = [](double a, double b) { return std::abs(a - b) <= 1e-4 * std::max(1.0, std::abs(b)); };
+    bool linear = true;
+    for (int c = 0; c < 3; ++c)
+        linear = linear && near(v(0, c), 0.0) && near(v(6, c), 2.0 * v(5, c)) &&
+                 near(v(8, c), 2.0 * v(7, c)) && near(v(4, c), v(1, c) + v(2, c) + v(3, c));
+    bool rec709Primaries = true;
+    for (int primary = 0; primary < 3; ++primary)
+        for (int c = 0; c < 3; ++c)
+            if (c != primary)
+                rec709Primaries = rec709Primaries && near(v(1 + primary, c), v(0, c));
+    for (int row : {4, 5, 10, 11})
+        rec709Primaries = rec709Primaries && near(v(row, 0), v(row, 1)) && near(v(row, 0), v(row, 2));
+    bool bt709Curve = true;
+    for (int row : {9, 10, 11, 12}) {
+        const double x = in[row][0];
+        const double oetf = x < 0.018 ? 4.5 * x : 1.099 * std::pow(x, 0.45) - 0.099;
+        bt709Curve = bt709Curve && std::abs(v(row, 0) - oetf) <= 1e-3;
+    }
+    const std::string colorimetric = rec709Primaries ? "ITU-R 709-4" : userDefined;
+    if (linear)
+        return {"Linear", colorimetric};
+    return {rec709Primaries && bt709Curve ? "ITU-R 709-4" : userDefined, colorimetric};
 }
 
 QString oiioFormat(ExportOptions::Format f)
@@ -243,8 +302,42 @@ bool finiteOrError(const float* pixels, int width, std::size_t cells, int channe
     return true;
 }
 
-// Composites one drawing of the shot, converts it to the output colour space, adds the AOVs
-// and resamples: everything but the file. False with `error` set when it cannot.
+// Resamples interleaved float pixels to `scale` times their size, in place. The export calls it
+// on the scene-linear, premultiplied composite, before any colour conversion: a filter averages
+// light, and an average of display-encoded values is not the light of the pixels it stands for
+// (a black/white edge would come out darker than it is). Alpha is coverage: a filter's overshoot
+// at a hard edge does not make it less than none or more than full.
+bool resample(std::vector<float>& pixels, int& width, int& height, int channels, int alphaChannel,
+              double scale, int number, QString& error)
+{
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::FLOAT);
+    spec.alpha_channel = alphaChannel;
+    const OIIO::ImageBuf source(spec, pixels.data());
+    const int w = std::max(1, int(std::lround(width * scale)));
+    const int h = std::max(1, int(std::lround(height * scale)));
+    const OIIO::ImageBuf resized =
+        OIIO::ImageBufAlgo::resize(source, "", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, channels));
+    if (resized.has_error()) {
+        error =
+            tr("cannot resample frame %1: %2").arg(number).arg(QString::fromStdString(resized.geterror()));
+        return false;
+    }
+    width = resized.spec().width;
+    height = resized.spec().height;
+    const std::size_t cells = std::size_t(width) * std::size_t(height);
+    pixels.assign(cells * std::size_t(channels), 0.0f);
+    resized.get_pixels(resized.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
+    if (alphaChannel >= 0)
+        for (std::size_t i = 0; i < cells; ++i) {
+            float& a = pixels[i * std::size_t(channels) + std::size_t(alphaChannel)];
+            a = std::clamp(a, 0.0f, 1.0f);
+        }
+    return true;
+}
+
+// Composites one drawing of the shot, resamples it (in scene-linear light), converts it to the
+// output colour space and adds the AOVs: everything but the file. False with `error` set when
+// it cannot.
 bool prepareFrame(const Project& project, const Shot& shot, int number, int drawing, const ExportOptions& options,
                   const ColorConfig& config, const QString& outSpace, bool useDisplay, const sim::Paper& paper,
                   sim::ThreadPool& workers,
@@ -277,6 +370,12 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
                               "channel %3 at pixel (%4, %5)"),
             error))
         return false;
+    // Every format, colour space and AOV is resampled before the conversion, the same way.
+    const int compositeWidth = image.width, compositeHeight = image.height;
+    if (options.scale != 1.0 && !resample(image.pixels, image.width, image.height, ch, ch == 4 ? 3 : -1,
+                                          options.scale, number, error))
+        return false;
+    const std::size_t outCells = std::size_t(image.width) * std::size_t(image.height);
     // Colour conversion in stripes of rows on the pool: OCIO's CPU processors are safe to
     // share between threads and work pixel by pixel, so the stripes change no value.
     const int width = image.width;
@@ -284,7 +383,7 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     const bool convertColour = useDisplay || !config.fromSourceIsIdentity(outSpace);
     // A non-linear conversion is of colour, not of colour times coverage: alpha comes off
     // before it and goes back on after, in the output's encoding (as EXR and TIFF store it;
-    // PNG's straight alpha comes off again once the frame is resampled).
+    // PNG's straight alpha comes off again at the end).
     const bool associated = ch == 4 && convertColour;
     if (convertColour) {
         error = inStripes(workers, image.height, [&](int y0, int rows) {
@@ -344,8 +443,13 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
                     accumulate(s, sim::CanvasState::depositedChannel(int(k)), aov, false);
                 }
         }
-        sim::resizeLarge(out.pixels, cells * std::size_t(nch));
-        for (std::size_t i = 0; i < cells; ++i) {
+        if (options.scale != 1.0) {
+            int w = compositeWidth, h = compositeHeight;
+            if (!resample(aovPixels, w, h, nAov, -1, options.scale, number, error))
+                return false;
+        }
+        sim::resizeLarge(out.pixels, outCells * std::size_t(nch));
+        for (std::size_t i = 0; i < outCells; ++i) {
             for (int c = 0; c < ch; ++c)
                 out.pixels[i * std::size_t(nch) + std::size_t(c)] = image.pixels[i * std::size_t(ch) + std::size_t(c)];
             for (int a = 0; a < nAov; ++a)
@@ -354,26 +458,6 @@ bool prepareFrame(const Project& project, const Shot& shot, int number, int draw
     }
     out.width = image.width;
     out.height = image.height;
-
-    if (options.scale != 1.0) {
-        OIIO::ImageSpec spec(out.width, out.height, nch, OIIO::TypeDesc::FLOAT);
-        spec.channelnames = names;
-        if (ch == 4)
-            spec.alpha_channel = 3;
-        OIIO::ImageBuf buf(spec);
-        buf.set_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
-        const int w = std::max(1, int(std::lround(out.width * options.scale)));
-        const int h = std::max(1, int(std::lround(out.height * options.scale)));
-        OIIO::ImageBuf resized = OIIO::ImageBufAlgo::resize(buf, "", 0.0f, OIIO::ROI(0, w, 0, h, 0, 1, 0, nch));
-        if (resized.has_error()) {
-            error = tr("cannot resample frame %1: %2").arg(number).arg(QString::fromStdString(resized.geterror()));
-            return false;
-        }
-        out.width = resized.spec().width;
-        out.height = resized.spec().height;
-        out.pixels.assign(std::size_t(out.width) * std::size_t(out.height) * std::size_t(nch), 0.0f);
-        resized.get_pixels(resized.roi(), OIIO::TypeDesc::FLOAT, out.pixels.data());
-    }
 
     if (ch == 4 && options.format == ExportOptions::Format::Png)
         unpremultiply(out.pixels.data(), std::size_t(out.width) * std::size_t(out.height)); // PNG: straight
@@ -751,6 +835,22 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         return r;
     }
 
+    // What DPX's header says of the colour written: the conversion the frames go through.
+    std::pair<std::string, std::string> dpxTags;
+    if (options.format == ExportOptions::Format::Dpx)
+        dpxTags = dpxCharacteristics([&](float* rgb, int n) {
+            if (!useDisplay)
+                return config->fromSource(rgb, n, 1, 3, outSpace);
+            std::vector<float> rgba(std::size_t(n) * 4, 1.0f);
+            for (std::size_t i = 0; i < std::size_t(n); ++i)
+                std::copy_n(rgb + i * 3, 3, rgba.data() + i * 4);
+            if (!config->applyDisplay(rgba.data(), n, 1, options.display, options.view))
+                return false;
+            for (std::size_t i = 0; i < std::size_t(n); ++i)
+                std::copy_n(rgba.data() + i * 4, 3, rgb + i * 3);
+            return true;
+        });
+
     const int total = last - first + 1;
     FrameItem item;
     while (queue.pop(item)) {
@@ -791,8 +891,12 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             const int rational[2] = {fpsNum, 1000};
             outSpec.attribute("FramesPerSecond", OIIO::TypeRational, rational);
         }
-        if (options.format == ExportOptions::Format::Dpx && bits == 10)
-            outSpec.attribute("oiio:BitsPerSample", 10);
+        if (options.format == ExportOptions::Format::Dpx) {
+            if (bits == 10)
+                outSpec.attribute("oiio:BitsPerSample", 10);
+            outSpec.attribute("dpx:Transfer", dpxTags.first);
+            outSpec.attribute("dpx:Colorimetric", dpxTags.second);
+        }
         if (options.format == ExportOptions::Format::Tiff)
             outSpec.attribute("compression", "zip");
         // Formats without custom attributes carry the facts in their description; and the

@@ -33,7 +33,9 @@ struct ExportOptions
     int last = -1;
     QString colorSpace;          // output colour space; empty: the format's default (see below)
     QString display, view;       // when both set: a display/view transform instead of colorSpace
-    double scale = 1.0;          // resample the output by this factor
+    // Resample by this factor: the scene-linear composite (premultiplied, with the AOVs),
+    // before the colour conversion, as light mixes.
+    double scale = 1.0;
     // Paint over a transparent substrate: RGBA, premultiplied in the file's colour space (EXR,
     // TIFF), straight (PNG, which stores it so).
     bool alpha = false;

@@ -9,26 +9,27 @@ namespace ug::core {
 
 QString OnionSkinSettings::validate() const
 {
+    // `what`: the field's name, marked for translation where it is named.
     auto bad = [](const char* what, double v, const char* range) {
         return QCoreApplication::translate("ug::core::OnionSkin", "onion skin %1 %2 is outside %3")
-            .arg(QLatin1String(what))
+            .arg(QCoreApplication::translate("ug::core::OnionSkin", what))
             .arg(v)
             .arg(QLatin1String(range));
     };
     if (before < 0 || before > 10)
-        return bad("frames before", before, "0..10");
+        return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "frames before"), before, "0..10");
     if (after < 0 || after > 10)
-        return bad("frames after", after, "0..10");
+        return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "frames after"), after, "0..10");
     if (!(opacity >= 0.f && opacity <= 1.f))
-        return bad("opacity", opacity, "0..1");
+        return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "opacity"), opacity, "0..1");
     if (!(falloff >= 0.f && falloff <= 1.f))
-        return bad("falloff", falloff, "0..1");
+        return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "falloff"), falloff, "0..1");
     if (step < 1 || step > 100)
-        return bad("step", step, "1..100");
+        return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "step"), step, "1..100");
     for (const auto& t : {pastTint, futureTint})
         for (float c : t)
             if (!(c >= 0.f && c <= 1.f))
-                return bad("tint", c, "0..1");
+                return bad(QT_TRANSLATE_NOOP("ug::core::OnionSkin", "tint"), c, "0..1");
     return {};
 }
 

@@ -115,22 +115,72 @@ QByteArray compressPlane(const sim::Plane& plane)
 
 // --- SQLite wrappers -------------------------------------------------------------------
 
+// What the store was doing when SQLite failed, for the message.
+enum class Activity { Open, Save };
+
+// SQLite's own messages are English and name neither the file nor what was under way: the
+// user gets a sentence that names both and says what is wrong in words to act on (the common
+// codes each have theirs), with SQLite's text kept after it as the detail.
+QString sqliteFailure(const QString& path, Activity activity, int rc, const QString& detail)
+{
+    QString what;
+    switch (rc & 0xff) {
+    case SQLITE_BUSY:
+    case SQLITE_LOCKED:
+        what = tr(
+            "another program is using the file and holds it locked; close the project there and try again");
+        break;
+    case SQLITE_READONLY:
+        what = tr("the file, or its folder, may not be written to");
+        break;
+    case SQLITE_FULL:
+        what = tr("the disk is full");
+        break;
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB:
+        what = tr("the file is damaged: it is not a readable project database");
+        break;
+    case SQLITE_CANTOPEN:
+        what = tr("the file cannot be opened: check that it and its folder exist and may be accessed");
+        break;
+    case SQLITE_IOERR:
+        what = tr("reading or writing the disk failed (a failing disk, or a lost network share)");
+        break;
+    case SQLITE_PERM:
+    case SQLITE_AUTH:
+        what = tr("access to the file was denied");
+        break;
+    case SQLITE_NOMEM:
+        what = tr("there is not enough memory");
+        break;
+    default:
+        what = tr("the project database reported an error");
+        break;
+    }
+    return activity == Activity::Save
+               ? tr("%1: cannot save the project: %2 (SQLite: %3)").arg(path, what, detail)
+               : tr("%1: cannot open the project: %2 (SQLite: %3)").arg(path, what, detail);
+}
+
 class Db
 {
 public:
-    Db(const QString& path, int flags) : m_path(path)
+    // `shownAs`: the path messages name (a save writes a temporary file first); empty: `file`.
+    Db(const QString& file, int flags, Activity activity, const QString& shownAs = {})
+        : m_path(shownAs.isEmpty() ? file : shownAs), m_activity(activity)
     {
-        const int rc = sqlite3_open_v2(QFile::encodeName(path).constData(), &m_db, flags, nullptr);
+        const int rc = sqlite3_open_v2(QFile::encodeName(file).constData(), &m_db, flags, nullptr);
         if (rc != SQLITE_OK) {
+            const int code = m_db ? sqlite3_extended_errcode(m_db) : rc;
             const QString why = m_db ? QString::fromUtf8(sqlite3_errmsg(m_db)) : QString::fromUtf8(sqlite3_errstr(rc));
             sqlite3_close(m_db);
             m_db = nullptr;
-            fail(tr("%1: cannot open: %2").arg(path, why));
+            fail(sqliteFailure(m_path, m_activity, code, why));
         }
         sqlite3_extended_result_codes(m_db, 1);
         sqlite3_busy_timeout(m_db, 5000);
     }
-    explicit Db(sqlite3* db, const QString& path) : m_db(db), m_path(path) {}
+    Db(sqlite3* db, const QString& path, Activity activity) : m_db(db), m_path(path), m_activity(activity) {}
     ~Db() { sqlite3_close(m_db); }
     Db(const Db&) = delete;
     Db& operator=(const Db&) = delete;
@@ -140,18 +190,23 @@ public:
     void exec(const char* sql)
     {
         char* err = nullptr;
-        if (sqlite3_exec(m_db, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+        if (const int rc = sqlite3_exec(m_db, sql, nullptr, nullptr, &err); rc != SQLITE_OK) {
             const QString why = QString::fromUtf8(err ? err : sqlite3_errmsg(m_db));
             sqlite3_free(err);
-            fail(tr("%1: %2").arg(m_path, why));
+            fail(sqliteFailure(m_path, m_activity, rc, why));
         }
     }
-    [[noreturn]] void raise() const { fail(tr("%1: %2").arg(m_path, QString::fromUtf8(sqlite3_errmsg(m_db)))); }
+    [[noreturn]] void raise() const
+    {
+        fail(sqliteFailure(m_path, m_activity, sqlite3_extended_errcode(m_db),
+                           QString::fromUtf8(sqlite3_errmsg(m_db))));
+    }
     std::int64_t pragmaInt(const char* sql);
 
 private:
     sqlite3* m_db = nullptr;
     QString m_path;
+    Activity m_activity;
 };
 
 class Stmt
@@ -355,7 +410,12 @@ private:
     // channels its use has.
     void readGrids(const std::unordered_map<std::int64_t, bool>& uses);
     std::vector<Key> unpack(std::int64_t id, const GridRow& g);
-    void readPlanes();
+    // Where a plane is used, for an error about it: "shot 'S', frame 2, layer 'L', tile (x, y),
+    // channel 'c'" of the first canvas or mask holding it.
+    using PlaceOf = std::function<QString(const Key&)>;
+    void readPlanes(const PlaceOf& placeOf);
+    // The tile and channel of the grid where `key` is; empty when the grid does not hold it.
+    QString tileOf(std::int64_t gridId, const Key& key);
     sim::TiledGrid buildGrid(std::int64_t gridId, int channelCount, bool canvas, const QString& owner);
     QVariant metaValue(const char* key);
     double metaReal(const char* key, double lo, double hi);
@@ -652,8 +712,33 @@ std::vector<Key> Loader::unpack(std::int64_t id, const GridRow& g)
     return keys;
 }
 
-void Loader::readPlanes()
+QString Loader::tileOf(std::int64_t gridId, const Key& key)
 {
+    const auto it = m_grids.find(gridId);
+    if (it == m_grids.end())
+        return {};
+    const GridRow& g = it->second;
+    const std::vector<Key> keys = unpack(gridId, g);
+    const auto at = std::find(keys.begin(), keys.end(), key);
+    if (at == keys.end())
+        return {};
+    const std::size_t i = std::size_t(at - keys.begin());
+    const std::size_t channels = std::size_t(g.channels.size());
+    const int tile = int(i / channels);
+    const int tilesX = (g.width + sim::kTileSize - 1) / sim::kTileSize;
+    return tr("tile (%1, %2), channel '%3'")
+        .arg(tile % tilesX)
+        .arg(tile / tilesX)
+        .arg(g.channels[int(i % channels)]);
+}
+
+void Loader::readPlanes(const PlaceOf& placeOf)
+{
+    // A plane's errors name where it is used as well as its hash.
+    auto badPlane = [&](const Key& key, const QString& what) {
+        const QString place = placeOf(key);
+        bad(place.isEmpty() ? what : tr("%1: %2").arg(place, what));
+    };
     KeySet needed;
     for (const auto& [id, g] : m_grids)
         for (const Key& k : unpack(id, g))
@@ -713,7 +798,7 @@ void Loader::readPlanes()
         });
         for (auto& p : batch) {
             if (!p.error.isEmpty())
-                bad(p.error);
+                badPlane(p.key, p.error);
             m_planes.emplace(p.key, std::move(p.plane));
         }
         done += std::int64_t(batch.size());
@@ -731,9 +816,12 @@ void Loader::readPlanes()
         if (!needed.count(k))
             continue; // unreferenced: harmless, dropped at the next save
         if (s.integer(1) != kCodecShuffledZstd)
-            bad(tr("plane %1 uses unknown codec %2").arg(hex(k)).arg(s.integer(1)));
+            badPlane(k, tr("plane %1 uses unknown codec %2").arg(hex(k)).arg(s.integer(1)));
         if (std::size_t(s.bytes(2)) > kMaxStoredPlane)
-            bad(tr("plane %1 is %2 bytes compressed, more than the %3 allowed").arg(hex(k)).arg(s.bytes(2)).arg(kMaxStoredPlane));
+            badPlane(k, tr("plane %1 is %2 bytes compressed, more than the %3 allowed")
+                            .arg(hex(k))
+                            .arg(s.bytes(2))
+                            .arg(kMaxStoredPlane));
         batch.push_back({k, s.blob(2), nullptr, {}});
         if (batch.size() >= 512)
             flush();
@@ -968,7 +1056,27 @@ DocumentSnapshot Loader::run()
         }
         readGrids(uses);
     }
-    readPlanes();
+    readPlanes([&](const Key& key) {
+        for (const PendingMask& m : masks)
+            if (const QString tile = tileOf(m.grid, key); !tile.isEmpty())
+                return tr("shot '%1', the mask of layer '%2', %3")
+                    .arg(m.shot->name, m.shot->layers[m.layer].name, tile);
+        Stmt s(m_db, "SELECT frame_id, layer_id, grid_id FROM canvases ORDER BY frame_id, layer_id");
+        while (s.step()) {
+            if (s.type(0) != SQLITE_INTEGER || s.type(1) != SQLITE_INTEGER || s.type(2) != SQLITE_INTEGER)
+                continue; // refused below, with the row it is in
+            const auto f = frames.find(s.integer(0));
+            const auto l = layers.find(s.integer(1));
+            if (f == frames.end() || l == layers.end())
+                continue;
+            if (const QString tile = tileOf(s.integer(2), key); !tile.isEmpty())
+                return tr("shot '%1', frame %2, layer '%3', %4")
+                    .arg(f->second.first->name)
+                    .arg(f->second.second + 1)
+                    .arg(l->second.first->layers[l->second.second].name, tile);
+        }
+        return QString();
+    });
     for (const PendingMask& m : masks)
         m.shot->layers[m.layer].mask = buildGrid(m.grid, 1, false, tr("the mask of layer %1").arg(m.layerId));
 
@@ -1023,7 +1131,7 @@ DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& 
     preflight(path);
     const bool writable = QFileInfo(path).isWritable();
     // Read-write when we may: SQLite rolls back an interrupted save's hot journal on open.
-    Db file(path, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY);
+    Db file(path, writable ? SQLITE_OPEN_READWRITE : SQLITE_OPEN_READONLY, Activity::Open);
     const std::int64_t appId = file.pragmaInt("PRAGMA application_id");
     if (std::uint32_t(appId) != ProjectStore::kApplicationId)
         fail(tr("%1: not an Underglass project (application id 0x%2)")
@@ -1047,7 +1155,7 @@ DocumentSnapshot openAndRead(const QString& path, const ProjectStore::Progress& 
     // An older schema: migrate a copy in memory; the file itself changes at the next save.
     sqlite3* mem = nullptr;
     sqlite3_open(":memory:", &mem);
-    Db copy(mem, path);
+    Db copy(mem, path, Activity::Open);
     sqlite3_backup* b = sqlite3_backup_init(mem, "main", file.handle(), "main");
     if (!b || sqlite3_backup_step(b, -1) != SQLITE_DONE) {
         sqlite3_backup_finish(b);
@@ -1448,7 +1556,7 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         const QString serial = QUuid::createUuid().toString(QUuid::WithoutBraces);
         r.serial = serial;
         {
-            Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+            Db db(target, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, Activity::Save, path);
             db.exec("PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
             if (!existing || db.pragmaInt("PRAGMA user_version") == 0) {
                 db.exec("PRAGMA page_size = 32768;");

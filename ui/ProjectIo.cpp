@@ -20,7 +20,7 @@ ProjectIo::ProjectIo(QWidget* dialogParent, QObject* parent) : QObject(parent), 
 
 ProjectIo::~ProjectIo()
 {
-    if (m_watcher.isRunning()) {
+    if (m_busy) { // the worker may have ended with a loaded project not yet handed over
         cancel();
         m_watcher.waitForFinished();
         delete m_watcher.result().project;
@@ -48,6 +48,7 @@ bool ProjectIo::save(core::Project* project, const QString& path, core::ProjectS
 {
     if (isBusy() || !project)
         return false;
+    m_busy = true;
     m_saving = true;
     m_path = path;
     m_saveProject = project;
@@ -76,6 +77,7 @@ bool ProjectIo::load(const QString& path)
 {
     if (isBusy())
         return false;
+    m_busy = true;
     m_saving = false;
     m_path = path;
     start(tr("Opening %1\u2026").arg(QFileInfo(path).fileName()));
@@ -129,6 +131,8 @@ void ProjectIo::onFinished()
         m_dialog = nullptr;
     }
     Outcome o = m_watcher.result();
+    // A copy: a receiver may start the next save or open, which sets m_path.
+    const QString path = m_path;
     if (m_saving) {
         if (o.result.ok && m_saveProject) {
             m_saveProject->setFilePath(m_path);
@@ -138,9 +142,11 @@ void ProjectIo::onFinished()
             if (m_saveProject->revision() == m_saveRevision)
                 m_saveProject->undoStack()->setClean();
         }
-        Q_EMIT saved(m_path, o.result);
+        m_busy = false;
+        Q_EMIT saved(path, o.result);
     } else {
-        Q_EMIT loaded(m_path, o.project, o.result);
+        m_busy = false;
+        Q_EMIT loaded(path, o.project, o.result);
     }
 }
 

@@ -31,7 +31,10 @@ public:
     explicit ProjectIo(QWidget* dialogParent, QObject* parent = nullptr);
     ~ProjectIo() override;
 
-    bool isBusy() const { return m_watcher.isRunning(); }
+    // From save() or load() until the result has been taken on the GUI thread, just before
+    // saved() or loaded() (whose receivers may start the next one): not only while the worker
+    // runs, as a save or open started after the worker but before its result would be lost.
+    bool isBusy() const { return m_busy; }
     // Busy with a save (not a load).
     bool isSaving() const { return isBusy() && m_saving; }
     // False when busy. The result comes with saved(). Replace mode writes a new file beside
@@ -66,6 +69,7 @@ private:
     std::shared_ptr<std::atomic<bool>> m_cancel;
     std::shared_ptr<std::atomic<qint64>> m_done;
     std::shared_ptr<std::atomic<qint64>> m_total;
+    bool m_busy = false;
     bool m_saving = false;
     QString m_path;
     QPointer<core::Project> m_saveProject;

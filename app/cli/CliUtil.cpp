@@ -8,6 +8,7 @@
 #endif
 #include <core/ProjectFill.h>
 
+#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
@@ -32,6 +33,19 @@ QString tr(const char* s)
     return QCoreApplication::translate("cli", s);
 }
 } // namespace
+
+QString helpText(const QCommandLineParser& parser, const QString& commandLine)
+{
+    QString text = parser.helpText();
+    const QStringList args = QCoreApplication::arguments();
+    const qsizetype lineEnd = text.indexOf(QLatin1Char('\n'));
+    if (!args.isEmpty() && !args.constFirst().isEmpty()) {
+        const qsizetype at = text.left(lineEnd < 0 ? text.size() : lineEnd).indexOf(args.constFirst());
+        if (at >= 0)
+            text.replace(at, args.constFirst().size(), commandLine);
+    }
+    return text;
+}
 
 QString installedDataPath(const QString& relative)
 {

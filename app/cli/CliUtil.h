@@ -4,6 +4,8 @@
 
 #include <QString>
 
+class QCommandLineParser;
+
 #include <cstdint>
 #include <vector>
 
@@ -30,6 +32,10 @@ QString installedDataPath(const QString& relative);
 // is writable, and the path is not a folder); else the reason, naming the path. Asked before
 // the work starts.
 QString checkProjectOutput(const QString& path);
+
+// A command's --help text with its usage line naming `commandLine` ("underglass-cli export"):
+// QCommandLineParser names the program by the path it was started from.
+QString helpText(const QCommandLineParser& parser, const QString& commandLine);
 
 std::vector<sim::Pigment> defaultPalette();
 // Registers the OpenGL backend when this build has it and a GL 4.3 context can be made

@@ -72,7 +72,7 @@ int runExport(const QStringList& arguments)
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(stdout) << helpText(p, arguments.value(0));
         return ExitOk;
     }
     if (p.positionalArguments().size() != 1)

@@ -104,7 +104,7 @@ int parseFileArg(QCommandLineParser& p, const QStringList& arguments, const QStr
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(stdout) << helpText(p, arguments.value(0));
         return -1;
     }
     if (p.positionalArguments().size() != 1)

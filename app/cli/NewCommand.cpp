@@ -35,7 +35,7 @@ int runNew(const QStringList& arguments)
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(stdout) << helpText(p, arguments.value(0));
         return ExitOk;
     }
     const QStringList pos = p.positionalArguments();

@@ -80,7 +80,7 @@ int runReplay(const QStringList& arguments)
     if (!p.parse(arguments))
         return usageError(cmd, p.errorText());
     if (p.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << p.helpText();
+        QTextStream(stdout) << helpText(p, arguments.value(0));
         return ExitOk;
     }
     if (p.positionalArguments().size() != 1)

@@ -65,7 +65,7 @@ int runTrack(const QStringList& arguments)
     if (!parser.parse(arguments))
         return usageError(command, parser.errorText());
     if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
+        QTextStream(stdout) << helpText(parser, arguments.value(0));
         return ExitOk;
     }
     const QStringList positional = parser.positionalArguments();

@@ -13,11 +13,17 @@ QString trc(const char* s)
 {
     return QCoreApplication::translate("ug::core::Commands", s);
 }
+// A refused edit: the text reaches the user (after "No new frame: ", say), so it is
+// translated; what() holds it as UTF-8.
+[[noreturn]] void refuse(const QString& why)
+{
+    throw std::invalid_argument(why.toStdString());
+}
 const Shot& requireShot(const Project* p, Id shotId)
 {
     const Shot* s = p->shot(shotId);
     if (!s)
-        throw std::invalid_argument("no shot with id " + std::to_string(shotId));
+        refuse(trc("no shot with id %1").arg(shotId));
     return *s;
 }
 // Keeps the shot's guides as they are (for undo) and moves their keys with a frame edit.
@@ -44,12 +50,11 @@ InsertFrameCommand::InsertFrameCommand(Project* project, Id shotId, int index, S
 {
     const Shot& shot = requireShot(project, shotId);
     if (index < 0 || index > int(shot.frames.size()))
-        throw std::invalid_argument("frame index " + std::to_string(index) + " is outside 0.." +
-                                    std::to_string(shot.frames.size()));
+        refuse(trc("frame index %1 is outside 0..%2").arg(index).arg(shot.frames.size()));
     if (source == CopyOf) {
         const Frame* src = project->frame(shotId, sourceFrameId);
         if (!src)
-            throw std::invalid_argument("no frame with id " + std::to_string(sourceFrameId));
+            refuse(trc("no frame with id %1").arg(sourceFrameId));
         // Copy-on-write: the canvases share every plane with the source until painted.
         m_frame.canvases = src->canvases;
         setText(trc("New frame"));
@@ -77,9 +82,9 @@ RemoveFrameCommand::RemoveFrameCommand(Project* project, Id shotId, Id frameId)
 {
     const Shot& shot = requireShot(project, shotId);
     if (project->frameIndex(shotId, frameId) < 0)
-        throw std::invalid_argument("no frame with id " + std::to_string(frameId));
+        refuse(trc("no frame with id %1").arg(frameId));
     if (shot.frames.size() <= 1)
-        throw std::invalid_argument("a shot keeps at least one frame");
+        refuse(trc("a shot keeps at least one frame"));
     setText(trc("Delete frame"));
 }
 
@@ -103,8 +108,7 @@ MoveFrameCommand::MoveFrameCommand(Project* project, Id shotId, int from, int to
 {
     const int n = int(requireShot(project, shotId).frames.size());
     if (from < 0 || from >= n || to < 0 || to >= n)
-        throw std::invalid_argument("frame move " + std::to_string(from) + " -> " + std::to_string(to) +
-                                    " is outside 0.." + std::to_string(n - 1));
+        refuse(trc("frame move %1 -> %2 is outside 0..%3").arg(from).arg(to).arg(n - 1));
     setText(trc("Move frame"));
 }
 
@@ -127,13 +131,23 @@ SetFrameMetaCommand::SetFrameMetaCommand(Project* project, Id shotId, Id frameId
 {
     const Frame* f = project->frame(shotId, frameId);
     if (!f)
-        throw std::invalid_argument("no frame with id " + std::to_string(frameId));
+        refuse(trc("no frame with id %1").arg(frameId));
     if (hold < 1 || hold > 1000)
-        throw std::invalid_argument("hold " + std::to_string(hold) + " is outside 1..1000");
+        refuse(trc("hold %1 is outside 1..1000").arg(hold));
     m_oldHold = f->hold;
     m_oldKey = f->isKey;
     m_oldLabel = f->keyLabel;
-    setText(isKey != m_oldKey ? (isKey ? trc("Mark key") : trc("Unmark key")) : trc("Change frame hold"));
+    // Named by what changes: the key mark, the hold, the key's label, or (both of the last
+    // two, or nothing) the frame.
+    const bool holdChanges = hold != m_oldHold, labelChanges = keyLabel != m_oldLabel;
+    if (isKey != m_oldKey)
+        setText(isKey ? trc("Mark key") : trc("Unmark key"));
+    else if (holdChanges && !labelChanges)
+        setText(trc("Change frame hold"));
+    else if (labelChanges && !holdChanges)
+        setText(trc("Change key label"));
+    else
+        setText(trc("Change frame"));
 }
 
 void SetFrameMetaCommand::redo()

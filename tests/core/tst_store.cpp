@@ -10,11 +10,15 @@
 
 #include <QtTest>
 
+#include <csignal>
+
 #include <sqlite3.h>
 
 #include <fcntl.h>
 #include <linux/fs.h>
 #include <sys/ioctl.h>
+#include <sys/mount.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -687,6 +691,162 @@ private Q_SLOTS:
         QCOMPARE(ProjectStore::validate(file).error,
                  file + QStringLiteral(": grid %1 is a layer's mask but has 2 channels; a mask has one")
                             .arg(maskGrid));
+    }
+
+    // SQLite's own English messages never reach the user alone: each failure names the file,
+    // what was under way and what is wrong in a sentence of its own, SQLite's text kept as the
+    // detail. Another program holding the file locked:
+    void lockedFileIsAClearError()
+    {
+        const QString file = path("locked.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(64, 64, 1, 1);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        sqlite3* other = nullptr;
+        QCOMPARE(sqlite3_open(QFile::encodeName(file).constData(), &other), SQLITE_OK);
+        auto closeOther = qScopeGuard([&] { sqlite3_close(other); });
+        QCOMPARE(sqlite3_exec(other, "BEGIN EXCLUSIVE; UPDATE meta SET value = value WHERE key = 'fps';",
+                              nullptr, nullptr, nullptr),
+                 SQLITE_OK);
+        const QString locked =
+            QStringLiteral("another program is using the file and holds it locked; close the "
+                           "project there and try again (SQLite: database is locked)");
+        const auto saved = ProjectStore::save(*p, file);
+        QVERIFY(!saved.ok);
+        QCOMPARE(saved.error, file + QStringLiteral(": cannot save the project: ") + locked);
+        std::unique_ptr<Project> q;
+        const auto loaded = ProjectStore::load(file, q);
+        QVERIFY(!loaded.ok);
+        QCOMPARE(loaded.error, file + QStringLiteral(": cannot open the project: ") + locked);
+        sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr);
+    }
+
+    // Pages damaged behind an intact header: the file is named as damaged.
+    void damagedDatabaseIsAClearError()
+    {
+        const QString file = path("damaged-pages.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(64, 64, 1, 1);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            const qint64 pageSize = 32768; // as a save sets it
+            QVERIFY(f.size() > pageSize);
+            QVERIFY(f.seek(pageSize));
+            QVERIFY(f.write(QByteArray(int(f.size() - pageSize), '\xa5')) == f.size() - pageSize);
+        }
+        std::unique_ptr<Project> q;
+        const auto r = ProjectStore::load(file, q);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error, file + QStringLiteral(": cannot open the project: the file is damaged: it is not a "
+                                                "readable project database (SQLite: database disk image is "
+                                                "malformed)"));
+    }
+
+    // A file that may not be written (immutable: even root may not), saved into.
+    void readOnlyFileIsAClearError()
+    {
+        const QString file = path("readonly.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(64, 64, 1, 1);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        if (!setImmutable(file, true))
+            QSKIP("this file system (or user) cannot make a file immutable");
+        auto undo = qScopeGuard([&] { setImmutable(file, false); });
+        p->setFrameMeta(firstShot(*p).id, firstShot(*p).frames[0].id, 2, false, {});
+        const auto r = ProjectStore::save(*p, file);
+        QVERIFY(!r.ok);
+        QVERIFY2(
+            r.error.startsWith(file + QStringLiteral(": cannot save the project: the file, or its folder, "
+                                                     "may not be written to (SQLite: ")),
+            qPrintable(r.error));
+    }
+
+    // The disk filling up under a save: a small file system of its own (which only root may
+    // mount, as only root may make a file immutable above).
+    void fullDiskIsAClearError()
+    {
+        const QString folder = path("small-disk");
+        QVERIFY(QDir().mkpath(folder));
+        if (::mount("tmpfs", QFile::encodeName(folder).constData(), "tmpfs", 0, "size=256k") != 0)
+            QSKIP("this user cannot mount a small file system to fill");
+        auto unmount = qScopeGuard([&] { ::umount(QFile::encodeName(folder).constData()); });
+        const QString file = folder + QStringLiteral("/full.ugproj");
+        auto p = test::makeProject(512, 512, 4, 2);
+        const auto r = ProjectStore::save(*p, file);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error,
+                 file + QStringLiteral(": cannot save the project: the disk is full (SQLite: database or "
+                                       "disk is full)"));
+        QVERIFY(!QFileInfo::exists(file));
+        QCOMPARE(leftovers(file), QStringList());
+    }
+
+    // A write the system refuses otherwise (here beyond the process' file size limit) is a
+    // failure to write the disk.
+    void failedWriteIsAClearError()
+    {
+        const QString file = path("too-large.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(256, 256, 4, 2);
+        std::signal(SIGXFSZ, SIG_IGN);
+        rlimit old{};
+        QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
+        rlimit small = old;
+        small.rlim_cur = 100000;
+        QCOMPARE(setrlimit(RLIMIT_FSIZE, &small), 0);
+        const auto r = ProjectStore::save(*p, file);
+        setrlimit(RLIMIT_FSIZE, &old);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error,
+                 file + QStringLiteral(": cannot save the project: reading or writing the disk failed (a "
+                                       "failing disk, or a lost network share) (SQLite: disk I/O error)"));
+        QVERIFY(!QFileInfo::exists(file));
+        QCOMPARE(leftovers(file), QStringList());
+    }
+
+    // A damaged plane is named by where it is (shot, frame, layer, tile, channel), not only by
+    // its hash: here one that only the third frame's second layer uses.
+    void damagedPlaneNamesItsFrameAndLayer()
+    {
+        const QString file = path("damaged-plane.ugproj");
+        QFile::remove(file);
+        auto p = test::makeProject(128, 64, 3, 2, false);
+        const Shot& shot = firstShot(*p);
+        Layer top = shot.layers[1];
+        top.name = QStringLiteral("Glaze");
+        p->setLayer(shot.id, top);
+        // Two planes in the whole file: frame 1's bottom layer's water in tile (0, 0), and the
+        // one damaged below, frame 3's top layer's water in tile (1, 0).
+        sim::CanvasState first = shot.frames[0].canvases[0];
+        first.set(sim::Channel::Water, 3, 3, 0.5f);
+        p->setCanvas(shot.id, shot.frames[0].id, shot.layers[0].id, first);
+        sim::CanvasState c = shot.frames[2].canvases[1];
+        c.set(sim::Channel::Water, 64 + 5, 7, 0.125f);
+        p->setCanvas(shot.id, shot.frames[2].id, top.id, c);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        QCOMPARE(queryText(file, "SELECT count(*) FROM planes"), QStringLiteral("2"));
+        // Its key: the first 16 bytes of the BLAKE2b-256 of its floats, as the format has it.
+        const sim::PlanePtr& plane = c.grid().planePtr(1, int(sim::Channel::Water));
+        QVERIFY(plane);
+        const QByteArray key =
+            QCryptographicHash::hash(
+                QByteArrayView(reinterpret_cast<const char*>(plane->data()), sim::kPlaneBytes),
+                QCryptographicHash::Blake2b_256)
+                .left(16)
+                .toHex();
+        // The other plane's data under its key.
+        const QByteArray sql = "UPDATE planes SET data = (SELECT data FROM planes WHERE hash != X'" + key +
+                               "') WHERE hash = X'" + key + "'";
+        execSql(file, sql.constData());
+        std::unique_ptr<Project> q;
+        const auto r = ProjectStore::load(file, q);
+        QVERIFY(!r.ok);
+        QCOMPARE(r.error,
+                 file + QStringLiteral(": shot '%1', frame 3, layer 'Glaze', tile (1, 0), channel 'water': "
+                                       "plane %2 is damaged (its content does not match its hash)")
+                            .arg(shot.name, QString::fromLatin1(key.left(12))));
     }
 
     void badFiles_data()

@@ -8,7 +8,11 @@
 #include <core/commands/FrameCommands.h>
 #include <core/commands/StructureCommands.h>
 
+#include <QScopeGuard>
+#include <QTranslator>
 #include <QtTest>
+
+#include <stdexcept>
 
 using namespace ug;
 using namespace ug::core;
@@ -28,6 +32,23 @@ sim::Image solid(int w, int h, float r, float g, float b)
     }
     return img;
 }
+// Translates every text of `context` as «text»: a message whose every part went through
+// translation is then made of «...» parts only.
+class MarkingTranslator final : public QTranslator
+{
+public:
+    explicit MarkingTranslator(const char* context) : m_context(context) {}
+    bool isEmpty() const override { return false; }
+    QString translate(const char* context, const char* source, const char*, int) const override
+    {
+        if (qstrcmp(context, m_context) != 0)
+            return {};
+        return QStringLiteral("\u00ab%1\u00bb").arg(QString::fromUtf8(source));
+    }
+
+private:
+    const char* m_context;
+};
 } // namespace
 
 class TestTimeline : public QObject
@@ -117,6 +138,69 @@ private Q_SLOTS:
         s.before = 2;
         s.step = 0;
         QCOMPARE(s.validate(), QStringLiteral("onion skin step 0 is outside 1..100"));
+    }
+
+    // The field a message names is translated with the sentence around it.
+    void onionSettingsErrorsAreTranslated()
+    {
+        MarkingTranslator marks("ug::core::OnionSkin");
+        QCoreApplication::installTranslator(&marks);
+        auto remove = qScopeGuard([&] { QCoreApplication::removeTranslator(&marks); });
+        OnionSkinSettings s;
+        s.before = 11;
+        QCOMPARE(s.validate(),
+                 QStringLiteral("\u00abonion skin \u00abframes before\u00bb 11 is outside 0..10\u00bb"));
+        s.before = 2;
+        s.opacity = 2.f;
+        QCOMPARE(s.validate(),
+                 QStringLiteral("\u00abonion skin \u00abopacity\u00bb 2 is outside 0..1\u00bb"));
+    }
+
+    // A frame edit that is refused says why in the user's language (it is shown after
+    // "No new frame: ").
+    void frameCommandRefusalsAreTranslated()
+    {
+        auto p = test::makeProject(64, 64, 2, 1, false);
+        const Shot& shot = p->scenes()[0].shots[0];
+        MarkingTranslator marks("ug::core::Commands");
+        QCoreApplication::installTranslator(&marks);
+        auto remove = qScopeGuard([&] { QCoreApplication::removeTranslator(&marks); });
+        auto refusal = [](auto&& make) -> QString {
+            try {
+                make();
+            } catch (const std::invalid_argument& e) {
+                return QString::fromUtf8(e.what());
+            }
+            return QStringLiteral("(not refused)");
+        };
+        QCOMPARE(refusal([&] { InsertFrameCommand(p.get(), shot.id, 5, InsertFrameCommand::Blank); }),
+                 QStringLiteral("\u00abframe index 5 is outside 0..2\u00bb"));
+        QCOMPARE(
+            refusal([&] { InsertFrameCommand(p.get(), shot.id, 0, InsertFrameCommand::CopyOf, 999999); }),
+            QStringLiteral("\u00abno frame with id 999999\u00bb"));
+        QCOMPARE(refusal([&] { InsertFrameCommand(p.get(), 999999, 0, InsertFrameCommand::Blank); }),
+                 QStringLiteral("\u00abno shot with id 999999\u00bb"));
+        QCOMPARE(refusal([&] { SetFrameMetaCommand(p.get(), shot.id, shot.frames[0].id, 0, false, {}); }),
+                 QStringLiteral("\u00abhold 0 is outside 1..1000\u00bb"));
+    }
+
+    // A frame meta edit is named after what it changes: a key's label is not its hold.
+    void frameMetaCommandIsNamedByWhatChanges()
+    {
+        auto p = test::makeProject(64, 64, 2, 1, false);
+        const Shot& shot = p->scenes()[0].shots[0];
+        const Id f = shot.frames[0].id;
+        p->setFrameMeta(shot.id, f, 1, true, QStringLiteral("wing up"));
+        QCOMPARE(SetFrameMetaCommand(p.get(), shot.id, f, 1, true, QStringLiteral("wing down")).text(),
+                 QStringLiteral("Change key label"));
+        QCOMPARE(SetFrameMetaCommand(p.get(), shot.id, f, 3, true, QStringLiteral("wing up")).text(),
+                 QStringLiteral("Change frame hold"));
+        QCOMPARE(SetFrameMetaCommand(p.get(), shot.id, f, 3, true, QStringLiteral("wing down")).text(),
+                 QStringLiteral("Change frame"));
+        QCOMPARE(SetFrameMetaCommand(p.get(), shot.id, f, 1, false, QStringLiteral("wing up")).text(),
+                 QStringLiteral("Unmark key"));
+        QCOMPARE(SetFrameMetaCommand(p.get(), shot.id, shot.frames[1].id, 1, true, {}).text(),
+                 QStringLiteral("Mark key"));
     }
 
     void flipbookTiming_data()

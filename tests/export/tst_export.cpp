@@ -695,6 +695,187 @@ private Q_SLOTS:
         QCOMPARE(readImage(path(QStringLiteral("tl/f_0002.png"))).data, readImage(path(QStringLiteral("tl/f_0003.png"))).data);
     }
 
+    // --scale resamples the scene-linear composite and converts after: across a sharp edge
+    // between a dark and a light region, the pixel that straddles it is the encoding of the
+    // mean light (0.735 for black and white in sRGB), not the mean of the encodings (0.5).
+    // With alpha the mean is of premultiplied colour; every format, and EXR with AOVs in a
+    // non-linear space, go the same way.
+    void scaleResamplesInLinearLight_data()
+    {
+        QTest::addColumn<int>("format");
+        QTest::addColumn<int>("bits");
+        QTest::addColumn<bool>("alpha");
+        QTest::addColumn<bool>("aovs");
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("png 16") << int(ExportOptions::Format::Png) << 16 << false << false << 2e-4;
+        QTest::newRow("png 8") << int(ExportOptions::Format::Png) << 8 << false << false << 1.0 / 255.0;
+        QTest::newRow("tiff 16") << int(ExportOptions::Format::Tiff) << 16 << false << false << 2e-4;
+        QTest::newRow("dpx 10") << int(ExportOptions::Format::Dpx) << 10 << false << false << 1.0 / 1023.0;
+        QTest::newRow("exr float aovs") << int(ExportOptions::Format::Exr) << 32 << false << true << 2e-4;
+        QTest::newRow("png 16 alpha") << int(ExportOptions::Format::Png) << 16 << true << false << 5e-4;
+        QTest::newRow("tiff 16 alpha") << int(ExportOptions::Format::Tiff) << 16 << true << false << 5e-4;
+    }
+    void scaleResamplesInLinearLight()
+    {
+        QFETCH(int, format);
+        QFETCH(int, bits);
+        QFETCH(bool, alpha);
+        QFETCH(bool, aovs);
+        QFETCH(double, tolerance);
+        // 32 x 16 cells of gouache on glass: one pigment in columns 0-16, another from 17 on.
+        // At half size, output pixel 8 is centred on the edge.
+        ProjectSettings s;
+        s.name = QStringLiteral("edge");
+        s.geometry = {32, 16, 32.0, 16.0};
+        s.palette = Palette::defaultPalette();
+        auto p = Project::create(s, 1, 1, 1, 1);
+        const Shot& shot = p->scenes()[0].shots[0];
+        Layer layer = shot.layers[0];
+        layer.pigmentSlots.assign(std::size_t(p->settings().pigmentSlotsPerLayer), -1);
+        layer.pigmentSlots[0] = 2;
+        layer.pigmentSlots[1] = 4;
+        layer.medium = sim::Medium::Gouache;
+        p->setLayer(shot.id, layer);
+        sim::CanvasState c = shot.frames[0].canvases[0];
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x)
+                c.grid().set(sim::CanvasState::depositedChannel(x <= 16 ? 0 : 1), x, y, 2.0f);
+        p->setCanvas(shot.id, shot.frames[0].id, layer.id, c);
+        const auto config = ColorConfig::builtin();
+        const QString tag =
+            QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_'));
+
+        // The reference: the linear composite at full size.
+        ExportOptions lin;
+        lin.format = ExportOptions::Format::Exr;
+        lin.exrHalf = false;
+        lin.bits = 32;
+        lin.alpha = alpha;
+        lin.pattern = path(QStringLiteral("edge_%1/lin_####.exr").arg(tag));
+        const auto rl = Exporter::exportShot(*p, shot.id, lin, config);
+        QVERIFY2(rl.ok, qPrintable(rl.error));
+        const Pixels full = readImage(lin.fileName(1));
+        QCOMPARE(full.spec.width, 32);
+        const int nc = alpha ? 4 : 3;
+        // Each side is one value (glass has no grain), so the straddling pixel's mean is theirs.
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x)
+                for (int ch = 0; ch < nc; ++ch)
+                    QCOMPARE(full.at(x, y, ch), full.at(x <= 16 ? 0 : 31, 0, ch));
+
+        ExportOptions o;
+        o.format = ExportOptions::Format(format);
+        o.bits = bits;
+        o.exrHalf = bits != 32;
+        o.alpha = alpha;
+        o.aovs = aovs;
+        o.scale = 0.5;
+        o.colorSpace = QStringLiteral("sRGB Encoded Rec.709");
+        o.pattern = path(QStringLiteral("edge_%1/out_####.").arg(tag)) + ExportOptions::extension(o.format);
+        const auto r = Exporter::exportShot(*p, shot.id, o, config);
+        QVERIFY2(r.ok, qPrintable(r.error));
+        const bool straightInFile = o.format == ExportOptions::Format::Png;
+        const Pixels got = readImage(o.fileName(1), straightInFile);
+        QCOMPARE(got.spec.width, 16);
+        QCOMPARE(got.spec.height, 8);
+        if (aovs)
+            QVERIFY(got.channel("water") >= 0);
+        auto encode = [](double v) {
+            v = std::clamp(v, 0.0, 1.0);
+            return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055;
+        };
+        const double aL = alpha ? full.at(0, 0, 3) : 1.0, aR = alpha ? full.at(31, 0, 3) : 1.0;
+        if (alpha) {
+            QVERIFY(aL > 0.3 && aR > 0.02);
+            QVERIFY(std::abs(got.at(8, 4, 3) - (aL + aR) / 2.0) <= tolerance);
+        }
+        double contrast = 0.0;
+        for (int ch = 0; ch < 3; ++ch) {
+            // Premultiplied linear light averaged, then made straight and encoded.
+            const double pL = full.at(0, 0, ch), pR = full.at(31, 0, ch);
+            const double want = encode((pL + pR) / (aL + aR));
+            const double wrong = (encode(pL / aL) * aL + encode(pR / aR) * aR) / (aL + aR);
+            const double have =
+                straightInFile || !alpha ? got.at(8, 4, ch) : got.at(8, 4, ch) / got.at(8, 4, 3);
+            qInfo("channel %d: linear %.4f | %.4f, got %.5f, want %.5f (encoded, then averaged: %.5f)", ch,
+                  pL, pR, have, want, wrong);
+            QVERIFY2(std::abs(have - want) <= tolerance,
+                     qPrintable(QStringLiteral("channel %1: %2, not %3").arg(ch).arg(have).arg(want)));
+            contrast = std::max(contrast, std::abs(want - wrong));
+            // Away from the edge, each side is its own colour.
+            const double far =
+                straightInFile || !alpha ? got.at(2, 4, ch) : got.at(2, 4, ch) / got.at(2, 4, 3);
+            QVERIFY(std::abs(far - encode(pL / aL)) <= tolerance);
+        }
+        QVERIFY2(contrast > 0.02, "the edge is too soft to tell the two orders apart");
+    }
+
+    // DPX's header says what was written: its transfer and colorimetric codes follow the
+    // colour space (DPX has no code for the sRGB curve or a 2.4 power: "User defined", and the
+    // description names it), read back with OIIO.
+    void dpxTransferMatchesTheColourSpace_data()
+    {
+        QTest::addColumn<QString>("space");
+        QTest::addColumn<QString>("transfer");
+        QTest::addColumn<QString>("colorimetric");
+        QTest::newRow("default sRGB")
+            << QString() << QStringLiteral("User defined") << QStringLiteral("ITU-R 709-4");
+        QTest::newRow("linear Rec.709") << QStringLiteral("Linear Rec.709 (sRGB)") << QStringLiteral("Linear")
+                                        << QStringLiteral("ITU-R 709-4");
+        QTest::newRow("gamma 2.4") << QStringLiteral("Gamma 2.4 Rec.709") << QStringLiteral("User defined")
+                                   << QStringLiteral("ITU-R 709-4");
+        QTest::newRow("ACEScg") << QStringLiteral("ACEScg") << QStringLiteral("Linear")
+                                << QStringLiteral("User defined");
+        QTest::newRow("display sRGB")
+            << QStringLiteral("display") << QStringLiteral("User defined") << QStringLiteral("ITU-R 709-4");
+    }
+    void dpxTransferMatchesTheColourSpace()
+    {
+        QFETCH(QString, space);
+        QFETCH(QString, transfer);
+        QFETCH(QString, colorimetric);
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        ExportOptions o;
+        o.format = ExportOptions::Format::Dpx;
+        o.first = o.last = 1;
+        if (space == QLatin1String("display")) {
+            o.display = QStringLiteral("sRGB");
+            o.view = QStringLiteral("Standard");
+        } else {
+            o.colorSpace = space;
+        }
+        const QString tag =
+            QString::fromLatin1(QTest::currentDataTag()).replace(QLatin1Char(' '), QLatin1Char('_'));
+        o.pattern = path(QStringLiteral("dpxtags/%1_####.dpx").arg(tag));
+        const auto r = Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin());
+        QVERIFY2(r.ok, qPrintable(r.error));
+        auto in = OIIO::ImageInput::open(o.fileName(1).toStdString());
+        QVERIFY(in);
+        QCOMPARE(QString::fromStdString(in->spec().get_string_attribute("dpx:Transfer")), transfer);
+        QCOMPARE(QString::fromStdString(in->spec().get_string_attribute("dpx:Colorimetric")), colorimetric);
+    }
+
+    // Each command's --help names the program as it is called, not the path it was started
+    // from (a build folder's, say).
+    void commandHelpNamesTheProgram_data()
+    {
+        QTest::addColumn<QString>("command");
+        for (const char* c : {"new", "info", "validate", "track", "replay", "export"})
+            QTest::newRow(c) << QString::fromLatin1(c);
+    }
+    void commandHelpNamesTheProgram()
+    {
+        QFETCH(QString, command);
+        int rc = 0;
+        const QString out = run(kCli, {command, QStringLiteral("--help")}, &rc);
+        QCOMPARE(rc, 0);
+        const QString usage = out.section(QLatin1Char('\n'), 0, 0);
+        QVERIFY2(usage.startsWith(QStringLiteral("Usage: underglass-cli %1 [options]").arg(command)),
+                 qPrintable(usage));
+        QVERIFY2(!out.contains(kCli), qPrintable(out));
+    }
+
     void cancelLeavesOnlyWholeFrames()
     {
         std::unique_ptr<Project> p;

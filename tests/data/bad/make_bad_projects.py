@@ -52,6 +52,22 @@ def first_user(db, key):
     raise SystemExit("plane not used")
 
 
+def place(db, key):
+    """Where the loader says a damaged plane is: the shot, frame (1-based, in the shot's order),
+    layer, tile and channel of the first canvas holding it."""
+    frame_id, layer_id, grid_id = first_user(db, key)
+    (shot_id,) = db.execute("SELECT shot_id FROM frames WHERE id=?", (frame_id,)).fetchone()
+    (shot,) = db.execute("SELECT name FROM shots WHERE id=?", (shot_id,)).fetchone()
+    frames = [f for (f,) in db.execute("SELECT id FROM frames WHERE shot_id=? ORDER BY ord, id", (shot_id,))]
+    (layer,) = db.execute("SELECT name FROM layers WHERE id=?", (layer_id,)).fetchone()
+    (width, channels) = db.execute("SELECT width, channels FROM grids WHERE id=?", (grid_id,)).fetchone()
+    channels = channels.split(",")
+    i = grid_keys(db, grid_id).index(key)
+    tile, tiles_x = i // len(channels), (width + 63) // 64
+    return (f"shot '{shot}', frame {frames.index(frame_id) + 1}, layer '{layer}', "
+            f"tile ({tile % tiles_x}, {tile // tiles_x}), channel '{channels[i % len(channels)]}'")
+
+
 def some_plane(db):
     # A plane used by exactly one canvas' grid list, the first such in key order.
     return db.execute("SELECT hash FROM planes ORDER BY hash LIMIT 1").fetchone()[0]
@@ -91,15 +107,17 @@ expect("missing-tile", f"FILE: plane {key.hex()[:12]} of grid {grid_id} (frame {
 p = copy("wrong-hash")
 db = sqlite3.connect(p)
 rows = db.execute("SELECT hash, data FROM planes ORDER BY hash LIMIT 2").fetchall()
+where = place(db, rows[0][0])
 db.execute("UPDATE planes SET data=? WHERE hash=?", (rows[1][1], rows[0][0])); db.commit(); db.close()
-expect("wrong-hash", f"FILE: plane {rows[0][0].hex()[:12]} is damaged (its content does not match its hash)")
+expect("wrong-hash", f"FILE: {where}: plane {rows[0][0].hex()[:12]} is damaged (its content does not match its hash)")
 
 # 7. a plane larger than any compressed plane can be
 p = copy("oversize-tile")
 db = sqlite3.connect(p)
 key = some_plane(db)
+where = place(db, key)
 db.execute("UPDATE planes SET data=? WHERE hash=?", (os.urandom(40000), key)); db.commit(); db.close()
-expect("oversize-tile", f"FILE: plane {key.hex()[:12]} is 40000 bytes compressed, more than the {ZSTD_BOUND} allowed")
+expect("oversize-tile", f"FILE: {where}: plane {key.hex()[:12]} is 40000 bytes compressed, more than the {ZSTD_BOUND} allowed")
 
 # 8. a decompression bomb: 2 KB that would unpack to 64 MB
 p = copy("decompression-bomb")
@@ -107,8 +125,9 @@ db = sqlite3.connect(p)
 key = some_plane(db)
 bomb = zstd(bytes(64 * 1024 * 1024))
 assert len(bomb) < ZSTD_BOUND
+where = place(db, key)
 db.execute("UPDATE planes SET data=? WHERE hash=?", (bomb, key)); db.commit(); db.close()
-expect("decompression-bomb", f"FILE: plane {key.hex()[:12]} declares {64 * 1024 * 1024} bytes uncompressed, expected 16384")
+expect("decompression-bomb", f"FILE: {where}: plane {key.hex()[:12]} declares {64 * 1024 * 1024} bytes uncompressed, expected 16384")
 
 # 9. a layer that belongs to a shot that does not exist
 p = copy("dangling-reference")
@@ -146,8 +165,9 @@ expect("damaged-grid", f"FILE: grid {gid} has a damaged plane list (? bytes decl
 p = copy("bomb-unknown-size")
 db = sqlite3.connect(p)
 key = some_plane(db)
+where = place(db, key)
 db.execute("UPDATE planes SET data=? WHERE hash=?", (zstd(bytes(64 * 1024 * 1024), False), key)); db.commit(); db.close()
-expect("bomb-unknown-size", f"FILE: plane {key.hex()[:12]} declares unknown bytes uncompressed, expected 16384")
+expect("bomb-unknown-size", f"FILE: {where}: plane {key.hex()[:12]} declares unknown bytes uncompressed, expected 16384")
 
 # 15-19. values of the wrong type (they used to be read as 0, an empty text or a rounded number)
 p = copy("null-pigment-value")
