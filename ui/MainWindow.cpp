@@ -43,6 +43,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -53,6 +54,7 @@
 #include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
@@ -761,20 +763,33 @@ void MainWindow::createMenus()
     for (const auto& [name, icon] : icons)
         action(QLatin1String(name))->setIcon(style()->standardIcon(icon));
 
+    // The toolbar's buttons carry a word or two: the menus' full texts ("New Frame from This
+    // One") ran past a 1600-pixel window in French and hid the last buttons behind the
+    // overflow arrow. The full text stays the button's tooltip (QAction's default).
+    const std::pair<const char*, QString> toolbarTexts[] = {
+        {"actionNew", tr("New", "toolbar")},
+        {"actionOpen", tr("Open", "toolbar")},
+        {"actionSave", tr("Save", "toolbar")},
+        {"actionUndo", tr("Undo", "toolbar")},
+        {"actionRedo", tr("Redo", "toolbar")},
+        {"actionPreviousFrame", tr("Previous", "toolbar: previous frame")},
+        {"actionFlip", tr("Flip", "toolbar: play the frames")},
+        {"actionNextFrame", tr("Next", "toolbar: next frame")},
+        {"actionNewFrame", tr("New Frame", "toolbar: new frame from this one")},
+        {"actionPauseSimulation", tr("Pause", "toolbar: pause the simulation")},
+        {"actionDryNow", tr("Dry Now", "toolbar")},
+        {"actionFit", tr("Fit", "toolbar: fit the canvas in the view")}};
     QToolBar* bar = addToolBar(tr("Main"));
     bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
     bar->setObjectName(QStringLiteral("MainToolBar"));
-    for (const char* a : {"actionNew", "actionOpen", "actionSave"})
-        bar->addAction(action(QLatin1String(a)));
-    bar->addSeparator();
-    bar->addAction(action(QStringLiteral("actionUndo")));
-    bar->addAction(action(QStringLiteral("actionRedo")));
-    bar->addSeparator();
-    for (const char* a : {"actionPreviousFrame", "actionFlip", "actionNextFrame", "actionNewFrame"})
-        bar->addAction(action(QLatin1String(a)));
-    bar->addSeparator();
-    for (const char* a : {"actionPauseSimulation", "actionDryNow", "actionFit"})
-        bar->addAction(action(QLatin1String(a)));
+    const QList<int> separatorsAfter = {2, 4, 8};
+    for (int i = 0; i < int(std::size(toolbarTexts)); ++i) {
+        QAction* a = action(QLatin1String(toolbarTexts[i].first));
+        a->setIconText(toolbarTexts[i].second);
+        bar->addAction(a);
+        if (separatorsAfter.contains(i))
+            bar->addSeparator();
+    }
 }
 
 void MainWindow::createStatusBar()
@@ -1160,7 +1175,7 @@ void MainWindow::fileNew()
     if (!maybeSave([this] { fileNew(); }))
         return;
     NewProjectDialog dialog(this);
-    if (dialog.exec() != QDialog::Accepted)
+    if (dialog.exec() != QDialog::Accepted || !waitForAutosave())
         return;
     try {
         setProject(core::Project::create(dialog.settings(), 1, 1, 1, dialog.layers()));
@@ -1186,6 +1201,8 @@ void MainWindow::openRecent(const QString& path)
 
 bool MainWindow::openFile(const QString& path)
 {
+    if (!m_io->isBusy() && !waitForAutosave())
+        return false;
     if (m_io->load(path))
         return true;
     statusBar()->showMessage(
@@ -1243,14 +1260,69 @@ bool MainWindow::saveTo(const QString& path)
                                  5000);
         return true;
     }
-    // An autosave in flight writes an older state than this save: it stops where it is.
-    m_autosaver->cancelAndWait();
+    if (!waitForAutosave()) {
+        // What waited for this save (a close, an action put off) waits no more.
+        m_afterSave = nullptr;
+        m_closeAfterSave = false;
+        m_queuedSave.clear();
+        m_queuedSaveProject = nullptr;
+        return false;
+    }
+    m_autosaver->cancelAndWait(); // none in flight now; kept for what it guarantees
     commitForSave();
     // Onto another file (Save As over an older project, or a file the dialog confirmed
     // replacing): a new file replaces it once written, whatever it held.
     const bool own = QFileInfo(path).absoluteFilePath() == QFileInfo(p->filePath()).absoluteFilePath();
     return m_io->save(p, path,
                       own ? core::ProjectStore::SaveMode::Update : core::ProjectStore::SaveMode::Replace);
+}
+
+bool MainWindow::waitForAutosave()
+{
+    // Waited for, not cancelled: Autosaver can stop a save only by blocking until it has
+    // stopped, and the GUI must not block. What it writes is a complete file either way.
+    if (!m_autosaver->isSaving())
+        return true;
+    if (m_waitingForAutosave) {
+        // A second file action while the first waits (before the dialog is up): the first goes on.
+        statusBar()->showMessage(tr("Waiting for the autosave to finish\u2026"), 3000);
+        return false;
+    }
+    m_waitingForAutosave = true;
+    bool cancelled = false;
+    while (m_autosaver->isSaving() && !cancelled) {
+        QProgressDialog progress(tr("Waiting for the autosave to finish\u2026"), tr("Cancel"), 0, 0, this);
+        progress.setObjectName(QStringLiteral("autosaveWait"));
+        progress.setWindowTitle(tr("Autosave"));
+        progress.setWindowModality(Qt::WindowModal);
+        progress.setMinimumDuration(250); // a save about to end shows nothing
+        progress.setAutoClose(false);
+        progress.setAutoReset(false);
+        progress.setValue(0); // starts the minimum duration's clock
+        QEventLoop loop;
+        // Its end is its saved() or failed(), which also bring its result into the project
+        // (the file's save serial); a save stopped by someone else ends without either.
+        connect(m_autosaver, &core::Autosaver::saved, &loop, &QEventLoop::quit);
+        connect(m_autosaver, &core::Autosaver::failed, &loop, &QEventLoop::quit);
+        const auto cancel = [&] {
+            cancelled = true;
+            loop.quit();
+        };
+        connect(&progress, &QProgressDialog::canceled, &loop, cancel);
+        connect(&progress, &QDialog::rejected, &loop, cancel); // Escape
+        QTimer poll;
+        int idleTicks = 0;
+        connect(&poll, &QTimer::timeout, &loop, [&] {
+            if (!m_autosaver->isSaving() && ++idleTicks > 2)
+                loop.quit();
+        });
+        poll.start(20);
+        loop.exec();
+    }
+    m_waitingForAutosave = false;
+    if (cancelled)
+        statusBar()->showMessage(tr("Cancelled; the autosave goes on in the background."), 5000);
+    return !cancelled;
 }
 
 void MainWindow::offerRecovery()
@@ -1330,6 +1402,10 @@ void MainWindow::closeEvent(QCloseEvent* e)
         // maybeSave() started a save: close when it is done.
         if (p && m_io->isBusy())
             m_closeAfterSave = true;
+        e->ignore();
+        return;
+    }
+    if (!waitForAutosave()) {
         e->ignore();
         return;
     }

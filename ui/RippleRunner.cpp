@@ -54,31 +54,17 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     const int total = int(snapshot.frames.size()) - editedFrame - 1;
 
     m_running = true;
-    std::atomic<int> done{0}, phase{0}; // phase 1: comparing the frames for the dialog
+    std::atomic<int> done{0};
     std::atomic<bool> cancel{false}, over{false};
     core::Resimulator::Ripple ripple;
-    RippleDiffDialog::Comparison comparison;
-    bool compared = false;
     const int cancelAfter = m_cancelAfter;
-    const bool showDiff = m_showDiff;
-    const std::shared_ptr<const core::ColorConfig> config = m_config;
-    const QString display = m_display, view = m_view;
+    // The pictures of what changed are not made here: the difference dialog comes up as soon
+    // as the re-run is in place and composites them on its own worker.
     std::thread worker([&] {
         result = core::Resimulator::computeRipple(settings, snapshot, editedFrame, &ripple, [&](int d, int) {
             done = d;
             return !cancel.load() && !(cancelAfter >= 0 && d >= cancelAfter);
         });
-        // The pictures of what changed are composited here too, not on the GUI thread. A
-        // cancel now skips only the comparison: the re-run itself is done.
-        if (result.ok && showDiff && !cancel.load()) {
-            done = 0;
-            phase = 1;
-            compared = RippleDiffDialog::compare(settings, snapshot, ripple, config.get(), display, view,
-                                                 &comparison, [&](int rows) {
-                                                     done = rows;
-                                                     return !cancel.load();
-                                                 });
-        }
         over = true;
     });
 
@@ -90,18 +76,11 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     progress.setWindowTitle(tr("Re-run forward"));
     progress.setWindowModality(Qt::WindowModal);
     progress.setMinimumDuration(300);
-    progress.setAutoReset(false); // the comparison follows the last frame in the same dialog
+    progress.setAutoReset(false);
     progress.setAutoClose(false);
     QEventLoop loop;
     QTimer poll;
-    bool comparing = false;
     connect(&poll, &QTimer::timeout, &loop, [&] {
-        if (!comparing && phase.load() == 1) {
-            comparing = true;
-            progress.setLabelText(tr("Comparing the re-run frames with the ones they replace\u2026 "
-                                     "(Cancel skips the comparison; the re-run is kept.)"));
-            progress.setRange(0, RippleDiffDialog::kMaxRows);
-        }
         progress.setValue(std::min(done.load(), progress.maximum()));
         if (progress.wasCanceled())
             cancel = true;
@@ -127,8 +106,9 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
                         .arg(result.stoppedAt)
                         .arg(result.stoppedAt + 1)
                         .arg(result.stopReason));
-            if (compared) {
-                RippleDiffDialog dialog(comparison, m_parent);
+            if (m_showDiff) {
+                RippleDiffDialog::Job job{settings, snapshot, std::move(ripple), m_config, m_display, m_view};
+                RippleDiffDialog dialog(std::move(job), m_parent, m_beforeDiffRow);
                 dialog.exec();
             }
         } else {

@@ -45,7 +45,9 @@
 #include <QListWidget>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QPointer>
 #include <QPointingDevice>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSemaphore>
@@ -58,9 +60,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QThreadPool>
+#include <QToolBar>
+#include <QToolButton>
 #include <QTranslator>
 #include <QUndoStack>
 #include <QWindow>
+
+#include <sqlite3.h>
 
 #include <functional>
 #include <memory>
@@ -837,6 +843,48 @@ private Q_SLOTS:
         QVERIFY(*back->canvas(s->shotId(), s->frameId(), s->activeLayerId()) == first);
     }
 
+    // ProjectIo stays busy from the start of a save or open until its result is taken on the
+    // GUI thread: in the gap between the worker's end and the delivery of its result, neither
+    // a save nor an open may start (the first one's result would be lost, a loaded project
+    // leaked). The worker is waited for here without processing events, so the gap is held open.
+    void projectIoIsBusyUntilItsResultIsHandled()
+    {
+        const QString path = g_home->filePath(QStringLiteral("busy.ugproj"));
+        ui::ProjectIo io(m_window.get());
+        QSignalSpy saved(&io, &ui::ProjectIo::saved);
+        QSignalSpy loaded(&io, &ui::ProjectIo::loaded);
+        std::unique_ptr<core::Project> back; // the receiver takes the loaded project
+        connect(&io, &ui::ProjectIo::loaded, this,
+                [&](const QString&, core::Project* p, const core::ProjectStore::Result&) { back.reset(p); });
+        QVERIFY(io.save(project(), path, core::ProjectStore::SaveMode::Replace));
+        QVERIFY(QThreadPool::globalInstance()->waitForDone(60000));
+        QCOMPARE(saved.count(), 0);
+        QVERIFY(io.isBusy());
+        QVERIFY(io.isSaving());
+        QVERIFY(!io.save(project(), path));
+        QVERIFY(!io.load(path));
+        QVERIFY(saved.wait(10000));
+        QCOMPARE(saved.count(), 1);
+        QVERIFY2(saved.last().at(1).value<core::ProjectStore::Result>().ok,
+                 qPrintable(saved.last().at(1).value<core::ProjectStore::Result>().error));
+        QVERIFY(!io.isBusy());
+
+        QVERIFY(io.load(path));
+        QVERIFY(QThreadPool::globalInstance()->waitForDone(60000));
+        QCOMPARE(loaded.count(), 0);
+        QVERIFY(io.isBusy());
+        QVERIFY(!io.isSaving());
+        QVERIFY(!io.save(project(), path));
+        QVERIFY(!io.load(path));
+        QVERIFY(loaded.wait(10000));
+        QCOMPARE(loaded.count(), 1);
+        const auto result = loaded.last().at(2).value<core::ProjectStore::Result>();
+        QVERIFY2(result.ok, qPrintable(result.error));
+        QVERIFY(back);
+        QVERIFY(!io.isBusy());
+        QCOMPARE(saved.count(), 1);
+    }
+
     // A close while a project opens cancels the open and comes back: it still asks about
     // unsaved changes afterwards (the flag it set used to switch the prompt off for good).
     void closeDuringOpenStillAsksLater()
@@ -1075,6 +1123,112 @@ private Q_SLOTS:
     }
 
     // Save while a save runs is not dropped: it says so and saves the latest state after it.
+    // Save, Open, New and close, asked for while an autosave is under way, wait for it behind a
+    // modal progress dialog that says so. Its Cancel cancels the action, never the autosave:
+    // that one completes, and its copy is a whole project.
+    void fileActionsWaitForAutosave_data()
+    {
+        QTest::addColumn<QString>("action");
+        QTest::addColumn<bool>("cancel");
+        for (const char* a : {"save", "open", "new", "close"}) {
+            QTest::newRow(qPrintable(QStringLiteral("%1, waits").arg(QLatin1String(a))))
+                << QString::fromLatin1(a) << false;
+            QTest::newRow(qPrintable(QStringLiteral("%1, cancelled").arg(QLatin1String(a))))
+                << QString::fromLatin1(a) << true;
+        }
+    }
+    void fileActionsWaitForAutosave()
+    {
+        QFETCH(QString, action);
+        QFETCH(bool, cancel);
+        const QString path = g_home->filePath(QStringLiteral("during-autosave.ugproj"));
+        const QString other = g_home->filePath(QStringLiteral("other-during-autosave.ugproj"));
+        QFile::remove(path);
+        QVERIFY(core::ProjectStore::save(*project(), other).ok);
+        {
+            QSignalSpy first(m_window.get(), &ui::MainWindow::projectSaved);
+            QVERIFY(m_window->saveTo(path));
+            QVERIFY(first.wait(10000));
+        }
+        setOpacity(0.3f);
+        stack()->setClean(); // no unsaved-changes prompt; the autosave has a change to write
+        const QPointer<core::Project> before = project();
+        core::Autosaver* autosaver = m_window->autosaver();
+        QSignalSpy autosaved(autosaver, &core::Autosaver::saved);
+        QSignalSpy failed(autosaver, &core::Autosaver::failed);
+        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        // The autosave into the project's file stays under way while another connection holds
+        // the file's lock (SQLite waits for it), until the wait's dialog has been seen.
+        sqlite3* lock = nullptr;
+        QCOMPARE(sqlite3_open(QFile::encodeName(path).constData(), &lock), SQLITE_OK);
+        auto closeLock = qScopeGuard([&lock] {
+            if (lock) {
+                sqlite3_exec(lock, "COMMIT", nullptr, nullptr, nullptr);
+                sqlite3_close(lock);
+                lock = nullptr;
+            }
+        });
+        QCOMPARE(sqlite3_exec(lock, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+        autosaver->saveNow();
+        QVERIFY(autosaver->isSaving());
+        bool seen = false, modal = false, saysWhy = false;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, this, [&] {
+            auto* d = m_window->findChild<QProgressDialog*>(QStringLiteral("autosaveWait"));
+            if (seen || !d || !d->isVisible())
+                return;
+            seen = true;
+            modal = d->isModal() || d->windowModality() != Qt::NonModal;
+            saysWhy = d->labelText().contains(QLatin1String("autosave"));
+            if (cancel)
+                QTest::keyClick(d, Qt::Key_Escape);
+            closeLock.dismiss();
+            sqlite3_exec(lock, "COMMIT", nullptr, nullptr, nullptr);
+            sqlite3_close(lock);
+            lock = nullptr;
+        });
+        poll.start(20);
+        if (action == QLatin1String("new"))
+            answerDialogWhenShown<ui::NewProjectDialog>([](ui::NewProjectDialog* d) { d->accept(); });
+        bool result = true;
+        if (action == QLatin1String("save"))
+            result = m_window->saveTo(path);
+        else if (action == QLatin1String("open"))
+            result = m_window->openFile(other);
+        else if (action == QLatin1String("new")) {
+            m_window->action(QStringLiteral("actionNew"))->trigger();
+            result = !before; // the new project replaced it
+        } else {
+            result = m_window->close();
+        }
+        poll.stop();
+        QVERIFY(seen);
+        QVERIFY(modal);
+        QVERIFY(saysWhy);
+        QVERIFY(autosaved.count() == 1 || autosaved.wait(10000));
+        QCOMPARE(failed.count(), 0);
+        QCOMPARE(autosaved.first().at(0).toString(), path);
+        QCOMPARE(result, !cancel);
+        if (cancel) {
+            // Nothing of the action happened; the autosave wrote the edit.
+            QVERIFY(before);
+            QVERIFY(m_window->isVisible());
+            QVERIFY(!m_window->io()->isBusy());
+            QCOMPARE(saved.count() + opened.count(), 0);
+            QCOMPARE(savedOpacity(path), 0.3f);
+        } else if (action == QLatin1String("save")) {
+            // After the autosave's commit into the same file: not refused as changed elsewhere.
+            QVERIFY(saved.count() == 1 || saved.wait(10000));
+            QCOMPARE(savedOpacity(path), 0.3f);
+        } else if (action == QLatin1String("open")) {
+            QVERIFY(opened.count() == 1 || opened.wait(10000));
+            QCOMPARE(project()->filePath(), other);
+        } else if (action == QLatin1String("close")) {
+            QVERIFY(!m_window->isVisible());
+        }
+    }
+
     void saveDuringSaveIsQueued()
     {
         const QString path = g_home->filePath(QStringLiteral("queued.ugproj"));
@@ -1251,6 +1405,50 @@ private Q_SLOTS:
         QVERIFY2(!reason.contains(QLatin1String("swatch")) && !reason.contains(QLatin1String("channel")),
                  qPrintable(reason));
         QVERIFY2(reason.contains(QLatin1String("rouge")), qPrintable(reason));
+    }
+
+    // Every button of the main toolbar is on it at 1600 pixels, in each language: none behind
+    // the overflow arrow (French ran past it with the menus' full texts), the full text in
+    // the tooltip.
+    void toolbarFitsIn1600Pixels_data()
+    {
+        QTest::addColumn<QString>("language");
+        QTest::newRow("English") << QStringLiteral("en");
+        QTest::newRow("French") << QStringLiteral("fr");
+        QTest::newRow("Dutch") << QStringLiteral("nl");
+    }
+    void toolbarFitsIn1600Pixels()
+    {
+        QFETCH(QString, language);
+        stack()->setClean();
+        m_window->close();
+        m_window.reset();
+        qputenv("UG_TRANSLATIONS_DIR", QByteArrayLiteral(UG_BINARY_DIR "/share/underglass/translations"));
+        const QString before = ui::LanguageSetting::chosenLanguage();
+        ui::LanguageSetting::setChosenLanguage(language);
+        auto restore = qScopeGuard([before] { restoreLanguage(before); });
+        QVERIFY(ui::LanguageSetting::installTranslators(*qApp).startsWith(language));
+        m_window = std::make_unique<ui::MainWindow>();
+        m_window->resize(1600, 900);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        QCOMPARE(m_window->width(), 1600);
+        auto* bar = m_window->findChild<QToolBar*>(QStringLiteral("MainToolBar"));
+        QVERIFY(bar && bar->isVisible());
+        QTRY_VERIFY(bar->width() > 1000);
+        int buttons = 0;
+        for (QAction* a : bar->actions()) {
+            if (a->isSeparator())
+                continue;
+            QWidget* w = bar->widgetForAction(a);
+            QVERIFY2(w && w->isVisible(), qPrintable(a->objectName()));
+            QVERIFY2(bar->rect().contains(w->geometry()), qPrintable(a->objectName()));
+            QVERIFY2(a->toolTip().size() >= a->iconText().size(), qPrintable(a->objectName()));
+            ++buttons;
+        }
+        QCOMPARE(buttons, 12);
+        auto* more = bar->findChild<QToolButton*>(QStringLiteral("qt_toolbar_ext_button"));
+        QVERIFY(!more || !more->isVisible());
     }
 
     void referenceAboveAndBelow()

@@ -6,6 +6,14 @@
 // per frame so that a replay of a GUI-made frame reproduces it.
 #include "TimelineHarness.h"
 
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScopeGuard>
+#include <QSemaphore>
+
+#include <atomic>
+
 using namespace ug;
 using core::TimelineModel;
 
@@ -323,13 +331,30 @@ private Q_SLOTS:
             QVERIFY(lit > 0);
             QVERIFY(lit < c.rows[0].difference.width() * c.rows[0].difference.height());
         }
-        // From the GUI: the dialog comes up once the re-run is applied, with what changed.
+        // From the GUI: the dialog comes up as soon as the re-run is applied, before its
+        // pictures are composited (row 0 waits here until the dialog is seen), and fills in.
         ripple->setShowDifferences(true);
-        int shown = -1, changed = -1;
+        auto seen = std::make_shared<QSemaphore>(0);
+        std::atomic<bool> waitedInVain{false};
+        ripple->setBeforeDiffRow([seen, &waitedInVain](int row) {
+            // A deadlock breaker only: without it a dialog shown after the composites would
+            // never be seen, and this would wait for ever.
+            if (row == 0 && !seen->tryAcquire(1, 30000))
+                waitedInVain = true;
+        });
+        int shown = -1, changed = -1, rowsWhenSeen = -1;
+        bool comparingWhenSeen = false;
         QTimer watch;
         connect(&watch, &QTimer::timeout, this, [&] {
             for (QWidget* w : QApplication::topLevelWidgets())
                 if (auto* d = qobject_cast<ui::RippleDiffDialog*>(w); d && d->isVisible()) {
+                    if (rowsWhenSeen < 0) {
+                        rowsWhenSeen = d->shownFrames();
+                        comparingWhenSeen = d->isComparing();
+                        seen->release();
+                    }
+                    if (d->isComparing())
+                        return;
                     shown = d->shownFrames();
                     changed = d->changedFrames();
                     d->reject();
@@ -339,11 +364,73 @@ private Q_SLOTS:
         r = ripple->run(1);
         watch.stop();
         ripple->setShowDifferences(false);
+        ripple->setBeforeDiffRow({});
         QVERIFY2(r.ok, qPrintable(r.error));
+        QVERIFY(!waitedInVain);
+        QCOMPARE(rowsWhenSeen, 0);
+        QVERIFY(comparingWhenSeen);
         QCOMPARE(shown, 1);
         QCOMPARE(changed, 1);
         QCOMPARE(stack()->count(), steps + 1);
         stack()->undo();
+    }
+
+    // The difference dialog's Stop ends the compositing after the row under way: the rows
+    // shown stay, no further row is composited, and the dialog says it stopped.
+    void rippleDifferencesStop()
+    {
+        mouseStroke({15, 25}, {65, 35});
+        QVERIFY(waitForSteps(1));
+        for (int i = 0; i < 3; ++i)
+            act("actionBlankFrame")->trigger();
+        QCOMPARE(int(shot().frames.size()), 4);
+        // Frames 2 to 4 "re-run" into frame 1's paint: all three changed.
+        ui::RippleDiffDialog::Job job;
+        job.settings = project()->settings();
+        job.before = shot();
+        job.ripple.shotId = session()->shotId();
+        job.ripple.editedFrame = 0;
+        job.ripple.layers = shot().layers;
+        job.ripple.frames.assign(3, shot().frames[0].canvases);
+        auto gate = std::make_shared<QSemaphore>(0), entered = std::make_shared<QSemaphore>(0);
+        auto rowsAsked = std::make_shared<std::atomic<int>>(0);
+        ui::RippleDiffDialog dialog(std::move(job), m_window.get(), [gate, entered, rowsAsked](int) {
+            ++*rowsAsked;
+            entered->release();
+            gate->acquire();
+        });
+        auto unblock = qScopeGuard([gate] { gate->release(100); }); // before the dialog joins its worker
+        QSignalSpy rows(&dialog, &ui::RippleDiffDialog::rowShown);
+        QSignalSpy finished(&dialog, &ui::RippleDiffDialog::comparisonFinished);
+        dialog.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&dialog));
+        QVERIFY(dialog.isComparing());
+        QCOMPARE(dialog.shownFrames(), 0);
+        auto* progress = dialog.findChild<QProgressBar*>(QStringLiteral("rippleDiffProgress"));
+        auto* stop = dialog.findChild<QPushButton*>(QStringLiteral("rippleDiffStop"));
+        QVERIFY(progress && progress->isVisible() && stop && stop->isVisible() && stop->isEnabled());
+        // Row 1 composited and shown; the worker waits before row 2.
+        QVERIFY(entered->tryAcquire(1, 10000));
+        gate->release();
+        QVERIFY(rows.wait(10000));
+        QCOMPARE(dialog.shownFrames(), 1);
+        QCOMPARE(dialog.changedFrames(), 3);
+        QCOMPARE(progress->maximum(), 3);
+        QCOMPARE(progress->value(), 1);
+        QVERIFY(entered->tryAcquire(1, 10000));
+        QTest::mouseClick(stop, Qt::LeftButton);
+        gate->release();
+        QVERIFY(finished.wait(10000));
+        QVERIFY(!dialog.isComparing());
+        QVERIFY(dialog.wasStopped());
+        QCOMPARE(dialog.shownFrames(), 1);
+        QCOMPARE(rows.count(), 1);
+        QCOMPARE(rowsAsked->load(), 2); // row 3 was never begun
+        QVERIFY(!progress->isVisible());
+        QVERIFY(dialog.findChild<QLabel*>(QStringLiteral("rippleDiffSummary"))
+                    ->text()
+                    .contains(QLatin1String("stopped")));
+        dialog.reject();
     }
 
     void undoInARecordedFrameReplays()
