@@ -19,7 +19,7 @@ endforeach()
 # language it has no translation for.
 set(UG_PLURAL_TS ${CMAKE_CURRENT_SOURCE_DIR}/underglass_en.ts)
 set(UG_TRANSLATIONS_DIR ${CMAKE_BINARY_DIR}/share/underglass/translations)
-set(UG_LUPDATE_DIRS ui app core)
+set(UG_LUPDATE_DIRS ui app core input)
 set(UG_LUPDATE_OPTIONS -locations none -no-ui-lines)
 
 # Each .qm also holds every message under the context "ug::any", where the application's

@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en">
 <context>
+    <name>ug::input::UsbDiscovery</name>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected, no tablet.</source>
+        <translation>
+            <numerusform>%n USB camera connected, no tablet.</numerusform>
+            <numerusform>%n USB cameras connected, no tablet.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected, no camera.</source>
+        <translation>
+            <numerusform>%n USB tablet connected, no camera.</numerusform>
+            <numerusform>%n USB tablets connected, no camera.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected.</source>
+        <translation>
+            <numerusform>%n USB camera connected.</numerusform>
+            <numerusform>%n USB cameras connected.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected.</source>
+        <translation>
+            <numerusform>%n USB tablet connected.</numerusform>
+            <numerusform>%n USB tablets connected.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::CameraTableDialog</name>
     <message numerus="yes">
         <source>The recording ended after %n touch(es).</source>
@@ -77,6 +108,20 @@
         <translation>
             <numerusform>The re-run changed %1 of the %n later frame.</numerusform>
             <numerusform>The re-run changed %1 of the %n later frames.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); compositing them…</source>
+        <translation>
+            <numerusform>The re-run changed %1 of the %n later frame; compositing it…</numerusform>
+            <numerusform>The re-run changed %1 of the %n later frames; compositing them…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); stopped after %2.</source>
+        <translation>
+            <numerusform>The re-run changed %1 of the %n later frame; stopped after %2.</numerusform>
+            <numerusform>The re-run changed %1 of the %n later frames; stopped after %2.</numerusform>
         </translation>
     </message>
 </context>

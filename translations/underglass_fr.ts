@@ -784,6 +784,50 @@
         <source>the recorded input of a frame of shot &apos;%1&apos;</source>
         <translation>les entrées enregistrées d&apos;une image du plan « %1 »</translation>
     </message>
+    <message>
+        <source>another program is using the file and holds it locked; close the project there and try again</source>
+        <translation>un autre programme utilise le fichier et le verrouille ; fermez-y le projet et réessayez</translation>
+    </message>
+    <message>
+        <source>the file, or its folder, may not be written to</source>
+        <translation>le fichier, ou son dossier, n&apos;est pas accessible en écriture</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>le disque est plein</translation>
+    </message>
+    <message>
+        <source>the file is damaged: it is not a readable project database</source>
+        <translation>le fichier est endommagé : ce n&apos;est pas une base de données de projet lisible</translation>
+    </message>
+    <message>
+        <source>the file cannot be opened: check that it and its folder exist and may be accessed</source>
+        <translation>le fichier ne peut pas être ouvert : vérifiez que le fichier et son dossier existent et sont accessibles</translation>
+    </message>
+    <message>
+        <source>reading or writing the disk failed (a failing disk, or a lost network share)</source>
+        <translation>la lecture ou l&apos;écriture sur le disque a échoué (disque défaillant ou partage réseau perdu)</translation>
+    </message>
+    <message>
+        <source>access to the file was denied</source>
+        <translation>l&apos;accès au fichier a été refusé</translation>
+    </message>
+    <message>
+        <source>there is not enough memory</source>
+        <translation>la mémoire est insuffisante</translation>
+    </message>
+    <message>
+        <source>the project database reported an error</source>
+        <translation>la base de données du projet a signalé une erreur</translation>
+    </message>
+    <message>
+        <source>%1: cannot save the project: %2 (SQLite: %3)</source>
+        <translation>%1 : impossible d&apos;enregistrer le projet : %2 (SQLite : %3)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open the project: %2 (SQLite: %3)</source>
+        <translation>%1 : impossible d&apos;ouvrir le projet : %2 (SQLite : %3)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -825,17 +869,6 @@
     <message>
         <source>%1: the colour configuration&apos;s role &apos;%2&apos; is &apos;%3&apos;, not a scene-referred colour space: Underglass needs one to convert its pixels (&apos;%4&apos; of its built-in configuration) into this configuration</source>
         <translation>%1 : le rôle &apos;%2&apos; de la configuration des couleurs est &apos;%3&apos;, pas un espace de couleur de scène : Underglass en a besoin pour convertir ses pixels (&apos;%4&apos; de sa configuration intégrée) dans cette configuration</translation>
-    </message>
-</context>
-<context>
-    <name>ug::core::Db</name>
-    <message>
-        <source>%1: cannot open: %2</source>
-        <translation>%1 : ouverture impossible : %2</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1 : %2</translation>
     </message>
 </context>
 <context>
@@ -1418,12 +1451,48 @@
         <source>grid %1 is a layer&apos;s mask and also a canvas</source>
         <translation>la grille %1 est le masque d&apos;un calque et aussi une toile</translation>
     </message>
+    <message>
+        <source>tile (%1, %2), channel &apos;%3&apos;</source>
+        <translation>tuile (%1, %2), canal « %3 »</translation>
+    </message>
+    <message>
+        <source>shot &apos;%1&apos;, the mask of layer &apos;%2&apos;, %3</source>
+        <translation>plan « %1 », masque du calque « %2 », %3</translation>
+    </message>
+    <message>
+        <source>shot &apos;%1&apos;, frame %2, layer &apos;%3&apos;, %4</source>
+        <translation>plan « %1 », image %2, calque « %3 », %4</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
     <message>
         <source>onion skin %1 %2 is outside %3</source>
         <translation>pelure d&apos;oignon %1 : %2 est hors de %3</translation>
+    </message>
+    <message>
+        <source>frames before</source>
+        <translation>images avant</translation>
+    </message>
+    <message>
+        <source>frames after</source>
+        <translation>images après</translation>
+    </message>
+    <message>
+        <source>opacity</source>
+        <translation>opacité</translation>
+    </message>
+    <message>
+        <source>falloff</source>
+        <translation>atténuation</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>pas</translation>
+    </message>
+    <message>
+        <source>tint</source>
+        <translation>teinte</translation>
     </message>
 </context>
 <context>
@@ -1916,6 +1985,556 @@
     </message>
 </context>
 <context>
+    <name>ug::input</name>
+    <message>
+        <source>missing field &apos;%1&apos;</source>
+        <translation>champ « %1 » manquant</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a number</source>
+        <translation>le champ « %1 » n&apos;est pas un nombre</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a finite number</source>
+        <translation>le champ « %1 » n&apos;est pas un nombre fini</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not an integer</source>
+        <translation>le champ « %1 » n&apos;est pas un entier</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is out of range (%2)</source>
+        <translation>le champ « %1 » est hors limites (%2)</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not a number</source>
+        <translation>le réglage « %1 » vaut %2, pas un nombre</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, outside %3..%4</source>
+        <translation>le réglage « %1 » vaut %2, hors de %3..%4</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not a whole number</source>
+        <translation>le réglage « %1 » vaut %2, pas un nombre entier</translation>
+    </message>
+    <message>
+        <source>unknown setting &apos;%1&apos;</source>
+        <translation>réglage inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>unknown setting &apos;%1&apos; (did you mean &apos;%2&apos;?)</source>
+        <translation>réglage inconnu « %1 » (vouliez-vous dire « %2 » ?)</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not true or false</source>
+        <translation>le réglage « %1 » vaut %2, ni vrai ni faux</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::ContactJson</name>
+    <message>
+        <source>missing field &apos;phase&apos;</source>
+        <translation>champ « phase » manquant</translation>
+    </message>
+    <message>
+        <source>unknown phase &apos;%1&apos;</source>
+        <translation>phase inconnue « %1 »</translation>
+    </message>
+    <message>
+        <source>unknown tool &apos;%1&apos;</source>
+        <translation>outil inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>field &apos;caps&apos; is not an array</source>
+        <translation>le champ « caps » n&apos;est pas un tableau</translation>
+    </message>
+    <message>
+        <source>unknown capability &apos;%1&apos;</source>
+        <translation>capacité inconnue « %1 »</translation>
+    </message>
+    <message>
+        <source>field &apos;footprint&apos; is not an object</source>
+        <translation>le champ « footprint » n&apos;est pas un objet</translation>
+    </message>
+    <message>
+        <source>footprint: %1</source>
+        <translation>empreinte : %1</translation>
+    </message>
+    <message>
+        <source>footprint: cell size %1 mm is absurd</source>
+        <translation>empreinte : une taille de cellule de %1 mm est absurde</translation>
+    </message>
+    <message>
+        <source>footprint: mask does not hold %1 x %2 cells</source>
+        <translation>empreinte : le masque ne contient pas %1 x %2 cellules</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a finite number</source>
+        <translation>le champ « %1 » n&apos;est pas un nombre fini</translation>
+    </message>
+    <message>
+        <source>velocity (%1, %2) mm/s is absurd</source>
+        <translation>la vitesse (%1, %2) mm/s est absurde</translation>
+    </message>
+    <message>
+        <source>angular velocity %1 rad/s is absurd</source>
+        <translation>la vitesse angulaire %1 rad/s est absurde</translation>
+    </message>
+    <message>
+        <source>pressure %1 is outside 0..1</source>
+        <translation>la pression %1 est hors de 0..1</translation>
+    </message>
+    <message>
+        <source>tilt (%1, %2) is outside -90..90 degrees</source>
+        <translation>l&apos;inclinaison (%1, %2) est hors de -90..90 degrés</translation>
+    </message>
+    <message>
+        <source>footprint: %1 x %2 cells is more than %3 x %3</source>
+        <translation>empreinte : %1 x %2 cellules, c&apos;est plus que %3 x %3</translation>
+    </message>
+    <message>
+        <source>position (%1, %2) mm is far outside the %3 x %4 mm canvas</source>
+        <translation>la position (%1, %2) mm est très en dehors du support de %3 x %4 mm</translation>
+    </message>
+    <message>
+        <source>footprint at (%1, %2) mm, %3 x %4 mm, is far outside the %5 x %6 mm canvas</source>
+        <translation>l&apos;empreinte à (%1, %2) mm, de %3 x %4 mm, est très en dehors du support de %5 x %6 mm</translation>
+    </message>
+    <message>
+        <source>footprint at (%1, %2) mm, %3 x %4 mm, is not near the contact at (%5, %6) mm</source>
+        <translation>l&apos;empreinte à (%1, %2) mm, de %3 x %4 mm, n&apos;est pas près du contact à (%5, %6) mm</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirCalibration</name>
+    <message>
+        <source>the calibration holds a value that is not finite</source>
+        <translation>la calibration contient une valeur qui n&apos;est pas finie</translation>
+    </message>
+    <message>
+        <source>the calibration is degenerate (the points are collinear or coincide)</source>
+        <translation>la calibration est dégénérée (les points sont alignés ou confondus)</translation>
+    </message>
+    <message>
+        <source>the calibration puts the horizon across the camera frame (the corner (%1, %2) px maps to w = %3, not in front of the camera)</source>
+        <translation>la calibration fait passer l&apos;horizon à travers l&apos;image de la caméra (le coin (%1, %2) px donne w = %3, pas devant la caméra)</translation>
+    </message>
+    <message>
+        <source>the calibration folds the camera frame: its corners map to (%1, %2), (%3, %4), (%5, %6), (%7, %8) mm, which is not a convex quadrilateral</source>
+        <translation>la calibration replie l&apos;image de la caméra : ses coins donnent (%1, %2), (%3, %4), (%5, %6), (%7, %8) mm, ce qui n&apos;est pas un quadrilatère convexe</translation>
+    </message>
+    <message>
+        <source>the calibration maps the camera frame onto %1 mm², absurd next to the %2 x %3 mm canvas</source>
+        <translation>la calibration projette l&apos;image de la caméra sur %1 mm², absurde à côté du support de %2 x %3 mm</translation>
+    </message>
+    <message>
+        <source>the four corners do not form a quadrilateral (touch them in order: top-left, top-right, bottom-right, bottom-left)</source>
+        <translation>les quatre coins ne forment pas un quadrilatère (touchez-les dans l&apos;ordre : en haut à gauche, en haut à droite, en bas à droite, en bas à gauche)</translation>
+    </message>
+    <message>
+        <source>a calibration needs at least four point pairs</source>
+        <translation>une calibration demande au moins quatre paires de points</translation>
+    </message>
+    <message>
+        <source>no homography fits these points</source>
+        <translation>aucune homographie ne correspond à ces points</translation>
+    </message>
+    <message>
+        <source>the calibration has no &apos;%1&apos;</source>
+        <translation>la calibration n&apos;a pas de « %1 »</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a number</source>
+        <translation>le champ « %1 » de la calibration vaut %2, pas un nombre</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a whole number of pixels from 1 to %3</source>
+        <translation>le champ « %1 » de la calibration vaut %2, pas un nombre entier de pixels de 1 à %3</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a size above 0 and up to %3 mm</source>
+        <translation>le champ « %1 » de la calibration vaut %2, pas une taille supérieure à 0 et d&apos;au plus %3 mm</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;homography&apos; is %1, not a list of 9 numbers</source>
+        <translation>le champ « homography » de la calibration vaut %1, pas une liste de 9 nombres</translation>
+    </message>
+    <message>
+        <source>the calibration homography must have 9 numbers, not %1</source>
+        <translation>l&apos;homographie de la calibration doit avoir 9 nombres, pas %1</translation>
+    </message>
+    <message>
+        <source>the calibration homography&apos;s entry %1 is %2, not a finite number</source>
+        <translation>l&apos;entrée %1 de l&apos;homographie de la calibration vaut %2, pas un nombre fini</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;fitted&apos; is %1, not true or false</source>
+        <translation>le champ « fitted » de la calibration vaut %1, ni vrai ni faux</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;residualMm&apos; is %1, not a distance of 0 mm or more</source>
+        <translation>le champ « residualMm » de la calibration vaut %1, pas une distance de 0 mm ou plus</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1 : lecture impossible : %2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON calibration: %2</source>
+        <translation>%1 : pas une calibration JSON : %2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON calibration: the file holds no JSON object</source>
+        <translation>%1 : pas une calibration JSON : le fichier ne contient aucun objet JSON</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>the calibration is for a %1 x %2 camera, but the camera gives %3 x %4 frames; calibrate again or load a calibration made with this camera</source>
+        <translation>la calibration est pour une caméra %1 x %2, mais la caméra donne des images de %3 x %4 ; calibrez à nouveau ou chargez une calibration faite avec cette caméra</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1 : écriture impossible : %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirCapture</name>
+    <message>
+        <source>cannot open camera /dev/video%1 (is it connected, and may this user read it?)</source>
+        <translation>impossible d&apos;ouvrir la caméra /dev/video%1 (est-elle connectée, et cet utilisateur a-t-il le droit de la lire ?)</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1 : fichier introuvable</translation>
+    </message>
+    <message>
+        <source>%1: cannot read the file</source>
+        <translation>%1 : impossible de lire le fichier</translation>
+    </message>
+    <message>
+        <source>%1: not a video OpenCV can read</source>
+        <translation>%1 : pas une vidéo qu&apos;OpenCV sait lire</translation>
+    </message>
+    <message>
+        <source>the video holds no readable frame</source>
+        <translation>la vidéo ne contient aucune image lisible</translation>
+    </message>
+    <message>
+        <source>the camera stopped delivering frames (was it unplugged?)</source>
+        <translation>la caméra ne fournit plus d&apos;images (a-t-elle été débranchée ?)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirSettings</name>
+    <message>
+        <source>setting &apos;hotPixelFilter&apos; is %1: it must be 0 or 1 (off) or an odd aperture</source>
+        <translation>le réglage « hotPixelFilter » vaut %1 : il doit valoir 0 ou 1 (désactivé) ou une ouverture impaire</translation>
+    </message>
+    <message>
+        <source>setting &apos;tools&apos; is %1, not an object</source>
+        <translation>le réglage « tools » vaut %1, pas un objet</translation>
+    </message>
+    <message>
+        <source>tools: %1</source>
+        <translation>tools : %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirSource</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1 : %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an FTIR setting (they are %2)</source>
+        <translation>« %1 » n&apos;est pas un réglage FTIR (les réglages sont %2)</translation>
+    </message>
+    <message>
+        <source>FTIR tracker settings: not a group of settings</source>
+        <translation>réglages du suivi FTIR : pas un groupe de réglages</translation>
+    </message>
+    <message>
+        <source>FTIR tracker settings: %1</source>
+        <translation>réglages du suivi FTIR : %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::InputRegistry</name>
+    <message>
+        <source>%1: the plugin metadata has no id</source>
+        <translation>%1 : les métadonnées du plugin n&apos;ont pas d&apos;id</translation>
+    </message>
+    <message>
+        <source>%1: input plugin API version %2, this Underglass needs %3</source>
+        <translation>%1 : le plugin d&apos;entrée utilise la version %2 de l&apos;API, cet Underglass demande la %3</translation>
+    </message>
+    <message>
+        <source>%1: a plugin with id &apos;%2&apos; is already registered</source>
+        <translation>%1 : un plugin d&apos;id « %2 » est déjà enregistré</translation>
+    </message>
+    <message>
+        <source>no input source &apos;%1&apos; is installed</source>
+        <translation>aucune source d&apos;entrée « %1 » n&apos;est installée</translation>
+    </message>
+    <message>
+        <source>cannot load input plugin %1: %2</source>
+        <translation>impossible de charger le plugin d&apos;entrée %1 : %2</translation>
+    </message>
+    <message>
+        <source>input plugin &apos;%1&apos; does not provide a source factory</source>
+        <translation>le plugin d&apos;entrée « %1 » ne fournit pas de fabrique de sources</translation>
+    </message>
+    <message>
+        <source>input plugin &apos;%1&apos; could not create its source</source>
+        <translation>le plugin d&apos;entrée « %1 » n&apos;a pas pu créer sa source</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionHeader</name>
+    <message>
+        <source>not an Underglass session (the header has no &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation>pas une session Underglass (l&apos;en-tête n&apos;a pas de &quot;format&quot;: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>invalid format version &apos;%1&apos;</source>
+        <translation>version de format invalide « %1 »</translation>
+    </message>
+    <message>
+        <source>session format version %1 is newer than this Underglass reads (%2)</source>
+        <translation>la version de format de session %1 est plus récente que celles que lit cet Underglass (%2)</translation>
+    </message>
+    <message>
+        <source>the header has no &apos;canvas&apos;</source>
+        <translation>l&apos;en-tête n&apos;a pas de « canvas »</translation>
+    </message>
+    <message>
+        <source>header field &apos;canvas&apos; is %1, not an object</source>
+        <translation>le champ d&apos;en-tête « canvas » vaut %1, pas un objet</translation>
+    </message>
+    <message>
+        <source>the canvas has no &apos;%1&apos;</source>
+        <translation>le support n&apos;a pas de « %1 »</translation>
+    </message>
+    <message>
+        <source>canvas field &apos;%1&apos; is %2, not a number</source>
+        <translation>le champ de support « %1 » vaut %2, pas un nombre</translation>
+    </message>
+    <message>
+        <source>canvas field &apos;%1&apos; is %2, not a whole number</source>
+        <translation>le champ de support « %1 » vaut %2, pas un nombre entier</translation>
+    </message>
+    <message>
+        <source>canvas size %1 x %2 mm is absurd</source>
+        <translation>une taille de support de %1 x %2 mm est absurde</translation>
+    </message>
+    <message>
+        <source>canvas resolution %1 x %2 cells is absurd</source>
+        <translation>une résolution de support de %1 x %2 cellules est absurde</translation>
+    </message>
+    <message>
+        <source>header field &apos;settings&apos; is not an object</source>
+        <translation>le champ d&apos;en-tête « settings » n&apos;est pas un objet</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionReader</name>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1 : lecture impossible : %2</translation>
+    </message>
+    <message>
+        <source>empty file (no session header)</source>
+        <translation>fichier vide (pas d&apos;en-tête de session)</translation>
+    </message>
+    <message>
+        <source>the session header is not a JSON object</source>
+        <translation>l&apos;en-tête de session n&apos;est pas un objet JSON</translation>
+    </message>
+    <message>
+        <source>%1: contact %2 is still down at the end of the file (its last event is line %3)</source>
+        <translation>%1 : le contact %2 est encore posé à la fin du fichier (son dernier événement est à la ligne %3)</translation>
+    </message>
+    <message>
+        <source>line longer than %1 bytes</source>
+        <translation>ligne de plus de %1 octets</translation>
+    </message>
+    <message>
+        <source>empty line</source>
+        <translation>ligne vide</translation>
+    </message>
+    <message>
+        <source>the file is cut short: it ends inside this line (the last complete line is %1)</source>
+        <translation>le fichier est tronqué : il se termine au milieu de cette ligne (la dernière ligne complète est la %1)</translation>
+    </message>
+    <message>
+        <source>malformed JSON at column %1: %2</source>
+        <translation>JSON mal formé à la colonne %1 : %2</translation>
+    </message>
+    <message>
+        <source>an event must be a JSON object</source>
+        <translation>un événement doit être un objet JSON</translation>
+    </message>
+    <message>
+        <source>contact %1 goes down twice</source>
+        <translation>le contact %1 est posé deux fois</translation>
+    </message>
+    <message>
+        <source>contact %1 %2 before it went down</source>
+        <translation>contact %1 : %2 avant d&apos;avoir été posé</translation>
+    </message>
+    <message>
+        <source>command without a valid time &apos;t&apos;</source>
+        <translation>commande sans temps « t » valide</translation>
+    </message>
+    <message>
+        <source>command without a &apos;type&apos;</source>
+        <translation>commande sans « type »</translation>
+    </message>
+    <message>
+        <source>command &apos;%1&apos;: &apos;args&apos; is not an object</source>
+        <translation>commande « %1 » : « args » n&apos;est pas un objet</translation>
+    </message>
+    <message>
+        <source>event without an &apos;event&apos; type</source>
+        <translation>événement sans type « event »</translation>
+    </message>
+    <message>
+        <source>unknown event type &apos;%1&apos;</source>
+        <translation>type d&apos;événement inconnu « %1 »</translation>
+    </message>
+    <message>
+        <source>timestamp %1 us is earlier than the previous event (%2 us)</source>
+        <translation>l&apos;horodatage %1 µs est antérieur à l&apos;événement précédent (%2 µs)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionWriter</name>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1 : écriture impossible : %2</translation>
+    </message>
+    <message>
+        <source>session header: %1</source>
+        <translation>en-tête de session : %1</translation>
+    </message>
+    <message>
+        <source>cannot write the session header: %1</source>
+        <translation>impossible d&apos;écrire l&apos;en-tête de session : %1</translation>
+    </message>
+    <message>
+        <source>contact %1 goes down twice</source>
+        <translation>le contact %1 est posé deux fois</translation>
+    </message>
+    <message>
+        <source>contact %1 %2 before it went down</source>
+        <translation>contact %1 : %2 avant d&apos;avoir été posé</translation>
+    </message>
+    <message>
+        <source>contact %1 at %2 us: %3</source>
+        <translation>contact %1 à %2 µs : %3</translation>
+    </message>
+    <message>
+        <source>a command needs a type</source>
+        <translation>une commande a besoin d&apos;un type</translation>
+    </message>
+    <message>
+        <source>the session is not open</source>
+        <translation>la session n&apos;est pas ouverte</translation>
+    </message>
+    <message>
+        <source>timestamp %1 us is earlier than the previous event (%2 us)</source>
+        <translation>l&apos;horodatage %1 µs est antérieur à l&apos;événement précédent (%2 µs)</translation>
+    </message>
+    <message>
+        <source>cannot write the session: %1</source>
+        <translation>impossible d&apos;écrire la session : %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbDeviceInfo</name>
+    <message>
+        <source>USB device %1:%2</source>
+        <translation>Périphérique USB %1:%2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbDiscovery</name>
+    <message>
+        <source>USB devices cannot be listed on this system (%1). Cameras and tablets may still work through their system drivers.</source>
+        <translation>Les périphériques USB ne peuvent pas être listés sur ce système (%1). Les caméras et les tablettes peuvent tout de même fonctionner grâce à leurs pilotes système.</translation>
+    </message>
+    <message>
+        <source>No permission to read the USB devices (%1). Install the Underglass udev rules or ask your administrator for access.</source>
+        <translation>Pas d&apos;autorisation pour lire les périphériques USB (%1). Installez les règles udev d&apos;Underglass ou demandez l&apos;accès à votre administrateur.</translation>
+    </message>
+    <message>
+        <source>The last USB scan failed (%1); the devices found before stay listed until a scan works again.</source>
+        <translation>La dernière recherche USB a échoué (%1) ; les périphériques trouvés auparavant restent listés jusqu&apos;à ce qu&apos;une recherche réussisse à nouveau.</translation>
+    </message>
+    <message>
+        <source>No USB camera or tablet is connected. Connect one and it will appear here.</source>
+        <translation>Aucune caméra ni tablette USB n&apos;est connectée. Connectez-en une et elle apparaîtra ici.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected, no tablet.</source>
+        <translation>
+            <numerusform>%n caméra USB connectée, aucune tablette.</numerusform>
+            <numerusform>%n caméras USB connectées, aucune tablette.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected, no camera.</source>
+        <translation>
+            <numerusform>%n tablette USB connectée, aucune caméra.</numerusform>
+            <numerusform>%n tablettes USB connectées, aucune caméra.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected.</source>
+        <translation>
+            <numerusform>%n caméra USB connectée.</numerusform>
+            <numerusform>%n caméras USB connectées.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected.</source>
+        <translation>
+            <numerusform>%n tablette USB connectée.</numerusform>
+            <numerusform>%n tablettes USB connectées.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No permission to open %1; install the Underglass udev rules.</source>
+        <translation>Pas d&apos;autorisation pour ouvrir %1 ; installez les règles udev d&apos;Underglass.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbScan</name>
+    <message>
+        <source>there is no USB bus here: /dev/bus/usb does not exist</source>
+        <translation>il n&apos;y a pas de bus USB ici : /dev/bus/usb n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>/dev/bus/usb may not be read by this user</source>
+        <translation>/dev/bus/usb ne peut pas être lu par cet utilisateur</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::VariantValue</name>
+    <message>
+        <source>a list</source>
+        <translation>une liste</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>un objet</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::BrushPresetDialog</name>
     <message>
         <source>Brushes</source>
@@ -2237,10 +2856,6 @@
     <message>
         <source>Calibrations (*.json)</source>
         <translation>Calibrations (*.json)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1 : %2</translation>
     </message>
     <message>
         <source>Calibration loaded from %1</source>
@@ -3435,6 +4050,78 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>A save is already under way; the latest changes are saved after it.</source>
         <translation>Un enregistrement est déjà en cours ; les dernières modifications seront enregistrées ensuite.</translation>
     </message>
+    <message>
+        <source>New</source>
+        <comment>toolbar</comment>
+        <translation>Nouveau</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <comment>toolbar</comment>
+        <translation>Ouvrir</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <comment>toolbar</comment>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <comment>toolbar</comment>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <comment>toolbar</comment>
+        <translation>Rétablir</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <comment>toolbar: previous frame</comment>
+        <translation>Précédente</translation>
+    </message>
+    <message>
+        <source>Flip</source>
+        <comment>toolbar: play the frames</comment>
+        <translation>Feuilleter</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <comment>toolbar: next frame</comment>
+        <translation>Suivante</translation>
+    </message>
+    <message>
+        <source>New Frame</source>
+        <comment>toolbar: new frame from this one</comment>
+        <translation>Nouvelle image</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <comment>toolbar: pause the simulation</comment>
+        <translation>Suspendre</translation>
+    </message>
+    <message>
+        <source>Dry Now</source>
+        <comment>toolbar</comment>
+        <translation>Sécher</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <comment>toolbar: fit the canvas in the view</comment>
+        <translation>Ajuster</translation>
+    </message>
+    <message>
+        <source>Waiting for the autosave to finish…</source>
+        <translation>Attente de la fin de l&apos;enregistrement automatique…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuler</translation>
+    </message>
+    <message>
+        <source>Cancelled; the autosave goes on in the background.</source>
+        <translation>Annulé ; l&apos;enregistrement automatique se poursuit en arrière-plan.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3887,6 +4574,44 @@ Tout ce qui précède se trouve dans %2.</translation>
             <numerusform>Le recalcul a changé %1 des %n images suivantes.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v images sur %m</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>&amp;Arrêter</translation>
+    </message>
+    <message>
+        <source>Stop compositing; the frames shown so far stay</source>
+        <translation>Arrêter la composition ; les images montrées jusqu&apos;ici restent</translation>
+    </message>
+    <message>
+        <source>Stopping after the frame under way…</source>
+        <translation>Arrêt après l&apos;image en cours…</translation>
+    </message>
+    <message>
+        <source>No frame was composited.</source>
+        <translation>Aucune image n&apos;a été composée.</translation>
+    </message>
+    <message>
+        <source>Comparing the re-run frames with the ones they replace…</source>
+        <translation>Comparaison des images recalculées avec celles qu&apos;elles remplacent…</translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); compositing them…</source>
+        <translation>
+            <numerusform>Le recalcul a changé %1 des %n image suivante ; composition en cours…</numerusform>
+            <numerusform>Le recalcul a changé %1 des %n images suivantes ; composition en cours…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); stopped after %2.</source>
+        <translation>
+            <numerusform>Le recalcul a changé %1 des %n image suivante ; arrêt après %2.</numerusform>
+            <numerusform>Le recalcul a changé %1 des %n images suivantes ; arrêt après %2.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::RippleRunner</name>
@@ -3913,10 +4638,6 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>the shot changed while its frames were re-run</source>
         <translation>le plan a changé pendant le recalcul de ses images</translation>
-    </message>
-    <message>
-        <source>Comparing the re-run frames with the ones they replace… (Cancel skips the comparison; the re-run is kept.)</source>
-        <translation>Comparaison des images recalculées avec celles qu&apos;elles remplacent… (Annuler saute la comparaison ; le recalcul est conservé.)</translation>
     </message>
     <message>
         <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>

@@ -784,6 +784,50 @@
         <source>the recorded input of a frame of shot &apos;%1&apos;</source>
         <translation>de opgenomen invoer van een beeld van shot &apos;%1&apos;</translation>
     </message>
+    <message>
+        <source>another program is using the file and holds it locked; close the project there and try again</source>
+        <translation>een ander programma gebruikt het bestand en houdt het vergrendeld; sluit het project daar en probeer het opnieuw</translation>
+    </message>
+    <message>
+        <source>the file, or its folder, may not be written to</source>
+        <translation>er mag niet naar het bestand of de map ervan worden geschreven</translation>
+    </message>
+    <message>
+        <source>the disk is full</source>
+        <translation>de schijf is vol</translation>
+    </message>
+    <message>
+        <source>the file is damaged: it is not a readable project database</source>
+        <translation>het bestand is beschadigd: het is geen leesbare projectdatabase</translation>
+    </message>
+    <message>
+        <source>the file cannot be opened: check that it and its folder exist and may be accessed</source>
+        <translation>het bestand kan niet worden geopend: controleer of het bestand en de map ervan bestaan en toegankelijk zijn</translation>
+    </message>
+    <message>
+        <source>reading or writing the disk failed (a failing disk, or a lost network share)</source>
+        <translation>lezen van of schrijven naar de schijf is mislukt (een defecte schijf of een verbroken netwerkshare)</translation>
+    </message>
+    <message>
+        <source>access to the file was denied</source>
+        <translation>toegang tot het bestand is geweigerd</translation>
+    </message>
+    <message>
+        <source>there is not enough memory</source>
+        <translation>er is niet genoeg geheugen</translation>
+    </message>
+    <message>
+        <source>the project database reported an error</source>
+        <translation>de projectdatabase meldde een fout</translation>
+    </message>
+    <message>
+        <source>%1: cannot save the project: %2 (SQLite: %3)</source>
+        <translation>%1: kan het project niet opslaan: %2 (SQLite: %3)</translation>
+    </message>
+    <message>
+        <source>%1: cannot open the project: %2 (SQLite: %3)</source>
+        <translation>%1: kan het project niet openen: %2 (SQLite: %3)</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::CanvasCodec</name>
@@ -825,17 +869,6 @@
     <message>
         <source>%1: the colour configuration&apos;s role &apos;%2&apos; is &apos;%3&apos;, not a scene-referred colour space: Underglass needs one to convert its pixels (&apos;%4&apos; of its built-in configuration) into this configuration</source>
         <translation>%1: de rol &apos;%2&apos; van de kleurconfiguratie is &apos;%3&apos;, geen scene-referred kleurruimte: Underglass heeft die nodig om zijn pixels (&apos;%4&apos; van zijn ingebouwde configuratie) naar deze configuratie om te zetten</translation>
-    </message>
-</context>
-<context>
-    <name>ug::core::Db</name>
-    <message>
-        <source>%1: cannot open: %2</source>
-        <translation>%1: kan niet openen: %2</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1418,12 +1451,48 @@
         <source>grid %1 is a layer&apos;s mask and also a canvas</source>
         <translation>raster %1 is het masker van een laag en ook een doek</translation>
     </message>
+    <message>
+        <source>tile (%1, %2), channel &apos;%3&apos;</source>
+        <translation>tegel (%1, %2), kanaal &apos;%3&apos;</translation>
+    </message>
+    <message>
+        <source>shot &apos;%1&apos;, the mask of layer &apos;%2&apos;, %3</source>
+        <translation>shot &apos;%1&apos;, het masker van laag &apos;%2&apos;, %3</translation>
+    </message>
+    <message>
+        <source>shot &apos;%1&apos;, frame %2, layer &apos;%3&apos;, %4</source>
+        <translation>shot &apos;%1&apos;, beeld %2, laag &apos;%3&apos;, %4</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::OnionSkin</name>
     <message>
         <source>onion skin %1 %2 is outside %3</source>
         <translation>uienschil %1 %2 ligt buiten %3</translation>
+    </message>
+    <message>
+        <source>frames before</source>
+        <translation>beelden ervoor</translation>
+    </message>
+    <message>
+        <source>frames after</source>
+        <translation>beelden erna</translation>
+    </message>
+    <message>
+        <source>opacity</source>
+        <translation>dekking</translation>
+    </message>
+    <message>
+        <source>falloff</source>
+        <translation>afname</translation>
+    </message>
+    <message>
+        <source>step</source>
+        <translation>stap</translation>
+    </message>
+    <message>
+        <source>tint</source>
+        <translation>tint</translation>
     </message>
 </context>
 <context>
@@ -1916,6 +1985,556 @@
     </message>
 </context>
 <context>
+    <name>ug::input</name>
+    <message>
+        <source>missing field &apos;%1&apos;</source>
+        <translation>ontbrekend veld &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a number</source>
+        <translation>veld &apos;%1&apos; is geen getal</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a finite number</source>
+        <translation>veld &apos;%1&apos; is geen eindig getal</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not an integer</source>
+        <translation>veld &apos;%1&apos; is geen geheel getal</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is out of range (%2)</source>
+        <translation>veld &apos;%1&apos; valt buiten het bereik (%2)</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not a number</source>
+        <translation>instelling &apos;%1&apos; is %2, geen getal</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, outside %3..%4</source>
+        <translation>instelling &apos;%1&apos; is %2, buiten %3..%4</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not a whole number</source>
+        <translation>instelling &apos;%1&apos; is %2, geen geheel getal</translation>
+    </message>
+    <message>
+        <source>unknown setting &apos;%1&apos;</source>
+        <translation>onbekende instelling &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>unknown setting &apos;%1&apos; (did you mean &apos;%2&apos;?)</source>
+        <translation>onbekende instelling &apos;%1&apos; (bedoelde u &apos;%2&apos;?)</translation>
+    </message>
+    <message>
+        <source>setting &apos;%1&apos; is %2, not true or false</source>
+        <translation>instelling &apos;%1&apos; is %2, niet true of false</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::ContactJson</name>
+    <message>
+        <source>missing field &apos;phase&apos;</source>
+        <translation>ontbrekend veld &apos;phase&apos;</translation>
+    </message>
+    <message>
+        <source>unknown phase &apos;%1&apos;</source>
+        <translation>onbekende fase &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>unknown tool &apos;%1&apos;</source>
+        <translation>onbekend gereedschap &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>field &apos;caps&apos; is not an array</source>
+        <translation>veld &apos;caps&apos; is geen array</translation>
+    </message>
+    <message>
+        <source>unknown capability &apos;%1&apos;</source>
+        <translation>onbekende mogelijkheid &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>field &apos;footprint&apos; is not an object</source>
+        <translation>veld &apos;footprint&apos; is geen object</translation>
+    </message>
+    <message>
+        <source>footprint: %1</source>
+        <translation>afdruk: %1</translation>
+    </message>
+    <message>
+        <source>footprint: cell size %1 mm is absurd</source>
+        <translation>afdruk: celgrootte %1 mm is absurd</translation>
+    </message>
+    <message>
+        <source>footprint: mask does not hold %1 x %2 cells</source>
+        <translation>afdruk: het masker bevat geen %1 x %2 cellen</translation>
+    </message>
+    <message>
+        <source>field &apos;%1&apos; is not a finite number</source>
+        <translation>veld &apos;%1&apos; is geen eindig getal</translation>
+    </message>
+    <message>
+        <source>velocity (%1, %2) mm/s is absurd</source>
+        <translation>snelheid (%1, %2) mm/s is absurd</translation>
+    </message>
+    <message>
+        <source>angular velocity %1 rad/s is absurd</source>
+        <translation>hoeksnelheid %1 rad/s is absurd</translation>
+    </message>
+    <message>
+        <source>pressure %1 is outside 0..1</source>
+        <translation>druk %1 ligt buiten 0..1</translation>
+    </message>
+    <message>
+        <source>tilt (%1, %2) is outside -90..90 degrees</source>
+        <translation>kanteling (%1, %2) ligt buiten -90..90 graden</translation>
+    </message>
+    <message>
+        <source>footprint: %1 x %2 cells is more than %3 x %3</source>
+        <translation>afdruk: %1 x %2 cellen is meer dan %3 x %3</translation>
+    </message>
+    <message>
+        <source>position (%1, %2) mm is far outside the %3 x %4 mm canvas</source>
+        <translation>positie (%1, %2) mm ligt ver buiten het doek van %3 x %4 mm</translation>
+    </message>
+    <message>
+        <source>footprint at (%1, %2) mm, %3 x %4 mm, is far outside the %5 x %6 mm canvas</source>
+        <translation>afdruk op (%1, %2) mm, %3 x %4 mm, ligt ver buiten het doek van %5 x %6 mm</translation>
+    </message>
+    <message>
+        <source>footprint at (%1, %2) mm, %3 x %4 mm, is not near the contact at (%5, %6) mm</source>
+        <translation>afdruk op (%1, %2) mm, %3 x %4 mm, ligt niet bij het contact op (%5, %6) mm</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirCalibration</name>
+    <message>
+        <source>the calibration holds a value that is not finite</source>
+        <translation>de kalibratie bevat een waarde die niet eindig is</translation>
+    </message>
+    <message>
+        <source>the calibration is degenerate (the points are collinear or coincide)</source>
+        <translation>de kalibratie is ontaard (de punten liggen op één lijn of vallen samen)</translation>
+    </message>
+    <message>
+        <source>the calibration puts the horizon across the camera frame (the corner (%1, %2) px maps to w = %3, not in front of the camera)</source>
+        <translation>de kalibratie legt de horizon door het camerabeeld (de hoek (%1, %2) px komt op w = %3, niet vóór de camera)</translation>
+    </message>
+    <message>
+        <source>the calibration folds the camera frame: its corners map to (%1, %2), (%3, %4), (%5, %6), (%7, %8) mm, which is not a convex quadrilateral</source>
+        <translation>de kalibratie vouwt het camerabeeld: de hoeken komen op (%1, %2), (%3, %4), (%5, %6), (%7, %8) mm, wat geen convexe vierhoek is</translation>
+    </message>
+    <message>
+        <source>the calibration maps the camera frame onto %1 mm², absurd next to the %2 x %3 mm canvas</source>
+        <translation>de kalibratie beeldt het camerabeeld af op %1 mm², absurd naast het doek van %2 x %3 mm</translation>
+    </message>
+    <message>
+        <source>the four corners do not form a quadrilateral (touch them in order: top-left, top-right, bottom-right, bottom-left)</source>
+        <translation>de vier hoeken vormen geen vierhoek (raak ze in volgorde aan: linksboven, rechtsboven, rechtsonder, linksonder)</translation>
+    </message>
+    <message>
+        <source>a calibration needs at least four point pairs</source>
+        <translation>een kalibratie heeft minstens vier puntparen nodig</translation>
+    </message>
+    <message>
+        <source>no homography fits these points</source>
+        <translation>geen homografie past bij deze punten</translation>
+    </message>
+    <message>
+        <source>the calibration has no &apos;%1&apos;</source>
+        <translation>de kalibratie heeft geen &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a number</source>
+        <translation>&apos;%1&apos; van de kalibratie is %2, geen getal</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a whole number of pixels from 1 to %3</source>
+        <translation>&apos;%1&apos; van de kalibratie is %2, geen geheel aantal pixels van 1 tot %3</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;%1&apos; is %2, not a size above 0 and up to %3 mm</source>
+        <translation>&apos;%1&apos; van de kalibratie is %2, geen grootte boven 0 en tot %3 mm</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;homography&apos; is %1, not a list of 9 numbers</source>
+        <translation>&apos;homography&apos; van de kalibratie is %1, geen lijst van 9 getallen</translation>
+    </message>
+    <message>
+        <source>the calibration homography must have 9 numbers, not %1</source>
+        <translation>de homografie van de kalibratie moet 9 getallen hebben, niet %1</translation>
+    </message>
+    <message>
+        <source>the calibration homography&apos;s entry %1 is %2, not a finite number</source>
+        <translation>element %1 van de homografie van de kalibratie is %2, geen eindig getal</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;fitted&apos; is %1, not true or false</source>
+        <translation>&apos;fitted&apos; van de kalibratie is %1, niet true of false</translation>
+    </message>
+    <message>
+        <source>the calibration&apos;s &apos;residualMm&apos; is %1, not a distance of 0 mm or more</source>
+        <translation>&apos;residualMm&apos; van de kalibratie is %1, geen afstand van 0 mm of meer</translation>
+    </message>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: kan niet lezen: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON calibration: %2</source>
+        <translation>%1: geen JSON-kalibratie: %2</translation>
+    </message>
+    <message>
+        <source>%1: not a JSON calibration: the file holds no JSON object</source>
+        <translation>%1: geen JSON-kalibratie: het bestand bevat geen JSON-object</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>the calibration is for a %1 x %2 camera, but the camera gives %3 x %4 frames; calibrate again or load a calibration made with this camera</source>
+        <translation>de kalibratie is voor een camera van %1 x %2, maar de camera levert beelden van %3 x %4; kalibreer opnieuw of laad een kalibratie die met deze camera is gemaakt</translation>
+    </message>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kan niet schrijven: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirCapture</name>
+    <message>
+        <source>cannot open camera /dev/video%1 (is it connected, and may this user read it?)</source>
+        <translation>kan camera /dev/video%1 niet openen (is hij aangesloten en mag deze gebruiker hem lezen?)</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: bestand bestaat niet</translation>
+    </message>
+    <message>
+        <source>%1: cannot read the file</source>
+        <translation>%1: kan het bestand niet lezen</translation>
+    </message>
+    <message>
+        <source>%1: not a video OpenCV can read</source>
+        <translation>%1: geen video die OpenCV kan lezen</translation>
+    </message>
+    <message>
+        <source>the video holds no readable frame</source>
+        <translation>de video bevat geen leesbaar beeld</translation>
+    </message>
+    <message>
+        <source>the camera stopped delivering frames (was it unplugged?)</source>
+        <translation>de camera levert geen beelden meer (is hij losgekoppeld?)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirSettings</name>
+    <message>
+        <source>setting &apos;hotPixelFilter&apos; is %1: it must be 0 or 1 (off) or an odd aperture</source>
+        <translation>instelling &apos;hotPixelFilter&apos; is %1: die moet 0 of 1 (uit) zijn, of een oneven apertuur</translation>
+    </message>
+    <message>
+        <source>setting &apos;tools&apos; is %1, not an object</source>
+        <translation>instelling &apos;tools&apos; is %1, geen object</translation>
+    </message>
+    <message>
+        <source>tools: %1</source>
+        <translation>tools: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::FtirSource</name>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an FTIR setting (they are %2)</source>
+        <translation>&apos;%1&apos; is geen FTIR-instelling (dat zijn %2)</translation>
+    </message>
+    <message>
+        <source>FTIR tracker settings: not a group of settings</source>
+        <translation>FTIR-trackerinstellingen: geen groep instellingen</translation>
+    </message>
+    <message>
+        <source>FTIR tracker settings: %1</source>
+        <translation>FTIR-trackerinstellingen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::InputRegistry</name>
+    <message>
+        <source>%1: the plugin metadata has no id</source>
+        <translation>%1: de metadata van de plug-in bevatten geen id</translation>
+    </message>
+    <message>
+        <source>%1: input plugin API version %2, this Underglass needs %3</source>
+        <translation>%1: invoerplug-in met API-versie %2, deze Underglass heeft %3 nodig</translation>
+    </message>
+    <message>
+        <source>%1: a plugin with id &apos;%2&apos; is already registered</source>
+        <translation>%1: er is al een plug-in met id &apos;%2&apos; geregistreerd</translation>
+    </message>
+    <message>
+        <source>no input source &apos;%1&apos; is installed</source>
+        <translation>er is geen invoerbron &apos;%1&apos; geïnstalleerd</translation>
+    </message>
+    <message>
+        <source>cannot load input plugin %1: %2</source>
+        <translation>kan invoerplug-in %1 niet laden: %2</translation>
+    </message>
+    <message>
+        <source>input plugin &apos;%1&apos; does not provide a source factory</source>
+        <translation>invoerplug-in &apos;%1&apos; levert geen bronfabriek</translation>
+    </message>
+    <message>
+        <source>input plugin &apos;%1&apos; could not create its source</source>
+        <translation>invoerplug-in &apos;%1&apos; kon zijn bron niet maken</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionHeader</name>
+    <message>
+        <source>not an Underglass session (the header has no &quot;format&quot;: &quot;%1&quot;)</source>
+        <translation>geen Underglass-sessie (de kop heeft geen &quot;format&quot;: &quot;%1&quot;)</translation>
+    </message>
+    <message>
+        <source>invalid format version &apos;%1&apos;</source>
+        <translation>ongeldige formaatversie &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>session format version %1 is newer than this Underglass reads (%2)</source>
+        <translation>sessieformaatversie %1 is nieuwer dan wat deze Underglass leest (%2)</translation>
+    </message>
+    <message>
+        <source>the header has no &apos;canvas&apos;</source>
+        <translation>de kop heeft geen &apos;canvas&apos;</translation>
+    </message>
+    <message>
+        <source>header field &apos;canvas&apos; is %1, not an object</source>
+        <translation>kopveld &apos;canvas&apos; is %1, geen object</translation>
+    </message>
+    <message>
+        <source>the canvas has no &apos;%1&apos;</source>
+        <translation>het doek heeft geen &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>canvas field &apos;%1&apos; is %2, not a number</source>
+        <translation>doekveld &apos;%1&apos; is %2, geen getal</translation>
+    </message>
+    <message>
+        <source>canvas field &apos;%1&apos; is %2, not a whole number</source>
+        <translation>doekveld &apos;%1&apos; is %2, geen geheel getal</translation>
+    </message>
+    <message>
+        <source>canvas size %1 x %2 mm is absurd</source>
+        <translation>doekgrootte %1 x %2 mm is absurd</translation>
+    </message>
+    <message>
+        <source>canvas resolution %1 x %2 cells is absurd</source>
+        <translation>doekresolutie %1 x %2 cellen is absurd</translation>
+    </message>
+    <message>
+        <source>header field &apos;settings&apos; is not an object</source>
+        <translation>kopveld &apos;settings&apos; is geen object</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionReader</name>
+    <message>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: kan niet lezen: %2</translation>
+    </message>
+    <message>
+        <source>empty file (no session header)</source>
+        <translation>leeg bestand (geen sessiekop)</translation>
+    </message>
+    <message>
+        <source>the session header is not a JSON object</source>
+        <translation>de sessiekop is geen JSON-object</translation>
+    </message>
+    <message>
+        <source>%1: contact %2 is still down at the end of the file (its last event is line %3)</source>
+        <translation>%1: contact %2 raakt aan het eind van het bestand nog steeds aan (de laatste gebeurtenis ervan staat op regel %3)</translation>
+    </message>
+    <message>
+        <source>line longer than %1 bytes</source>
+        <translation>regel langer dan %1 bytes</translation>
+    </message>
+    <message>
+        <source>empty line</source>
+        <translation>lege regel</translation>
+    </message>
+    <message>
+        <source>the file is cut short: it ends inside this line (the last complete line is %1)</source>
+        <translation>het bestand is afgekapt: het eindigt midden in deze regel (de laatste volledige regel is %1)</translation>
+    </message>
+    <message>
+        <source>malformed JSON at column %1: %2</source>
+        <translation>misvormde JSON in kolom %1: %2</translation>
+    </message>
+    <message>
+        <source>an event must be a JSON object</source>
+        <translation>een gebeurtenis moet een JSON-object zijn</translation>
+    </message>
+    <message>
+        <source>contact %1 goes down twice</source>
+        <translation>contact %1 wordt twee keer neergezet</translation>
+    </message>
+    <message>
+        <source>contact %1 %2 before it went down</source>
+        <translation>contact %1: %2 voordat het werd neergezet</translation>
+    </message>
+    <message>
+        <source>command without a valid time &apos;t&apos;</source>
+        <translation>opdracht zonder geldige tijd &apos;t&apos;</translation>
+    </message>
+    <message>
+        <source>command without a &apos;type&apos;</source>
+        <translation>opdracht zonder &apos;type&apos;</translation>
+    </message>
+    <message>
+        <source>command &apos;%1&apos;: &apos;args&apos; is not an object</source>
+        <translation>opdracht &apos;%1&apos;: &apos;args&apos; is geen object</translation>
+    </message>
+    <message>
+        <source>event without an &apos;event&apos; type</source>
+        <translation>gebeurtenis zonder &apos;event&apos;-type</translation>
+    </message>
+    <message>
+        <source>unknown event type &apos;%1&apos;</source>
+        <translation>onbekend gebeurtenistype &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>timestamp %1 us is earlier than the previous event (%2 us)</source>
+        <translation>tijdstempel %1 µs ligt vóór de vorige gebeurtenis (%2 µs)</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::SessionWriter</name>
+    <message>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kan niet schrijven: %2</translation>
+    </message>
+    <message>
+        <source>session header: %1</source>
+        <translation>sessiekop: %1</translation>
+    </message>
+    <message>
+        <source>cannot write the session header: %1</source>
+        <translation>kan de sessiekop niet schrijven: %1</translation>
+    </message>
+    <message>
+        <source>contact %1 goes down twice</source>
+        <translation>contact %1 wordt twee keer neergezet</translation>
+    </message>
+    <message>
+        <source>contact %1 %2 before it went down</source>
+        <translation>contact %1: %2 voordat het werd neergezet</translation>
+    </message>
+    <message>
+        <source>contact %1 at %2 us: %3</source>
+        <translation>contact %1 op %2 µs: %3</translation>
+    </message>
+    <message>
+        <source>a command needs a type</source>
+        <translation>een opdracht heeft een type nodig</translation>
+    </message>
+    <message>
+        <source>the session is not open</source>
+        <translation>de sessie is niet geopend</translation>
+    </message>
+    <message>
+        <source>timestamp %1 us is earlier than the previous event (%2 us)</source>
+        <translation>tijdstempel %1 µs ligt vóór de vorige gebeurtenis (%2 µs)</translation>
+    </message>
+    <message>
+        <source>cannot write the session: %1</source>
+        <translation>kan de sessie niet schrijven: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbDeviceInfo</name>
+    <message>
+        <source>USB device %1:%2</source>
+        <translation>USB-apparaat %1:%2</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbDiscovery</name>
+    <message>
+        <source>USB devices cannot be listed on this system (%1). Cameras and tablets may still work through their system drivers.</source>
+        <translation>USB-apparaten kunnen op dit systeem niet worden opgesomd (%1). Camera&apos;s en tablets kunnen nog steeds werken via hun systeemstuurprogramma&apos;s.</translation>
+    </message>
+    <message>
+        <source>No permission to read the USB devices (%1). Install the Underglass udev rules or ask your administrator for access.</source>
+        <translation>Geen toestemming om de USB-apparaten te lezen (%1). Installeer de udev-regels van Underglass of vraag de beheerder om toegang.</translation>
+    </message>
+    <message>
+        <source>The last USB scan failed (%1); the devices found before stay listed until a scan works again.</source>
+        <translation>De laatste USB-scan is mislukt (%1); de eerder gevonden apparaten blijven vermeld tot een scan weer lukt.</translation>
+    </message>
+    <message>
+        <source>No USB camera or tablet is connected. Connect one and it will appear here.</source>
+        <translation>Er is geen USB-camera of -tablet aangesloten. Sluit er een aan, dan verschijnt die hier.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected, no tablet.</source>
+        <translation>
+            <numerusform>%n USB-camera aangesloten, geen tablet.</numerusform>
+            <numerusform>%n USB-camera&apos;s aangesloten, geen tablet.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected, no camera.</source>
+        <translation>
+            <numerusform>%n USB-tablet aangesloten, geen camera.</numerusform>
+            <numerusform>%n USB-tablets aangesloten, geen camera.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB camera(s) connected.</source>
+        <translation>
+            <numerusform>%n USB-camera aangesloten.</numerusform>
+            <numerusform>%n USB-camera&apos;s aangesloten.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n USB tablet(s) connected.</source>
+        <translation>
+            <numerusform>%n USB-tablet aangesloten.</numerusform>
+            <numerusform>%n USB-tablets aangesloten.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>No permission to open %1; install the Underglass udev rules.</source>
+        <translation>Geen toestemming om %1 te openen; installeer de udev-regels van Underglass.</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::UsbScan</name>
+    <message>
+        <source>there is no USB bus here: /dev/bus/usb does not exist</source>
+        <translation>er is hier geen USB-bus: /dev/bus/usb bestaat niet</translation>
+    </message>
+    <message>
+        <source>/dev/bus/usb may not be read by this user</source>
+        <translation>/dev/bus/usb mag niet worden gelezen door deze gebruiker</translation>
+    </message>
+</context>
+<context>
+    <name>ug::input::VariantValue</name>
+    <message>
+        <source>a list</source>
+        <translation>een lijst</translation>
+    </message>
+    <message>
+        <source>an object</source>
+        <translation>een object</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::BrushPresetDialog</name>
     <message>
         <source>Brushes</source>
@@ -2237,10 +2856,6 @@
     <message>
         <source>Calibrations (*.json)</source>
         <translation>Kalibraties (*.json)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
     </message>
     <message>
         <source>Calibration loaded from %1</source>
@@ -3435,6 +4050,78 @@ Alles tot dat moment staat in %2.</translation>
         <source>A save is already under way; the latest changes are saved after it.</source>
         <translation>Er wordt al opgeslagen; de laatste wijzigingen worden daarna opgeslagen.</translation>
     </message>
+    <message>
+        <source>New</source>
+        <comment>toolbar</comment>
+        <translation>Nieuw</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <comment>toolbar</comment>
+        <translation>Openen</translation>
+    </message>
+    <message>
+        <source>Save</source>
+        <comment>toolbar</comment>
+        <translation>Opslaan</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <comment>toolbar</comment>
+        <translation>Ongedaan maken</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <comment>toolbar</comment>
+        <translation>Opnieuw</translation>
+    </message>
+    <message>
+        <source>Previous</source>
+        <comment>toolbar: previous frame</comment>
+        <translation>Vorige</translation>
+    </message>
+    <message>
+        <source>Flip</source>
+        <comment>toolbar: play the frames</comment>
+        <translation>Bladeren</translation>
+    </message>
+    <message>
+        <source>Next</source>
+        <comment>toolbar: next frame</comment>
+        <translation>Volgende</translation>
+    </message>
+    <message>
+        <source>New Frame</source>
+        <comment>toolbar: new frame from this one</comment>
+        <translation>Nieuw beeld</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <comment>toolbar: pause the simulation</comment>
+        <translation>Pauzeren</translation>
+    </message>
+    <message>
+        <source>Dry Now</source>
+        <comment>toolbar</comment>
+        <translation>Nu drogen</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <comment>toolbar: fit the canvas in the view</comment>
+        <translation>Passend</translation>
+    </message>
+    <message>
+        <source>Waiting for the autosave to finish…</source>
+        <translation>Wachten tot het automatisch opslaan klaar is…</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Annuleren</translation>
+    </message>
+    <message>
+        <source>Cancelled; the autosave goes on in the background.</source>
+        <translation>Geannuleerd; het automatisch opslaan gaat op de achtergrond door.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -3887,6 +4574,44 @@ Alles tot dat moment staat in %2.</translation>
             <numerusform>De herberekening heeft %1 van de %n latere beelden veranderd.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>%v of %m frames</source>
+        <translation>%v van %m beelden</translation>
+    </message>
+    <message>
+        <source>&amp;Stop</source>
+        <translation>&amp;Stoppen</translation>
+    </message>
+    <message>
+        <source>Stop compositing; the frames shown so far stay</source>
+        <translation>Stop het samenstellen; de tot nu toe getoonde beelden blijven staan</translation>
+    </message>
+    <message>
+        <source>Stopping after the frame under way…</source>
+        <translation>Stoppen na het beeld dat nu bezig is…</translation>
+    </message>
+    <message>
+        <source>No frame was composited.</source>
+        <translation>Er is geen beeld samengesteld.</translation>
+    </message>
+    <message>
+        <source>Comparing the re-run frames with the ones they replace…</source>
+        <translation>De opnieuw berekende beelden worden vergeleken met de beelden die ze vervangen…</translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); compositing them…</source>
+        <translation>
+            <numerusform>De herberekening heeft %1 van het %n latere beeld veranderd; het wordt samengesteld…</numerusform>
+            <numerusform>De herberekening heeft %1 van de %n latere beelden veranderd; ze worden samengesteld…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The re-run changed %1 of the %n later frame(s); stopped after %2.</source>
+        <translation>
+            <numerusform>De herberekening heeft %1 van het %n latere beeld veranderd; gestopt na %2.</numerusform>
+            <numerusform>De herberekening heeft %1 van de %n latere beelden veranderd; gestopt na %2.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::RippleRunner</name>
@@ -3913,10 +4638,6 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>the shot changed while its frames were re-run</source>
         <translation>het shot is veranderd terwijl de beelden opnieuw werden doorgerekend</translation>
-    </message>
-    <message>
-        <source>Comparing the re-run frames with the ones they replace… (Cancel skips the comparison; the re-run is kept.)</source>
-        <translation>De opnieuw berekende beelden worden vergeleken met de beelden die ze vervangen… (Annuleren slaat de vergelijking over; de herberekening blijft.)</translation>
     </message>
     <message>
         <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>

@@ -8,6 +8,9 @@ src=$1
 lupdate=${LUPDATE:-lupdate}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The folders lupdate scans: UG_LUPDATE_DIRS of translations/CMakeLists.txt, read from there.
+read -r -a dirs <<<"$(sed -n 's/^set(UG_LUPDATE_DIRS \(.*\))$/\1/p' "$src/translations/CMakeLists.txt")"
+[ "${#dirs[@]}" -gt 0 ] || { echo "no UG_LUPDATE_DIRS in $src/translations/CMakeLists.txt" >&2; exit 1; }
 status=0
 for ts in "$src"/translations/underglass_*.ts; do
     name=$(basename "$ts")
@@ -15,7 +18,7 @@ for ts in "$src"/translations/underglass_*.ts; do
     # (lupdate warns about every file-local tr() helper; show that only when it fails)
     only=()
     [ "$name" = underglass_en.ts ] && only=(-pluralonly) # English: its plural forms alone
-    (cd "$src" && "$lupdate" -silent -locations none -no-ui-lines "${only[@]}" ui app core -ts "$tmp/$name") \
+    (cd "$src" && "$lupdate" -silent -locations none -no-ui-lines "${only[@]}" "${dirs[@]}" -ts "$tmp/$name") \
         2>"$tmp/lupdate.log" || { cat "$tmp/lupdate.log" >&2; exit 1; }
     for kind in unfinished vanished obsolete; do
         n=$(grep -c "type=\"$kind\"" "$tmp/$name" || true)
