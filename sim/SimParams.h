@@ -34,7 +34,9 @@ struct SimParams
     double depositRate = 20.0;    // 1/s, times density rho
     double liftRate = 10.0;       // 1/s, times rho / staining
     double fullWater = 0.2;       // mm: water depth at which deposition stops (w_frac = 1)
-    double pigmentDiffusion = 0.3; // mm^2/s, suspended pigment mixing in the wet film
+    // mm^2/s, suspended pigment mixing in the wet film (by concentration): soft wet-in-wet edges,
+    // weak enough that the flow to a drying rim still darkens it
+    double pigmentDiffusion = 0.1;
     // mm/s: downhill drift speed of suspended pigment of granulation 1 per unit slope of the
     // paper's real relief (mm of height per mm), so shallow grain draws pigment in less.
     double granulationDrift = 25.0;

@@ -667,7 +667,7 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
             pp.set("uStaining", pig.staining);
             pp.set("uGranulation", pig.granulation);
             const int gs = CanvasState::suspendedChannel(k), gd = CanvasState::depositedChannel(k);
-            bindN({ch(gs), ch(gd), ch(chM), paperH, nx(chW), nx(gs), nx(gd), ch(chW), ch(chS)});
+            bindN({ch(gs), ch(gd), ch(chM), paperH, nx(chW), nx(gs), nx(gd), ch(chW)});
             run(pp, listA, n);
         }
         GlProgram& psum = linear("paperSums", glsl::kPaperSums);

@@ -49,22 +49,18 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     alignas(64) float wnR[kT], snR[kT], inR[kT], gR[kT], wfR[kT], openR[kT], wetR[kT], dryR[kT], eR[kT],
         ceR[kT], aR[kT];
     alignas(64) float capC[kT + 2];
-    // The water a cell's suspended pigment is mixed into (surface + paper, at the start of the
-    // pass) and its inverse (0 where there is none), on the tile and a ring of one cell: the
-    // diffusion evens out concentrations, not amounts.
+    // The inverse of the surface water a cell's suspended pigment is mixed into (at the start
+    // of the pass; 0 where there is none), on the tile and a ring of one cell: the diffusion
+    // evens out concentrations, not amounts. (The paper's own water holds no pigment.)
     constexpr int kRs = kT + 2;
-    alignas(64) float waterT[kRs * kRs], waterInv[kRs * kRs];
+    alignas(64) float waterInv[kRs * kRs];
     if (diffuse)
         for (int y = -1; y < kT + 1; ++y) {
             const float* __restrict w = in.water->row(y);
-            const float* __restrict s = in.paperWater->row(y);
-            float* __restrict t = waterT + (y + 1) * kRs + 1;
             float* __restrict inv = waterInv + (y + 1) * kRs + 1;
             for (int x = -1; x < kT + 1; ++x) {
-                const float tw = w[x] + s[x];
-                const float r = 1.0f / tw;
-                t[x] = tw;
-                inv[x] = tw > 0.0f ? r : 0.0f;
+                const float r = 1.0f / w[x];
+                inv[x] = w[x] > 0.0f ? r : 0.0f;
             }
         }
     constexpr int kLanes = 8;
@@ -184,9 +180,9 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 const float f = q * (ga * ia - gb * ib);
                 return ma > 0.0f ? f : 0.0f;
             };
-            const float* __restrict tr = waterT + (y + 1) * kRs + 1;
-            const float* __restrict tUp = tr - kRs;
-            const float* __restrict tDn = tr + kRs;
+            const float* __restrict tr = in.water->row(y);
+            const float* __restrict tUp = in.water->row(y - 1);
+            const float* __restrict tDn = in.water->row(y + 1);
             const float* __restrict ir = waterInv + (y + 1) * kRs + 1;
             const float* __restrict iUp = ir - kRs;
             const float* __restrict iDn = ir + kRs;

@@ -7,7 +7,8 @@
 // min(1/8, k gamma dt (h_a - h_b) / dx^2) of the higher cell's suspended pigment), the
 // diffusion of suspended pigment between wet cells (what makes wet-on-wet bloom softly): it
 // evens out concentrations in the water, face flux r min(t_a, t_b) (g_a / t_a - g_b / t_b)
-// with t the cell's surface + paper water at the start of the pass, so pigment stays with
+// with t the cell's surface water at the start of the pass (the paper's holds no pigment; a
+// cell wet by its paper water alone exchanges nothing), so pigment stays with
 // deep water instead of spreading onto the thin film over the grain's peaks; r <= 1/8, so it
 // is conservative and positive, and it is r (g_a - g_b) where the water is even. Then the
 // settling of what is suspended when the water is gone.

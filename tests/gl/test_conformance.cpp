@@ -255,6 +255,7 @@ void TestConformance::paperPasses()
     const double mm = 16.0, c = mm / 2;
     LayerSetup s = setup(128, mm, Medium::Watercolour, depositing ? Substrate::ColdPress : Substrate::Glass,
                          {curtis("Hansa Yellow"), curtis("French Ultramarine")});
+    s.params.pigmentDiffusion = 0.3; // 0.3 * 0.1 s / (0.125 mm)^2 = 1.92 per face: 16 passes
     if (!depositing) {
         s.params.depositRate = 0.0;
         s.params.liftRate = 0.0;

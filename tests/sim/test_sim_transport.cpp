@@ -42,6 +42,7 @@ private Q_SLOTS:
     void resolutionIndependence();
     void pigmentDiffusionSpreadsAsItsCoefficient_data();
     void pigmentDiffusionSpreadsAsItsCoefficient();
+    void evenlyMixedPigmentStaysEven_data();
     void evenlyMixedPigmentStaysEven();
     void paintFollowsFinger();
     void dryTilesCostNothing();
@@ -572,18 +573,29 @@ void TestSimTransport::identicalAcrossKernelVariants()
 }
 
 // Pigment mixed evenly into a film of uneven depth is at rest: the diffusion evens out
-// concentrations (pigment per water), and the transport carries water and pigment by the same
-// fractions, so the concentration stays the same everywhere while the film levels. (Diffusing
-// amounts instead moved pigment from the deep half onto the shallow one: on paper, from the
-// valleys' pools onto the thin film over the grain's peaks.)
+// concentrations (pigment per surface water), and the transport carries water and pigment by
+// the same fractions, so the concentration stays the same everywhere while the film levels.
+// (Diffusing amounts instead moved pigment from the deep half onto the shallow one: on paper,
+// from the valleys' pools onto the thin film over the grain's peaks; counting the paper's
+// water, which holds no pigment, as the pigment's did the same where the paper is wetter.)
+void TestSimTransport::evenlyMixedPigmentStaysEven_data()
+{
+    QTest::addColumn<bool>("paper");
+    QTest::newRow("glass") << false;
+    QTest::newRow("cold-press, paper water wetter on the peaks") << true;
+}
+
 void TestSimTransport::evenlyMixedPigmentStaysEven()
 {
+    QFETCH(bool, paper);
     const int cells = 64;
     const double mm = 16.0;
-    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::Glass, {curtis("Hansa Yellow")});
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, paper ? Substrate::ColdPress : Substrate::Glass,
+                         {curtis("Hansa Yellow")});
     s.params.depositRate = 0.0;
     s.params.liftRate = 0.0;
-    s.drying.paused = true;
+    s.params.granulationDrift = 0.0; // drift moves pigment by the paper's slope, not by the water
+    s.drying.paused = true;          // no absorption or evaporation: only the flow changes the water
     CpuStepper st(s, 2);
     CanvasState init(cells, cells, s.pigments.size());
     const float conc = 2.0f;
@@ -592,6 +604,8 @@ void TestSimTransport::evenlyMixedPigmentStaysEven()
             const float w = x < cells / 2 ? 0.4f : 0.1f;
             init.set(Channel::Water, x, y, w);
             init.grid().set(CanvasState::suspendedChannel(0), x, y, conc * w);
+            if (paper)
+                init.set(Channel::Capillary, x, y, 0.2f * s.paper->height(x, y));
         }
     st.setState(init);
     for (int i = 0; i < 30; ++i)
@@ -607,6 +621,7 @@ void TestSimTransport::evenlyMixedPigmentStaysEven()
             worst = std::max(worst, std::abs(g / w - conc) / conc);
         }
     qInfo("film %.3f..%.3f mm deep; worst concentration error %.2e", wMin, wMax, worst);
+    QVERIFY(wMin > 0.0);
     QVERIFY(wMax - wMin > 0.05); // the film is still uneven
     QVERIFY2(worst <= 1e-4, qPrintable(QStringLiteral("concentration off by %1").arg(worst)));
 }
@@ -633,7 +648,8 @@ void TestSimTransport::pigmentDiffusionSpreadsAsItsCoefficient()
     QFETCH(int, passes);
     const double mm = 16.0, dx = mm / cells, c = mm / 2;
     LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::Glass, {curtis("Hansa Yellow")});
-    s.params.depositRate = 0.0; // pigment stays suspended
+    s.params.pigmentDiffusion = 0.3; // the rows' pass counts are for this coefficient
+    s.params.depositRate = 0.0;      // pigment stays suspended
     s.params.liftRate = 0.0;
     s.params.granulationDrift = 0.0;
     s.params.edgeDarkening = 0.0; // no pressure towards the canvas border: the film stays still

@@ -109,7 +109,6 @@ layout(std430, binding = 7) readonly buffer B7 { float Wnew[]; };
 layout(std430, binding = 8) writeonly buffer B8 { float Gout[]; };
 layout(std430, binding = 9) writeonly buffer B9 { float Dout[]; };
 layout(std430, binding = 10) readonly buffer B10 { float Wold[]; }; // water at the pass's start
-layout(std430, binding = 11) readonly buffer B11 { float Sold[]; }; // paper water at the pass's start
 uniform float uDt;
 uniform float uFullWater;
 uniform float uDepositRate;
@@ -120,11 +119,11 @@ uniform int uSettleWhenDry;
 uniform float uDensity;
 uniform float uStaining;
 uniform float uGranulation;
-// The water pigment is mixed into, and its inverse (0 where there is none).
+// The surface water pigment is mixed into (the paper's holds none), and its inverse (0 where
+// there is none).
 float waterAt(ivec2 c)
 {
-    precise float t = RD(Wold, c) + RD(Sold, c);
-    return t;
+    return RD(Wold, c);
 }
 float inverseOf(float t)
 {
