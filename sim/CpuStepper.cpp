@@ -564,7 +564,13 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
 
     // Transfer, capillary flow, evaporation: once per step, in as many passes as the explicit
     // diffusions need to stay below their caps.
-    const int paperPasses = paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, dt, dx);
+    double maxGranulation = 0.0;
+    for (int k = 0; k < slots; ++k)
+        maxGranulation = std::max(maxGranulation, double(m_setup.pigments[std::size_t(k)].granulation));
+    const double driftRate =
+        granulationDriftRate(sp.granulationDrift, paper.reliefMm(), maxGranulation, paper.maxDownhillSum());
+    const int paperPasses =
+        paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, driftRate, dt, dx);
     const double pdt = dt / paperPasses;
     m_last.paperPasses = paperPasses;
     PaperTransferParams tp;
@@ -607,8 +613,9 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
         runPass(tiles, outs, 6 + 2 * slots, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             WindowArena& A = WindowArena::local();
-            Window w = A.alloc(1), sw = A.alloc(1), hw = A.alloc(1), aw = A.alloc(0), mw = A.alloc(1),
-                   ow = A.alloc(1);
+            // The height and open windows at halo 2: the drift's downhill sums on the tile's ring.
+            Window w = A.alloc(1), sw = A.alloc(1), hw = A.alloc(2), aw = A.alloc(0), mw = A.alloc(1),
+                   ow = A.alloc(2);
             Window gw[kMaxPigmentSlots];
             GatherSource src[5 + kMaxPigmentSlots] = {{&w, &g, chW},
                                                       {&sw, &g, chS},

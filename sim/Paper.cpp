@@ -136,6 +136,20 @@ Paper::Paper(Substrate substrate, std::uint32_t seed, const CanvasGeometry& geom
                     ap[y * kTileSize + x] = sampleAbsorbency(substrate, seed, mx, my);
             }
     }
+    // In the order of the kernels' sums (left, right, up, down), neighbours outside the grid
+    // left out as the kernels leave out closed cells.
+    float most = 0.0f;
+    const int W = geometry.width, H = geometry.height;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const float h = height(x, y);
+            const float l = x > 0 ? std::max(0.0f, h - height(x - 1, y)) : 0.0f;
+            const float r = x + 1 < W ? std::max(0.0f, h - height(x + 1, y)) : 0.0f;
+            const float u = y > 0 ? std::max(0.0f, h - height(x, y - 1)) : 0.0f;
+            const float d = y + 1 < H ? std::max(0.0f, h - height(x, y + 1)) : 0.0f;
+            most = std::max(most, ((l + r) + u) + d);
+        }
+    m_maxDownhillSum = most;
 }
 
 } // namespace ug::sim

@@ -29,6 +29,10 @@ public:
     float capacityScale() const { return isGlass() ? 0.0f : 1.0f; }
     // Height of the relief at h = 1 over h = 0, mm (drives the water's paper slope).
     double reliefMm() const;
+    // The largest downhill sum of a cell: how far (0..4, in normalised height) it stands above
+    // its lower neighbours, summed over its four faces. The steepest donor of the granulation
+    // drift (see ops::paperTransferPasses).
+    float maxDownhillSum() const { return m_maxDownhillSum; }
     // Reflectance of bare paper (white), or of the light table diffuser seen through glass.
     double whiteness() const;
 
@@ -46,6 +50,7 @@ private:
     std::uint32_t m_seed;
     CanvasGeometry m_geometry;
     TiledGrid m_grid;
+    float m_maxDownhillSum = 0.0f;
 };
 
 } // namespace ug::sim

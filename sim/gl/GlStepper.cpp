@@ -627,7 +627,13 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
     }
 
     // Once per step, in as many passes of dt / n as the explicit diffusions need (the CPU's rule).
-    const int paperPasses = ops::paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, dt, dx);
+    double maxGranulation = 0.0;
+    for (int k = 0; k < slots; ++k)
+        maxGranulation = std::max(maxGranulation, double(setup.pigments[std::size_t(k)].granulation));
+    const double driftRate = ops::granulationDriftRate(sp.granulationDrift, paper.reliefMm(), maxGranulation,
+                                                       paper.maxDownhillSum());
+    const int paperPasses =
+        ops::paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, driftRate, dt, dx);
     const double pdt = dt / paperPasses;
     last.paperPasses = paperPasses;
     std::vector<int> outs = {chW, chS, chWet};
@@ -666,6 +672,10 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
             pp.set("uDensity", pig.density);
             pp.set("uStaining", pig.staining);
             pp.set("uGranulation", pig.granulation);
+            // The CPU kernel's float (1/2) / drift, not the shader's division.
+            const float drift =
+                float(sp.granulationDrift * paper.reliefMm() * pdt / (dx * dx)) * pig.granulation;
+            pp.set("uDriftCap", drift > 0.0f ? 0.5f / drift : 0.0f);
             const int gs = CanvasState::suspendedChannel(k), gd = CanvasState::depositedChannel(k);
             bindN({ch(gs), ch(gd), ch(chM), paperH, nx(chW), nx(gs), nx(gd), ch(chW)});
             run(pp, listA, n);

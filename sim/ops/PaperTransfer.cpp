@@ -63,6 +63,33 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 inv[x] = w[x] > 0.0f ? r : 0.0f;
             }
         }
+    // The granulation drift's downhill sum of each cell on the tile and a ring of one: the
+    // height it stands above its open neighbours, sum of max(0, h - h_n). A cell's drift leaves
+    // by its downhill faces in proportion to their drops, all of them together at most half its
+    // pigment per pass (the other half is the diffusion's, at most 4 x 1/8), so a cell with one
+    // steep face is not held to the eighth a per-face cap would give it.
+    bool anyDrift = false;
+    for (int k = 0; k < p.slots; ++k)
+        anyDrift = anyDrift || p.granulationDrift * p.granulation[std::size_t(k)] > 0.0f;
+    alignas(64) float downInv[kRs * kRs]; // 1 / downhill sum (+inf on a cell with none)
+    if (anyDrift)
+        for (int y = -1; y < kT + 1; ++y) {
+            const float* __restrict h = in.height->row(y);
+            const float* __restrict hUp = in.height->row(y - 1);
+            const float* __restrict hDn = in.height->row(y + 1);
+            const float* __restrict o = in.open->row(y);
+            const float* __restrict oUp = in.open->row(y - 1);
+            const float* __restrict oDn = in.open->row(y + 1);
+            float* __restrict ds = downInv + (y + 1) * kRs + 1;
+            for (int x = -1; x < kT + 1; ++x) {
+                const float hc = h[x];
+                const float l = o[x - 1] > 0.0f ? maxSelect(0.0f, hc - h[x - 1]) : 0.0f;
+                const float r = o[x + 1] > 0.0f ? maxSelect(0.0f, hc - h[x + 1]) : 0.0f;
+                const float u = oUp[x] > 0.0f ? maxSelect(0.0f, hc - hUp[x]) : 0.0f;
+                const float d = oDn[x] > 0.0f ? maxSelect(0.0f, hc - hDn[x]) : 0.0f;
+                ds[x] = 1.0f / (((l + r) + u) + d);
+            }
+        }
     constexpr int kLanes = 8;
     static_assert(kT % kLanes == 0);
     alignas(64) double evapLanes[kLanes] = {}, capEvapLanes[kLanes] = {}, absorbedLanes[kLanes] = {};
@@ -169,6 +196,10 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             float* __restrict oD = out.deposited[k] + i0;
             // Granulating pigment drifts downhill: flux from the higher cell.
             const float drift = p.granulationDrift * p.granulation[k];
+            // A donor's share of its drift that may leave this pass, min(1, (1/2) / (drift S)),
+            // as min(1, c / S) with c = (1/2) / drift: the same float wherever the cell is a
+            // donor (a cell with no downhill face, 1 / S = +inf, gives nothing anyway).
+            const float driftCap = drift > 0.0f ? 0.5f / drift : 0.0f;
             const float gam = p.granulation[k];
             const float kDep = p.depositRate * p.density[k] * p.dt;
             const float kLift = p.liftRate * p.density[k] / p.staining[k] * p.dt;
@@ -186,12 +217,20 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             const float* __restrict ir = waterInv + (y + 1) * kRs + 1;
             const float* __restrict iUp = ir - kRs;
             const float* __restrict iDn = ir + kRs;
-            auto down = [=](float ga, float ha, float gb, float hb, float ma) {
+            const float* __restrict lr = downInv + (y + 1) * kRs + 1;
+            const float* __restrict lUp = lr - kRs;
+            const float* __restrict lDn = lr + kRs;
+            // Through the surface water only: a face with a dry side (no water at the pass's
+            // start, also where the step's wet mask still counts it wet: dried in an earlier
+            // pass, or wet only in the paper) carries nothing, as the diffusion's min(t_a, t_b).
+            auto down = [=](float ga, float ha, float la, float ta, float gb, float hb, float lb, float tb,
+                            float ma) {
                 const float dh = ha - hb;
-                const float fa = minSelect(0.125f, drift * dh) * ga;
-                const float fb = -minSelect(0.125f, -drift * dh) * gb;
+                const float fa = drift * dh * minSelect(1.0f, driftCap * la) * ga;
+                const float fb = -(-drift * dh * minSelect(1.0f, driftCap * lb) * gb);
                 const float f = dh > 0.0f ? fa : fb;
-                return ma <= 0.0f ? 0.0f : f;
+                const bool carried = (ma > 0.0f) & (minSelect(ta, tb) > 0.0f);
+                return carried ? f : 0.0f;
             };
             if (diffuse)
                 for (int x = 0; x < kT; ++x) {
@@ -203,10 +242,11 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 }
             if (drift > 0.0f)
                 for (int x = 0; x < kT; ++x) {
-                    const float g0 = gr[x], hc = h[x];
-                    gR[x] += down(gr[x - 1], h[x - 1], g0, hc, m[x - 1]) +
-                             down(gr[x + 1], h[x + 1], g0, hc, m[x + 1]) +
-                             down(gUp[x], hUp[x], g0, hc, mUp[x]) + down(gDn[x], hDn[x], g0, hc, mDn[x]);
+                    const float g0 = gr[x], hc = h[x], tc = tr[x], lc = lr[x];
+                    gR[x] += down(gr[x - 1], h[x - 1], lr[x - 1], tr[x - 1], g0, hc, lc, tc, m[x - 1]) +
+                             down(gr[x + 1], h[x + 1], lr[x + 1], tr[x + 1], g0, hc, lc, tc, m[x + 1]) +
+                             down(gUp[x], hUp[x], lUp[x], tUp[x], g0, hc, lc, tc, mUp[x]) +
+                             down(gDn[x], hDn[x], lDn[x], tDn[x], g0, hc, lc, tc, mDn[x]);
                 }
             for (int x = 0; x < kT; ++x) {
                 const float g0 = gr[x];
@@ -252,11 +292,19 @@ UG_SIM_KERNEL(PaperTransferSums, paperTransferTile,
               (const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out),
               paperTransferTileImpl, (p, in, out))
 
-int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double dt, double dx)
+int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double driftRate, double dt,
+                        double dx)
 {
     const double r = dt / (dx * dx);
-    const double need = std::max({1.0, pigmentDiffusion * r / 0.125, capillaryDiffusion * r / 1.0});
-    return int(std::min<double>(kMaxPaperPasses, std::ceil(need)));
+    const double need =
+        std::max({1.0, pigmentDiffusion * r / 0.125, capillaryDiffusion * r / 1.0, driftRate * r / 0.5});
+    return int(std::min<double>(kMaxPaperPasses, std::ceil(need * (1.0 - 1e-9))));
+}
+
+double granulationDriftRate(double driftPerSlope, double reliefMm, double maxGranulation,
+                            double maxDownhillSum)
+{
+    return driftPerSlope * reliefMm * std::max(0.0, maxGranulation) * maxDownhillSum;
 }
 
 } // namespace ug::sim::ops

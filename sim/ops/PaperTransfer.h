@@ -69,13 +69,24 @@ struct PaperTransferSums
     double absorbed = 0.0;            // surface -> paper
 };
 
-// The explicit diffusions are capped per pass (pigment r <= 1/8 per face, to stay positive
-// beside the granulation drift; capillary r <= 1): a step of dt whose D dt / dx^2 exceeds a
-// cap runs the paper transfer as this many passes of dt / n, so that both spread as far as
-// their coefficients say at any cell size and step. At most kMaxPaperPasses (beyond that the
-// rates are capped and spread slower).
+// The explicit diffusions and the granulation drift are capped per pass (pigment diffusion
+// r <= 1/8 per face; the drift at most 1/2 of a donor over all its downhill faces together; so
+// a cell never gives more than it holds; capillary r <= 1): a step of dt whose rate times
+// dt / dx^2 exceeds a cap runs the paper transfer as this many passes of dt / n, so that all
+// three move as far as their coefficients say at any cell size and step. `driftRate` is the
+// steepest donor's drift, granulationDriftRate(). A need within 1e-9 of a whole number takes
+// that number (a rate that rounds a hair above its cap is capped, not given a pass more). At
+// most kMaxPaperPasses (beyond that the rates are capped and move slower).
 inline constexpr int kMaxPaperPasses = 16;
-int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double dt, double dx);
+int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, double driftRate, double dt,
+                        double dx);
+// The granulation drift of the steepest donor, as a rate like a diffusion coefficient (mm^2/s):
+// per pass a face moves k gamma (h_a - h_b) relief dt / dx^2 of the higher cell's pigment, so a
+// cell's downhill faces together k gamma S relief dt / dx^2, S its downhill sum (how far it
+// stands above its lower neighbours, summed); this is k * relief * (the largest gamma) * (the
+// paper's largest S, Paper::maxDownhillSum).
+double granulationDriftRate(double driftPerSlope, double reliefMm, double maxGranulation,
+                            double maxDownhillSum);
 
 PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out);
 

@@ -241,21 +241,29 @@ void TestConformance::watercolourWash()
 }
 
 // Coarse steps on fine cells: the paper transfer runs in several passes of dt / n
-// (paperTransferPasses), its drying accounts summed over all of them.
+// (paperTransferPasses), its drying accounts summed over all of them. The last row's drift needs
+// more than the 16 passes, so each donor's limit of half its pigment per pass binds.
 void TestConformance::paperPasses_data()
 {
     QTest::addColumn<bool>("depositing");
-    QTest::newRow("diffusion only") << false;
-    QTest::newRow("wash drying on cold-press") << true;
+    QTest::addColumn<int>("substrate");
+    QTest::addColumn<double>("drift"); // granulation drift, mm/s per unit slope (0: the medium's)
+    QTest::newRow("diffusion only") << false << int(Substrate::Glass) << 0.0;
+    QTest::newRow("wash drying on cold-press") << true << int(Substrate::ColdPress) << 0.0;
+    QTest::newRow("drift beyond its passes on rough") << false << int(Substrate::Rough) << 400.0;
 }
 
 void TestConformance::paperPasses()
 {
     QFETCH(bool, depositing);
+    QFETCH(int, substrate);
+    QFETCH(double, drift);
     const double mm = 16.0, c = mm / 2;
-    LayerSetup s = setup(128, mm, Medium::Watercolour, depositing ? Substrate::ColdPress : Substrate::Glass,
+    LayerSetup s = setup(128, mm, Medium::Watercolour, Substrate(substrate),
                          {curtis("Hansa Yellow"), curtis("French Ultramarine")});
     s.params.pigmentDiffusion = 0.3; // 0.3 * 0.1 s / (0.125 mm)^2 = 1.92 per face: 16 passes
+    if (drift > 0.0)
+        s.params.granulationDrift = drift;
     if (!depositing) {
         s.params.depositRate = 0.0;
         s.params.liftRate = 0.0;
@@ -263,15 +271,14 @@ void TestConformance::paperPasses()
     } else {
         s.drying.globalSpeed = 4.0;
     }
-    conform(depositing ? "paper passes, wash" : "paper passes, diffusion", s,
-            [&](Stepper& st, std::vector<ToolResult>& r) {
-                r.push_back(st.apply(deposit(c - 2, c, 4.0, 0.25, 0, 0.6f)));
-                r.push_back(st.apply(deposit(c + 2, c, 4.0, 0.25, 1, 0.6f)));
-                for (int i = 0; i < 6; ++i) {
-                    st.step(0.1);
-                    QCOMPARE(st.lastStats().paperPasses, 16);
-                }
-            });
+    conform(QTest::currentDataTag(), s, [&](Stepper& st, std::vector<ToolResult>& r) {
+        r.push_back(st.apply(deposit(c - 2, c, 4.0, 0.25, 0, 0.6f)));
+        r.push_back(st.apply(deposit(c + 2, c, 4.0, 0.25, 1, 0.6f)));
+        for (int i = 0; i < 6; ++i) {
+            st.step(0.1);
+            QCOMPARE(st.lastStats().paperPasses, 16);
+        }
+    });
 }
 
 void TestConformance::gouacheOnHotPress()

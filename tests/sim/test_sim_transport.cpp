@@ -3,6 +3,7 @@
 #include "SimTestUtil.h"
 
 #include <ops/FootprintSampler.h>
+#include <ops/PaperTransfer.h>
 #include <ops/RelaxDivergence.h>
 #include <ops/WaterVelocity.h>
 #include <ops/Window.h>
@@ -42,6 +43,8 @@ private Q_SLOTS:
     void resolutionIndependence();
     void pigmentDiffusionSpreadsAsItsCoefficient_data();
     void pigmentDiffusionSpreadsAsItsCoefficient();
+    void paperTransferPassCounts_data();
+    void paperTransferPassCounts();
     void evenlyMixedPigmentStaysEven_data();
     void evenlyMixedPigmentStaysEven();
     void paintFollowsFinger();
@@ -1148,4 +1151,41 @@ void TestSimTransport::gatherSetMatchesCells()
 }
 
 QTEST_GUILESS_MAIN(TestSimTransport)
+// The pass count: each rate against its cap (pigment diffusion 1/8 per face, capillary 1, the
+// drift 1/2 of a donor), the largest need rounded up, a need within 1e-9 of a whole number
+// taking that number (one pass more for a rounding error would cost a whole paper pass), at most
+// kMaxPaperPasses.
+void TestSimTransport::paperTransferPassCounts_data()
+{
+    QTest::addColumn<double>("pigment");
+    QTest::addColumn<double>("capillary");
+    QTest::addColumn<double>("drift");
+    QTest::addColumn<double>("dt");
+    QTest::addColumn<double>("dx");
+    QTest::addColumn<int>("passes");
+    QTest::newRow("nothing to diffuse") << 0.0 << 0.0 << 0.0 << 0.1 << 0.1 << 1;
+    QTest::newRow("pigment at its cap") << 0.125 << 0.0 << 0.0 << 1.0 << 1.0 << 1;
+    QTest::newRow("pigment twice its cap") << 0.25 << 0.0 << 0.0 << 1.0 << 1.0 << 2;
+    QTest::newRow("pigment twice its cap, rounded up a hair")
+        << 0.25 * (1.0 + 1e-12) << 0.0 << 0.0 << 1.0 << 1.0 << 2;
+    QTest::newRow("pigment a little over twice its cap")
+        << 0.25 * (1.0 + 1e-6) << 0.0 << 0.0 << 1.0 << 1.0 << 3;
+    QTest::newRow("capillary 2.5 times its cap") << 0.0 << 2.5 << 0.0 << 1.0 << 1.0 << 3;
+    QTest::newRow("drift 3 times its cap") << 0.0 << 0.0 << 1.5 << 1.0 << 1.0 << 3;
+    QTest::newRow("drift beats diffusion") << 0.25 << 0.0 << 2.0 << 1.0 << 1.0 << 4;
+    QTest::newRow("cells half as wide") << 0.125 << 0.0 << 0.0 << 1.0 << 0.5 << 4;
+    QTest::newRow("at most 16") << 100.0 << 0.0 << 0.0 << 1.0 << 1.0 << ops::kMaxPaperPasses;
+}
+
+void TestSimTransport::paperTransferPassCounts()
+{
+    QFETCH(double, pigment);
+    QFETCH(double, capillary);
+    QFETCH(double, drift);
+    QFETCH(double, dt);
+    QFETCH(double, dx);
+    QFETCH(int, passes);
+    QCOMPARE(ops::paperTransferPasses(pigment, capillary, drift, dt, dx), passes);
+}
+
 #include "test_sim_transport.moc"

@@ -21,6 +21,8 @@ private Q_SLOTS:
     void granulation();
     void granulationDriftWithoutDiffusion();
     void granulationDriftFollowsRelief();
+    void granulationDriftIndependentOfStep();
+    void granulationDriftOnlyThroughWater();
     void wetOnWet();
     void backrun();
     void glazing();
@@ -316,6 +318,116 @@ void TestSimWatercolour::granulationDriftFollowsRelief()
           perStep[1], perStep[2]);
     QVERIFY2(perStep[0] < 0.5 * perStep[1], "hot-press (5 um) drifts much less than cold-press (20 um)");
     QVERIFY2(perStep[1] < 0.75 * perStep[2], "cold-press (20 um) drifts less than rough (40 um)");
+}
+
+namespace {
+// A still film (no gravity, no edge pressure: the water does not move) on rough paper, evenly
+// mixed with a granulating pigment that only drifts (no diffusion, deposition or lifting,
+// drying paused); `dryRight` leaves the right half without surface water, its paper full.
+LayerSetup stillDriftSetup(int cells, double mm)
+{
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::Rough, {curtis("French Ultramarine")}, 5);
+    s.params.pigmentDiffusion = 0.0;
+    s.params.depositRate = 0.0;
+    s.params.liftRate = 0.0;
+    s.params.gravity = 0.0;
+    s.params.edgeDarkening = 0.0;
+    s.drying.paused = true;
+    return s;
+}
+CanvasState stillDriftState(const LayerSetup& s, bool dryRight)
+{
+    const int n = s.geometry.width;
+    CanvasState init(n, n, s.pigments.size());
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const bool dry = dryRight && x >= n / 2;
+            const float h = s.paper->height(x, y);
+            const float cap = float(s.params.capacityMin + h * (s.params.capacityMax - s.params.capacityMin));
+            init.set(Channel::Capillary, x, y, dry ? cap : 0.0f);
+            init.set(Channel::Water, x, y, dry ? 0.0f : 0.2f);
+            init.grid().set(CanvasState::suspendedChannel(0), x, y, dry ? 0.0f : 0.4f);
+        }
+    return init;
+}
+double weightedHeight(const LayerSetup& s, const CanvasState& c)
+{
+    double total = 0.0, weighted = 0.0;
+    for (int y = 0; y < c.height(); ++y)
+        for (int x = 0; x < c.width(); ++x) {
+            const double g = pigmentAt(c, 0, x, y);
+            total += g;
+            weighted += g * s.paper->height(x, y);
+        }
+    return weighted / total;
+}
+} // namespace
+
+// The drift moves as far in 0.4 s whatever the step: the paper transfer takes as many passes
+// as its steepest donor needs (each donor's downhill faces move at most half its pigment per
+// pass). With the drift capped at 1/8 per face and not counted in the passes, the 0.2 s steps
+// drew the pigment into the valleys far less than the 1/80 s ones.
+void TestSimWatercolour::granulationDriftIndependentOfStep()
+{
+    const double T = 0.4;
+    double lost[3] = {};
+    int passes[3] = {};
+    const double steps[3] = {0.2, 0.05, 0.0125};
+    for (int i = 0; i < 3; ++i) {
+        const LayerSetup s = stillDriftSetup(64, 16.0);
+        CpuStepper st(s, 2);
+        const CanvasState init = stillDriftState(s, false);
+        st.setState(init);
+        const double before = weightedHeight(s, init);
+        const int n = int(std::lround(T / steps[i]));
+        for (int k = 0; k < n; ++k)
+            st.step(steps[i]);
+        passes[i] = st.lastStats().paperPasses;
+        lost[i] = before - weightedHeight(s, st.state());
+    }
+    qInfo("pigment-weighted height lost in %.1f s: steps of 0.2 s %.5f (%d passes), 0.05 s %.5f (%d), 0.0125 "
+          "s %.5f (%d)",
+          T, lost[0], passes[0], lost[1], passes[1], lost[2], passes[2]);
+    QVERIFY(lost[2] > 0.01); // the drift is strong here
+    QVERIFY(passes[0] > passes[2]);
+    for (int i = 0; i < 2; ++i)
+        QVERIFY2(std::abs(lost[i] - lost[2]) <= 0.1 * lost[2],
+                 qPrintable(
+                     QStringLiteral("steps of %1 s: %2 against %3").arg(steps[i]).arg(lost[i]).arg(lost[2])));
+}
+
+// Heavy particles settle through water: no drift reaches a cell without surface water, even
+// where the step's wet mask counts it wet (its paper full of water) or it dried earlier in the
+// step. The right half holds no surface water; its paper is saturated, so its cells are wet in
+// the mask, lower ones beside the wet half's higher ones.
+void TestSimWatercolour::granulationDriftOnlyThroughWater()
+{
+    const LayerSetup s = stillDriftSetup(64, 16.0);
+    CpuStepper st(s, 2);
+    const CanvasState init = stillDriftState(s, true);
+    st.setState(init);
+    const double total = init.grid().sum(CanvasState::suspendedChannel(0));
+    for (int k = 0; k < 10; ++k)
+        st.step(0.05);
+    const CanvasState out = st.state();
+    double arrived = 0.0, maskedDry = 0.0;
+    int wetInMask = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 32; x < 64; ++x) {
+            arrived += pigmentAt(out, 0, x, y);
+            maskedDry += out.at(Channel::Water, x, y);
+            wetInMask += out.at(Channel::WetMask, x, y) > 0.0f ? 1 : 0;
+        }
+    qInfo("right half: %d cells wet in the mask, surface water %.3g, pigment arrived %.3g of %.3g", wetInMask,
+          maskedDry, arrived, total);
+    QVERIFY(wetInMask > 32 * 32 / 2); // the mask counts the saturated paper wet
+    QCOMPARE(maskedDry, 0.0);         // the film did not move
+    QCOMPARE(arrived, 0.0);
+    double left = 0.0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 32; ++x)
+            left += pigmentAt(out, 0, x, y);
+    QVERIFY(std::abs(left - total) <= 1e-5 * total);
 }
 
 #include "test_sim_watercolour.moc"

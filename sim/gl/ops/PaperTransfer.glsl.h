@@ -115,6 +115,7 @@ uniform float uDepositRate;
 uniform float uLiftRate;
 uniform float uPigmentDiffusion;
 uniform float uGranulationDrift;
+uniform float uDriftCap; // (1/2) / (uGranulationDrift * uGranulation), in float as on the CPU
 uniform int uSettleWhenDry;
 uniform float uDensity;
 uniform float uStaining;
@@ -139,18 +140,39 @@ float face(float ga, float ta, float gb, float tb, float ma)
     precise float r = q * d;
     return r;
 }
-float downhill(float drift, float ga, float ha, float gb, float hb, float ma)
+// 1 / (the height cell c stands above its open neighbours, summed), +inf with none (the CPU's
+// downhill sums, in their order).
+float downInverse(ivec2 c)
 {
-    if (ma <= 0.0)
+    float hc = RD(Hp, c);
+    precise float l = openAt(c - DX) > 0.0 ? max(0.0, hc - RD(Hp, c - DX)) : 0.0;
+    precise float r = openAt(c + DX) > 0.0 ? max(0.0, hc - RD(Hp, c + DX)) : 0.0;
+    precise float u = openAt(c - DY) > 0.0 ? max(0.0, hc - RD(Hp, c - DY)) : 0.0;
+    precise float d = openAt(c + DY) > 0.0 ? max(0.0, hc - RD(Hp, c + DY)) : 0.0;
+    precise float s = ((l + r) + u) + d;
+    precise float inv = 1.0 / s;
+    return inv;
+}
+// The drift through the face from a to b (a donor's downhill faces together move at most half
+// its pigment: min(1, uDriftCap / S) of each), through the surface water only.
+float downhill(float drift, float ga, float ha, float la, float ta, float gb, float hb, float lb, float tb,
+               float ma)
+{
+    if (ma <= 0.0 || !(min(ta, tb) > 0.0))
         return 0.0;
     precise float dh = ha - hb;
     precise float r;
     if (dh > 0.0) {
         precise float t = drift * dh;
-        r = min(0.125, t) * ga;
+        precise float lim = min(1.0, uDriftCap * la);
+        precise float tl = t * lim;
+        r = tl * ga;
     } else {
         precise float t = -drift * dh;
-        r = -min(0.125, t) * gb;
+        precise float lim = min(1.0, uDriftCap * lb);
+        precise float tl = t * lim;
+        precise float tg = tl * gb;
+        r = -tg;
     }
     return r;
 }
@@ -181,10 +203,13 @@ void main()
         g = g + fs;
         precise float drift = uGranulationDrift * uGranulation;
         if (drift > 0.0) {
-            precise float ds = ((downhill(drift, gl, RD(Hp, c - DX), g0, h, ml) +
-                                 downhill(drift, gr, RD(Hp, c + DX), g0, h, mr)) +
-                                downhill(drift, gu, RD(Hp, c - DY), g0, h, mu)) +
-                               downhill(drift, gd, RD(Hp, c + DY), g0, h, md);
+            float l0 = downInverse(c);
+            float ll = downInverse(c - DX), lr = downInverse(c + DX), lu = downInverse(c - DY),
+                  ld = downInverse(c + DY);
+            precise float ds = ((downhill(drift, gl, RD(Hp, c - DX), ll, tl, g0, h, l0, t0, ml) +
+                                 downhill(drift, gr, RD(Hp, c + DX), lr, tr, g0, h, l0, t0, mr)) +
+                                downhill(drift, gu, RD(Hp, c - DY), lu, tu, g0, h, l0, t0, mu)) +
+                               downhill(drift, gd, RD(Hp, c + DY), ld, td, g0, h, l0, t0, md);
             g = g + ds;
         }
     }
