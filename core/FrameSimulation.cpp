@@ -202,9 +202,10 @@ void FrameSimulation::applyMaskOp(int layer, const sim::ToolOp& op, bool erase)
 }
 
 namespace {
-// A stroke is laid at steps of this fraction of its footprint's reach (half its size): the
-// density of a slow stroke, whose samples fall a few tenths of a millimetre apart.
-constexpr double kStrokeSpacing = 0.3;
+// A fast stroke is laid in pieces sim::strokeSpacingMm apart (sim::kStrokeSpacing of the
+// footprint's reach): the density of a slow stroke, whose samples fall a few tenths of a
+// millimetre apart. Each piece covers its share of the op's dt, so the contact tools lay as
+// much as one op over the whole way would (sim::contactExposure).
 constexpr int kMaxStrokeSteps = 64;
 } // namespace
 
@@ -244,10 +245,7 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
             sim::Stepper& stepper = *m_steppers[std::size_t(m_open->layer)];
             const sim::ToolOp& op = out.op;
             const double travel = std::hypot(op.vx, op.vy) * op.dt;
-            const double reach = op.footprint.isEmpty()
-                                     ? op.radius
-                                     : 0.5 * std::max(op.footprint.width, op.footprint.height) * op.footprint.cellMm;
-            const double spacing = std::max(m_settings.geometry.cellSizeMm(), kStrokeSpacing * reach);
+            const double spacing = sim::strokeSpacingMm(op, m_settings.geometry.cellSizeMm());
             const bool pointwise = op.kind != sim::ToolKind::Push && op.kind != sim::ToolKind::Spatula;
             const int n = pointwise ? int(std::clamp(std::ceil(travel / spacing), 1.0, double(kMaxStrokeSteps))) : 1;
             // Where the footprint's weight lies from its grid's centre: a tuft's contact sits

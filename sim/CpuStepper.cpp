@@ -706,16 +706,14 @@ ToolResult CpuStepper::apply(const ToolOp& opIn)
         for (int c = 0; c < g.channels(); ++c)
             before.push_back(g.planePtr(t, c));
     ToolResult r = pointwise(op);
-    const double cellArea = cellMm() * cellMm();
-    for (int tries = 0; tries < 4; ++tries) {
-        const double scale = op.intakeScale(r, cellArea);
-        if (scale >= 1.0)
-            break;
+    IntakeSearch search(op, cellMm() * cellMm());
+    double strength = op.strength;
+    while (search.next(r, strength)) {
         std::size_t i = 0;
         for (int t : tiles)
             for (int c = 0; c < g.channels(); ++c)
                 g.setPlane(t, c, before[i++]);
-        op.strength *= scale;
+        op.strength = strength;
         r = pointwise(op);
     }
     return r;

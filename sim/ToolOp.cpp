@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -72,21 +73,69 @@ void ToolOp::validate(int pigmentSlots) const
     }
 }
 
+double strokeSpacingMm(const ToolOp& op, double cellMm)
+{
+    const double reach = op.footprint.isEmpty()
+                             ? op.radius
+                             : 0.5 * std::max(op.footprint.width, op.footprint.height) * op.footprint.cellMm;
+    return std::max(cellMm, kStrokeSpacing * reach);
+}
+
+double contactExposure(const ToolOp& op, double cellMm)
+{
+    const double speed = std::hypot(op.vx, op.vy);
+    return op.dt * std::max(1.0 / kToolRateSeconds, speed / strokeSpacingMm(op, cellMm));
+}
+
 bool ToolOp::limitsIntake() const
 {
     return kind == ToolKind::Deposit && std::isfinite(maxWaterIntake);
 }
 
-double ToolOp::intakeScale(const ToolResult& r, double cellArea) const
+IntakeSearch::IntakeSearch(const ToolOp& op, double cellAreaMm2)
+    : m_limit(op.limitsIntake() ? op.maxWaterIntake : std::numeric_limits<double>::infinity()),
+      m_cellArea(cellAreaMm2)
 {
-    if (!limitsIntake())
-        return 1.0;
-    // Every flow of a Deposit is proportional to strength; the margin covers the float
-    // rounding of the cells' amounts when the op runs again scaled.
-    const double gain = (r.waterTaken - r.waterGiven) * cellArea;
-    if (!(gain > maxWaterIntake))
-        return 1.0;
-    return std::max(0.0, maxWaterIntake / gain * (1.0 - 1e-4));
+}
+
+bool IntakeSearch::next(const ToolResult& r, double& strength)
+{
+    ++m_runs;
+    const double gain = (r.waterTaken - r.waterGiven) * m_cellArea;
+    const bool within = !(gain > m_limit);
+    if (m_final || (within && m_runs == 1))
+        return false; // the op within its limit as it is, or the search's fallback
+    if (within && gain >= m_limit * (1.0 - 1e-3))
+        return false;
+    if (!(m_limit > 0.0) || m_runs >= kMaxRuns) {
+        if (within)
+            return false;
+        strength = m_lo; // no room at all, or out of runs: the best run within the limit
+        m_final = true;
+        return true;
+    }
+    // Illinois regula falsi on gain - target, aimed a little inside the limit so that the float
+    // rounding of a run cannot tip it over: when one end is kept twice in a row, its value is
+    // halved (the gain is convex in the strength, so plain regula falsi creeps from below).
+    const double target = m_limit * (1.0 - 5e-4);
+    if (m_runs == 1)
+        m_loGain = -target; // strength 0 gains nothing
+    if (within) {
+        m_lo = strength;
+        m_loGain = gain - target;
+        if (m_side < 0)
+            m_hiGain *= 0.5;
+        m_side = -1;
+    } else {
+        m_hi = strength;
+        m_hiGain = gain - target;
+        if (m_side > 0)
+            m_loGain *= 0.5;
+        m_side = 1;
+    }
+    const double t = -m_loGain / (m_hiGain - m_loGain);
+    strength = m_lo + (m_hi - m_lo) * std::clamp(std::isfinite(t) ? t : 0.5, 0.0, 1.0);
+    return true;
 }
 
 } // namespace ug::sim

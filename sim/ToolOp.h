@@ -51,8 +51,12 @@ struct PigmentLoad
 // spray) act for the time an op covers: their strength is the fraction (or, for the spray,
 // the share of its water) per this many seconds, so that a device sampling faster (a 240 Hz
 // pen against a 60 Hz mouse) or a contact held still acts as long, not as often. The contact
-// tools (Deposit, DryDeposit, RemovePigment) transfer per op, and Push moves by its velocity.
+// tools (Deposit, DryDeposit, RemovePigment) apply their strength at a rate too
+// (contactExposure), and Push moves by its velocity.
 inline constexpr double kToolRateSeconds = 1.0 / 60.0;
+// How far a contact tool travels for one application of its strength, as a fraction of its
+// reach (strokeSpacingMm).
+inline constexpr double kStrokeSpacing = 0.3;
 
 struct ToolOp
 {
@@ -80,10 +84,47 @@ struct ToolOp
     void validate(int pigmentSlots) const;
     // Whether the intake limit applies to this op (a Deposit with a finite limit).
     bool limitsIntake() const;
-    // The factor [0, 1] the transfer must be scaled by so that `result` (the op's sums, in
-    // per-area amounts; cellAreaMm2 turns them into volumes) stays within the intake limit.
-    double intakeScale(const ToolResult& result, double cellAreaMm2) const;
 };
+
+// The strength at which an op with an intake limit (ToolOp::limitsIntake) takes as much as
+// the tool has room for and no more. The water an op gains grows with its strength, but not in
+// proportion (a fraction f over e applications is 1 - (1 - f)^e), so the steppers search: run
+// the op, hand its result to next(); while it returns true, put the canvas back and run again
+// at `strength`. It settles on a strength whose gain is within the limit and, where the op would
+// take more, at least 99.9% of it (regula falsi between the best run within and the least run
+// over the limit; after kMaxRuns runs, or with no room at all, the best run within, which may be
+// the op at strength 0).
+class IntakeSearch
+{
+public:
+    static constexpr int kMaxRuns = 10;
+    // cellAreaMm2 turns the results' per-area sums into volumes.
+    IntakeSearch(const ToolOp& op, double cellAreaMm2);
+    // The result of the run at `strength` (the op's own first). True: run again at `strength`.
+    bool next(const ToolResult& result, double& strength);
+
+private:
+    double m_limit;
+    double m_cellArea;
+    int m_runs = 0;
+    bool m_final = false;
+    int m_side = 0;                    // the end the last run replaced: -1 within, 1 over
+    double m_lo = 0.0, m_loGain = 0.0; // strength and gain - target of the best run within the limit
+    double m_hi = 0.0, m_hiGain = 0.0; // of the least run over it
+};
+
+// kStrokeSpacing of the op's reach (its radius, or half the larger side of its sampled
+// footprint), at least one cell of cellMm: how far a contact tool moves for one application of
+// its strength. The application splits a fast stroke's samples into pieces this far apart.
+double strokeSpacingMm(const ToolOp& op, double cellMm);
+// How many applications of its strength a contact tool (Deposit, DryDeposit, RemovePigment)
+// makes over the op: dt times the faster of one per kToolRateSeconds (a tool held still or
+// crawling keeps working as long as it is held) and one per spacing travelled (a fast stroke
+// lays as much per distance). A rate, so that a device sampling faster, or a stroke split into
+// pieces, gives the same: a fraction f per application becomes 1 - (1 - f)^e over the op, an
+// amount f becomes e f. (With a 60 Hz mouse this is what one application per sample, or per
+// piece of a fast stroke, gave before.)
+double contactExposure(const ToolOp& op, double cellMm);
 
 // What an operation moved between the tool and the canvas, summed over cells (per-area
 // amounts times cell count, the same units as CanvasState::total).

@@ -779,6 +779,7 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
         staining[std::size_t(k)] = setup.pigments[std::size_t(k)].staining;
     p.set("uStaining", staining.data(), kMaxPigmentSlots);
     p.set("uExposure", float(op.dt / kToolRateSeconds));
+    p.set("uContactExposure", float(contactExposure(op, cellMm())));
     p.set("uFullWater", float(sp.fullWater));
     p.set("uWetThreshold", float(sp.wetThreshold));
     p.set("uGrainSoftness", float(sp.grainSoftness));
@@ -817,15 +818,9 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
     ToolResult r = runOnce();
     // A tool that may gain only so much (CpuStepper::apply): run again at a lower strength on
     // a fresh copy of the tiles (the state itself is not written yet).
+    IntakeSearch search(op, cellMm() * cellMm());
     double strength = op.strength;
-    const double cellArea = cellMm() * cellMm();
-    for (int tries = 0; tries < 4 && op.limitsIntake(); ++tries) {
-        ToolOp scaled = op;
-        scaled.strength = strength;
-        const double scale = scaled.intakeScale(r, cellArea);
-        if (scale >= 1.0)
-            break;
-        strength *= scale;
+    while (op.limitsIntake() && search.next(r, strength)) {
         p.set("uStrength", float(strength));
         copyIn();
         r = runOnce();

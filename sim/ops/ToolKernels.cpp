@@ -41,6 +41,45 @@ void dryPaint(const ToolTile& t, int i)
 
 } // namespace
 
+float fractionOver(float f, float e)
+{
+    if (e == 1.0f)
+        return f;
+    if (!(f < 1.0f))
+        return 1.0f;
+    if (!(f > 0.0f) || !(e > 0.0f))
+        return 0.0f;
+    // ln(1 - f) = 2 atanh t, t = -f / (2 - f) (from f itself, not from the rounded 1 - f); above
+    // f = 1/2, where 1 - f is exact, from (1 - f) = m 2^k, m in [0.5, 1), t = (m - 1) / (m + 1).
+    // Either way t is in [-1/3, 0], summed by the series to t^17.
+    constexpr float kLn2 = 0.693147182464599609375f; // ln 2 rounded to float, exactly
+    float t = 0.0f, kl = 0.0f;
+    if (f <= 0.5f) {
+        t = -f / (2.0f - f);
+    } else {
+        int k = 0;
+        const float m = std::frexp(1.0f - f, &k);
+        t = (m - 1.0f) / (m + 1.0f);
+        kl = float(k) * kLn2;
+    }
+    const float t2 = t * t;
+    float series = 1.0f / 17.0f;
+    for (int i = 15; i >= 1; i -= 2)
+        series = series * t2 + 1.0f / float(i);
+    const float y = e * (2.0f * t * series + kl);
+    // (1 - f)^e = exp(y) = 2^n exp(r), y = n ln 2 + r with |r| <= ln 2 / 2, exp(r) - 1 by its
+    // series to r^10 (kept apart from the 1, so that a small result keeps its digits).
+    const float n = std::floor(y / kLn2 + 0.5f);
+    if (n < -120.0f)
+        return 1.0f; // below the smallest normal float: nothing is left (no denormals, as on a GPU)
+    const float r = y - n * kLn2;
+    float p = 1.0f;
+    for (int i = 10; i >= 2; --i)
+        p = 1.0f + p * r / float(i);
+    const float em1 = r * p;
+    return n == 0.0f ? -em1 : 1.0f - std::ldexp(1.0f + em1, int(n));
+}
+
 void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSampler& fp, const ToolTile& t,
                    ToolResult& r)
 {
@@ -49,9 +88,11 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
     // The rate tools' fractions per kToolRateSeconds, over the op's dt: 1 - (1 - f)^(dt / T),
     // which n ops of dt / n compound to the same as one op of dt (exactly f at dt = T).
     const float exposure = float(op.dt / kToolRateSeconds);
-    const auto overDt = [exposure](float f) {
-        return exposure == 1.0f ? f : 1.0f - std::pow(1.0f - f, exposure);
-    };
+    const auto overDt = [exposure](float f) { return fractionOver(f, exposure); };
+    // The contact tools' applications of their strength over the op (contactExposure): a
+    // fraction f becomes 1 - (1 - f)^e, so that n ops of dt / n give what one op of dt gives.
+    const float contact = float(contactExposure(op, t.dx));
+    const auto overContact = [contact](float f) { return fractionOver(f, contact); };
     const bool impasto = !params.fluid && !params.dryMedium;
     // Rows and columns beyond the footprint's support weigh 0, so they are skipped unevaluated.
     const double support = fp.supportMm();
@@ -75,12 +116,14 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 if (h < float(op.drybrush))
                     break; // drybrush: the valleys stay out of reach
                 const float f = f0 * float(op.pressure) * strength;
+                const float fe = overContact(f);           // towards the load
+                const float fTake = overContact(f * 0.5f); // a drier brush picks up
                 if (impasto) {
                     // Paint volume towards the brush's load, pigment at the load's mix.
                     const float target = op.pigment.amount;
                     const float pv = t.volume[i];
                     if (target > pv) {
-                        const float add = (target - pv) * f;
+                        const float add = (target - pv) * fe;
                         t.volume[i] += add;
                         r.volumeGiven += add;
                         for (int k = 0; k < t.slots; ++k) {
@@ -90,7 +133,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                         }
                     } else if (pv > 0.0f) {
                         // A drier or emptier brush picks wet paint back up, pigment and all.
-                        const float frac = (pv - target) / pv * f * 0.5f;
+                        const float frac = (pv - target) / pv * fTake;
                         r.volumeTaken += pv * frac;
                         t.volume[i] -= pv * frac;
                         for (int k = 0; k < t.slots; ++k) {
@@ -108,11 +151,11 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     const float ww = t.water[i];
                     const float target = float(op.water);
                     if (target > ww) {
-                        const float add = (target - ww) * f;
+                        const float add = (target - ww) * fe;
                         t.water[i] += add;
                         r.waterGiven += add;
                     } else {
-                        const float take = (ww - target) * f * 0.5f;
+                        const float take = (ww - target) * fTake;
                         t.water[i] -= take;
                         r.waterTaken += take;
                     }
@@ -122,17 +165,19 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     const float b = wsum > 0.0f ? op.pigment.amount * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
                     float& g = t.suspended[k][i];
                     if (b > g) {
-                        const float add = (b - g) * f;
+                        const float add = (b - g) * fe;
                         g += add;
                         r.pigmentGiven[std::size_t(k)] += add;
                     } else {
-                        const float take = (g - b) * f * 0.5f;
+                        const float take = (g - b) * fTake;
                         g -= take;
                         r.pigmentTaken[std::size_t(k)] += take;
                         // Scrubbing lifts a little settled pigment, less for staining ones
                         // (as the paper transfer's lifting: in inverse proportion).
                         float& d = t.deposited[k][i];
-                        const float lift = d * f * 0.05f / t.staining[k];
+                        // At most all of it: a pigment of staining below 0.05 (down to 0.01 is
+                        // valid) gave a fraction above 1 and a negative deposit.
+                        const float lift = d * overContact(std::min(1.0f, f * 0.05f / t.staining[k]));
                         d -= lift;
                         r.pigmentTaken[std::size_t(k)] += lift;
                     }
@@ -146,7 +191,8 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 const float p = float(op.pressure);
                 const float soft = float(params.grainSoftness);
                 const float grain = smoothstep(1.0f - p - soft, 1.0f - p + soft, h);
-                const float f = f0 * strength * grain * float(params.dryAmount);
+                // An amount, not a fraction: contact applications of it (the tooth's room caps it).
+                const float f = f0 * strength * grain * float(params.dryAmount) * contact;
                 float present = 0.0f;
                 for (int k = 0; k < t.slots; ++k)
                     present += t.deposited[k][i];
@@ -193,7 +239,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 break;
             }
             case ToolKind::RemovePigment: {
-                const float f = std::clamp(f0 * strength, 0.0f, 1.0f);
+                const float f = overContact(std::clamp(f0 * strength, 0.0f, 1.0f));
                 for (int k = 0; k < t.slots; ++k) {
                     if (wsum > 0.0f && op.pigment.weights[std::size_t(k)] <= 0.0f)
                         continue;

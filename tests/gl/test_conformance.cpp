@@ -376,6 +376,18 @@ void TestConformance::pointwiseTools()
                 t.seed = 99u + unsigned(k);
                 r.push_back(st.apply(t));
             }
+        // The contact tools at their rate (contactExposure): a 240 Hz sample of a crawl, a 50 ms
+        // one held still, and a quick stroke (several applications in one op).
+        const std::pair<double, double> samples[] = {{1.0 / 240, 3.0}, {0.05, 0.0}, {1.0 / 60, 200.0}};
+        for (ToolKind k : {ToolKind::Deposit, ToolKind::RemovePigment})
+            for (const auto& [dt, vx] : samples) {
+                ToolOp t = deposit(c + 1.0, c - 2.0, 3.0, 0.2, 0, 0.6f);
+                t.kind = k;
+                t.dt = dt;
+                t.vx = vx;
+                t.strength = 0.4;
+                r.push_back(st.apply(t));
+            }
         st.step(1.0 / 30);
     });
 }
@@ -423,6 +435,9 @@ void TestConformance::dryMedia()
             for (int i = 0; i < 6; ++i) {
                 ToolOp op = deposit(c - 6 + 2 * i, c + 0.5 * i, 2.5, 0.0, i % 2, 0.6f);
                 op.pressure = 0.3 + 0.1 * i;
+                // Other intervals and speeds than one application's (contactExposure).
+                op.dt = i < 3 ? 1.0 / 60 : 1.0 / (40 * i);
+                op.vx = 50.0 * (i % 3);
                 r.push_back(st.apply(op));
             }
             for (int i = 0; i < 10; ++i) {

@@ -40,7 +40,7 @@ inline ToolOp deposit(double x, double y, double radius, double water, int slot,
         op.pigment.weights[std::size_t(slot)] = 1.0f;
         op.pigment.amount = amount;
     }
-    op.dt = 0.0;
+    op.dt = kToolRateSeconds; // held still: one application of its strength (contactExposure)
     return op;
 }
 

@@ -492,6 +492,59 @@ private Q_SLOTS:
         QCOMPARE(copy.water(), load.water());
     }
 
+    // The intake search settles on a strength whose gain is within the limit and at least 99.9%
+    // of it, although the gain is not proportional to the strength (a fraction over several
+    // applications, 1 - (1 - s f)^e: convex for e < 1, concave for e > 1, and a mix of cells
+    // that give and take); with no room left it settles on strength 0.
+    void intakeSearchSettlesWithinTheLimit_data()
+    {
+        QTest::addColumn<double>("exposure");
+        QTest::addColumn<double>("limit"); // of the gain at full strength
+        QTest::newRow("a quarter application, half the gain") << 0.25 << 0.5;
+        QTest::newRow("three applications, a tenth") << 3.0 << 0.1;
+        QTest::newRow("one application, 99%") << 1.0 << 0.99;
+        QTest::newRow("a twentieth application, 1e-4") << 0.05 << 1e-4;
+        QTest::newRow("no room") << 0.5 << 0.0;
+        QTest::newRow("room enough") << 0.5 << 1.5;
+    }
+    void intakeSearchSettlesWithinTheLimit()
+    {
+        QFETCH(double, exposure);
+        QFETCH(double, limit);
+        // Two cells take (fractions 0.9 and 0.3 of what they hold), one gives.
+        auto gain = [&](double s) {
+            auto frac = [&](double f) { return 1.0 - std::pow(1.0 - s * f, exposure); };
+            return 10.0 * frac(0.9) + 6.0 * frac(0.3) - 3.0 * frac(0.6);
+        };
+        ToolOp op;
+        op.kind = ToolKind::Deposit;
+        op.strength = 1.0;
+        op.maxWaterIntake = limit * gain(1.0);
+        const double cellArea = 0.01;
+        IntakeSearch search(op, cellArea);
+        double s = op.strength, g = gain(s);
+        int runs = 1;
+        auto result = [&](double v) {
+            ToolResult r;
+            r.waterTaken = v / cellArea;
+            return r;
+        };
+        while (search.next(result(g), s)) {
+            g = gain(s);
+            ++runs;
+        }
+        qInfo("exposure %.2f, limit %.4g: strength %.6f gains %.6g of %.6g in %d runs", exposure, limit, s, g,
+              op.maxWaterIntake, runs);
+        QVERIFY(runs <= IntakeSearch::kMaxRuns + 1);
+        QVERIFY(g <= op.maxWaterIntake);
+        if (limit >= 1.0)
+            QCOMPARE(runs, 1);
+        else if (limit == 0.0)
+            QCOMPARE(s, 0.0);
+        else
+            QVERIFY(g >= 0.999 * op.maxWaterIntake);
+    }
+
     // fill() refuses a footprint area that is not a number or negative; poseFor a NaN pressure.
     void badFootprintAreaAndPressureRefused()
     {

@@ -31,6 +31,8 @@ private Q_SLOTS:
     void scrubbingLiftsStainingPigmentLess();
     void rateToolsActForTheirTime_data();
     void rateToolsActForTheirTime();
+    void contactToolsActAtARate_data();
+    void contactToolsActAtARate();
     void paperIsDeterministicAndResolutionIndependent();
     void fillIsDeterministicAndFast();
 };
@@ -471,6 +473,72 @@ void TestSimMedia::rateToolsActForTheirTime()
         QVERIFY(std::abs(c - c15) <= 1e-4 * std::max(1.0, c15));
     for (double m : {m60, m240})
         QVERIFY(std::abs(m - m15) <= 1e-4 * m15);
+}
+
+// The contact tools (brush, pastel and pencil, pigment eraser) apply their strength at a rate
+// (contactExposure): held still or crawling (slower than a few tenths of their size per 1/60 s)
+// once per 1/60 s, so a 240 Hz pen lays what a 60 Hz mouse lays along the same way in the same
+// time. They used to apply it once per sample: four times as often at 240 Hz.
+void TestSimMedia::contactToolsActAtARate_data()
+{
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<int>("medium");
+    QTest::addColumn<double>("speed"); // mm/s
+    QTest::newRow("brush held still") << int(ToolKind::Deposit) << int(Medium::Watercolour) << 0.0;
+    QTest::newRow("brush crawling") << int(ToolKind::Deposit) << int(Medium::Watercolour) << 4.0;
+    QTest::newRow("oil brush crawling") << int(ToolKind::Deposit) << int(Medium::Impasto) << 4.0;
+    QTest::newRow("pastel crawling") << int(ToolKind::DryDeposit) << int(Medium::Pastel) << 4.0;
+    QTest::newRow("pigment eraser crawling")
+        << int(ToolKind::RemovePigment) << int(Medium::Watercolour) << 4.0;
+}
+
+void TestSimMedia::contactToolsActAtARate()
+{
+    QFETCH(int, kind);
+    QFETCH(int, medium);
+    QFETCH(double, speed);
+    LayerSetup s = setup(64, 16.0, Medium(medium), Substrate::ColdPress,
+                         {curtis("Cadmium Red"), curtis("Cerulean Blue")});
+    CpuStepper seed(s, 1);
+    if (ToolKind(kind) == ToolKind::RemovePigment) {
+        seed.apply(deposit(8, 8, 7.0, 0.4, 0, 0.6f));
+        seed.step(0.1);
+    }
+    const CanvasState s0 = seed.state();
+    const double T = 0.1;
+    auto stroke = [&](int samples) {
+        CpuStepper st(s, 1);
+        st.setState(s0);
+        for (int i = 0; i < samples; ++i) {
+            const double dt = T / samples;
+            ToolOp op = deposit(6 + speed * i * dt, 8, 3.0, 0.3,
+                                ToolKind(kind) == ToolKind::RemovePigment ? -1 : 1, 0.8f);
+            op.kind = ToolKind(kind);
+            op.vx = speed;
+            op.strength = 0.05;
+            op.dt = dt;
+            st.apply(op);
+        }
+        return st.state();
+    };
+    const CanvasState a = stroke(6), b = stroke(24); // 60 and 240 Hz
+    const int channels[] = {int(Channel::Water),
+                            int(Channel::PaintVolume),
+                            CanvasState::suspendedChannel(0),
+                            CanvasState::depositedChannel(0),
+                            CanvasState::suspendedChannel(1),
+                            CanvasState::depositedChannel(1)};
+    double changed = 0.0, apart = 0.0;
+    for (int c : channels)
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                const double v0 = s0.grid().at(c, x, y), va = a.grid().at(c, x, y), vb = b.grid().at(c, x, y);
+                changed += std::abs(va - v0);
+                apart += std::abs(vb - va);
+            }
+    qInfo("changed %.4f at 60 Hz; 240 Hz differs by %.4f (%.2f%%)", changed, apart, 100.0 * apart / changed);
+    QVERIFY(changed > 0.0);
+    QVERIFY2(apart <= 0.02 * changed, qPrintable(QStringLiteral("%1 of %2").arg(apart).arg(changed)));
 }
 
 void TestSimMedia::paperIsDeterministicAndResolutionIndependent()

@@ -5,6 +5,7 @@
 #include <ops/FootprintSampler.h>
 #include <ops/PaperTransfer.h>
 #include <ops/RelaxDivergence.h>
+#include <ops/ToolKernels.h>
 #include <ops/WaterVelocity.h>
 #include <ops/Window.h>
 #include <sim/CpuStepper.h>
@@ -45,6 +46,7 @@ private Q_SLOTS:
     void pigmentDiffusionSpreadsAsItsCoefficient();
     void paperTransferPassCounts_data();
     void paperTransferPassCounts();
+    void fractionOverApplications();
     void evenlyMixedPigmentStaysEven_data();
     void evenlyMixedPigmentStaysEven();
     void paintFollowsFinger();
@@ -1186,6 +1188,34 @@ void TestSimTransport::paperTransferPassCounts()
     QFETCH(double, dx);
     QFETCH(int, passes);
     QCOMPARE(ops::paperTransferPasses(pigment, capillary, drift, dt, dx), passes);
+}
+
+// 1 - (1 - f)^e in basic float operations (the GL shader's same bits) against std::pow in
+// double: within 2e-6 of the result relative (a few float ulps, also for a tiny f, where 1 - f
+// rounded in float, as 1 - std::pow(1 - f, e) has it, lost 1% at f = 1e-6), exact at the ends
+// (f = 0 and 1, e = 1 and 0), and compounding: e applications then e' make e + e'.
+void TestSimTransport::fractionOverApplications()
+{
+    double worst = 0.0;
+    for (float f : {1e-6f, 1e-3f, 0.01f, 0.05f, 0.3f, 0.5f, 0.7f, 0.95f, 0.999f})
+        for (float e : {1e-4f, 0.01f, 0.25f, 0.5f, 0.999f, 1.5f, 3.0f, 17.0f, 240.0f, 6e5f}) {
+            const double want = 1.0 - std::pow(1.0 - double(f), double(e));
+            const double got = ops::fractionOver(f, e);
+            worst = std::max(worst, std::abs(got - want) / want);
+            QVERIFY2(std::abs(got - want) <= 2e-6 * want + 1e-12,
+                     qPrintable(QStringLiteral("f %1 e %2: %3, want %4").arg(f).arg(e).arg(got).arg(want)));
+            QVERIFY(got >= 0.0 && got <= 1.0);
+        }
+    qInfo("worst relative difference from std::pow in double: %.3g", worst);
+    for (float e : {0.3f, 1.0f, 7.0f}) {
+        QCOMPARE(ops::fractionOver(0.0f, e), 0.0f);
+        QCOMPARE(ops::fractionOver(1.0f, e), 1.0f);
+    }
+    QCOMPARE(ops::fractionOver(0.37f, 1.0f), 0.37f);
+    QCOMPARE(ops::fractionOver(0.37f, 0.0f), 0.0f);
+    const float a = ops::fractionOver(0.2f, 0.75f), b = ops::fractionOver(0.2f, 2.25f);
+    const float both = 1.0f - (1.0f - a) * (1.0f - b);
+    QVERIFY(std::abs(both - ops::fractionOver(0.2f, 3.0f)) <= 2e-6f);
 }
 
 #include "test_sim_transport.moc"

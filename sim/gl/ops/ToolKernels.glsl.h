@@ -27,6 +27,7 @@ uniform float uWsum;
 uniform float uWeights[16];
 uniform float uStaining[16];
 uniform float uExposure;
+uniform float uContactExposure; // contactExposure(op, cell size), in float as on the CPU
 uniform float uFullWater;
 uniform float uWetThreshold;
 uniform float uGrainSoftness;
@@ -46,13 +47,74 @@ float smoothstepF(float a, float b, float x)
     precise float r = t * t * (3.0 - 2.0 * t);
     return r;
 }
+// ops::fractionOver, operation for operation: 1 - (1 - f)^e, the same bits as on the CPU.
+float fractionOver(float f, float e)
+{
+    if (e == 1.0)
+        return f;
+    if (!(f < 1.0))
+        return 1.0;
+    if (!(f > 0.0) || !(e > 0.0))
+        return 0.0;
+    const float kLn2 = 0.693147182464599609375;
+    precise float t;
+    precise float kl = 0.0;
+    if (f <= 0.5) {
+        precise float d = 2.0 - f;
+        precise float q0 = f / d;
+        t = -q0;
+    } else {
+        int k;
+        precise float x = 1.0 - f;
+        precise float m = frexp(x, k);
+        precise float a = m - 1.0;
+        precise float b = m + 1.0;
+        t = a / b;
+        kl = float(k) * kLn2;
+    }
+    precise float t2 = t * t;
+    precise float series = 1.0 / 17.0;
+    for (int i = 15; i >= 1; i -= 2) {
+        precise float inv = 1.0 / float(i);
+        precise float st = series * t2;
+        series = st + inv;
+    }
+    precise float tt = 2.0 * t;
+    precise float ts = tt * series;
+    precise float lnx = ts + kl;
+    precise float y = e * lnx;
+    precise float yq = y / kLn2;
+    precise float yh = yq + 0.5;
+    float n = floor(yh);
+    if (n < -120.0)
+        return 1.0;
+    precise float nl = n * kLn2;
+    precise float r = y - nl;
+    precise float p = 1.0;
+    for (int i = 10; i >= 2; --i) {
+        precise float pr = p * r;
+        precise float pd = pr / float(i);
+        p = 1.0 + pd;
+    }
+    precise float em1 = r * p;
+    if (n == 0.0) {
+        precise float neg = -em1;
+        return neg;
+    }
+    precise float one = 1.0 + em1;
+    precise float xe = ldexp(one, int(n));
+    precise float res = 1.0 - xe;
+    return res;
+}
 // A rate tool's fraction per kToolRateSeconds over the op's dt (ops/ToolKernels).
 float overDt(float f)
 {
-    if (uExposure == 1.0)
-        return f;
-    precise float r = 1.0 - pow(1.0 - f, uExposure);
-    return r;
+    return fractionOver(f, uExposure);
+}
+// A contact tool's fraction per application over the op's applications (ToolOp.h).
+float overContact(float f)
+{
+    return fractionOver(f, uContactExposure);
 }
 void settle(int i)
 {
@@ -92,11 +154,13 @@ void main()
         if (h < uDrybrush)
             return;
         precise float f = f0 * uPressure * uStrength;
+        precise float fe = overContact(f);
+        precise float fTake = overContact(f * 0.5);
         if (uImpasto != 0) {
             float target = uAmount;
             float pv = WK(2);
             if (target > pv) {
-                precise float add = (target - pv) * f;
+                precise float add = (target - pv) * fe;
                 precise float nv = pv + add;
                 WK(2) = nv;
                 RES(5) = add;
@@ -107,7 +171,7 @@ void main()
                     RES(7 + k) = g;
                 }
             } else if (pv > 0.0) {
-                precise float frac = (pv - target) / pv * f * 0.5;
+                precise float frac = (pv - target) / pv * fTake;
                 precise float taken = pv * frac;
                 RES(4) = taken;
                 precise float nv = pv - taken;
@@ -127,12 +191,12 @@ void main()
             float ww = WK(0);
             float target = uWater;
             if (target > ww) {
-                precise float add = (target - ww) * f;
+                precise float add = (target - ww) * fe;
                 precise float nw = ww + add;
                 WK(0) = nw;
                 RES(3) = add;
             } else {
-                precise float take = (ww - target) * f * 0.5;
+                precise float take = (ww - target) * fTake;
                 precise float nw = ww - take;
                 WK(0) = nw;
                 RES(0) = take;
@@ -142,17 +206,18 @@ void main()
             precise float b = uWsum > 0.0 ? uAmount * uWeights[k] / uWsum : 0.0;
             float g = WK(5 + k);
             if (b > g) {
-                precise float add = (b - g) * f;
+                precise float add = (b - g) * fe;
                 precise float ng = g + add;
                 WK(5 + k) = ng;
                 RES(7 + k) = add;
             } else {
-                precise float take = (g - b) * f * 0.5;
+                precise float take = (g - b) * fTake;
                 precise float ng = g - take;
                 WK(5 + k) = ng;
                 RES(7 + S + 2 * k) = take;
                 float d = WK(5 + S + k);
-                precise float lift = d * f * 0.05 / uStaining[k];
+                precise float lf = min(1.0, f * 0.05 / uStaining[k]);
+                precise float lift = d * overContact(lf);
                 precise float nd = d - lift;
                 WK(5 + S + k) = nd;
                 RES(7 + S + 2 * k + 1) = lift;
@@ -170,7 +235,7 @@ void main()
         precise float lo = 1.0 - p - soft;
         precise float hi = 1.0 - p + soft;
         float grain = smoothstepF(lo, hi, h);
-        precise float f = f0 * uStrength * grain * uDryAmount;
+        precise float f = f0 * uStrength * grain * uDryAmount * uContactExposure;
         precise float present = 0.0;
         for (int k = 0; k < S; ++k)
             present = present + WK(5 + S + k);
@@ -219,11 +284,12 @@ void main()
     }
     precise float f = clamp(f0 * uStrength, 0.0, 1.0);
     if (uKind == 3) { // RemovePigment
+        precise float fe = overContact(f);
         for (int k = 0; k < S; ++k) {
             if (uWsum > 0.0 && uWeights[k] <= 0.0)
                 continue;
-            precise float tg = WK(5 + k) * f;
-            precise float td = WK(5 + S + k) * f;
+            precise float tg = WK(5 + k) * fe;
+            precise float td = WK(5 + S + k) * fe;
             precise float ng = WK(5 + k) - tg;
             precise float nd = WK(5 + S + k) - td;
             WK(5 + k) = ng;
