@@ -116,7 +116,8 @@ bool IntakeSearch::next(const ToolResult& r, double& strength)
     }
     // Illinois regula falsi on gain - target, aimed a little inside the limit so that the float
     // rounding of a run cannot tip it over: when one end is kept twice in a row, its value is
-    // halved (the gain is convex in the strength, so plain regula falsi creeps from below).
+    // halved (a cell's fraction 1 - (1 - s f)^e is convex in the strength s for e < 1 and concave
+    // for e > 1, so plain regula falsi creeps from one side).
     const double target = m_limit * (1.0 - 5e-4);
     if (m_runs == 1)
         m_loGain = -target; // strength 0 gains nothing

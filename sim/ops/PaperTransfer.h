@@ -3,8 +3,9 @@
 // (stronger towards the edge of the wet area, by 1 - M'), capillary diffusion in the paper (Curtis's
 // rule, as conservative face fluxes), pigment deposition and lifting (Curtis
 // TransferPigment in Van Laerhoven's time-explicit form, with granulation by paper height),
-// the drift of granulating pigment down the paper relief into its valleys (fraction
-// min(1/8, k gamma dt (h_a - h_b) / dx^2) of the higher cell's suspended pigment), the
+// the drift of granulating pigment down the paper relief into its valleys through the surface
+// water (fraction k gamma dt (h_a - h_b) relief / dx^2 of the higher cell's suspended pigment,
+// all of a donor's downhill faces together at most half of it), the
 // diffusion of suspended pigment between wet cells (what makes wet-on-wet bloom softly): it
 // evens out concentrations in the water, face flux r min(t_a, t_b) (g_a / t_a - g_b / t_b)
 // with t the cell's surface water at the start of the pass (the paper's holds no pigment; a

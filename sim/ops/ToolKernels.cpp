@@ -43,16 +43,21 @@ void dryPaint(const ToolTile& t, int i)
 
 float fractionOver(float f, float e)
 {
+    if (!(e > 0.0f))
+        return 0.0f;
     if (e == 1.0f)
         return f;
     if (!(f < 1.0f))
         return 1.0f;
-    if (!(f > 0.0f) || !(e > 0.0f))
+    if (!(f > 0.0f))
         return 0.0f;
     // ln(1 - f) = 2 atanh t, t = -f / (2 - f) (from f itself, not from the rounded 1 - f); above
     // f = 1/2, where 1 - f is exact, from (1 - f) = m 2^k, m in [0.5, 1), t = (m - 1) / (m + 1).
-    // Either way t is in [-1/3, 0], summed by the series to t^17.
-    constexpr float kLn2 = 0.693147182464599609375f; // ln 2 rounded to float, exactly
+    // Either way t is in [-1/3, 0], summed by the series to t^15 (the next term below 1e-8).
+    // Constants are floats written out exactly, and the only divisions are the two by data (a
+    // shader compiler may turn a division by a constant into a multiplication by its inverse).
+    constexpr float kLn2 = 0.693147182464599609375f;      // ln 2 rounded to float
+    constexpr float kInvLn2 = 1.44269502162933349609375f; // 1 / ln 2 rounded to float
     float t = 0.0f, kl = 0.0f;
     if (f <= 0.5f) {
         t = -f / (2.0f - f);
@@ -63,19 +68,30 @@ float fractionOver(float f, float e)
         kl = float(k) * kLn2;
     }
     const float t2 = t * t;
-    float series = 1.0f / 17.0f;
-    for (int i = 15; i >= 1; i -= 2)
-        series = series * t2 + 1.0f / float(i);
+    float series = 0.066666670143604278564453125f;         // 1/15
+    series = series * t2 + 0.076923079788684844970703125f; // 1/13
+    series = series * t2 + 0.0909090936183929443359375f;   // 1/11
+    series = series * t2 + 0.111111111938953399658203125f; // 1/9
+    series = series * t2 + 0.14285714924335479736328125f;  // 1/7
+    series = series * t2 + 0.20000000298023223876953125f;  // 1/5
+    series = series * t2 + 0.3333333432674407958984375f;   // 1/3
+    series = series * t2 + 1.0f;
     const float y = e * (2.0f * t * series + kl);
     // (1 - f)^e = exp(y) = 2^n exp(r), y = n ln 2 + r with |r| <= ln 2 / 2, exp(r) - 1 by its
-    // series to r^10 (kept apart from the 1, so that a small result keeps its digits).
-    const float n = std::floor(y / kLn2 + 0.5f);
+    // series to r^8 (the next term below 1e-9; kept apart from the 1, so that a small result keeps
+    // its digits).
+    const float n = std::floor(y * kInvLn2 + 0.5f);
     if (n < -120.0f)
         return 1.0f; // below the smallest normal float: nothing is left (no denormals, as on a GPU)
     const float r = y - n * kLn2;
     float p = 1.0f;
-    for (int i = 10; i >= 2; --i)
-        p = 1.0f + p * r / float(i);
+    p = 1.0f + p * r * 0.125f;                        // 1/8
+    p = 1.0f + p * r * 0.14285714924335479736328125f; // 1/7
+    p = 1.0f + p * r * 0.16666667163372039794921875f; // 1/6
+    p = 1.0f + p * r * 0.20000000298023223876953125f; // 1/5
+    p = 1.0f + p * r * 0.25f;                         // 1/4
+    p = 1.0f + p * r * 0.3333333432674407958984375f;  // 1/3
+    p = 1.0f + p * r * 0.5f;                          // 1/2
     const float em1 = r * p;
     return n == 0.0f ? -em1 : 1.0f - std::ldexp(1.0f + em1, int(n));
 }
@@ -116,14 +132,19 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 if (h < float(op.drybrush))
                     break; // drybrush: the valleys stay out of reach
                 const float f = f0 * float(op.pressure) * strength;
-                const float fe = overContact(f);           // towards the load
-                const float fTake = overContact(f * 0.5f); // a drier brush picks up
+                // Towards the load, and a drier brush's pickup at half that: each worked out
+                // once per cell, where it is needed (fractionOver costs some 50 operations).
+                float feCached = -1.0f, fTakeCached = -1.0f;
+                const auto give = [&] { return feCached >= 0.0f ? feCached : (feCached = overContact(f)); };
+                const auto pick = [&] {
+                    return fTakeCached >= 0.0f ? fTakeCached : (fTakeCached = overContact(f * 0.5f));
+                };
                 if (impasto) {
                     // Paint volume towards the brush's load, pigment at the load's mix.
                     const float target = op.pigment.amount;
                     const float pv = t.volume[i];
                     if (target > pv) {
-                        const float add = (target - pv) * fe;
+                        const float add = (target - pv) * give();
                         t.volume[i] += add;
                         r.volumeGiven += add;
                         for (int k = 0; k < t.slots; ++k) {
@@ -133,7 +154,7 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                         }
                     } else if (pv > 0.0f) {
                         // A drier or emptier brush picks wet paint back up, pigment and all.
-                        const float frac = (pv - target) / pv * fTake;
+                        const float frac = (pv - target) / pv * pick();
                         r.volumeTaken += pv * frac;
                         t.volume[i] -= pv * frac;
                         for (int k = 0; k < t.slots; ++k) {
@@ -151,11 +172,11 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     const float ww = t.water[i];
                     const float target = float(op.water);
                     if (target > ww) {
-                        const float add = (target - ww) * fe;
+                        const float add = (target - ww) * give();
                         t.water[i] += add;
                         r.waterGiven += add;
                     } else {
-                        const float take = (ww - target) * fTake;
+                        const float take = (ww - target) * pick();
                         t.water[i] -= take;
                         r.waterTaken += take;
                     }
@@ -165,11 +186,14 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                     const float b = wsum > 0.0f ? op.pigment.amount * op.pigment.weights[std::size_t(k)] / wsum : 0.0f;
                     float& g = t.suspended[k][i];
                     if (b > g) {
-                        const float add = (b - g) * fe;
+                        const float add = (b - g) * give();
                         g += add;
                         r.pigmentGiven[std::size_t(k)] += add;
                     } else {
-                        const float take = (g - b) * fTake;
+                        // (Nothing to pick up where the cell holds the brush's concentration,
+                        // and nothing to lift where nothing settled: the same numbers without
+                        // working out their fractions.)
+                        const float take = g > b ? (g - b) * pick() : 0.0f;
                         g -= take;
                         r.pigmentTaken[std::size_t(k)] += take;
                         // Scrubbing lifts a little settled pigment, less for staining ones
@@ -177,7 +201,8 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                         float& d = t.deposited[k][i];
                         // At most all of it: a pigment of staining below 0.05 (down to 0.01 is
                         // valid) gave a fraction above 1 and a negative deposit.
-                        const float lift = d * overContact(std::min(1.0f, f * 0.05f / t.staining[k]));
+                        const float lift =
+                            d > 0.0f ? d * overContact(std::min(1.0f, f * 0.05f / t.staining[k])) : 0.0f;
                         d -= lift;
                         r.pigmentTaken[std::size_t(k)] += lift;
                     }

@@ -30,11 +30,12 @@ struct ToolTile
 };
 
 // 1 - (1 - f)^e: what a fraction f per application does over e applications (the rate tools'
-// exposure, the contact tools' contactExposure), f in [0, 1], e >= 0; exactly f at e = 1, 0 at
-// f = 0, 1 at f = 1. In float +, -, *, /, floor, frexp and ldexp only, each rounded as written
-// (ug::sim is built with -ffp-contract=off), so the GL backend's shader, which spells out the same
-// operations, gets the same bits (std::pow and GLSL's pow differ in their last bits). Within a
-// few float ulps of std::pow.
+// exposure, the contact tools' contactExposure), f in [0, 1], e >= 0; 0 at e = 0 or f = 0,
+// exactly f at e = 1, 1 at f = 1 (e > 0). In float +, -, *, floor, frexp, ldexp and two
+// divisions by data only, each rounded as written (ug::sim is built with -ffp-contract=off), so
+// the GL backend's shader, which spells out the same operations, gets the same bits where its
+// division is IEEE (llvmpipe; std::pow and GLSL's pow differ in their last bits). Within
+// 4e-7 (relative) of the exact value.
 float fractionOver(float f, float e);
 
 // Sums over the tile's cells (ToolResult without cellsTouched's meaning changed).

@@ -1213,6 +1213,7 @@ void TestSimTransport::fractionOverApplications()
     }
     QCOMPARE(ops::fractionOver(0.37f, 1.0f), 0.37f);
     QCOMPARE(ops::fractionOver(0.37f, 0.0f), 0.0f);
+    QCOMPARE(ops::fractionOver(1.0f, 0.0f), 0.0f); // no application at all, even of a full one
     const float a = ops::fractionOver(0.2f, 0.75f), b = ops::fractionOver(0.2f, 2.25f);
     const float both = 1.0f - (1.0f - a) * (1.0f - b);
     QVERIFY(std::abs(both - ops::fractionOver(0.2f, 3.0f)) <= 2e-6f);

@@ -50,13 +50,16 @@ float smoothstepF(float a, float b, float x)
 // ops::fractionOver, operation for operation: 1 - (1 - f)^e, the same bits as on the CPU.
 float fractionOver(float f, float e)
 {
+    if (!(e > 0.0))
+        return 0.0;
     if (e == 1.0)
         return f;
     if (!(f < 1.0))
         return 1.0;
-    if (!(f > 0.0) || !(e > 0.0))
+    if (!(f > 0.0))
         return 0.0;
     const float kLn2 = 0.693147182464599609375;
+    const float kInvLn2 = 1.44269502162933349609375;
     precise float t;
     precise float kl = 0.0;
     if (f <= 0.5) {
@@ -73,17 +76,27 @@ float fractionOver(float f, float e)
         kl = float(k) * kLn2;
     }
     precise float t2 = t * t;
-    precise float series = 1.0 / 17.0;
-    for (int i = 15; i >= 1; i -= 2) {
-        precise float inv = 1.0 / float(i);
-        precise float st = series * t2;
-        series = st + inv;
-    }
+    precise float series = 0.066666670143604278564453125; // 1/15
+    precise float st;
+    st = series * t2;
+    series = st + 0.076923079788684844970703125; // 1/13
+    st = series * t2;
+    series = st + 0.0909090936183929443359375; // 1/11
+    st = series * t2;
+    series = st + 0.111111111938953399658203125; // 1/9
+    st = series * t2;
+    series = st + 0.14285714924335479736328125; // 1/7
+    st = series * t2;
+    series = st + 0.20000000298023223876953125; // 1/5
+    st = series * t2;
+    series = st + 0.3333333432674407958984375; // 1/3
+    st = series * t2;
+    series = st + 1.0;
     precise float tt = 2.0 * t;
     precise float ts = tt * series;
     precise float lnx = ts + kl;
     precise float y = e * lnx;
-    precise float yq = y / kLn2;
+    precise float yq = y * kInvLn2;
     precise float yh = yq + 0.5;
     float n = floor(yh);
     if (n < -120.0)
@@ -91,11 +104,29 @@ float fractionOver(float f, float e)
     precise float nl = n * kLn2;
     precise float r = y - nl;
     precise float p = 1.0;
-    for (int i = 10; i >= 2; --i) {
-        precise float pr = p * r;
-        precise float pd = pr / float(i);
-        p = 1.0 + pd;
-    }
+    precise float pr;
+    precise float pd;
+    pr = p * r;
+    pd = pr * 0.125; // 1/8
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.14285714924335479736328125; // 1/7
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.16666667163372039794921875; // 1/6
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.20000000298023223876953125; // 1/5
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.25; // 1/4
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.3333333432674407958984375; // 1/3
+    p = 1.0 + pd;
+    pr = p * r;
+    pd = pr * 0.5; // 1/2
+    p = 1.0 + pd;
     precise float em1 = r * p;
     if (n == 0.0) {
         precise float neg = -em1;
