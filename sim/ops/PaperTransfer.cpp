@@ -72,6 +72,17 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     for (int k = 0; k < p.slots; ++k)
         anyDrift = anyDrift || p.granulationDrift * p.granulation[std::size_t(k)] > 0.0f;
     alignas(64) float downInv[kRs * kRs]; // 1 / downhill sum (+inf on a cell with none)
+    // 1 where the drift may carry pigment in or out: surface water at the pass's start and the
+    // step's wet mask (a cell dried in an earlier pass, or wet only in its paper, is not).
+    alignas(64) float carries[kRs * kRs];
+    if (anyDrift)
+        for (int y = -1; y < kT + 1; ++y) {
+            const float* __restrict w = in.water->row(y);
+            const float* __restrict m = in.wetMask->row(y);
+            float* __restrict cr = carries + (y + 1) * kRs + 1;
+            for (int x = -1; x < kT + 1; ++x)
+                cr[x] = (w[x] > 0.0f) & (m[x] > 0.0f) ? 1.0f : 0.0f;
+        }
     if (anyDrift)
         for (int y = -1; y < kT + 1; ++y) {
             const float* __restrict h = in.height->row(y);
@@ -217,20 +228,30 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             const float* __restrict ir = waterInv + (y + 1) * kRs + 1;
             const float* __restrict iUp = ir - kRs;
             const float* __restrict iDn = ir + kRs;
-            const float* __restrict lr = downInv + (y + 1) * kRs + 1;
-            const float* __restrict lUp = lr - kRs;
-            const float* __restrict lDn = lr + kRs;
-            // Through the surface water only: a face with a dry side (no water at the pass's
-            // start, also where the step's wet mask still counts it wet: dried in an earlier
-            // pass, or wet only in the paper) carries nothing, as the diffusion's min(t_a, t_b).
-            auto down = [=](float ga, float ha, float la, float ta, float gb, float hb, float lb, float tb,
-                            float ma) {
-                const float dh = ha - hb;
-                const float fa = drift * dh * minSelect(1.0f, driftCap * la) * ga;
-                const float fb = -(-drift * dh * minSelect(1.0f, driftCap * lb) * gb);
-                const float f = dh > 0.0f ? fa : fb;
-                const bool carried = (ma > 0.0f) & (minSelect(ta, tb) > 0.0f);
-                return carried ? f : 0.0f;
+            // Each donor's pigment that may drift, min(1, c / S) g, on rows y - 1 .. y + 1 of the
+            // tile and its ring. A face carries (drift dh) times the higher cell's: the same
+            // float, negated, on both sides. Through the surface water only (`carries`): a face
+            // with a dry side carries nothing, as the diffusion's min(t_a, t_b).
+            alignas(64) float driftable[3][kRs];
+            if (drift > 0.0f)
+                for (int j = 0; j < 3; ++j) {
+                    const float* __restrict g = gw.row(y - 1 + j);
+                    const float* __restrict li = downInv + (y + j) * kRs + 1;
+                    float* __restrict kr = driftable[j] + 1;
+                    for (int x = -1; x < kT + 1; ++x)
+                        kr[x] = minSelect(1.0f, driftCap * li[x]) * g[x];
+                }
+            const float* __restrict kUp = driftable[0] + 1;
+            const float* __restrict kr = driftable[1] + 1;
+            const float* __restrict kDn = driftable[2] + 1;
+            const float* __restrict cr = carries + (y + 1) * kRs + 1;
+            const float* __restrict cUp = cr - kRs;
+            const float* __restrict cDn = cr + kRs;
+            auto down = [=](float ha, float ka, float ca, float hc, float kc) {
+                const float dh = ha - hc;
+                const float k = dh > 0.0f ? ka : kc;
+                const float f = drift * dh * k;
+                return ca > 0.0f ? f : 0.0f;
             };
             if (diffuse)
                 for (int x = 0; x < kT; ++x) {
@@ -242,11 +263,12 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
                 }
             if (drift > 0.0f)
                 for (int x = 0; x < kT; ++x) {
-                    const float g0 = gr[x], hc = h[x], tc = tr[x], lc = lr[x];
-                    gR[x] += down(gr[x - 1], h[x - 1], lr[x - 1], tr[x - 1], g0, hc, lc, tc, m[x - 1]) +
-                             down(gr[x + 1], h[x + 1], lr[x + 1], tr[x + 1], g0, hc, lc, tc, m[x + 1]) +
-                             down(gUp[x], hUp[x], lUp[x], tUp[x], g0, hc, lc, tc, mUp[x]) +
-                             down(gDn[x], hDn[x], lDn[x], tDn[x], g0, hc, lc, tc, mDn[x]);
+                    const float hc = h[x], kc = kr[x];
+                    const float in4 = down(h[x - 1], kr[x - 1], cr[x - 1], hc, kc) +
+                                      down(h[x + 1], kr[x + 1], cr[x + 1], hc, kc) +
+                                      down(hUp[x], kUp[x], cUp[x], hc, kc) +
+                                      down(hDn[x], kDn[x], cDn[x], hc, kc);
+                    gR[x] += cr[x] > 0.0f ? in4 : 0.0f;
                 }
             for (int x = 0; x < kT; ++x) {
                 const float g0 = gr[x];

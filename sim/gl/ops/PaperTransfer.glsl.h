@@ -153,27 +153,22 @@ float downInverse(ivec2 c)
     precise float inv = 1.0 / s;
     return inv;
 }
-// The drift through the face from a to b (a donor's downhill faces together move at most half
-// its pigment: min(1, uDriftCap / S) of each), through the surface water only.
+// The drift through the face between a neighbour a and this cell b: (drift dh) times the higher
+// cell's pigment that may drift, min(1, uDriftCap / S) g (a donor's downhill faces together
+// move at most half its pigment), through the surface water only (the CPU's order).
 float downhill(float drift, float ga, float ha, float la, float ta, float gb, float hb, float lb, float tb,
                float ma)
 {
     if (ma <= 0.0 || !(min(ta, tb) > 0.0))
         return 0.0;
     precise float dh = ha - hb;
-    precise float r;
-    if (dh > 0.0) {
-        precise float t = drift * dh;
-        precise float lim = min(1.0, uDriftCap * la);
-        precise float tl = t * lim;
-        r = tl * ga;
-    } else {
-        precise float t = -drift * dh;
-        precise float lim = min(1.0, uDriftCap * lb);
-        precise float tl = t * lim;
-        precise float tg = tl * gb;
-        r = -tg;
-    }
+    precise float ca = uDriftCap * la;
+    precise float ka = min(1.0, ca) * ga;
+    precise float cb = uDriftCap * lb;
+    precise float kb = min(1.0, cb) * gb;
+    precise float k = dh > 0.0 ? ka : kb;
+    precise float t = drift * dh;
+    precise float r = t * k;
     return r;
 }
 void main()
