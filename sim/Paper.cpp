@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace ug::sim {
 
@@ -137,18 +138,38 @@ Paper::Paper(Substrate substrate, std::uint32_t seed, const CanvasGeometry& geom
             }
     }
     // In the order of the kernels' sums (left, right, up, down), neighbours outside the grid
-    // left out as the kernels leave out closed cells.
-    float most = 0.0f;
+    // left out as the kernels leave out closed cells. Row by row from the tiles' planes (a
+    // lookup per cell cost 0.85 s at 2048^2).
     const int W = geometry.width, H = geometry.height;
-    for (int y = 0; y < H; ++y)
+    std::vector<float> rows[3];
+    auto fetch = [&](int y, std::vector<float>& row) {
+        row.resize(std::size_t(W));
+        const int ty = y / kTileSize;
+        for (int tx = 0; tx < m_grid.tilesX(); ++tx) {
+            const int tile = m_grid.tileIndex(tx, ty);
+            const float* src = m_grid.plane(tile, Height) + std::size_t(y % kTileSize) * kTileSize;
+            std::copy(src, src + m_grid.tileWidth(tile), row.begin() + std::ptrdiff_t(tx) * kTileSize);
+        }
+    };
+    float most = 0.0f;
+    fetch(0, rows[1]);
+    for (int y = 0; y < H; ++y) {
+        if (y + 1 < H)
+            fetch(y + 1, rows[2]);
+        const std::vector<float>& up = rows[0];
+        const std::vector<float>& row = rows[1];
+        const std::vector<float>& dn = rows[2];
         for (int x = 0; x < W; ++x) {
-            const float h = height(x, y);
-            const float l = x > 0 ? std::max(0.0f, h - height(x - 1, y)) : 0.0f;
-            const float r = x + 1 < W ? std::max(0.0f, h - height(x + 1, y)) : 0.0f;
-            const float u = y > 0 ? std::max(0.0f, h - height(x, y - 1)) : 0.0f;
-            const float d = y + 1 < H ? std::max(0.0f, h - height(x, y + 1)) : 0.0f;
+            const float h = row[std::size_t(x)];
+            const float l = x > 0 ? std::max(0.0f, h - row[std::size_t(x) - 1]) : 0.0f;
+            const float r = x + 1 < W ? std::max(0.0f, h - row[std::size_t(x) + 1]) : 0.0f;
+            const float u = y > 0 ? std::max(0.0f, h - up[std::size_t(x)]) : 0.0f;
+            const float d = y + 1 < H ? std::max(0.0f, h - dn[std::size_t(x)]) : 0.0f;
             most = std::max(most, ((l + r) + u) + d);
         }
+        std::swap(rows[0], rows[1]);
+        std::swap(rows[1], rows[2]);
+    }
     m_maxDownhillSum = most;
 }
 

@@ -34,6 +34,7 @@ private Q_SLOTS:
     void contactToolsActAtARate_data();
     void contactToolsActAtARate();
     void paperIsDeterministicAndResolutionIndependent();
+    void paperMaxDownhillSum();
     void fillIsDeterministicAndFast();
 };
 
@@ -539,6 +540,29 @@ void TestSimMedia::contactToolsActAtARate()
     qInfo("changed %.4f at 60 Hz; 240 Hz differs by %.4f (%.2f%%)", changed, apart, 100.0 * apart / changed);
     QVERIFY(changed > 0.0);
     QVERIFY2(apart <= 0.02 * changed, qPrintable(QStringLiteral("%1 of %2").arg(apart).arg(changed)));
+}
+
+// The steepest donor of the granulation drift (what its paper passes follow): the largest sum
+// over a cell's neighbours inside the grid of how far it stands above them, cell by cell, on
+// grids with partial tiles, a single row and a single column.
+void TestSimMedia::paperMaxDownhillSum()
+{
+    for (const auto& [w, h] : {std::pair{300, 170}, {64, 64}, {129, 1}, {1, 200}, {1, 1}}) {
+        const Paper p(Substrate::ColdPress, 4, {w, h, w * 0.2, h * 0.2});
+        float most = 0.0f;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float c = p.height(x, y);
+                const float l = x > 0 ? std::max(0.0f, c - p.height(x - 1, y)) : 0.0f;
+                const float r = x + 1 < w ? std::max(0.0f, c - p.height(x + 1, y)) : 0.0f;
+                const float u = y > 0 ? std::max(0.0f, c - p.height(x, y - 1)) : 0.0f;
+                const float d = y + 1 < h ? std::max(0.0f, c - p.height(x, y + 1)) : 0.0f;
+                most = std::max(most, ((l + r) + u) + d);
+            }
+        QCOMPARE(p.maxDownhillSum(), most);
+        QVERIFY(w * h == 1 ? most == 0.0f : most > 0.0f);
+    }
+    QCOMPARE(Paper(Substrate::Glass, 4, {64, 64, 12.8, 12.8}).maxDownhillSum(), 0.0f); // flat
 }
 
 void TestSimMedia::paperIsDeterministicAndResolutionIndependent()
