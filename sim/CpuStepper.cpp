@@ -564,13 +564,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
 
     // Transfer, capillary flow, evaporation: once per step, in as many passes as the explicit
     // diffusions need to stay below their caps.
-    double maxGranulation = 0.0;
-    for (int k = 0; k < slots; ++k)
-        maxGranulation = std::max(maxGranulation, double(m_setup.pigments[std::size_t(k)].granulation));
-    const double driftRate =
-        granulationDriftRate(sp.granulationDrift, paper.reliefMm(), maxGranulation, paper.maxDownhillSum());
-    const int paperPasses =
-        paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, driftRate, dt, dx);
+    const int paperPasses = paperTransferPassesFor(sp, paper, m_setup.pigments, slots, dt, dx);
     const double pdt = dt / paperPasses;
     m_last.paperPasses = paperPasses;
     PaperTransferParams tp;

@@ -627,13 +627,7 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
     }
 
     // Once per step, in as many passes of dt / n as the explicit diffusions need (the CPU's rule).
-    double maxGranulation = 0.0;
-    for (int k = 0; k < slots; ++k)
-        maxGranulation = std::max(maxGranulation, double(setup.pigments[std::size_t(k)].granulation));
-    const double driftRate = ops::granulationDriftRate(sp.granulationDrift, paper.reliefMm(), maxGranulation,
-                                                       paper.maxDownhillSum());
-    const int paperPasses =
-        ops::paperTransferPasses(sp.pigmentDiffusion, sp.capillaryDiffusion, driftRate, dt, dx);
+    const int paperPasses = ops::paperTransferPassesFor(sp, paper, setup.pigments, slots, dt, dx);
     const double pdt = dt / paperPasses;
     last.paperPasses = paperPasses;
     std::vector<int> outs = {chW, chS, chWet};

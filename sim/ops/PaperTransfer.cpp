@@ -82,9 +82,6 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
             float* __restrict cr = carries + (y + 1) * kRs + 1;
             for (int x = -1; x < kT + 1; ++x)
                 cr[x] = (w[x] > 0.0f) & (m[x] > 0.0f) ? 1.0f : 0.0f;
-        }
-    if (anyDrift)
-        for (int y = -1; y < kT + 1; ++y) {
             const float* __restrict h = in.height->row(y);
             const float* __restrict hUp = in.height->row(y - 1);
             const float* __restrict hDn = in.height->row(y + 1);
@@ -327,6 +324,17 @@ double granulationDriftRate(double driftPerSlope, double reliefMm, double maxGra
                             double maxDownhillSum)
 {
     return driftPerSlope * reliefMm * std::max(0.0, maxGranulation) * maxDownhillSum;
+}
+
+int paperTransferPassesFor(const SimParams& params, const Paper& paper, const std::vector<Pigment>& pigments,
+                           int slots, double dt, double dx)
+{
+    double maxGranulation = 0.0;
+    for (int k = 0; k < slots && k < int(pigments.size()); ++k)
+        maxGranulation = std::max(maxGranulation, double(pigments[std::size_t(k)].granulation));
+    const double driftRate = granulationDriftRate(params.granulationDrift, paper.reliefMm(), maxGranulation,
+                                                  paper.maxDownhillSum());
+    return paperTransferPasses(params.pigmentDiffusion, params.capillaryDiffusion, driftRate, dt, dx);
 }
 
 } // namespace ug::sim::ops

@@ -13,9 +13,13 @@
 // deep water instead of spreading onto the thin film over the grain's peaks; r <= 1/8, so it
 // is conservative and positive, and it is r (g_a - g_b) where the water is even. Then the
 // settling of what is suspended when the water is gone.
+#include "Paper.h"
+#include "Pigment.h"
+#include "SimParams.h"
 #include "Window.h"
 
 #include <array>
+#include <vector>
 
 namespace ug::sim::ops {
 
@@ -88,6 +92,11 @@ int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, doub
 // paper's largest S, Paper::maxDownhillSum).
 double granulationDriftRate(double driftPerSlope, double reliefMm, double maxGranulation,
                             double maxDownhillSum);
+// The pass count of a layer's step of dt: its diffusions and its drift, from the paper's
+// steepest donor and the most granulating of the layer's first `slots` pigments. What both
+// backends run.
+int paperTransferPassesFor(const SimParams& params, const Paper& paper, const std::vector<Pigment>& pigments,
+                           int slots, double dt, double dx);
 
 PaperTransferSums paperTransferTile(const PaperTransferParams& p, const PaperTransferIn& in, const PaperTransferOut& out);
 
