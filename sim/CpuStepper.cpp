@@ -762,6 +762,7 @@ ToolResult CpuStepper::pointwise(const ToolOp& op)
             tt.staining[k] = m_setup.pigments[std::size_t(k)].staining;
         }
         tt.height = pg.plane(t, Paper::Height);
+        tt.flatPaper = m_setup.paper->reliefMm() == 0.0;
         tt.mask = (mask && !mask->isEmpty(t, 0)) ? mask->plane(t, 0) : nullptr;
         tt.slots = slots;
         tt.w = ti.w;
@@ -891,10 +892,18 @@ ToolResult CpuStepper::push(const ToolOp& op)
             return false;
         });
     }
-    // A fraction of the push's velocity stays in the water film (wet media).
+    // The water film under the contact is dragged towards momentumTransfer times the push's
+    // velocity (wet media): each face by the fraction fractionOver(W, dt / kToolRateSeconds),
+    // W its footprint weight times the pressure, so that a device sampling faster or a contact
+    // held longer drags it as far in the same time and never beyond that velocity. (It added
+    // momentumTransfer v W per op: four times as much at 240 Hz, and the film could outrun the
+    // finger.) From rest, one op of kToolRateSeconds leaves momentumTransfer v W, as before.
     if (sp.fluid && sp.momentumTransfer > 0.0) {
         const double cx = xEnd, cy = yEnd;
         const FootprintSampler fp(op, cx, cy);
+        const float mt = float(sp.momentumTransfer);
+        const float targetU = mt * float(op.vx), targetV = mt * float(op.vy);
+        const float exposure = float(op.dt / kToolRateSeconds);
         runPass(tiles, {chU, chV}, 4, [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             const TileInfo ti = tileInfo(g, tile);
@@ -902,10 +911,11 @@ ToolResult CpuStepper::push(const ToolOp& op)
             Window ow = A.alloc(PushParams::kHaloOpen), uw = A.alloc(2), vw = A.alloc(2), ww = A.alloc(1);
             Window u0 = A.alloc(0), v0 = A.alloc(0);
             gatherOpen(ow, g, tile, m_stepped.data(), mask);
+            // The push field of a unit velocity: each face's weight W (0 on closed faces).
             PushParams pp;
             pp.dx = float(dx);
-            pp.vx = float(op.vx);
-            pp.vy = float(op.vy);
+            pp.vx = 1.0f;
+            pp.vy = 1.0f;
             pp.pressure = float(op.pressure);
             pp.x0Mm = float((ti.x0 + 0.5) * dx);
             pp.y0Mm = float((ti.y0 + 0.5) * dx);
@@ -914,14 +924,16 @@ ToolResult CpuStepper::push(const ToolOp& op)
             gather(ww, g, chW, tile);
             gather(u0, g, chU, tile);
             gather(v0, g, chV, tile);
-            const float mt = float(sp.momentumTransfer), thr = float(sp.wetThreshold), vmax = float(sp.maxSpeed);
+            const float thr = float(sp.wetThreshold), vmax = float(sp.maxSpeed);
             for (int y = 0; y < kTileSize; ++y)
                 for (int x = 0; x < kTileSize; ++x) {
                     const bool wu = ww.at(x, y) > thr && ww.at(x - 1, y) > thr;
                     const bool wv = ww.at(x, y) > thr && ww.at(x, y - 1) > thr;
                     const float u = u0.at(x, y), v = v0.at(x, y);
-                    o[0][y * kTileSize + x] = wu ? std::clamp(u + mt * uw.at(x, y), -vmax, vmax) : u;
-                    o[1][y * kTileSize + x] = wv ? std::clamp(v + mt * vw.at(x, y), -vmax, vmax) : v;
+                    const float nu = u + (targetU - u) * fractionOver(uw.at(x, y), exposure);
+                    const float nv = v + (targetV - v) * fractionOver(vw.at(x, y), exposure);
+                    o[0][y * kTileSize + x] = wu ? std::clamp(nu, -vmax, vmax) : u;
+                    o[1][y * kTileSize + x] = wv ? std::clamp(nv, -vmax, vmax) : v;
                 }
             return false;
         });
@@ -931,7 +943,9 @@ ToolResult CpuStepper::push(const ToolOp& op)
         std::vector<int> fouts = {chPV};
         for (int k = 0; k < slots; ++k)
             fouts.push_back(CanvasState::suspendedChannel(k));
-        runPass(tiles, fouts, int(fouts.size()) + 2, [&](int tile, float* const* o) {
+        const int passes = flattenPasses(op.dt, dx);
+        const float rate = float(flattenRate(op.dt, dx, passes));
+        const auto flatten = [&](int tile, float* const* o) {
             const TiledGrid& g = m_state.grid();
             const TileInfo ti = tileInfo(g, tile);
             WindowArena& A = WindowArena::local();
@@ -949,13 +963,16 @@ ToolResult CpuStepper::push(const ToolOp& op)
             }
             FlattenParams fpar;
             fpar.strength = float(op.strength * op.pressure);
+            fpar.rate = rate;
             fpar.dx = float(dx);
             fpar.x0Mm = float((ti.x0 + 0.5) * dx);
             fpar.y0Mm = float((ti.y0 + 0.5) * dx);
             fpar.footprint = &fp;
             flattenTile(fpar, ow, vol, mob, pp, slots, o[0], o + 1);
             return false;
-        });
+        };
+        for (int pass = 0; pass < passes; ++pass)
+            runPass(tiles, fouts, int(fouts.size()) + 2, flatten);
     }
     for (int t : touched)
         m_touched[std::size_t(t)] = 1;

@@ -205,8 +205,8 @@ struct GlStepper::Impl
     // --- programs ------------------------------------------------------------------------
     GlProgram& prog(const std::string& name, const char* body, const std::string& defines = {})
     {
-        GlProgram& p = ctx->program(name, {glsl::kPrelude, glsl::kFootprint, body}, 16, 16,
-                                    std::string(fpDefine()) + defines);
+        GlProgram& p = ctx->program(name, {glsl::kPrelude, glsl::kFootprint, glsl::kFractionOver, body}, 16,
+                                    16, std::string(fpDefine()) + defines);
         p.set("uTilesX", tilesX);
         p.set("uTilesY", tilesY);
         p.set("uWidth", W);
@@ -777,6 +777,7 @@ ToolResult GlStepper::Impl::pointwise(const ToolOp& op)
     p.set("uFullWater", float(sp.fullWater));
     p.set("uWetThreshold", float(sp.wetThreshold));
     p.set("uGrainSoftness", float(sp.grainSoftness));
+    p.set("uFlatPaper", setup.paper->reliefMm() == 0.0 ? 1 : 0);
     p.set("uDryAmount", float(sp.dryAmount));
     p.set("uToothCapacity", float(sp.toothCapacity));
     p.set("uSeed", unsigned(op.seed));
@@ -947,9 +948,10 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
         setFootprint(pm, op, fps);
         pm.set("uPressure", float(op.pressure));
         pm.set("uDxF", float(dx));
-        pm.set("uVx", float(op.vx));
-        pm.set("uVy", float(op.vy));
-        pm.set("uMomentum", float(sp.momentumTransfer));
+        const float mt = float(sp.momentumTransfer);
+        pm.set("uTargetU", mt * float(op.vx));
+        pm.set("uTargetV", mt * float(op.vy));
+        pm.set("uExposure", float(op.dt / kToolRateSeconds));
         pm.set("uWetThreshold", float(sp.wetThreshold));
         pm.set("uMaxSpeed", float(sp.maxSpeed));
         bindN({origins, ch(chW), ch(chU), ch(chV), nx(chU), nx(chV)});
@@ -966,19 +968,24 @@ ToolResult GlStepper::Impl::push(const ToolOp& op)
         pl.set("uDxF", float(dx));
         pl.set("uStrength", float(op.strength * op.pressure));
         pl.set("uVolMob", float(sp.volumeMobility));
+        const int passes = ops::flattenPasses(op.dt, dx);
+        pl.set("uRate", float(ops::flattenRate(op.dt, dx, passes)));
         std::vector<int> fouts = {chPV};
-        pl.set("uPigment", 0);
-        bindN({origins, ch(chPV), dummy, nx(chPV)});
-        run(pl, listA, n);
-        pl.set("uPigment", 1);
-        for (int k = 0; k < slots; ++k) {
-            const int gs = CanvasState::suspendedChannel(k);
-            bindN({origins, ch(chPV), ch(gs), nx(gs)});
+        for (int k = 0; k < slots; ++k)
+            fouts.push_back(CanvasState::suspendedChannel(k));
+        for (int pass = 0; pass < passes; ++pass) {
+            pl.set("uPigment", 0);
+            bindN({origins, ch(chPV), dummy, nx(chPV)});
             run(pl, listA, n);
-            fouts.push_back(gs);
+            pl.set("uPigment", 1);
+            for (int k = 0; k < slots; ++k) {
+                const int gs = CanvasState::suspendedChannel(k);
+                bindN({origins, ch(chPV), ch(gs), nx(gs)});
+                run(pl, listA, n);
+            }
+            commit(list, fouts);
+            last.bytesMoved += double(n) * double(2 * fouts.size() + 2) * double(kPB);
         }
-        commit(list, fouts);
-        last.bytesMoved += double(n) * double(2 * fouts.size() + 2) * double(kPB);
     }
     for (int t : touchedList)
         touched[std::size_t(t)] = 1;

@@ -57,6 +57,18 @@ void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Win
         }
 }
 
+int flattenPasses(double dt, double dx)
+{
+    const double need = kFlattenDiffusion * dt / (dx * dx) / kFlattenMaxRate;
+    // A need within 1e-9 of a whole number takes that number (0.2 mm at 1/60 s is one pass).
+    return int(std::clamp(std::ceil(need * (1.0 - 1e-9)), 1.0, double(kMaxFlattenPasses)));
+}
+
+double flattenRate(double dt, double dx, int passes)
+{
+    return std::min(kFlattenMaxRate, kFlattenDiffusion * dt / (double(passes) * dx * dx));
+}
+
 void flattenTile(const FlattenParams& p, const Window& open, const Window& volume, const Window& mobility,
                  const Window* const* pigments, int count, float* outVolume, float* const* outPigments)
 {
@@ -74,7 +86,7 @@ void flattenTile(const FlattenParams& p, const Window& open, const Window& volum
         if (va <= vb)
             return 0.0f;
         const float k = std::clamp(p.strength * 0.5f * (Wt(ax, ay) + Wt(bx, by)), 0.0f, 1.0f);
-        return k * (va - vb) * mobility.at(ax, ay) * 0.2f;
+        return k * (va - vb) * mobility.at(ax, ay) * p.rate;
     };
     for (int y = 0; y < kT; ++y)
         for (int x = 0; x < kT; ++x) {

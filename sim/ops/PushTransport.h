@@ -40,13 +40,24 @@ std::vector<PushedChannel> pushedChannels(const SimParams& params, int slots, bo
 // Face velocity windows (halo 2) of the push field, zero on faces that touch a closed cell.
 void pushVelocityWindows(const PushParams& p, const Window& open, Window& u, Window& v);
 
-// Spatula flattening: paint volume flows from higher to lower cells under the footprint,
-// fraction strength * weight / 5 of the difference per face (at most a fifth of a cell
+// Spatula flattening: paint volume flows from higher to lower cells under the footprint, as a
+// diffusion of kFlattenDiffusion times strength, pressure and footprint weight: per pass a face
+// carries k rate (V_a - V_b) of the higher cell's volume, k = clamp(strength * mean weight, 0,
+// 1), rate = kFlattenDiffusion dt / (passes dx^2) <= kFlattenMaxRate (at most a fifth of a cell
 // leaves through each of its four faces, so it stays positive); suspended pigment follows the
-// volume. In: volume and pigment windows (halo 1), mobility window (halo 1).
+// volume. A time and a cell size, not a number of ops: a device sampling faster, or a finer
+// canvas, flattens as much in the same time. In: volume and pigment windows (halo 1), mobility
+// window (halo 1).
+inline constexpr double kFlattenDiffusion = 0.48; // mm^2/s: a fifth per face per 1/60 s at 0.2 mm
+inline constexpr double kFlattenMaxRate = 0.2;
+inline constexpr int kMaxFlattenPasses = 64; // beyond (a long op on a fine canvas) it flattens less
+// The passes of an op of dt s on cells of dx mm, and each pass's rate.
+int flattenPasses(double dt, double dx);
+double flattenRate(double dt, double dx, int passes);
 struct FlattenParams
 {
     float strength = 1.0f;
+    float rate = 0.0f; // flattenRate()
     float dx = 1.0f;
     float x0Mm = 0.0f, y0Mm = 0.0f;
     const FootprintSampler* footprint = nullptr;

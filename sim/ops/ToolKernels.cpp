@@ -212,10 +212,12 @@ void applyToolTile(const ToolOp& op, const SimParams& params, const FootprintSam
                 break;
             }
             case ToolKind::DryDeposit: {
-                // Pressure decides how deep into the grain the stick reaches.
+                // Pressure decides how deep into the grain the stick reaches; a surface without
+                // grain (glass, every height alike) takes in proportion to the pressure (the
+                // grain's step at 1 - p would switch the stick on and off at half pressure).
                 const float p = float(op.pressure);
                 const float soft = float(params.grainSoftness);
-                const float grain = smoothstep(1.0f - p - soft, 1.0f - p + soft, h);
+                const float grain = t.flatPaper ? p : smoothstep(1.0f - p - soft, 1.0f - p + soft, h);
                 // An amount, not a fraction: contact applications of it (the tooth's room caps it).
                 const float f = f0 * strength * grain * float(params.dryAmount) * contact;
                 float present = 0.0f;

@@ -22,6 +22,7 @@ struct ToolTile
     float* deposited[16] = {};
     float staining[16] = {1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1}; // per slot, > 0
     const float* height = nullptr;
+    bool flatPaper = false;      // no relief (glass): dry media lay by pressure, not by grain
     const float* mask = nullptr; // may be null
     int slots = 0;
     int w = 0, h = 0;            // cells inside the grid

@@ -310,6 +310,12 @@ void TestConformance::pushWetWatercolour()
             st.apply(circling(i, c, 5.0, 40.0, 1.0 / 60));
             st.step(1.0 / 60);
         }
+        // A 240 Hz pen: the film's drag over a quarter of kToolRateSeconds (fractionOver's series).
+        for (int i = 0; i < 12; ++i) {
+            st.apply(circling(30 + i, c, 5.0, 40.0, 1.0 / 240));
+            if (i % 4 == 3)
+                st.step(1.0 / 60);
+        }
     });
 }
 
@@ -324,6 +330,8 @@ void TestConformance::impastoPushSpatulaDrying()
         for (int i = 0; i < 30; ++i) {
             ToolOp op = circling(i, c, 4.0, 25.0, 1.0 / 60);
             op.kind = i % 5 == 0 ? ToolKind::Spatula : ToolKind::Push;
+            if (i % 10 == 5)
+                op.dt = 1.0 / 20; // the knife's flattening in two passes (ops::flattenPasses)
             st.apply(op);
             st.step(1.0 / 60);
             if (i == 12) {
@@ -429,23 +437,26 @@ void TestConformance::scrubAndTissueOnSettledPaint()
 void TestConformance::dryMedia()
 {
     const double mm = 32.0, c = mm / 2;
-    for (Medium m : {Medium::Pastel, Medium::Pencil}) {
-        LayerSetup s = setup(128, mm, m, Substrate::ColdPress, {curtis("Cadmium Red"), curtis("Hookers Green")});
-        conform(m == Medium::Pastel ? "pastel" : "pencil", s, [&](Stepper& st, std::vector<ToolResult>& r) {
-            for (int i = 0; i < 6; ++i) {
-                ToolOp op = deposit(c - 6 + 2 * i, c + 0.5 * i, 2.5, 0.0, i % 2, 0.6f);
-                op.pressure = 0.3 + 0.1 * i;
-                // Other intervals and speeds than one application's (contactExposure).
-                op.dt = i < 3 ? 1.0 / 60 : 1.0 / (40 * i);
-                op.vx = 50.0 * (i % 3);
-                r.push_back(st.apply(op));
-            }
-            for (int i = 0; i < 10; ++i) {
-                st.apply(circling(i, c, 3.0, 30.0, 1.0 / 60));
-                st.step(1.0 / 60);
-            }
-        });
-    }
+    for (Medium m : {Medium::Pastel, Medium::Pencil})
+        for (Substrate sub : {Substrate::ColdPress, Substrate::Glass}) {
+            LayerSetup s = setup(128, mm, m, sub, {curtis("Cadmium Red"), curtis("Hookers Green")});
+            const std::string name = std::string(m == Medium::Pastel ? "pastel" : "pencil") +
+                                     (sub == Substrate::Glass ? " on glass" : "");
+            conform(name.c_str(), s, [&](Stepper& st, std::vector<ToolResult>& r) {
+                for (int i = 0; i < 6; ++i) {
+                    ToolOp op = deposit(c - 6 + 2 * i, c + 0.5 * i, 2.5, 0.0, i % 2, 0.6f);
+                    op.pressure = 0.3 + 0.1 * i;
+                    // Other intervals and speeds than one application's (contactExposure).
+                    op.dt = i < 3 ? 1.0 / 60 : 1.0 / (40 * i);
+                    op.vx = 50.0 * (i % 3);
+                    r.push_back(st.apply(op));
+                }
+                for (int i = 0; i < 10; ++i) {
+                    st.apply(circling(i, c, 3.0, 30.0, 1.0 / 60));
+                    st.step(1.0 / 60);
+                }
+            });
+        }
 }
 
 void TestConformance::masks()

@@ -20,6 +20,11 @@ private Q_SLOTS:
     void impastoStaysPutUnlessPushed();
     void impastoLightingFollowsHeight();
     void spatulaFlattens();
+    void spatulaFlattensAtARate_data();
+    void spatulaFlattensAtARate();
+    void pushDragsTheFilmAtARate_data();
+    void pushDragsTheFilmAtARate();
+    void dryMediaOnGlassFollowPressure();
     void pastelPrefersGrainPeaks();
     void pastelSmearsWithoutCreatingPigment();
     void pencilIsLighterThanPastel();
@@ -153,7 +158,7 @@ void TestSimMedia::impastoLightingFollowsHeight()
 
 void TestSimMedia::spatulaFlattens()
 {
-    const double mm = 32.0, dx = mm / 128;
+    const double mm = 25.6, dx = mm / 128; // the application's 0.2 mm cells
     LayerSetup s = setup(128, mm, Medium::Impasto, Substrate::Glass, {curtis("Cadmium Red")});
     CpuStepper st(s, 2);
     CanvasState s0(128, 128, 1);
@@ -173,8 +178,142 @@ void TestSimMedia::spatulaFlattens()
     }
     const CanvasState out = st.state();
     qInfo("spatula: ridge peak %.3f -> %.3f", peak(s0), peak(out));
-    QVERIFY(peak(out) < 0.7f * peak(s0));
+    QVERIFY(peak(out) < 0.8f * peak(s0));
     QVERIFY(std::abs(out.total(Channel::PaintVolume) - v0) <= 1e-5 * v0);
+}
+
+// The knife flattens as a diffusion (ops::kFlattenDiffusion): held on a ridge for the same
+// time, a 240 Hz pen flattens it as much as a 60 Hz mouse, and a canvas of 0.1 mm cells as one
+// of 0.2 mm. (It flattened by a fixed fraction per op: three times as much at 240 Hz, a quarter
+// as much at 0.1 mm.)
+void TestSimMedia::spatulaFlattensAtARate_data()
+{
+    QTest::addColumn<int>("hz");
+    QTest::addColumn<int>("cells");
+    QTest::newRow("240 Hz, 0.2 mm") << 240 << 128;
+    QTest::newRow("60 Hz, 0.1 mm") << 60 << 256;
+    QTest::newRow("120 Hz, 0.1 mm") << 120 << 256;
+}
+
+void TestSimMedia::spatulaFlattensAtARate()
+{
+    QFETCH(int, hz);
+    QFETCH(int, cells);
+    // A ridge 1 mm high (Gaussian, 1 mm wide) under a knife held still for 0.25 s.
+    auto held = [](int rate, int n) {
+        const double mm = 25.6, dx = mm / n;
+        LayerSetup s = setup(n, mm, Medium::Impasto, Substrate::Glass, {curtis("Burnt Umber")});
+        CpuStepper st(s, 2);
+        CanvasState c(n, n, 1);
+        for (int y = 0; y < n; ++y)
+            for (int x = 0; x < n; ++x) {
+                const double X = (x + 0.5) * dx - mm / 2;
+                const float v = float(std::exp(-X * X / 2.0));
+                c.set(Channel::PaintVolume, x, y, v);
+                c.set(Channel::Wetness, x, y, 1.0f);
+                c.grid().set(CanvasState::suspendedChannel(0), x, y, 0.5f * v);
+            }
+        st.setState(c);
+        const double v0 = c.total(Channel::PaintVolume) * dx * dx;
+        for (int i = 0; i < rate / 4; ++i) {
+            ToolOp op = pushOp(mm / 2, mm / 2, 0.0, 0.0, 4.0, 1.0 / rate);
+            op.kind = ToolKind::Spatula;
+            op.hardness = 0.8;
+            op.strength = 0.5;
+            st.apply(op);
+        }
+        const CanvasState o = st.state();
+        float peak = 0.0f;
+        for (int x = 0; x < n; ++x)
+            peak = std::max(peak, o.at(Channel::PaintVolume, x, n / 2));
+        const double v1 = o.total(Channel::PaintVolume) * dx * dx;
+        return std::pair{1.0 - double(peak), std::abs(v1 - v0) / v0};
+    };
+    const auto [ref, refErr] = held(60, 128);
+    const auto [lost, err] = held(hz, cells);
+    qInfo("ridge peak lowered by %.4f at 60 Hz and 0.2 mm, %.4f at %d Hz and %.2f mm", ref, lost, hz,
+          25.6 / cells);
+    QVERIFY(ref > 0.03); // it flattens
+    QVERIFY2(std::abs(lost - ref) <= 0.1 * ref, qPrintable(QString::number(lost / ref)));
+    QVERIFY(refErr <= 1e-5 && err <= 1e-5); // volume kept
+}
+
+// A finger in a wet film drags the water towards momentumTransfer times its velocity at a rate:
+// a 240 Hz pen leaves the film moving as a 60 Hz mouse does, never faster than the finger. (It
+// added momentumTransfer times its velocity per op: four times as much at 240 Hz, and the film
+// ran at three times the finger's speed.)
+void TestSimMedia::pushDragsTheFilmAtARate_data()
+{
+    QTest::addColumn<double>("speed"); // mm/s
+    QTest::newRow("5 mm/s") << 5.0;
+    QTest::newRow("20 mm/s") << 20.0;
+}
+
+void TestSimMedia::pushDragsTheFilmAtARate()
+{
+    QFETCH(double, speed);
+    auto film = [speed](int hz) {
+        const int n = 128;
+        const double mm = 25.6;
+        LayerSetup s = setup(n, mm, Medium::Watercolour, Substrate::Glass, {curtis("Hansa Yellow")});
+        s.drying.paused = true;
+        CpuStepper st(s, 2);
+        CanvasState c(n, n, 1);
+        c.grid().fill(int(Channel::Water), 0.2f);
+        st.setState(c);
+        const int per = hz / 60;
+        double x = 6.0;
+        for (int i = 0; i < hz / 4; ++i) { // 0.25 s, stepped at 60 Hz
+            ToolOp op = pushOp(x, mm / 2, speed, 0.0, 2.0, 1.0 / hz);
+            op.hardness = 0.5;
+            st.apply(op);
+            x += speed * op.dt;
+            if ((i + 1) % per == 0)
+                st.step(1.0 / 60);
+        }
+        const CanvasState o = st.state();
+        double sum = 0.0, most = 0.0;
+        for (int y = 0; y < n; ++y)
+            for (int xx = 0; xx < n; ++xx) {
+                const double u = o.at(Channel::VelocityU, xx, y);
+                sum += u;
+                most = std::max(most, std::abs(u));
+            }
+        return std::pair{sum, most};
+    };
+    const auto [sum60, max60] = film(60);
+    const auto [sum240, max240] = film(240);
+    qInfo("film momentum (sum of u) %.1f at 60 Hz, %.1f at 240 Hz; fastest face %.2f and %.2f mm/s (finger "
+          "%.0f)",
+          sum60, sum240, max60, max240, speed);
+    QVERIFY(sum60 > 0.0);
+    QVERIFY2(std::abs(sum240 - sum60) <= 0.1 * sum60, qPrintable(QString::number(sum240 / sum60)));
+    QVERIFY(max60 <= speed && max240 <= speed);
+}
+
+// On glass every cell stands at the same height, so the grain's threshold (1 - pressure) would
+// switch pencil and pastel on and off at half pressure; there they lay in proportion to it.
+void TestSimMedia::dryMediaOnGlassFollowPressure()
+{
+    for (Medium m : {Medium::Pencil, Medium::Pastel}) {
+        auto laid = [m](double pressure) {
+            LayerSetup s = setup(64, 12.8, m, Substrate::Glass, {curtis("Burnt Umber")});
+            CpuStepper st(s, 1);
+            ToolOp op = deposit(6.4, 6.4, 2.0, 0.0, 0, 1.0f);
+            op.pressure = pressure;
+            op.strength = 0.2; // below the tooth's room, which caps a full-strength dab
+            st.apply(op);
+            return st.state().totalDeposited(0);
+        };
+        const double full = laid(1.0);
+        QVERIFY(full > 0.0);
+        for (double p : {0.1, 0.3, 0.45, 0.6, 0.8}) {
+            const double d = laid(p);
+            qInfo("%s on glass at pressure %.2f: %.4f of full pressure's",
+                  m == Medium::Pencil ? "pencil" : "pastel", p, d / full);
+            QVERIFY2(std::abs(d / full - p) <= 1e-4, qPrintable(QString::number(d / full)));
+        }
+    }
 }
 
 void TestSimMedia::pastelPrefersGrainPeaks()

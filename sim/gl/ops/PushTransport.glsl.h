@@ -3,8 +3,8 @@
 // the tile's own frame (cell positions as x0Mm + x * dx in float, like the CPU windows), so
 // each tile gets its window of footprint weights (kPushWeights, cells [-3, 67)), face
 // velocities (kPushVelocity, [-2, 66)) and limited fractions (kPushFractions); the channels
-// then move with FluxTransport's kTransport (PUSH_FACES). kPushMomentum leaves part of the
-// velocity in the water film; kFlatten is the spatula's flattening of impasto.
+// then move with FluxTransport's kTransport (PUSH_FACES). kPushMomentum drags the water film
+// towards part of the velocity; kFlatten is the spatula's flattening of impasto.
 namespace ug::sim::gl::glsl {
 
 inline constexpr const char* kPushWeights = R"GLSL(
@@ -103,9 +103,9 @@ layout(std430, binding = 7) writeonly buffer B7 { float Uout[]; };
 layout(std430, binding = 8) writeonly buffer B8 { float Vout[]; };
 uniform float uPressure;
 uniform float uDxF;
-uniform float uVx;
-uniform float uVy;
-uniform float uMomentum;
+uniform float uTargetU; // momentumTransfer * vx, in float as on the CPU
+uniform float uTargetV;
+uniform float uExposure; // dt / kToolRateSeconds
 uniform float uWetThreshold;
 uniform float uMaxSpeed;
 float weightAt(int li, ivec2 l)
@@ -122,14 +122,20 @@ void main()
     ivec2 c = gCell;
     float w0 = weightAt(li, gLocal);
     float o = openAt(c);
-    precise float uw = (o > 0.0 && openAt(c - DX) > 0.0) ? uVx * 0.5 * (weightAt(li, gLocal - DX) + w0) : 0.0;
-    precise float vw = (o > 0.0 && openAt(c - DY) > 0.0) ? uVy * 0.5 * (weightAt(li, gLocal - DY) + w0) : 0.0;
+    // Each face's weight (the push field of a unit velocity), and the film dragged towards the
+    // target by fractionOver(weight, exposure).
+    precise float uw = (o > 0.0 && openAt(c - DX) > 0.0) ? 0.5 * (weightAt(li, gLocal - DX) + w0) : 0.0;
+    precise float vw = (o > 0.0 && openAt(c - DY) > 0.0) ? 0.5 * (weightAt(li, gLocal - DY) + w0) : 0.0;
     float wc = W[gIdx];
     bool wu = wc > uWetThreshold && RD(W, c - DX) > uWetThreshold;
     bool wv = wc > uWetThreshold && RD(W, c - DY) > uWetThreshold;
     float u = U[gIdx], v = V[gIdx];
-    precise float nu = u + uMomentum * uw;
-    precise float nv = v + uMomentum * vw;
+    precise float au = fractionOver(uw, uExposure);
+    precise float av = fractionOver(vw, uExposure);
+    precise float du = uTargetU - u;
+    precise float dv = uTargetV - v;
+    precise float nu = u + du * au;
+    precise float nv = v + dv * av;
     Uout[gIdx] = wu ? clamp(nu, -uMaxSpeed, uMaxSpeed) : u;
     Vout[gIdx] = wv ? clamp(nv, -uMaxSpeed, uMaxSpeed) : v;
 }
@@ -142,6 +148,7 @@ layout(std430, binding = 5) readonly buffer B5 { float Pig[]; };
 layout(std430, binding = 6) writeonly buffer B6 { float Out[]; };
 uniform float uDxF;
 uniform float uStrength;
+uniform float uRate; // ops::flattenRate, in float as on the CPU
 uniform float uVolMob;
 uniform int uPigment; // 0: output the volume, 1: output the pigment of Pig
 float weightAt(int li, ivec2 l)
@@ -158,7 +165,7 @@ float flux(ivec2 a, float wa, ivec2 b, float wb)
     if (va <= vb)
         return 0.0;
     precise float k = clamp(uStrength * 0.5 * (wa + wb), 0.0, 1.0);
-    precise float r = k * (va - vb) * uVolMob * 0.2;
+    precise float r = k * (va - vb) * uVolMob * uRate;
     return r;
 }
 void main()

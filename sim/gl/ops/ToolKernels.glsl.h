@@ -10,43 +10,9 @@
 // 7 + slots + 2k (+1) pigment taken k.
 namespace ug::sim::gl::glsl {
 
-inline constexpr const char* kTool = R"GLSL(
-layout(std430, binding = 3) buffer B3 { float wk[]; };
-layout(std430, binding = 4) readonly buffer B4 { float Hp[]; };
-layout(std430, binding = 5) writeonly buffer B5 { float res[]; };
-uniform int uKind;
-uniform int uSlots;
-uniform int uFluid;
-uniform int uImpasto;
-uniform float uStrength;
-uniform float uPressure;
-uniform float uWater;
-uniform float uDrybrush;
-uniform float uAmount;
-uniform float uWsum;
-uniform float uWeights[16];
-uniform float uStaining[16];
-uniform float uExposure;
-uniform float uContactExposure; // contactExposure(op, cell size), in float as on the CPU
-uniform float uFullWater;
-uniform float uWetThreshold;
-uniform float uGrainSoftness;
-uniform float uDryAmount;
-uniform float uToothCapacity;
-uniform uint uSeed;
-uniform double uDx;
-int gBase;  // work index of channel 0 of this cell
-int gRes;   // result index of slot 0 of this cell
-int gNch;
-int gNv;
-#define WK(ch) wk[gBase + (ch) * 4096]
-#define RES(j) res[gRes + (j) * 4096]
-float smoothstepF(float a, float b, float x)
-{
-    precise float t = clamp((x - a) / (b - a), 0.0, 1.0);
-    precise float r = t * t * (3.0 - 2.0 * t);
-    return r;
-}
+// ops::fractionOver, in every tile program (GlStepper's prog): the tools' rates and the push's
+// drag of the water film.
+inline constexpr const char* kFractionOver = R"GLSL(
 // ops::fractionOver, operation for operation: 1 - (1 - f)^e, the same bits as on the CPU.
 float fractionOver(float f, float e)
 {
@@ -136,6 +102,46 @@ float fractionOver(float f, float e)
     precise float xe = ldexp(one, int(n));
     precise float res = 1.0 - xe;
     return res;
+}
+)GLSL";
+
+inline constexpr const char* kTool = R"GLSL(
+layout(std430, binding = 3) buffer B3 { float wk[]; };
+layout(std430, binding = 4) readonly buffer B4 { float Hp[]; };
+layout(std430, binding = 5) writeonly buffer B5 { float res[]; };
+uniform int uKind;
+uniform int uSlots;
+uniform int uFluid;
+uniform int uImpasto;
+uniform float uStrength;
+uniform float uPressure;
+uniform float uWater;
+uniform float uDrybrush;
+uniform float uAmount;
+uniform float uWsum;
+uniform float uWeights[16];
+uniform float uStaining[16];
+uniform float uExposure;
+uniform float uContactExposure; // contactExposure(op, cell size), in float as on the CPU
+uniform float uFullWater;
+uniform float uWetThreshold;
+uniform float uGrainSoftness;
+uniform int uFlatPaper; // no relief (glass): dry media lay by pressure, not by grain
+uniform float uDryAmount;
+uniform float uToothCapacity;
+uniform uint uSeed;
+uniform double uDx;
+int gBase;  // work index of channel 0 of this cell
+int gRes;   // result index of slot 0 of this cell
+int gNch;
+int gNv;
+#define WK(ch) wk[gBase + (ch) * 4096]
+#define RES(j) res[gRes + (j) * 4096]
+float smoothstepF(float a, float b, float x)
+{
+    precise float t = clamp((x - a) / (b - a), 0.0, 1.0);
+    precise float r = t * t * (3.0 - 2.0 * t);
+    return r;
 }
 // A rate tool's fraction per kToolRateSeconds over the op's dt (ops/ToolKernels).
 float overDt(float f)
@@ -265,7 +271,7 @@ void main()
         float soft = uGrainSoftness;
         precise float lo = 1.0 - p - soft;
         precise float hi = 1.0 - p + soft;
-        float grain = smoothstepF(lo, hi, h);
+        float grain = uFlatPaper != 0 ? p : smoothstepF(lo, hi, h);
         precise float f = f0 * uStrength * grain * uDryAmount * uContactExposure;
         precise float present = 0.0;
         for (int k = 0; k < S; ++k)
