@@ -574,7 +574,7 @@ void CpuStepper::stepFluid(double dt, const std::vector<int>& tiles)
     tp.evaporation = float(sp.evaporation);
     tp.edgeEvaporation = float(sp.edgeEvaporation);
     tp.capEvaporation = float(sp.capillaryEvaporation);
-    tp.capRate = float(std::min(1.0, sp.capillaryDiffusion * pdt / (dx * dx)));
+    tp.capRate = float(std::min(0.25, sp.capillaryDiffusion * pdt / (dx * dx)));
     tp.capSource = float(sp.capillarySource);
     tp.capMin = vp.capMin;
     tp.capMax = vp.capMax;

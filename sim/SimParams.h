@@ -45,7 +45,7 @@ struct SimParams
     double absorption = 0.01;      // mm/s of water taken by paper of absorbency 1
     double capacityMin = 0.03;     // mm of water the paper holds in its valleys
     double capacityMax = 0.05;     // mm on its peaks: c = h (cmax - cmin) + cmin
-    double capillaryDiffusion = 0.2; // mm^2/s
+    double capillaryDiffusion = 0.05; // mm^2/s: the paper water's diffusivity (below its capacity)
     double capillarySource = 0.5;  // a cell feeds neighbours above this fraction of its capacity
     double capillaryJoin = 0.6;    // a cell joins the wet area above this fraction
 

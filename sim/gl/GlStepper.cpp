@@ -644,7 +644,7 @@ void GlStepper::Impl::stepFluid(double dt, const std::vector<int>& list)
         pw.set("uEvaporation", float(sp.evaporation));
         pw.set("uEdgeEvaporation", float(sp.edgeEvaporation));
         pw.set("uCapEvaporation", float(sp.capillaryEvaporation));
-        pw.set("uCapRate", float(std::min(1.0, sp.capillaryDiffusion * pdt / (dx * dx))));
+        pw.set("uCapRate", float(std::min(0.25, sp.capillaryDiffusion * pdt / (dx * dx))));
         pw.set("uCapSource", float(sp.capillarySource));
         pw.set("uCapMin", capMin);
         pw.set("uCapMax", capMax);

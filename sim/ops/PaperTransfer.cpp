@@ -38,7 +38,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
     auto capOf = [=](float h) { return capScale * (capMin + h * capRange); };
     // Capillary flux a -> b by Curtis's rule, the same float on both sides of a face.
     auto capFlux = [=](float sa, float ca, float oa, float sb, float cb, float ob) -> float {
-        float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb)) * 0.25f;
+        float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb));
         f = sa <= sb ? 0.0f : f;
         f = sa <= capSource * ca ? 0.0f : f;
         f = ca <= 0.0f ? 0.0f : f;
@@ -148,7 +148,7 @@ UG_SIM_KERNEL_BODY PaperTransferSums paperTransferTileImpl(const PaperTransferPa
         // Outflow: the source conditions of the centre cell are shared by its four faces (a
         // cell that is no source gives 0 + 0 + 0 + 0 = 0).
         auto outFlux = [=](float sa, float sb, float cb, float ob) -> float {
-            const float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb)) * 0.25f;
+            const float f = capRate * maxSelect(0.0f, minSelect(sa - sb, cb - sb));
             const float g = sa <= sb ? 0.0f : f;
             return ob <= 0.0f ? 0.0f : g;
         };
@@ -316,7 +316,7 @@ int paperTransferPasses(double pigmentDiffusion, double capillaryDiffusion, doub
 {
     const double r = dt / (dx * dx);
     const double need =
-        std::max({1.0, pigmentDiffusion * r / 0.125, capillaryDiffusion * r / 1.0, driftRate * r / 0.5});
+        std::max({1.0, pigmentDiffusion * r / 0.125, capillaryDiffusion * r / 0.25, driftRate * r / 0.5});
     return int(std::min<double>(kMaxPaperPasses, std::ceil(need * (1.0 - 1e-9))));
 }
 

@@ -31,7 +31,7 @@ struct PaperTransferParams
     float evaporation = 0.0f;   // mm/s
     float edgeEvaporation = 0.0f;
     float capEvaporation = 0.0f;
-    float capRate = 0.0f;       // min(1, D dt / dx^2)
+    float capRate = 0.0f;       // min(1/4, D dt / dx^2) per face
     float capSource = 0.5f;
     float capMin = 0.0f, capMax = 0.0f, capScale = 0.0f;
     float wetThreshold = 1e-4f;
@@ -76,7 +76,7 @@ struct PaperTransferSums
 
 // The explicit diffusions and the granulation drift are capped per pass (pigment diffusion
 // r <= 1/8 per face; the drift at most 1/2 of a donor over all its downhill faces together; so
-// a cell never gives more than it holds; capillary r <= 1): a step of dt whose rate times
+// a cell never gives more than it holds; capillary r <= 1/4 per face): a step of dt whose rate times
 // dt / dx^2 exceeds a cap runs the paper transfer as this many passes of dt / n, so that all
 // three move as far as their coefficients say at any cell size and step. `driftRate` is the
 // steepest donor's drift, granulationDriftRate(). A need within 1e-9 of a whole number takes

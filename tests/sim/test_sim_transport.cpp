@@ -42,6 +42,8 @@ private Q_SLOTS:
     void identicalAcrossKernelVariants_data();
     void identicalAcrossKernelVariants();
     void resolutionIndependence();
+    void capillaryDiffusesAsItsCoefficient_data();
+    void capillaryDiffusesAsItsCoefficient();
     void pigmentDiffusionSpreadsAsItsCoefficient_data();
     void pigmentDiffusionSpreadsAsItsCoefficient();
     void paperTransferPassCounts_data();
@@ -695,6 +697,68 @@ void TestSimTransport::pigmentDiffusionSpreadsAsItsCoefficient()
              qPrintable(QStringLiteral("grew %1 mm^2, expected %2").arg(m1 - m0).arg(expected)));
 }
 
+// The paper's water diffuses as capillaryDiffusion says (mm^2/s), where every cell feeds its
+// neighbours (above capillarySource of its capacity) and each has room: a cosine of paper water
+// that fits the canvas's closed edges (an eigenmode of the face fluxes) decays by exactly
+// 1 - 4 r sin^2(k dx / 2) per pass, r = D dt / (passes dx^2), so its rate is D k^2 up to the
+// grid's sin^2 correction. (Until 2026-12-18 the flux was divided by 4: the paper water spread
+// at a quarter of its coefficient, D_eff = 0.0475 for D = 0.2.)
+void TestSimTransport::capillaryDiffusesAsItsCoefficient_data()
+{
+    QTest::addColumn<int>("cells");
+    QTest::addColumn<double>("dt");
+    QTest::newRow("0.2 mm cells, 1/30 s") << 128 << 1.0 / 30;
+    QTest::newRow("0.2 mm cells, 0.1 s") << 128 << 0.1;
+    QTest::newRow("0.1 mm cells, 0.1 s") << 256 << 0.1;
+}
+
+void TestSimTransport::capillaryDiffusesAsItsCoefficient()
+{
+    QFETCH(int, cells);
+    QFETCH(double, dt);
+    const double mm = 25.6, dx = mm / cells;
+    LayerSetup s = setup(cells, mm, Medium::Watercolour, Substrate::HotPress, {curtis("Hansa Yellow")});
+    s.drying.paused = true; // no evaporation, no absorption
+    CpuStepper st(s, 2);
+    // Capacity is 0.03 to 0.05 mm: paper water of 0.0265 +- 0.001 mm feeds (> half of any
+    // capacity) and has room everywhere.
+    const double k = 16.0 * M_PI / mm; // 8 wavelengths of 3.2 mm
+    CanvasState init(cells, cells, 1);
+    for (int y = 0; y < cells; ++y)
+        for (int x = 0; x < cells; ++x)
+            init.set(Channel::Capillary, x, y, float(0.0265 + 0.001 * std::cos(k * (x + 0.5) * dx)));
+    st.setState(init);
+    auto amplitude = [&] {
+        const CanvasState o = st.state();
+        double a = 0.0, n = 0.0;
+        for (int y = 0; y < cells; ++y)
+            for (int x = 0; x < cells; ++x) {
+                const double c = std::cos(k * (x + 0.5) * dx);
+                a += (o.at(Channel::Capillary, x, y) - 0.0265) * c;
+                n += c * c;
+            }
+        return a / n;
+    };
+    const double a0 = amplitude(), T = 2.0;
+    const int steps = int(std::lround(T / dt));
+    double predicted = 0.0; // log of the amplitude's factor
+    const double sin2 = std::pow(std::sin(0.5 * k * dx), 2.0);
+    for (int i = 0; i < steps; ++i) {
+        st.step(dt);
+        const int passes = st.lastStats().paperPasses;
+        const double r = s.params.capillaryDiffusion * dt / passes / (dx * dx);
+        predicted += passes * std::log(1.0 - 4.0 * r * sin2);
+    }
+    const double measured = std::log(amplitude() / a0);
+    const double dEff = -measured / (k * k * T);
+    qInfo("capillary D %.3f mm^2/s: measured %.4f (%.3f of it; the grid's sin^2 correction %.3f), decay %.5f "
+          "against %.5f predicted",
+          s.params.capillaryDiffusion, dEff, dEff / s.params.capillaryDiffusion,
+          sin2 / std::pow(0.5 * k * dx, 2.0), measured, predicted);
+    QVERIFY2(std::abs(measured - predicted) <= 0.005 * std::abs(predicted),
+             qPrintable(QStringLiteral("decay %1, predicted %2").arg(measured).arg(predicted)));
+}
+
 // The same strokes on the same physical canvas at 512^2 and 1024^2: after averaging both
 // to 1 mm cells, pigment and water agree within 15% (relative L1; first-order upwind
 // transport diffuses in proportion to the cell size) and pigment totals
@@ -1153,7 +1217,7 @@ void TestSimTransport::gatherSetMatchesCells()
 }
 
 QTEST_GUILESS_MAIN(TestSimTransport)
-// The pass count: each rate against its cap (pigment diffusion 1/8 per face, capillary 1, the
+// The pass count: each rate against its cap (pigment diffusion 1/8 per face, capillary 1/4, the
 // drift 1/2 of a donor), the largest need rounded up, a need within 1e-9 of a whole number
 // taking that number (one pass more for a rounding error would cost a whole paper pass), at most
 // kMaxPaperPasses.
@@ -1172,7 +1236,7 @@ void TestSimTransport::paperTransferPassCounts_data()
         << 0.25 * (1.0 + 1e-12) << 0.0 << 0.0 << 1.0 << 1.0 << 2;
     QTest::newRow("pigment a little over twice its cap")
         << 0.25 * (1.0 + 1e-6) << 0.0 << 0.0 << 1.0 << 1.0 << 3;
-    QTest::newRow("capillary 2.5 times its cap") << 0.0 << 2.5 << 0.0 << 1.0 << 1.0 << 3;
+    QTest::newRow("capillary 2.5 times its cap") << 0.0 << 0.625 << 0.0 << 1.0 << 1.0 << 3;
     QTest::newRow("drift 3 times its cap") << 0.0 << 0.0 << 1.5 << 1.0 << 1.0 << 3;
     QTest::newRow("drift beats diffusion") << 0.25 << 0.0 << 2.0 << 1.0 << 1.0 << 4;
     QTest::newRow("cells half as wide") << 0.125 << 0.0 << 0.0 << 1.0 << 0.5 << 4;

@@ -41,7 +41,7 @@ float capFlux(float sa, float ca, float oa, float sb, float cb, float ob)
     precise float src = uCapSource * ca;
     if (oa <= 0.0 || ob <= 0.0 || ca <= 0.0 || sa <= src || sa <= sb)
         return 0.0;
-    precise float r = uCapRate * max(0.0, min(sa - sb, cb - sb)) * 0.25;
+    precise float r = uCapRate * max(0.0, min(sa - sb, cb - sb));
     return r;
 }
 void main()
