@@ -559,11 +559,16 @@ QString ExportOptions::effectiveColorSpace(const ColorConfig& config) const
 }
 
 namespace {
-// The frame number fields of a file name: # runs and printf's %d, %04d.
+// The frame number fields of a file name: # runs and printf's %d, %04d; and, as in printf, %%
+// for a percent sign (which is no field: "f_%%04d" is the name "f_%04d").
 QRegularExpressionMatchIterator frameFields(const QString& fileName)
 {
-    static const QRegularExpression field(QStringLiteral("#+|%0?(\\d*)d"));
+    static const QRegularExpression field(QStringLiteral("%%|#+|%0?(\\d*)d"));
     return field.globalMatch(fileName);
+}
+bool isPercentSign(const QRegularExpressionMatch& m)
+{
+    return m.captured(0) == QLatin1String("%%");
 }
 
 QString withShot(QString text, const QString& shot)
@@ -578,15 +583,27 @@ QString ExportOptions::fileName(int frame) const
     // is: a folder, or a shot's name, with a # or %d in it stays as it is.
     const qsizetype slash = pattern.lastIndexOf(QLatin1Char('/'));
     const QString folder = pattern.left(slash + 1);
-    QString name = pattern.mid(slash + 1);
-    QRegularExpressionMatchIterator fields = frameFields(name);
-    if (fields.hasNext()) {
+    const QString name = pattern.mid(slash + 1);
+    QString out;
+    qsizetype from = 0;
+    bool numbered = false;
+    for (QRegularExpressionMatchIterator fields = frameFields(name); fields.hasNext();) {
         const QRegularExpressionMatch m = fields.next();
-        const int width =
-            m.captured(0).startsWith(QLatin1Char('#')) ? int(m.capturedLength()) : m.captured(1).toInt();
-        name.replace(m.capturedStart(), m.capturedLength(), QString::number(frame).rightJustified(width, QLatin1Char('0')));
+        out += name.mid(from, m.capturedStart() - from);
+        from = m.capturedEnd();
+        if (isPercentSign(m)) {
+            out += QLatin1Char('%');
+        } else if (!numbered) {
+            const int width =
+                m.captured(0).startsWith(QLatin1Char('#')) ? int(m.capturedLength()) : m.captured(1).toInt();
+            out += QString::number(frame).rightJustified(width, QLatin1Char('0'));
+            numbered = true;
+        } else {
+            out += m.captured(0); // validate() refuses a second field
+        }
     }
-    return withShot(folder, shot) + withShot(name, shot);
+    out += name.mid(from);
+    return withShot(folder, shot) + withShot(out, shot);
 }
 
 QString ExportOptions::firstExistingFile(int first, int last) const
@@ -603,9 +620,8 @@ QString ExportOptions::validate(const ColorConfig& config) const
         return tr("--out: an output pattern is required, e.g. frames/shot_####.exr");
     {
         int fields = 0;
-        for (QRegularExpressionMatchIterator it = frameFields(QFileInfo(pattern).fileName()); it.hasNext();
-             it.next())
-            ++fields;
+        for (QRegularExpressionMatchIterator it = frameFields(QFileInfo(pattern).fileName()); it.hasNext();)
+            fields += isPercentSign(it.next()) ? 0 : 1;
         if (fields == 0)
             return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
         if (fields > 1)
@@ -949,7 +965,26 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
             QFile::remove(temp);
             return r;
         }
-        if (std::rename(QFile::encodeName(temp).constData(), QFile::encodeName(target).constData()) != 0) {
+        const QByteArray from = QFile::encodeName(temp), to = QFile::encodeName(target);
+        if (!options.overwrite) {
+            // Into place only if nothing is there: renameat2's no-replace, or where the file
+            // system lacks it a hard link (which fails on an existing name) and an unlink.
+            int rc = ::renameat2(AT_FDCWD, from.constData(), AT_FDCWD, to.constData(), RENAME_NOREPLACE);
+            if (rc != 0 && (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP)) {
+                rc = ::link(from.constData(), to.constData());
+                if (rc == 0)
+                    ::unlink(from.constData());
+            }
+            if (rc != 0) {
+                r.error = errno == EEXIST ? tr("%1: a file of this name appeared while exporting; it is "
+                                               "kept, and the export stops here")
+                                                .arg(target)
+                                          : tr("%1: cannot rename the finished frame into place: %2")
+                                                .arg(target, QString::fromLocal8Bit(std::strerror(errno)));
+                QFile::remove(temp);
+                return r;
+            }
+        } else if (std::rename(from.constData(), to.constData()) != 0) {
             r.error = tr("%1: cannot rename the finished frame into place").arg(target);
             QFile::remove(temp);
             return r;

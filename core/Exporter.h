@@ -43,6 +43,10 @@ struct ExportOptions
     QString exrCompression = QStringLiteral("zip");
     bool aovs = false;           // EXR: water, paint height, wetness and each pigment's density
     int bits = 0;                // PNG 8 or 16, TIFF 16, DPX 10; 0: the format's default
+    // Whether a finished frame may replace a file of its name. False (the CLI without --force,
+    // which checked before starting that none exists): a file that appeared meanwhile (another
+    // export, a hand-fixed frame) is kept and the export stops there, naming it.
+    bool overwrite = true;
 
     // The config's scene_linear for EXR, sRGB-encoded Rec.709 for integer formats. The pixels
     // are converted to it from ColorConfig::sourceSpace().

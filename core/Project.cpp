@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace ug::core {
@@ -29,6 +30,50 @@ Project::Project(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)
 
 Project::~Project() = default;
 
+double Project::emptyProjectBytes(const ProjectSettings& settings, int scenes, int shotsPerScene,
+                                  int framesPerShot, int layersPerShot)
+{
+    const double tiles = std::ceil(settings.geometry.width / double(sim::kTileSize)) *
+                         std::ceil(settings.geometry.height / double(sim::kTileSize));
+    const double channels = sim::CanvasState::channelCountFor(settings.pigmentSlotsPerLayer);
+    // A canvas: its plane table (a shared pointer per tile and channel, and the allocator's
+    // share) and its bookkeeping; a frame and a shot: their records. Calibrated on the CLI's
+    // peak memory (new, then saved): 2000 frames of 10 layers of 1024^2 cells 2.9 GB (this
+    // says 2.2), 200000 one-frame shots of 64^2 cells 0.48 GB (this says 0.58).
+    const double canvas = tiles * channels * double(sizeof(sim::PlanePtr)) * 1.25 + 1000.0;
+    const double shots = double(scenes) * double(shotsPerScene);
+    return shots * (1000.0 + double(framesPerShot) * (500.0 + double(layersPerShot) * canvas));
+}
+
+bool Project::scaledGeometry(const sim::CanvasGeometry& in, double scale, sim::CanvasGeometry& out,
+                             QString* error)
+{
+    const sim::CanvasGeometry g = in; // out may be in
+    out = g;
+    out.width = std::max(1, int(std::lround(g.width * scale)));
+    out.height = std::max(1, int(std::lround(g.height * scale)));
+    const double ax = out.widthMm / out.width, ay = out.heightMm / out.height;
+    if (std::abs(ax - ay) <= 1e-6 * std::max(ax, ay))
+        return true;
+    // Square cells need a whole multiple of the smallest grid of the canvas's proportions.
+    const int d = std::gcd(g.width, g.height);
+    const double nearest = std::max(1.0, std::round(scale * d)) / d;
+    if (error)
+        *error =
+            QCoreApplication::translate(
+                "ug::core::Project", "scale %1 makes the %2x%3-cell canvas %4x%5 cells, whose cells are not "
+                                     "square (%6 x %7 mm); the nearest scale that keeps them square is %8")
+                .arg(scale)
+                .arg(g.width)
+                .arg(g.height)
+                .arg(out.width)
+                .arg(out.height)
+                .arg(ax, 0, 'g', 6)
+                .arg(ay, 0, 'g', 6)
+                .arg(nearest, 0, 'g', 8);
+    return false;
+}
+
 std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int scenes, int shotsPerScene,
                                          int framesPerShot, int layersPerShot)
 {
@@ -36,9 +81,13 @@ std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int sc
         if (!ok)
             throw std::invalid_argument(std::string(what) + " " + std::to_string(value) + " is out of range");
     };
-    check(settings.geometry.isValid(), "canvas size", settings.geometry.width);
-    check(settings.geometry.width <= 16384 && settings.geometry.height <= 16384, "canvas size (cells, at most 16384)",
-          std::max(settings.geometry.width, settings.geometry.height));
+    check(settings.geometry.width >= 1 && settings.geometry.height >= 1 && settings.geometry.width <= 16384 &&
+              settings.geometry.height <= 16384,
+          "canvas size (cells, 1 to 16384 a side)",
+          settings.geometry.width < 1 || settings.geometry.width > 16384 ? settings.geometry.width
+                                                                         : settings.geometry.height);
+    check(settings.geometry.isValid(), "canvas size in mm (more than 0 and at most 10000 a side)",
+          std::max(settings.geometry.widthMm, settings.geometry.heightMm));
     {
         const double ax = settings.geometry.widthMm / settings.geometry.width;
         const double ay = settings.geometry.heightMm / settings.geometry.height;
@@ -53,6 +102,22 @@ std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int sc
     check(layersPerShot >= 1 && layersPerShot <= 256, "layer count", layersPerShot);
     check(settings.pigmentSlotsPerLayer >= 0 && settings.pigmentSlotsPerLayer <= sim::kMaxPigmentSlots,
           "pigment slots per layer", settings.pigmentSlotsPerLayer);
+    if (const double bytes = emptyProjectBytes(settings, scenes, shotsPerScene, framesPerShot, layersPerShot);
+        bytes > kMaxNewProjectBytes)
+        throw std::invalid_argument(
+            QCoreApplication::translate(
+                "ug::core::Project",
+                "%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would "
+                "take about %7 GB of memory before any paint (at most %8 GB)")
+                .arg(scenes)
+                .arg(shotsPerScene)
+                .arg(framesPerShot)
+                .arg(layersPerShot)
+                .arg(settings.geometry.width)
+                .arg(settings.geometry.height)
+                .arg(bytes / 1e9, 0, 'f', 1)
+                .arg(kMaxNewProjectBytes / 1e9, 0, 'f', 1)
+                .toStdString());
 
     auto project = std::make_unique<Project>();
     project->m_settings = settings;

@@ -34,6 +34,17 @@ public:
     // Throws std::invalid_argument naming a bad value.
     static std::unique_ptr<Project> create(const ProjectSettings& settings, int scenes, int shotsPerScene,
                                            int framesPerShot, int layersPerShot);
+    // About the memory a new project of this structure takes before any paint: each frame's
+    // layers hold a table of their tiles' planes even when empty. create() refuses more than
+    // kMaxNewProjectBytes (10^8 shots of one frame took the whole machine).
+    static double emptyProjectBytes(const ProjectSettings& settings, int scenes, int shotsPerScene,
+                                    int framesPerShot, int layersPerShot);
+    static constexpr double kMaxNewProjectBytes = 4.0 * 1024.0 * 1024.0 * 1024.0;
+    // The canvas `g` at `scale` times its resolution and the same size in mm (cells rounded to
+    // whole numbers): false with the reason, naming the scale and the nearest one that works,
+    // when its cells would not be square.
+    static bool scaledGeometry(const sim::CanvasGeometry& g, double scale, sim::CanvasGeometry& out,
+                               QString* error);
 
     const ProjectSettings& settings() const { return m_settings; }
     QUndoStack* undoStack() const { return m_undo; }

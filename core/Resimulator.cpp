@@ -283,6 +283,20 @@ bool Resimulator::replayFrame(const ProjectSettings& settings, std::vector<Layer
                               std::vector<sim::CanvasState>& states, const QByteArray& recording, QString* error,
                               sim::Backend backend)
 {
+    // The simulation refuses what it cannot run (a canvas it cannot make) by throwing: that is
+    // this frame's error, not the end of the program (it ran on a worker, or in the CLI).
+    try {
+        return replayFrameOrThrow(settings, layers, states, recording, error, backend);
+    } catch (const std::exception& e) {
+        *error = QString::fromUtf8(e.what());
+        return false;
+    }
+}
+
+bool Resimulator::replayFrameOrThrow(const ProjectSettings& settings, std::vector<Layer>& layers,
+                                     std::vector<sim::CanvasState>& states, const QByteArray& recording,
+                                     QString* error, sim::Backend backend)
+{
     if (recording.isEmpty()) {
         *error = tr("it has no recorded input");
         return false;
@@ -469,8 +483,8 @@ std::unique_ptr<Project> Resimulator::resimulatedShot(const Project& project, Id
         return nullptr;
     }
     ProjectSettings settings = project.settings();
-    settings.geometry.width = std::max(1, int(std::lround(settings.geometry.width * scale)));
-    settings.geometry.height = std::max(1, int(std::lround(settings.geometry.height * scale)));
+    if (!Project::scaledGeometry(project.settings().geometry, scale, settings.geometry, &r.error))
+        return nullptr;
     std::vector<Layer> layers = shot->layers;
     for (Layer& l : layers)
         l.mask = resampleMask(l.mask, settings.geometry.width, settings.geometry.height);

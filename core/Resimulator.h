@@ -121,6 +121,12 @@ public:
     // `backend`: the simulation it runs on (the GL one needs a QGuiApplication, on its thread).
     static std::unique_ptr<Project> resimulatedShot(const Project& project, Id shotId, double scale, Result* result,
                                                    const Progress& progress = {}, sim::Backend backend = sim::Backend::Cpu);
+
+private:
+    // replayFrame, which catches what this throws (the simulation's refusals) as the frame's error.
+    static bool replayFrameOrThrow(const ProjectSettings& settings, std::vector<Layer>& layers,
+                                   std::vector<sim::CanvasState>& states, const QByteArray& recording,
+                                   QString* error, sim::Backend backend);
 };
 
 } // namespace ug::core

@@ -248,8 +248,11 @@ std::unique_ptr<Project> SessionReplayer::createProject(const input::SessionHead
         *error = tr("scale %1 is outside 0..16").arg(scale);
         return nullptr;
     }
-    s.geometry = {int(std::lround(header.canvasWidthCells * scale)), int(std::lround(header.canvasHeightCells * scale)),
-                  header.canvasWidthMm, header.canvasHeightMm};
+    const sim::CanvasGeometry recorded{header.canvasWidthCells, header.canvasHeightCells,
+                                       header.canvasWidthMm, header.canvasHeightMm};
+    s.geometry = recorded;
+    if (scale != 1.0 && recorded.isValid() && !Project::scaledGeometry(recorded, scale, s.geometry, error))
+        return nullptr;
     const auto substrate = sim::substrateFromId(substrateId.toStdString());
     if (!substrate) {
         *error = tr("the session's substrate '%1' is unknown").arg(substrateId);

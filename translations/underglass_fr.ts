@@ -259,6 +259,22 @@
         <source>the GL backend needs a display, but no X server answers on DISPLAY &apos;%1&apos;</source>
         <translation>le moteur GL a besoin d&apos;un affichage, mais aucun serveur X ne répond sur DISPLAY &apos;%1&apos;</translation>
     </message>
+    <message>
+        <source>%1 is empty: name the project file to write</source>
+        <translation>%1 est vide : nommez le fichier de projet à écrire</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; names a folder: name the project file to write in it</source>
+        <translation>%1 « %2 » désigne un dossier : nommez le fichier de projet à y écrire</translation>
+    </message>
+    <message>
+        <source>the GL backend needs a display, but the Qt platform %1 does not start</source>
+        <translation>le moteur GL a besoin d&apos;un affichage, mais la plateforme Qt %1 ne démarre pas</translation>
+    </message>
+    <message>
+        <source>--out %1 is the session being replayed: it would be replaced by the project</source>
+        <translation>--out %1 est la session rejouée : elle serait remplacée par le projet</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -556,6 +572,10 @@
     <message>
         <source>%1: the frame exists (use --force to overwrite)</source>
         <translation>%1 : l&apos;image existe (--force pour la remplacer)</translation>
+    </message>
+    <message>
+        <source>interrupted while loading %1; nothing was written</source>
+        <translation>interrompu pendant le chargement de %1 ; rien n&apos;a été écrit</translation>
     </message>
 </context>
 <context>
@@ -983,6 +1003,14 @@
     <message>
         <source>%1: cannot create a staging folder: %2</source>
         <translation>%1 : impossible de créer un dossier temporaire : %2</translation>
+    </message>
+    <message>
+        <source>%1: a file of this name appeared while exporting; it is kept, and the export stops here</source>
+        <translation>%1 : un fichier de ce nom est apparu pendant l&apos;export ; il est conservé et l&apos;export s&apos;arrête ici</translation>
+    </message>
+    <message>
+        <source>%1: cannot rename the finished frame into place: %2</source>
+        <translation>%1 : impossible de renommer l&apos;image terminée à sa place : %2</translation>
     </message>
 </context>
 <context>
@@ -1543,6 +1571,14 @@
     <message>
         <source>Layer %1</source>
         <translation>Calque %1</translation>
+    </message>
+    <message>
+        <source>scale %1 makes the %2x%3-cell canvas %4x%5 cells, whose cells are not square (%6 x %7 mm); the nearest scale that keeps them square is %8</source>
+        <translation>l&apos;échelle %1 fait du support de %2x%3 cellules un support de %4x%5 cellules, dont les cellules ne sont pas carrées (%6 x %7 mm) ; l&apos;échelle la plus proche qui les garde carrées est %8</translation>
+    </message>
+    <message>
+        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GB of memory before any paint (at most %8 GB)</source>
+        <translation>%1 scène(s) x %2 plan(s) x %3 image(s) x %4 calque(s) de %5x%6 cellules prendraient environ %7 Go de mémoire avant toute peinture (au plus %8 Go)</translation>
     </message>
 </context>
 <context>

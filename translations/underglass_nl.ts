@@ -259,6 +259,22 @@
         <source>the GL backend needs a display, but no X server answers on DISPLAY &apos;%1&apos;</source>
         <translation>de GL-backend heeft een beeldscherm nodig, maar geen X-server antwoordt op DISPLAY &apos;%1&apos;</translation>
     </message>
+    <message>
+        <source>%1 is empty: name the project file to write</source>
+        <translation>%1 is leeg: geef de naam van het projectbestand dat geschreven moet worden</translation>
+    </message>
+    <message>
+        <source>%1 &apos;%2&apos; names a folder: name the project file to write in it</source>
+        <translation>%1 &apos;%2&apos; is een map: geef de naam van het projectbestand dat erin moet komen</translation>
+    </message>
+    <message>
+        <source>the GL backend needs a display, but the Qt platform %1 does not start</source>
+        <translation>de GL-backend heeft een beeldscherm nodig, maar het Qt-platform %1 start niet</translation>
+    </message>
+    <message>
+        <source>--out %1 is the session being replayed: it would be replaced by the project</source>
+        <translation>--out %1 is de sessie die wordt afgespeeld: die zou door het project worden vervangen</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -556,6 +572,10 @@
     <message>
         <source>%1: the frame exists (use --force to overwrite)</source>
         <translation>%1: het beeld bestaat al (gebruik --force om te overschrijven)</translation>
+    </message>
+    <message>
+        <source>interrupted while loading %1; nothing was written</source>
+        <translation>onderbroken tijdens het laden van %1; er is niets geschreven</translation>
     </message>
 </context>
 <context>
@@ -983,6 +1003,14 @@
     <message>
         <source>%1: cannot create a staging folder: %2</source>
         <translation>%1: kan geen tussenmap maken: %2</translation>
+    </message>
+    <message>
+        <source>%1: a file of this name appeared while exporting; it is kept, and the export stops here</source>
+        <translation>%1: tijdens de export verscheen een bestand met deze naam; het blijft bewaard en de export stopt hier</translation>
+    </message>
+    <message>
+        <source>%1: cannot rename the finished frame into place: %2</source>
+        <translation>%1: het voltooide beeld kan niet op zijn plaats worden hernoemd: %2</translation>
     </message>
 </context>
 <context>
@@ -1543,6 +1571,14 @@
     <message>
         <source>Layer %1</source>
         <translation>Laag %1</translation>
+    </message>
+    <message>
+        <source>scale %1 makes the %2x%3-cell canvas %4x%5 cells, whose cells are not square (%6 x %7 mm); the nearest scale that keeps them square is %8</source>
+        <translation>schaal %1 maakt van het doek van %2x%3 cellen %4x%5 cellen, die niet vierkant zijn (%6 x %7 mm); de dichtstbijzijnde schaal die ze vierkant houdt is %8</translation>
+    </message>
+    <message>
+        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GB of memory before any paint (at most %8 GB)</source>
+        <translation>%1 scène(s) x %2 shot(s) x %3 beeld(en) x %4 laag/lagen van %5x%6 cellen zouden zonder verf al ongeveer %7 GB geheugen innemen (hoogstens %8 GB)</translation>
     </message>
 </context>
 <context>

@@ -138,6 +138,18 @@ bool enableGlBackend(QString* why)
 #endif
 }
 
+QString projectFileNameError(const QString& option, const QString& path)
+{
+    if (path.isEmpty())
+        return QCoreApplication::translate("cli", "%1 is empty: name the project file to write").arg(option);
+    if (path.endsWith(QLatin1Char('/')) || path.endsWith(QStringLiteral("/.")) ||
+        path == QLatin1String(".") || path.endsWith(QStringLiteral("/..")) || path == QLatin1String(".."))
+        return QCoreApplication::translate("cli",
+                                           "%1 '%2' names a folder: name the project file to write in it")
+            .arg(option, path);
+    return {};
+}
+
 QString checkProjectOutput(const QString& path)
 {
     const QFileInfo info(path);
@@ -176,8 +188,13 @@ bool ProgressPrinter::interrupted()
 
 void ProgressPrinter::installSignalHandlers()
 {
+    // A closed terminal or ssh session (SIGHUP) stops the work as Ctrl-C does, so that nothing
+    // half-written is left; a reader of the progress that went away (`2>&1 | head`) is no reason
+    // to stop: the progress is dropped and the work finishes.
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
+    std::signal(SIGHUP, onSignal);
+    std::signal(SIGPIPE, SIG_IGN);
 }
 
 core::ProjectStore::Progress ProgressPrinter::callback()

@@ -32,6 +32,9 @@ QString installedDataPath(const QString& relative);
 // is writable, and the path is not a folder); else the reason, naming the path. Asked before
 // the work starts.
 QString checkProjectOutput(const QString& path);
+// Empty when `path` can name a project file to write (not empty, not ending in a folder
+// separator); else the reason, for a usage error before anything is made.
+QString projectFileNameError(const QString& option, const QString& path);
 
 // A command's --help text with its usage line naming `commandLine` ("underglass-cli export"):
 // QCommandLineParser names the program by the path it was started from.

@@ -162,6 +162,8 @@ int runExport(const QStringList& arguments)
         ProgressPrinter loading(tr("loading"));
         const auto r = core::ProjectStore::load(file, project, loading.callback());
         loading.finish();
+        if (r.cancelled)
+            return fail(tr("interrupted while loading %1; nothing was written").arg(file));
         if (!r.ok)
             return fail(r.error);
     }
@@ -207,6 +209,7 @@ int runExport(const QStringList& arguments)
         core::ExportOptions so = o;
         so.pattern = pattern;
         so.shot = shot.name;
+        so.overwrite = p.isSet(QStringLiteral("force"));
         if (const QString e = so.validate(*config); !e.isEmpty())
             return usageError(cmd, e);
         if (!p.isSet(QStringLiteral("force"))) {
@@ -218,6 +221,12 @@ int runExport(const QStringList& arguments)
                 return fail(tr("%1: the frame exists (use --force to overwrite)").arg(existing));
         }
         options.push_back(so);
+    }
+    if (p.isSet(QStringLiteral("resimulate"))) {
+        sim::CanvasGeometry scaled;
+        if (!core::Project::scaledGeometry(project->settings().geometry, o.scale, scaled, &err))
+            return usageError(cmd,
+                              QStringLiteral("--scale %1: %2").arg(p.value(QStringLiteral("scale")), err));
     }
     int frames = 0;
     for (std::size_t i = 0; i < which.size(); ++i) {

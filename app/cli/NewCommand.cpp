@@ -63,6 +63,8 @@ int runNew(const QStringList& arguments)
     settings.substrate = *substrate;
     settings.paperSeed = std::uint32_t(seed);
     settings.palette = defaultPalette();
+    if (const QString why = projectFileNameError(QStringLiteral("FILE"), pos[0]); !why.isEmpty())
+        return usageError(cmd, why);
     if (const QString why = checkProjectOutput(pos[0]); !why.isEmpty())
         return fail(why);
     if (QFileInfo::exists(pos[0]) && !p.isSet(QStringLiteral("force")))

@@ -118,6 +118,15 @@ int runReplay(const QStringList& arguments)
     }
 
     const QString out = p.value(QStringLiteral("out"));
+    if (const QString why = projectFileNameError(QStringLiteral("--out"), out); !why.isEmpty())
+        return usageError(cmd, why);
+    // --force replaces a project, never the recording it is made from.
+    if (QFileInfo(out).exists() &&
+        QFileInfo(out).canonicalFilePath() == QFileInfo(session).canonicalFilePath())
+        return usageError(
+            cmd, QCoreApplication::translate(
+                     "cli", "--out %1 is the session being replayed: it would be replaced by the project")
+                     .arg(out));
     if (const QString why = checkProjectOutput(out); !why.isEmpty())
         return fail(why);
     if (QFileInfo::exists(out) && !p.isSet(QStringLiteral("force")))
@@ -127,6 +136,14 @@ int runReplay(const QStringList& arguments)
     QList<input::SessionEvent> events;
     if (!input::SessionReader::readAll(session, &header, &events, &err))
         return fail(err);
+    if (scale != 1.0) {
+        const sim::CanvasGeometry recorded{header.canvasWidthCells, header.canvasHeightCells,
+                                           header.canvasWidthMm, header.canvasHeightMm};
+        sim::CanvasGeometry scaled;
+        if (recorded.isValid() && !core::Project::scaledGeometry(recorded, scale, scaled, &err))
+            return usageError(cmd,
+                              QStringLiteral("--scale %1: %2").arg(p.value(QStringLiteral("scale")), err));
+    }
     auto project = core::SessionReplayer::createProject(header, scale, &err);
     if (!project) // the header's settings: line 1
         return fail(QStringLiteral("%1:1: %2").arg(session, err));

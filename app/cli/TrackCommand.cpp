@@ -15,6 +15,8 @@
 #include <QJsonDocument>
 #include <QTextStream>
 
+#include <csignal>
+
 #include <opencv2/core.hpp>
 
 #include <cerrno>
@@ -102,6 +104,9 @@ int runTrack(const QStringList& arguments)
     input::FtirTracker tracker;
     tracker.setCalibration(cal);
     ProgressPrinter::installSignalHandlers();
+    // Its output is the contacts on stdout and it writes no file: a reader that goes away
+    // (`| head`) ends it, as it ends any filter.
+    std::signal(SIGPIPE, SIG_DFL);
     const bool footprints = !parser.isSet(noFootprints);
     const qint64 total = capture.frameCount();
     QTextStream err(stderr);

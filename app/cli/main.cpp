@@ -20,10 +20,12 @@
 #include <cstring>
 #include <string>
 
+#include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 namespace ug::cli {
@@ -147,10 +149,39 @@ bool xServerAnswers(const QByteArray& display)
     return up;
 }
 
+// Whether a QGuiApplication starts here: tried in a child process (Qt ends the process when no
+// platform plugin starts: a Wayland display that is not there, an unknown QT_QPA_PLATFORM), with
+// its messages silenced. Asked only where xServerAnswers cannot tell.
+bool guiStarts(int argc, char** argv)
+{
+    std::fflush(nullptr);
+    const pid_t pid = ::fork();
+    if (pid < 0)
+        return false;
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+        if (null >= 0) {
+            ::dup2(null, STDOUT_FILENO);
+            ::dup2(null, STDERR_FILENO);
+        }
+#ifdef UG_HAVE_SIM_GL
+        {
+            QGuiApplication probe(argc, argv);
+        }
+#endif
+        ::_exit(0);
+    }
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 // The GL backend needs a window-system connection: only then is the application a GUI one.
 // When it would connect to an X server that does not answer (a stale DISPLAY), *deadDisplay
-// names the display and the answer is false.
-bool wantsGl(int argc, char** argv, QByteArray* deadDisplay)
+// names the display and the answer is false; when another platform would not start (Wayland,
+// or whatever QT_QPA_PLATFORM names), *deadPlatform names it.
+bool wantsGl(int argc, char** argv, QByteArray* deadDisplay, QByteArray* deadPlatform)
 {
     bool gl = false;
     for (int i = 1; i < argc; ++i) {
@@ -170,6 +201,12 @@ bool wantsGl(int argc, char** argv, QByteArray* deadDisplay)
         *deadDisplay = qgetenv("DISPLAY");
         return false;
     }
+    if (!x11 && !guiStarts(argc, argv)) {
+        *deadPlatform = platform.isEmpty()
+                            ? QByteArray("wayland (WAYLAND_DISPLAY=") + qgetenv("WAYLAND_DISPLAY") + ")"
+                            : platform;
+        return false;
+    }
     return true;
 }
 } // namespace
@@ -177,8 +214,8 @@ bool wantsGl(int argc, char** argv, QByteArray* deadDisplay)
 int main(int argc, char** argv)
 {
 #ifdef UG_HAVE_SIM_GL
-    QByteArray deadDisplay;
-    std::unique_ptr<QCoreApplication> holder(wantsGl(argc, argv, &deadDisplay)
+    QByteArray deadDisplay, deadPlatform;
+    std::unique_ptr<QCoreApplication> holder(wantsGl(argc, argv, &deadDisplay, &deadPlatform)
                                                  ? new QGuiApplication(argc, argv)
                                                  : new QCoreApplication(argc, argv));
 #else
@@ -227,6 +264,12 @@ int main(int argc, char** argv)
                                                                  "the GL backend needs a display, but no X "
                                                                  "server answers on DISPLAY '%1'")
                                          .arg(QString::fromLocal8Bit(deadDisplay)));
+            if (!deadPlatform.isNull() && !args.contains(QLatin1String("--help")) &&
+                !args.contains(QLatin1String("-h")))
+                return ug::cli::fail(QCoreApplication::translate("cli",
+                                                                 "the GL backend needs a display, but the Qt "
+                                                                 "platform %1 does not start")
+                                         .arg(QString::fromLocal8Bit(deadPlatform)));
 #endif
             return c.run(args);
         }

@@ -598,6 +598,11 @@ private Q_SLOTS:
                                         << QStringLiteral("ff2/v%03d/f.0001.png");
         QTest::newRow("# in a folder")
             << QStringLiteral("s") << QStringLiteral("ff3/x##/f_#.png") << QStringLiteral("ff3/x##/f_1.png");
+        // As in printf, %% is a percent sign, not the start of a field.
+        QTest::newRow("%% is a percent sign") << QStringLiteral("s") << QStringLiteral("ff5/f_%%_%04d.png")
+                                              << QStringLiteral("ff5/f_%_0001.png");
+        QTest::newRow("%%04d is no field") << QStringLiteral("s") << QStringLiteral("ff6/f_%%04d.png")
+                                           << QStringLiteral("has no frame number field (# or %04d)");
         QTest::newRow("two fields")
             << QStringLiteral("s") << QStringLiteral("ff4/sh_##_v####.png")
             << QStringLiteral(
@@ -876,6 +881,39 @@ private Q_SLOTS:
         QVERIFY2(!out.contains(kCli), qPrintable(out));
     }
 
+    // Without overwrite (the CLI without --force, which checked before it started that no
+    // frame exists), a file that appears under a frame's name while the export runs is kept and
+    // the export stops there, naming it; the frames before are whole, no staging is left.
+    void aFrameThatAppearsMeanwhileIsKept()
+    {
+        std::unique_ptr<Project> p;
+        QVERIFY(ProjectStore::load(m_project, p).ok);
+        QDir().mkpath(path(QStringLiteral("appears")));
+        QFile f(path(QStringLiteral("appears/a_0002.png")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("hand-fixed");
+        f.close();
+        ExportOptions o;
+        o.format = ExportOptions::Format::Png;
+        o.pattern = path(QStringLiteral("appears/a_####.png"));
+        o.overwrite = false;
+        const auto r = Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin());
+        QVERIFY(!r.ok && !r.cancelled);
+        QVERIFY2(r.error.startsWith(path(QStringLiteral("appears/a_0002.png")) +
+                                    QStringLiteral(": a file of this name appeared while exporting")),
+                 qPrintable(r.error));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), QByteArray("hand-fixed"));
+        f.close();
+        QCOMPARE(QDir(path(QStringLiteral("appears")))
+                     .entryList(QDir::Files | QDir::Dirs | QDir::Hidden | QDir::NoDotAndDotDot),
+                 (QStringList{QStringLiteral("a_0001.png"), QStringLiteral("a_0002.png")}));
+        QCOMPARE(readImage(path(QStringLiteral("appears/a_0001.png"))).spec.width, 160);
+        o.overwrite = true; // what --force asks for
+        QVERIFY(Exporter::exportShot(*p, p->scenes()[0].shots[0].id, o, ColorConfig::builtin()).ok);
+        QCOMPARE(readImage(path(QStringLiteral("appears/a_0002.png"))).spec.width, 160);
+    }
+
     void cancelLeavesOnlyWholeFrames()
     {
         std::unique_ptr<Project> p;
@@ -1016,6 +1054,124 @@ private Q_SLOTS:
         QCOMPARE(rc, 1);
         QCOMPARE(err.trimmed(), QStringLiteral("underglass-cli: ") + message);
     }
+    // Outputs that cannot be a project file, or that are the command's own input, and projects
+    // too large to make, are usage errors before anything is read or written.
+    void outputsAndSizesAreCheckedFirst_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<QString>("message");
+        const QString session = path(QStringLiteral("take.ugsession"));
+        QFile::remove(session);
+        QVERIFY(QFile::copy(QStringLiteral(UG_TEST_SESSION), session));
+        QTest::newRow("replay over its own session")
+            << QStringList{QStringLiteral("replay"), session, QStringLiteral("--out"), session,
+                           QStringLiteral("--force")}
+            << QStringLiteral("--out %1 is the session being replayed: it would be replaced by the project")
+                   .arg(session);
+        QTest::newRow("replay to an empty name")
+            << QStringList{QStringLiteral("replay"), session, QStringLiteral("--out"), QString()}
+            << QStringLiteral("--out is empty: name the project file to write");
+        const QString folder = path(QStringLiteral("not-yet/"));
+        QTest::newRow("replay to a folder name")
+            << QStringList{QStringLiteral("replay"), session, QStringLiteral("--out"), folder,
+                           QStringLiteral("--force")}
+            << QStringLiteral("--out '%1' names a folder: name the project file to write in it").arg(folder);
+        QTest::newRow("new to a folder name")
+            << QStringList{QStringLiteral("new"), folder}
+            << QStringLiteral("FILE '%1' names a folder: name the project file to write in it").arg(folder);
+        QTest::newRow("replay at a scale with cells not square")
+            << QStringList{QStringLiteral("replay"),  session,
+                           QStringLiteral("--scale"), QStringLiteral("1.01"),
+                           QStringLiteral("--out"),   path(QStringLiteral("scaled.ugproj"))}
+            << QStringLiteral(
+                   "--scale 1.01: scale 1.01 makes the 480x320-cell canvas 485x323 cells, whose cells "
+                   "are not square (0.247423 x 0.247678 mm); the nearest scale that keeps them square is "
+                   "1.0125");
+        // 10^8 shots are each within their limits; together they took the whole machine.
+        QTest::newRow("new, too large together")
+            << QStringList{QStringLiteral("new"),      path(QStringLiteral("huge.ugproj")),
+                           QStringLiteral("--size"),   QStringLiteral("64x64"),
+                           QStringLiteral("--scenes"), QStringLiteral("10000"),
+                           QStringLiteral("--shots"),  QStringLiteral("10000")}
+            << QStringLiteral(
+                   "10000 scene(s) x 10000 shot(s) x 1 frame(s) x 1 layer(s) of 64x64 cells would take "
+                   "about ");
+        QTest::newRow("new, cell size out of range")
+            << QStringList{QStringLiteral("new"),    path(QStringLiteral("wide.ugproj")),
+                           QStringLiteral("--size"), QStringLiteral("10x10"),
+                           QStringLiteral("--mm"),   QStringLiteral("1000000x1000000")}
+            << QStringLiteral("canvas size in mm (more than 0 and at most 10000 a side) 1000000");
+    }
+    void outputsAndSizesAreCheckedFirst()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        const QByteArray sessionBefore = [&] {
+            QFile f(path(QStringLiteral("take.ugsession")));
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        }();
+        const QStringList before =
+            QDir(m_dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot);
+        int rc = 0;
+        QString err;
+        run(kCli, args, &rc, &err);
+        QCOMPARE(rc, 2);
+        QVERIFY2(err.contains(QStringLiteral(": ") + message), qPrintable(err));
+        QCOMPARE(QDir(m_dir.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+                 before);
+        QFile f(path(QStringLiteral("take.ugsession")));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QCOMPARE(f.readAll(), sessionBefore);
+    }
+
+    // A hang-up (a closed terminal or ssh session) stops a save as Ctrl-C does, leaving no
+    // temporary file; a reader of the progress that goes away (`2>&1 | head`) does not stop it,
+    // and the project is written whole.
+    void hangUpAndClosedPipesLeaveNoPartialFiles()
+    {
+        const QString folder = path(QStringLiteral("hup"));
+        QVERIFY(QDir().mkpath(folder));
+        const QString file = folder + QStringLiteral("/big.ugproj");
+        const QStringList args{QStringLiteral("new"),      file,
+                               QStringLiteral("--size"),   QStringLiteral("2048x2048"),
+                               QStringLiteral("--mm"),     QStringLiteral("200x200"),
+                               QStringLiteral("--frames"), QStringLiteral("40"),
+                               QStringLiteral("--layers"), QStringLiteral("2"),
+                               QStringLiteral("--fill")};
+        auto startSaving = [&](QProcess& p) {
+            p.setReadChannel(QProcess::StandardError);
+            p.start(kCli, args);
+            if (!p.waitForStarted())
+                return false;
+            QString err;
+            while (!err.contains(QStringLiteral("saving: ")) && p.state() == QProcess::Running) {
+                p.waitForReadyRead(10000);
+                err += QString::fromUtf8(p.readAllStandardError());
+            }
+            return p.state() == QProcess::Running;
+        };
+        {
+            QProcess p;
+            QVERIFY2(startSaving(p), "the save ended before it could be hung up");
+            QCOMPARE(::kill(pid_t(p.processId()), SIGHUP), 0);
+            QVERIFY(p.waitForFinished(300000));
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(p.exitCode(), 1);
+            QVERIFY(QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
+        }
+        {
+            QProcess p;
+            QVERIFY2(startSaving(p), "the save ended before its progress could be closed");
+            p.closeReadChannel(QProcess::StandardError);
+            QVERIFY(p.waitForFinished(300000));
+            QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+            QCOMPARE(p.exitCode(), 0);
+            QCOMPARE(QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+                     QStringList{QStringLiteral("big.ugproj")});
+            QVERIFY(ProjectStore::validate(file).ok);
+        }
+    }
+
     void newMakesAMissingFolder()
     {
         const QString file = path(QStringLiteral("made/for/it/p.ugproj"));
@@ -1073,6 +1229,14 @@ private Q_SLOTS:
             << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--colorspace"),
                            QString()}
             << 2 << QStringLiteral("--colorspace needs the name of a colour space");
+        // 160x96 cells at 1.01 would be 162x97: not square.
+        QTest::newRow("resimulation scale with cells not square")
+            << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--resimulate"),
+                           QStringLiteral("--scale"), QStringLiteral("1.01")}
+            << 2
+            << QStringLiteral(
+                   "--scale 1.01: scale 1.01 makes the 160x96-cell canvas 162x97 cells, whose cells are "
+                   "not square (0.246914 x 0.247423 mm); the nearest scale that keeps them square is 1");
         QTest::newRow("extension of another format")
             << QStringList{QStringLiteral("--format"), QStringLiteral("png"), QStringLiteral("--out"),
                            path(QStringLiteral("ext_####.exr"))}

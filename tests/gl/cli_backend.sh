@@ -41,6 +41,16 @@ env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY DISPLAY=:77 "$cli" replay "$session" -
 set -e
 [ "$rc" -eq 1 ] && grep -q "no X server answers on DISPLAY ':77'" "$tmp/dead.log" && [ ! -e "$tmp/d.ugproj" ] ||
     { echo "--backend gl with a dead DISPLAY: rc=$rc"; cat "$tmp/dead.log"; exit 1; }
+# A Wayland display that is not there, or a Qt platform that does not exist, is the same clear
+# failure (Qt ends the process when no platform starts: the CLI tries one in a child first).
+for case in "WAYLAND_DISPLAY=wayland-77 DISPLAY=" "QT_QPA_PLATFORM=nonesuch"; do
+    set +e
+    env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY $case "$cli" replay "$session" --out "$tmp/p.ugproj" --backend gl \
+        >"$tmp/plat.out" 2>"$tmp/plat.log"; rc=$?
+    set -e
+    [ "$rc" -eq 1 ] && grep -q "the GL backend needs a display, but the Qt platform .* does not start" "$tmp/plat.log" &&
+        [ ! -e "$tmp/p.ugproj" ] || { echo "--backend gl with $case: rc=$rc"; cat "$tmp/plat.log"; exit 1; }
+done
 # Without --backend gl the same stale DISPLAY does not matter (the CPU needs no display).
 env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY DISPLAY=:77 "$cli" replay "$session" --out "$tmp/d.ugproj" 2>/dev/null
 echo "1 passed, 0 failed"
