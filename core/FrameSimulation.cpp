@@ -348,9 +348,13 @@ sim::Image FrameSimulation::composite(bool withAlpha) const
     std::vector<sim::CanvasState> keep = states();
     std::vector<sim::CompositeLayer> layers(m_layers.size());
     for (std::size_t l = 0; l < m_layers.size(); ++l) {
+        const sim::LayerSetup setup = setupFor(m_layers[l]);
         layers[l].state = &keep[l];
-        layers[l].pigments = setupFor(m_layers[l]).pigments;
+        layers[l].pigments = setup.pigments;
         layers[l].medium = m_layers[l].medium;
+        // The filler of the parameters the layer's stepper runs with.
+        layers[l].fillerScattering = float(setup.params.fillerScattering);
+        layers[l].fillerAbsorption = float(setup.params.fillerAbsorption);
         layers[l].opacity = m_layers[l].opacity;
         layers[l].visible = m_layers[l].visible;
     }

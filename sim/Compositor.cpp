@@ -151,10 +151,11 @@ struct Filler
 {
     float S = 0.0f, K = 0.0f;
 };
-Filler fillerOf(Medium m)
+Filler fillerOf(const CompositeLayer& l)
 {
-    const SimParams p = SimParams::forMedium(m);
-    return {float(p.fillerScattering), float(p.fillerAbsorption)};
+    const SimParams p = SimParams::forMedium(l.medium);
+    return {l.fillerScattering.value_or(float(p.fillerScattering)),
+            l.fillerAbsorption.value_or(float(p.fillerAbsorption))};
 }
 
 } // namespace
@@ -191,7 +192,7 @@ Compositor::~Compositor() = default;
 KmLayer Compositor::cellLayer(const CompositeLayer& layer, int x, int y)
 {
     const CanvasState& s = *layer.state;
-    const Filler f = fillerOf(layer.medium);
+    const Filler f = fillerOf(layer);
     std::vector<const Pigment*> pig;
     std::vector<double> th;
     for (int k = 0; k < s.pigmentSlots(); ++k) {
@@ -256,7 +257,7 @@ void Compositor::compositeImpl(const std::vector<CompositeLayer>& layers, const 
             vis.push_back(&l);
     std::vector<Filler> fill;
     for (const CompositeLayer* l : vis)
-        fill.push_back(fillerOf(l->medium));
+        fill.push_back(fillerOf(*l));
 
     const bool glass = paper.isGlass();
     const float white = float(paper.whiteness());

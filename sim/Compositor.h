@@ -15,6 +15,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace ug::sim {
@@ -35,6 +36,9 @@ struct CompositeLayer
     Medium medium = Medium::Watercolour;
     float opacity = 1.0f;
     bool visible = true;
+    // The white filler of the layer's paint (SimParams::fillerScattering, fillerAbsorption of
+    // the parameters its stepper runs with); unset, its medium's preset (SimParams::forMedium).
+    std::optional<float> fillerScattering, fillerAbsorption;
 };
 
 struct CompositeSettings

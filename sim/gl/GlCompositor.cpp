@@ -237,8 +237,8 @@ Image GlCompositor::composite(const std::vector<CompositeLayer>& layers, const P
         d->upload(d->lit, 0, litTiles.size() * 4, litTiles.data());
         const GLuint pv = d->channel(li, g, volCh), dv = d->channel(li, g, dryCh), wet = d->channel(li, g, wetCh);
         pl.set("uOpacity", l.opacity);
-        pl.set("uFillK", float(fp.fillerAbsorption));
-        pl.set("uFillS", float(fp.fillerScattering));
+        pl.set("uFillK", l.fillerAbsorption.value_or(float(fp.fillerAbsorption)));
+        pl.set("uFillS", l.fillerScattering.value_or(float(fp.fillerScattering)));
         pl.set("uLighting", st.impastoLighting ? 1 : 0);
         d->bindN({d->acc, d->img, pv, dv, wet, d->lit});
         d->ctx->dispatch(pl, 4, 4, d->tiles);

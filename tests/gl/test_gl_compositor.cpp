@@ -88,14 +88,18 @@ void TestGlCompositor::matchesCpu_data()
     QTest::addColumn<bool>("alpha");
     QTest::addColumn<bool>("impasto");
     QTest::addColumn<bool>("subnormal");
-    QTest::newRow("paper") << int(Substrate::ColdPress) << false << false << false;
-    QTest::newRow("paper alpha") << int(Substrate::ColdPress) << true << false << false;
-    QTest::newRow("glass") << int(Substrate::Glass) << false << false << false;
-    QTest::newRow("glass impasto") << int(Substrate::Glass) << false << true << false;
-    QTest::newRow("paper impasto alpha") << int(Substrate::HotPress) << true << true << false;
+    QTest::addColumn<bool>("ownFiller"); // the gouache layer's filler set, not its preset's
+    QTest::newRow("paper") << int(Substrate::ColdPress) << false << false << false << false;
+    QTest::newRow("paper, a layer's own filler")
+        << int(Substrate::ColdPress) << false << false << false << true;
+    QTest::newRow("paper alpha") << int(Substrate::ColdPress) << true << false << false << false;
+    QTest::newRow("glass") << int(Substrate::Glass) << false << false << false << false;
+    QTest::newRow("glass impasto") << int(Substrate::Glass) << false << true << false << false;
+    QTest::newRow("paper impasto alpha") << int(Substrate::HotPress) << true << true << false << false;
     // Amounts left behind as subnormal floats (transport leaves such traces): no paint.
-    QTest::newRow("glass subnormal traces") << int(Substrate::Glass) << false << false << true;
-    QTest::newRow("paper subnormal traces alpha") << int(Substrate::ColdPress) << true << false << true;
+    QTest::newRow("glass subnormal traces") << int(Substrate::Glass) << false << false << true << false;
+    QTest::newRow("paper subnormal traces alpha")
+        << int(Substrate::ColdPress) << true << false << true << false;
 }
 
 void TestGlCompositor::matchesCpu()
@@ -104,6 +108,7 @@ void TestGlCompositor::matchesCpu()
     QFETCH(bool, alpha);
     QFETCH(bool, impasto);
     QFETCH(bool, subnormal);
+    QFETCH(bool, ownFiller);
     const int n = 160;
     std::vector<Pigment> pig = {curtis("Quinacridone Rose"), curtis("Ultramarine Blue")};
     LayerSetup w = setup(n, 40.0, Medium::Watercolour, Substrate(substrate), pig);
@@ -122,6 +127,10 @@ void TestGlCompositor::matchesCpu()
     std::vector<CompositeLayer> layers;
     layers.push_back({&s1, w.pigments, Medium::Watercolour, 1.0f, true});
     layers.push_back({&s2, g.pigments, Medium::Gouache, 0.6f, true});
+    if (ownFiller) {
+        layers.back().fillerScattering = 4.0f;
+        layers.back().fillerAbsorption = 0.3f;
+    }
     layers.push_back({&s1, w.pigments, Medium::Watercolour, 1.0f, false}); // hidden
     if (impasto)
         layers.push_back({&s3, im.pigments, Medium::Impasto, 0.9f, true});

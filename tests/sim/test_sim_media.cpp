@@ -19,6 +19,7 @@ private Q_SLOTS:
     void impastoRidgeMovesAndKeepsVolume();
     void impastoStaysPutUnlessPushed();
     void impastoLightingFollowsHeight();
+    void compositeUsesTheLayersFiller();
     void spatulaFlattens();
     void spatulaFlattensAtARate_data();
     void spatulaFlattensAtARate();
@@ -154,6 +155,32 @@ void TestSimMedia::impastoLightingFollowsHeight()
           a.at(32, 32, 1), c.at(32, 32, 1), lit, away);
     QVERIFY(std::abs((a.at(32, 32, 1) - c.at(32, 32, 1)) - (a.at(10, 32, 1) - c.at(10, 32, 1))) < 1e-5);
     QVERIFY(lit > away + 0.5);
+}
+
+// A layer's white filler is the one of the parameters it runs with (CompositeLayer's filler),
+// its medium's preset when unset: the same image for the preset's values, another for others.
+void TestSimMedia::compositeUsesTheLayersFiller()
+{
+    LayerSetup s = setup(64, 16.0, Medium::Gouache, Substrate::Glass, {curtis("Ultramarine Blue")});
+    CpuStepper st(s, 1);
+    st.apply(deposit(8, 8, 5.0, 0.2, 0, 0.8f));
+    st.step(0.1);
+    const CanvasState painted = st.state();
+    CompositeLayer l{&painted, s.pigments, Medium::Gouache, 1.0f, true};
+    Compositor comp(1);
+    const Image preset = comp.composite({l}, *s.paper, {});
+    l.fillerScattering = float(s.params.fillerScattering);
+    l.fillerAbsorption = float(s.params.fillerAbsorption);
+    const Image same = comp.composite({l}, *s.paper, {});
+    l.fillerScattering = 0.0f; // no body: the pigment alone
+    const Image none = comp.composite({l}, *s.paper, {});
+    QVERIFY(s.params.fillerScattering > 0.0);
+    QVERIFY(preset.pixels == same.pixels);
+    double apart = 0.0;
+    for (std::size_t i = 0; i < none.pixels.size(); ++i)
+        apart = std::max(apart, double(std::abs(none.pixels[i] - preset.pixels[i])));
+    qInfo("gouache without its filler differs by up to %.4f", apart);
+    QVERIFY(apart > 0.01);
 }
 
 void TestSimMedia::spatulaFlattens()
