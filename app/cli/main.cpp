@@ -258,14 +258,15 @@ int main(int argc, char** argv)
             args.removeAt(1);
             args[0] = QStringLiteral("underglass-cli ") + first;
 #ifdef UG_HAVE_SIM_GL
-            if (!deadDisplay.isNull() && !args.contains(QLatin1String("--help")) &&
-                !args.contains(QLatin1String("-h")))
+            // Where the GL backend's window system would not start, the command says so (its
+            // --help still works).
+            const bool help = args.contains(QLatin1String("--help")) || args.contains(QLatin1String("-h"));
+            if (!deadDisplay.isNull() && !help)
                 return ug::cli::fail(QCoreApplication::translate("cli",
                                                                  "the GL backend needs a display, but no X "
                                                                  "server answers on DISPLAY '%1'")
                                          .arg(QString::fromLocal8Bit(deadDisplay)));
-            if (!deadPlatform.isNull() && !args.contains(QLatin1String("--help")) &&
-                !args.contains(QLatin1String("-h")))
+            if (!deadPlatform.isNull() && !help)
                 return ug::cli::fail(QCoreApplication::translate("cli",
                                                                  "the GL backend needs a display, but the Qt "
                                                                  "platform %1 does not start")
