@@ -577,6 +577,17 @@ QString withShot(QString text, const QString& shot)
 }
 } // namespace
 
+std::vector<std::pair<qsizetype, qsizetype>> ExportOptions::frameFieldSpans(const QString& fileName)
+{
+    std::vector<std::pair<qsizetype, qsizetype>> spans;
+    for (QRegularExpressionMatchIterator it = frameFields(fileName); it.hasNext();) {
+        const QRegularExpressionMatch m = it.next();
+        if (!isPercentSign(m))
+            spans.emplace_back(m.capturedStart(), m.capturedEnd());
+    }
+    return spans;
+}
+
 QString ExportOptions::fileName(int frame) const
 {
     // The field is found and replaced in the file name as the pattern has it, before {shot}
@@ -620,8 +631,7 @@ QString ExportOptions::validate(const ColorConfig& config) const
         return tr("--out: an output pattern is required, e.g. frames/shot_####.exr");
     {
         int fields = 0;
-        for (QRegularExpressionMatchIterator it = frameFields(QFileInfo(pattern).fileName()); it.hasNext();)
-            fields += isPercentSign(it.next()) ? 0 : 1;
+        fields = int(frameFieldSpans(QFileInfo(pattern).fileName()).size());
         if (fields == 0)
             return tr("--out '%1' has no frame number field (# or %04d)").arg(pattern);
         if (fields > 1)
@@ -969,11 +979,24 @@ Exporter::Result Exporter::exportShot(const Project& project, Id shotId, const E
         if (!options.overwrite) {
             // Into place only if nothing is there: renameat2's no-replace, or where the file
             // system lacks it a hard link (which fails on an existing name) and an unlink.
+            // A file system with neither (some FUSE mounts) gets a check and a plain rename,
+            // which leaves the moment between the two, as every rename did before.
+            const auto unsupported = [](int e) {
+                return e == EINVAL || e == ENOSYS || e == ENOTSUP || e == EOPNOTSUPP || e == EPERM;
+            };
             int rc = ::renameat2(AT_FDCWD, from.constData(), AT_FDCWD, to.constData(), RENAME_NOREPLACE);
-            if (rc != 0 && (errno == EINVAL || errno == ENOSYS || errno == ENOTSUP)) {
+            if (rc != 0 && unsupported(errno)) {
                 rc = ::link(from.constData(), to.constData());
-                if (rc == 0)
+                if (rc == 0) {
                     ::unlink(from.constData());
+                } else if (unsupported(errno)) {
+                    if (::access(to.constData(), F_OK) == 0) {
+                        errno = EEXIST;
+                        rc = -1;
+                    } else {
+                        rc = std::rename(from.constData(), to.constData());
+                    }
+                }
             }
             if (rc != 0) {
                 r.error = errno == EEXIST ? tr("%1: a file of this name appeared while exporting; it is "

@@ -16,6 +16,8 @@
 
 #include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace ug::core {
 
@@ -59,6 +61,9 @@ struct ExportOptions
     QString checkOutputFolder() const;
     // The file name of a frame number.
     QString fileName(int frame) const;
+    // Where a file name's frame number fields are (# runs, %d, %04d; not a %% percent sign):
+    // start and end of each, in order.
+    static std::vector<std::pair<qsizetype, qsizetype>> frameFieldSpans(const QString& fileName);
     // The first of the frames first..last whose file exists; empty when none does.
     QString firstExistingFile(int first, int last) const;
 };

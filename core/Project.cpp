@@ -86,8 +86,13 @@ std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int sc
           "canvas size (cells, 1 to 16384 a side)",
           settings.geometry.width < 1 || settings.geometry.width > 16384 ? settings.geometry.width
                                                                          : settings.geometry.height);
-    check(settings.geometry.isValid(), "canvas size in mm (more than 0 and at most 10000 a side)",
-          std::max(settings.geometry.widthMm, settings.geometry.heightMm));
+    {
+        const double w = settings.geometry.widthMm, h = settings.geometry.heightMm;
+        const auto fits = [](double mm) { return mm > 0.0 && mm <= sim::CanvasGeometry::kMaxMm; };
+        check(fits(w) && fits(h), "canvas size in mm (more than 0 and at most 10000 a side)",
+              fits(w) ? h : w);
+    }
+    check(settings.geometry.isValid(), "canvas geometry", settings.geometry.width);
     {
         const double ax = settings.geometry.widthMm / settings.geometry.width;
         const double ay = settings.geometry.heightMm / settings.geometry.height;
@@ -108,15 +113,15 @@ std::unique_ptr<Project> Project::create(const ProjectSettings& settings, int sc
             QCoreApplication::translate(
                 "ug::core::Project",
                 "%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would "
-                "take about %7 GB of memory before any paint (at most %8 GB)")
+                "take about %7 GiB of memory before any paint (at most %8 GiB)")
                 .arg(scenes)
                 .arg(shotsPerScene)
                 .arg(framesPerShot)
                 .arg(layersPerShot)
                 .arg(settings.geometry.width)
                 .arg(settings.geometry.height)
-                .arg(bytes / 1e9, 0, 'f', 1)
-                .arg(kMaxNewProjectBytes / 1e9, 0, 'f', 1)
+                .arg(bytes / (1024.0 * 1024.0 * 1024.0), 0, 'f', 1)
+                .arg(kMaxNewProjectBytes / (1024.0 * 1024.0 * 1024.0), 0, 'f', 0)
                 .toStdString());
 
     auto project = std::make_unique<Project>();

@@ -36,7 +36,7 @@ public:
                                            int framesPerShot, int layersPerShot);
     // About the memory a new project of this structure takes before any paint: each frame's
     // layers hold a table of their tiles' planes even when empty. create() refuses more than
-    // kMaxNewProjectBytes (10^8 shots of one frame took the whole machine).
+    // kMaxNewProjectBytes, 4 GiB (10^8 shots of one frame took the whole machine).
     static double emptyProjectBytes(const ProjectSettings& settings, int scenes, int shotsPerScene,
                                     int framesPerShot, int layersPerShot);
     static constexpr double kMaxNewProjectBytes = 4.0 * 1024.0 * 1024.0 * 1024.0;

@@ -268,12 +268,12 @@
         <translation>%1 « %2 » désigne un dossier : nommez le fichier de projet à y écrire</translation>
     </message>
     <message>
-        <source>the GL backend needs a display, but the Qt platform %1 does not start</source>
-        <translation>le moteur GL a besoin d&apos;un affichage, mais la plateforme Qt %1 ne démarre pas</translation>
-    </message>
-    <message>
         <source>--out %1 is the session being replayed: it would be replaced by the project</source>
         <translation>--out %1 est la session rejouée : elle serait remplacée par le projet</translation>
+    </message>
+    <message>
+        <source>the GL backend needs a display, but no Qt platform starts with %1</source>
+        <translation>le moteur GL a besoin d&apos;un affichage, mais aucune plateforme Qt ne démarre avec %1</translation>
     </message>
 </context>
 <context>
@@ -1577,8 +1577,8 @@
         <translation>l&apos;échelle %1 fait du support de %2x%3 cellules un support de %4x%5 cellules, dont les cellules ne sont pas carrées (%6 x %7 mm) ; l&apos;échelle la plus proche qui les garde carrées est %8</translation>
     </message>
     <message>
-        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GB of memory before any paint (at most %8 GB)</source>
-        <translation>%1 scène(s) x %2 plan(s) x %3 image(s) x %4 calque(s) de %5x%6 cellules prendraient environ %7 Go de mémoire avant toute peinture (au plus %8 Go)</translation>
+        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GiB of memory before any paint (at most %8 GiB)</source>
+        <translation>%1 scène(s) x %2 plan(s) x %3 image(s) x %4 calque(s) de %5x%6 cellules prendraient environ %7 Gio de mémoire avant toute peinture (au plus %8 Gio)</translation>
     </message>
 </context>
 <context>

@@ -268,12 +268,12 @@
         <translation>%1 &apos;%2&apos; is een map: geef de naam van het projectbestand dat erin moet komen</translation>
     </message>
     <message>
-        <source>the GL backend needs a display, but the Qt platform %1 does not start</source>
-        <translation>de GL-backend heeft een beeldscherm nodig, maar het Qt-platform %1 start niet</translation>
-    </message>
-    <message>
         <source>--out %1 is the session being replayed: it would be replaced by the project</source>
         <translation>--out %1 is de sessie die wordt afgespeeld: die zou door het project worden vervangen</translation>
+    </message>
+    <message>
+        <source>the GL backend needs a display, but no Qt platform starts with %1</source>
+        <translation>de GL-backend heeft een beeldscherm nodig, maar geen Qt-platform start met %1</translation>
     </message>
 </context>
 <context>
@@ -1577,8 +1577,8 @@
         <translation>schaal %1 maakt van het doek van %2x%3 cellen %4x%5 cellen, die niet vierkant zijn (%6 x %7 mm); de dichtstbijzijnde schaal die ze vierkant houdt is %8</translation>
     </message>
     <message>
-        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GB of memory before any paint (at most %8 GB)</source>
-        <translation>%1 scène(s) x %2 shot(s) x %3 beeld(en) x %4 laag/lagen van %5x%6 cellen zouden zonder verf al ongeveer %7 GB geheugen innemen (hoogstens %8 GB)</translation>
+        <source>%1 scene(s) x %2 shot(s) x %3 frame(s) x %4 layer(s) of %5x%6 cells would take about %7 GiB of memory before any paint (at most %8 GiB)</source>
+        <translation>%1 scène(s) x %2 shot(s) x %3 beeld(en) x %4 laag/lagen van %5x%6 cellen zouden zonder verf al ongeveer %7 GiB geheugen innemen (hoogstens %8 GiB)</translation>
     </message>
 </context>
 <context>

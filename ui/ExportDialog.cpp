@@ -22,7 +22,6 @@
 #include <QMessageBox>
 #include <QProgressDialog>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QSpinBox>
 #include <QTimer>
 #include <QVBoxLayout>
@@ -35,22 +34,14 @@ namespace ug::ui {
 namespace {
 const char* kFormats[] = {"exr", "tiff", "png", "dpx"};
 
-// The frame number fields of a file name, as core::ExportOptions reads them.
-const QRegularExpression& frameField()
-{
-    static const QRegularExpression field(QStringLiteral("#+|%0?\\d*d"));
-    return field;
-}
-
 // `pattern` with its file name's extension made `ext`: only a suffix after the frame field
 // is an extension ("shot.####" has none, and keeps its field).
 QString withExtension(const QString& pattern, const QString& ext)
 {
     const qsizetype slash = pattern.lastIndexOf(QLatin1Char('/'));
     const QString name = pattern.mid(slash + 1);
-    qsizetype fieldEnd = 0;
-    for (QRegularExpressionMatchIterator it = frameField().globalMatch(name); it.hasNext();)
-        fieldEnd = it.next().capturedEnd();
+    const auto fields = core::ExportOptions::frameFieldSpans(name);
+    const qsizetype fieldEnd = fields.empty() ? 0 : fields.back().second;
     const qsizetype dot = name.lastIndexOf(QLatin1Char('.'));
     const QString stem = dot >= fieldEnd && dot > 0 ? name.left(dot) : name;
     return pattern.left(slash + 1) + stem + QLatin1Char('.') + ext;
@@ -273,7 +264,7 @@ void ExportDialog::browse()
     if (file.isEmpty())
         return;
     // A chosen name without a frame field becomes a numbered pattern: name_####.ext
-    if (!frameField().match(QFileInfo(file).fileName()).hasMatch()) {
+    if (core::ExportOptions::frameFieldSpans(QFileInfo(file).fileName()).empty()) {
         const QFileInfo fi(file);
         file = fi.absolutePath() + QLatin1Char('/') + fi.completeBaseName() + QStringLiteral("_####.") + ext;
     }

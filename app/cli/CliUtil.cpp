@@ -193,7 +193,9 @@ void ProgressPrinter::installSignalHandlers()
     // to stop: the progress is dropped and the work finishes.
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
-    std::signal(SIGHUP, onSignal);
+    // Under nohup (SIGHUP ignored when started) a hang-up stays ignored.
+    if (std::signal(SIGHUP, SIG_IGN) != SIG_IGN)
+        std::signal(SIGHUP, onSignal);
     std::signal(SIGPIPE, SIG_IGN);
 }
 

@@ -20,6 +20,7 @@
 #include <cstring>
 #include <string>
 
+#include <csignal>
 #include <fcntl.h>
 #include <netdb.h>
 #include <poll.h>
@@ -151,13 +152,20 @@ bool xServerAnswers(const QByteArray& display)
 
 // Whether a QGuiApplication starts here: tried in a child process (Qt ends the process when no
 // platform plugin starts: a Wayland display that is not there, an unknown QT_QPA_PLATFORM), with
-// its messages silenced. Asked only where xServerAnswers cannot tell.
+// its messages silenced and its fatal one an exit (no abort, so no core dump or crash report).
+// One that has not started within ten seconds does not. Asked only where xServerAnswers cannot
+// tell; runs before the process has threads.
 bool guiStarts(int argc, char** argv)
 {
     std::fflush(nullptr);
+    // With SIGCHLD ignored the child would be reaped unseen, and its failure read as a start.
+    struct sigaction dfl
+    {
+    }, before{};
+    dfl.sa_handler = SIG_DFL;
+    ::sigemptyset(&dfl.sa_mask);
+    ::sigaction(SIGCHLD, &dfl, &before);
     const pid_t pid = ::fork();
-    if (pid < 0)
-        return false;
     if (pid == 0) {
         const int null = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
         if (null >= 0) {
@@ -165,16 +173,32 @@ bool guiStarts(int argc, char** argv)
             ::dup2(null, STDERR_FILENO);
         }
 #ifdef UG_HAVE_SIM_GL
+        qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString&) {
+            if (type == QtFatalMsg)
+                ::_exit(1);
+        });
         {
             QGuiApplication probe(argc, argv);
         }
 #endif
         ::_exit(0);
     }
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    bool started = false;
+    if (pid > 0) {
+        int status = 0;
+        pid_t done = 0;
+        for (int waited = 0; (done = ::waitpid(pid, &status, WNOHANG)) == 0 && waited < 10000; waited += 20)
+            ::usleep(20000);
+        if (done == 0) {
+            ::kill(pid, SIGKILL);
+            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+            }
+        } else {
+            started = done == pid && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+        }
     }
-    return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    ::sigaction(SIGCHLD, &before, nullptr);
+    return started;
 }
 
 // The GL backend needs a window-system connection: only then is the application a GUI one.
@@ -202,9 +226,10 @@ bool wantsGl(int argc, char** argv, QByteArray* deadDisplay, QByteArray* deadPla
         return false;
     }
     if (!x11 && !guiStarts(argc, argv)) {
-        *deadPlatform = platform.isEmpty()
-                            ? QByteArray("wayland (WAYLAND_DISPLAY=") + qgetenv("WAYLAND_DISPLAY") + ")"
-                            : platform;
+        // With no QT_QPA_PLATFORM Qt picks one itself (Wayland, or X when that fails).
+        *deadPlatform = platform.isEmpty() ? QByteArray("WAYLAND_DISPLAY='" + qgetenv("WAYLAND_DISPLAY") +
+                                                        "', DISPLAY='" + qgetenv("DISPLAY") + "'")
+                                           : QByteArray("QT_QPA_PLATFORM='" + platform + "'");
         return false;
     }
     return true;
@@ -268,8 +293,8 @@ int main(int argc, char** argv)
                                          .arg(QString::fromLocal8Bit(deadDisplay)));
             if (!deadPlatform.isNull() && !help)
                 return ug::cli::fail(QCoreApplication::translate("cli",
-                                                                 "the GL backend needs a display, but the Qt "
-                                                                 "platform %1 does not start")
+                                                                 "the GL backend needs a display, but no Qt "
+                                                                 "platform starts with %1")
                                          .arg(QString::fromLocal8Bit(deadPlatform)));
 #endif
             return c.run(args);

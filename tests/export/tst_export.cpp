@@ -1160,9 +1160,14 @@ private Q_SLOTS:
             QVERIFY(QDir(folder).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot).isEmpty());
         }
         {
+            // Its progress read by `head -c 1`, which goes away after the first byte: the
+            // command's own exit status (a SIGPIPE would make it 141).
             QProcess p;
-            QVERIFY2(startSaving(p), "the save ended before its progress could be closed");
-            p.closeReadChannel(QProcess::StandardError);
+            p.start(QStringLiteral("bash"),
+                    QStringList{QStringLiteral("-c"),
+                                QStringLiteral("\"$0\" \"$@\" 2>&1 | head -c 1 >/dev/null; exit ${PIPESTATUS[0]}"),
+                                kCli} +
+                        args);
             QVERIFY(p.waitForFinished(300000));
             QCOMPARE(p.exitStatus(), QProcess::NormalExit);
             QCOMPARE(p.exitCode(), 0);

@@ -48,7 +48,7 @@ for case in "WAYLAND_DISPLAY=wayland-77 DISPLAY=" "QT_QPA_PLATFORM=nonesuch"; do
     env -u QT_QPA_PLATFORM -u WAYLAND_DISPLAY $case "$cli" replay "$session" --out "$tmp/p.ugproj" --backend gl \
         >"$tmp/plat.out" 2>"$tmp/plat.log"; rc=$?
     set -e
-    [ "$rc" -eq 1 ] && grep -q "the GL backend needs a display, but the Qt platform .* does not start" "$tmp/plat.log" &&
+    [ "$rc" -eq 1 ] && grep -q "the GL backend needs a display, but no Qt platform starts with .*=" "$tmp/plat.log" &&
         [ ! -e "$tmp/p.ugproj" ] || { echo "--backend gl with $case: rc=$rc"; cat "$tmp/plat.log"; exit 1; }
 done
 # Without --backend gl the same stale DISPLAY does not matter (the CPU needs no display).
