@@ -275,6 +275,10 @@
         <source>the GL backend needs a display, but no Qt platform starts with %1</source>
         <translation>le moteur GL a besoin d&apos;un affichage, mais aucune plateforme Qt ne démarre avec %1</translation>
     </message>
+    <message>
+        <source>argument &apos;%1&apos; is not valid UTF-8, which is how file names and options are read: rename the file</source>
+        <translation>l&apos;argument « %1 » n&apos;est pas de l&apos;UTF-8 valide, l&apos;encodage dans lequel les noms de fichiers et les options sont lus : renommez le fichier</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -275,6 +275,10 @@
         <source>the GL backend needs a display, but no Qt platform starts with %1</source>
         <translation>de GL-backend heeft een beeldscherm nodig, maar geen Qt-platform start met %1</translation>
     </message>
+    <message>
+        <source>argument &apos;%1&apos; is not valid UTF-8, which is how file names and options are read: rename the file</source>
+        <translation>argument &apos;%1&apos; is geen geldige UTF-8, de codering waarin bestandsnamen en opties worden gelezen: hernoem het bestand</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -297,6 +297,24 @@ int main(int argc, char** argv)
                                                                  "platform starts with %1")
                                          .arg(QString::fromLocal8Bit(deadPlatform)));
 #endif
+            // Qt reads arguments (and so file names) as UTF-8: a name in another encoding would
+            // come out as a different name, and be "no such file".
+            for (int i = 2; i < argc; ++i) {
+                const QByteArray raw(argv[i]);
+                if (QString::fromUtf8(raw).toUtf8() == raw)
+                    continue;
+                QString shown;
+                for (const char ch : raw) {
+                    const auto b = static_cast<unsigned char>(ch);
+                    shown += b >= 0x20 && b < 0x7f ? QString(QLatin1Char(char(b)))
+                                                   : QStringLiteral("\\x%1").arg(b, 2, 16, QLatin1Char('0'));
+                }
+                return ug::cli::usageError(
+                    first, QCoreApplication::translate("cli", "argument '%1' is not valid UTF-8, "
+                                                              "which is how file names and options "
+                                                              "are read: rename the file")
+                               .arg(shown));
+            }
             return c.run(args);
         }
     }

@@ -1177,6 +1177,26 @@ private Q_SLOTS:
         }
     }
 
+    // A file name in another encoding than UTF-8 (how Qt reads arguments) is a usage error that
+    // shows its bytes, not "no such file" for a name that is there.
+    void fileNamesThatAreNotUtf8AreNamed()
+    {
+        QProcess p;
+        p.setWorkingDirectory(m_dir.path());
+        p.start(QStringLiteral("bash"),
+                {QStringLiteral("-c"),
+                 QStringLiteral("f=$(printf 'bad\\xe9name.ugproj'); cp \"$1\" \"$f\" && \"$0\" info \"$f\""),
+                 kCli, m_project});
+        QVERIFY(p.waitForFinished(60000));
+        const QString err = QString::fromUtf8(p.readAllStandardError());
+        QCOMPARE(p.exitCode(), 2);
+        QVERIFY2(
+            err.contains(QStringLiteral("underglass-cli info: argument 'bad\\xe9name.ugproj' is not valid "
+                                        "UTF-8, which is how file names and options are read: rename the "
+                                        "file")),
+            qPrintable(err));
+    }
+
     void newMakesAMissingFolder()
     {
         const QString file = path(QStringLiteral("made/for/it/p.ugproj"));
