@@ -226,6 +226,8 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
         opening->tool = out.tool;
         m_open = std::move(opening);
     }
+    if (!out.error.isEmpty())
+        r.warning = tr("The tool could not act here: %1").arg(out.error);
     if (locked) {
         if (out.strokeStarted)
             r.warning = tr("layer '%1' is locked").arg(m_layers[std::size_t(layer)].name);
@@ -243,42 +245,50 @@ FrameSimulation::ContactResult FrameSimulation::applyContact(const input::Contac
             // would leave a row of dabs, so it is laid at steps a fraction of the footprint
             // apart, each from what the brush still holds. (Pushes substep themselves.)
             sim::Stepper& stepper = *m_steppers[std::size_t(m_open->layer)];
-            const sim::ToolOp& op = out.op;
-            const double travel = std::hypot(op.vx, op.vy) * op.dt;
-            const double spacing = sim::strokeSpacingMm(op, m_settings.geometry.cellSizeMm());
-            const bool pointwise = op.kind != sim::ToolKind::Push && op.kind != sim::ToolKind::Spatula;
-            const int n = pointwise ? int(std::clamp(std::ceil(travel / spacing), 1.0, double(kMaxStrokeSteps))) : 1;
-            // Where the footprint's weight lies from its grid's centre: a tuft's contact sits
-            // where the handle is now, not in the middle of the interval.
-            double ox = 0.0, oy = 0.0;
-            if (n > 1 && !op.footprint.isEmpty()) {
-                double sum = 0.0;
-                const sim::Footprint& f = op.footprint;
-                for (int y = 0; y < f.height; ++y)
-                    for (int x = 0; x < f.width; ++x) {
-                        const double w = f.values[std::size_t(y * f.width + x)];
-                        sum += w;
-                        ox += w * (x - 0.5 * (f.width - 1)) * f.cellMm;
-                        oy += w * (y - 0.5 * (f.height - 1)) * f.cellMm;
+            // A tuft that followed a quick sample in substeps lays each substep's contact over
+            // its share of the interval, in order, each from what the brush still holds.
+            const std::vector<sim::ToolOp> whole{out.op};
+            const std::vector<sim::ToolOp>& ops = out.substeps.empty() ? whole : out.substeps;
+            for (std::size_t piece = 0; piece < ops.size(); ++piece) {
+                const sim::ToolOp& op = ops[piece];
+                const double travel = std::hypot(op.vx, op.vy) * op.dt;
+                const double spacing = sim::strokeSpacingMm(op, m_settings.geometry.cellSizeMm());
+                const bool pointwise = op.kind != sim::ToolKind::Push && op.kind != sim::ToolKind::Spatula;
+                const int n = pointwise && !out.swept
+                                  ? int(std::clamp(std::ceil(travel / spacing), 1.0, double(kMaxStrokeSteps)))
+                                  : 1;
+                // Where the footprint's weight lies from its grid's centre: a tuft's contact sits
+                // where the handle is now, not in the middle of the interval.
+                double ox = 0.0, oy = 0.0;
+                if (n > 1 && !op.footprint.isEmpty()) {
+                    double sum = 0.0;
+                    const sim::Footprint& f = op.footprint;
+                    for (int y = 0; y < f.height; ++y)
+                        for (int x = 0; x < f.width; ++x) {
+                            const double w = f.values[std::size_t(y * f.width + x)];
+                            sum += w;
+                            ox += w * (x - 0.5 * (f.width - 1)) * f.cellMm;
+                            oy += w * (y - 0.5 * (f.height - 1)) * f.cellMm;
+                        }
+                    if (sum > 0.0) {
+                        ox /= sum;
+                        oy /= sum;
                     }
-                if (sum > 0.0) {
-                    ox /= sum;
-                    oy /= sum;
                 }
-            }
-            for (int i = 0; i < n; ++i) {
-                sim::ToolOp sub = op;
-                if (n > 1) {
-                    // Piece i ends (i + 1) / n of the way: the footprint's weight goes there.
-                    sub.dt = op.dt / n;
-                    const double f = double(i + 1) / n;
-                    sub.x = op.x + op.vx * op.dt * f - ox - 0.5 * op.vx * sub.dt;
-                    sub.y = op.y + op.vy * op.dt * f - oy - 0.5 * op.vy * sub.dt;
-                    if (i > 0)
+                for (int i = 0; i < n; ++i) {
+                    sim::ToolOp sub = op;
+                    if (n > 1) {
+                        // Piece i ends (i + 1) / n of the way: the footprint's weight goes there.
+                        sub.dt = op.dt / n;
+                        const double f = double(i + 1) / n;
+                        sub.x = op.x + op.vx * op.dt * f - ox - 0.5 * op.vx * sub.dt;
+                        sub.y = op.y + op.vy * op.dt * f - oy - 0.5 * op.vy * sub.dt;
+                    }
+                    if (i > 0 || piece > 0)
                         m_tools.refill(contact, sub);
+                    // The brush keeps its reservoir from what really moved.
+                    m_tools.feedBack(contact, stepper.apply(sub));
                 }
-                // The brush keeps its reservoir from what really moved.
-                m_tools.feedBack(contact, stepper.apply(sub));
             }
         }
         r.applied = true;

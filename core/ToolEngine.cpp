@@ -18,6 +18,7 @@ constexpr double kSyntheticTilt = 0.5;      // rad: a synthetic handle leans thi
 constexpr double kLeanSeconds = 0.06;       // how quickly the synthetic lean follows the motion
 constexpr double kBrushSizeMm = 4.0;        // tool size at which a preset has its own sizes
 constexpr double kMaxFootprintCells = 128.0; // a huge brush on a fine canvas: coarser footprint
+constexpr double kMaxOpTilt = 1.5;           // rad: what ToolOp accepts
 
 sim::ToolKind kindOf(ToolId t)
 {
@@ -124,7 +125,7 @@ void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::functi
         t.tuft.emplace(preset, scale);
     const double capacity = sim::brush::BrushLoad::capacityFor(scaled);
     if (m_keepLoad && m_carried) {
-        t.load = m_carried->capacity() == capacity ? *m_carried : m_carried->scaled(capacity / m_carried->capacity());
+        t.load = m_carried->capacity() == capacity ? *m_carried : m_carried->resized(capacity);
         return;
     }
     t.load.emplace(capacity);
@@ -137,7 +138,8 @@ void ToolEngine::startBrush(Track& t, const input::Contact& c, const std::functi
     t.load->reload(slot < sim::kMaxPigmentSlots ? slot : -1, s.load, s.water);
 }
 
-bool ToolEngine::brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift) const
+bool ToolEngine::brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift,
+                         std::vector<sim::ToolOp>* substeps) const
 {
     const ToolSettings& s = m_settings[std::size_t(ToolId::Brush)];
     if (t.tuft) {
@@ -179,13 +181,37 @@ bool ToolEngine::brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, dou
         op.pressure = 1.0;
         op.strength = s.strength;
         op.tiltX = op.tiltY = 0.0;
+        // A quick sample the tuft followed in substeps: each substep's contact (with what it
+        // swept since the one before) over its share of the interval, where the tool was then.
+        const int k = t.tuft->substeps();
+        if (substeps && k > 1)
+            for (int i = 0; i < k; ++i) {
+                double bx0, by0, bx1, by1;
+                if (!t.tuft->substepBounds(i, bx0, by0, bx1, by1))
+                    continue;
+                sim::ToolOp sub = op;
+                sub.dt = op.dt / k;
+                sub.x = op.x + op.vx * op.dt * i / k;
+                sub.y = op.y + op.vy * op.dt * i / k;
+                const double sx = sub.x + 0.5 * sub.vx * sub.dt, sy = sub.y + 0.5 * sub.vy * sub.dt;
+                const double e = std::max({sx - bx0, bx1 - sx, sy - by0, by1 - sy});
+                sub.footprint =
+                    t.tuft->substepFootprint(i, std::max(m_cellMm, e / kMaxFootprintCells), sx, sy);
+                if (!sub.footprint.isEmpty())
+                    substeps->push_back(std::move(sub));
+            }
     }
-    double area = 0.0;
-    for (float v : op.footprint.values)
-        area += v;
-    area *= op.footprint.cellMm * op.footprint.cellMm;
-    if (t.load)
-        t.load->fill(op, area);
+    auto fillFromLoad = [&](sim::ToolOp& o) {
+        double area = 0.0;
+        for (float v : o.footprint.values)
+            area += v;
+        area *= o.footprint.cellMm * o.footprint.cellMm;
+        if (t.load)
+            t.load->fill(o, area);
+    };
+    fillFromLoad(op);
+    if (substeps && !substeps->empty())
+        fillFromLoad(substeps->front()); // the later ones are filled as they come (refill)
     return true;
 }
 
@@ -213,8 +239,12 @@ void ToolEngine::fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, c
                          tool == ToolId::Sponge || tool == ToolId::Tissue;
     op.radius = 0.5 * s.sizeMm * (spreads ? 0.5 + 0.5 * p : 1.0);
     op.strength = s.strength * (tool == ToolId::Finger || tool == ToolId::Spatula ? 1.0 : p);
-    op.tiltX = c.has(input::Contact::HasTilt) ? c.tiltXDeg * kDegToRad : 0.0;
-    op.tiltY = c.has(input::Contact::HasTilt) ? c.tiltYDeg * kDegToRad : 0.0;
+    // A pen lying flat (a tablet reports up to 90 degrees) stretches the disc as far as the
+    // model goes (ToolOp's limit, 1.5 rad): the tilt is a device reading, not a bad value.
+    op.tiltX =
+        c.has(input::Contact::HasTilt) ? std::clamp(c.tiltXDeg * kDegToRad, -kMaxOpTilt, kMaxOpTilt) : 0.0;
+    op.tiltY =
+        c.has(input::Contact::HasTilt) ? std::clamp(c.tiltYDeg * kDegToRad, -kMaxOpTilt, kMaxOpTilt) : 0.0;
     if (tool == ToolId::Brush || tool == ToolId::Pencil || tool == ToolId::Pastel) {
         const int slot = slotFor ? slotFor(s.pigment) : -1;
         if (slot >= 0 && slot < sim::kMaxPigmentSlots) {
@@ -239,6 +269,23 @@ void ToolEngine::fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, c
 
 ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::function<int(int)>& slotFor)
 {
+    try {
+        return processContact(c, slotFor);
+    } catch (const std::exception& e) {
+        // The op of this sample is refused (a brush the model cannot pose, ...); the contact
+        // itself goes on, or ends, as its phase says (processContact let go of a contact that
+        // could not start or has lifted), so the stroke is recorded and the next one is a new one.
+        Output out;
+        const auto it = m_contacts.find(c.key());
+        out.tool = it != m_contacts.end() ? it->second.tool : toolFor(c);
+        out.strokeEnded = c.phase == input::ContactPhase::Up && m_contacts.empty();
+        out.error = QString::fromStdString(e.what());
+        return out;
+    }
+}
+
+ToolEngine::Output ToolEngine::processContact(const input::Contact& c, const std::function<int(int)>& slotFor)
+{
     Output out;
     m_carriedFrom = 0; // a lift's pieces have all been booked by now
     const quint64 key = c.key();
@@ -260,14 +307,23 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
         Track& t = m_contacts[key];
         t = Track{tool, x, y, c.timeUs, std::nullopt, std::nullopt};
         out.tool = tool;
-        if (tool == ToolId::Brush)
-            startBrush(t, c, slotFor);
-        if (actsOnDown(tool)) {
-            fillOp(out.op, tool, c, slotFor);
-            out.op.x = x;
-            out.op.y = y;
-            out.op.dt = kTapSeconds;
-            out.hasOp = tool == ToolId::Brush ? brushOp(out.op, t, c, kTapSeconds, true, false) : true;
+        try {
+            if (tool == ToolId::Brush)
+                startBrush(t, c, slotFor);
+            if (actsOnDown(tool)) {
+                fillOp(out.op, tool, c, slotFor);
+                out.op.x = x;
+                out.op.y = y;
+                out.op.dt = kTapSeconds;
+                out.hasOp = tool == ToolId::Brush
+                                ? brushOp(out.op, t, c, kTapSeconds, true, false, &out.substeps)
+                                : true;
+                out.swept = out.hasOp && t.tuft.has_value();
+            }
+        } catch (...) {
+            // A contact that could not start is no contact: the next stroke starts as one.
+            m_contacts.erase(key);
+            throw;
         }
         break;
     }
@@ -295,7 +351,8 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
             out.op.vx = (x - t.x) / dt;
             out.op.vy = (y - t.y) / dt;
         }
-        out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, false) : true;
+        out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, false, &out.substeps) : true;
+        out.swept = out.hasOp && t.tuft.has_value();
         t.x = x;
         t.y = y;
         t.timeUs = c.timeUs;
@@ -307,26 +364,40 @@ ToolEngine::Output ToolEngine::process(const input::Contact& c, const std::funct
             return out;
         out.tool = it->second.tool;
         Track& t = it->second;
+        // The contact ends here whatever its last op does (a throw included): a contact left
+        // behind would make every later stroke part of this one.
+        struct Release
+        {
+            std::map<quint64, Track>& contacts;
+            std::map<quint64, Track>::iterator it;
+            ~Release() { contacts.erase(it); }
+        } release{m_contacts, it};
         // A brush's tuft leaves the glass with one last sample, tip last; any other contact
         // applies the motion since its last op (samples too close together to be one).
         const bool lift = t.tool == ToolId::Brush && t.tuft;
         if (lift || x != t.x || y != t.y) {
-            const double dt = std::clamp(double(c.timeUs - t.timeUs) * 1e-6, lift ? kTapSeconds : kMinIntervalSeconds,
-                                         kMaxIntervalSeconds);
+            // A brush lifted where it last was takes off in kTapSeconds, whatever the device's
+            // sample interval (the lift's transfer would otherwise follow the sample rate).
+            const bool still = x == t.x && y == t.y;
+            const double dt = lift && still
+                                  ? kTapSeconds
+                                  : std::clamp(double(c.timeUs - t.timeUs) * 1e-6,
+                                               lift ? kTapSeconds : kMinIntervalSeconds, kMaxIntervalSeconds);
             fillOp(out.op, t.tool, c, slotFor);
             out.op.x = t.x;
             out.op.y = t.y;
             out.op.dt = dt;
             out.op.vx = (x - t.x) / dt;
             out.op.vy = (y - t.y) / dt;
-            out.hasOp = t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, lift) : true;
+            out.hasOp =
+                t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, lift, &out.substeps) : true;
+            out.swept = out.hasOp && t.tuft.has_value();
         }
         if (t.tool == ToolId::Brush && t.load && m_keepLoad) {
             m_carried = t.load; // the lift's own transfer is booked by feedBack()
             m_carriedFrom = key;
         }
-        m_contacts.erase(it);
-        out.strokeEnded = m_contacts.empty();
+        out.strokeEnded = m_contacts.size() == 1; // this one, released on the way out
         break;
     }
     }

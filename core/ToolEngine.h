@@ -44,11 +44,18 @@ public:
     // Throws std::invalid_argument (BrushPreset::validate's message) for a bad preset.
     void setBrushPresets(const std::vector<sim::brush::BrushPreset>& presets);
     const std::vector<sim::brush::BrushPreset>& brushPresets() const { return m_presets; }
-    void setActiveBrush(int index) { m_activeBrush = index; }
+    // Another preset is another brush: what the old one carried stays with it.
+    void setActiveBrush(int index)
+    {
+        if (index != m_activeBrush)
+            m_carried.reset();
+        m_activeBrush = index;
+    }
     int activeBrush() const { return m_activeBrush; }
     // A dirty brush: with keep on, what the brush holds when it lifts is what it carries into
     // the next stroke (until reloadBrush(), cleanBrush() or dropCarried()); off, every stroke
-    // starts freshly loaded from the palette. A bigger or smaller size scales what it holds.
+    // starts freshly loaded from the palette. At another size the brush keeps what it holds, as
+    // far as it can hold it (BrushLoad::resized); another preset starts loaded from the palette.
     void setKeepBrushLoad(bool on) { m_keepLoad = on; }
     bool keepBrushLoad() const { return m_keepLoad; }
     void reloadBrush() { m_carried.reset(); m_cleanNext = false; } // next stroke: loaded from the palette
@@ -73,8 +80,17 @@ public:
         sim::ToolOp op;
         bool strokeStarted = false; // first contact down: the moment to remember "before"
         bool strokeEnded = false;   // last contact up: the moment to record an undo step
+        QString error;              // why this sample has no op (the model refused it); empty: none
+        // A brush sample the tuft followed in substeps: their ops, to apply instead of `op`, in
+        // order (each but the first refilled from the brush first). Empty otherwise.
+        std::vector<sim::ToolOp> substeps;
+        // The op's footprint already covers the way it travelled (a tuft's contact with what it
+        // swept): it is laid once, not in pieces along the way.
+        bool swept = false;
     };
-    // `slotFor` maps a palette index to the active layer's pigment slot (-1: none free).
+    // `slotFor` maps a palette index to the active layer's pigment slot (-1: none free). Does
+    // not throw for a sample the brush model refuses: that sample has no op and says why
+    // (Output::error), and the contact goes on or ends as its phase says.
     Output process(const input::Contact& contact, const std::function<int(int)>& slotFor);
     // A piece of this contact's op about to be applied after an earlier piece: the brush's
     // water and pigment on it are set again from what the brush now holds.
@@ -101,11 +117,15 @@ private:
         std::optional<sim::brush::BrushLoad> load; // brush: what it carries
         double leanX = 0.0, leanY = 0.0;        // synthetic pose: where the handle leans (0..1)
     };
+    Output processContact(const input::Contact& contact, const std::function<int(int)>& slotFor);
     void fillOp(sim::ToolOp& op, ToolId tool, const input::Contact& c, const std::function<int(int)>& slotFor) const;
     void startBrush(Track& t, const input::Contact& c, const std::function<int(int)>& slotFor);
     // Moves the brush to the contact (pressure 0 when lifting) and sets the op's footprint and
     // load; false when nothing touches the glass.
-    bool brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift) const;
+    // A sample the tuft followed in substeps also gives each substep's op (`substeps`, when not
+    // null): what to apply instead of `op`, in order.
+    bool brushOp(sim::ToolOp& op, Track& t, const input::Contact& c, double dt, bool down, bool lift,
+                 std::vector<sim::ToolOp>* substeps) const;
 
     ToolId m_active = ToolId::Brush;
     std::array<ToolSettings, kToolCount> m_settings;

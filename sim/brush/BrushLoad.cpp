@@ -85,12 +85,16 @@ void BrushLoad::clean(double water)
     m_water = water * m_capacity;
 }
 
-BrushLoad BrushLoad::scaled(double factor) const
+BrushLoad BrushLoad::resized(double capacityMm3) const
 {
-    BrushLoad b(m_capacity * factor);
-    b.m_water = m_water * factor;
+    BrushLoad b(capacityMm3);
+    // What runs off leaves the brush as the paint it holds: water and pigment in proportion.
+    const double keepWater = m_water > b.m_capacity ? b.m_capacity / m_water : 1.0;
+    const double total = totalPigment() * keepWater;
+    const double keepPigment = keepWater * (total > b.pigmentCapacity() ? b.pigmentCapacity() / total : 1.0);
+    b.m_water = m_water > b.m_capacity ? b.m_capacity : m_water;
     for (std::size_t k = 0; k < m_pigment.size(); ++k)
-        b.m_pigment[k] = m_pigment[k] * factor;
+        b.m_pigment[k] = m_pigment[k] * keepPigment;
     return b;
 }
 

@@ -42,8 +42,11 @@ public:
     void addPigment(int slot, double load);
     // Rinsed: no pigment left, water at `water` (0..1) of the capacity.
     void clean(double water = 1.0);
-    // The same brush made `factor` times bigger or smaller: everything it holds scales too.
-    BrushLoad scaled(double factor) const;
+    // The same brush at another size (capacity `capacityMm3`, > 0 and finite, else
+    // std::invalid_argument): it keeps what it holds, except what a smaller one cannot: water
+    // over the new capacity runs off with its share of the pigment (the concentration stays),
+    // and pigment over the new pigment capacity goes with it. Nothing is created.
+    BrushLoad resized(double capacityMm3) const;
     // A reservoir as a recording stored it; false (and unchanged) when an amount is negative,
     // not finite, or the water exceeds the capacity.
     bool restore(double water, const std::array<double, kMaxPigmentSlots>& pigment);

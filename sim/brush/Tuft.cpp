@@ -15,6 +15,14 @@ constexpr double kSquashRatio = 3.0;  // bundle squash stiffness per node vs the
 constexpr double kRegularSpeed = 3.0;   // mm/s below which friction is viscous, not Coulomb
 constexpr double kLightTouch = 0.02;    // the tip sinks this fraction of the length at pressure 0
 constexpr int kMaxNewton = 16;
+// The handle moves at most this many segments per solve: a fast sample is solved in as many
+// substeps (at most kMaxSubsteps), each from the shape the one before left, so that the tuft
+// follows a quick stroke instead of losing the glass when one solve cannot catch up with it.
+constexpr double kSubstepSegments = 0.5;
+constexpr int kMaxSubsteps = 64;
+// The proximal damping is viscous: its weight per solve is m_damping x kDampingSeconds / dt, so
+// a tuft trails as far at any sample rate (and as it did at 60 Hz, when it was per sample).
+constexpr double kDampingSeconds = 1.0 / 60.0;
 constexpr double kTolerance = 1e-4; // stop when no node moved more than this x the length
 constexpr int kMaxHalvings = 20;
 constexpr double kJointOverlap = 0.35; // end extent of a contact piece where the next one goes on, x its width
@@ -205,9 +213,10 @@ bool Tuft::inContact() const
 }
 
 namespace {
-// Positions within 1e6 mm, heights within [0, 1e4] mm, angles within +-1e3 rad: anything else
-// is a caller's bad sample, refused before it reaches the solver (a NaN pose used to give a
-// contact with an empty footprint).
+// Positions within 1e6 mm, heights within [0, 1e5] mm (the longest preset, 200 mm, at the
+// largest scale, 100, reaches 2e4), angles within +-1e3 rad: anything else is a caller's bad
+// sample, refused before it reaches the solver (a NaN pose used to give a contact with an empty
+// footprint).
 void checkPose(const HandlePose& pose)
 {
     const auto bad = [](const char* field, double v, const char* want) {
@@ -218,8 +227,8 @@ void checkPose(const HandlePose& pose)
     for (const auto& [field, v] : {std::pair{"x", pose.x}, std::pair{"y", pose.y}})
         if (!(std::abs(v) <= 1e6))
             bad(field, v, "finite, within 1e6 mm");
-    if (!(pose.height >= 0.0 && pose.height <= 1e4))
-        bad("height", pose.height, "in [0, 1e4] mm");
+    if (!(pose.height >= 0.0 && pose.height <= 1e5))
+        bad("height", pose.height, "in [0, 1e5] mm");
     for (const auto& [field, v] : {std::pair{"tiltX", pose.tiltX}, std::pair{"tiltY", pose.tiltY},
                                    std::pair{"rotation", pose.rotation}})
         if (!(std::abs(v) <= 1e3))
@@ -236,7 +245,7 @@ void Tuft::reset(const HandlePose& pose)
             p.z = std::max(0.0, p.z);
     m_prev = m_nodes;
     m_started = true;
-    prepare(pose, 1e-4);
+    prepare(pose, 1e-4, kDampingSeconds);
     // Settling into a fresh contact: no friction yet, the tuft finds its shape.
     if (!m_preset.rigid)
         for (int k = 0; k < 4; ++k) {
@@ -246,11 +255,14 @@ void Tuft::reset(const HandlePose& pose)
         }
     m_prev = m_nodes;
     std::fill(m_contactPrev.begin(), m_contactPrev.end(), 0.0);
+    m_steps.assign(1, pieces());
+    m_lastIterations = 0;
 }
 
-void Tuft::prepare(const HandlePose& pose, double dt)
+void Tuft::prepare(const HandlePose& pose, double dt, double dampingDt)
 {
     m_pose = pose;
+    m_dampingNow = m_damping * kDampingSeconds / std::max(dampingDt, 1e-4);
     frame(pose, m_root, m_axis, m_wide);
     std::vector<Vec3> rest;
     restShape(pose, rest);
@@ -296,14 +308,42 @@ void Tuft::update(const HandlePose& pose, double dt)
         reset(pose);
         return;
     }
-    m_prev = m_nodes;
-    prepare(pose, dt);
-    if (m_preset.rigid) {
-        restShape(pose, m_nodes);
-        m_lastIterations = 0;
-        return;
+    // How far the handle goes: its point on the glass and its root (which a change of tilt,
+    // height or rotation moves too).
+    const HandlePose from = m_pose;
+    Vec3 r0, a0, w0, r1, a1, w1;
+    frame(from, r0, a0, w0);
+    frame(pose, r1, a1, w1);
+    const double travel = std::max(std::hypot(pose.x - from.x, pose.y - from.y), (r1 - r0).length());
+    const int k = int(std::clamp(std::ceil(travel / (kSubstepSegments * m_seg)), 1.0, double(kMaxSubsteps)));
+    // The shortest way round for the rotation (a tablet's barrel angle wraps at 360 degrees).
+    const double twoPi = 2.0 * 3.14159265358979323846;
+    const double turn = std::remainder(pose.rotation - from.rotation, twoPi);
+    m_steps.clear();
+    m_lastIterations = 0;
+    int iterations = 0;
+    for (int i = 1; i <= k; ++i) {
+        HandlePose sub = pose;
+        if (i < k) {
+            const double f = double(i) / k;
+            sub.x = from.x + (pose.x - from.x) * f;
+            sub.y = from.y + (pose.y - from.y) * f;
+            sub.height = from.height + (pose.height - from.height) * f;
+            sub.tiltX = from.tiltX + (pose.tiltX - from.tiltX) * f;
+            sub.tiltY = from.tiltY + (pose.tiltY - from.tiltY) * f;
+            sub.rotation = from.rotation + turn * f;
+        }
+        m_prev = m_nodes;
+        prepare(sub, dt / k, dt / k);
+        if (m_preset.rigid)
+            restShape(sub, m_nodes);
+        else {
+            solve();
+            iterations += m_lastIterations;
+        }
+        m_steps.push_back(pieces());
     }
-    solve();
+    m_lastIterations = iterations;
 }
 
 double Tuft::elastic(const std::vector<Vec3>& x) const
@@ -334,7 +374,7 @@ double Tuft::objective(const std::vector<Vec3>& x) const
     const double beta = m_preset.frictionAnisotropy;
     for (int i = 1; i <= m_n; ++i) {
         const Vec3 dv = x[std::size_t(i)] - m_prev[std::size_t(i)];
-        d += 0.5 * m_damping * dv.dot(dv);
+        d += 0.5 * m_dampingNow * dv.dot(dv);
         const double cf = m_frictionPrev[std::size_t(i)];
         if (cf > 0.0) {
             const double a = dv.x * m_tx[std::size_t(i)] + dv.y * m_ty[std::size_t(i)];
@@ -418,10 +458,10 @@ void Tuft::solve()
         // Friction (regularised Coulomb, anisotropic) and damping.
         for (int i = 1; i <= m_n; ++i) {
             const Vec3 dv = x[std::size_t(i)] - m_prev[std::size_t(i)];
-            grad(i, dv, m_damping);
+            grad(i, dv, m_dampingNow);
             const int o = 3 * (i - 1);
             for (int a = 0; a < 3; ++a)
-                H(o + a, o + a) += m_damping;
+                H(o + a, o + a) += m_dampingNow;
             // The bundle squashed against the glass pushes the spine up.
             const double sq = m_radius[std::size_t(i)] - x[std::size_t(i)].z;
             if (sq > 0.0) {
@@ -573,6 +613,14 @@ std::vector<Tuft::Piece> Tuft::pieces() const
         p.ax = a.x;
         p.ay = a.y;
         p.length = std::max(0.0, (b.x - a.x) * p.ux + (b.y - a.y) * p.uy);
+        // A segment standing upright (an upright knife's blade) meets the glass at one spot: its
+        // contact there is that of the end that touches (the other end, cut at the glass, has
+        // none, and a piece of no length would draw only that end).
+        if (p.length <= 1e-9) {
+            p.ha = p.hb = std::max(p.ha, p.hb);
+            p.ea = p.eb = std::max(p.ea, p.eb);
+            p.ca = p.cb = std::max(p.ca, p.cb);
+        }
         out.push_back(p);
     }
     // What a touching node swept since the previous sample, so fast strokes leave no gaps: its
@@ -598,8 +646,12 @@ std::vector<Tuft::Piece> Tuft::pieces() const
         const double across = std::abs(-sy * -p.uy + sx * p.ux), along = std::abs(-sy * p.ux + sx * p.uy);
         p.ha = p.hb = std::max(h * across, e * along);
         p.ea = p.eb = std::max(h * along, e * across);
-        p.ca = std::min(cp, cn);
-        p.cb = cn;
+        // A cell the box covers was under the contact for the share of the interval its depth
+        // along the motion (2 ea) takes of the way (ml): a thin edge moving across itself lays
+        // what it touched, not a band as dense as if it had rested on all of it.
+        const double dwell = std::min(1.0, 2.0 * p.ea / ml);
+        p.ca = std::min(cp, cn) * dwell;
+        p.cb = cn * dwell;
         p.ax = a.x;
         p.ay = a.y;
         p.length = ml;
@@ -608,9 +660,46 @@ std::vector<Tuft::Piece> Tuft::pieces() const
     return out;
 }
 
+std::vector<Tuft::Piece> Tuft::samplePieces() const
+{
+    std::vector<Piece> all;
+    for (const std::vector<Piece>& step : m_steps)
+        all.insert(all.end(), step.begin(), step.end());
+    return all;
+}
+
+const std::vector<Tuft::Piece>& Tuft::substepPieces(int substep) const
+{
+    if (substep < 0 || substep >= int(m_steps.size())) {
+        std::ostringstream s;
+        s << "brush substep must be in [0, " << m_steps.size() << "), got " << substep;
+        throw std::out_of_range(s.str());
+    }
+    return m_steps[std::size_t(substep)];
+}
+
 bool Tuft::contactBounds(double& x0, double& y0, double& x1, double& y1) const
 {
-    const std::vector<Piece> ps = pieces();
+    return boundsOf(samplePieces(), x0, y0, x1, y1);
+}
+
+bool Tuft::substepBounds(int substep, double& x0, double& y0, double& x1, double& y1) const
+{
+    return boundsOf(substepPieces(substep), x0, y0, x1, y1);
+}
+
+Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
+{
+    return rasterise(samplePieces(), cellMm, centreX, centreY);
+}
+
+Footprint Tuft::substepFootprint(int substep, double cellMm, double centreX, double centreY) const
+{
+    return rasterise(substepPieces(substep), cellMm, centreX, centreY);
+}
+
+bool Tuft::boundsOf(const std::vector<Piece>& ps, double& x0, double& y0, double& x1, double& y1)
+{
     if (ps.empty())
         return false;
     x0 = y0 = 1e300;
@@ -627,7 +716,7 @@ bool Tuft::contactBounds(double& x0, double& y0, double& x1, double& y1) const
     return true;
 }
 
-Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
+Footprint Tuft::rasterise(const std::vector<Piece>& ps, double cellMm, double centreX, double centreY) const
 {
     Footprint f;
     if (!(cellMm > 0.0) || !std::isfinite(cellMm))
@@ -638,11 +727,10 @@ Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
           << ")";
         throw std::invalid_argument(s.str());
     }
-    const std::vector<Piece> ps = pieces();
     if (ps.empty())
         return f;
     double x0, y0, x1, y1;
-    contactBounds(x0, y0, x1, y1);
+    boundsOf(ps, x0, y0, x1, y1);
     const double ex = std::max(centreX - x0, x1 - centreX) + cellMm;
     const double ey = std::max(centreY - y0, y1 - centreY) + cellMm;
     if (ex / cellMm > 2000.0 || ey / cellMm > 2000.0)
@@ -655,9 +743,50 @@ Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
     const double oy = centreY - 0.5 * f.height * cellMm;
     const double streaks = m_preset.bristles > 0 ? m_preset.streaks : 0.0;
     const double pi = 3.14159265358979323846;
-    const double minH = 0.5 * cellMm; // thin tips still reach the cells they cross
+    // A contact thinner than a sample across or along (a knife's edge, a rigger's tip) is
+    // sampled at points inside each sample and their mean kept: its coverage, so that it lays
+    // its area wherever it falls between the samples and at any sample size (drawn at the sample
+    // centres, an edge a tenth of a sample thick fell between two and laid nothing). A wider one
+    // is drawn at the sample centres, its ends at least half a sample deep.
     for (const Piece& p : ps) {
-        const double hmax = std::max({p.ha, p.hb, minH}), emax = std::max({p.ea, p.eb, minH});
+        const double hTrue = std::max(p.ha, p.hb), eTrue = std::max(p.ea, p.eb);
+        const bool thin = hTrue < cellMm || eTrue < cellMm;
+        const double minH = thin ? 1e-9 : 0.5 * cellMm;
+        const int sub =
+            thin
+                ? int(std::clamp(std::ceil(2.0 * cellMm / std::max(std::min(hTrue, eTrue), 1e-6)), 2.0, 16.0))
+                : 1;
+        // Every sample the piece may reach: with the points inside the samples, those whose
+        // centre lies up to a sample outside it.
+        const double pad = thin ? cellMm : 0.0;
+        const double hmax = std::max({p.ha, p.hb, minH}) + pad, emax = std::max({p.ea, p.eb, minH}) + pad;
+        // The weight at a point (qx, qy) relative to the piece's start.
+        auto weight = [&](double qx, double qy) {
+            const double along = qx * p.ux + qy * p.uy;
+            const double acr = -qx * p.uy + qy * p.ux;
+            const double t = p.length > 1e-12 ? std::clamp(along / p.length, 0.0, 1.0) : 0.0;
+            const double h = std::max(p.ha + (p.hb - p.ha) * t, minH);
+            double r2 = (acr / h) * (acr / h);
+            if (along < 0.0) {
+                const double e = std::max(p.ea, minH);
+                r2 += (along / e) * (along / e);
+            } else if (along > p.length) {
+                const double e = std::max(p.eb, minH);
+                r2 += ((along - p.length) / e) * ((along - p.length) / e);
+            }
+            if (r2 >= 1.0)
+                return 0.0;
+            const double r = std::sqrt(r2);
+            double v = 1.0;
+            if (r > 0.5) {
+                const double e = (r - 0.5) / 0.5;
+                v = 1.0 - e * e * (3.0 - 2.0 * e);
+            }
+            v *= p.ca + (p.cb - p.ca) * t;
+            if (streaks > 0.0)
+                v *= 1.0 - streaks * (0.5 - 0.5 * std::cos(pi * m_preset.bristles * (acr / h + 1.0)));
+            return v;
+        };
         // The piece lies inside the box [-emax, length + emax] x [-hmax, hmax] of its own axes.
         const double cx[4] = {-emax, p.length + emax, p.length + emax, -emax};
         const double cy[4] = {-hmax, -hmax, hmax, hmax};
@@ -688,30 +817,18 @@ Footprint Tuft::footprint(double cellMm, double centreX, double centreY) const
             const int i1 = std::min(f.width - 1, int(std::floor((xhi - ox) / cellMm)));
             float* row = f.values.data() + std::size_t(j) * std::size_t(f.width);
             for (int i = i0; i <= i1; ++i) {
-                const double qx = ox + (i + 0.5) * cellMm - p.ax, qy = y - p.ay;
-                const double along = qx * p.ux + qy * p.uy;
-                const double acr = -qx * p.uy + qy * p.ux;
-                const double t = p.length > 1e-12 ? std::clamp(along / p.length, 0.0, 1.0) : 0.0;
-                const double h = std::max(p.ha + (p.hb - p.ha) * t, minH);
-                double r2 = (acr / h) * (acr / h);
-                if (along < 0.0) {
-                    const double e = std::max(p.ea, minH);
-                    r2 += (along / e) * (along / e);
-                } else if (along > p.length) {
-                    const double e = std::max(p.eb, minH);
-                    r2 += ((along - p.length) / e) * ((along - p.length) / e);
+                double v = 0.0;
+                if (sub == 1)
+                    v = weight(ox + (i + 0.5) * cellMm - p.ax, y - p.ay);
+                else {
+                    for (int b = 0; b < sub; ++b)
+                        for (int a = 0; a < sub; ++a)
+                            v += weight(ox + (i + (a + 0.5) / sub) * cellMm - p.ax,
+                                        oy + (j + (b + 0.5) / sub) * cellMm - p.ay);
+                    v /= double(sub) * double(sub);
                 }
-                if (r2 >= 1.0)
+                if (v <= 0.0)
                     continue;
-                const double r = std::sqrt(r2);
-                double v = 1.0;
-                if (r > 0.5) {
-                    const double e = (r - 0.5) / 0.5;
-                    v = 1.0 - e * e * (3.0 - 2.0 * e);
-                }
-                v *= p.ca + (p.cb - p.ca) * t;
-                if (streaks > 0.0)
-                    v *= 1.0 - streaks * (0.5 - 0.5 * std::cos(pi * m_preset.bristles * (acr / h + 1.0)));
                 float& out = row[i];
                 out = std::max(out, float(std::clamp(v, 0.0, 1.0)));
             }

@@ -41,8 +41,12 @@ public:
 
     // Starts a stroke: the tuft at rest under `pose`, then relaxed against the glass.
     void reset(const HandlePose& pose);
-    // Moves the handle to `pose` over dt seconds (dt <= 0 counts as 1e-4 s) and relaxes.
+    // Moves the handle to `pose` over dt seconds (dt <= 0 counts as 1e-4 s) and relaxes: in
+    // substeps, each moving the handle at most half a segment (at most 64 of them), the pose
+    // interpolated (the rotation the shorter way round) and dt shared out.
     void update(const HandlePose& pose, double dt);
+    // Substeps of the last update (1 after reset).
+    int substeps() const { return int(m_steps.size()); }
 
     const HandlePose& pose() const { return m_pose; }
     // Spine nodes, ferrule first (N + 1 of them).
@@ -54,15 +58,21 @@ public:
     // 0..1 per node: how much it touches the glass.
     double contactWeight(int node) const;
     bool inContact() const;
-    // Newton iterations and accepted steps of the last update (diagnostics, benchmarks).
+    // Newton iterations of the last update, all its substeps (diagnostics, benchmarks).
     int lastIterations() const { return m_lastIterations; }
 
-    // The contact region (with what the contact swept since the previous sample) sampled
-    // every `cellMm`, on a grid centred on (centreX, centreY) mm, as a ToolOp footprint.
-    // Empty when nothing touches the glass. Values 0..1.
+    // The contact region of the last update, all its substeps, each with what the contact swept
+    // since the one before (so fast strokes leave no gaps), sampled every `cellMm` on a grid
+    // centred on (centreX, centreY) mm, as a ToolOp footprint. Empty when nothing touches the
+    // glass. Values 0..1. A contact thinner than a sample is drawn a sample wide at the weight
+    // that keeps its area.
     Footprint footprint(double cellMm, double centreX, double centreY) const;
-    // Contact bounding box (mm): false when nothing touches.
+    // The same for one substep (0 .. substeps() - 1; else std::out_of_range): what the tool
+    // lays over that substep's share of the sample.
+    Footprint substepFootprint(int substep, double cellMm, double centreX, double centreY) const;
+    // Contact bounding box (mm) of the last update, or of one substep: false when nothing touches.
     bool contactBounds(double& x0, double& y0, double& x1, double& y1) const;
+    bool substepBounds(int substep, double& x0, double& y0, double& x1, double& y1) const;
 
 private:
     // A straight piece of contact on the glass: from (ax, ay) along unit (ux, uy) for `length`
@@ -74,7 +84,7 @@ private:
     };
     void frame(const HandlePose& pose, Vec3& root, Vec3& axis, Vec3& wide) const;
     void restShape(const HandlePose& pose, std::vector<Vec3>& out) const;
-    void prepare(const HandlePose& pose, double dt);
+    void prepare(const HandlePose& pose, double dt, double dampingDt);
     double elastic(const std::vector<Vec3>& x) const;
     double objective(const std::vector<Vec3>& x) const;
     void solve();
@@ -82,12 +92,18 @@ private:
     double thinProfile(double s) const; // thickness along the length
     double contactWeightAt(int node, double z) const;
     void extents(int node, const Vec3& across, double& halfAcross, double& halfAlong) const;
-    std::vector<Piece> pieces() const;
+    std::vector<Piece> pieces() const; // the current contact and what it swept since m_prev
+    std::vector<Piece> samplePieces() const;
+    const std::vector<Piece>& substepPieces(int substep) const;
+    static bool boundsOf(const std::vector<Piece>& ps, double& x0, double& y0, double& x1, double& y1);
+    Footprint rasterise(const std::vector<Piece>& ps, double cellMm, double centreX, double centreY) const;
 
     BrushPreset m_preset;
     int m_n = 10;
     double m_seg = 1.0;       // rest segment length
     double m_bendK = 1.0, m_stretchK = 1.0, m_damping = 0.0, m_squashK = 1.0;
+    double m_dampingNow = 0.0;               // m_damping for this solve's dt (viscous)
+    std::vector<std::vector<Piece>> m_steps; // contact pieces of each substep of the last update
     std::vector<double> m_radius; // half thickness of the bundle per node: what squashes on the glass
     HandlePose m_pose;
     std::vector<Vec3> m_nodes; // current

@@ -544,7 +544,8 @@ private Q_SLOTS:
         player.setEvents(b.events());
         player.playAll();
         QVERIFY2(!rr.hasError(), qPrintable(rr.error()));
-        const auto& carried = rr.simulation().tools().carriedLoad();
+        // A copy: cleanBrush() below empties the engine's own.
+        const std::optional<sim::brush::BrushLoad> carried = rr.simulation().tools().carriedLoad();
         QVERIFY(carried.has_value());
         const double left = carried->totalPigment();
         QVERIFY(left > 0.0);

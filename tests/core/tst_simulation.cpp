@@ -8,6 +8,9 @@
 
 #include <QtTest>
 
+#include <cmath>
+#include <limits>
+
 using namespace ug;
 using namespace ug::core;
 
@@ -102,6 +105,158 @@ private Q_SLOTS:
         }
         QVERIFY(hi > 0.0);
         QVERIFY2(lo > 0.15 * hi, qPrintable(QStringLiteral("pigment along the stroke %1..%2").arg(lo).arg(hi)));
+    }
+
+    // The same stroke sampled at 60, 120, 240 and 480 Hz lays the same paint, with no gap, at a
+    // painter's and at a flick's speed: the tuft follows a quick sample in substeps, each laying
+    // its own contact, and a sample's footprint (which covers what it swept) is laid once. (A
+    // round at 1 m/s laid 104 at 60 Hz and 77 at 480; at 1 m/s and 60 Hz it left 8 mm gaps.)
+    void strokeDoesNotFollowTheSampleRate_data()
+    {
+        QTest::addColumn<QString>("brush");
+        QTest::addColumn<double>("speed"); // mm/s
+        QTest::addColumn<double>("tolerance");
+        QTest::newRow("round, 200 mm/s") << QStringLiteral("round") << 200.0 << 0.03;
+        QTest::newRow("round, 1 m/s") << QStringLiteral("round") << 1000.0 << 0.03;
+        QTest::newRow("round, 2 m/s") << QStringLiteral("round") << 2000.0 << 0.03;
+        QTest::newRow("flat, 1 m/s") << QStringLiteral("flat") << 1000.0 << 0.03;
+        QTest::newRow("mop, 1 m/s") << QStringLiteral("mop") << 1000.0 << 0.03;
+        QTest::newRow("fan, 200 mm/s") << QStringLiteral("fan") << 200.0 << 0.03;
+        QTest::newRow("filbert, 1 m/s") << QStringLiteral("filbert") << 1000.0 << 0.03;
+        // The knife's edge is a line a tenth of a sample thick: looser.
+        QTest::newRow("knife, 200 mm/s") << QStringLiteral("knife") << 200.0 << 0.2;
+        QTest::newRow("knife, 1 m/s") << QStringLiteral("knife") << 1000.0 << 0.05;
+    }
+    void strokeDoesNotFollowTheSampleRate()
+    {
+        QFETCH(QString, brush);
+        QFETCH(double, speed);
+        QFETCH(double, tolerance);
+        const double cell = 0.2, x0 = 10.0, len = 50.0, y = 10.0;
+        struct Laid
+        {
+            double pigment = 0.0;
+            int gaps = 0;
+        };
+        auto run = [&](double hz) {
+            auto p = test::makeProject(400, 100, 1, 1, false);
+            FrameSimulation sim(p->settings(), firstShot(*p), 0, sim::Backend::Cpu, 1);
+            sim.tools().setActiveTool(ToolId::Brush);
+            const auto presets = sim::brush::BrushPreset::defaults();
+            sim.tools().setActiveBrush(sim::brush::BrushPreset::find(presets, brush.toStdString()));
+            ToolSettings b = sim.tools().settings(ToolId::Brush);
+            b.load = 1.0;
+            sim.tools().setSettings(ToolId::Brush, b);
+            const qint64 dtUs = qint64(std::lround(1e6 / hz));
+            const int n = int(std::lround(len / speed * hz));
+            sim.applyContact(contact(input::ContactPhase::Down, x0, y, 0));
+            for (int i = 1; i <= n; ++i)
+                sim.applyContact(contact(input::ContactPhase::Move, x0 + len * i / n, y, i * dtUs));
+            sim.applyContact(contact(input::ContactPhase::Up, x0 + len, y, (n + 1) * dtUs));
+            const sim::CanvasState st = sim.takeStroke().after;
+            Laid l;
+            l.pigment = (st.totalSuspended(0) + st.totalDeposited(0)) * cell * cell;
+            for (int x = int((x0 + 3.0) / cell); x < int((x0 + len - 3.0) / cell); ++x) {
+                double v = 0.0;
+                for (int yy = 0; yy < st.height(); ++yy)
+                    v += st.grid().at(sim::CanvasState::suspendedChannel(0), x, yy) +
+                         st.grid().at(sim::CanvasState::depositedChannel(0), x, yy);
+                l.gaps += v <= 1e-6 ? 1 : 0;
+            }
+            return l;
+        };
+        const Laid ref = run(480.0);
+        QVERIFY(ref.pigment > 0.0);
+        QCOMPARE(ref.gaps, 0);
+        for (const double hz : {60.0, 120.0, 240.0}) {
+            const Laid l = run(hz);
+            qInfo("%s at %.0f mm/s, %.0f Hz: pigment %.3f (480 Hz: %.3f), %d empty columns",
+                  qPrintable(brush), speed, hz, l.pigment, ref.pigment, l.gaps);
+            QCOMPARE(l.gaps, 0);
+            QVERIFY2(std::abs(l.pigment - ref.pigment) <= tolerance * ref.pigment,
+                     qPrintable(
+                         QStringLiteral("%1 Hz laid %2, 480 Hz %3").arg(hz).arg(l.pigment).arg(ref.pigment)));
+        }
+    }
+
+    // A sample the brush model refuses (here a pressure that is not a number) has no op and says
+    // why; the contact goes on, and ends with its stroke recorded, and the next stroke is a new
+    // one (a refused sample used to leave the contact behind: every later stroke painted nothing).
+    void refusedSampleLeavesNoContactBehind()
+    {
+        auto p = test::makeProject(128, 64, 1, 1, false);
+        FrameSimulation sim(p->settings(), firstShot(*p), 0, sim::Backend::Cpu, 1);
+        sim.tools().setActiveTool(ToolId::Brush);
+        input::Contact bad = contact(input::ContactPhase::Down, 10, 10, 0);
+        bad.pressure = std::numeric_limits<double>::quiet_NaN();
+        FrameSimulation::ContactResult r = sim.applyContact(bad);
+        QVERIFY(!r.warning.isEmpty());
+        QCOMPARE(sim.tools().activeContacts(), 0);
+        // A stroke with a refused sample in the middle: recorded when it lifts.
+        const auto good = stroke(10, 10, 30, 10, 8);
+        for (std::size_t i = 0; i < good.size(); ++i) {
+            input::Contact c = good[i];
+            if (i == 4)
+                c.pressure = std::numeric_limits<double>::quiet_NaN();
+            r = sim.applyContact(c);
+            QCOMPARE(r.warning.isEmpty(), i != 4);
+        }
+        QCOMPARE(sim.tools().activeContacts(), 0);
+        QVERIFY(sim.hasPendingStroke());
+        QVERIFY(sim.takeStroke().after.totalSuspended(0) + sim.state(0).totalDeposited(0) > 0.0);
+        for (const auto& c : stroke(10, 30, 30, 30, 8))
+            sim.applyContact(c);
+        QVERIFY(sim.hasPendingStroke());
+    }
+
+    // Tools and presets: a pen lying flat (90 degrees, as a tablet reports) draws as far as the
+    // model leans (it refused every sample above 86 degrees); another preset is another brush,
+    // which starts from the palette; a kept load at another size creates no paint.
+    void brushChangesAndFlatPens()
+    {
+        ToolEngine e;
+        e.setCanvasCellMm(0.2);
+        for (const ToolId tool : {ToolId::Pencil, ToolId::Pastel, ToolId::Brush}) {
+            e.setActiveTool(tool);
+            input::Contact c = contact(input::ContactPhase::Down, 10, 10, 0);
+            c.capabilities = input::Contact::HasPressure | input::Contact::HasTilt;
+            c.tiltXDeg = 90.0;
+            ToolEngine::Output out = e.process(c, [](int) { return 0; });
+            QVERIFY2(out.error.isEmpty(), qPrintable(out.error));
+            c.phase = input::ContactPhase::Move;
+            c.positionMm = {12, 10};
+            c.timeUs = 16000;
+            out = e.process(c, [](int) { return 0; });
+            QVERIFY2(out.error.isEmpty(), qPrintable(out.error));
+            QVERIFY(out.hasOp);
+            if (tool != ToolId::Brush)
+                QCOMPARE(out.op.tiltX, 1.5);
+            c.phase = input::ContactPhase::Up;
+            e.process(c, [](int) { return 0; });
+        }
+        // Keep the load; a round's load does not become a mop's.
+        e.setActiveTool(ToolId::Brush);
+        e.setKeepBrushLoad(true);
+        const auto presets = sim::brush::BrushPreset::defaults();
+        e.setActiveBrush(sim::brush::BrushPreset::find(presets, "round"));
+        auto touch = [&](qint64 us) {
+            input::Contact c = contact(input::ContactPhase::Down, 10, 10, us);
+            e.process(c, [](int) { return 0; });
+            const double held = e.brushLoad(c)->totalPigment();
+            c.phase = input::ContactPhase::Up;
+            c.timeUs = us + 10000;
+            e.process(c, [](int) { return 0; });
+            return held;
+        };
+        touch(100000);
+        QVERIFY(e.carriedLoad());
+        const double carried = e.carriedLoad()->totalPigment();
+        ToolSettings b = e.settings(ToolId::Brush);
+        b.sizeMm *= 2.0;
+        e.setSettings(ToolId::Brush, b);
+        QVERIFY(touch(200000) <= carried * (1.0 + 1e-12)); // bigger: what it held, no more
+        e.setActiveBrush(sim::brush::BrushPreset::find(presets, "mop"));
+        QVERIFY(!e.carriedLoad());
     }
 
     void fingerPushMovesPaintAndKeepsIt()

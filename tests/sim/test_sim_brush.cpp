@@ -99,6 +99,156 @@ class TestSimBrush : public QObject
 {
     Q_OBJECT
 private Q_SLOTS:
+    // Every preset lays something in the poses a mouse gives it (upright, or leaning into the
+    // motion along x or y): a contact thinner than a sample (the knife's edge) is drawn a sample
+    // wide at the weight of its area, wherever it falls between the samples (it used to fall
+    // between two and lay nothing).
+    void everyPresetTouchesTheGlass_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<double>("leanX");
+        QTest::addColumn<double>("leanY");
+        for (const BrushPreset& b : BrushPreset::defaults()) {
+            const QByteArray n = QByteArray::fromStdString(b.name);
+            QTest::newRow(QByteArray(n + " upright").constData())
+                << QString::fromStdString(b.name) << 0.0 << 0.0;
+            QTest::newRow(QByteArray(n + " leaning along x").constData())
+                << QString::fromStdString(b.name) << 0.5 << 0.0;
+            QTest::newRow(QByteArray(n + " leaning along y").constData())
+                << QString::fromStdString(b.name) << 0.0 << 0.5;
+        }
+    }
+    void everyPresetTouchesTheGlass()
+    {
+        QFETCH(QString, name);
+        QFETCH(double, leanX);
+        QFETCH(double, leanY);
+        const BrushPreset b = preset(name.toUtf8().constData());
+        // Moving along the lean, 1 mm per 1/60 s sample, at the mouse's pressure; the handle's
+        // point a third of a sample off the sample grid, and then shifted by a quarter.
+        const double ux = leanY != 0.0 ? 0.0 : 1.0, uy = 1.0 - ux;
+        for (const double offset : {0.0667, 0.05 + 0.0667}) {
+            Tuft t(b);
+            double x = 10.0 + offset, y = 10.0 + offset;
+            t.reset(t.poseFor(x, y, 0.75, leanX, leanY, 0.0));
+            double least = 1e30, most = 0.0;
+            for (int k = 0; k < 10; ++k) {
+                x += ux;
+                y += uy;
+                t.update(t.poseFor(x, y, 0.75, leanX, leanY, 0.0), 1.0 / 60.0);
+                const double area = shapeOf(t.footprint(0.2, x, y)).area;
+                least = std::min(least, area);
+                most = std::max(most, area);
+            }
+            QVERIFY2(least > 0.0,
+                     qPrintable(
+                         QStringLiteral("%1: a sample laid nothing (largest %2 mm^2)").arg(name).arg(most)));
+        }
+        // The knife's edge keeps its area on any sample grid: 0.2 against 0.1 mm samples, and
+        // shifted by a fraction of a sample.
+        if (name == QLatin1String("knife")) {
+            auto area = [&](double cell, double shift) {
+                Tuft t(b);
+                const HandlePose pose = t.poseFor(10.0 + shift, 10.0 + shift, 0.75, 0.0, 0.0, 0.0);
+                t.reset(pose);
+                t.update(pose, 1.0 / 60.0);
+                return shapeOf(t.footprint(cell, 10.0, 10.0)).area;
+            };
+            const double a = area(0.2, 0.0), b2 = area(0.2, 0.1), c = area(0.1, 0.0), d = area(0.1, 0.03);
+            qInfo("knife edge: %.4f, %.4f mm^2 on 0.2 mm samples (shifted by half of one), %.4f, %.4f on 0.1 "
+                  "mm",
+                  a, b2, c, d);
+            for (const double v : {b2, c, d})
+                QVERIFY2(std::abs(v - a) <= 0.05 * a,
+                         qPrintable(QStringLiteral("%1 against %2 mm^2").arg(v).arg(a)));
+        }
+    }
+
+    // A quick handle is followed in substeps: a round dragged at 2 m/s, sampled at 60 Hz
+    // (33 mm a sample, nearly three brush lengths), keeps the glass at every sample (one solve
+    // per sample left it in the air at half of them), and its substeps' footprints lie along
+    // the way, each touching.
+    void fastHandleKeepsTheGlass()
+    {
+        Tuft t(preset("round"));
+        double x = 10.0;
+        t.reset(t.poseFor(x, 10.0, 0.75, 0.3, 0.0, 0.0));
+        int lost = 0;
+        for (int k = 0; k < 12; ++k) {
+            x += 2000.0 / 60.0;
+            t.update(t.poseFor(x, 10.0, 0.75, 0.3, 0.0, 0.0), 1.0 / 60.0);
+            lost += t.inContact() ? 0 : 1;
+            QVERIFY(t.substeps() > 1);
+            double first = 0.0, last = 0.0, bx0, by0, bx1, by1;
+            for (int i = 0; i < t.substeps(); ++i) {
+                QVERIFY2(t.substepBounds(i, bx0, by0, bx1, by1),
+                         qPrintable(QStringLiteral("substep %1 in the air").arg(i)));
+                (i == 0 ? first : last) = 0.5 * (bx0 + bx1);
+            }
+            QVERIFY(last > first + 20.0); // the substeps' contacts move along with the handle
+        }
+        QCOMPARE(lost, 0);
+        QVERIFY_THROWS_EXCEPTION(std::out_of_range, t.substepFootprint(t.substeps(), 0.2, x, 10.0));
+    }
+
+    // The tuft trails as far whatever the sample rate: its damping is viscous (per time), not
+    // per sample (a rigger dragged at 100 mm/s trailed 12.8 mm at 60 Hz and 8.4 mm at 1 kHz).
+    void trailFollowsTimeNotSamples_data()
+    {
+        QTest::addColumn<QString>("name");
+        QTest::newRow("round") << QStringLiteral("round");
+        QTest::newRow("rigger") << QStringLiteral("rigger");
+        QTest::newRow("mop") << QStringLiteral("mop");
+    }
+    void trailFollowsTimeNotSamples()
+    {
+        QFETCH(QString, name);
+        const BrushPreset b = preset(name.toUtf8().constData());
+        auto lag = [&](double hz) {
+            Tuft t(b);
+            double x = 0.0;
+            t.reset(t.poseFor(x, 0.0, 0.6, 0.0, 0.0, 0.0));
+            const int n = int(std::lround(0.3 * hz));
+            for (int k = 0; k < n; ++k) {
+                x += 100.0 / hz;
+                t.update(t.poseFor(x, 0.0, 0.6, 0.0, 0.0, 0.0), 1.0 / hz);
+            }
+            return x - t.nodes().back().x;
+        };
+        const double l60 = lag(60.0), l240 = lag(240.0), l1000 = lag(1000.0);
+        qInfo("%s dragged at 100 mm/s: the tip %.2f / %.2f / %.2f mm behind at 60 / 240 / 1000 Hz",
+              qPrintable(name), l60, l240, l1000);
+        QVERIFY(l60 > 0.1 * b.lengthMm);
+        QVERIFY2(std::abs(l240 - l60) <= 0.03 * l60,
+                 qPrintable(QStringLiteral("%1 against %2 mm").arg(l240).arg(l60)));
+        QVERIFY2(std::abs(l1000 - l60) <= 0.03 * l60,
+                 qPrintable(QStringLiteral("%1 against %2 mm").arg(l1000).arg(l60)));
+    }
+
+    // At another size a brush keeps what it holds as far as it can hold it: nothing is created
+    // (a round's load carried into a mop came out with 33 times the pigment).
+    void resizedLoadCreatesNothing()
+    {
+        BrushLoad small(40.0);
+        small.reload(0, 1.0, 0.5);
+        const BrushLoad big = small.resized(1400.0);
+        QCOMPARE(big.capacity(), 1400.0);
+        QCOMPARE(big.water(), small.water());
+        QCOMPARE(big.totalPigment(), small.totalPigment());
+        // Smaller than its water: the excess runs off with its share of the pigment.
+        BrushLoad thin(40.0);
+        thin.reload(0, 0.2, 0.5);
+        const BrushLoad tiny = thin.resized(10.0);
+        QCOMPARE(tiny.water(), 10.0);
+        QVERIFY(std::abs(tiny.totalPigment() / tiny.water() - thin.totalPigment() / thin.water()) <=
+                1e-12 * thin.totalPigment());
+        // And pigment beyond what the smaller one holds goes too.
+        const BrushLoad full = small.resized(10.0);
+        QVERIFY(full.totalPigment() <= full.pigmentCapacity() * (1.0 + 1e-12));
+        QVERIFY(full.totalPigment() < small.totalPigment());
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, small.resized(0.0));
+    }
+
     void presetsAreValidAndBadValuesNamed()
     {
         const auto all = BrushPreset::defaults();
