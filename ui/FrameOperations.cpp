@@ -26,6 +26,11 @@ bool FrameOperations::ready() const
 void FrameOperations::insert(int at, bool copy, bool go, bool record)
 {
     core::Project* p = m_session->project();
+    // What a rehearsal shows is neither kept nor dropped behind the artist's back.
+    if (m_sim->isRehearsing()) {
+        Q_EMIT message(tr("Keep or discard the rehearsal first"));
+        return;
+    }
     // No step between the copy and what a recording says was copied.
     m_sim->commitForNewFrame();
     m_sim->storeRecording();
@@ -55,6 +60,7 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         // The copy holds the paint as it was committed above; the predecessor must too,
         // or the new frame's recording would not start from its predecessor.
         m_sim->skipNextLeaveCommit();
+        m_sim->arriveLive();
         m_session->setFrameIndex(p->frameIndex(m_session->shotId(), id));
         if (record)
             m_sim->startRecording(m_session->shotId(), id);
@@ -96,6 +102,9 @@ void FrameOperations::deleteFrame()
     if (!ready() || m_session->frameCount() <= 1)
         return;
     m_sim->commitLive();
+    // The frame goes with all of its recording (an undo brings it back whole; the part not yet
+    // stored was lost, and a re-run then found no input or an older one).
+    m_sim->storeRecording();
     p->undoStack()->push(new core::RemoveFrameCommand(p, m_session->shotId(), m_session->frameId()));
 }
 

@@ -95,8 +95,10 @@ void ProjectSession::repair()
         return;
     const core::Id oldFrame = m_frameId;
     const core::Id oldLayer = m_layerId;
+    // The frame shown went away (deleted, or its New frame undone): the one before it, where the
+    // artist came from (the same index would be the frame after it).
     if (!m_project->frame(m_shotId, m_frameId) && !s->frames.empty())
-        m_frameId = s->frames[std::size_t(std::clamp(m_lastFrameIndex, 0, int(s->frames.size()) - 1))].id;
+        m_frameId = s->frames[std::size_t(std::clamp(m_lastFrameIndex - 1, 0, int(s->frames.size()) - 1))].id;
     m_lastFrameIndex = frameIndex();
     if (!m_project->layer(m_shotId, m_layerId))
         m_layerId = s->layers.empty() ? 0 : s->layers.back().id;

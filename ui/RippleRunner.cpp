@@ -9,6 +9,7 @@
 #include <QApplication>
 #include <QEventLoop>
 #include <QMessageBox>
+#include <QPointer>
 #include <QProgressDialog>
 #include <QTimer>
 
@@ -39,6 +40,13 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
         result.error = tr("nothing to re-run");
         return result;
     }
+    if (m_sim->isRehearsing()) {
+        result.error = tr("keep or discard the rehearsal first");
+        if (m_showDiff)
+            QMessageBox::information(m_parent, tr("Re-run forward"),
+                                     tr("Keep or discard the rehearsal first."));
+        return result;
+    }
     if (editedFrame < 0)
         editedFrame = m_session->frameIndex();
     if (editedFrame + 1 >= int(shot->frames.size())) {
@@ -54,6 +62,9 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     const int total = int(snapshot.frames.size()) - editedFrame - 1;
 
     m_running = true;
+    // The window's events go on while it runs (a load that finishes may replace the project):
+    // what the re-run made is applied only to the project it was made from, if it is still there.
+    const QPointer<core::Project> guard(p);
     std::atomic<int> done{0};
     std::atomic<bool> cancel{false}, over{false};
     core::Resimulator::Ripple ripple;
@@ -94,6 +105,10 @@ core::Resimulator::Result RippleRunner::run(int editedFrame)
     m_running = false;
 
     bool applied = false;
+    if (result.ok && (!guard || m_session->project() != p)) {
+        result.ok = false;
+        result.error = tr("the project was closed while its frames were re-run");
+    }
     if (result.ok) {
         if (core::Resimulator::applyRipple(*p, ripple)) {
             applied = true;

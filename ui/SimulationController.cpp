@@ -192,6 +192,7 @@ void SimulationController::reload()
     if (arrived) {
         m_visitFrameId = 0;
         m_visitCanvases.clear();
+        m_stillFrame = !std::exchange(m_arriveLive, false);
     }
     m_loadedShotId = m_session->shotId();
     m_loadedFrameId = m_session->frameId();
@@ -498,8 +499,10 @@ void SimulationController::onContact(const input::Contact& sample)
         else
             m_recordable[contact.key()] = contact;
     }
-    if (contact.phase == input::ContactPhase::Down)
+    if (contact.phase == input::ContactPhase::Down) {
         m_strokeActive = true;
+        m_stillFrame = false; // painted on: the frame lives again
+    }
     post([this, contact](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim)
             return;
@@ -519,6 +522,8 @@ void SimulationController::onContact(const input::Contact& sample)
             f.layerChanged = s.layerChanged;
             f.layerAfter = std::move(s.layerAfter);
             f.text = s.text;
+            f.haveRecording = m_recWriter != nullptr;
+            f.recording = recTake(false);
             std::lock_guard lock(m_mutex);
             m_finished.push_back(std::move(f));
             ++m_pendingDeliveries;
@@ -606,6 +611,7 @@ void SimulationController::cleanBrush()
 
 void SimulationController::dryNow()
 {
+    m_stillFrame = false;
     post([this](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim || sim->layerCount() == 0)
             return;
@@ -629,6 +635,8 @@ void SimulationController::dryNow()
         recCommand(QStringLiteral("dry.now"), {{QStringLiteral("layer"), l}});
         f.after = sim->state(l);
         f.text = tr("Dry now");
+        f.haveRecording = m_recWriter != nullptr;
+        f.recording = recTake(false);
         std::lock_guard lock(m_mutex);
         m_finished.push_back(std::move(f));
         ++m_pendingDeliveries;
@@ -653,6 +661,9 @@ void SimulationController::deliverFinished()
                 m_rehearsalLayers[f.layerId] = f.layerAfter;
             continue; // rehearsed: the worker keeps it, the undo stack does not
         }
+        if (f.haveRecording && !f.recording.isEmpty() && f.shotId == m_recordShotId &&
+            f.frameId == m_recordFrameId && p->frame(f.shotId, f.frameId)->recordedInput != f.recording)
+            p->setRecordedInput(f.shotId, f.frameId, f.recording);
         m_ownPush = true;
         try {
             QUndoStack* stack = p->undoStack();
@@ -791,10 +802,14 @@ void SimulationController::run()
         std::deque<Task> tasks;
         {
             std::unique_lock lock(m_mutex);
-            const bool stepping = m_sim && m_running && simActive;
+            // A frame holding still waits for its next task (the contact or Dry now that ends it).
+            const bool stepping = m_sim && m_running && simActive && !m_stillFrame.load();
             if (m_tasks.empty() && !m_stop) {
                 if (!stepping && !m_needComposite) {
-                    m_wake.wait(lock, [&] { return m_stop || !m_tasks.empty() || (m_running && simActive) || m_needComposite; });
+                    m_wake.wait(lock, [&] {
+                        return m_stop || !m_tasks.empty() ||
+                               (m_running && simActive && !m_stillFrame.load()) || m_needComposite;
+                    });
                 } else {
                     Clock::time_point until = stepping ? nextTick : Clock::time_point::max();
                     if (m_needComposite)
@@ -826,7 +841,7 @@ void SimulationController::run()
                 for (int l = 0; l < m_sim->layerCount() && !simActive; ++l)
                     simActive = !m_sim->stepper(l).activeTiles().empty();
             }
-            if (simActive && now >= nextTick && !m_holdSteps.load()) {
+            if (simActive && now >= nextTick && !m_holdSteps.load() && !m_stillFrame.load()) {
                 const double dt = m_stepDt.load();
                 try {
                     m_sim->step(dt);

@@ -108,6 +108,13 @@ public:
     // The next frame change does not commit: the frame just committed was copied, and
     // what its paint does after that belongs to no frame (FrameOperations, next frame).
     void skipNextLeaveCommit() { m_skipLeaveCommit = true; }
+    // A frame one goes to holds still (no step, so it neither dries nor flows, and leaving it
+    // leaves it as it was) until the artist paints on it or dries it: looking at frames, or
+    // scrubbing through them, changes none. The next frame change arrives on a live frame
+    // instead (FrameOperations: a new frame made from this one goes on where it left off).
+    void arriveLive() { m_arriveLive = true; }
+    // Whether the live frame is holding still (GUI thread).
+    bool isHoldingStill() const { return m_stillFrame.load(); }
     // The worker's current states of its frame (waits for the worker).
     std::vector<sim::CanvasState> liveStates(core::Id* frameId = nullptr);
 
@@ -189,6 +196,11 @@ private:
         bool layerChanged = false;
         core::Layer layerAfter;
         QString text;
+        // The frame's recording as it stands after this edit (when one is being recorded): stored
+        // with the edit, so that an undo that takes the frame away (of its deletion, of the new
+        // frame) keeps all of it.
+        bool haveRecording = false;
+        QByteArray recording;
     };
 
     void post(Task task);
@@ -272,6 +284,8 @@ private:
     // started): no step may fall between what was copied and what a recording says was.
     enum class Hold { None, Pending, UntilLoad, UntilRecording };
     std::atomic<bool> m_holdSteps{false};
+    std::atomic<bool> m_stillFrame{false}; // a frame gone to, not painted on since: no steps
+    bool m_arriveLive = false;             // GUI: the next arrival is on a live frame
     Hold m_hold = Hold::None;   // worker
     core::Id m_holdFrame = 0;   // worker: the frame whose load ends Hold::UntilLoad
     void releaseHold() { m_hold = Hold::None; m_holdSteps = false; }

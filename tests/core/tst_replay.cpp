@@ -229,6 +229,9 @@ private Q_SLOTS:
         const SessionBuilder b = animation();
         auto p = replay(b.header(), b.events());
         QVERIFY(p);
+        // Edited first, so that a re-run that ran to the end would change the later frames (an
+        // unedited one leaves them as they are, and a cancel that applied would pass unseen).
+        editFirstFrame(*p);
         const auto before = std::make_unique<Project>();
         before->resetDocument(p->settings(), p->scenes(), p->nextId());
         const int count = p->undoStack()->count();
@@ -236,6 +239,10 @@ private Q_SLOTS:
         QVERIFY(r.cancelled);
         QCOMPARE(p->undoStack()->count(), count);
         QVERIFY(test::sameDocument(*p, *before));
+        // Not cancelled, the same re-run does change them.
+        const auto full = Resimulator::rippleForward(*p, firstShot(*p).id, 0, [](int, int) { return true; });
+        QVERIFY2(full.ok, qPrintable(full.error));
+        QVERIFY(!test::sameDocument(*p, *before));
     }
 
     // A frame edited on frame 1 (index 0): one more stroke there, pushed as an undo step.

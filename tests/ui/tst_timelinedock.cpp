@@ -78,6 +78,125 @@ private Q_SLOTS:
         QVERIFY(m_window->grab().width() > 0);
     }
 
+    // Looking at a frame changes nothing: a frame one goes to holds still (no drying, no flow)
+    // until it is painted on, so scrubbing leaves every frame as it was (it used to dry and
+    // commit each frame it passed, and export then differed from the file). Painting on it
+    // wakes it: its paint moves and dries again.
+    void framesGoneToHoldStill()
+    {
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        QVERIFY(!sim()->isHoldingStill()); // a new frame goes on where its source left off
+        mouseStroke({10, 40}, {60, 40});
+        QVERIFY(waitForSteps(3));
+        QVERIFY(sim()->waitForIdle());
+        sim()->commitLive();
+        const core::Shot before = shot();
+        for (int pass = 0; pass < 2; ++pass)
+            for (int i = 0; i < session()->frameCount(); ++i) {
+                session()->setFrameIndex(i);
+                QTest::qWait(250);
+                QVERIFY(sim()->isHoldingStill());
+            }
+        session()->setFrameIndex(0);
+        QTest::qWait(250);
+        sim()->commitLive();
+        for (std::size_t i = 0; i < before.frames.size(); ++i)
+            QVERIFY2(before.frames[i].canvases == shot().frames[i].canvases,
+                     qPrintable(QStringLiteral("frame %1 changed by being looked at").arg(i + 1)));
+        // Painted on, the frame lives: its wet paint goes on moving after the stroke.
+        mouseStroke({20, 50}, {40, 50});
+        QVERIFY(!sim()->isHoldingStill());
+        QVERIFY(waitForSteps(4));
+        const std::vector<sim::CanvasState> after = sim()->liveStates();
+        QTest::qWait(300);
+        QVERIFY(!(sim()->liveStates()[0] == after[0]));
+    }
+
+    // A frame deleted and brought back by undo has all of its recording: the part recorded since
+    // it was last stored went with it (it was thrown away, so a re-run found the frame without
+    // its last strokes).
+    void deletedFrameKeepsItsRecording()
+    {
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        mouseStroke({10, 45}, {70, 45});
+        QVERIFY(waitForSteps(3));
+        QVERIFY(sim()->waitForIdle());
+        act("actionDeleteFrame")->trigger();
+        QCOMPARE(session()->frameCount(), 1);
+        stack()->undo();
+        QCOMPARE(session()->frameCount(), 2);
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(!shot().frames[1].recordedInput.isEmpty());
+        // An unedited re-run from the first frame makes the second as it is.
+        session()->setFrameIndex(0);
+        QVERIFY(sim()->waitForIdle());
+        const double painted = pigment(canvasOf(1, 0));
+        QVERIFY(painted > 0.0);
+        m_window->ripple()->setShowDifferences(false);
+        const core::Resimulator::Result r = m_window->ripple()->run(0);
+        QVERIFY2(r.ok, qPrintable(r.error + QLatin1Char(' ') + r.stopReason));
+        QVERIFY2(
+            std::abs(pigment(canvasOf(1, 0)) - painted) <= 1e-6 * painted,
+            qPrintable(QStringLiteral("re-run %1 against %2").arg(pigment(canvasOf(1, 0))).arg(painted)));
+    }
+
+    // Undoing "New frame from this one" goes back to the frame it was made from (it went to the
+    // frame after it), and deleting a frame shows the one before it.
+    void undoneNewFrameGoesBack()
+    {
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameCount(), 3);
+        session()->setFrameIndex(0);
+        QVERIFY(sim()->waitForIdle());
+        const core::Id a = session()->frameId();
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameIndex(), 1);
+        stack()->undo();
+        QCOMPARE(session()->frameCount(), 3);
+        QCOMPARE(session()->frameId(), a);
+        session()->setFrameIndex(2);
+        const core::Id b = shot().frames[1].id;
+        act("actionDeleteFrame")->trigger();
+        QCOMPARE(session()->frameId(), b);
+    }
+
+    // The same for a new frame undone and redone: its recording comes back with it.
+    void undoneNewFrameKeepsItsRecording()
+    {
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        mouseStroke({10, 45}, {70, 45});
+        QVERIFY(waitForSteps(3));
+        QVERIFY(sim()->waitForIdle());
+        const int top = stack()->index();
+        stack()->undo(); // the stroke
+        stack()->undo(); // the new frame
+        QCOMPARE(session()->frameCount(), 1);
+        QVERIFY(sim()->waitForIdle());
+        while (stack()->index() < top)
+            stack()->redo();
+        QCOMPARE(session()->frameCount(), 2);
+        QVERIFY(sim()->waitForIdle());
+        QVERIFY(!shot().frames[1].recordedInput.isEmpty());
+        session()->setFrameIndex(0);
+        QVERIFY(sim()->waitForIdle());
+        const double painted = pigment(canvasOf(1, 0));
+        m_window->ripple()->setShowDifferences(false);
+        const core::Resimulator::Result r = m_window->ripple()->run(0);
+        QVERIFY2(r.ok, qPrintable(r.error + QLatin1Char(' ') + r.stopReason));
+        QVERIFY2(
+            std::abs(pigment(canvasOf(1, 0)) - painted) <= 1e-6 * painted,
+            qPrintable(QStringLiteral("re-run %1 against %2").arg(pigment(canvasOf(1, 0))).arg(painted)));
+    }
+
     void livePaintCommittedBeforeNextFrame()
     {
         // Wet paint keeps moving after the stroke; "next frame" copies what the artist sees.
@@ -537,6 +656,15 @@ private Q_SLOTS:
         QCOMPARE(stack()->count(), steps);
         QVERIFY(pigment(sim()->liveStates()[0]) > 0.0);
         QCOMPARE(pigment(canvasOf(0, 0)), 0.0);
+        // A new frame or a re-run waits for the rehearsal's verdict (a new frame used to take the
+        // paint from before the rehearsal and end it unasked).
+        const int frames = session()->frameCount();
+        act("actionNewFrame")->trigger();
+        QCOMPARE(session()->frameCount(), frames);
+        QVERIFY(sim()->isRehearsing());
+        m_window->ripple()->setShowDifferences(false);
+        QVERIFY(!m_window->ripple()->run(0).ok);
+        QVERIFY(sim()->isRehearsing());
         act("actionDiscardRehearsal")->trigger();
         QVERIFY(!sim()->isRehearsing());
         QVERIFY(sim()->waitForIdle());
