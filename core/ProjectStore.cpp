@@ -8,11 +8,14 @@
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
+#include <QSysInfo>
 #include <QUndoStack>
 #include <QUuid>
 #include <QtConcurrent/QtConcurrentMap>
@@ -24,6 +27,7 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -33,6 +37,7 @@
 #include <unordered_set>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace ug::core {
 
@@ -51,6 +56,28 @@ struct StoreError
 struct Cancelled
 {
 };
+
+// Temporary files of saves of `dest` (dest.saving-HOST-PID-ID, and their journals) that a
+// process of this machine which no longer runs left behind (it was killed mid-save).
+void removeAbandonedSaves(const QString& dest, const QString& host)
+{
+    const QFileInfo target(dest);
+    const QDir folder = target.absoluteDir();
+    const QString prefix = target.fileName() + QStringLiteral(".saving-") + host + QLatin1Char('-');
+    const QRegularExpression tail(QStringLiteral("^(\\d+)-[0-9a-f]{12}(-journal)?$"));
+    for (const QString& name : folder.entryList({prefix + QLatin1Char('*')}, QDir::Files | QDir::Hidden)) {
+        const QRegularExpressionMatch m = tail.match(name.mid(prefix.size()));
+        if (!m.hasMatch())
+            continue;
+        bool ok = false;
+        const qint64 pid = m.captured(1).toLongLong(&ok);
+        if (!ok || pid <= 0 || pid == QCoreApplication::applicationPid())
+            continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH)
+            continue; // still running (or not ours to ask): its save may be under way
+        QFile::remove(folder.filePath(name));
+    }
+}
 
 [[noreturn]] void fail(const QString& message)
 {
@@ -894,6 +921,8 @@ DocumentSnapshot Loader::run()
             Scene sc;
             sc.id = Id(s.integer(0));
             sc.name = boundedText(s, 1, tr("the name of scene %1").arg(s.integer(0)));
+            if (sceneIndex.count(s.integer(0)))
+                bad(tr("scene id %1 is used twice").arg(s.integer(0)));
             sceneIndex[s.integer(0)] = m_doc.scenes.size();
             m_doc.scenes.push_back(std::move(sc));
         }
@@ -938,8 +967,13 @@ DocumentSnapshot Loader::run()
         for (auto& sc : m_doc.scenes) {
             if (sc.shots.empty())
                 bad(tr("scene %1 has no shot").arg(sc.id));
-            for (auto& sh : sc.shots)
+            for (auto& sh : sc.shots) {
+                // A file may declare its tables without keys: two shots of one id would share
+                // the frames and layers meant for one (the other left empty).
+                if (shots.count(std::int64_t(sh.id)))
+                    bad(tr("shot id %1 is used twice").arg(sh.id));
                 shots[std::int64_t(sh.id)] = &sh;
+            }
         }
     }
     std::map<std::int64_t, std::pair<Shot*, std::size_t>> layers;
@@ -1038,6 +1072,21 @@ DocumentSnapshot Loader::run()
             bad(tr("shot %1 has no frame").arg(id));
         if (shot->layers.empty())
             bad(tr("shot %1 has no layer").arg(id));
+    }
+    // What the canvases cost before any paint (a plane table per frame and layer, however many
+    // of its tiles are empty): a small file can declare more than the machine holds, and
+    // building it would take all of the memory before failing. Refused first.
+    {
+        double need = 0.0;
+        for (const auto& [id, shot] : shots)
+            need += Project::emptyProjectBytes(m_doc.settings, 1, 1, int(shot->frames.size()),
+                                               int(shot->layers.size()));
+        const double ram = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+        if (ram > 0.0 && need > ram)
+            bad(tr("its canvases would take about %1 GiB of memory before any paint, more than this "
+                   "machine's %2 GiB")
+                    .arg(need / (1024.0 * 1024.0 * 1024.0), 0, 'f', 1)
+                    .arg(ram / (1024.0 * 1024.0 * 1024.0), 0, 'f', 1));
     }
 
     // The grids the masks and canvases refer to, and nothing else: a grid row's plane list may
@@ -1530,12 +1579,19 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
         // A first save (or one that replaces a file) goes to a temporary file renamed into
         // place once committed, so the target never exists half-written and what was there
         // stays until then; later saves are transactions in the file. The temporary name is
-        // unique, so two processes saving beside each other never touch each other's file.
-        auto uniqueName = [](const QString& base) {
+        // unique, so two processes saving beside each other never touch each other's file, and
+        // it names the machine and process that write it: one left by a save that was killed
+        // (a whole project's size) is removed by the next save of that file on this machine once
+        // its process is gone.
+        const QString host =
+            QSysInfo::machineHostName().isEmpty() ? QStringLiteral("host") : QSysInfo::machineHostName();
+        removeAbandonedSaves(dest, host);
+        auto uniqueName = [&host](const QString& base) {
             QString name;
             do
-                name =
-                    base + QStringLiteral(".saving-") + QUuid::createUuid().toString(QUuid::Id128).left(12);
+                name = base + QStringLiteral(".saving-") + host + QLatin1Char('-') +
+                       QString::number(QCoreApplication::applicationPid()) + QLatin1Char('-') +
+                       QUuid::createUuid().toString(QUuid::Id128).left(12);
             while (QFileInfo::exists(name) || QFileInfo::exists(name + QStringLiteral("-journal")));
             return name;
         };

@@ -88,6 +88,16 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::MainWindow</name>
+    <message numerus="yes">
+        <source>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step(s) can no longer be undone</source>
+        <translation>
+            <numerusform>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step can no longer be undone</numerusform>
+            <numerusform>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n steps can no longer be undone</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::RippleDiffDialog</name>
     <message numerus="yes">
         <source>The re-run changed none of the %n later frame(s).</source>

@@ -1027,6 +1027,10 @@
         <source>layer &apos;%1&apos; has no free pigment slot</source>
         <translation>le calque « %1 » n&apos;a plus d&apos;emplacement de pigment libre</translation>
     </message>
+    <message>
+        <source>The tool could not act here: %1</source>
+        <translation>L&apos;outil n&apos;a pas pu agir ici : %1</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Guide</name>
@@ -1494,6 +1498,18 @@
     <message>
         <source>shot &apos;%1&apos;, frame %2, layer &apos;%3&apos;, %4</source>
         <translation>plan « %1 », image %2, calque « %3 », %4</translation>
+    </message>
+    <message>
+        <source>scene id %1 is used twice</source>
+        <translation>l&apos;identifiant de scène %1 est utilisé deux fois</translation>
+    </message>
+    <message>
+        <source>shot id %1 is used twice</source>
+        <translation>l&apos;identifiant de plan %1 est utilisé deux fois</translation>
+    </message>
+    <message>
+        <source>its canvases would take about %1 GiB of memory before any paint, more than this machine&apos;s %2 GiB</source>
+        <translation>ses toiles prendraient environ %1 Gio de mémoire avant toute peinture, plus que les %2 Gio de cette machine</translation>
     </message>
 </context>
 <context>
@@ -3188,6 +3204,10 @@
         <source>No new frame: %1</source>
         <translation>Pas de nouvelle image : %1</translation>
     </message>
+    <message>
+        <source>Keep or discard the rehearsal first</source>
+        <translation>Gardez ou abandonnez d&apos;abord l&apos;essai</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::GuidesDock</name>
@@ -4162,6 +4182,13 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>Cancelled; the autosave goes on in the background.</source>
         <translation>Annulé ; l&apos;enregistrement automatique se poursuit en arrière-plan.</translation>
     </message>
+    <message numerus="yes">
+        <source>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step(s) can no longer be undone</source>
+        <translation>
+            <numerusform>L&apos;historique d&apos;annulation a atteint son budget de %1 Mio (Édition &gt; Mémoire pour l&apos;annulation) : la plus ancienne étape (%n) ne peut plus être annulée</numerusform>
+            <numerusform>L&apos;historique d&apos;annulation a atteint son budget de %1 Mio (Édition &gt; Mémoire pour l&apos;annulation) : les %n étapes les plus anciennes ne peuvent plus être annulées</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -4682,6 +4709,18 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>
         <translation>Les images %1–%2 ont été recalculées. L&apos;image %3 ne l&apos;a pas été : %4. Elle et les images suivantes sont restées telles quelles.</translation>
+    </message>
+    <message>
+        <source>keep or discard the rehearsal first</source>
+        <translation>gardez ou abandonnez d&apos;abord l&apos;essai</translation>
+    </message>
+    <message>
+        <source>Keep or discard the rehearsal first.</source>
+        <translation>Gardez ou abandonnez d&apos;abord l&apos;essai.</translation>
+    </message>
+    <message>
+        <source>the project was closed while its frames were re-run</source>
+        <translation>le projet a été fermé pendant que ses images étaient recalculées</translation>
     </message>
 </context>
 <context>

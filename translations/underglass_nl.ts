@@ -1027,6 +1027,10 @@
         <source>layer &apos;%1&apos; has no free pigment slot</source>
         <translation>laag &apos;%1&apos; heeft geen vrije pigmentplaats</translation>
     </message>
+    <message>
+        <source>The tool could not act here: %1</source>
+        <translation>Het gereedschap kon hier niets doen: %1</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Guide</name>
@@ -1494,6 +1498,18 @@
     <message>
         <source>shot &apos;%1&apos;, frame %2, layer &apos;%3&apos;, %4</source>
         <translation>shot &apos;%1&apos;, beeld %2, laag &apos;%3&apos;, %4</translation>
+    </message>
+    <message>
+        <source>scene id %1 is used twice</source>
+        <translation>scène-id %1 wordt twee keer gebruikt</translation>
+    </message>
+    <message>
+        <source>shot id %1 is used twice</source>
+        <translation>shot-id %1 wordt twee keer gebruikt</translation>
+    </message>
+    <message>
+        <source>its canvases would take about %1 GiB of memory before any paint, more than this machine&apos;s %2 GiB</source>
+        <translation>de doeken zouden ongeveer %1 GiB geheugen kosten voordat er verf op staat, meer dan de %2 GiB van deze machine</translation>
     </message>
 </context>
 <context>
@@ -3188,6 +3204,10 @@
         <source>No new frame: %1</source>
         <translation>Geen nieuw beeld: %1</translation>
     </message>
+    <message>
+        <source>Keep or discard the rehearsal first</source>
+        <translation>Behoud of verwerp eerst de oefening</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::GuidesDock</name>
@@ -4162,6 +4182,13 @@ Alles tot dat moment staat in %2.</translation>
         <source>Cancelled; the autosave goes on in the background.</source>
         <translation>Geannuleerd; het automatisch opslaan gaat op de achtergrond door.</translation>
     </message>
+    <message numerus="yes">
+        <source>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step(s) can no longer be undone</source>
+        <translation>
+            <numerusform>De geschiedenis voor ongedaan maken heeft haar budget van %1 MiB bereikt (Bewerken &gt; Geheugen voor ongedaan maken): de oudste stap (%n) kan niet meer ongedaan worden gemaakt</numerusform>
+            <numerusform>De geschiedenis voor ongedaan maken heeft haar budget van %1 MiB bereikt (Bewerken &gt; Geheugen voor ongedaan maken): de oudste %n stappen kunnen niet meer ongedaan worden gemaakt</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>
@@ -4682,6 +4709,18 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>Frames %1–%2 were re-run. Frame %3 was not: %4. It and the frames after it are left as they were.</source>
         <translation>Beelden %1–%2 zijn opnieuw berekend. Beeld %3 niet: %4. Het en de beelden erna zijn gebleven zoals ze waren.</translation>
+    </message>
+    <message>
+        <source>keep or discard the rehearsal first</source>
+        <translation>behoud of verwerp eerst de oefening</translation>
+    </message>
+    <message>
+        <source>Keep or discard the rehearsal first.</source>
+        <translation>Behoud of verwerp eerst de oefening.</translation>
+    </message>
+    <message>
+        <source>the project was closed while its frames were re-run</source>
+        <translation>het project werd gesloten terwijl de beelden opnieuw werden berekend</translation>
     </message>
 </context>
 <context>

@@ -93,6 +93,14 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(m_canvas);
     m_sim = new SimulationController(m_session, this);
     m_budget = new UndoBudget(this);
+    // Said, not done behind the artist's back: steps that can no longer be undone.
+    connect(m_budget, &UndoBudget::trimmed, this, [this](int dropped) {
+        statusBar()->showMessage(tr("The undo history reached its %1 MiB budget (Edit > Undo Memory Budget): "
+                                    "the oldest %n step(s) can no longer be undone",
+                                    nullptr, dropped)
+                                     .arg(m_budget->budgetBytes() >> 20),
+                                 20000);
+    });
     m_io = new ProjectIo(this, this);
     m_autosaver = new core::Autosaver(this);
     // Not while the project is being saved or opened: the same file, or a document on its way out.

@@ -64,7 +64,8 @@ inline bool sameDocument(const core::Project& a, const core::Project& b)
     const auto& y = b.settings();
     return x.name == y.name && x.fps == y.fps && x.geometry == y.geometry && x.substrate == y.substrate &&
            x.paperSeed == y.paperSeed && x.dryingSpeed == y.dryingSpeed && x.dryingPaused == y.dryingPaused &&
-           x.pigmentSlotsPerLayer == y.pigmentSlotsPerLayer && x.palette == y.palette && a.nextId() == b.nextId();
+           x.pigmentSlotsPerLayer == y.pigmentSlotsPerLayer && x.palette == y.palette &&
+           x.brushPresets == y.brushPresets && a.nextId() == b.nextId();
 }
 
 } // namespace ug::test

@@ -8,9 +8,11 @@
 #include <core/commands/LayerCommands.h>
 #include <core/commands/StructureCommands.h>
 
+#include <QSysInfo>
 #include <QtTest>
 
 #include <csignal>
+#include <fstream>
 
 #include <sqlite3.h>
 
@@ -691,6 +693,86 @@ private Q_SLOTS:
         QCOMPARE(ProjectStore::validate(file).error,
                  file + QStringLiteral(": grid %1 is a layer's mask but has 2 channels; a mask has one")
                             .arg(maskGrid));
+    }
+
+    // A small file that declares more canvases than the machine could hold (200000 frames of
+    // an 8192^2 canvas, all pointing at one grid: 8 MB on disk, 580 GB of plane tables) is
+    // refused before any of them is built, naming the file and the memory (it used to take all
+    // of it); and two shots of one id, in a file whose tables have no keys, are refused (one was
+    // left without frames, and an export of all shots wrote nothing and said it was done).
+    void declaredSizesAreCheckedFirst()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath(QStringLiteral("amp.ugproj"));
+        auto p = test::makeProject(8192, 8192, 1, 1);
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        const QByteArray saved = contents(file);
+        execSql(
+            file,
+            "CREATE TEMP TABLE n(i INTEGER PRIMARY KEY);"
+            "WITH RECURSIVE c(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM c WHERE i < 200000) "
+            "INSERT INTO n SELECT i FROM c;"
+            "INSERT INTO frames SELECT 10000000 + i, (SELECT shot_id FROM frames LIMIT 1), i + 1, 1, 0, '', "
+            "NULL FROM n;"
+            "INSERT INTO canvases SELECT 10000000 + i, (SELECT layer_id FROM canvases LIMIT 1), "
+            "(SELECT grid_id FROM canvases LIMIT 1) FROM n;");
+        const auto v = ProjectStore::validate(file);
+        QVERIFY(!v.ok);
+        QVERIFY2(
+            v.error.startsWith(file + QStringLiteral(": its canvases would take about ")) &&
+                v.error.contains(QStringLiteral("GiB of memory before any paint, more than this machine's")),
+            qPrintable(v.error));
+
+        QFile::remove(file);
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(saved);
+        }
+        const QString shot = queryText(file, "SELECT id FROM shots");
+        execSql(file,
+                "CREATE TABLE s2 AS SELECT * FROM shots; DROP TABLE shots; ALTER TABLE s2 RENAME TO shots;"
+                "INSERT INTO shots SELECT id, scene_id, ord + 1, name || ' again', ref_data, ref_name, "
+                "ref_opacity, ref_above, guides FROM shots;");
+        QCOMPARE(ProjectStore::validate(file).error,
+                 file + QStringLiteral(": shot id %1 is used twice").arg(shot));
+    }
+
+    // A save killed midway leaves its temporary file (as large as the project); the next save of
+    // that file on this machine removes those whose process is gone, and leaves those of a
+    // process that still runs (its save may be under way) and anything it does not recognise.
+    void abandonedSavesAreRemoved()
+    {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const QString file = dir.filePath(QStringLiteral("p.ugproj"));
+        auto p = test::makeProject(64, 64, 1, 1);
+        const QString host =
+            QSysInfo::machineHostName().isEmpty() ? QStringLiteral("host") : QSysInfo::machineHostName();
+        // A pid above the kernel's limit is no process; pid 1 always runs.
+        qint64 pidMax = 0;
+        {
+            std::ifstream in("/proc/sys/kernel/pid_max");
+            in >> pidMax;
+        }
+        QVERIFY(pidMax > 0);
+        const QString prefix = file + QStringLiteral(".saving-") + host + QLatin1Char('-');
+        const QString dead = prefix + QString::number(pidMax + 1) + QStringLiteral("-0123456789ab");
+        QStringList leftBehind;
+        leftBehind << dead << dead + QStringLiteral("-journal");
+        QStringList kept;
+        kept << prefix + QStringLiteral("1-0123456789ab") << file + QStringLiteral(".saving-0123456789ab");
+        for (const QString& f : leftBehind + kept) {
+            QFile out(f);
+            QVERIFY2(out.open(QIODevice::WriteOnly), qPrintable(f));
+            out.write("half a save");
+        }
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        for (const QString& f : leftBehind)
+            QVERIFY2(!QFileInfo::exists(f), qPrintable(f));
+        for (const QString& f : kept)
+            QVERIFY2(QFileInfo::exists(f), qPrintable(f));
+        QVERIFY(ProjectStore::validate(file).ok);
     }
 
     // SQLite's own English messages never reach the user alone: each failure names the file,

@@ -523,15 +523,22 @@ private Q_SLOTS:
         mouseStroke({10, 30}, {50, 30}, 8);
         QVERIFY(waitForSteps(1));
         QVERIFY(m_window->simulation()->waitForIdle());
+        // Paused, so that the paint Dry now starts from is the paint seen here.
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
+        QVERIFY(m_window->simulation()->waitForIdle());
+        const int layer = project()->layerIndex(s->shotId(), s->activeLayerId());
+        const sim::CanvasState beforeDry = m_window->simulation()->liveStates()[std::size_t(layer)];
+        QVERIFY(beforeDry.total(sim::Channel::Water) > 0.0);
         QTest::mouseClick(button(dock, QStringLiteral("dryNow")), Qt::LeftButton);
         QVERIFY(waitForSteps(2));
         QCOMPARE(stack()->text(1), ui::SimulationController::tr("Dry now"));
         const sim::CanvasState dried = activeCanvas();
         QCOMPARE(dried.total(sim::Channel::Water), 0.0);
         stack()->undo();
-        QVERIFY(activeCanvas().total(sim::Channel::Water) > 0.0);
+        QVERIFY(activeCanvas() == beforeDry);
         stack()->redo();
         QVERIFY(activeCanvas() == dried);
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
     }
 
     // The layer's drying speed follows the box's arrows at once, as one undo step (it once
@@ -696,10 +703,18 @@ private Q_SLOTS:
         QVERIFY(waitForSteps(before + 1));
         const sim::CanvasState strokeEnd2 = activeCanvas();
         QTRY_VERIFY_WITH_TIMEOUT(liveDiffers(strokeEnd2), 10000);
+        // Paused, so that the moved paint the stamp goes onto is the paint seen here.
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
+        QVERIFY(sim->waitForIdle());
+        const ui::ProjectSession* session = m_window->session();
+        const int layer = project()->layerIndex(session->shotId(), session->activeLayerId());
+        const sim::CanvasState moved = sim->liveStates()[std::size_t(layer)];
+        QVERIFY(!(moved == strokeEnd2));
         QVERIFY2(lib->stampIntoActiveLayer(QStringLiteral("as it is now"), &error), qPrintable(error));
         stack()->undo();
-        QVERIFY(!(activeCanvas() == strokeEnd2));
+        QVERIFY(activeCanvas() == moved);
         QVERIFY(!(activeCanvas() == saved));
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
     }
 
     // A new substrate keeps the paint as it is now: wet paint that moved on after its last
@@ -981,6 +996,8 @@ private Q_SLOTS:
     // brought the undone paint back when it ended.
     void undoDuringAStrokeWaits()
     {
+        // Paused: the paint does not flow between the strokes, so undo gives back exactly the first.
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
         mouseStroke({10, 10}, {40, 20}, 6);
         QVERIFY(waitForSteps(1));
         const sim::CanvasState first = activeCanvas();
@@ -1004,9 +1021,10 @@ private Q_SLOTS:
         sendMouse(QEvent::MouseButtonRelease, at(62, 40), Qt::LeftButton, Qt::NoButton);
         QVERIFY(waitForSteps(2));
         QVERIFY(pigmentTotal(activeCanvas()) > pigmentTotal(first) * 1.01);
-        stack()->undo(); // the second stroke only (paint keeps flowing in between: compare pigment)
+        stack()->undo(); // the second stroke only
         QVERIFY(m_window->simulation()->waitForIdle());
-        QVERIFY(std::abs(pigmentTotal(activeCanvas()) - pigmentTotal(first)) <= 1e-4 * pigmentTotal(first));
+        QVERIFY(activeCanvas() == first);
+        m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
     }
 
     void crashRecoveryOnStart()
