@@ -3741,10 +3741,6 @@
         <translation>%1 × %2 px · %3 × %4 mm</translation>
     </message>
     <message>
-        <source>Frame %1 / %2</source>
-        <translation>Image %1 / %2</translation>
-    </message>
-    <message>
         <source>Zoom %1%</source>
         <translation>Zoom %1 %</translation>
     </message>
@@ -4846,6 +4842,10 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Frame %1 of %2</source>
         <translation>Image %1 sur %2</translation>
+    </message>
+    <message>
+        <source>Frame %1 of %2 (drawing %3 of %4)</source>
+        <translation>Image %1 sur %2 (dessin %3 sur %4)</translation>
     </message>
 </context>
 <context>

@@ -1062,7 +1062,7 @@ void MainWindow::updateStatus()
                                  .arg(g.height)
                                  .arg(QLocale().toString(g.widthMm, 'f', 0))
                                  .arg(QLocale().toString(g.heightMm, 'f', 0)));
-        m_frameLabel->setText(tr("Frame %1 / %2").arg(m_session->frameIndex() + 1).arg(m_session->frameCount()));
+        m_frameLabel->setText(TimelineDock::frameText(m_session->shot(), m_session->frameIndex()));
     }
     m_zoomLabel->setText(tr("Zoom %1%").arg(qRound(m_canvas->zoom() * 100.0)));
     if (m_canvas->rotationDeg() != 0.0)

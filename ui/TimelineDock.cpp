@@ -215,6 +215,27 @@ void TimelineDock::refreshNavigation()
     m_updating = false;
 }
 
+QString TimelineDock::frameText(const core::Shot* shot, int drawing)
+{
+    // In frames as the header counts them (a drawing held n frames is n of them), and in drawings
+    // when holds make the two differ.
+    if (!shot || drawing < 0 || drawing >= int(shot->frames.size()))
+        return tr("Frame %1 of %2").arg(drawing + 1).arg(shot ? shot->frames.size() : 0);
+    int first = 1, total = 0;
+    for (int c = 0; c < int(shot->frames.size()); ++c) {
+        if (c < drawing)
+            first += shot->frames[std::size_t(c)].hold;
+        total += shot->frames[std::size_t(c)].hold;
+    }
+    if (total == int(shot->frames.size()))
+        return tr("Frame %1 of %2").arg(first).arg(total);
+    return tr("Frame %1 of %2 (drawing %3 of %4)")
+        .arg(first)
+        .arg(total)
+        .arg(drawing + 1)
+        .arg(shot->frames.size());
+}
+
 void TimelineDock::refreshMarker()
 {
     const int column = m_playhead >= 0 ? m_playhead : m_session->frameIndex();
@@ -229,7 +250,7 @@ void TimelineDock::refreshMarker()
     m_delegate->setActiveRow(row);
     if (column >= 0 && column < m_model->columnCount() && m_playhead < 0)
         m_view->scrollTo(m_model->index(std::max(0, row), column));
-    m_info->setText(tr("Frame %1 of %2").arg(column + 1).arg(m_session->frameCount()));
+    m_info->setText(frameText(m_session->shot(), column));
     m_view->viewport()->update();
 }
 

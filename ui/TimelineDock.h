@@ -38,6 +38,9 @@ public:
     ~TimelineDock() override;
 
     QTableView* view() const { return m_view; }
+    // "Frame 4 of 5 (drawing 2 of 3)": drawing `drawing` (an index) in frames as the timeline's
+    // header counts them, holds included.
+    static QString frameText(const core::Shot* shot, int drawing);
     core::TimelineModel* model() const { return m_model; }
     ThumbnailCache* thumbnails() const { return m_thumbs; }
     void setContextActions(const QList<QAction*>& actions) { m_contextActions = actions; }

@@ -167,6 +167,20 @@ private Q_SLOTS:
         QCOMPARE(session()->frameId(), b);
     }
 
+    // The timeline's label and the status bar count frames as the header does, holds included
+    // (a drawing held 3 frames read "Frame 2 of 3" under the header's 1, 4, 5).
+    void frameNumbersCountHolds()
+    {
+        core::Shot shot;
+        shot.frames.resize(3);
+        QCOMPARE(ui::TimelineDock::frameText(&shot, 1), ui::TimelineDock::tr("Frame %1 of %2").arg(2).arg(3));
+        shot.frames[0].hold = 3;
+        QCOMPARE(ui::TimelineDock::frameText(&shot, 1),
+                 ui::TimelineDock::tr("Frame %1 of %2 (drawing %3 of %4)").arg(4).arg(5).arg(2).arg(3));
+        QCOMPARE(ui::TimelineDock::frameText(&shot, 0),
+                 ui::TimelineDock::tr("Frame %1 of %2 (drawing %3 of %4)").arg(1).arg(5).arg(1).arg(3));
+    }
+
     // The same for a new frame undone and redone: its recording comes back with it.
     void undoneNewFrameKeepsItsRecording()
     {
