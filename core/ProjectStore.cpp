@@ -36,6 +36,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -63,19 +64,40 @@ void removeAbandonedSaves(const QString& dest, const QString& host)
 {
     const QFileInfo target(dest);
     const QDir folder = target.absoluteDir();
+    // Matched by hand, case and all (a name filter ignores case and reads ? and [ as wildcards:
+    // P.ugproj would have matched p.ugproj's temporaries).
     const QString prefix = target.fileName() + QStringLiteral(".saving-") + host + QLatin1Char('-');
-    const QRegularExpression tail(QStringLiteral("^(\\d+)-[0-9a-f]{12}(-journal)?$"));
-    for (const QString& name : folder.entryList({prefix + QLatin1Char('*')}, QDir::Files | QDir::Hidden)) {
+    const QRegularExpression tail(QStringLiteral("^(\\d+)-[0-9a-f]{12}$"));
+    // A file some process holds a lock on (SQLite locks its database while it writes) is in use,
+    // whatever its name says: another machine of the same name on a shared folder, a container.
+    auto locked = [](const QString& file) {
+        const int fd = ::open(QFile::encodeName(file).constData(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0)
+            return errno != ENOENT;
+        struct flock l = {};
+        l.l_type = F_WRLCK;
+        l.l_whence = SEEK_SET;
+        const bool held = ::fcntl(fd, F_GETLK, &l) != 0 || l.l_type != F_UNLCK;
+        ::close(fd);
+        return held;
+    };
+    for (const QString& name : folder.entryList(QDir::Files | QDir::Hidden | QDir::System)) {
+        if (!name.startsWith(prefix, Qt::CaseSensitive))
+            continue;
         const QRegularExpressionMatch m = tail.match(name.mid(prefix.size()));
         if (!m.hasMatch())
-            continue;
+            continue; // a journal goes with its database below
         bool ok = false;
         const qint64 pid = m.captured(1).toLongLong(&ok);
         if (!ok || pid <= 0 || pid == QCoreApplication::applicationPid())
             continue;
         if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH)
             continue; // still running (or not ours to ask): its save may be under way
-        QFile::remove(folder.filePath(name));
+        const QString file = folder.filePath(name);
+        if (locked(file))
+            continue;
+        QFile::remove(file + QStringLiteral("-journal"));
+        QFile::remove(file);
     }
 }
 

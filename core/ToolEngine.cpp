@@ -85,8 +85,13 @@ void ToolEngine::feedBack(const input::Contact& contact, const sim::ToolResult& 
     auto it = m_contacts.find(contact.key());
     if (it != m_contacts.end() && it->second.load)
         it->second.load->apply(result, m_cellMm * m_cellMm);
-    else if (it == m_contacts.end() && m_carried && m_carriedFrom == contact.key())
-        m_carried->apply(result, m_cellMm * m_cellMm); // the lift's transfer (all its pieces), after process() let go
+    else if (it == m_contacts.end() && m_lifted && m_liftedFrom == contact.key()) {
+        // The lift's transfer (all its pieces), after process() let go: the brush that lifted
+        // books it, and so does what it carries into the next stroke.
+        m_lifted->apply(result, m_cellMm * m_cellMm);
+        if (m_carried && m_carriedFrom == contact.key())
+            m_carried->apply(result, m_cellMm * m_cellMm);
+    }
 }
 
 void ToolEngine::refill(const input::Contact& contact, sim::ToolOp& op) const
@@ -95,8 +100,8 @@ void ToolEngine::refill(const input::Contact& contact, sim::ToolOp& op) const
     const auto it = m_contacts.find(contact.key());
     if (it != m_contacts.end() && it->second.load)
         load = &*it->second.load;
-    else if (m_carried && m_carriedFrom == contact.key())
-        load = &*m_carried; // the lift, after process() let the contact go
+    else if (m_lifted && m_liftedFrom == contact.key())
+        load = &*m_lifted; // the lift, after process() let the contact go
     if (!load)
         return;
     double area = 0.0;
@@ -288,6 +293,8 @@ ToolEngine::Output ToolEngine::processContact(const input::Contact& c, const std
 {
     Output out;
     m_carriedFrom = 0; // a lift's pieces have all been booked by now
+    m_liftedFrom = 0;
+    m_lifted.reset();
     const quint64 key = c.key();
     auto footprintCentre = [&](double& x, double& y) {
         if (c.has(input::Contact::HasFootprint) && !c.footprint.isEmpty()) {
@@ -392,6 +399,12 @@ ToolEngine::Output ToolEngine::processContact(const input::Contact& c, const std
             out.hasOp =
                 t.tool == ToolId::Brush ? brushOp(out.op, t, c, dt, false, lift, &out.substeps) : true;
             out.swept = out.hasOp && t.tuft.has_value();
+        }
+        // The brush that lifted keeps its reservoir until the lift's pieces are laid (refill,
+        // feedBack): kept or not, they are filled from what it holds, not from the palette.
+        if (t.tool == ToolId::Brush && t.load) {
+            m_lifted = t.load;
+            m_liftedFrom = key;
         }
         if (t.tool == ToolId::Brush && t.load && m_keepLoad) {
             m_carried = t.load; // the lift's own transfer is booked by feedBack()

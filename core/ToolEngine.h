@@ -138,6 +138,8 @@ private:
     bool m_cleanNext = false;
     std::optional<sim::brush::BrushLoad> m_carried;
     quint64 m_carriedFrom = 0; // the contact whose lift m_carried came from, until its feedBack
+    std::optional<sim::brush::BrushLoad> m_lifted; // the last lifted brush's reservoir, until the next sample
+    quint64 m_liftedFrom = 0;
 };
 
 } // namespace ug::core

@@ -23,14 +23,21 @@ bool FrameOperations::ready() const
     return m_session->project() && m_session->shot() && m_session->frameIndex() >= 0;
 }
 
-void FrameOperations::insert(int at, bool copy, bool go, bool record)
+bool FrameOperations::refusedWhileRehearsing()
+{
+    // What a rehearsal shows is neither kept nor dropped behind the artist's back, nor does its
+    // input go into a recording.
+    if (!m_sim->isRehearsing())
+        return false;
+    Q_EMIT message(tr("Keep or discard the rehearsal first"));
+    return true;
+}
+
+bool FrameOperations::insert(int at, bool copy, bool go, bool record)
 {
     core::Project* p = m_session->project();
-    // What a rehearsal shows is neither kept nor dropped behind the artist's back.
-    if (m_sim->isRehearsing()) {
-        Q_EMIT message(tr("Keep or discard the rehearsal first"));
-        return;
-    }
+    if (refusedWhileRehearsing())
+        return false;
     // No step between the copy and what a recording says was copied.
     m_sim->commitForNewFrame();
     m_sim->storeRecording();
@@ -53,7 +60,7 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
     } catch (const std::exception& e) {
         m_sim->frameInserted(0, before, !copy, go, false); // lets the steps go on
         Q_EMIT message(tr("No new frame: %1").arg(QString::fromUtf8(e.what())));
-        return;
+        return false;
     }
     m_sim->frameInserted(id, before, !copy, go, go && record);
     if (go) {
@@ -65,13 +72,15 @@ void FrameOperations::insert(int at, bool copy, bool go, bool record)
         if (record)
             m_sim->startRecording(m_session->shotId(), id);
     }
+    return true;
 }
 
 void FrameOperations::newFrameFromThis()
 {
     if (!ready())
         return;
-    insert(m_session->frameIndex() + 1, true, true, true);
+    if (!insert(m_session->frameIndex() + 1, true, true, true))
+        return;
     if (m_freeze && m_sim->isRunning()) {
         m_sim->setRunning(false);
         Q_EMIT timeFrozen();
@@ -99,7 +108,7 @@ void FrameOperations::duplicateFrame()
 void FrameOperations::deleteFrame()
 {
     core::Project* p = m_session->project();
-    if (!ready() || m_session->frameCount() <= 1)
+    if (!ready() || m_session->frameCount() <= 1 || refusedWhileRehearsing())
         return;
     m_sim->commitLive();
     // The frame goes with all of its recording (an undo brings it back whole; the part not yet

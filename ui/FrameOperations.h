@@ -41,7 +41,8 @@ Q_SIGNALS:
 
 private:
     bool ready() const;
-    void insert(int at, bool copy, bool go, bool record);
+    bool insert(int at, bool copy, bool go, bool record); // false: no frame was made
+    bool refusedWhileRehearsing();
 
     ProjectSession* m_session;
     SimulationController* m_sim;

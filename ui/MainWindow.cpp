@@ -215,6 +215,12 @@ MainWindow::MainWindow(QWidget* parent)
             m_canvas->setImage(std::make_shared<const QImage>(cached));
     });
     connect(m_player, &FlipbookPlayer::frameDue, this, &MainWindow::showFlipFrame);
+    // Painting, or a change of the frames, ends the flipbook: the stroke lands where it is seen,
+    // and a play never shows frames that are no longer there.
+    connect(m_sim, &SimulationController::contactStarted, this, [this] {
+        if (m_player->isPlaying())
+            toggleFlip();
+    });
     connect(m_player, &FlipbookPlayer::stopped, this, [this] {
         action(QStringLiteral("actionFlip"))->setChecked(false);
         m_timeline->setPlayhead(-1);
@@ -1018,6 +1024,10 @@ void MainWindow::connectProject(core::Project* p)
         connect(p, &core::Project::filePathChanged, this, &MainWindow::updateTitle);
         connect(p, &core::Project::layersChanged, this, &MainWindow::updateMaskOverlay);
         connect(p, &core::Project::framesChanged, this, &MainWindow::updateStatus);
+        connect(p, &core::Project::framesChanged, this, [this] {
+            if (m_player->isPlaying())
+                toggleFlip();
+        });
         connect(p, &core::Project::referenceChanged, this, &MainWindow::updateReference);
         connect(p, &core::Project::settingsChanged, this, [this] {
             const core::Project* q = m_session->project();

@@ -61,7 +61,12 @@ void ProjectSession::setShot(core::Id shotId)
     if (!m_project || !m_project->shot(shotId) || shotId == m_shotId)
         return;
     m_shotId = shotId;
-    m_frameId = m_layerId = 0;
+    m_layerId = 0;
+    // The same place in the other shot (as far as it goes).
+    const core::Shot* s = shot();
+    m_frameId = s && !s->frames.empty()
+                    ? s->frames[std::size_t(std::clamp(m_lastFrameIndex, 0, int(s->frames.size()) - 1))].id
+                    : 0;
     repair();
     Q_EMIT currentFrameChanged(m_shotId, m_frameId);
     Q_EMIT activeLayerChanged(m_layerId);

@@ -501,12 +501,14 @@ void SimulationController::onContact(const input::Contact& sample)
     }
     if (contact.phase == input::ContactPhase::Down) {
         m_strokeActive = true;
-        m_stillFrame = false; // painted on: the frame lives again
+        Q_EMIT contactStarted();
     }
     post([this, contact](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim)
             return;
         const core::FrameSimulation::ContactResult r = sim->applyContact(contact);
+        if (r.applied)
+            m_stillFrame = false; // painted on: the frame lives again (a locked layer's refusal does not)
         recContact(contact);
         m_strokeActive = sim->isStrokeActive();
         if (!r.warning.isEmpty())
@@ -611,7 +613,6 @@ void SimulationController::cleanBrush()
 
 void SimulationController::dryNow()
 {
-    m_stillFrame = false;
     post([this](std::unique_ptr<core::FrameSimulation>& sim) {
         if (!sim || sim->layerCount() == 0)
             return;
@@ -632,6 +633,7 @@ void SimulationController::dryNow()
         f.layerId = sim->layer(l).id;
         f.before = sim->state(l);
         sim->dryNow(l);
+        m_stillFrame = false;
         recCommand(QStringLiteral("dry.now"), {{QStringLiteral("layer"), l}});
         f.after = sim->state(l);
         f.text = tr("Dry now");
@@ -661,9 +663,14 @@ void SimulationController::deliverFinished()
                 m_rehearsalLayers[f.layerId] = f.layerAfter;
             continue; // rehearsed: the worker keeps it, the undo stack does not
         }
+        // Only a recording that goes on from what the frame holds: one stored since this edit
+        // (Duplicate, an autosave, a re-run) is newer and stays.
         if (f.haveRecording && !f.recording.isEmpty() && f.shotId == m_recordShotId &&
-            f.frameId == m_recordFrameId && p->frame(f.shotId, f.frameId)->recordedInput != f.recording)
-            p->setRecordedInput(f.shotId, f.frameId, f.recording);
+            f.frameId == m_recordFrameId) {
+            const QByteArray& stored = p->frame(f.shotId, f.frameId)->recordedInput;
+            if (f.recording.size() > stored.size() && f.recording.startsWith(stored))
+                p->setRecordedInput(f.shotId, f.frameId, f.recording);
+        }
         m_ownPush = true;
         try {
             QUndoStack* stack = p->undoStack();
@@ -1348,6 +1355,7 @@ void SimulationController::startRehearsal()
         return;
     commitLive();
     m_rehearsing = true;
+    m_stillBeforeRehearsal = m_stillFrame.load(); // a discard gives it back
     m_rehearsalFrameId = m_session->frameId();
     m_rehearsalLayers.clear();
     post([this](std::unique_ptr<core::FrameSimulation>&) {
@@ -1417,6 +1425,8 @@ void SimulationController::discardRehearsal()
     // Back to the document, which still holds the frame as it was when the rehearsal began.
     m_loadedFrameId = m_session->frameId();
     reload();
+    // A frame that held still before the rehearsal holds still again (its strokes woke it).
+    m_stillFrame = m_stillBeforeRehearsal;
     // The tools and locks stay as the rehearsal left them, but the recording lost what
     // changed them: it says again how they are.
     post([this](std::unique_ptr<core::FrameSimulation>& sim) {

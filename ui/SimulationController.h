@@ -176,6 +176,8 @@ Q_SIGNALS:
     // The live simulation now runs on `backend`; `reason` is why it is not the one asked for.
     void backendChanged(const QString& backend, const QString& reason);
     void rehearsalChanged(bool rehearsing);
+    // A contact came down on the live frame (GUI thread): the artist paints.
+    void contactStarted();
     // The session recording ended by itself (a change a session cannot hold); the file
     // holds everything up to there.
     void sessionRecordingStopped(const QString& path, const QString& reason);
@@ -286,6 +288,7 @@ private:
     std::atomic<bool> m_holdSteps{false};
     std::atomic<bool> m_stillFrame{false}; // a frame gone to, not painted on since: no steps
     bool m_arriveLive = false;             // GUI: the next arrival is on a live frame
+    bool m_stillBeforeRehearsal = false;   // GUI: m_stillFrame when the rehearsal began
     Hold m_hold = Hold::None;   // worker
     core::Id m_holdFrame = 0;   // worker: the frame whose load ends Hold::UntilLoad
     void releaseHold() { m_hold = Hold::None; m_holdSteps = false; }

@@ -749,13 +749,15 @@ Footprint Tuft::rasterise(const std::vector<Piece>& ps, double cellMm, double ce
     // centres, an edge a tenth of a sample thick fell between two and laid nothing). A wider one
     // is drawn at the sample centres, its ends at least half a sample deep.
     for (const Piece& p : ps) {
-        const double hTrue = std::max(p.ha, p.hb), eTrue = std::max(p.ea, p.eb);
-        const bool thin = hTrue < cellMm || eTrue < cellMm;
+        // Its real size: across, twice the larger half width; along, its length and both ends
+        // (inside a contact an end is a short joint overlap, not the piece's depth).
+        const double across = 2.0 * std::max(p.ha, p.hb), along = p.length + p.ea + p.eb;
+        const bool thin = across < cellMm || along < cellMm;
         const double minH = thin ? 1e-9 : 0.5 * cellMm;
         const int sub =
-            thin
-                ? int(std::clamp(std::ceil(2.0 * cellMm / std::max(std::min(hTrue, eTrue), 1e-6)), 2.0, 16.0))
-                : 1;
+            thin ? int(std::clamp(std::ceil(4.0 * cellMm / std::max(std::min(across, along), 1e-6)), 2.0,
+                                  16.0))
+                 : 1;
         // Every sample the piece may reach: with the points inside the samples, those whose
         // centre lies up to a sample outside it.
         const double pad = thin ? cellMm : 0.0;

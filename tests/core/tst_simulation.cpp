@@ -179,6 +179,25 @@ private Q_SLOTS:
         }
     }
 
+    // A rinsed brush lays water and no pigment, its lift included: the lift's substeps are
+    // filled from the brush that lifted (they took the palette's paint once the contact was let go).
+    void rinsedBrushLaysNoPigment()
+    {
+        auto p = test::makeProject(128, 64, 1, 1, false);
+        FrameSimulation sim(p->settings(), firstShot(*p), 0, sim::Backend::Cpu, 1);
+        sim.tools().setActiveTool(ToolId::Brush);
+        ToolSettings b = sim.tools().settings(ToolId::Brush);
+        b.load = 1.0;
+        sim.tools().setSettings(ToolId::Brush, b);
+        sim.tools().cleanBrush();
+        for (const auto& c : stroke(10, 10, 30, 10, 8))
+            sim.applyContact(c);
+        QVERIFY(sim.hasPendingStroke());
+        const sim::CanvasState after = sim.takeStroke().after;
+        QVERIFY(after.total(sim::Channel::Water) > 0.0);
+        QCOMPARE(after.totalSuspended(0) + after.totalDeposited(0), 0.0);
+    }
+
     // A sample the brush model refuses (here a pressure that is not a number) has no op and says
     // why; the contact goes on, and ends with its stroke recorded, and the next stroke is a new
     // one (a refused sample used to leave the contact behind: every later stroke painted nothing).

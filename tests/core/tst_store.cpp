@@ -761,7 +761,12 @@ private Q_SLOTS:
         QStringList leftBehind;
         leftBehind << dead << dead + QStringLiteral("-journal");
         QStringList kept;
-        kept << prefix + QStringLiteral("1-0123456789ab") << file + QStringLiteral(".saving-0123456789ab");
+        // Another project's temporaries whose names differ in case only are not this save's.
+        const QString otherCase = dir.filePath(QStringLiteral("P.ugproj")) + QStringLiteral(".saving-") +
+                                  host + QLatin1Char('-') + QString::number(pidMax + 1) +
+                                  QStringLiteral("-0123456789ab");
+        kept << prefix + QStringLiteral("1-0123456789ab") << file + QStringLiteral(".saving-0123456789ab")
+             << otherCase;
         for (const QString& f : leftBehind + kept) {
             QFile out(f);
             QVERIFY2(out.open(QIODevice::WriteOnly), qPrintable(f));

@@ -105,9 +105,22 @@ private Q_SLOTS:
         for (std::size_t i = 0; i < before.frames.size(); ++i)
             QVERIFY2(before.frames[i].canvases == shot().frames[i].canvases,
                      qPrintable(QStringLiteral("frame %1 changed by being looked at").arg(i + 1)));
+        // A stroke a locked layer refuses paints nothing and wakes nothing.
+        {
+            core::Layer l = *project()->layer(session()->shotId(), session()->activeLayerId());
+            l.locked = true;
+            project()->setLayer(session()->shotId(), l);
+            QVERIFY(sim()->waitForIdle());
+            mouseStroke({20, 50}, {40, 50});
+            QVERIFY(sim()->waitForIdle());
+            QVERIFY(sim()->isHoldingStill());
+            l.locked = false;
+            project()->setLayer(session()->shotId(), l);
+            QVERIFY(sim()->waitForIdle());
+        }
         // Painted on, the frame lives: its wet paint goes on moving after the stroke.
         mouseStroke({20, 50}, {40, 50});
-        QVERIFY(!sim()->isHoldingStill());
+        QTRY_VERIFY(!sim()->isHoldingStill()); // once the worker has laid the stroke
         QVERIFY(waitForSteps(4));
         const std::vector<sim::CanvasState> after = sim()->liveStates();
         QTest::qWait(300);
@@ -335,6 +348,16 @@ private Q_SLOTS:
         QVERIFY(f >= 0);
         QTRY_VERIFY(canvas()->image() && *canvas()->image() == m_window->flipbookCache()->image(player->currentFrame()));
         QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(!m_window->isFlipping());
+        // A change of the frames ends a play (it went on asking for frames that were gone), and
+        // so does a stroke (it landed on a canvas the flipbook hid).
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(m_window->isFlipping());
+        act("actionDeleteFrame")->trigger();
+        QVERIFY(!m_window->isFlipping());
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(m_window->isFlipping());
+        mouseStroke({10, 20}, {30, 20});
         QVERIFY(!m_window->isFlipping());
     }
 
