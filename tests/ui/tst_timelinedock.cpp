@@ -21,6 +21,22 @@ class TestTimeline : public test::TimelineHarness
 {
     Q_OBJECT
 
+    // The second frame has a recording, and an unedited re-run from the first makes it as it is.
+    void rerunRemakesTheSecondFrame()
+    {
+        QVERIFY(!shot().frames[1].recordedInput.isEmpty());
+        session()->setFrameIndex(0);
+        QVERIFY(sim()->waitForIdle());
+        const double painted = pigment(canvasOf(1, 0));
+        QVERIFY(painted > 0.0);
+        m_window->ripple()->setShowDifferences(false);
+        const core::Resimulator::Result r = m_window->ripple()->run(0);
+        QVERIFY2(r.ok, qPrintable(r.error + QLatin1Char(' ') + r.stopReason));
+        QVERIFY2(
+            std::abs(pigment(canvasOf(1, 0)) - painted) <= 1e-6 * painted,
+            qPrintable(QStringLiteral("re-run %1 against %2").arg(pigment(canvasOf(1, 0))).arg(painted)));
+    }
+
 private Q_SLOTS:
     void init() { openWindow(); }
     void cleanup() { closeWindow(); }
@@ -143,18 +159,7 @@ private Q_SLOTS:
         stack()->undo();
         QCOMPARE(session()->frameCount(), 2);
         QVERIFY(sim()->waitForIdle());
-        QVERIFY(!shot().frames[1].recordedInput.isEmpty());
-        // An unedited re-run from the first frame makes the second as it is.
-        session()->setFrameIndex(0);
-        QVERIFY(sim()->waitForIdle());
-        const double painted = pigment(canvasOf(1, 0));
-        QVERIFY(painted > 0.0);
-        m_window->ripple()->setShowDifferences(false);
-        const core::Resimulator::Result r = m_window->ripple()->run(0);
-        QVERIFY2(r.ok, qPrintable(r.error + QLatin1Char(' ') + r.stopReason));
-        QVERIFY2(
-            std::abs(pigment(canvasOf(1, 0)) - painted) <= 1e-6 * painted,
-            qPrintable(QStringLiteral("re-run %1 against %2").arg(pigment(canvasOf(1, 0))).arg(painted)));
+        rerunRemakesTheSecondFrame();
     }
 
     // Undoing "New frame from this one" goes back to the frame it was made from (it went to the
@@ -212,16 +217,7 @@ private Q_SLOTS:
             stack()->redo();
         QCOMPARE(session()->frameCount(), 2);
         QVERIFY(sim()->waitForIdle());
-        QVERIFY(!shot().frames[1].recordedInput.isEmpty());
-        session()->setFrameIndex(0);
-        QVERIFY(sim()->waitForIdle());
-        const double painted = pigment(canvasOf(1, 0));
-        m_window->ripple()->setShowDifferences(false);
-        const core::Resimulator::Result r = m_window->ripple()->run(0);
-        QVERIFY2(r.ok, qPrintable(r.error + QLatin1Char(' ') + r.stopReason));
-        QVERIFY2(
-            std::abs(pigment(canvasOf(1, 0)) - painted) <= 1e-6 * painted,
-            qPrintable(QStringLiteral("re-run %1 against %2").arg(pigment(canvasOf(1, 0))).arg(painted)));
+        rerunRemakesTheSecondFrame();
     }
 
     void livePaintCommittedBeforeNextFrame()
