@@ -21,6 +21,17 @@ class TestTimeline : public test::TimelineHarness
 {
     Q_OBJECT
 
+    // A stroke, New frame from this one, a stroke on the new frame.
+    void paintTwoFrames()
+    {
+        mouseStroke({10, 20}, {60, 30});
+        QVERIFY(waitForSteps(1));
+        act("actionNewFrame")->trigger();
+        mouseStroke({10, 45}, {70, 45});
+        QVERIFY(waitForSteps(3));
+        QVERIFY(sim()->waitForIdle());
+    }
+
     // The second frame has a recording, and an unedited re-run from the first makes it as it is.
     void rerunRemakesTheSecondFrame()
     {
@@ -148,12 +159,7 @@ private Q_SLOTS:
     // its last strokes).
     void deletedFrameKeepsItsRecording()
     {
-        mouseStroke({10, 20}, {60, 30});
-        QVERIFY(waitForSteps(1));
-        act("actionNewFrame")->trigger();
-        mouseStroke({10, 45}, {70, 45});
-        QVERIFY(waitForSteps(3));
-        QVERIFY(sim()->waitForIdle());
+        paintTwoFrames();
         act("actionDeleteFrame")->trigger();
         QCOMPARE(session()->frameCount(), 1);
         stack()->undo();
@@ -202,12 +208,7 @@ private Q_SLOTS:
     // The same for a new frame undone and redone: its recording comes back with it.
     void undoneNewFrameKeepsItsRecording()
     {
-        mouseStroke({10, 20}, {60, 30});
-        QVERIFY(waitForSteps(1));
-        act("actionNewFrame")->trigger();
-        mouseStroke({10, 45}, {70, 45});
-        QVERIFY(waitForSteps(3));
-        QVERIFY(sim()->waitForIdle());
+        paintTwoFrames();
         const int top = stack()->index();
         stack()->undo(); // the stroke
         stack()->undo(); // the new frame
