@@ -4185,6 +4185,10 @@ Tout ce qui précède se trouve dans %2.</translation>
             <numerusform>L&apos;historique d&apos;annulation a atteint son budget de %1 Mio (Édition &gt; Mémoire pour l&apos;annulation) : les %n étapes les plus anciennes ne peuvent plus être annulées</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Frame holds still until you paint on it</source>
+        <translation>L&apos;image reste immobile jusqu&apos;à ce que vous peigniez dessus</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

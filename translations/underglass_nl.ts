@@ -4185,6 +4185,10 @@ Alles tot dat moment staat in %2.</translation>
             <numerusform>De geschiedenis voor ongedaan maken heeft haar budget van %1 MiB bereikt (Bewerken &gt; Geheugen voor ongedaan maken): de oudste %n stappen kunnen niet meer ongedaan worden gemaakt</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Frame holds still until you paint on it</source>
+        <translation>Het beeld staat stil tot u erop schildert</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

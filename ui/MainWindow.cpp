@@ -1078,9 +1078,12 @@ void MainWindow::updateStatus()
     if (m_canvas->rotationDeg() != 0.0)
         m_zoomLabel->setText(m_zoomLabel->text() + tr(" \u00b7 %1\u00b0").arg(qRound(m_canvas->rotationDeg())));
     const double rate = m_sim->stepsPerSecond();
-    m_rateLabel->setText(!m_sim->isRunning() ? tr("Sim paused")
-                         : rate < 0.5        ? tr("Sim at rest")
-                                             : tr("Sim %1 steps/s").arg(QLocale().toString(rate, 'f', 0)));
+    // A frame gone to holds still until painted on: said, so that paint that does not dry there
+    // is not taken for a stalled simulation.
+    m_rateLabel->setText(!m_sim->isRunning()       ? tr("Sim paused")
+                         : m_sim->isHoldingStill() ? tr("Frame holds still until you paint on it")
+                         : rate < 0.5              ? tr("Sim at rest")
+                                      : tr("Sim %1 steps/s").arg(QLocale().toString(rate, 'f', 0)));
 
     m_dryingLabel->setText(m_drying->statusText());
 }
