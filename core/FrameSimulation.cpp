@@ -370,7 +370,9 @@ sim::Image FrameSimulation::composite(bool withAlpha) const
     }
     sim::CompositeSettings cs;
     cs.withAlpha = withAlpha;
-    return m_compositor->composite(layers, *m_paper, cs);
+    sim::Image out;
+    m_compositor->composite(layers, *m_paper, cs, out, m_compositeCache);
+    return out;
 }
 
 void pushStroke(Project& project, Id shotId, Id frameId, const StrokeRecord& stroke)

@@ -76,7 +76,10 @@ public:
     std::vector<sim::CanvasState> states() const;
     sim::Stepper& stepper(int layer) { return *m_steppers[std::size_t(layer)]; }
 
-    // Scene-linear RGB (or RGBA when withAlpha) of the frame, all visible layers.
+    // Scene-linear RGB (or RGBA when withAlpha) of the frame, all visible layers. Tiles
+    // whose inputs are those of the previous composite (paint that did not move, a frame
+    // sharing its predecessor's planes) are taken from that composite, bit for bit. One
+    // composite at a time.
     sim::Image composite(bool withAlpha = false) const;
     // The pigments of a layer's slots, for compositing elsewhere.
     std::vector<sim::Pigment> slotPigments(int layer) const;
@@ -99,6 +102,7 @@ private:
     int m_active = 0;
     ToolEngine m_tools;
     std::unique_ptr<sim::Compositor> m_compositor;
+    mutable sim::CompositeCache m_compositeCache; // the last composite's inputs and result
 
     struct Open
     {

@@ -928,6 +928,12 @@ bool SimulationController::runSync(const std::function<void(std::unique_ptr<core
     return true;
 }
 
+void SimulationController::flushFinished()
+{
+    runSync([](std::unique_ptr<core::FrameSimulation>&) {});
+    deliverFinished(); // the queued calls that announced them then find nothing left
+}
+
 std::vector<sim::CanvasState> SimulationController::liveStates(core::Id* frameId)
 {
     std::vector<sim::CanvasState> states;
@@ -1369,7 +1375,7 @@ bool SimulationController::keepRehearsal()
 {
     if (!m_rehearsing)
         return false;
-    waitForIdle();
+    flushFinished(); // the strokes rehearsed so far, their layer changes with them
     core::Id frameId = 0;
     std::vector<sim::CanvasState> states = liveStates(&frameId);
     m_rehearsing = false;
@@ -1420,7 +1426,7 @@ void SimulationController::discardRehearsal()
 {
     if (!m_rehearsing)
         return;
-    waitForIdle();
+    flushFinished();
     discardRehearsalState();
     // Back to the document, which still holds the frame as it was when the rehearsal began.
     m_loadedFrameId = m_session->frameId();

@@ -239,6 +239,9 @@ private:
     float m_recDryingSpeed = -1.f;
     bool m_recDryingPaused = false;
     bool runSync(const std::function<void(std::unique_ptr<core::FrameSimulation>&)>& task);
+    // Waits for what was posted so far (the step in progress at most, since the worker runs
+    // its tasks before its next step), then hands the strokes it finished to the document.
+    void flushFinished();
     QMap<core::Id, core::Layer> m_rehearsalLayers; // layer changes of rehearsed strokes
     bool m_ownPush = false;
     sim::Substrate m_substrate = sim::Substrate::Glass; // of the paper last loaded

@@ -4,21 +4,89 @@
 // gap between two redraws, how many new simulation images reached the view and the
 // simulation's own step rate, measured over the same seconds.
 // Run it under a real GL platform: xvfb-run -a build/tests/benchmarks/bench_ui [seconds] [--no-stroke]
+//
+// "--frames FILE [rounds]": opens FILE and steps through its frames as an animator does with
+// the arrow keys (a change every 100 ms), and prints how long the GUI thread spent in each
+// change (the longest and the median) and the longest gap of its event loop meanwhile.
 #include <ui/CanvasView.h>
 #include <ui/MainWindow.h>
+#include <ui/ProjectSession.h>
 #include <ui/SimulationController.h>
+
+#include <core/Project.h>
 
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
-#include <QWindow>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QWindow>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <vector>
+
+namespace {
+
+// Steps through the frames of `path`, `rounds` times forward and back.
+int frameChanges(ug::ui::MainWindow& window, const QString& path, int rounds)
+{
+    QSignalSpy opened(&window, &ug::ui::MainWindow::projectOpened);
+    QSignalSpy failed(&window, &ug::ui::MainWindow::ioFailed);
+    if (!window.openFile(path) || (opened.isEmpty() && !opened.wait(120000)) || !failed.isEmpty()) {
+        std::fprintf(stderr, "bench_ui: could not open '%s'\n", qPrintable(path));
+        return 1;
+    }
+    ug::ui::ProjectSession* session = window.session();
+    ug::ui::SimulationController* sim = window.simulation();
+    sim->waitForIdle(30000);
+    const ug::core::Shot* shot = session->shot();
+    const int frames = shot ? int(shot->frames.size()) : 0;
+    if (frames < 2) {
+        std::fprintf(stderr, "bench_ui: '%s' has fewer than two frames in its first shot\n",
+                     qPrintable(path));
+        return 1;
+    }
+    QElapsedTimer clock;
+    clock.start();
+    qint64 lastTick = 0, maxGap = 0;
+    bool measuring = false;
+    QTimer tick;
+    QObject::connect(&tick, &QTimer::timeout, [&] {
+        const qint64 now = clock.nsecsElapsed();
+        if (measuring && lastTick > 0)
+            maxGap = std::max(maxGap, now - lastTick);
+        lastTick = now;
+    });
+    tick.start(1);
+    QTest::qWait(200);
+    std::vector<double> calls;
+    measuring = true;
+    lastTick = 0;
+    for (int r = 0; r < rounds; ++r)
+        for (int i = 1; i < 2 * frames - 1; ++i) {
+            const int index = i < frames ? i : 2 * frames - 2 - i;
+            QElapsedTimer call;
+            call.start();
+            session->setFrameIndex(index);
+            calls.push_back(call.nsecsElapsed() / 1e6);
+            QTest::qWait(100);
+        }
+    measuring = false;
+    sim->waitForIdle(30000);
+    std::sort(calls.begin(), calls.end());
+    std::printf("BENCH ui.frames.changes %zu 1\n", calls.size());
+    std::printf("BENCH ui.frames.change_median_ms %.1f ms\n", calls[calls.size() / 2]);
+    std::printf("BENCH ui.frames.change_max_ms %.1f ms\n", calls.back());
+    std::printf("BENCH ui.frames.max_event_gap_ms %.1f ms\n", maxGap / 1e6);
+    return 0;
+}
+
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -28,7 +96,8 @@ int main(int argc, char** argv)
     QApplication::setAttribute(Qt::AA_ShareOpenGLContexts);
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("UnderglassBench"));
-    const double seconds = argc > 1 ? std::max(1.0, std::atof(argv[1])) : 5.0;
+    const bool frames = argc > 2 && qstrcmp(argv[1], "--frames") == 0;
+    const double seconds = argc > 1 && !frames ? std::max(1.0, std::atof(argv[1])) : 5.0;
     // "--no-stroke": the same redraw loop with the simulation at rest, for comparison.
     const bool stroke = !(argc > 2 && qstrcmp(argv[2], "--no-stroke") == 0);
 
@@ -41,6 +110,9 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "bench_ui: the window was not exposed (no display?)\n");
         return 1;
     }
+    if (frames)
+        return frameChanges(window, QString::fromLocal8Bit(argv[2]),
+                            argc > 3 ? std::max(1, std::atoi(argv[3])) : 2);
     ug::ui::CanvasView* canvas = window.canvas();
     ug::ui::SimulationController* sim = window.simulation();
     sim->waitForIdle();

@@ -414,6 +414,100 @@ private Q_SLOTS:
         QVERIFY(a == run(2));
     }
 
+    // The live composite reuses the tiles of the one before whose inputs did not change: after
+    // every kind of change it must be what a composite from nothing gives, bit for bit.
+    void compositeFollowsEveryChange()
+    {
+        auto p = test::makeProject(160, 96, 3, 2, true);
+        Shot shot = firstShot(*p);
+        shot.layers[1].medium = sim::Medium::Impasto; // lit from its height, glossier wet
+        FrameSimulation sim(p->settings(), shot, 0, sim::Backend::Cpu, 2);
+        auto fresh = [&](bool alpha) {
+            Shot one = shot;
+            one.layers = std::vector<Layer>(sim.layerCount());
+            for (int l = 0; l < sim.layerCount(); ++l)
+                one.layers[std::size_t(l)] = sim.layer(l);
+            Frame f;
+            f.id = sim.frameId();
+            f.canvases = sim.states();
+            one.frames = {f};
+            FrameSimulation ref(sim.settings(), one, 0, sim::Backend::Cpu, 1);
+            return ref.composite(alpha);
+        };
+        auto same = [&](const char* after, bool alpha = false) {
+            const sim::Image a = sim.composite(alpha), b = fresh(alpha);
+            if (a.channels != b.channels || a.pixels != b.pixels)
+                qWarning("the composite after %s differs from one made from nothing", after);
+            return a.channels == b.channels && a.pixels == b.pixels;
+        };
+        QVERIFY(same("the first load"));
+        QVERIFY(same("nothing"));
+        sim.tools().setActiveTool(ToolId::Brush);
+        for (const auto& c : stroke(4, 4, 20, 15, 25))
+            sim.applyContact(c);
+        QVERIFY(same("a stroke"));
+        sim.step(0.05);
+        QVERIFY(same("a step"));
+        QVERIFY(same("a step, with alpha", true));
+        QVERIFY(same("going back without alpha"));
+        sim.load(p->settings(), shot, 1);
+        QVERIFY(same("loading the next frame"));
+        Shot changed = shot;
+        changed.layers[1].opacity = 0.5f;
+        sim.updateLayers(p->settings(), changed);
+        QVERIFY(same("a layer's opacity"));
+        changed.layers[0].visible = false;
+        sim.updateLayers(p->settings(), changed);
+        QVERIFY(same("a hidden layer"));
+        changed.layers[0].visible = true;
+        sim.updateLayers(p->settings(), changed);
+        sim.dryNow(-1);
+        QVERIFY(same("Dry now"));
+        sim.setState(0, shot.frames[2].canvases[0]);
+        QVERIFY(same("a state set from another frame"));
+        // One cell of one channel that the composite reads, in a tile nothing else changed.
+        struct Edit
+        {
+            int layer;
+            int channel;
+            const char* what;
+            int x = 100, y = 70; // in tile (1, 1)
+        };
+        const Edit edits[] = {{0, sim::CanvasState::suspendedChannel(0), "suspended pigment"},
+                              {0, sim::CanvasState::depositedChannel(0), "deposited pigment"},
+                              {1, sim::CanvasState::suspendedChannel(0), "impasto's suspended pigment"},
+                              {1, int(sim::Channel::PaintVolume), "paint height"},
+                              {1, int(sim::Channel::DryVolume), "dried paint height"},
+                              {1, int(sim::Channel::Wetness), "wetness"},
+                              // Lights the edge of tile (1, 1), whose planes are unchanged.
+                              {1, int(sim::Channel::PaintVolume), "paint height next door", 128, 70}};
+        {
+            sim::CanvasState st = sim.state(1); // wet impasto paint to light
+            for (const int x : {100, 127, 128}) {
+                st.grid().set(sim::CanvasState::suspendedChannel(0), x, 70, 0.5f);
+                st.grid().set(int(sim::Channel::PaintVolume), x, 70, 0.2f);
+                st.grid().set(int(sim::Channel::Wetness), x, 70, 0.5f);
+            }
+            sim.setState(1, st);
+            QVERIFY(same("wet impasto paint"));
+        }
+        for (const Edit& e : edits) {
+            const sim::Image before = sim.composite(false);
+            sim::CanvasState st = sim.state(e.layer);
+            st.grid().set(e.channel, e.x, e.y, st.grid().at(e.channel, e.x, e.y) + 0.3f);
+            sim.setState(e.layer, st);
+            if (!same(e.what))
+                QFAIL(e.what);
+            if (sim.composite(false).pixels == before.pixels)
+                QFAIL(qPrintable(
+                    QStringLiteral("%1 changed nothing in the picture").arg(QLatin1String(e.what))));
+        }
+        ProjectSettings other = p->settings();
+        other.substrate = sim::Substrate::ColdPress;
+        sim.load(other, changed, 2);
+        QVERIFY(same("another substrate"));
+    }
+
     void engineMapsDevicesToTools()
     {
         ToolEngine e;
