@@ -8,6 +8,9 @@
 // "--frames FILE [rounds]": opens FILE and steps through its frames as an animator does with
 // the arrow keys (a change every 100 ms), and prints how long the GUI thread spent in each
 // change (the longest and the median) and the longest gap of its event loop meanwhile.
+//
+// "--keep [seconds]": rehearses the stroke for that long, lifts it and keeps the rehearsal while
+// the wet paint still flows, and prints how long Keep Rehearsal held the window's thread.
 #include <ui/CanvasView.h>
 #include <ui/MainWindow.h>
 #include <ui/ProjectSession.h>
@@ -97,7 +100,10 @@ int main(int argc, char** argv)
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("UnderglassBench"));
     const bool frames = argc > 2 && qstrcmp(argv[1], "--frames") == 0;
-    const double seconds = argc > 1 && !frames ? std::max(1.0, std::atof(argv[1])) : 5.0;
+    const bool keep = argc > 1 && qstrcmp(argv[1], "--keep") == 0;
+    const double seconds = argc > 1 && !frames && !keep
+                               ? std::max(1.0, std::atof(argv[1]))
+                               : (keep && argc > 2 ? std::max(0.5, std::atof(argv[2])) : (keep ? 2.0 : 5.0));
     // "--no-stroke": the same redraw loop with the simulation at rest, for comparison.
     const bool stroke = !(argc > 2 && qstrcmp(argv[2], "--no-stroke") == 0);
 
@@ -131,6 +137,8 @@ int main(int argc, char** argv)
         QApplication::sendEvent(canvas->inputWindow(), &e);
     };
     QTimer strokeTimer;
+    if (keep)
+        sim->startRehearsal();
     if (stroke) {
         send(QEvent::MouseButtonPress, posAt(0.0));
         QObject::connect(&strokeTimer, &QTimer::timeout,
@@ -155,6 +163,23 @@ int main(int argc, char** argv)
     QObject::connect(&redrawTimer, &QTimer::timeout, canvas, &ug::ui::CanvasView::requestRedraw);
     redrawTimer.start(0);
 
+    if (keep) {
+        QTest::qWait(int(seconds * 1000));
+        strokeTimer.stop();
+        send(QEvent::MouseButtonRelease, posAt(clock.elapsed() / 1000.0));
+        QTest::qWait(300); // the paint flows on
+        QElapsedTimer call;
+        call.start();
+        const bool kept = sim->keepRehearsal();
+        const double ms = call.nsecsElapsed() / 1e6;
+        sim->waitForIdle(10000);
+        if (!kept) {
+            std::fprintf(stderr, "bench_ui: the rehearsal kept nothing\n");
+            return 1;
+        }
+        std::printf("BENCH ui.rehearsal.keep_ms %.1f ms\n", ms);
+        return 0;
+    }
     QTest::qWait(1000); // warm up: the stroke is wet, the simulation busy
     const quint64 images0 = sim->imageSerial();
     measuring = true;
