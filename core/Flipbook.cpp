@@ -59,6 +59,12 @@ void Flipbook::start(std::int64_t nowUs)
     m_finished = false;
 }
 
+void Flipbook::delay(std::int64_t us)
+{
+    if (us > 0)
+        m_startUs += us;
+}
+
 int Flipbook::present(std::int64_t nowUs)
 {
     const std::int64_t elapsed = nowUs - m_startUs;

@@ -28,6 +28,11 @@ public:
     // which frame to show now and counts frames whose slot passed without being shown.
     void start(std::int64_t nowUs);
     int present(std::int64_t nowUs);
+    // The frame present() would show at nowUs, without showing it.
+    int dueAt(std::int64_t nowUs) const { return frameAt(nowUs - m_startUs); }
+    // Playback stood still for `us` (waiting for a frame): every later deadline moves by as
+    // much, so the frame due when it stopped is due again now, for its whole slot.
+    void delay(std::int64_t us);
     std::int64_t shownFrames() const { return m_shown; }
     std::int64_t lateFrames() const { return m_late; }
     bool isFinished() const { return m_finished; }

@@ -4189,6 +4189,10 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>Frame holds still until you paint on it</source>
         <translation>L&apos;image reste immobile jusqu&apos;à ce que vous peigniez dessus</translation>
     </message>
+    <message>
+        <source>Flipbook waits for drawing %1 to be composited</source>
+        <translation>Le flipbook attend que le dessin %1 soit composé</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

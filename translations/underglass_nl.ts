@@ -4189,6 +4189,10 @@ Alles tot dat moment staat in %2.</translation>
         <source>Frame holds still until you paint on it</source>
         <translation>Het beeld staat stil tot u erop schildert</translation>
     </message>
+    <message>
+        <source>Flipbook waits for drawing %1 to be composited</source>
+        <translation>Het flipboek wacht tot tekening %1 is samengesteld</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

@@ -3,6 +3,7 @@
 #include <QTimer>
 
 #include <chrono>
+#include <utility>
 
 namespace ug::ui {
 
@@ -49,6 +50,8 @@ bool FlipbookPlayer::play(double fps, const std::vector<int>& holds, int firstFr
     }
     m_lastShown = -1;
     m_current = -1;
+    m_awaited = -1;
+    m_waits = 0;
     const qint64 now = m_clock ? m_clock()
                                : std::chrono::duration_cast<std::chrono::microseconds>(
                                      std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -65,6 +68,8 @@ void FlipbookPlayer::stop()
     if (!m_book)
         return;
     m_book.reset();
+    if (std::exchange(m_awaited, -1) >= 0)
+        Q_EMIT waiting(-1);
     Q_EMIT stopped();
 }
 
@@ -75,6 +80,25 @@ void FlipbookPlayer::tick()
     const qint64 now = m_clock ? m_clock()
                                : std::chrono::duration_cast<std::chrono::microseconds>(
                                      std::chrono::steady_clock::now().time_since_epoch()).count();
+    if (m_awaited >= 0) {
+        if (!m_ready(m_awaited))
+            return; // still waiting: the frame before stays up
+        m_book->delay(now - m_waitSince);
+        m_awaited = -1;
+        Q_EMIT waiting(-1);
+    } else if (m_ready) {
+        const int due = m_book->dueAt(now);
+        if (due > 0) {
+            const int frame = m_numberToFrame[std::size_t(due - 1)];
+            if (frame != m_current && !m_ready(frame)) {
+                m_awaited = frame;
+                m_waitSince = now;
+                ++m_waits;
+                Q_EMIT waiting(frame);
+                return;
+            }
+        }
+    }
     const int number = m_book->present(now);
     if (number < 0) {
         stop();

@@ -215,6 +215,22 @@ MainWindow::MainWindow(QWidget* parent)
             m_canvas->setImage(std::make_shared<const QImage>(cached));
     });
     connect(m_player, &FlipbookPlayer::frameDue, this, &MainWindow::showFlipFrame);
+    // A frame not composited yet is waited for, so that each frame is seen for its whole
+    // exposure even while the cache fills; the status bar says why playback stands still.
+    m_player->setReady([this](int frameIndex) { return m_flipCache->contains(frameIndex); });
+    connect(m_flipCache, &FlipbookCache::frameCached, m_player, [this](int frameIndex) {
+        if (frameIndex == m_player->awaitedFrame())
+            m_player->tick();
+    });
+    connect(m_player, &FlipbookPlayer::waiting, this, [this](int frameIndex) {
+        const QString previous = std::exchange(m_flipWaitMessage, QString());
+        if (frameIndex >= 0) {
+            m_flipWaitMessage = tr("Flipbook waits for drawing %1 to be composited").arg(frameIndex + 1);
+            statusBar()->showMessage(m_flipWaitMessage);
+        } else if (!previous.isEmpty() && statusBar()->currentMessage() == previous) {
+            statusBar()->clearMessage();
+        }
+    });
     // Painting, or a change of the frames, ends the flipbook: the stroke lands where it is seen,
     // and a play never shows frames that are no longer there.
     connect(m_sim, &SimulationController::contactStarted, this, [this] {

@@ -210,6 +210,7 @@ private:
     QLabel* m_recordLabel = nullptr;
     QLabel* m_frameLabel = nullptr;
     QLabel* m_dryingLabel = nullptr;
+    QString m_flipWaitMessage;     // on the status bar while the flipbook waits for a frame
     bool m_closeAfterSave = false; // a close waits for the save in flight, then asks again
     bool m_closeAfterLoad = false; // a close cancelled the load in flight and waits for it
     bool m_recoveredUnsaved = false;

@@ -6,6 +6,9 @@
 //   BENCH ui.flipbook.late_frames <n> 1
 //   BENCH ui.flipbook.fps <v> 1/s        (frames shown per second of playback)
 //   BENCH ui.flipbook.redraws_per_frame <v> 1  (canvas redraws per shown frame)
+//   BENCH ui.flipbook.cold_pass_fps <v> 1/s    (a first play's first pass from an empty cache)
+//   BENCH ui.flipbook.cold_waits <n> 1         (how often it stood still for a frame)
+//   BENCH ui.flipbook.cold_late_frames <n> 1   (slots passed unseen in that pass)
 // Run it under a real GL platform: xvfb-run -a build/tests/benchmarks/bench_flipbook [seconds] [frames]
 #include <ui/CanvasView.h>
 #include <ui/FlipbookCache.h>
@@ -88,5 +91,27 @@ int main(int argc, char** argv)
     std::printf("BENCH ui.flipbook.late_frames %lld 1\n", late);
     std::printf("BENCH ui.flipbook.fps %.2f 1/s\n", shown / playSeconds);
     std::printf("BENCH ui.flipbook.redraws_per_frame %.2f 1\n", shown > 0 ? double(redraws) / double(shown) : 0.0);
+
+    // A first play from an empty cache: playback waits for each frame the cache lacks, so the
+    // first pass runs at the cache's pace and no frame is skipped or shown short.
+    cache->clear();
+    cache->fill(0, frames - 1);
+    player->play(s.fps, holds, 0, frames - 1, ug::core::Flipbook::Mode::Loop);
+    QElapsedTimer cold;
+    cold.start();
+    while (player->flipbook() && player->flipbook()->shownFrames() < frames) {
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 5);
+        if (cold.elapsed() > 600000) {
+            std::fprintf(stderr, "bench_flipbook: the first pass did not end in 10 minutes\n");
+            return 1;
+        }
+    }
+    const double coldSeconds = cold.nsecsElapsed() * 1e-9;
+    const long long coldLate = player->flipbook() ? player->flipbook()->lateFrames() : -1;
+    const int waits = player->waits();
+    player->stop();
+    std::printf("BENCH ui.flipbook.cold_pass_fps %.2f 1/s\n", frames / coldSeconds);
+    std::printf("BENCH ui.flipbook.cold_waits %d 1\n", waits);
+    std::printf("BENCH ui.flipbook.cold_late_frames %lld 1\n", coldLate);
     return 0;
 }

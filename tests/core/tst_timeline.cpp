@@ -242,6 +242,27 @@ private Q_SLOTS:
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, Flipbook(24.0, 3, 2, Flipbook::Mode::Loop));
     }
 
+    // Standing still for a frame (the player waiting for the cache) moves every later deadline:
+    // the frame due when it stopped is due again, for its whole slot, and nothing is late.
+    void flipbookDelayKeepsTheSlots()
+    {
+        Flipbook fb(24.0, 1, 4, Flipbook::Mode::Once);
+        const std::int64_t slot = fb.deadlineUs(1), t0 = 5'000'000;
+        fb.start(t0);
+        QCOMPARE(fb.present(t0 + 10), 1);
+        QCOMPARE(fb.dueAt(t0 + slot + 10), 2);
+        QCOMPARE(fb.shownFrames(), std::int64_t(1)); // dueAt shows nothing
+        const std::int64_t stoodStill = 3 * slot + 500;
+        fb.delay(stoodStill);
+        fb.delay(-slot); // no time runs backwards
+        const std::int64_t now = t0 + slot + 10 + stoodStill;
+        QCOMPARE(fb.present(now), 2);
+        QCOMPARE(fb.present(now + slot - 20), 2);
+        QCOMPARE(fb.present(now + slot), 3);
+        QCOMPARE(fb.lateFrames(), std::int64_t(0));
+        QCOMPARE(fb.present(now + 3 * slot), -1);
+    }
+
     void guideInterpolates()
     {
         Guide g;

@@ -305,6 +305,10 @@ private Q_SLOTS:
             act("actionBlankFrame")->trigger();
         QCOMPARE(session()->frameCount(), 4);
         ui::FlipbookPlayer* player = m_window->flipbookPlayer();
+        // Cached first: the window's player waits for frames the cache lacks (flipbookWaitsForFrames).
+        m_window->flipbookCache()->setProject(project(), session()->shotId());
+        m_window->flipbookCache()->fill(0, 3);
+        QTRY_VERIFY_WITH_TIMEOUT(m_window->flipbookCache()->isComplete(0, 3), 10000);
         qint64 now = 1'000'000;
         player->setClock([&now] { return now; });
         player->setTimerEnabled(false);
@@ -356,6 +360,65 @@ private Q_SLOTS:
         QVERIFY(m_window->isFlipping());
         mouseStroke({10, 20}, {30, 20});
         QVERIFY(!m_window->isFlipping());
+    }
+
+    // A frame the cache does not have yet is waited for: the one before stays up, and the
+    // awaited one, once ready, is shown for its whole slot; nothing counts as late.
+    void flipbookWaitsForFrames()
+    {
+        ui::FlipbookPlayer player;
+        qint64 now = 1'000'000;
+        player.setClock([&now] { return now; });
+        player.setTimerEnabled(false);
+        QSet<int> ready{0, 1};
+        player.setReady([&ready](int f) { return ready.contains(f); });
+        QList<int> shown, waited;
+        connect(&player, &ui::FlipbookPlayer::frameDue, this, [&shown](int f) { shown << f; });
+        connect(&player, &ui::FlipbookPlayer::waiting, this, [&waited](int f) { waited << f; });
+        QVERIFY(player.play(24.0, {1, 2, 1, 1}, 0, 3, core::Flipbook::Mode::Once));
+        const qint64 slot = 1'000'000 / 24 + 1;
+        const qint64 start = now;
+        for (int k = 1; k <= 3; ++k) { // frame 1 is held for two slots; frame 2 is due at slot 3
+            now = start + k * slot + 10;
+            player.tick();
+        }
+        QCOMPARE(shown, (QList<int>{0, 1}));
+        QCOMPARE(waited, QList<int>{2});
+        QCOMPARE(player.awaitedFrame(), 2);
+        now += 10 * slot; // the cache is slow
+        player.tick();
+        QCOMPARE(shown, (QList<int>{0, 1}));
+        ready.insert(2);
+        player.tick();
+        QCOMPARE(shown, (QList<int>{0, 1, 2}));
+        QCOMPARE(waited, (QList<int>{2, -1}));
+        QCOMPARE(player.awaitedFrame(), -1);
+        const qint64 resumed = now;
+        now = resumed + slot - 30; // frame 2 keeps its whole slot
+        player.tick();
+        QCOMPARE(shown, (QList<int>{0, 1, 2}));
+        now = resumed + slot; // frame 3 is due and not ready
+        player.tick();
+        QCOMPARE(player.awaitedFrame(), 3);
+        ready.insert(3);
+        now += 2 * slot;
+        player.tick();
+        QCOMPARE(shown, (QList<int>{0, 1, 2, 3}));
+        QCOMPARE(player.waits(), 2);
+        QCOMPARE(player.flipbook()->lateFrames(), 0);
+        QSignalSpy stopped(&player, &ui::FlipbookPlayer::stopped);
+        now += slot;
+        player.tick();
+        QCOMPARE(stopped.count(), 1); // played once, to the end
+        // Stopped while waiting: the wait ends with it.
+        ready = {0};
+        waited.clear();
+        QVERIFY(player.play(24.0, {1, 1}, 0, 1, core::Flipbook::Mode::Loop));
+        now += slot;
+        player.tick();
+        QCOMPARE(waited, QList<int>{1});
+        player.stop();
+        QCOMPARE(waited, (QList<int>{1, -1}));
     }
 
     void guideDrawnWhereInterpolated()
