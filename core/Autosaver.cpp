@@ -13,13 +13,9 @@
 namespace ug::core {
 
 namespace {
-// A save that committed before anything waited for it: the project learns the file's new save
-// serial at once, not when the finished signal arrives, so a save its caller starts next (Save
-// right after cancelAndWait()) carries it and is not refused.
-void adoptSerial(Project* project, const QString& savedPath, const ProjectStore::Result& r)
+QString originFile(const QString& copy)
 {
-    if (r.ok && project && savedPath == project->filePath())
-        project->setSaveSerial(r.serial);
+    return copy + QStringLiteral(".origin");
 }
 } // namespace
 
@@ -41,8 +37,8 @@ void Autosaver::setProject(Project* project)
     cancelAndWait();
     discardRecovery();
     m_project = project;
-    m_hasSaved = project != nullptr;
-    m_savedRevision = project ? project->revision() : 0;
+    m_copyValid = false;
+    m_dirtyWithoutEdits = false;
 }
 
 void Autosaver::setIntervalSeconds(int seconds)
@@ -75,6 +71,21 @@ QStringList Autosaver::recoverableFiles()
     return out;
 }
 
+QString Autosaver::originOf(const QString& copy)
+{
+    QFile f(originFile(copy));
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromUtf8(f.read(4096)).trimmed();
+}
+
+void Autosaver::removeCopy(const QString& copy)
+{
+    QFile::remove(copy);
+    QFile::remove(copy + QStringLiteral(".lock"));
+    QFile::remove(originFile(copy));
+}
+
 void Autosaver::saveNow()
 {
     if (!m_project || m_watcher.isRunning() || (m_holdWhile && m_holdWhile()))
@@ -82,23 +93,42 @@ void Autosaver::saveNow()
     if (m_beforeSnapshot)
         m_beforeSnapshot();
     const quint64 revision = m_project->revision();
-    const bool unchanged = m_hasSaved && revision == m_savedRevision;
-    if (unchanged && !m_project->filePath().isEmpty())
+    // The file the copy is of: the project's, or for recovered work the one it was autosaved for.
+    const QString file = m_project->filePath().isEmpty()
+                             ? m_recoveredOrigin
+                             : QFileInfo(m_project->filePath()).absoluteFilePath();
+    if (m_project->undoStack()->isClean() && !m_dirtyWithoutEdits) {
+        // Its file holds what it shows (or, untitled, there is nothing to lose): a copy of
+        // this session's is of changes undone, and would only be offered after a crash.
+        if (!m_recoveryPath.isEmpty())
+            discardRecovery();
         return;
-    if (unchanged && m_project->undoStack()->isClean() && !m_dirtyWithoutEdits)
-        return;
-    QString path = m_project->filePath();
-    if (path.isEmpty()) {
-        if (m_recoveryPath.isEmpty()) {
-            QDir().mkpath(recoveryDirectory());
-            m_recoveryPath = recoveryDirectory() + QStringLiteral("/untitled-%1-%2.ugproj")
-                                                       .arg(QCoreApplication::applicationPid())
-                                                       .arg(QDateTime::currentMSecsSinceEpoch());
-            m_lock = std::make_unique<QLockFile>(m_recoveryPath + QStringLiteral(".lock"));
-            m_lock->tryLock(0);
-        }
-        path = m_recoveryPath;
     }
+    if (m_copyValid && revision == m_copyRevision)
+        return; // the copy holds this already
+    if (m_recoveryPath.isEmpty() || m_copyFor != file) {
+        if (!m_recoveryPath.isEmpty())
+            discardRecovery(); // the project has another file since (Save As)
+        QDir().mkpath(recoveryDirectory());
+        const QString base = file.isEmpty() ? QStringLiteral("untitled") : QFileInfo(file).completeBaseName();
+        m_recoveryPath = recoveryDirectory() + QStringLiteral("/%1-%2-%3.ugproj")
+                                                   .arg(base)
+                                                   .arg(QCoreApplication::applicationPid())
+                                                   .arg(QDateTime::currentMSecsSinceEpoch());
+        m_lock = std::make_unique<QLockFile>(m_recoveryPath + QStringLiteral(".lock"));
+        m_lock->tryLock(0);
+        m_copyValid = false;
+        m_copyFor = file;
+        if (!file.isEmpty()) {
+            QFile origin(originFile(m_recoveryPath));
+            if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) || origin.write(file.toUtf8()) < 0 ||
+                !origin.flush()) {
+                Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
+                return;
+            }
+        }
+    }
+    const QString path = m_recoveryPath;
     m_pendingRevision = revision;
     m_pendingPath = path;
     DocumentSnapshot snap = ProjectStore::snapshot(*m_project);
@@ -118,21 +148,13 @@ void Autosaver::onFinished()
         Q_EMIT failed(r.error);
         return;
     }
-    m_savedRevision = m_pendingRevision;
-    m_hasSaved = true;
-    if (m_pendingPath == m_recoveryPath) {
-        m_dirtyWithoutEdits = false;
-        if (!m_oldRecovery.isEmpty() && m_oldRecovery != m_recoveryPath)
-            QFile::remove(m_oldRecovery);
-        m_oldRecovery.clear();
-    }
-    // Committed to the project's own file: the document on disk now equals this state.
-    if (m_project && m_pendingPath == m_project->filePath()) {
-        // The file's new save serial: the next save into it checks for it.
-        adoptSerial(m_project, m_pendingPath, r);
-        if (m_project->revision() == m_pendingRevision)
-            m_project->undoStack()->setClean();
-    }
+    if (m_pendingPath != m_recoveryPath)
+        return; // a copy discarded while it was written
+    m_copyRevision = m_pendingRevision;
+    m_copyValid = true;
+    if (!m_oldRecovery.isEmpty() && m_oldRecovery != m_recoveryPath)
+        removeCopy(m_oldRecovery);
+    m_oldRecovery.clear();
     Q_EMIT saved(m_pendingPath);
 }
 
@@ -141,7 +163,6 @@ void Autosaver::waitForFinished()
     if (!m_watcher.isRunning())
         return;
     m_watcher.waitForFinished();
-    adoptSerial(m_project, m_pendingPath, m_watcher.result());
 }
 
 void Autosaver::cancelAndWait()
@@ -151,13 +172,14 @@ void Autosaver::cancelAndWait()
     if (m_cancel)
         m_cancel->store(true);
     m_watcher.waitForFinished();
-    adoptSerial(m_project, m_pendingPath, m_watcher.result());
 }
 
 void Autosaver::protectRecovered(const QString& oldCopy)
 {
     m_oldRecovery = oldCopy;
+    m_recoveredOrigin = originOf(oldCopy);
     m_dirtyWithoutEdits = true;
+    m_copyValid = false;
     saveNow();
 }
 
@@ -165,15 +187,17 @@ void Autosaver::discardRecovery()
 {
     cancelAndWait();
     if (!m_oldRecovery.isEmpty()) {
-        QFile::remove(m_oldRecovery);
+        removeCopy(m_oldRecovery);
         m_oldRecovery.clear();
-        m_dirtyWithoutEdits = false;
     }
+    m_dirtyWithoutEdits = false; // saved, closed or replaced: the recovered work is in a file or gone
+    m_recoveredOrigin.clear();
+    m_copyValid = false;
+    m_copyFor.clear();
     if (m_recoveryPath.isEmpty())
         return;
-    QFile::remove(m_recoveryPath);
     m_lock.reset();
-    QFile::remove(m_recoveryPath + QStringLiteral(".lock"));
+    removeCopy(m_recoveryPath);
     m_recoveryPath.clear();
 }
 

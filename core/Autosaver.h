@@ -1,8 +1,11 @@
 #pragma once
 // Saves a project on a timer without blocking the GUI: the document is snapshotted on the
-// GUI thread (cheap, planes are shared) and written on a worker. A project that has a file
-// is committed to that file; an untitled one goes to a recovery copy in the user's data
-// folder, which `recoverableFiles()` offers again after a crash.
+// GUI thread (cheap, planes are shared) and written on a worker, to a recovery copy in the
+// user's data folder, which `recoverableFiles()` offers again after a crash. The project's
+// own file is never written by an autosave: it changes only when the user saves, so closing
+// without saving leaves it as it was, and the document stays modified until then. A copy
+// is made only of changes its file (or, untitled, nothing) does not hold, and it names the
+// file it belongs to (originOf()).
 #include "ProjectStore.h"
 
 #include <QFutureWatcher>
@@ -30,7 +33,7 @@ public:
     // 0 turns autosave off.
     void setIntervalSeconds(int seconds);
     int intervalSeconds() const { return m_intervalSeconds; }
-    // Where an untitled project is autosaved (empty until the first autosave).
+    // Where the project is autosaved (empty until the first autosave).
     QString recoveryPath() const { return m_recoveryPath; }
     bool isSaving() const { return m_watcher.isRunning(); }
 
@@ -52,12 +55,17 @@ public:
     void discardRecovery();
     // The project was recovered from `oldCopy` and has no file: it gets a recovery copy of
     // this session now, without waiting for an edit, and `oldCopy` is deleted only once that
-    // copy is written (a second crash before then still finds the old one).
+    // copy is written (a second crash before then still finds the old one). The new copy names
+    // the file the old one did, until the work is saved.
     void protectRecovered(const QString& oldCopy);
 
     static QString recoveryDirectory();
     // Recovery copies left by sessions that did not end normally.
     static QStringList recoverableFiles();
+    // The project file a recovery copy was autosaved for; empty for an untitled project.
+    static QString originOf(const QString& copy);
+    // Deletes a recovery copy and what goes with it (its lock and origin files).
+    static void removeCopy(const QString& copy);
 
 Q_SIGNALS:
     void saved(const QString& path);
@@ -69,13 +77,15 @@ private:
     QPointer<Project> m_project;
     QTimer m_timer;
     int m_intervalSeconds = 120;
-    quint64 m_savedRevision = 0; // Project::revision() of the last (auto)save
-    bool m_hasSaved = false;     // m_savedRevision means something
+    quint64 m_copyRevision = 0; // Project::revision() the recovery copy holds
+    bool m_copyValid = false;   // m_copyRevision means something
     quint64 m_pendingRevision = 0;
-    bool m_dirtyWithoutEdits = false; // protectRecovered(): save even though nothing changed
+    bool m_dirtyWithoutEdits = false; // protectRecovered(): in no file but its copy, edits or not
     QString m_oldRecovery;
+    QString m_recoveredOrigin; // the file the recovered copy protectRecovered() was given is of
     QString m_pendingPath;
     QString m_recoveryPath;
+    QString m_copyFor; // the project file the copy at m_recoveryPath is of (absolute; empty: untitled)
     std::unique_ptr<QLockFile> m_lock;
     std::function<bool()> m_holdWhile;
     std::function<void()> m_beforeSnapshot;

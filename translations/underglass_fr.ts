@@ -854,6 +854,13 @@
     </message>
 </context>
 <context>
+    <name>ug::core::Autosaver</name>
+    <message>
+        <source>could not write &apos;%1&apos;: %2</source>
+        <translation>impossible d&apos;écrire « %1 » : %2</translation>
+    </message>
+</context>
+<context>
     <name>ug::core::CanvasCodec</name>
     <message>
         <source>the data holds a canvas, not a mask</source>
@@ -4166,18 +4173,6 @@ Tout ce qui précède se trouve dans %2.</translation>
         <comment>toolbar: fit the canvas in the view</comment>
         <translation>Ajuster</translation>
     </message>
-    <message>
-        <source>Waiting for the autosave to finish…</source>
-        <translation>Attente de la fin de l&apos;enregistrement automatique…</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annuler</translation>
-    </message>
-    <message>
-        <source>Cancelled; the autosave goes on in the background.</source>
-        <translation>Annulé ; l&apos;enregistrement automatique se poursuit en arrière-plan.</translation>
-    </message>
     <message numerus="yes">
         <source>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step(s) can no longer be undone</source>
         <translation>
@@ -4192,6 +4187,10 @@ Tout ce qui précède se trouve dans %2.</translation>
     <message>
         <source>Flipbook waits for drawing %1 to be composited</source>
         <translation>Le flipbook attend que le dessin %1 soit composé</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved at %2? The file itself is as it was last saved.</source>
+        <translation>Underglass ne s&apos;est pas fermé normalement la dernière fois. Récupérer les modifications non enregistrées de %1, enregistrées automatiquement le %2 ? Le fichier lui-même est tel qu&apos;il a été enregistré pour la dernière fois.</translation>
     </message>
 </context>
 <context>

@@ -854,6 +854,13 @@
     </message>
 </context>
 <context>
+    <name>ug::core::Autosaver</name>
+    <message>
+        <source>could not write &apos;%1&apos;: %2</source>
+        <translation>kan &apos;%1&apos; niet schrijven: %2</translation>
+    </message>
+</context>
+<context>
     <name>ug::core::CanvasCodec</name>
     <message>
         <source>the data holds a canvas, not a mask</source>
@@ -4166,18 +4173,6 @@ Alles tot dat moment staat in %2.</translation>
         <comment>toolbar: fit the canvas in the view</comment>
         <translation>Passend</translation>
     </message>
-    <message>
-        <source>Waiting for the autosave to finish…</source>
-        <translation>Wachten tot het automatisch opslaan klaar is…</translation>
-    </message>
-    <message>
-        <source>Cancel</source>
-        <translation>Annuleren</translation>
-    </message>
-    <message>
-        <source>Cancelled; the autosave goes on in the background.</source>
-        <translation>Geannuleerd; het automatisch opslaan gaat op de achtergrond door.</translation>
-    </message>
     <message numerus="yes">
         <source>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n step(s) can no longer be undone</source>
         <translation>
@@ -4192,6 +4187,10 @@ Alles tot dat moment staat in %2.</translation>
     <message>
         <source>Flipbook waits for drawing %1 to be composited</source>
         <translation>Het flipboek wacht tot tekening %1 is samengesteld</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved at %2? The file itself is as it was last saved.</source>
+        <translation>Underglass is de vorige keer niet normaal afgesloten. De niet-opgeslagen wijzigingen in %1 herstellen, automatisch opgeslagen op %2? Het bestand zelf is zoals het het laatst is opgeslagen.</translation>
     </message>
 </context>
 <context>

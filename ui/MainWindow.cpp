@@ -304,6 +304,7 @@ MainWindow::MainWindow(QWidget* parent)
             return;
         }
         m_recoveredUnsaved = false;
+        m_recoveredOrigin.clear();
         m_autosaver->discardRecovery();
         addRecentFile(path);
         updateTitle();
@@ -1009,6 +1010,7 @@ void MainWindow::setProject(std::unique_ptr<core::Project> project)
 {
     // What belonged to the document being replaced: recovered-and-unsaved, an action put off.
     m_recoveredUnsaved = false;
+    m_recoveredOrigin.clear();
     m_afterSave = nullptr;
     if (m_player->isPlaying())
         toggleFlip();
@@ -1212,7 +1214,7 @@ void MainWindow::fileNew()
     if (!maybeSave([this] { fileNew(); }))
         return;
     NewProjectDialog dialog(this);
-    if (dialog.exec() != QDialog::Accepted || !waitForAutosave())
+    if (dialog.exec() != QDialog::Accepted)
         return;
     try {
         setProject(core::Project::create(dialog.settings(), 1, 1, 1, dialog.layers()));
@@ -1238,8 +1240,6 @@ void MainWindow::openRecent(const QString& path)
 
 bool MainWindow::openFile(const QString& path)
 {
-    if (!m_io->isBusy() && !waitForAutosave())
-        return false;
     if (m_io->load(path))
         return true;
     statusBar()->showMessage(
@@ -1262,7 +1262,10 @@ bool MainWindow::fileSave()
 
 bool MainWindow::fileSaveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), QString(), kFileFilter());
+    const core::Project* p = m_session->project();
+    const QString suggested =
+        !m_recoveredOrigin.isEmpty() ? m_recoveredOrigin : (p ? p->filePath() : QString());
+    QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), suggested, kFileFilter());
     if (path.isEmpty())
         return false;
     if (!path.endsWith(QStringLiteral(".ugproj"))) {
@@ -1297,15 +1300,9 @@ bool MainWindow::saveTo(const QString& path)
                                  5000);
         return true;
     }
-    if (!waitForAutosave()) {
-        // What waited for this save (a close, an action put off) waits no more.
-        m_afterSave = nullptr;
-        m_closeAfterSave = false;
-        m_queuedSave.clear();
-        m_queuedSaveProject = nullptr;
-        return false;
-    }
-    m_autosaver->cancelAndWait(); // none in flight now; kept for what it guarantees
+    // An autosave writes a recovery copy, which this save makes unneeded: stopping it takes
+    // the moment one plane takes (and its copy keeps what it held, should this save fail).
+    m_autosaver->cancelAndWait();
     commitForSave();
     // Onto another file (Save As over an older project, or a file the dialog confirmed
     // replacing): a new file replaces it once written, whatever it held.
@@ -1314,81 +1311,41 @@ bool MainWindow::saveTo(const QString& path)
                       own ? core::ProjectStore::SaveMode::Update : core::ProjectStore::SaveMode::Replace);
 }
 
-bool MainWindow::waitForAutosave()
-{
-    // Waited for, not cancelled: Autosaver can stop a save only by blocking until it has
-    // stopped, and the GUI must not block. What it writes is a complete file either way.
-    if (!m_autosaver->isSaving())
-        return true;
-    if (m_waitingForAutosave) {
-        // A second file action while the first waits (before the dialog is up): the first goes on.
-        statusBar()->showMessage(tr("Waiting for the autosave to finish\u2026"), 3000);
-        return false;
-    }
-    m_waitingForAutosave = true;
-    bool cancelled = false;
-    while (m_autosaver->isSaving() && !cancelled) {
-        QProgressDialog progress(tr("Waiting for the autosave to finish\u2026"), tr("Cancel"), 0, 0, this);
-        progress.setObjectName(QStringLiteral("autosaveWait"));
-        progress.setWindowTitle(tr("Autosave"));
-        progress.setWindowModality(Qt::WindowModal);
-        progress.setMinimumDuration(250); // a save about to end shows nothing
-        progress.setAutoClose(false);
-        progress.setAutoReset(false);
-        progress.setValue(0); // starts the minimum duration's clock
-        QEventLoop loop;
-        // Its end is its saved() or failed(), which also bring its result into the project
-        // (the file's save serial); a save stopped by someone else ends without either.
-        connect(m_autosaver, &core::Autosaver::saved, &loop, &QEventLoop::quit);
-        connect(m_autosaver, &core::Autosaver::failed, &loop, &QEventLoop::quit);
-        const auto cancel = [&] {
-            cancelled = true;
-            loop.quit();
-        };
-        connect(&progress, &QProgressDialog::canceled, &loop, cancel);
-        connect(&progress, &QDialog::rejected, &loop, cancel); // Escape
-        QTimer poll;
-        int idleTicks = 0;
-        connect(&poll, &QTimer::timeout, &loop, [&] {
-            if (!m_autosaver->isSaving() && ++idleTicks > 2)
-                loop.quit();
-        });
-        poll.start(20);
-        loop.exec();
-    }
-    m_waitingForAutosave = false;
-    if (cancelled)
-        statusBar()->showMessage(tr("Cancelled; the autosave goes on in the background."), 5000);
-    return !cancelled;
-}
-
 void MainWindow::offerRecovery()
 {
     const QStringList files = core::Autosaver::recoverableFiles();
     if (files.isEmpty())
         return;
     const QString newest = files.first();
+    const QString origin = core::Autosaver::originOf(newest);
+    const QString when = QLocale().toString(QFileInfo(newest).lastModified(), QLocale::ShortFormat);
     const auto answer = QMessageBox::question(
         this, tr("Recover work"),
-        tr("Underglass did not close normally last time. Recover the work autosaved at %1?")
-            .arg(QLocale().toString(QFileInfo(newest).lastModified(), QLocale::ShortFormat)),
+        origin.isEmpty()
+            ? tr("Underglass did not close normally last time. Recover the work autosaved at %1?").arg(when)
+            : tr("Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved "
+                 "at "
+                 "%2? The file itself is as it was last saved.")
+                  .arg(QDir::toNativeSeparators(origin), when),
         QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
     if (answer == QMessageBox::Discard) {
         for (const QString& f : files)
-            QFile::remove(f);
+            core::Autosaver::removeCopy(f);
         return;
     }
     if (answer != QMessageBox::Yes)
         return;
     auto c = std::make_shared<QMetaObject::Connection>();
-    *c = connect(this, &MainWindow::projectOpened, this, [this, c, newest](const QString& path) {
+    *c = connect(this, &MainWindow::projectOpened, this, [this, c, newest, origin](const QString& path) {
         disconnect(*c);
         if (path != newest)
             return;
-        // Recovered work has no file yet: Save asks where, and closing asks first.
+        // Recovered work has no file yet: Save asks where (offering the file it came from),
+        // and closing asks first.
         if (m_session->project())
             m_session->project()->setFilePath(QString());
         m_recoveredUnsaved = true;
+        m_recoveredOrigin = origin;
         // The recovered copy goes once this session has written its own.
         m_autosaver->protectRecovered(newest);
         updateTitle();
@@ -1439,10 +1396,6 @@ void MainWindow::closeEvent(QCloseEvent* e)
         // maybeSave() started a save: close when it is done.
         if (p && m_io->isBusy())
             m_closeAfterSave = true;
-        e->ignore();
-        return;
-    }
-    if (!waitForAutosave()) {
         e->ignore();
         return;
     }

@@ -142,10 +142,6 @@ private:
     void continueAfterSave();
     bool fileSave();
     bool fileSaveAs();
-    // An autosave in flight finishes before the file action that asked goes on; meanwhile a
-    // modal progress dialog says so. False when the user cancelled the wait: the action does
-    // not happen, and the autosave goes on to complete as it would have.
-    bool waitForAutosave();
     void importReference();
     void exportSequence();
     void toggleSessionRecording(bool on);
@@ -210,11 +206,11 @@ private:
     QLabel* m_recordLabel = nullptr;
     QLabel* m_frameLabel = nullptr;
     QLabel* m_dryingLabel = nullptr;
+    QString m_recoveredOrigin;     // the file recovered work was autosaved for (Save As offers it)
     QString m_flipWaitMessage;     // on the status bar while the flipbook waits for a frame
     bool m_closeAfterSave = false; // a close waits for the save in flight, then asks again
     bool m_closeAfterLoad = false; // a close cancelled the load in flight and waits for it
     bool m_recoveredUnsaved = false;
-    bool m_waitingForAutosave = false;
     std::function<void()> m_afterSave; // put off by the prompt's Save: runs when that save succeeds
     QString m_queuedSave;              // a save asked for while another ran
     QPointer<core::Project> m_queuedSaveProject;

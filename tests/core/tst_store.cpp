@@ -469,46 +469,63 @@ private Q_SLOTS:
         QCOMPARE(b->saveSerial(), old.serial);
     }
 
-    // The autosaver carries the serial: its save updates the project's, so the next save (its
-    // own or an explicit one) passes.
-    void autosaveUpdatesTheSerial()
+    // An autosave never writes the project's own file: it changes only when the user saves.
+    // The edits go to a recovery copy that names the file, the document stays modified (closing
+    // asks), and the copy goes once the file holds the document again.
+    void autosaveLeavesTheProjectFile()
     {
-        const QString file = path("autosave-serial.ugproj");
+        const QString file = path("autosave-file.ugproj");
         QFile::remove(file);
         {
             auto p = test::makeProject(64, 64, 2, 1, false);
             QVERIFY(ProjectStore::save(*p, file).ok);
         }
+        auto bytes = [&file] {
+            QFile f(file);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QByteArray before = bytes();
         std::unique_ptr<Project> p;
         QVERIFY(ProjectStore::load(file, p).ok);
-        const QString loaded = p->saveSerial();
+        const QString serial = p->saveSerial();
         Autosaver saver;
         saver.setIntervalSeconds(0);
         saver.setProject(p.get());
         QSignalSpy saved(&saver, &Autosaver::saved), failed(&saver, &Autosaver::failed);
-        for (int hold = 2; hold <= 3; ++hold) {
-            const Shot& s = firstShot(*p);
-            p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, hold, false, {}));
-            saver.saveNow();
-            QVERIFY(saved.wait(10000));
-            QCOMPARE(failed.count(), 0);
-        }
-        QVERIFY(p->saveSerial() != loaded);
-        QCOMPARE(queryText(file, "SELECT value FROM meta WHERE key = 'save_serial'"), p->saveSerial());
-        QVERIFY(ProjectStore::save(ProjectStore::snapshot(*p), file).ok);
-        // What Save does while an autosave runs: wait for it and save at once, before the
-        // autosave's finished signal is delivered. The project knows the autosave's serial by then.
-        p->setSaveSerial(queryText(file, "SELECT value FROM meta WHERE key = 'save_serial'"));
+        saver.saveNow(); // nothing the file lacks: no copy
+        QVERIFY(!saver.isSaving());
+        QVERIFY(saver.recoveryPath().isEmpty());
         const Shot& s = firstShot(*p);
-        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 6, false, {}));
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 3, false, {}));
         saver.saveNow();
-        QVERIFY(saver.isSaving());
-        saver.waitForFinished();
-        const DocumentSnapshot snap = ProjectStore::snapshot(*p); // as ProjectIo::save() takes it
-        QVERIFY(saved.wait(10000));                               // the autosave's signal, late
+        QVERIFY(saved.wait(10000));
         QCOMPARE(failed.count(), 0);
-        const auto now = ProjectStore::save(snap, file); // on ProjectIo's worker, after that
-        QVERIFY2(now.ok, qPrintable(now.error));
+        const QString copy = saver.recoveryPath();
+        QCOMPARE(saved.first().at(0).toString(), copy);
+        QCOMPARE(QFileInfo(copy).absolutePath(),
+                 QFileInfo(Autosaver::recoveryDirectory()).absoluteFilePath());
+        QVERIFY2(QFileInfo(copy).fileName().startsWith(QLatin1String("autosave-file-")), qPrintable(copy));
+        QCOMPARE(Autosaver::originOf(copy), QFileInfo(file).absoluteFilePath());
+        QVERIFY(bytes() == before);
+        QVERIFY(p->isModified());
+        QCOMPARE(p->saveSerial(), serial);
+        std::unique_ptr<Project> q;
+        QVERIFY(ProjectStore::load(copy, q).ok);
+        QCOMPARE(firstShot(*q).frames[1].hold, 3);
+        QVERIFY(!Autosaver::recoverableFiles().contains(copy)); // held by this live session
+        saver.saveNow();                                        // the copy holds this already
+        QVERIFY(!saver.isSaving());
+        // Save: the file, untouched by the autosave, takes the save (its serial is the one the
+        // document knows); then the copy is not needed.
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        p->undoStack()->setClean();
+        saver.saveNow();
+        QVERIFY(!saver.isSaving());
+        QVERIFY(!QFileInfo::exists(copy));
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".origin")));
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".lock")));
+        QVERIFY(ProjectStore::load(file, q).ok);
+        QCOMPARE(firstShot(*q).frames[1].hold, 3);
     }
 
     // Schema 3 files list every canvas channel: only older files may lack the dried impasto volume.
@@ -989,31 +1006,11 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(rec));
     }
 
-    void autosaveCommitsToTheProjectFile()
-    {
-        auto p = test::makeProject(64, 64, 2, 1, false);
-        const QString file = path("autosave.ugproj");
-        QVERIFY(ProjectStore::save(*p, file).ok);
-        p->setFilePath(file);
-        p->undoStack()->setClean();
-        Autosaver saver;
-        saver.setIntervalSeconds(1);
-        saver.setProject(p.get());
-        const Shot& s = firstShot(*p);
-        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 4, false, {}));
-        QVERIFY(p->isModified());
-        QSignalSpy saved(&saver, &Autosaver::saved);
-        QVERIFY(saved.wait(10000));
-        QVERIFY(!p->isModified());
-        std::unique_ptr<Project> q;
-        QVERIFY(ProjectStore::load(file, q).ok);
-        QCOMPARE(firstShot(*q).frames[1].hold, 4);
-    }
-
     void autosaveCancelledKeepsTheFile()
     {
         // A save that something supersedes (an explicit save, another project, closing) stops
-        // at once: the file keeps what it held, and neither saved() nor failed() is emitted.
+        // at once: no half copy is left, the project's file is untouched, and neither saved()
+        // nor failed() is emitted.
         auto p = test::makeProject(512, 512, 4, 2, true);
         const QString file = path("autosave-cancel.ugproj");
         QVERIFY(ProjectStore::save(*p, file).ok);
@@ -1041,13 +1038,18 @@ private Q_SLOTS:
         QVERIFY(f.open(QIODevice::ReadOnly));
         QVERIFY(f.readAll() == before);
         f.close();
-        // The next autosave writes the document as usual.
+        QVERIFY(!QFileInfo::exists(saver.recoveryPath())); // a first save renames only when complete
+        // The next autosave writes the copy as usual; the file still holds what it held.
         saver.saveNow();
         QVERIFY(saved.wait(20000));
-        QVERIFY(!p->isModified());
+        QVERIFY(p->isModified());
         std::unique_ptr<Project> q;
-        QVERIFY(ProjectStore::load(file, q).ok);
+        QVERIFY(ProjectStore::load(saver.recoveryPath(), q).ok);
         QCOMPARE(firstShot(*q).frames[1].hold, 4);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QVERIFY(f.readAll() == before);
+        f.close();
+        saver.discardRecovery();
     }
 };
 

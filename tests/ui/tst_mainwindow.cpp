@@ -1027,22 +1027,44 @@ private Q_SLOTS:
         m_window->action(QStringLiteral("actionPauseSimulation"))->trigger();
     }
 
+    // A recovery copy with no live lock, what a crashed session leaves: of an untitled project,
+    // or of a project's changes its file did not get (the copy names the file).
+    void crashRecoveryOnStart_data()
+    {
+        QTest::addColumn<QString>("origin");
+        QTest::newRow("untitled") << QString();
+        QTest::newRow("a project's changes") << g_home->filePath(QStringLiteral("crashed/bird.ugproj"));
+    }
     void crashRecoveryOnStart()
     {
-        // A recovery copy with no live lock: what a crashed session leaves.
+        QFETCH(QString, origin);
         mouseStroke({10, 10}, {60, 40}, 8);
         QVERIFY(waitForSteps(1));
         const sim::CanvasState painted = activeCanvas();
         QDir().mkpath(core::Autosaver::recoveryDirectory());
-        const QString orphan = core::Autosaver::recoveryDirectory() + QStringLiteral("/untitled-1-1.ugproj");
+        const QString orphan =
+            core::Autosaver::recoveryDirectory() +
+            (origin.isEmpty() ? QStringLiteral("/untitled-1-1.ugproj") : QStringLiteral("/bird-1-1.ugproj"));
         QVERIFY(core::ProjectStore::save(*project(), orphan).ok);
+        if (!origin.isEmpty()) {
+            QFile f(orphan + QStringLiteral(".origin"));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(origin.toUtf8());
+        }
         QCOMPARE(core::Autosaver::recoverableFiles(), QStringList{orphan});
 
         m_window->newDefaultProject();
         QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
-        answerNextMessageBox(QMessageBox::Yes);
+        QString question;
+        answerDialogWhenShown<QMessageBox>([&question](QMessageBox* box) {
+            question = box->text();
+            box->button(QMessageBox::Yes)->click();
+        });
         m_window->offerRecovery();
         QVERIFY(opened.wait(10000));
+        QVERIFY2(origin.isEmpty() ? !question.contains(QLatin1String(".ugproj"))
+                                  : question.contains(QDir::toNativeSeparators(origin)),
+                 qPrintable(question));
         QTRY_VERIFY(project()->filePath().isEmpty());
         QVERIFY(activeCanvas() == painted);
         QVERIFY(m_window->isWindowModified()); // recovered work is unsaved work
@@ -1060,6 +1082,12 @@ private Q_SLOTS:
         const sim::CanvasState* copied =
             again->canvas(session->shotId(), session->frameId(), session->activeLayerId());
         QVERIFY(copied && *copied == painted);
+        // The new copy still names the file the work was autosaved for, until it is saved.
+        const QString newCopy = core::Autosaver::recoveryDirectory() + QLatin1Char('/') + copies.first();
+        QCOMPARE(core::Autosaver::originOf(newCopy), origin);
+        QVERIFY2(
+            copies.first().startsWith(origin.isEmpty() ? QLatin1String("untitled-") : QLatin1String("bird-")),
+            qPrintable(copies.first()));
         answerNextMessageBox(QMessageBox::Discard);
     }
 
@@ -1141,110 +1169,79 @@ private Q_SLOTS:
     }
 
     // Save while a save runs is not dropped: it says so and saves the latest state after it.
-    // Save, Open, New and close, asked for while an autosave is under way, wait for it behind a
-    // modal progress dialog that says so. Its Cancel cancels the action, never the autosave:
-    // that one completes, and its copy is a whole project.
-    void fileActionsWaitForAutosave_data()
+    // An autosave writes a recovery copy, never the project's file: the window stays modified,
+    // closing or opening another project asks, Discard leaves the file as it was last saved,
+    // and whatever the answer the copy goes (the work is in the file, or was given up).
+    void autosaveLeavesTheFileUntilSaved_data()
     {
         QTest::addColumn<QString>("action");
-        QTest::addColumn<bool>("cancel");
-        for (const char* a : {"save", "open", "new", "close"}) {
-            QTest::newRow(qPrintable(QStringLiteral("%1, waits").arg(QLatin1String(a))))
-                << QString::fromLatin1(a) << false;
-            QTest::newRow(qPrintable(QStringLiteral("%1, cancelled").arg(QLatin1String(a))))
-                << QString::fromLatin1(a) << true;
-        }
+        QTest::addColumn<int>("answer"); // to the unsaved-changes question
+        QTest::newRow("close, discard") << QStringLiteral("close") << int(QMessageBox::Discard);
+        QTest::newRow("close, save") << QStringLiteral("close") << int(QMessageBox::Save);
+        QTest::newRow("open, discard") << QStringLiteral("open") << int(QMessageBox::Discard);
+        QTest::newRow("new, discard") << QStringLiteral("new") << int(QMessageBox::Discard);
+        QTest::newRow("save") << QStringLiteral("save") << int(QMessageBox::NoButton);
     }
-    void fileActionsWaitForAutosave()
+    void autosaveLeavesTheFileUntilSaved()
     {
         QFETCH(QString, action);
-        QFETCH(bool, cancel);
-        const QString path = g_home->filePath(QStringLiteral("during-autosave.ugproj"));
-        const QString other = g_home->filePath(QStringLiteral("other-during-autosave.ugproj"));
+        QFETCH(int, answer);
+        const QString path = g_home->filePath(QStringLiteral("autosaved.ugproj"));
+        const QString other = g_home->filePath(QStringLiteral("other-autosaved.ugproj"));
         QFile::remove(path);
-        QVERIFY(core::ProjectStore::save(*project(), other).ok);
-        {
+        QFile::remove(other);
+        setOpacity(0.8f);
+        for (const QString& file : {other, path}) { // both in the recent files
             QSignalSpy first(m_window.get(), &ui::MainWindow::projectSaved);
-            QVERIFY(m_window->saveTo(path));
+            QVERIFY(m_window->saveTo(file));
             QVERIFY(first.wait(10000));
         }
+        QTRY_VERIFY(!m_window->isWindowModified());
         setOpacity(0.3f);
-        stack()->setClean(); // no unsaved-changes prompt; the autosave has a change to write
-        const QPointer<core::Project> before = project();
         core::Autosaver* autosaver = m_window->autosaver();
         QSignalSpy autosaved(autosaver, &core::Autosaver::saved);
-        QSignalSpy failed(autosaver, &core::Autosaver::failed);
-        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
-        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
-        // The autosave into the project's file stays under way while another connection holds
-        // the file's lock (SQLite waits for it), until the wait's dialog has been seen.
-        sqlite3* lock = nullptr;
-        QCOMPARE(sqlite3_open(QFile::encodeName(path).constData(), &lock), SQLITE_OK);
-        auto closeLock = qScopeGuard([&lock] {
-            if (lock) {
-                sqlite3_exec(lock, "COMMIT", nullptr, nullptr, nullptr);
-                sqlite3_close(lock);
-                lock = nullptr;
-            }
-        });
-        QCOMPARE(sqlite3_exec(lock, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
         autosaver->saveNow();
-        QVERIFY(autosaver->isSaving());
-        bool seen = false, modal = false, saysWhy = false;
-        QTimer poll;
-        connect(&poll, &QTimer::timeout, this, [&] {
-            auto* d = m_window->findChild<QProgressDialog*>(QStringLiteral("autosaveWait"));
-            if (seen || !d || !d->isVisible())
-                return;
-            seen = true;
-            modal = d->isModal() || d->windowModality() != Qt::NonModal;
-            saysWhy = d->labelText().contains(QLatin1String("autosave"));
-            if (cancel)
-                QTest::keyClick(d, Qt::Key_Escape);
-            closeLock.dismiss();
-            sqlite3_exec(lock, "COMMIT", nullptr, nullptr, nullptr);
-            sqlite3_close(lock);
-            lock = nullptr;
+        QVERIFY(autosaved.wait(10000));
+        const QString copy = autosaver->recoveryPath();
+        QCOMPARE(autosaved.first().at(0).toString(), copy);
+        QCOMPARE(core::Autosaver::originOf(copy), QFileInfo(path).absoluteFilePath());
+        QCOMPARE(savedOpacity(path), 0.8f); // the file is as it was saved
+        QCOMPARE(savedOpacity(copy), 0.3f);
+        QVERIFY(m_window->isWindowModified());
+        bool asked = false;
+        answerDialogWhenShown<QMessageBox>([&asked, answer](QMessageBox* box) {
+            asked = true;
+            box->button(QMessageBox::StandardButton(answer))->click();
         });
-        poll.start(20);
         if (action == QLatin1String("new"))
             answerDialogWhenShown<ui::NewProjectDialog>([](ui::NewProjectDialog* d) { d->accept(); });
-        bool result = true;
-        if (action == QLatin1String("save"))
-            result = m_window->saveTo(path);
-        else if (action == QLatin1String("open"))
-            result = m_window->openFile(other);
-        else if (action == QLatin1String("new")) {
-            m_window->action(QStringLiteral("actionNew"))->trigger();
-            result = !before; // the new project replaced it
-        } else {
-            result = m_window->close();
-        }
-        poll.stop();
-        QVERIFY(seen);
-        QVERIFY(modal);
-        QVERIFY(saysWhy);
-        QVERIFY(autosaved.count() == 1 || autosaved.wait(10000));
-        QCOMPARE(failed.count(), 0);
-        QCOMPARE(autosaved.first().at(0).toString(), path);
-        QCOMPARE(result, !cancel);
-        if (cancel) {
-            // Nothing of the action happened; the autosave wrote the edit.
-            QVERIFY(before);
-            QVERIFY(m_window->isVisible());
-            QVERIFY(!m_window->io()->isBusy());
-            QCOMPARE(saved.count() + opened.count(), 0);
-            QCOMPARE(savedOpacity(path), 0.3f);
-        } else if (action == QLatin1String("save")) {
-            // After the autosave's commit into the same file: not refused as changed elsewhere.
-            QVERIFY(saved.count() == 1 || saved.wait(10000));
-            QCOMPARE(savedOpacity(path), 0.3f);
+        QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        if (action == QLatin1String("save")) {
+            QVERIFY(m_window->saveTo(path));
+            QVERIFY(saved.wait(10000));
         } else if (action == QLatin1String("open")) {
+            QAction* recent = nullptr; // File > Open Recent > other-autosaved.ugproj
+            for (QAction* a : m_window->findChildren<QAction*>())
+                if (a->toolTip() == other)
+                    recent = a;
+            QVERIFY(recent);
+            recent->trigger();
             QVERIFY(opened.count() == 1 || opened.wait(10000));
-            QCOMPARE(project()->filePath(), other);
-        } else if (action == QLatin1String("close")) {
-            QVERIFY(!m_window->isVisible());
+        } else if (action == QLatin1String("new")) {
+            m_window->action(QStringLiteral("actionNew"))->trigger();
+        } else {
+            m_window->close();
+            if (answer == int(QMessageBox::Save)) // the close comes back once saved
+                QVERIFY(saved.count() == 1 || saved.wait(10000));
+            QTRY_VERIFY(!m_window->isVisible());
         }
+        QCOMPARE(asked, action != QLatin1String("save"));
+        const bool kept = action == QLatin1String("save") || answer == int(QMessageBox::Save);
+        QCOMPARE(savedOpacity(path), kept ? 0.3f : 0.8f);
+        QTRY_VERIFY(!QFileInfo::exists(copy));
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".origin")));
+        QVERIFY(!core::Autosaver::recoverableFiles().contains(copy));
     }
 
     void saveDuringSaveIsQueued()
