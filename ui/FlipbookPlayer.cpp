@@ -33,18 +33,25 @@ bool FlipbookPlayer::play(double fps, const std::vector<int>& holds, int firstFr
     stop();
     if (holds.empty() || firstFrame < 0 || lastFrame >= int(holds.size()) || firstFrame > lastFrame || !(fps > 0))
         return false;
+    // The exposures of one pass: the drawings first..last, each for its hold; a ping-pong comes
+    // back through the drawings between them, each again for its whole hold, so that the turn
+    // shows the end drawings for their holds once, not twice (a pass of exposures reversed
+    // would run the last drawing's hold out and back in).
     m_numberToFrame.clear();
-    int firstNumber = 0, lastNumber = 0;
-    for (int i = 0; i < int(holds.size()); ++i) {
-        if (i == firstFrame)
-            firstNumber = int(m_numberToFrame.size()) + 1;
+    auto expose = [&](int i) {
         for (int h = 0; h < std::max(1, holds[std::size_t(i)]); ++h)
             m_numberToFrame.push_back(i);
-        if (i == lastFrame)
-            lastNumber = int(m_numberToFrame.size());
-    }
+    };
+    for (int i = firstFrame; i <= lastFrame; ++i)
+        expose(i);
+    if (mode == core::Flipbook::Mode::PingPong)
+        for (int i = lastFrame - 1; i > firstFrame; --i)
+            expose(i);
+    const core::Flipbook::Mode timing = mode == core::Flipbook::Mode::PingPong
+                                            ? core::Flipbook::Mode::Loop
+                                            : mode; // the way back is in the list
     try {
-        m_book = std::make_unique<core::Flipbook>(fps, firstNumber, lastNumber, mode);
+        m_book = std::make_unique<core::Flipbook>(fps, 1, int(m_numberToFrame.size()), timing);
     } catch (const std::exception&) {
         return false;
     }

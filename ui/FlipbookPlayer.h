@@ -53,7 +53,7 @@ private:
     QTimer* m_timer;
     bool m_timerEnabled = true;
     std::unique_ptr<core::Flipbook> m_book;
-    std::vector<int> m_numberToFrame; // timeline number (from 1) - 1 -> shot index
+    std::vector<int> m_numberToFrame; // exposure of the pass (from 1) - 1 -> shot index
     qint64 m_lastShown = -1;
     int m_current = -1;
     std::function<bool(int)> m_ready;

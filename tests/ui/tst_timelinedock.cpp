@@ -338,6 +338,18 @@ private Q_SLOTS:
         }
         QCOMPARE(shown, (QList<int>{0, 1, 2, 1, 0}));
         player->stop();
+        // Held drawings at the turn of a ping-pong: each end drawing for its hold, once.
+        const qint64 start2 = now;
+        QList<int> perSlot;
+        QVERIFY(player->play(24.0, {2, 1, 2}, 0, 2, core::Flipbook::Mode::PingPong));
+        perSlot << player->currentFrame();
+        for (int k = 1; k <= 9; ++k) {
+            now = start2 + k * slot + 10;
+            player->tick();
+            perSlot << player->currentFrame();
+        }
+        QCOMPARE(perSlot, (QList<int>{0, 0, 1, 2, 2, 1, 0, 0, 1, 2}));
+        player->stop();
         // Through the window: the flipbook shows frames from its cache.
         player->setClock({});
         player->setTimerEnabled(true);
