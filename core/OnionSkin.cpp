@@ -61,7 +61,15 @@ void OnionSkin::compose(sim::Image& live, const std::vector<std::pair<const sim:
 {
     const std::size_t cells = std::size_t(live.width) * std::size_t(live.height);
     const int lc = live.channels;
-    for (const auto& [img, f] : neighbours) {
+    // Over the live frame, each neighbour covers what was laid before it: the farthest go
+    // first, so the nearest (the most opaque, the one an animator times against) lies on top,
+    // however the list is ordered. (Under, the tinted glasses multiply: any order is the same.)
+    std::vector<std::pair<const sim::Image*, OnionFrame>> order = neighbours;
+    if (s.over)
+        std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+            return std::abs(a.second.offset) > std::abs(b.second.offset);
+        });
+    for (const auto& [img, f] : order) {
         if (!img || img->width != live.width || img->height != live.height)
             continue;
         const int nc = img->channels;

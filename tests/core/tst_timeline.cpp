@@ -128,6 +128,22 @@ private Q_SLOTS:
         const sim::Image blank = solid(1, 1, 1.f, 1.f, 1.f);
         OnionSkin::compose(live3, {{&blank, f}}, s);
         QCOMPARE(live3.at(0, 0, 1), 0.4f);
+        // Over, the nearest neighbour lies on top of the farther ones, whatever the list's order
+        // (frames() lists the nearest first): the farthest is blended first.
+        const sim::Image dark = solid(1, 1, 0.f, 0.f, 0.f);
+        const OnionFrame near{4, -1, 0.5f, s.pastTint}, far{3, -2, 0.5f, {0.f, 1.f, 0.f}};
+        for (const bool nearFirst : {true, false}) {
+            sim::Image px = solid(1, 1, 0.2f, 0.2f, 0.2f);
+            if (nearFirst)
+                OnionSkin::compose(px, {{&dark, near}, {&dark, far}}, s);
+            else
+                OnionSkin::compose(px, {{&dark, far}, {&dark, near}}, s);
+            // far: 0.2 -> (0.1, 0.6, 0.1); then near (red): (0.55, 0.3, 0.05)
+            QVERIFY2(qAbs(px.at(0, 0, 0) - 0.55f) < 1e-6f,
+                     nearFirst ? "near listed first" : "far listed first");
+            QVERIFY(qAbs(px.at(0, 0, 1) - 0.3f) < 1e-6f);
+            QVERIFY(qAbs(px.at(0, 0, 2) - 0.05f) < 1e-6f);
+        }
     }
 
     void onionSettingsAreChecked()
