@@ -1714,6 +1714,18 @@ ProjectStore::Result ProjectStore::save(const DocumentSnapshot& doc, const QStri
             guard.keep = true;
             if (!journalAside.isEmpty())
                 QFile::remove(journalAside);
+            // The rename is durable only once the folder's entry is on disk: a power cut
+            // before that could bring back the old file, or none, after "Saved". (A file
+            // system that cannot sync a folder says EINVAL: it has nothing more to do.)
+            const QByteArray folder = QFile::encodeName(QFileInfo(dest).absolutePath());
+            const int dir = ::open(folder.constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+            if (dir < 0 || (::fsync(dir) != 0 && errno != EINVAL && errno != ENOTSUP)) {
+                const QString why = QString::fromLocal8Bit(std::strerror(errno));
+                if (dir >= 0)
+                    ::close(dir);
+                fail(tr("%1: saved, but its folder could not be synchronised to disk: %2").arg(path, why));
+            }
+            ::close(dir);
         }
     });
 }
