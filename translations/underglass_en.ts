@@ -96,6 +96,13 @@
             <numerusform>The undo history reached its %1 MiB budget (Edit &gt; Undo Memory Budget): the oldest %n steps can no longer be undone</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
+        <translation>
+            <numerusform>%n older autosaved copy is kept for the next start; Discard deletes it too.</numerusform>
+            <numerusform>%n older autosaved copies are kept for the next start; Discard deletes them too.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::RippleDiffDialog</name>

@@ -1654,6 +1654,10 @@
         <source>%1: cannot move the journal %2 aside: %3</source>
         <translation>%1 : impossible de mettre le journal %2 de côté : %3</translation>
     </message>
+    <message>
+        <source>%1: saved, but its folder could not be synchronised to disk: %2</source>
+        <translation>%1 : enregistré, mais son dossier n&apos;a pas pu être synchronisé sur le disque : %2</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Resimulator</name>
@@ -4189,8 +4193,15 @@ Tout ce qui précède se trouve dans %2.</translation>
         <translation>Le flipbook attend que le dessin %1 soit composé</translation>
     </message>
     <message>
-        <source>Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved at %2? The file itself is as it was last saved.</source>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? The file itself is as it was last saved.</source>
         <translation>Underglass ne s&apos;est pas fermé normalement la dernière fois. Récupérer les modifications non enregistrées de %1, enregistrées automatiquement le %2 ? Le fichier lui-même est tel qu&apos;il a été enregistré pour la dernière fois.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
+        <translation>
+            <numerusform>%n copie automatique plus ancienne est gardée pour le prochain démarrage ; Abandonner la supprime aussi.</numerusform>
+            <numerusform>%n copies automatiques plus anciennes sont gardées pour le prochain démarrage ; Abandonner les supprime aussi.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

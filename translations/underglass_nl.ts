@@ -1654,6 +1654,10 @@
         <source>%1: cannot move the journal %2 aside: %3</source>
         <translation>%1: kan het journaal %2 niet opzij zetten: %3</translation>
     </message>
+    <message>
+        <source>%1: saved, but its folder could not be synchronised to disk: %2</source>
+        <translation>%1: opgeslagen, maar de map kon niet met de schijf worden gesynchroniseerd: %2</translation>
+    </message>
 </context>
 <context>
     <name>ug::core::Resimulator</name>
@@ -4189,8 +4193,15 @@ Alles tot dat moment staat in %2.</translation>
         <translation>Het flipboek wacht tot tekening %1 is samengesteld</translation>
     </message>
     <message>
-        <source>Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved at %2? The file itself is as it was last saved.</source>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? The file itself is as it was last saved.</source>
         <translation>Underglass is de vorige keer niet normaal afgesloten. De niet-opgeslagen wijzigingen in %1 herstellen, automatisch opgeslagen op %2? Het bestand zelf is zoals het het laatst is opgeslagen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
+        <translation>
+            <numerusform>%n oudere automatische kopie wordt bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
+            <numerusform>%n oudere automatische kopieën worden bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

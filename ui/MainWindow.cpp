@@ -1319,15 +1319,20 @@ void MainWindow::offerRecovery()
     const QString newest = files.first();
     const QString origin = core::Autosaver::originOf(newest);
     const QString when = QLocale().toString(QFileInfo(newest).lastModified(), QLocale::ShortFormat);
-    const auto answer = QMessageBox::question(
-        this, tr("Recover work"),
+    QString question =
         origin.isEmpty()
             ? tr("Underglass did not close normally last time. Recover the work autosaved at %1?").arg(when)
-            : tr("Underglass did not close normally last time. Recover the unsaved changes to %1 autosaved "
-                 "at "
-                 "%2? The file itself is as it was last saved.")
-                  .arg(QDir::toNativeSeparators(origin), when),
-        QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
+            : tr("Underglass did not close normally last time. Recover the unsaved changes to %1, "
+                 "autosaved at %2? The file itself is as it was last saved.")
+                  .arg(QDir::toNativeSeparators(origin), when);
+    // Older copies (of sessions that also ended so) are offered at the next start, one by one.
+    if (files.size() > 1)
+        question += QLatin1Char(' ') +
+                    tr("%n older autosaved copies are kept for the next start; Discard deletes them too.",
+                       nullptr, int(files.size()) - 1);
+    const auto answer =
+        QMessageBox::question(this, tr("Recover work"), question,
+                              QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
     if (answer == QMessageBox::Discard) {
         for (const QString& f : files)
             core::Autosaver::removeCopy(f);
