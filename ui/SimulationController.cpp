@@ -848,7 +848,8 @@ void SimulationController::run()
                 for (int l = 0; l < m_sim->layerCount() && !simActive; ++l)
                     simActive = !m_sim->stepper(l).activeTiles().empty();
             }
-            if (simActive && now >= nextTick && !m_holdSteps.load() && !m_stillFrame.load()) {
+            if (simActive && now >= nextTick && !m_holdSteps.load() && !m_stillFrame.load() &&
+                m_syncWaiting.load() == 0) {
                 const double dt = m_stepDt.load();
                 try {
                     m_sim->step(dt);
@@ -874,7 +875,10 @@ void SimulationController::run()
         bool composite = false;
         {
             std::lock_guard lock(m_mutex);
-            composite = m_sim && m_needComposite && (strokeEnded || Clock::now() - lastComposite >= compositeInterval);
+            // The GUI thread waiting for a task (a frame change, a save) goes first: the picture
+            // follows on the next round, after the task.
+            composite = m_sim && m_needComposite && m_syncWaiting.load() == 0 &&
+                        (strokeEnded || Clock::now() - lastComposite >= compositeInterval);
             if (!m_sim)
                 m_needComposite = false;
         }
@@ -917,11 +921,13 @@ bool SimulationController::runSync(const std::function<void(std::unique_ptr<core
 {
     auto done = std::make_shared<std::promise<void>>();
     std::future<void> f = done->get_future();
-    post([task, done](std::unique_ptr<core::FrameSimulation>& sim) {
+    ++m_syncWaiting; // the worker composites after this, not before
+    post([this, task, done](std::unique_ptr<core::FrameSimulation>& sim) {
         try {
             task(sim);
         } catch (...) {
         }
+        --m_syncWaiting;
         done->set_value();
     });
     f.wait(); // the worker never waits on the GUI, and a step is short
@@ -1375,9 +1381,11 @@ bool SimulationController::keepRehearsal()
 {
     if (!m_rehearsing)
         return false;
-    flushFinished(); // the strokes rehearsed so far, their layer changes with them
+    // One wait for the worker: its states after everything posted so far, then the strokes it
+    // finished meanwhile (their layer changes go with the rehearsal).
     core::Id frameId = 0;
     std::vector<sim::CanvasState> states = liveStates(&frameId);
+    deliverFinished();
     m_rehearsing = false;
     post([this](std::unique_ptr<core::FrameSimulation>&) { m_recRehearsalMark = -1; });
     core::Project* p = m_project;

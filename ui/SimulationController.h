@@ -279,6 +279,7 @@ private:
     // GUI thread: the last contact of each stroke that a recording can hold (onContact).
     std::unordered_map<quint64, input::Contact> m_recordable;
     std::atomic<int> m_pendingDeliveries{0};
+    std::atomic<int> m_syncWaiting{0}; // runSync() calls the GUI thread is blocked in
 
     // Recording (the ids are the GUI's view; the buffer and writer belong to the worker).
     core::Id m_recordShotId = 0, m_recordFrameId = 0;

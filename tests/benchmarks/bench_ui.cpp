@@ -11,6 +11,10 @@
 //
 // "--keep [seconds]": rehearses the stroke for that long, lifts it and keeps the rehearsal while
 // the wet paint still flows, and prints how long Keep Rehearsal held the window's thread.
+//
+// "--leave [seconds]": paints the stroke for that long on the first of two frames, lifts it,
+// and goes to the other frame while the wet paint still flows; prints how long the change
+// held the window's thread (the live paint is committed into the frame it leaves).
 #include <ui/CanvasView.h>
 #include <ui/MainWindow.h>
 #include <ui/ProjectSession.h>
@@ -18,6 +22,7 @@
 
 #include <core/Project.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
@@ -100,7 +105,8 @@ int main(int argc, char** argv)
     QApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("UnderglassBench"));
     const bool frames = argc > 2 && qstrcmp(argv[1], "--frames") == 0;
-    const bool keep = argc > 1 && qstrcmp(argv[1], "--keep") == 0;
+    const bool leave = argc > 1 && qstrcmp(argv[1], "--leave") == 0;
+    const bool keep = leave || (argc > 1 && qstrcmp(argv[1], "--keep") == 0);
     const double seconds = argc > 1 && !frames && !keep
                                ? std::max(1.0, std::atof(argv[1]))
                                : (keep && argc > 2 ? std::max(0.5, std::atof(argv[2])) : (keep ? 2.0 : 5.0));
@@ -137,8 +143,14 @@ int main(int argc, char** argv)
         QApplication::sendEvent(canvas->inputWindow(), &e);
     };
     QTimer strokeTimer;
-    if (keep)
+    if (leave) {
+        window.action(QStringLiteral("actionBlankFrame"))->trigger();
+        sim->waitForIdle();
+        window.session()->setFrameIndex(0);
+        sim->waitForIdle();
+    } else if (keep) {
         sim->startRehearsal();
+    }
     if (stroke) {
         send(QEvent::MouseButtonPress, posAt(0.0));
         QObject::connect(&strokeTimer, &QTimer::timeout,
@@ -170,6 +182,17 @@ int main(int argc, char** argv)
         QTest::qWait(300); // the paint flows on
         QElapsedTimer call;
         call.start();
+        if (leave) {
+            window.session()->setFrameIndex(1);
+            const double ms = call.nsecsElapsed() / 1e6;
+            sim->waitForIdle(10000);
+            if (window.session()->frameIndex() != 1) {
+                std::fprintf(stderr, "bench_ui: the frame did not change\n");
+                return 1;
+            }
+            std::printf("BENCH ui.frames.leave_wet_ms %.1f ms\n", ms);
+            return 0;
+        }
         const bool kept = sim->keepRehearsal();
         const double ms = call.nsecsElapsed() / 1e6;
         sim->waitForIdle(10000);
