@@ -30,6 +30,11 @@ public:
     int present(std::int64_t nowUs);
     // The frame present() would show at nowUs, without showing it.
     int dueAt(std::int64_t nowUs) const { return frameAt(nowUs - m_startUs); }
+    // When the slot that holds nowUs began.
+    std::int64_t slotStartUs(std::int64_t nowUs) const
+    {
+        return m_startUs + deadlineUs(slotAt(nowUs - m_startUs));
+    }
     // Playback stood still for `us` (waiting for a frame): every later deadline moves by as
     // much, so the frame due when it stopped is due again now, for its whole slot.
     void delay(std::int64_t us);

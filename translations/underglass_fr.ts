@@ -3179,6 +3179,13 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::FlipbookCache</name>
+    <message>
+        <source>the frame composited to nothing</source>
+        <translation>la composition de l&apos;image n&apos;a rien donné</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::FootprintPreview</name>
     <message>
         <source>%1 mm in %2 mm</source>
@@ -4202,6 +4209,10 @@ Tout ce qui précède se trouve dans %2.</translation>
             <numerusform>%n copie automatique plus ancienne est gardée pour le prochain démarrage ; Abandonner la supprime aussi.</numerusform>
             <numerusform>%n copies automatiques plus anciennes sont gardées pour le prochain démarrage ; Abandonner les supprime aussi.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The flipbook stopped: drawing %1 could not be composited: %2</source>
+        <translation>Le flipbook s&apos;est arrêté : le dessin %1 n&apos;a pas pu être composé : %2</translation>
     </message>
 </context>
 <context>

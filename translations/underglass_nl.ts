@@ -3179,6 +3179,13 @@
     </message>
 </context>
 <context>
+    <name>ug::ui::FlipbookCache</name>
+    <message>
+        <source>the frame composited to nothing</source>
+        <translation>het samenstellen van het beeld leverde niets op</translation>
+    </message>
+</context>
+<context>
     <name>ug::ui::FootprintPreview</name>
     <message>
         <source>%1 mm in %2 mm</source>
@@ -4202,6 +4209,10 @@ Alles tot dat moment staat in %2.</translation>
             <numerusform>%n oudere automatische kopie wordt bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
             <numerusform>%n oudere automatische kopieën worden bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The flipbook stopped: drawing %1 could not be composited: %2</source>
+        <translation>Het flipboek is gestopt: tekening %1 kon niet worden samengesteld: %2</translation>
     </message>
 </context>
 <context>

@@ -133,45 +133,69 @@ void FlipbookCache::fill(int first, int last)
     m_wantLast = last;
     m_wantedCached = 0;
     const core::ProjectSettings settings = m_project->settings();
-    QPointer<FlipbookCache> self(this);
     for (int i = first; i <= last; ++i) {
         const core::Id id = s->frames[std::size_t(i)].id;
-        if (m_images.contains(id)) {
+        if (m_images.contains(id))
             ++m_wantedCached;
-            continue;
-        }
-        if (m_requested.contains(id))
-            continue;
-        const quint64 serial = ++m_serial;
-        m_requested.insert(id, serial);
-        core::Shot one = FrameRenderer::oneFrameShot(*s, i);
-        m_renderer->post([self, settings, one = std::move(one), id, serial, config = m_config,
-                          display = m_display, view = m_view](FrameRenderer& r) {
-            QImage img = FrameRenderer::toDisplay(r.composite(settings, one, 0), config.get(), display, view);
-            QMetaObject::invokeMethod(
-                self.data(),
-                [self, img = std::move(img), id, serial] {
-                    if (!self || self->m_requested.value(id) != serial)
-                        return; // cleared, or the paint changed and was asked for again meanwhile
-                    self->m_requested.remove(id);
-                    self->m_images.insert(id, img);
-                    const int index = self->indexOf(id);
-                    if (!self->m_countValid) {
-                        // The frames moved since the count: once per frame edit, not per frame.
-                        self->m_wantedCached = 0;
-                        for (int k = self->m_wantFirst; k <= self->m_wantLast; ++k)
-                            self->m_wantedCached += self->contains(k) ? 1 : 0;
-                        self->m_countValid = true;
-                    } else if (index >= self->m_wantFirst && index <= self->m_wantLast) {
-                        ++self->m_wantedCached;
-                    }
-                    Q_EMIT self->frameCached(index);
-                    Q_EMIT self->progress(self->m_wantedCached, self->m_wantLast - self->m_wantFirst + 1);
-                },
-                Qt::QueuedConnection);
-        });
+        else if (!m_requested.contains(id))
+            post(*s, i, settings);
     }
     m_countValid = true;
+}
+
+void FlipbookCache::request(int frameIndex)
+{
+    const core::Shot* s = m_project ? m_project->shot(m_shotId) : nullptr;
+    if (!s || frameIndex < 0 || frameIndex >= int(s->frames.size()))
+        return;
+    const core::Id id = s->frames[std::size_t(frameIndex)].id;
+    if (!m_images.contains(id) && !m_requested.contains(id))
+        post(*s, frameIndex, m_project->settings());
+}
+
+void FlipbookCache::post(const core::Shot& s, int frameIndex, const core::ProjectSettings& settings)
+{
+    const core::Id id = s.frames[std::size_t(frameIndex)].id;
+    const quint64 serial = ++m_serial;
+    m_requested.insert(id, serial);
+    core::Shot one = FrameRenderer::oneFrameShot(s, frameIndex);
+    QPointer<FlipbookCache> self(this);
+    m_renderer->post([self, settings, one = std::move(one), id, serial, config = m_config,
+                      display = m_display, view = m_view](FrameRenderer& r) {
+        QImage img;
+        QString error;
+        try {
+            img = FrameRenderer::toDisplay(r.composite(settings, one, 0), config.get(), display, view);
+        } catch (const std::exception& e) {
+            error = QString::fromUtf8(e.what());
+        }
+        QMetaObject::invokeMethod(
+            self.data(),
+            [self, img = std::move(img), error, id, serial] {
+                if (!self || self->m_requested.value(id) != serial)
+                    return; // cleared, or the paint changed and was asked for again meanwhile
+                self->m_requested.remove(id);
+                const int index = self->indexOf(id);
+                if (!error.isEmpty() || img.isNull()) {
+                    Q_EMIT self->frameFailed(index,
+                                             error.isEmpty() ? tr("the frame composited to nothing") : error);
+                    return;
+                }
+                self->m_images.insert(id, img);
+                if (!self->m_countValid) {
+                    // The frames moved since the count: once per frame edit, not per frame.
+                    self->m_wantedCached = 0;
+                    for (int k = self->m_wantFirst; k <= self->m_wantLast; ++k)
+                        self->m_wantedCached += self->contains(k) ? 1 : 0;
+                    self->m_countValid = true;
+                } else if (index >= self->m_wantFirst && index <= self->m_wantLast) {
+                    ++self->m_wantedCached;
+                }
+                Q_EMIT self->frameCached(index);
+                Q_EMIT self->progress(self->m_wantedCached, self->m_wantLast - self->m_wantFirst + 1);
+            },
+            Qt::QueuedConnection);
+    });
 }
 
 } // namespace ug::ui

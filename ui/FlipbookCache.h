@@ -34,6 +34,9 @@ public:
     void setColorConfig(std::shared_ptr<const core::ColorConfig> config, const QString& display, const QString& view);
     // Renders frames first..last (shot indices) that are not cached yet, in order.
     void fill(int first, int last);
+    // Renders one frame if it is neither cached nor on its way (it was dropped since the
+    // fill: its paint changed, or the cache was cleared).
+    void request(int frameIndex);
     // Null when the frame is not cached (yet).
     QImage image(int frameIndex) const;
     bool contains(int frameIndex) const { return !image(frameIndex).isNull(); }
@@ -45,11 +48,14 @@ public:
 Q_SIGNALS:
     void frameCached(int frameIndex);
     void progress(int cached, int wanted);
+    // A frame could not be composited (asked for again, it is tried again).
+    void frameFailed(int frameIndex, const QString& message);
 
 private:
     void onLayersChanged(core::Id shotId);
     int indexOf(core::Id frameId);
     bool isWanted(core::Id frameId);
+    void post(const core::Shot& shot, int frameIndex, const core::ProjectSettings& settings);
 
     QPointer<core::Project> m_project;
     core::Id m_shotId = 0;

@@ -99,7 +99,7 @@ void FlipbookPlayer::tick()
             const int frame = m_numberToFrame[std::size_t(due - 1)];
             if (frame != m_current && !m_ready(frame)) {
                 m_awaited = frame;
-                m_waitSince = now;
+                m_waitSince = m_book->slotStartUs(now); // it gets its slot from the start
                 ++m_waits;
                 Q_EMIT waiting(frame);
                 return;

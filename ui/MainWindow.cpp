@@ -217,7 +217,23 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_player, &FlipbookPlayer::frameDue, this, &MainWindow::showFlipFrame);
     // A frame not composited yet is waited for, so that each frame is seen for its whole
     // exposure even while the cache fills; the status bar says why playback stands still.
-    m_player->setReady([this](int frameIndex) { return m_flipCache->contains(frameIndex); });
+    // A frame the cache dropped since the play began (its paint changed, the cache was
+    // cleared) is asked for again; one that cannot be composited stops the play.
+    m_player->setReady([this](int frameIndex) {
+        if (m_flipCache->contains(frameIndex))
+            return true;
+        m_flipCache->request(frameIndex);
+        return false;
+    });
+    connect(m_flipCache, &FlipbookCache::frameFailed, this, [this](int frameIndex, const QString& message) {
+        if (!m_player->isPlaying())
+            return;
+        m_player->stop();
+        statusBar()->showMessage(tr("The flipbook stopped: drawing %1 could not be composited: %2")
+                                     .arg(frameIndex + 1)
+                                     .arg(message),
+                                 10000);
+    });
     connect(m_flipCache, &FlipbookCache::frameCached, m_player, [this](int frameIndex) {
         if (frameIndex == m_player->awaitedFrame())
             m_player->tick();

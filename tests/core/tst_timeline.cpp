@@ -267,6 +267,7 @@ private Q_SLOTS:
         fb.start(t0);
         QCOMPARE(fb.present(t0 + 10), 1);
         QCOMPARE(fb.dueAt(t0 + slot + 10), 2);
+        QCOMPARE(fb.slotStartUs(t0 + slot + 10), t0 + slot);
         QCOMPARE(fb.shownFrames(), std::int64_t(1)); // dueAt shows nothing
         const std::int64_t stoodStill = 3 * slot + 500;
         fb.delay(stoodStill);

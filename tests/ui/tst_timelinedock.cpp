@@ -11,6 +11,7 @@
 #include <QPushButton>
 #include <QScopeGuard>
 #include <QSemaphore>
+#include <QStatusBar>
 
 #include <atomic>
 
@@ -406,7 +407,7 @@ private Q_SLOTS:
         QCOMPARE(waited, (QList<int>{2, -1}));
         QCOMPARE(player.awaitedFrame(), -1);
         const qint64 resumed = now;
-        now = resumed + slot - 30; // frame 2 keeps its whole slot
+        now = resumed + slot - 5; // frame 2 keeps its whole slot, from its start
         player.tick();
         QCOMPARE(shown, (QList<int>{0, 1, 2}));
         now = resumed + slot; // frame 3 is due and not ready
@@ -431,6 +432,33 @@ private Q_SLOTS:
         QCOMPARE(waited, QList<int>{1});
         player.stop();
         QCOMPARE(waited, (QList<int>{1, -1}));
+    }
+
+    // A frame the cache drops while the flipbook plays (its paint changed) is composited again
+    // when playback comes to it, instead of being waited for forever; one that cannot be
+    // composited stops the play and says why.
+    void flipbookRecoversDroppedFrames()
+    {
+        for (int i = 0; i < 3; ++i)
+            act("actionBlankFrame")->trigger();
+        session()->setFrameIndex(0);
+        QVERIFY(sim()->waitForIdle());
+        ui::FlipbookCache* cache = m_window->flipbookCache();
+        QTest::keyClick(m_window.get(), Qt::Key_Space);
+        QVERIFY(m_window->isFlipping());
+        QTRY_VERIFY_WITH_TIMEOUT(cache->isComplete(0, 3), 10000);
+        const core::Id shotId = session()->shotId(), frame2 = shot().frames[2].id,
+                       layer = shot().layers[0].id;
+        const sim::CanvasState keep = canvasOf(2, 0);
+        project()->setCanvas(shotId, frame2, layer, keep); // the same paint, but the image is dropped
+        QVERIFY(!cache->contains(2));
+        QTRY_VERIFY_WITH_TIMEOUT(cache->contains(2), 10000);
+        QVERIFY(m_window->isFlipping());
+        project()->setCanvas(shotId, frame2, layer, sim::CanvasState(8, 8, 1)); // not the canvas's size
+        QTRY_VERIFY_WITH_TIMEOUT(!m_window->isFlipping(), 10000);
+        const QString said = m_window->statusBar()->currentMessage();
+        QVERIFY2(said.contains(QLatin1String("drawing 3 could not be composited")), qPrintable(said));
+        project()->setCanvas(shotId, frame2, layer, keep);
     }
 
     void guideDrawnWhereInterpolated()
