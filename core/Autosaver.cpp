@@ -76,7 +76,20 @@ QString Autosaver::originOf(const QString& copy)
     QFile f(originFile(copy));
     if (!f.open(QIODevice::ReadOnly))
         return {};
-    return QString::fromUtf8(f.read(4096)).trimmed();
+    return QString::fromUtf8(f.readLine(8192)).trimmed();
+}
+
+bool Autosaver::originSavedSince(const QString& copy)
+{
+    QFile f(originFile(copy));
+    if (!f.open(QIODevice::ReadOnly))
+        return false;
+    const QFileInfo file(QString::fromUtf8(f.readLine(8192)).trimmed());
+    bool ok = false;
+    const qint64 then = f.readLine(64).trimmed().toLongLong(&ok);
+    if (!ok || !file.exists())
+        return false; // a file gone since has nothing newer to lose
+    return file.lastModified().toMSecsSinceEpoch() != then;
 }
 
 void Autosaver::removeCopy(const QString& copy)
@@ -110,23 +123,35 @@ void Autosaver::saveNow()
         if (!m_recoveryPath.isEmpty())
             discardRecovery(); // the project has another file since (Save As)
         QDir().mkpath(recoveryDirectory());
-        const QString base = file.isEmpty() ? QStringLiteral("untitled") : QFileInfo(file).completeBaseName();
-        m_recoveryPath = recoveryDirectory() + QStringLiteral("/%1-%2-%3.ugproj")
-                                                   .arg(base)
-                                                   .arg(QCoreApplication::applicationPid())
-                                                   .arg(QDateTime::currentMSecsSinceEpoch());
+        // Named after the file (its first 64 characters: the name stays well inside a file
+        // system's limit with what follows), so that a look into the folder says whose it is.
+        const QString base =
+            file.isEmpty() ? QStringLiteral("untitled") : QFileInfo(file).completeBaseName().left(64);
+        const QString copy = recoveryDirectory() + QStringLiteral("/%1-%2-%3.ugproj")
+                                                       .arg(base)
+                                                       .arg(QCoreApplication::applicationPid())
+                                                       .arg(QDateTime::currentMSecsSinceEpoch());
+        if (!file.isEmpty()) {
+            // The file, and when it was last saved: a copy older than the file's last save is
+            // of changes that were superseded (recovery says so).
+            const QFileInfo fi(file);
+            const QByteArray text =
+                file.toUtf8() + '\n' +
+                QByteArray::number(fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0) + '\n';
+            QFile origin(originFile(copy));
+            if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+                origin.write(text) != text.size() || !origin.flush()) {
+                Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
+                origin.close();
+                QFile::remove(origin.fileName());
+                return;
+            }
+        }
+        m_recoveryPath = copy;
         m_lock = std::make_unique<QLockFile>(m_recoveryPath + QStringLiteral(".lock"));
         m_lock->tryLock(0);
         m_copyValid = false;
         m_copyFor = file;
-        if (!file.isEmpty()) {
-            QFile origin(originFile(m_recoveryPath));
-            if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) || origin.write(file.toUtf8()) < 0 ||
-                !origin.flush()) {
-                Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
-                return;
-            }
-        }
     }
     const QString path = m_recoveryPath;
     m_pendingRevision = revision;
@@ -174,10 +199,10 @@ void Autosaver::cancelAndWait()
     m_watcher.waitForFinished();
 }
 
-void Autosaver::protectRecovered(const QString& oldCopy)
+void Autosaver::protectRecovered(const QString& oldCopy, bool sameFile)
 {
     m_oldRecovery = oldCopy;
-    m_recoveredOrigin = originOf(oldCopy);
+    m_recoveredOrigin = sameFile ? originOf(oldCopy) : QString();
     m_dirtyWithoutEdits = true;
     m_copyValid = false;
     saveNow();

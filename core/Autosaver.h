@@ -57,13 +57,18 @@ public:
     // this session now, without waiting for an edit, and `oldCopy` is deleted only once that
     // copy is written (a second crash before then still finds the old one). The new copy names
     // the file the old one did, until the work is saved.
-    void protectRecovered(const QString& oldCopy);
+    // sameFile false: the work is recovered apart from the file the old copy names (that file
+    // was saved since), and the new copy names none.
+    void protectRecovered(const QString& oldCopy, bool sameFile = true);
 
     static QString recoveryDirectory();
     // Recovery copies left by sessions that did not end normally.
     static QStringList recoverableFiles();
     // The project file a recovery copy was autosaved for; empty for an untitled project.
     static QString originOf(const QString& copy);
+    // Whether that file was saved again after the copy was begun (its changes were superseded,
+    // or the file was written by someone else since): recovering them over it would lose that.
+    static bool originSavedSince(const QString& copy);
     // Deletes a recovery copy and what goes with it (its lock and origin files).
     static void removeCopy(const QString& copy);
 

@@ -97,10 +97,10 @@
         </translation>
     </message>
     <message numerus="yes">
-        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
+        <source>%n older autosaved copies are offered at the next start.</source>
         <translation>
-            <numerusform>%n older autosaved copy is kept for the next start; Discard deletes it too.</numerusform>
-            <numerusform>%n older autosaved copies are kept for the next start; Discard deletes them too.</numerusform>
+            <numerusform>%n older autosaved copy is offered at the next start.</numerusform>
+            <numerusform>%n older autosaved copies are offered at the next start.</numerusform>
         </translation>
     </message>
 </context>

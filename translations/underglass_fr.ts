@@ -4203,16 +4203,24 @@ Tout ce qui précède se trouve dans %2.</translation>
         <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? The file itself is as it was last saved.</source>
         <translation>Underglass ne s&apos;est pas fermé normalement la dernière fois. Récupérer les modifications non enregistrées de %1, enregistrées automatiquement le %2 ? Le fichier lui-même est tel qu&apos;il a été enregistré pour la dernière fois.</translation>
     </message>
-    <message numerus="yes">
-        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
-        <translation>
-            <numerusform>%n copie automatique plus ancienne est gardée pour le prochain démarrage ; Abandonner la supprime aussi.</numerusform>
-            <numerusform>%n copies automatiques plus anciennes sont gardées pour le prochain démarrage ; Abandonner les supprime aussi.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The flipbook stopped: drawing %1 could not be composited: %2</source>
         <translation>Le flipbook s&apos;est arrêté : le dessin %1 n&apos;a pas pu être composé : %2</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally while %1 was open: changes to it were autosaved at %2, but the file has been saved since. Recover those changes as a separate, untitled project?</source>
+        <translation>Underglass ne s&apos;est pas fermé normalement pendant que %1 était ouvert : des modifications ont été enregistrées automatiquement le %2, mais le fichier a été enregistré depuis. Récupérer ces modifications dans un projet séparé, sans titre ?</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally while %1 was open: changes to it autosaved at %2 were never saved. Recover them? The file opened as it was last saved.</source>
+        <translation>Underglass ne s&apos;est pas fermé normalement pendant que %1 était ouvert : des modifications enregistrées automatiquement le %2 n&apos;ont jamais été enregistrées. Les récupérer ? Le fichier s&apos;est ouvert tel qu&apos;il a été enregistré pour la dernière fois.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n older autosaved copies are offered at the next start.</source>
+        <translation>
+            <numerusform>%n copie automatique plus ancienne sera proposée au prochain démarrage.</numerusform>
+            <numerusform>%n copies automatiques plus anciennes seront proposées au prochain démarrage.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -4203,16 +4203,24 @@ Alles tot dat moment staat in %2.</translation>
         <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? The file itself is as it was last saved.</source>
         <translation>Underglass is de vorige keer niet normaal afgesloten. De niet-opgeslagen wijzigingen in %1 herstellen, automatisch opgeslagen op %2? Het bestand zelf is zoals het het laatst is opgeslagen.</translation>
     </message>
-    <message numerus="yes">
-        <source>%n older autosaved copies are kept for the next start; Discard deletes them too.</source>
-        <translation>
-            <numerusform>%n oudere automatische kopie wordt bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
-            <numerusform>%n oudere automatische kopieën worden bewaard voor de volgende start; Verwerpen verwijdert die ook.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>The flipbook stopped: drawing %1 could not be composited: %2</source>
         <translation>Het flipboek is gestopt: tekening %1 kon niet worden samengesteld: %2</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally while %1 was open: changes to it were autosaved at %2, but the file has been saved since. Recover those changes as a separate, untitled project?</source>
+        <translation>Underglass is niet normaal afgesloten terwijl %1 open was: wijzigingen zijn automatisch opgeslagen op %2, maar het bestand is sindsdien opgeslagen. Die wijzigingen herstellen als een apart, naamloos project?</translation>
+    </message>
+    <message>
+        <source>Underglass did not close normally while %1 was open: changes to it autosaved at %2 were never saved. Recover them? The file opened as it was last saved.</source>
+        <translation>Underglass is niet normaal afgesloten terwijl %1 open was: wijzigingen die automatisch zijn opgeslagen op %2 zijn nooit opgeslagen. Herstellen? Het bestand is geopend zoals het het laatst is opgeslagen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n older autosaved copies are offered at the next start.</source>
+        <translation>
+            <numerusform>%n oudere automatische kopie wordt bij de volgende start aangeboden.</numerusform>
+            <numerusform>%n oudere automatische kopieën worden bij de volgende start aangeboden.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -351,6 +351,14 @@ MainWindow::MainWindow(QWidget* parent)
                 addRecentFile(path);
                 statusBar()->showMessage(tr("Opened %1").arg(QFileInfo(path).fileName()), 3000);
                 Q_EMIT projectOpened(path);
+                // Changes to this file that a session which did not close normally autosaved:
+                // offered now, not only when Underglass starts without a file.
+                const QString opened = QFileInfo(path).absoluteFilePath();
+                for (const QString& copy : core::Autosaver::recoverableFiles())
+                    if (core::Autosaver::originOf(copy) == opened) {
+                        QTimer::singleShot(0, this, [this, copy] { offerCopy(copy, 0, true); });
+                        break;
+                    }
             });
 
     QSettings settings;
@@ -1330,48 +1338,69 @@ bool MainWindow::saveTo(const QString& path)
 void MainWindow::offerRecovery()
 {
     const QStringList files = core::Autosaver::recoverableFiles();
-    if (files.isEmpty())
-        return;
-    const QString newest = files.first();
-    const QString origin = core::Autosaver::originOf(newest);
-    const QString when = QLocale().toString(QFileInfo(newest).lastModified(), QLocale::ShortFormat);
-    QString question =
-        origin.isEmpty()
-            ? tr("Underglass did not close normally last time. Recover the work autosaved at %1?").arg(when)
-            : tr("Underglass did not close normally last time. Recover the unsaved changes to %1, "
-                 "autosaved at %2? The file itself is as it was last saved.")
-                  .arg(QDir::toNativeSeparators(origin), when);
-    // Older copies (of sessions that also ended so) are offered at the next start, one by one.
-    if (files.size() > 1)
-        question += QLatin1Char(' ') +
-                    tr("%n older autosaved copies are kept for the next start; Discard deletes them too.",
-                       nullptr, int(files.size()) - 1);
+    if (!files.isEmpty())
+        offerCopy(files.first(), int(files.size()) - 1, false);
+}
+
+void MainWindow::offerCopy(const QString& copy, int older, bool justOpened)
+{
+    if (!QFileInfo::exists(copy) || !core::Autosaver::recoverableFiles().contains(copy))
+        return; // recovered or discarded meanwhile
+    const QString origin = core::Autosaver::originOf(copy);
+    // The file was saved after these changes were autosaved: recovering them over it would
+    // lose that save, so they come back as separate, untitled work.
+    const bool superseded = !origin.isEmpty() && core::Autosaver::originSavedSince(copy);
+    const QString when = QLocale().toString(QFileInfo(copy).lastModified(), QLocale::ShortFormat);
+    const QString file = QDir::toNativeSeparators(origin);
+    QString question;
+    if (origin.isEmpty())
+        question =
+            tr("Underglass did not close normally last time. Recover the work autosaved at %1?").arg(when);
+    else if (superseded)
+        question =
+            tr("Underglass did not close normally while %1 was open: changes to it were autosaved at %2, "
+               "but the file has been saved since. Recover those changes as a separate, untitled project?")
+                .arg(file, when);
+    else if (justOpened)
+        question =
+            tr("Underglass did not close normally while %1 was open: changes to it autosaved at %2 were "
+               "never saved. Recover them? The file opened as it was last saved.")
+                .arg(file, when);
+    else
+        question = tr("Underglass did not close normally last time. Recover the unsaved changes to %1, "
+                      "autosaved at %2? The file itself is as it was last saved.")
+                       .arg(file, when);
+    if (older > 0)
+        question +=
+            QLatin1Char(' ') + tr("%n older autosaved copies are offered at the next start.", nullptr, older);
     const auto answer =
         QMessageBox::question(this, tr("Recover work"), question,
                               QMessageBox::Yes | QMessageBox::No | QMessageBox::Discard, QMessageBox::Yes);
     if (answer == QMessageBox::Discard) {
-        for (const QString& f : files)
-            core::Autosaver::removeCopy(f);
+        core::Autosaver::removeCopy(copy); // this copy only: the others were not shown
         return;
     }
     if (answer != QMessageBox::Yes)
+        return; // kept: offered again next time
+    if (justOpened && !maybeSave([this, copy] { offerCopy(copy, 0, false); }))
         return;
     auto c = std::make_shared<QMetaObject::Connection>();
-    *c = connect(this, &MainWindow::projectOpened, this, [this, c, newest, origin](const QString& path) {
-        disconnect(*c);
-        if (path != newest)
-            return;
-        // Recovered work has no file yet: Save asks where (offering the file it came from),
-        // and closing asks first.
-        if (m_session->project())
-            m_session->project()->setFilePath(QString());
-        m_recoveredUnsaved = true;
-        m_recoveredOrigin = origin;
-        // The recovered copy goes once this session has written its own.
-        m_autosaver->protectRecovered(newest);
-        updateTitle();
-    });
-    openFile(newest);
+    *c = connect(this, &MainWindow::projectOpened, this,
+                 [this, c, copy, origin, superseded](const QString& path) {
+                     disconnect(*c);
+                     if (path != copy)
+                         return;
+                     // Recovered work has no file yet: Save asks where (offering the file it came from,
+                     // unless that was saved since), and closing asks first.
+                     if (m_session->project())
+                         m_session->project()->setFilePath(QString());
+                     m_recoveredUnsaved = true;
+                     m_recoveredOrigin = superseded ? QString() : origin;
+                     // The recovered copy goes once this session has written its own.
+                     m_autosaver->protectRecovered(copy, !superseded);
+                     updateTitle();
+                 });
+    openFile(copy);
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)

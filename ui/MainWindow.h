@@ -73,6 +73,9 @@ public:
     bool saveTo(const QString& path);
     // Asks about recovery copies left by a crashed session (called once at start).
     void offerRecovery();
+    // Offers the recovery copy `copy` (older: how many more wait for the next start);
+    // justOpened: its file was just opened.
+    void offerCopy(const QString& copy, int older, bool justOpened);
     // File > Record Session without the file dialog (tests, scripts); false with a message shown.
     bool startSessionRecording(const QString& path);
     bool stopSessionRecording();

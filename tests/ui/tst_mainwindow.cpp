@@ -1091,6 +1091,95 @@ private Q_SLOTS:
         answerNextMessageBox(QMessageBox::Discard);
     }
 
+    // Copies a crashed session left: opening the file they belong to offers them; a file saved
+    // after its copy was made gets them back as separate work; Discard deletes only the copy
+    // it asked about.
+    void recoveryCopiesOfferedWithTheirFile_data()
+    {
+        QTest::addColumn<QString>("how");
+        QTest::newRow("opening its file") << QStringLiteral("open");
+        QTest::newRow("opening its file, saved since") << QStringLiteral("saved since");
+        QTest::newRow("on start, discard keeps the older") << QStringLiteral("discard");
+    }
+    void recoveryCopiesOfferedWithTheirFile()
+    {
+        QFETCH(QString, how);
+        const QString dir = core::Autosaver::recoveryDirectory();
+        auto clearRecovery = [] { // the orphans; a live session's copy is its own to remove
+            for (const QString& f : core::Autosaver::recoverableFiles())
+                core::Autosaver::removeCopy(f);
+        };
+        clearRecovery();
+        auto cleanUp = qScopeGuard(clearRecovery);
+        QDir().mkpath(dir);
+        const QString file =
+            QFileInfo(g_home->filePath(QStringLiteral("crashed-with.ugproj"))).absoluteFilePath();
+        QFile::remove(file);
+        setOpacity(0.8f);
+        {
+            QSignalSpy saved(m_window.get(), &ui::MainWindow::projectSaved);
+            QVERIFY(m_window->saveTo(file));
+            QVERIFY(saved.wait(10000));
+        }
+        // What the crashed session's autosave left: the changes (opacity 0.3) and the origin.
+        setOpacity(0.3f);
+        const QString copy = dir + QStringLiteral("/crashed-with-1-2.ugproj");
+        QVERIFY(core::ProjectStore::save(*project(), copy).ok);
+        {
+            QFile f(copy + QStringLiteral(".origin"));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            const qint64 stamp =
+                how == QLatin1String("saved since") ? 1 : QFileInfo(file).lastModified().toMSecsSinceEpoch();
+            f.write(file.toUtf8() + '\n' + QByteArray::number(stamp) + '\n');
+        }
+        QString older;
+        if (how == QLatin1String("discard")) {
+            older = dir + QStringLiteral("/untitled-1-1.ugproj");
+            QVERIFY(core::ProjectStore::save(*project(), older).ok);
+            QFile f(older);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.setFileTime(QDateTime::currentDateTime().addSecs(-3600),
+                                  QFileDevice::FileModificationTime));
+        }
+        stack()->setClean();
+        m_window->newDefaultProject();
+        QString question;
+        const bool discard = how == QLatin1String("discard");
+        answerDialogWhenShown<QMessageBox>([&question, discard](QMessageBox* box) {
+            question = box->text();
+            box->button(discard ? QMessageBox::Discard : QMessageBox::Yes)->click();
+        });
+        QSignalSpy opened(m_window.get(), &ui::MainWindow::projectOpened);
+        if (discard) {
+            m_window->offerRecovery();
+            QVERIFY2(question.contains(QLatin1String("1 older autosaved cop")), qPrintable(question));
+            QVERIFY(!QFileInfo::exists(copy));
+            QVERIFY(QFileInfo::exists(older)); // not shown, not deleted
+            return;
+        }
+        QVERIFY(m_window->openFile(file));
+        QVERIFY(opened.wait(10000)); // the file
+        QTRY_VERIFY_WITH_TIMEOUT(!question.isEmpty(), 10000);
+        QVERIFY2(question.contains(QDir::toNativeSeparators(file)), qPrintable(question));
+        QCOMPARE(question.contains(QLatin1String("saved since")), how == QLatin1String("saved since"));
+        QTRY_VERIFY_WITH_TIMEOUT(opened.count() == 2, 10000); // then the copy
+        QCOMPARE(opened.last().at(0).toString(), copy);
+        QVERIFY(project()->filePath().isEmpty());
+        QVERIFY(m_window->isWindowModified());
+        const core::Layer* l =
+            project()->layer(m_window->session()->shotId(), m_window->session()->activeLayerId());
+        QVERIFY(l);
+        QCOMPARE(l->opacity, 0.3f);
+        QCOMPARE(savedOpacity(file), 0.8f);
+        // The session's own copy replaces the old one, naming the file only if it was not saved since.
+        QTRY_VERIFY_WITH_TIMEOUT(!QFileInfo::exists(copy), 10000);
+        const QStringList copies = QDir(dir).entryList({QStringLiteral("*.ugproj")});
+        QCOMPARE(copies.size(), 1);
+        QCOMPARE(core::Autosaver::originOf(dir + QLatin1Char('/') + copies.first()),
+                 how == QLatin1String("saved since") ? QString() : file);
+        answerNextMessageBox(QMessageBox::Discard);
+    }
+
     // "Save" in the unsaved-changes prompt saves, then carries out what the user asked for.
     void promptSaveThenCarriesOn_data()
     {
