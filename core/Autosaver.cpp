@@ -37,6 +37,7 @@ void Autosaver::setProject(Project* project)
     cancelAndWait();
     discardRecovery();
     m_project = project;
+    m_fileRevision = project ? project->revision() : 0; // as opened (or made: nothing to lose)
     m_copyValid = false;
     m_dirtyWithoutEdits = false;
 }
@@ -110,9 +111,10 @@ void Autosaver::saveNow()
     const QString file = m_project->filePath().isEmpty()
                              ? m_recoveredOrigin
                              : QFileInfo(m_project->filePath()).absoluteFilePath();
-    if (m_project->undoStack()->isClean() && !m_dirtyWithoutEdits) {
+    if (m_project->undoStack()->isClean() && revision == m_fileRevision && !m_dirtyWithoutEdits) {
         // Its file holds what it shows (or, untitled, there is nothing to lose): a copy of
         // this session's is of changes undone, and would only be offered after a crash.
+        // (Changes that are no undo step, paint drying and recordings, raise the revision.)
         if (!m_recoveryPath.isEmpty())
             discardRecovery();
         return;

@@ -53,6 +53,9 @@ public:
     // Deletes this session's recovery copy (after a normal save or close), and the recovered
     // copy protectRecovered() was given if it is still there.
     void discardRecovery();
+    // The project's file now holds the document as it was at `revision` (a save of it just
+    // succeeded): later changes, edits or not (drying, recordings), get a copy again.
+    void setFileRevision(quint64 revision) { m_fileRevision = revision; }
     // The project was recovered from `oldCopy` and has no file: it gets a recovery copy of
     // this session now, without waiting for an edit, and `oldCopy` is deleted only once that
     // copy is written (a second crash before then still finds the old one). The new copy names
@@ -83,6 +86,7 @@ private:
     QTimer m_timer;
     int m_intervalSeconds = 120;
     quint64 m_copyRevision = 0; // Project::revision() the recovery copy holds
+    quint64 m_fileRevision = 0; // Project::revision() the project's file holds (as opened or saved)
     bool m_copyValid = false;   // m_copyRevision means something
     quint64 m_pendingRevision = 0;
     bool m_dirtyWithoutEdits = false; // protectRecovered(): in no file but its copy, edits or not

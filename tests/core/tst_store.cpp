@@ -519,6 +519,7 @@ private Q_SLOTS:
         // document knows); then the copy is not needed.
         QVERIFY(ProjectStore::save(*p, file).ok);
         p->undoStack()->setClean();
+        saver.setFileRevision(p->revision()); // what the window tells it after a save
         saver.saveNow();
         QVERIFY(!saver.isSaving());
         QVERIFY(!QFileInfo::exists(copy));
@@ -526,6 +527,14 @@ private Q_SLOTS:
         QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".lock")));
         QVERIFY(ProjectStore::load(file, q).ok);
         QCOMPARE(firstShot(*q).frames[1].hold, 3);
+        // A change that is no undo step (a frame's recording, paint drying) gets a copy too.
+        p->setRecordedInput(s.id, s.frames[0].id, QByteArray("recorded"));
+        QVERIFY(!p->isModified());
+        saver.saveNow();
+        QVERIFY(saved.wait(10000));
+        QVERIFY(ProjectStore::load(saver.recoveryPath(), q).ok);
+        QCOMPARE(firstShot(*q).frames[0].recordedInput, QByteArray("recorded"));
+        saver.discardRecovery();
     }
 
     // Schema 3 files list every canvas channel: only older files may lack the dried impasto volume.
