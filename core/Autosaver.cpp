@@ -17,6 +17,12 @@ QString originFile(const QString& copy)
 {
     return copy + QStringLiteral(".origin");
 }
+// Beside a copy whose project's file holds all it has (saved since): kept by its live session
+// so that the next autosave only adds what changed, never offered for recovery.
+QString dormantFile(const QString& copy)
+{
+    return copy + QStringLiteral(".dormant");
+}
 } // namespace
 
 Autosaver::Autosaver(QObject* parent) : QObject(parent)
@@ -66,7 +72,10 @@ QStringList Autosaver::recoverableFiles()
         lock.setStaleLockTime(0);
         if (lock.tryLock(0)) {
             lock.unlock();
-            out << fi.absoluteFilePath();
+            if (QFileInfo::exists(dormantFile(fi.absoluteFilePath())))
+                removeCopy(fi.absoluteFilePath()); // its file held everything: nothing to recover
+            else
+                out << fi.absoluteFilePath();
         }
     }
     return out;
@@ -98,6 +107,7 @@ void Autosaver::removeCopy(const QString& copy)
     QFile::remove(copy);
     QFile::remove(copy + QStringLiteral(".lock"));
     QFile::remove(originFile(copy));
+    QFile::remove(dormantFile(copy));
 }
 
 void Autosaver::saveNow()
@@ -115,12 +125,15 @@ void Autosaver::saveNow()
         // Its file holds what it shows (or, untitled, there is nothing to lose): a copy of
         // this session's is of changes undone, and would only be offered after a crash.
         // (Changes that are no undo step, paint drying and recordings, raise the revision.)
-        if (!m_recoveryPath.isEmpty())
-            discardRecovery();
+        if (!m_recoveryPath.isEmpty() && !m_dormant)
+            makeDormant();
         return;
     }
-    if (m_copyValid && revision == m_copyRevision)
+    if (m_copyValid && revision == m_copyRevision && !m_dormant)
         return; // the copy holds this already
+    // A copy kept since the last save (dormant) takes only what changed since it was written;
+    // it stays dormant until this save is done (onFinished), so that a crash meanwhile never
+    // offers what it held before that save.
     if (m_recoveryPath.isEmpty() || m_copyFor != file) {
         if (!m_recoveryPath.isEmpty())
             discardRecovery(); // the project has another file since (Save As)
@@ -133,22 +146,8 @@ void Autosaver::saveNow()
                                                        .arg(base)
                                                        .arg(QCoreApplication::applicationPid())
                                                        .arg(QDateTime::currentMSecsSinceEpoch());
-        if (!file.isEmpty()) {
-            // The file, and when it was last saved: a copy older than the file's last save is
-            // of changes that were superseded (recovery says so).
-            const QFileInfo fi(file);
-            const QByteArray text =
-                file.toUtf8() + '\n' +
-                QByteArray::number(fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0) + '\n';
-            QFile origin(originFile(copy));
-            if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-                origin.write(text) != text.size() || !origin.flush()) {
-                Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
-                origin.close();
-                QFile::remove(origin.fileName());
-                return;
-            }
-        }
+        if (!writeOrigin(copy, file))
+            return;
         m_recoveryPath = copy;
         m_lock = std::make_unique<QLockFile>(m_recoveryPath + QStringLiteral(".lock"));
         m_lock->tryLock(0);
@@ -179,6 +178,14 @@ void Autosaver::onFinished()
         return; // a copy discarded while it was written
     m_copyRevision = m_pendingRevision;
     m_copyValid = true;
+    // Awake again only if the copy holds changes its file lacks (a save of the file may have
+    // finished while this autosave did), and then it names that file.
+    if (m_dormant && m_pendingRevision > m_fileRevision) {
+        if (!writeOrigin(m_recoveryPath, m_copyFor))
+            return;
+        QFile::remove(dormantFile(m_recoveryPath));
+        m_dormant = false;
+    }
     if (!m_oldRecovery.isEmpty() && m_oldRecovery != m_recoveryPath)
         removeCopy(m_oldRecovery);
     m_oldRecovery.clear();
@@ -210,6 +217,65 @@ void Autosaver::protectRecovered(const QString& oldCopy, bool sameFile)
     saveNow();
 }
 
+bool Autosaver::writeOrigin(const QString& copy, const QString& file)
+{
+    if (file.isEmpty()) {
+        QFile::remove(originFile(copy));
+        return true;
+    }
+    // The file, and when it was last saved: a copy older than the file's last save is of
+    // changes that were superseded (recovery says so).
+    const QFileInfo fi(file);
+    const QByteArray text = file.toUtf8() + '\n' +
+                            QByteArray::number(fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0) +
+                            '\n';
+    QFile origin(originFile(copy));
+    if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) || origin.write(text) != text.size() ||
+        !origin.flush()) {
+        Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
+        origin.close();
+        QFile::remove(origin.fileName());
+        return false;
+    }
+    return true;
+}
+
+void Autosaver::makeDormant()
+{
+    QFile marker(dormantFile(m_recoveryPath));
+    if (!marker.open(QIODevice::WriteOnly | QIODevice::Truncate)) {
+        discardRecovery(); // no marker, no copy: it must not be offered after a crash
+        return;
+    }
+    marker.close();
+    QFile::remove(originFile(m_recoveryPath));
+    m_dormant = true;
+}
+
+void Autosaver::fileSaved(quint64 revision)
+{
+    cancelAndWait();
+    if (!m_oldRecovery.isEmpty()) {
+        removeCopy(m_oldRecovery);
+        m_oldRecovery.clear();
+    }
+    m_dirtyWithoutEdits = false;
+    m_recoveredOrigin.clear();
+    m_fileRevision = revision;
+    const QString file = m_project && !m_project->filePath().isEmpty()
+                             ? QFileInfo(m_project->filePath()).absoluteFilePath()
+                             : QString();
+    if (m_recoveryPath.isEmpty())
+        return;
+    if (m_copyFor != file) {
+        discardRecovery(); // of another file (Save As): the next copy is named after this one
+        m_fileRevision = revision;
+        return;
+    }
+    if (!m_dormant)
+        makeDormant();
+}
+
 void Autosaver::discardRecovery()
 {
     cancelAndWait();
@@ -221,6 +287,7 @@ void Autosaver::discardRecovery()
     m_recoveredOrigin.clear();
     m_copyValid = false;
     m_copyFor.clear();
+    m_dormant = false;
     if (m_recoveryPath.isEmpty())
         return;
     m_lock.reset();

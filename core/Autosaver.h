@@ -54,8 +54,10 @@ public:
     // copy protectRecovered() was given if it is still there.
     void discardRecovery();
     // The project's file now holds the document as it was at `revision` (a save of it just
-    // succeeded): later changes, edits or not (drying, recordings), get a copy again.
-    void setFileRevision(quint64 revision) { m_fileRevision = revision; }
+    // succeeded): later changes, edits or not (drying, recordings), get a copy again. This
+    // session's copy stays, marked as holding nothing to recover (never offered after a
+    // crash), so that the next autosave writes only what changed since.
+    void fileSaved(quint64 revision);
     // The project was recovered from `oldCopy` and has no file: it gets a recovery copy of
     // this session now, without waiting for an edit, and `oldCopy` is deleted only once that
     // copy is written (a second crash before then still finds the old one). The new copy names
@@ -81,6 +83,8 @@ Q_SIGNALS:
 
 private:
     void onFinished();
+    bool writeOrigin(const QString& copy, const QString& file);
+    void makeDormant();
 
     QPointer<Project> m_project;
     QTimer m_timer;
@@ -88,6 +92,7 @@ private:
     quint64 m_copyRevision = 0; // Project::revision() the recovery copy holds
     quint64 m_fileRevision = 0; // Project::revision() the project's file holds (as opened or saved)
     bool m_copyValid = false;   // m_copyRevision means something
+    bool m_dormant = false;     // the copy holds nothing its file lacks (fileSaved())
     quint64 m_pendingRevision = 0;
     bool m_dirtyWithoutEdits = false; // protectRecovered(): in no file but its copy, edits or not
     QString m_oldRecovery;

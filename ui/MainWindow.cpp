@@ -321,8 +321,7 @@ MainWindow::MainWindow(QWidget* parent)
         }
         m_recoveredUnsaved = false;
         m_recoveredOrigin.clear();
-        m_autosaver->discardRecovery();
-        m_autosaver->setFileRevision(m_io->savedRevision());
+        m_autosaver->fileSaved(m_io->savedRevision());
         addRecentFile(path);
         updateTitle();
         statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);

@@ -519,22 +519,41 @@ private Q_SLOTS:
         // document knows); then the copy is not needed.
         QVERIFY(ProjectStore::save(*p, file).ok);
         p->undoStack()->setClean();
-        saver.setFileRevision(p->revision()); // what the window tells it after a save
+        saver.fileSaved(p->revision()); // what the window tells it after a save
         saver.saveNow();
         QVERIFY(!saver.isSaving());
-        QVERIFY(!QFileInfo::exists(copy));
+        // Kept for the next autosave to add to, but never offered: it holds nothing to recover.
+        QVERIFY(QFileInfo::exists(copy + QStringLiteral(".dormant")));
         QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".origin")));
-        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".lock")));
+        QVERIFY(!Autosaver::recoverableFiles().contains(copy));
         QVERIFY(ProjectStore::load(file, q).ok);
         QCOMPARE(firstShot(*q).frames[1].hold, 3);
-        // A change that is no undo step (a frame's recording, paint drying) gets a copy too.
+        // A change that is no undo step (a frame's recording, paint drying) gets a copy too: the
+        // same one, woken, named after its file again.
         p->setRecordedInput(s.id, s.frames[0].id, QByteArray("recorded"));
         QVERIFY(!p->isModified());
         saver.saveNow();
         QVERIFY(saved.wait(10000));
-        QVERIFY(ProjectStore::load(saver.recoveryPath(), q).ok);
+        QCOMPARE(saver.recoveryPath(), copy);
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".dormant")));
+        QCOMPARE(Autosaver::originOf(copy), QFileInfo(file).absoluteFilePath());
+        QVERIFY(!Autosaver::originSavedSince(copy));
+        QVERIFY(ProjectStore::load(copy, q).ok);
         QCOMPARE(firstShot(*q).frames[0].recordedInput, QByteArray("recorded"));
+        // A copy left dormant by a session that ended abnormally is removed, not offered.
+        saver.fileSaved(p->revision());
+        QVERIFY(QFileInfo::exists(copy + QStringLiteral(".dormant")));
+        const QString orphan = Autosaver::recoveryDirectory() + QStringLiteral("/orphan-1-1.ugproj");
+        QVERIFY(QFile::copy(copy, orphan));
+        QFile marker(orphan + QStringLiteral(".dormant"));
+        QVERIFY(marker.open(QIODevice::WriteOnly));
+        marker.close();
+        QVERIFY(!Autosaver::recoverableFiles().contains(orphan));
+        QVERIFY(!QFileInfo::exists(orphan));
+        QVERIFY(!QFileInfo::exists(orphan + QStringLiteral(".dormant")));
         saver.discardRecovery();
+        QVERIFY(!QFileInfo::exists(copy));
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".dormant")));
     }
 
     // Schema 3 files list every canvas channel: only older files may lack the dried impasto volume.

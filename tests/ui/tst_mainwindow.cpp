@@ -1260,7 +1260,8 @@ private Q_SLOTS:
     // Save while a save runs is not dropped: it says so and saves the latest state after it.
     // An autosave writes a recovery copy, never the project's file: the window stays modified,
     // closing or opening another project asks, Discard leaves the file as it was last saved,
-    // and whatever the answer the copy goes (the work is in the file, or was given up).
+    // and whatever the answer the copy is no longer offered (the work is in the file, or was
+    // given up); a save keeps it, dormant, for the next autosave to add to.
     void autosaveLeavesTheFileUntilSaved_data()
     {
         QTest::addColumn<QString>("action");
@@ -1328,7 +1329,10 @@ private Q_SLOTS:
         QCOMPARE(asked, action != QLatin1String("save"));
         const bool kept = action == QLatin1String("save") || answer == int(QMessageBox::Save);
         QCOMPARE(savedOpacity(path), kept ? 0.3f : 0.8f);
-        QTRY_VERIFY(!QFileInfo::exists(copy));
+        if (action == QLatin1String("save")) // kept, marked as holding nothing to recover, for
+            QVERIFY(QFileInfo::exists(copy + QStringLiteral(".dormant"))); // the next autosave to add to
+        else
+            QTRY_VERIFY(!QFileInfo::exists(copy));
         QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".origin")));
         QVERIFY(!core::Autosaver::recoverableFiles().contains(copy));
     }
