@@ -6,6 +6,7 @@
 #include <QDateTime>
 #include <QDir>
 #include <QFile>
+#include <QSaveFile>
 #include <QStandardPaths>
 #include <QUndoStack>
 #include <QtConcurrent/QtConcurrentRun>
@@ -22,6 +23,20 @@ QString originFile(const QString& copy)
 QString dormantFile(const QString& copy)
 {
     return copy + QStringLiteral(".dormant");
+}
+// When a file was last written (ms since the epoch); 0 for none.
+qint64 fileStamp(const QString& path)
+{
+    const QFileInfo fi(path);
+    return !path.isEmpty() && fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0;
+}
+qint64 originStamp(const QString& copy)
+{
+    QFile f(copy + QStringLiteral(".origin"));
+    if (!f.open(QIODevice::ReadOnly))
+        return 0;
+    f.readLine(8192);
+    return f.readLine(64).trimmed().toLongLong();
 }
 } // namespace
 
@@ -44,6 +59,7 @@ void Autosaver::setProject(Project* project)
     discardRecovery();
     m_project = project;
     m_fileRevision = project ? project->revision() : 0; // as opened (or made: nothing to lose)
+    m_fileStamp = project ? fileStamp(project->filePath()) : 0;
     m_copyValid = false;
     m_dirtyWithoutEdits = false;
 }
@@ -181,10 +197,12 @@ void Autosaver::onFinished()
     // Awake again only if the copy holds changes its file lacks (a save of the file may have
     // finished while this autosave did), and then it names that file.
     if (m_dormant && m_pendingRevision > m_fileRevision) {
-        if (!writeOrigin(m_recoveryPath, m_copyFor))
-            return;
+        // Marker first: a copy without an origin is still offered (as untitled work), one
+        // still marked dormant would be deleted.
         QFile::remove(dormantFile(m_recoveryPath));
         m_dormant = false;
+        if (!writeOrigin(m_recoveryPath, m_copyFor))
+            return;
     }
     if (!m_oldRecovery.isEmpty() && m_oldRecovery != m_recoveryPath)
         removeCopy(m_oldRecovery);
@@ -212,6 +230,7 @@ void Autosaver::protectRecovered(const QString& oldCopy, bool sameFile)
 {
     m_oldRecovery = oldCopy;
     m_recoveredOrigin = sameFile ? originOf(oldCopy) : QString();
+    m_fileStamp = sameFile ? originStamp(oldCopy) : 0; // the file as the crashed session knew it
     m_dirtyWithoutEdits = true;
     m_copyValid = false;
     saveNow();
@@ -223,18 +242,13 @@ bool Autosaver::writeOrigin(const QString& copy, const QString& file)
         QFile::remove(originFile(copy));
         return true;
     }
-    // The file, and when it was last saved: a copy older than the file's last save is of
-    // changes that were superseded (recovery says so).
-    const QFileInfo fi(file);
-    const QByteArray text = file.toUtf8() + '\n' +
-                            QByteArray::number(fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0) +
-                            '\n';
-    QFile origin(originFile(copy));
-    if (!origin.open(QIODevice::WriteOnly | QIODevice::Truncate) || origin.write(text) != text.size() ||
-        !origin.flush()) {
-        Q_EMIT failed(tr("could not write '%1': %2").arg(origin.fileName(), origin.errorString()));
-        origin.close();
-        QFile::remove(origin.fileName());
+    // The file, and when it was written as this document knows it (opened or saved by this
+    // session): if the file was written since, by anyone, the copy's changes are not to be
+    // recovered over it (recovery says so). Written whole or not at all.
+    const QByteArray text = file.toUtf8() + '\n' + QByteArray::number(m_fileStamp) + '\n';
+    QSaveFile origin(originFile(copy));
+    if (!origin.open(QIODevice::WriteOnly) || origin.write(text) != text.size() || !origin.commit()) {
+        Q_EMIT failed(tr("could not write '%1': %2").arg(originFile(copy), origin.errorString()));
         return false;
     }
     return true;
@@ -262,6 +276,7 @@ void Autosaver::fileSaved(quint64 revision)
     m_dirtyWithoutEdits = false;
     m_recoveredOrigin.clear();
     m_fileRevision = revision;
+    m_fileStamp = fileStamp(m_project ? m_project->filePath() : QString());
     const QString file = m_project && !m_project->filePath().isEmpty()
                              ? QFileInfo(m_project->filePath()).absoluteFilePath()
                              : QString();
@@ -270,6 +285,7 @@ void Autosaver::fileSaved(quint64 revision)
     if (m_copyFor != file) {
         discardRecovery(); // of another file (Save As): the next copy is named after this one
         m_fileRevision = revision;
+        m_fileStamp = fileStamp(m_project ? m_project->filePath() : QString());
         return;
     }
     if (!m_dormant)

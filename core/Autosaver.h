@@ -91,6 +91,7 @@ private:
     int m_intervalSeconds = 120;
     quint64 m_copyRevision = 0; // Project::revision() the recovery copy holds
     quint64 m_fileRevision = 0; // Project::revision() the project's file holds (as opened or saved)
+    qint64 m_fileStamp = 0;     // that file's modification time then (ms), for the copy's origin
     bool m_copyValid = false;   // m_copyRevision means something
     bool m_dormant = false;     // the copy holds nothing its file lacks (fileSaved())
     quint64 m_pendingRevision = 0;

@@ -426,6 +426,7 @@ void Project::setCanvas(Id shotId, Id frameId, Id layerId, sim::CanvasState canv
     const int f = frameIndex(shotId, frameId);
     const int l = layerIndex(shotId, layerId);
     s->frames[std::size_t(f)].canvases[std::size_t(l)] = std::move(canvas);
+    ++m_revision; // also paint drying, which is committed without an undo step
     Q_EMIT canvasChanged(shotId, frameId, layerId);
 }
 

@@ -226,8 +226,9 @@ MainWindow::MainWindow(QWidget* parent)
         return false;
     });
     connect(m_flipCache, &FlipbookCache::frameFailed, this, [this](int frameIndex, const QString& message) {
-        if (!m_player->isPlaying())
-            return;
+        const auto [first, last] = m_timeline->flipRange();
+        if (!m_player->isPlaying() || frameIndex < first || frameIndex > last)
+            return; // a render left over from an earlier play, or another range
         m_player->stop();
         statusBar()->showMessage(tr("The flipbook stopped: drawing %1 could not be composited: %2")
                                      .arg(frameIndex + 1)
@@ -321,7 +322,9 @@ MainWindow::MainWindow(QWidget* parent)
         }
         m_recoveredUnsaved = false;
         m_recoveredOrigin.clear();
-        m_autosaver->fileSaved(m_io->savedRevision());
+        // (The save of a project that another replaced meanwhile says nothing of this one.)
+        if (m_io->savedProject() == m_session->project())
+            m_autosaver->fileSaved(m_io->savedRevision());
         addRecentFile(path);
         updateTitle();
         statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 3000);

@@ -150,4 +150,9 @@ void ProjectIo::onFinished()
     }
 }
 
+const core::Project* ProjectIo::savedProject() const
+{
+    return m_saveProject.data();
+}
+
 } // namespace ug::ui

@@ -39,6 +39,8 @@ public:
     bool isSaving() const { return isBusy() && m_saving; }
     // Project::revision() of the document the last save wrote (its snapshot's).
     quint64 savedRevision() const { return m_saveRevision; }
+    // The project the last save was of (null once it is gone).
+    const core::Project* savedProject() const;
     // False when busy. The result comes with saved(). Replace mode writes a new file beside
     // `path` and renames it over whatever is there (Save As onto another file); Update mode
     // saves into the project's own file as a transaction.

@@ -515,6 +515,26 @@ private Q_SLOTS:
         QVERIFY(!Autosaver::recoverableFiles().contains(copy)); // held by this live session
         saver.saveNow();                                        // the copy holds this already
         QVERIFY(!saver.isSaving());
+        QVERIFY(!Autosaver::originSavedSince(copy));
+        // Someone else writes the file: the copy's changes are no longer "never saved", and a
+        // later autosave does not take the new time as the one this document knows.
+        const QDateTime opened = QFileInfo(file).lastModified();
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.setFileTime(opened.addSecs(5), QFileDevice::FileModificationTime));
+        }
+        QVERIFY(Autosaver::originSavedSince(copy));
+        p->undoStack()->push(new SetFrameMetaCommand(p.get(), s.id, s.frames[1].id, 5, false, {}));
+        saver.saveNow();
+        QVERIFY(saved.wait(10000));
+        QVERIFY(Autosaver::originSavedSince(copy));
+        p->undoStack()->undo();
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.setFileTime(opened, QFileDevice::FileModificationTime));
+        }
         // Save: the file, untouched by the autosave, takes the save (its serial is the one the
         // document knows); then the copy is not needed.
         QVERIFY(ProjectStore::save(*p, file).ok);
@@ -540,6 +560,25 @@ private Q_SLOTS:
         QVERIFY(!Autosaver::originSavedSince(copy));
         QVERIFY(ProjectStore::load(copy, q).ok);
         QCOMPARE(firstShot(*q).frames[0].recordedInput, QByteArray("recorded"));
+        // Written by someone else while the copy slept: woken, it says so (the time it names is
+        // the one this document knows, not the file's when it woke).
+        QVERIFY(ProjectStore::save(*p, file).ok);
+        saver.fileSaved(p->revision());
+        {
+            QFile f(file);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(
+                f.setFileTime(QFileInfo(file).lastModified().addSecs(5), QFileDevice::FileModificationTime));
+        }
+        // Paint drying, committed without an undo step, is such a change too.
+        const quint64 revisionBefore = p->revision();
+        p->setCanvas(s.id, s.frames[0].id, s.layers[0].id, s.frames[1].canvases[0]);
+        QVERIFY(p->revision() > revisionBefore);
+        QVERIFY(!p->isModified());
+        saver.saveNow();
+        QVERIFY(saved.wait(10000));
+        QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".dormant")));
+        QVERIFY(Autosaver::originSavedSince(copy));
         // A copy left dormant by a session that ended abnormally is removed, not offered.
         saver.fileSaved(p->revision());
         QVERIFY(QFileInfo::exists(copy + QStringLiteral(".dormant")));

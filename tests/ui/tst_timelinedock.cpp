@@ -410,6 +410,8 @@ private Q_SLOTS:
         now = resumed + slot - 5; // frame 2 keeps its whole slot, from its start
         player.tick();
         QCOMPARE(shown, (QList<int>{0, 1, 2}));
+        QCOMPARE(player.awaitedFrame(), -1); // frame 3 is not due yet
+        QCOMPARE(player.waits(), 1);
         now = resumed + slot; // frame 3 is due and not ready
         player.tick();
         QCOMPARE(player.awaitedFrame(), 3);
