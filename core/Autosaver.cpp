@@ -94,6 +94,23 @@ QStringList Autosaver::recoverableFiles()
                 out << fi.absoluteFilePath();
         }
     }
+    // What a first copy that was never written (a crash, failure or cancel in the session's
+    // first autosave) leaves beside it: its origin, marker and lock, without the copy.
+    for (const QFileInfo& fi :
+         dir.entryInfoList({QStringLiteral("*.ugproj.origin"), QStringLiteral("*.ugproj.dormant"),
+                            QStringLiteral("*.ugproj.lock")},
+                           QDir::Files)) {
+        const QString name = fi.absoluteFilePath();
+        const QString copy = name.left(name.lastIndexOf(QLatin1Char('.')));
+        if (QFileInfo::exists(copy))
+            continue;
+        QLockFile lock(copy + QStringLiteral(".lock"));
+        lock.setStaleLockTime(0);
+        if (lock.tryLock(0)) { // no live session is about to write it
+            lock.unlock();
+            removeCopy(copy);
+        }
+    }
     return out;
 }
 

@@ -4222,6 +4222,10 @@ Tout ce qui précède se trouve dans %2.</translation>
             <numerusform>%n copies automatiques plus anciennes seront proposées au prochain démarrage.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? That file is no longer there.</source>
+        <translation>Underglass ne s&apos;est pas fermé normalement la dernière fois. Récupérer les modifications non enregistrées de %1, enregistrées automatiquement le %2 ? Ce fichier n&apos;existe plus.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

@@ -4222,6 +4222,10 @@ Alles tot dat moment staat in %2.</translation>
             <numerusform>%n oudere automatische kopieën worden bij de volgende start aangeboden.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Underglass did not close normally last time. Recover the unsaved changes to %1, autosaved at %2? That file is no longer there.</source>
+        <translation>Underglass is de vorige keer niet normaal afgesloten. De niet-opgeslagen wijzigingen in %1 herstellen, automatisch opgeslagen op %2? Dat bestand bestaat niet meer.</translation>
+    </message>
 </context>
 <context>
     <name>ug::ui::MediumNames</name>

@@ -1364,6 +1364,10 @@ void MainWindow::offerCopy(const QString& copy, int older, bool justOpened)
             tr("Underglass did not close normally while %1 was open: changes to it were autosaved at %2, "
                "but the file has been saved since. Recover those changes as a separate, untitled project?")
                 .arg(file, when);
+    else if (!QFileInfo::exists(origin))
+        question = tr("Underglass did not close normally last time. Recover the unsaved changes to %1, "
+                      "autosaved at %2? That file is no longer there.")
+                       .arg(file, when);
     else if (justOpened)
         question =
             tr("Underglass did not close normally while %1 was open: changes to it autosaved at %2 were "

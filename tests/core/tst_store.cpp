@@ -590,6 +590,15 @@ private Q_SLOTS:
         QVERIFY(!Autosaver::recoverableFiles().contains(orphan));
         QVERIFY(!QFileInfo::exists(orphan));
         QVERIFY(!QFileInfo::exists(orphan + QStringLiteral(".dormant")));
+        // What a first autosave that never wrote its copy leaves is removed too, but not the
+        // live session's own files.
+        const QString never = Autosaver::recoveryDirectory() + QStringLiteral("/never-1-1.ugproj");
+        QFile origin(never + QStringLiteral(".origin"));
+        QVERIFY(origin.open(QIODevice::WriteOnly));
+        origin.close();
+        Autosaver::recoverableFiles();
+        QVERIFY(!QFileInfo::exists(never + QStringLiteral(".origin")));
+        QVERIFY(QFileInfo::exists(copy + QStringLiteral(".lock")));
         saver.discardRecovery();
         QVERIFY(!QFileInfo::exists(copy));
         QVERIFY(!QFileInfo::exists(copy + QStringLiteral(".dormant")));
