@@ -30,13 +30,22 @@ qint64 fileStamp(const QString& path)
     const QFileInfo fi(path);
     return !path.isEmpty() && fi.exists() ? fi.lastModified().toMSecsSinceEpoch() : 0;
 }
-qint64 originStamp(const QString& copy)
+// A copy's origin file: the project file (empty: none or unreadable) and its time then.
+struct Origin
 {
-    QFile f(copy + QStringLiteral(".origin"));
+    QString file;
+    qint64 stamp = 0;
+    bool hasStamp = false;
+};
+Origin readOrigin(const QString& copy)
+{
+    Origin o;
+    QFile f(originFile(copy));
     if (!f.open(QIODevice::ReadOnly))
-        return 0;
-    f.readLine(8192);
-    return f.readLine(64).trimmed().toLongLong();
+        return o;
+    o.file = QString::fromUtf8(f.readLine(8192)).trimmed();
+    o.stamp = f.readLine(64).trimmed().toLongLong(&o.hasStamp);
+    return o;
 }
 } // namespace
 
@@ -116,23 +125,16 @@ QStringList Autosaver::recoverableFiles()
 
 QString Autosaver::originOf(const QString& copy)
 {
-    QFile f(originFile(copy));
-    if (!f.open(QIODevice::ReadOnly))
-        return {};
-    return QString::fromUtf8(f.readLine(8192)).trimmed();
+    return readOrigin(copy).file;
 }
 
 bool Autosaver::originSavedSince(const QString& copy)
 {
-    QFile f(originFile(copy));
-    if (!f.open(QIODevice::ReadOnly))
-        return false;
-    const QFileInfo file(QString::fromUtf8(f.readLine(8192)).trimmed());
-    bool ok = false;
-    const qint64 then = f.readLine(64).trimmed().toLongLong(&ok);
-    if (!ok || !file.exists())
+    const Origin o = readOrigin(copy);
+    const qint64 now = fileStamp(o.file);
+    if (!o.hasStamp || now == 0)
         return false; // a file gone since has nothing newer to lose
-    return file.lastModified().toMSecsSinceEpoch() != then;
+    return now != o.stamp;
 }
 
 void Autosaver::removeCopy(const QString& copy)
@@ -247,7 +249,7 @@ void Autosaver::protectRecovered(const QString& oldCopy, bool sameFile)
 {
     m_oldRecovery = oldCopy;
     m_recoveredOrigin = sameFile ? originOf(oldCopy) : QString();
-    m_fileStamp = sameFile ? originStamp(oldCopy) : 0; // the file as the crashed session knew it
+    m_fileStamp = sameFile ? readOrigin(oldCopy).stamp : 0; // the file as the crashed session knew it
     m_dirtyWithoutEdits = true;
     m_copyValid = false;
     saveNow();
